@@ -1,0 +1,17 @@
+//! Texel Lab core: everything that does not need a GPU or a UI.
+//!
+//! The renderer, the app, the CLI and the tests all read the same plain data
+//! from here: scene state (serde), cameras, meshes, lecture constants,
+//! procedural textures and their mip chains.
+
+pub mod camera;
+pub mod image;
+pub mod lighting;
+pub mod mesh;
+pub mod mip;
+pub mod procedural;
+pub mod sampler;
+pub mod state;
+
+pub use camera::OrbitCamera;
+pub use image::RgbaImage;
