@@ -14,7 +14,7 @@ pub struct Vertex {
     pub tangent: [f32; 3],
     pub uv: [f32; 2],
 }
-const _: () = assert!(std::mem::size_of::<Vertex>() == 44);
+const _: () = assert!(size_of::<Vertex>() == 44);
 
 impl Vertex {
     pub const fn new(position: [f32; 3], normal: [f32; 3], tangent: [f32; 3], uv: [f32; 2]) -> Self {

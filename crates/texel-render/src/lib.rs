@@ -1,1 +1,24 @@
-pub fn x(){}
+//! Texel Lab renderer: one render path for the browser, the desktop app,
+//! the command line and the tests.
+//!
+//! A [`scene::Scene`] draws into a [`target::RenderTarget`] (sRGB colour +
+//! depth). The app shows that target in its viewport, the CLI and the tests
+//! read the same target back with [`target::read_back`].
+
+pub mod context;
+pub mod error;
+pub mod lit;
+pub mod registry;
+pub mod sampler;
+pub mod scene;
+pub mod scenes;
+pub mod shaders;
+pub mod target;
+pub mod texture;
+pub mod uniforms;
+
+pub use context::{Capabilities, GpuContext};
+pub use error::RenderError;
+pub use registry::{SceneEntry, SCENES};
+pub use scene::{FrameInfo, Scene};
+pub use target::RenderTarget;

@@ -1,0 +1,174 @@
+//! What the lit, textured scenes share: bind group layouts, the pipeline
+//! for `shaders/lighting.wgsl` + a scene shader, and uniform buffers.
+
+use crate::context::GpuContext;
+use crate::target::{COLOR_FORMAT, DEPTH_FORMAT};
+use texel_core::mesh::{MeshData, Vertex};
+use wgpu::util::DeviceExt;
+
+fn uniform_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: wgpu::BindingType::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: None },
+        count: None,
+    }
+}
+
+/// Group 0: pass; group 1: object + material; group 2: diffuse texture + sampler.
+pub struct LitPipeline {
+    pub pipeline: wgpu::RenderPipeline,
+    pub pass_layout: wgpu::BindGroupLayout,
+    pub object_layout: wgpu::BindGroupLayout,
+    pub texture_layout: wgpu::BindGroupLayout,
+}
+
+const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x2];
+
+impl LitPipeline {
+    /// `scene` names the GPU objects (`texel_render::<scene>::...`).
+    pub fn new(gpu: &GpuContext, scene: &str, scene_shader: &str) -> Self {
+        let device = &gpu.device;
+        let label = |what: &str| format!("texel_render::{scene}::{what}");
+        let pass_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some(&label("pass_layout")),
+            entries: &[uniform_entry(0)],
+        });
+        let object_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some(&label("object_layout")),
+            entries: &[uniform_entry(0), uniform_entry(1)],
+        });
+        let texture_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some(&label("texture_layout")),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some(&label("pipeline_layout")),
+            bind_group_layouts: &[Some(&pass_layout), Some(&object_layout), Some(&texture_layout)],
+            immediate_size: 0,
+        });
+        let source = crate::shaders::lit(scene_shader);
+        let module = crate::shaders::module(device, &label("shader"), &source);
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(&label("pipeline")),
+            layout: Some(&layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: size_of::<Vertex>() as u64,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &VERTEX_ATTRIBUTES,
+                })],
+            },
+            primitive: wgpu::PrimitiveState {
+                // D3D12's default rasterizer state: clockwise front faces, back faces culled.
+                front_face: wgpu::FrontFace::Cw,
+                cull_mode: Some(wgpu::Face::Back),
+                ..Default::default()
+            },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: wgpu::StencilState::default(),
+                bias: wgpu::DepthBiasState::default(),
+            }),
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: COLOR_FORMAT,
+                    blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        Self { pipeline, pass_layout, object_layout, texture_layout }
+    }
+}
+
+/// A uniform buffer holding one `T`, rewritten when the value changes.
+pub struct UniformBuffer<T> {
+    pub buffer: wgpu::Buffer,
+    last: Option<T>,
+}
+
+impl<T: bytemuck::Pod + PartialEq> UniformBuffer<T> {
+    pub fn new(gpu: &GpuContext, label: &str, value: T) -> Self {
+        let buffer = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(label),
+            contents: bytemuck::bytes_of(&value),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        });
+        Self { buffer, last: Some(value) }
+    }
+
+    /// Uploads `value` only when it differs from what the GPU already has.
+    pub fn set(&mut self, gpu: &GpuContext, value: T) {
+        if self.last.as_ref() != Some(&value) {
+            gpu.queue.write_buffer(&self.buffer, 0, bytemuck::bytes_of(&value));
+            self.last = Some(value);
+        }
+    }
+}
+
+/// A mesh on the GPU.
+pub struct GpuMesh {
+    pub vertices: wgpu::Buffer,
+    pub indices: wgpu::Buffer,
+    pub index_count: u32,
+}
+
+impl GpuMesh {
+    pub fn new(gpu: &GpuContext, label: &str, mesh: &MeshData) -> Self {
+        let vertices = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(&format!("{label}::vertices")),
+            contents: bytemuck::cast_slice(&mesh.vertices),
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        });
+        let indices = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(&format!("{label}::indices")),
+            contents: bytemuck::cast_slice(&mesh.indices),
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        Self { vertices, indices, index_count: mesh.indices.len() as u32 }
+    }
+
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        pass.set_vertex_buffer(0, self.vertices.slice(..));
+        pass.set_index_buffer(self.indices.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..self.index_count, 0, 0..1);
+    }
+}
+
+/// The clear colour: LightSteelBlue, given in sRGB and cleared in linear
+/// (the target is sRGB, so the hardware encodes it back to the same bytes).
+pub fn clear_color() -> wgpu::Color {
+    let [r, g, b, a] = texel_core::lighting::CLEAR_COLOR_SRGB;
+    let linear = |c: f32| f64::from(texel_core::image::srgb::to_linear(c));
+    wgpu::Color { r: linear(r), g: linear(g), b: linear(b), a: f64::from(a) }
+}

@@ -1,0 +1,70 @@
+//! The one small trait every scene implements.
+
+use crate::context::GpuContext;
+use crate::error::RenderError;
+use crate::target::RenderTarget;
+use texel_core::camera::OrbitCamera;
+use texel_core::lighting::Material;
+use texel_core::sampler::SamplerChoice;
+
+/// What changes from frame to frame outside the scene's own state.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FrameInfo {
+    /// Seconds since the scene started (animations read this, so a given
+    /// time always gives the same picture).
+    pub time: f32,
+}
+
+/// A scene: made from the device, updated from its state and the time,
+/// rendered into any target. It never sees a window, so the same code draws
+/// to the app's viewport, the CLI's image and the tests' goldens.
+///
+/// The state facets (`camera_mut`, ...) let the app's panels edit what a
+/// scene has without knowing which scene it is.
+pub trait Scene {
+    /// The whole state as JSON (what `texel state` prints and links carry).
+    fn state_json(&self) -> serde_json::Value;
+    /// Replaces the whole state; invalid JSON is refused and the old state kept.
+    fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError>;
+
+    fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
+        None
+    }
+    fn sampler_mut(&mut self) -> Option<&mut SamplerChoice> {
+        None
+    }
+    fn material_mut(&mut self) -> Option<&mut Material> {
+        None
+    }
+    /// Grey strengths of the three directional lights.
+    fn light_strengths_mut(&mut self) -> Option<&mut [f32; 3]> {
+        None
+    }
+    /// Repeats of the diffuse texture (a texture-transform scale).
+    fn texture_tiling_mut(&mut self) -> Option<&mut [f32; 2]> {
+        None
+    }
+    /// Back to the scene's default state (the book's values).
+    fn reset(&mut self);
+
+    /// Records the draw of one frame into `target`.
+    fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: FrameInfo);
+}
+
+/// Renders one frame of `scene` and reads it back (CLI and tests).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn render_to_image(
+    gpu: &GpuContext,
+    scene: &mut dyn Scene,
+    width: u32,
+    height: u32,
+    frame: FrameInfo,
+) -> Result<texel_core::RgbaImage, RenderError> {
+    let target = RenderTarget::new(gpu, width, height, None)?;
+    let mut encoder = gpu
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("texel_render::render_to_image") });
+    scene.render(gpu, &mut encoder, &target, frame);
+    gpu.queue.submit([encoder.finish()]);
+    crate::target::read_back(gpu, &target)
+}

@@ -1,0 +1,71 @@
+// The book's LightingUtil.hlsl (Luna, chapter 8), in WGSL, plus the
+// constant buffers every lit scene shares. Prepended to each lit scene's
+// shader.wgsl by `texel_render::shaders`.
+//
+// Each struct mirrors one in `texel_render::uniforms` (sizes asserted there).
+
+struct Light {
+    strength: vec3<f32>,
+    falloff_start: f32,
+    direction: vec3<f32>,
+    falloff_end: f32,
+    position: vec3<f32>,
+    spot_power: f32,
+}
+
+struct Pass {
+    clip_from_world: mat4x4<f32>,
+    eye_position: vec3<f32>,
+    time: f32,
+    ambient_light: vec4<f32>,
+    lights: array<Light, 3>,
+}
+
+struct Object {
+    world_from_object: mat4x4<f32>,
+    tex_transform: mat4x4<f32>,
+}
+
+struct Material {
+    diffuse_albedo: vec4<f32>,
+    fresnel_r0: vec3<f32>,
+    roughness: f32,
+    mat_transform: mat4x4<f32>,
+}
+
+// Schlick's approximation of the Fresnel reflectance.
+fn schlick_fresnel(r0: vec3<f32>, normal: vec3<f32>, light_vec: vec3<f32>) -> vec3<f32> {
+    let cos_incident_angle = saturate(dot(normal, light_vec));
+    let f0 = 1.0 - cos_incident_angle;
+    return r0 + (1.0 - r0) * (f0 * f0 * f0 * f0 * f0);
+}
+
+fn blinn_phong(light_strength: vec3<f32>, light_vec: vec3<f32>, normal: vec3<f32>, to_eye: vec3<f32>,
+               diffuse_albedo: vec4<f32>, fresnel_r0: vec3<f32>, shininess: f32) -> vec3<f32> {
+    let m = shininess * 256.0;
+    let half_vec = normalize(to_eye + light_vec);
+    let roughness_factor = (m + 8.0) * pow(max(dot(half_vec, normal), 0.0), m) / 8.0;
+    let fresnel_factor = schlick_fresnel(fresnel_r0, half_vec, light_vec);
+    var spec_albedo = fresnel_factor * roughness_factor;
+    // The book scales specular down to keep it in [0, 1] for LDR rendering.
+    spec_albedo = spec_albedo / (spec_albedo + 1.0);
+    return (diffuse_albedo.rgb + spec_albedo) * light_strength;
+}
+
+fn compute_directional_light(light: Light, normal: vec3<f32>, to_eye: vec3<f32>,
+                             diffuse_albedo: vec4<f32>, fresnel_r0: vec3<f32>, shininess: f32) -> vec3<f32> {
+    let light_vec = -light.direction;
+    let n_dot_l = max(dot(light_vec, normal), 0.0);
+    let light_strength = light.strength * n_dot_l;
+    return blinn_phong(light_strength, light_vec, normal, to_eye, diffuse_albedo, fresnel_r0, shininess);
+}
+
+// ComputeLighting with NUM_DIR_LIGHTS = 3 and no point or spot lights.
+fn compute_lighting(pass_data: Pass, normal: vec3<f32>, to_eye: vec3<f32>,
+                    diffuse_albedo: vec4<f32>, fresnel_r0: vec3<f32>, shininess: f32) -> vec3<f32> {
+    var result = vec3<f32>(0.0);
+    for (var i = 0u; i < 3u; i = i + 1u) {
+        result = result + compute_directional_light(pass_data.lights[i], normal, to_eye, diffuse_albedo, fresnel_r0, shininess);
+    }
+    return result;
+}

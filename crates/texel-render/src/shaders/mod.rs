@@ -1,0 +1,29 @@
+//! WGSL sources. Lit scenes share `lighting.wgsl` (the book's
+//! LightingUtil.hlsl), prepended to their own `shader.wgsl`.
+
+use std::borrow::Cow;
+
+pub const LIGHTING: &str = include_str!("lighting.wgsl");
+pub const DISPLAY_BLIT: &str = include_str!("display_blit.wgsl");
+
+/// A lit scene's full shader: the shared lighting code, then its own.
+pub fn lit(scene_source: &str) -> String {
+    format!("{LIGHTING}\n{scene_source}")
+}
+
+/// Every complete shader the renderer compiles, by name: the naga test
+/// validates each, and checks every `.wgsl` file is part of one.
+pub fn all() -> Vec<(&'static str, Cow<'static, str>)> {
+    let mut shaders = vec![("display_blit", Cow::Borrowed(DISPLAY_BLIT))];
+    for entry in crate::registry::SCENES {
+        shaders.push((entry.name, Cow::Owned((entry.shader_source)())));
+    }
+    shaders
+}
+
+pub fn module(device: &wgpu::Device, label: &str, source: &str) -> wgpu::ShaderModule {
+    device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(label),
+        source: wgpu::ShaderSource::Wgsl(Cow::Borrowed(source)),
+    })
+}

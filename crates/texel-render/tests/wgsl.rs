@@ -1,0 +1,46 @@
+//! Every WGSL shader the renderer compiles parses and validates with naga,
+//! and every `.wgsl` file in the crate is part of one of them.
+
+use std::path::Path;
+
+fn validate(name: &str, source: &str) -> Result<(), String> {
+    let module = naga::front::wgsl::parse_str(source).map_err(|e| format!("{name}: {}", e.emit_to_string(source)))?;
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+        .validate(&module)
+        .map_err(|e| format!("{name}: {}", e.emit_to_string(source)))?;
+    Ok(())
+}
+
+fn wgsl_files(dir: &Path, found: &mut Vec<std::path::PathBuf>) {
+    for entry in std::fs::read_dir(dir).expect("readable source folder").flatten() {
+        let path = entry.path();
+        if path.is_dir() {
+            wgsl_files(&path, found);
+        } else if path.extension().is_some_and(|e| e == "wgsl") {
+            found.push(path);
+        }
+    }
+}
+
+#[test]
+fn every_shader_validates_with_naga() {
+    let shaders = texel_render::shaders::all();
+    let failures: Vec<String> = shaders.iter().filter_map(|(name, source)| validate(name, source).err()).collect();
+    assert!(failures.is_empty(), "invalid WGSL:\n{}", failures.join("\n"));
+}
+
+#[test]
+fn every_wgsl_file_is_compiled_somewhere() {
+    let shaders = texel_render::shaders::all();
+    let mut files = Vec::new();
+    wgsl_files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"), &mut files);
+    assert!(files.len() >= 3, "expected the lighting, blit and crate shaders, found {files:?}");
+    for file in files {
+        let text = std::fs::read_to_string(&file).expect("readable shader");
+        assert!(
+            shaders.iter().any(|(_, source)| source.contains(text.trim())),
+            "{} is not part of any shader in texel_render::shaders::all(), so nothing validates it",
+            file.display()
+        );
+    }
+}
