@@ -1,1 +1,17 @@
-pub fn x(){}
+//! Texel Lab's app: the eframe shell, its panels and the viewport that
+//! shows a scene's render target. The same crate builds the web app
+//! (`web`), the desktop app and the `texel` command line (`cli`).
+
+pub mod app;
+pub mod clock;
+pub mod fonts;
+pub mod panels;
+pub mod setup;
+pub mod viewport;
+
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
+
+pub use app::TexelApp;

@@ -1,0 +1,169 @@
+//! The app shell: scene picker and settings on the left, the viewport in
+//! the middle, the status line at the bottom.
+
+use crate::clock::now_seconds;
+use crate::panels::{self, section, status::FrameStats};
+use crate::viewport::SceneViewport;
+use texel_core::camera::OrbitCamera;
+use texel_render::registry::{self, SceneEntry};
+use texel_render::{FrameInfo, GpuContext, Scene};
+
+/// Longest error text kept for the status line.
+const MAX_MESSAGE_CHARS: usize = 300;
+
+pub struct TexelApp {
+    gpu: GpuContext,
+    render_state: egui_wgpu::RenderState,
+    entry: &'static SceneEntry,
+    scene: Box<dyn Scene>,
+    default_camera: OrbitCamera,
+    viewport: SceneViewport,
+    stats: FrameStats,
+    /// Time the current scene started, for its animations.
+    scene_started_at: f64,
+    last_frame_at: Option<f64>,
+    /// The latest error, shown in the status line until the next one.
+    message: Option<String>,
+    frames_shown: u64,
+    first_frame_at: Option<f64>,
+}
+
+impl TexelApp {
+    /// Builds the app on eframe's wgpu device. `initial_scene` comes from a
+    /// deep link or the command line; an unknown name falls back to the first
+    /// scene with a message.
+    pub fn new(cc: &eframe::CreationContext<'_>, initial_scene: Option<&str>) -> Result<Self, String> {
+        let render_state = cc
+            .wgpu_render_state
+            .clone()
+            .ok_or("eframe started without its wgpu renderer, which Texel Lab needs")?;
+        let gpu = GpuContext::from_parts(&render_state.adapter, render_state.device.clone(), render_state.queue.clone());
+        log::info!("Texel Lab on {} ({}), features {:?}", gpu.caps.adapter_name, gpu.caps.backend_label(), gpu.caps.features);
+        let mut message = None;
+        let entry = match initial_scene.map(registry::find) {
+            Some(Ok(entry)) => entry,
+            Some(Err(err)) => {
+                message = Some(err.to_string());
+                &registry::SCENES[0]
+            }
+            None => &registry::SCENES[0],
+        };
+        let scene = (entry.create)(&gpu).map_err(|err| format!("the {} scene could not start: {err}", entry.title))?;
+        let viewport = SceneViewport::new(&gpu);
+        Ok(Self {
+            default_camera: default_camera(entry),
+            gpu,
+            render_state,
+            entry,
+            scene,
+            viewport,
+            stats: FrameStats::default(),
+            scene_started_at: now_seconds(),
+            last_frame_at: None,
+            message,
+            frames_shown: 0,
+            first_frame_at: None,
+        })
+    }
+
+    fn switch_to(&mut self, entry: &'static SceneEntry) {
+        match (entry.create)(&self.gpu) {
+            Ok(scene) => {
+                self.scene = scene;
+                self.entry = entry;
+                self.default_camera = default_camera(entry);
+                self.scene_started_at = now_seconds();
+                #[cfg(target_arch = "wasm32")]
+                crate::web::set_scene_link(entry.name);
+            }
+            Err(err) => self.show_message(format!("the {} scene could not start: {err}", entry.title)),
+        }
+    }
+
+    fn show_message(&mut self, message: String) {
+        log::warn!("{message}");
+        self.message = Some(message.chars().take(MAX_MESSAGE_CHARS).collect());
+    }
+
+    fn settings_ui(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Texel Lab");
+        ui.weak("Direct3D Foundations 9: Texturing");
+        ui.separator();
+        section(ui, "Scene", |ui| {
+            if let Some(entry) = panels::scene_picker::ui(ui, self.entry.name) {
+                self.switch_to(entry);
+            }
+        });
+        let caps = self.gpu.caps.clone();
+        if let Some(sampler) = self.scene.sampler_mut() {
+            section(ui, "Sampler", |ui| panels::sampler::ui(ui, sampler, &caps));
+        }
+        if let Some(tiling) = self.scene.texture_tiling_mut() {
+            section(ui, "Texture", |ui| panels::texture::tiling_ui(ui, tiling));
+        }
+        if let Some(camera) = self.scene.camera_mut() {
+            let default = self.default_camera;
+            section(ui, "Camera", |ui| panels::camera::ui(ui, camera, &default));
+        }
+        if let Some(strengths) = self.scene.light_strengths_mut() {
+            section(ui, "Lights", |ui| panels::lighting::lights_ui(ui, strengths));
+        }
+        if let Some(material) = self.scene.material_mut() {
+            section(ui, "Material", |ui| panels::lighting::material_ui(ui, material));
+        }
+        ui.separator();
+        if ui.button("Reset to the book's values").clicked() {
+            self.scene.reset();
+        }
+    }
+}
+
+/// The scene's default camera, for double-click and "Reset camera".
+fn default_camera(entry: &SceneEntry) -> OrbitCamera {
+    (entry.default_state)()
+        .get("camera")
+        .and_then(|camera| serde_json::from_value(camera.clone()).ok())
+        .unwrap_or_default()
+}
+
+impl eframe::App for TexelApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let frame_start = now_seconds();
+        if self.frames_shown == 1 {
+            // The first frame has been presented by the time the second starts.
+            #[cfg(target_arch = "wasm32")]
+            crate::web::report_first_frame(&self.gpu.caps, self.first_frame_at.unwrap_or(frame_start));
+        }
+        for error in self.gpu.errors.take() {
+            self.show_message(format!("GPU error: {error}"));
+        }
+        if let Some(lost) = self.gpu.errors.device_lost() {
+            self.message = Some(format!("The GPU device was lost ({lost}). Reload the page to start again."));
+        }
+
+        egui::Panel::bottom("texel_app::status").show(ui, |ui| {
+            panels::status::ui(ui, &self.gpu.caps, &self.stats, self.message.as_deref());
+        });
+        egui::Panel::left("texel_app::settings").resizable(true).default_size(300.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| self.settings_ui(ui));
+        });
+        let frame_info = FrameInfo { time: (frame_start - self.scene_started_at) as f32 };
+        let shown = egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
+            self.viewport.show(ui, &self.gpu, &self.render_state, self.scene.as_mut(), frame_info, &self.default_camera)
+        });
+        match shown.inner {
+            Ok(size) => self.stats.target_size = size,
+            Err(err) => self.show_message(err.to_string()),
+        }
+
+        let frame_end = now_seconds();
+        let interval = self.last_frame_at.map_or(0.0, |last| frame_start - last);
+        self.stats.record((frame_end - frame_start) * 1000.0, interval * 1000.0);
+        self.last_frame_at = Some(frame_start);
+        self.frames_shown += 1;
+        if self.frames_shown == 1 {
+            self.first_frame_at = Some(frame_end);
+            ui.ctx().request_repaint();
+        }
+    }
+}

@@ -1,0 +1,186 @@
+//! The native command line: render any scene and state to PNG, list the
+//! scenes, print a scene's state; with no arguments, the desktop app.
+
+use anyhow::{bail, Context};
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use texel_render::{registry, scene::render_to_image, FrameInfo, GpuContext};
+
+#[derive(Debug, Parser)]
+#[command(name = "texel", version, about = "Texel Lab: the texturing lecture's scenes, rendered with wgpu")]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Open the desktop app (the default without arguments).
+    App {
+        /// Scene to start with.
+        #[arg(long)]
+        scene: Option<String>,
+    },
+    /// Render one frame of a scene to a PNG file, without a window.
+    Render(RenderArgs),
+    /// List the scenes.
+    Scenes,
+    /// Print a scene's default state as JSON (edit it and pass it to `render --state`).
+    State {
+        #[arg(long)]
+        scene: String,
+    },
+}
+
+#[derive(Debug, clap::Args)]
+struct RenderArgs {
+    #[arg(long, default_value = "crate")]
+    scene: String,
+    #[arg(long, default_value_t = 1280)]
+    width: u32,
+    #[arg(long, default_value_t = 720)]
+    height: u32,
+    #[arg(long, default_value = "texel.png")]
+    out: PathBuf,
+    /// A JSON state file (as `texel state` prints; missing fields keep their defaults).
+    #[arg(long)]
+    state: Option<PathBuf>,
+    /// Set one part of the state, e.g. `--set camera.radius=4 --set sampler.filter=point`.
+    #[arg(long = "set", value_name = "PATH=VALUE")]
+    assignments: Vec<String>,
+    /// Seconds into the scene's animation.
+    #[arg(long, default_value_t = 0.0)]
+    time: f32,
+    /// Adapter to render on: part of its name or backend (`llvmpipe`, `lavapipe`, `nvidia`, `vulkan`, `gl`).
+    #[arg(long)]
+    adapter: Option<String>,
+}
+
+pub fn main() -> ExitCode {
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
+    let cli = Cli::parse();
+    let result = match cli.command {
+        None => run_app(None),
+        Some(Command::App { scene }) => run_app(scene),
+        Some(Command::Render(args)) => render(&args),
+        Some(Command::Scenes) => {
+            for entry in registry::SCENES {
+                println!("{:<16} {}", entry.name, entry.summary);
+            }
+            Ok(())
+        }
+        Some(Command::State { scene }) => print_state(&scene),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("error: {err:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn print_state(scene: &str) -> anyhow::Result<()> {
+    let entry = registry::find(scene)?;
+    println!("{}", serde_json::to_string_pretty(&(entry.default_state)())?);
+    Ok(())
+}
+
+/// The scene's default state, then the state file, then each `--set`.
+fn build_state(entry: &registry::SceneEntry, args: &RenderArgs) -> anyhow::Result<serde_json::Value> {
+    let mut state = (entry.default_state)();
+    if let Some(path) = &args.state {
+        let text = std::fs::read_to_string(path).with_context(|| format!("reading the state file {}", path.display()))?;
+        let file: serde_json::Value =
+            serde_json::from_str(&text).with_context(|| format!("{} is not valid JSON", path.display()))?;
+        merge(&mut state, file);
+    }
+    for assignment in &args.assignments {
+        let Some((path, value)) = assignment.split_once('=') else {
+            bail!("`--set {assignment}` is not of the form path=value (for example camera.radius=4)");
+        };
+        texel_core::state::set_path(&mut state, path.trim(), value.trim())?;
+    }
+    Ok(state)
+}
+
+/// Overlays `patch` on `base`, object by object.
+fn merge(base: &mut serde_json::Value, patch: serde_json::Value) {
+    match (base, patch) {
+        (serde_json::Value::Object(base), serde_json::Value::Object(patch)) => {
+            for (key, value) in patch {
+                merge(base.entry(key).or_insert(serde_json::Value::Null), value);
+            }
+        }
+        (base, patch) => *base = patch,
+    }
+}
+
+fn render(args: &RenderArgs) -> anyhow::Result<()> {
+    let entry = registry::find(&args.scene)?;
+    let state = build_state(entry, args)?;
+    let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
+    let mut scene = (entry.create)(&gpu)?;
+    scene.set_state_json(state).context("the state does not fit this scene")?;
+    let image = render_to_image(&gpu, scene.as_mut(), args.width, args.height, FrameInfo { time: args.time })?;
+    let errors = gpu.errors.take();
+    if !errors.is_empty() {
+        bail!("the GPU reported errors while rendering: {}", errors.join("; "));
+    }
+    image::save_buffer(&args.out, &image.pixels, image.width, image.height, image::ExtendedColorType::Rgba8)
+        .with_context(|| format!("writing {}", args.out.display()))?;
+    println!(
+        "wrote {} ({} x {}, scene {}) on {} ({})",
+        args.out.display(),
+        image.width,
+        image.height,
+        entry.name,
+        gpu.caps.adapter_name,
+        gpu.caps.backend_label()
+    );
+    Ok(())
+}
+
+fn run_app(scene: Option<String>) -> anyhow::Result<()> {
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default().with_title("Texel Lab").with_inner_size([1280.0, 800.0]),
+        renderer: eframe::Renderer::Wgpu,
+        wgpu_options: crate::setup::wgpu_configuration(),
+        ..Default::default()
+    };
+    eframe::run_native(
+        "Texel Lab",
+        options,
+        Box::new(move |cc| Ok(Box::new(crate::TexelApp::new(cc, scene.as_deref())?))),
+    )
+    .map_err(|err| anyhow::anyhow!("the desktop app could not start: {err}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(assignments: &[&str]) -> RenderArgs {
+        RenderArgs::parse_from(
+            ["render"].into_iter().chain(assignments.iter().flat_map(|a| ["--set", a])).collect::<Vec<_>>(),
+        )
+    }
+
+    #[test]
+    fn state_builds_from_defaults_and_assignments() {
+        let entry = registry::find("crate").expect("crate");
+        let state = build_state(entry, &args(&["camera.radius=4", "sampler.filter=point"])).expect("valid");
+        assert_eq!(state["camera"]["radius"], 4.0);
+        assert_eq!(state["sampler"]["filter"], "point");
+        assert!(build_state(entry, &args(&["camera.radios=4"])).is_err());
+        assert!(build_state(entry, &args(&["radius"])).is_err());
+    }
+
+    #[test]
+    fn state_files_overlay_the_defaults() {
+        let mut base = serde_json::json!({"camera": {"radius": 2.5, "theta": 1.0}, "sampler": {"filter": "linear"}});
+        merge(&mut base, serde_json::json!({"camera": {"radius": 7}}));
+        assert_eq!(base, serde_json::json!({"camera": {"radius": 7, "theta": 1.0}, "sampler": {"filter": "linear"}}));
+    }
+}

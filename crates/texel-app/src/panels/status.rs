@@ -1,0 +1,39 @@
+//! The status line: backend, adapter, frame time, target size, errors.
+
+use texel_render::Capabilities;
+
+#[derive(Clone, Debug, Default)]
+pub struct FrameStats {
+    /// Smoothed CPU time of one frame of ours (UI + scene encoding), in ms.
+    pub cpu_ms: f64,
+    /// Smoothed interval between frames, in ms (meaningful while redrawing continuously).
+    pub interval_ms: f64,
+    pub target_size: (u32, u32),
+}
+
+impl FrameStats {
+    /// Exponential smoothing over roughly the last 20 frames.
+    pub fn record(&mut self, cpu_ms: f64, interval_ms: f64) {
+        const KEEP: f64 = 0.95;
+        let smooth = |old: f64, new: f64| if old == 0.0 { new } else { old * KEEP + new * (1.0 - KEEP) };
+        self.cpu_ms = smooth(self.cpu_ms, cpu_ms);
+        self.interval_ms = smooth(self.interval_ms, interval_ms.min(1000.0));
+    }
+}
+
+pub fn ui(ui: &mut egui::Ui, caps: &Capabilities, stats: &FrameStats, message: Option<&str>) {
+    ui.horizontal(|ui| {
+        ui.label(format!("{} · {}", caps.backend_label(), caps.adapter_name));
+        ui.separator();
+        ui.label(format!("frame {:.1} ms CPU", stats.cpu_ms));
+        if stats.interval_ms > 0.0 {
+            ui.label(format!("({:.0} FPS)", 1000.0 / stats.interval_ms));
+        }
+        ui.separator();
+        ui.label(format!("{} × {}", stats.target_size.0, stats.target_size.1));
+        if let Some(message) = message {
+            ui.separator();
+            ui.colored_label(ui.visuals().error_fg_color, message);
+        }
+    });
+}

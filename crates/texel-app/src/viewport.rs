@@ -1,0 +1,108 @@
+//! The 3D viewport: turns pointer and touch input into camera moves,
+//! renders the scene into its target at the viewport's pixel size, and
+//! shows that target through egui.
+
+use texel_core::camera::OrbitCamera;
+use texel_render::target::DisplayBlit;
+use texel_render::{FrameInfo, GpuContext, RenderError, RenderTarget, Scene};
+
+/// Radius factor per point of right-drag (the book's 0.005 units a pixel,
+/// made multiplicative so it feels the same near and far).
+const DRAG_ZOOM_PER_POINT: f32 = 0.005;
+/// Radius factor per point of wheel scrolling.
+const WHEEL_ZOOM_PER_POINT: f32 = 0.0015;
+
+pub struct SceneViewport {
+    target: Option<RenderTarget>,
+    texture_id: Option<egui::TextureId>,
+    /// Only on devices that cannot view the sRGB target as Unorm (WebGL2).
+    blit: Option<DisplayBlit>,
+}
+
+impl SceneViewport {
+    pub fn new(gpu: &GpuContext) -> Self {
+        let blit = (!gpu.caps.view_formats).then(|| DisplayBlit::new(gpu));
+        Self { target: None, texture_id: None, blit }
+    }
+
+    /// Lays out the viewport in the rest of `ui`, renders `scene` and shows it.
+    /// Returns the target's size in pixels.
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        gpu: &GpuContext,
+        render_state: &egui_wgpu::RenderState,
+        scene: &mut dyn Scene,
+        frame: FrameInfo,
+        default_camera: &OrbitCamera,
+    ) -> Result<(u32, u32), RenderError> {
+        let rect = ui.available_rect_before_wrap();
+        let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+        if let Some(camera) = scene.camera_mut() {
+            orbit_input(ui, &response, camera, default_camera);
+        }
+        let pixels_per_point = ui.ctx().pixels_per_point();
+        let max = gpu.caps.max_texture_side;
+        let width = ((rect.width() * pixels_per_point).round() as u32).clamp(1, max);
+        let height = ((rect.height() * pixels_per_point).round() as u32).clamp(1, max);
+        self.ensure_target(gpu, render_state, width, height)?;
+        let (Some(target), Some(texture_id)) = (&self.target, self.texture_id) else {
+            return Ok((width, height));
+        };
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("texel_app::viewport::encoder") });
+        scene.render(gpu, &mut encoder, target, frame);
+        target.update_display(&mut encoder, self.blit.as_ref());
+        gpu.queue.submit([encoder.finish()]);
+        let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
+        ui.painter().image(texture_id, rect, uv, egui::Color32::WHITE);
+        Ok((width, height))
+    }
+
+    fn ensure_target(
+        &mut self,
+        gpu: &GpuContext,
+        render_state: &egui_wgpu::RenderState,
+        width: u32,
+        height: u32,
+    ) -> Result<(), RenderError> {
+        if self.target.as_ref().is_some_and(|t| t.size() == (width, height)) {
+            return Ok(());
+        }
+        let target = RenderTarget::new(gpu, width, height, self.blit.as_ref())?;
+        let mut renderer = render_state.renderer.write();
+        // One pixel of the target is one pixel on screen, so no filtering is needed.
+        let filter = wgpu::FilterMode::Nearest;
+        match self.texture_id {
+            Some(id) => renderer.update_egui_texture_from_wgpu_texture(&gpu.device, target.display_view(), filter, id),
+            None => self.texture_id = Some(renderer.register_native_texture(&gpu.device, target.display_view(), filter)),
+        }
+        self.target = Some(target);
+        Ok(())
+    }
+}
+
+/// Left-drag (or one finger) rotates, right-drag / wheel / pinch zooms,
+/// double-click resets: the book's controls plus touch.
+fn orbit_input(ui: &egui::Ui, response: &egui::Response, camera: &mut OrbitCamera, default_camera: &OrbitCamera) {
+    if response.double_clicked() {
+        *camera = *default_camera;
+        return;
+    }
+    let (multi_touch, zoom_delta, scroll) = ui.input(|i| (i.multi_touch(), i.zoom_delta(), i.smooth_scroll_delta.y));
+    let delta = response.drag_delta();
+    if multi_touch.is_none() && response.dragged_by(egui::PointerButton::Primary) {
+        camera.rotate_by_pixels(delta.x, delta.y);
+    }
+    if response.dragged_by(egui::PointerButton::Secondary) {
+        camera.zoom_by((DRAG_ZOOM_PER_POINT * (delta.y - delta.x)).exp());
+    }
+    if response.hovered() || response.dragged() {
+        if zoom_delta != 1.0 {
+            camera.zoom_by(1.0 / zoom_delta);
+        } else if scroll != 0.0 {
+            camera.zoom_by((-WHEEL_ZOOM_PER_POINT * scroll).exp());
+        }
+    }
+}

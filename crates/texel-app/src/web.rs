@@ -1,0 +1,132 @@
+//! The web entry point: fetch the UI fonts, start eframe on the page's
+//! canvas, report the first frame to the page (the browser tests read it),
+//! and show a plain message when neither WebGPU nor WebGL2 works.
+
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_futures::JsFuture;
+
+const CANVAS_ID: &str = "texel-canvas";
+const LOADING_ID: &str = "texel-loading";
+const FAILURE_ID: &str = "texel-failure";
+/// Where Trunk copies `assets/` (see web/index.html).
+const FONT_URL: &str = "assets/fonts/";
+
+fn js_error(value: JsValue) -> String {
+    value.as_string().or_else(|| js_sys::JSON::stringify(&value).ok().and_then(|s| s.as_string())).unwrap_or_default()
+}
+
+fn document() -> Option<web_sys::Document> {
+    web_sys::window()?.document()
+}
+
+pub fn start() {
+    // Logs go to the browser console; warnings and errors only, so the
+    // console stays readable for students.
+    eframe::WebLogger::init(log::LevelFilter::Info).ok();
+    wasm_bindgen_futures::spawn_local(async {
+        if let Err(message) = run().await {
+            show_failure(&message);
+        }
+    });
+}
+
+async fn run() -> Result<(), String> {
+    let canvas = document()
+        .and_then(|d| d.get_element_by_id(CANVAS_ID))
+        .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        .ok_or("the page has no canvas for Texel Lab")?;
+    let fonts = fetch_fonts().await?;
+    let scene = scene_from_link();
+    let options = eframe::WebOptions { wgpu_options: crate::setup::wgpu_configuration(), ..Default::default() };
+    eframe::WebRunner::new()
+        .start(
+            canvas,
+            options,
+            Box::new(move |cc| {
+                cc.egui_ctx.set_fonts(crate::fonts::definitions_from(fonts));
+                Ok(Box::new(crate::TexelApp::new(cc, scene.as_deref())?))
+            }),
+        )
+        .await
+        .map_err(|err| {
+            format!(
+                "Texel Lab needs WebGPU or WebGL2, and neither could start in this browser ({}). \
+                 Try a current Chrome, Edge, Firefox or Safari, with hardware acceleration on.",
+                js_error(err)
+            )
+        })?;
+    if let Some(loading) = document().and_then(|d| d.get_element_by_id(LOADING_ID)) {
+        loading.remove();
+    }
+    Ok(())
+}
+
+async fn fetch_bytes(promise: js_sys::Promise, url: &str) -> Result<Vec<u8>, String> {
+    let response: web_sys::Response =
+        JsFuture::from(promise).await.and_then(|r| r.dyn_into()).map_err(|e| format!("{url}: {}", js_error(e)))?;
+    if !response.ok() {
+        return Err(format!("{url}: HTTP {}", response.status()));
+    }
+    let buffer = JsFuture::from(response.array_buffer().map_err(js_error)?).await.map_err(js_error)?;
+    Ok(js_sys::Uint8Array::new(&buffer).to_vec())
+}
+
+/// Starts every font download at once, then collects them.
+async fn fetch_fonts() -> Result<Vec<(String, Vec<u8>)>, String> {
+    let window = web_sys::window().ok_or("no browser window")?;
+    let pending: Vec<_> = crate::fonts::WEB_FONTS
+        .iter()
+        .map(|(name, file)| {
+            let url = format!("{FONT_URL}{file}");
+            (name, window.fetch_with_str(&url), url)
+        })
+        .collect();
+    let mut fonts = Vec::new();
+    for (name, promise, url) in pending {
+        let bytes = fetch_bytes(promise, &url).await.map_err(|e| format!("the UI font could not load: {e}"))?;
+        fonts.push(((*name).to_owned(), bytes));
+    }
+    Ok(fonts)
+}
+
+/// `#scene=NAME` picks the first scene.
+fn scene_from_link() -> Option<String> {
+    let hash = web_sys::window()?.location().hash().ok()?;
+    hash.trim_start_matches('#').split('&').find_map(|part| part.strip_prefix("scene=")).map(str::to_owned)
+}
+
+/// Keeps the address bar's link on the scene being shown.
+pub fn set_scene_link(name: &str) {
+    if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
+        // Failing to update the link changes nothing on screen.
+        let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("#scene={name}")));
+    }
+}
+
+fn show_failure(message: &str) {
+    log::error!("{message}");
+    let Some(document) = document() else { return };
+    if let Some(loading) = document.get_element_by_id(LOADING_ID) {
+        loading.remove();
+    }
+    if let Some(failure) = document.get_element_by_id(FAILURE_ID) {
+        failure.set_text_content(Some(message));
+        let _ = failure.remove_attribute("hidden");
+    }
+}
+
+/// `window.texelStatus = { backend, adapter, firstFrameMs }` for the page
+/// and the browser tests.
+pub fn report_first_frame(caps: &texel_render::Capabilities, first_frame_seconds: f64) {
+    let status = js_sys::Object::new();
+    let set = |key: &str, value: JsValue| {
+        let _ = js_sys::Reflect::set(&status, &JsValue::from_str(key), &value);
+    };
+    set("backend", JsValue::from_str(caps.backend_label()));
+    set("adapter", JsValue::from_str(&caps.adapter_name));
+    set("firstFrameMs", JsValue::from_f64(first_frame_seconds * 1000.0));
+    if let Some(window) = web_sys::window() {
+        let _ = js_sys::Reflect::set(&window, &JsValue::from_str("texelStatus"), &status);
+    }
+    log::info!("first frame after {:.0} ms on {}", first_frame_seconds * 1000.0, caps.backend_label());
+}
