@@ -26,6 +26,8 @@ pub struct TexelApp {
     message: Option<String>,
     frames_shown: u64,
     first_frame_at: Option<f64>,
+    /// Where the viewport is, in points (CSS pixels on the web).
+    viewport_rect: egui::Rect,
 }
 
 impl TexelApp {
@@ -63,6 +65,7 @@ impl TexelApp {
             message,
             frames_shown: 0,
             first_frame_at: None,
+            viewport_rect: egui::Rect::NOTHING,
         })
     }
 
@@ -132,7 +135,7 @@ impl eframe::App for TexelApp {
         if self.frames_shown == 1 {
             // The first frame has been presented by the time the second starts.
             #[cfg(target_arch = "wasm32")]
-            crate::web::report_first_frame(&self.gpu.caps, self.first_frame_at.unwrap_or(frame_start));
+            crate::web::report_first_frame(&self.gpu.caps, self.first_frame_at.unwrap_or(frame_start), self.viewport_rect);
         }
         for error in self.gpu.errors.take() {
             self.show_message(format!("GPU error: {error}"));
@@ -151,6 +154,7 @@ impl eframe::App for TexelApp {
         let shown = egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
             self.viewport.show(ui, &self.gpu, &self.render_state, self.scene.as_mut(), frame_info, &self.default_camera)
         });
+        self.viewport_rect = shown.response.rect;
         match shown.inner {
             Ok(size) => self.stats.target_size = size,
             Err(err) => self.show_message(err.to_string()),

@@ -115,9 +115,9 @@ fn show_failure(message: &str) {
     }
 }
 
-/// `window.texelStatus = { backend, adapter, firstFrameMs }` for the page
-/// and the browser tests.
-pub fn report_first_frame(caps: &texel_render::Capabilities, first_frame_seconds: f64) {
+/// `window.texelStatus = { backend, adapter, firstFrameMs, viewport: [x, y,
+/// width, height] }` for the page and the browser tests.
+pub fn report_first_frame(caps: &texel_render::Capabilities, first_frame_seconds: f64, viewport: egui::Rect) {
     let status = js_sys::Object::new();
     let set = |key: &str, value: JsValue| {
         let _ = js_sys::Reflect::set(&status, &JsValue::from_str(key), &value);
@@ -125,6 +125,11 @@ pub fn report_first_frame(caps: &texel_render::Capabilities, first_frame_seconds
     set("backend", JsValue::from_str(caps.backend_label()));
     set("adapter", JsValue::from_str(&caps.adapter_name));
     set("firstFrameMs", JsValue::from_f64(first_frame_seconds * 1000.0));
+    let rect = js_sys::Array::new();
+    for value in [viewport.min.x, viewport.min.y, viewport.width(), viewport.height()] {
+        rect.push(&JsValue::from_f64(f64::from(value)));
+    }
+    set("viewport", rect.into());
     if let Some(window) = web_sys::window() {
         let _ = js_sys::Reflect::set(&window, &JsValue::from_str("texelStatus"), &status);
     }

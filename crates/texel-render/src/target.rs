@@ -2,7 +2,6 @@
 
 use crate::context::GpuContext;
 use crate::error::RenderError;
-use texel_core::RgbaImage;
 
 /// Scenes light in linear space and the hardware encodes to sRGB on write.
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
@@ -156,6 +155,11 @@ impl RenderTarget {
         self.width as f32 / self.height as f32
     }
 
+    /// The sRGB colour texture itself (readback, screenshots).
+    pub fn color_texture(&self) -> &wgpu::Texture {
+        &self.color
+    }
+
     pub fn color_view(&self) -> &wgpu::TextureView {
         &self.color_view
     }
@@ -198,7 +202,7 @@ impl RenderTarget {
 /// Reads the colour target back as sRGB bytes (native only: the web cannot
 /// block on a buffer map).
 #[cfg(not(target_arch = "wasm32"))]
-pub fn read_back(gpu: &GpuContext, target: &RenderTarget) -> Result<RgbaImage, RenderError> {
+pub fn read_back(gpu: &GpuContext, target: &RenderTarget) -> Result<texel_core::RgbaImage, RenderError> {
     let (width, height) = target.size();
     let unpadded = width * 4;
     let padded = unpadded.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
@@ -240,5 +244,5 @@ pub fn read_back(gpu: &GpuContext, target: &RenderTarget) -> Result<RgbaImage, R
     }
     drop(mapped);
     buffer.unmap();
-    Ok(RgbaImage::from_pixels(width, height, pixels)?)
+    Ok(texel_core::RgbaImage::from_pixels(width, height, pixels)?)
 }

@@ -1,1 +1,41 @@
-fn main(){}
+//! `cargo xtask <task>`: the project's set-up and checks, installing what
+//! is missing (and only that) on a fresh Debian machine.
+//!
+//! - `serve`: the site on http://127.0.0.1:8080 (Trunk, live reload).
+//! - `test`: every native test on lavapipe, the release site, the browser tests.
+//! - `bless`: rewrite the golden images (look at each before committing).
+//! - `size`: the release wasm's size, raw, gzip and brotli.
+//! - `assets`: regenerate `assets/` (the UI fonts the web build fetches).
+
+mod install;
+mod size;
+mod tasks;
+
+use anyhow::bail;
+
+fn main() -> std::process::ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("serve") => tasks::serve(),
+        Some("test") => tasks::test(),
+        Some("bless") => tasks::bless(),
+        Some("size") => size::report().map(|_| ()),
+        Some("assets") => tasks::assets(),
+        other => usage(other),
+    };
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("xtask: {err:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+fn usage(task: Option<&str>) -> anyhow::Result<()> {
+    eprintln!("usage: cargo xtask serve | test | bless | size | assets");
+    match task {
+        Some(task) => bail!("unknown task `{task}`"),
+        None => bail!("no task given"),
+    }
+}

@@ -1,0 +1,71 @@
+//! `cargo xtask size`: what a first visit downloads.
+
+use crate::install::{self, run};
+use anyhow::Context;
+use std::io::Write;
+use std::process::Command;
+
+pub struct SiteSize {
+    pub wasm_raw: usize,
+    pub wasm_gzip: usize,
+    pub wasm_brotli: usize,
+    /// wasm + js + html, gzip: the first-visit download budget (2.5 MB).
+    pub app_gzip: usize,
+}
+
+fn gzip(bytes: &[u8]) -> anyhow::Result<usize> {
+    let mut encoder = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    encoder.write_all(bytes)?;
+    Ok(encoder.finish()?.len())
+}
+
+fn brotli(bytes: &[u8]) -> anyhow::Result<usize> {
+    let mut out = Vec::new();
+    let params = brotli::enc::BrotliEncoderParams { quality: 11, lgwin: 24, ..Default::default() };
+    brotli::BrotliCompress(&mut &bytes[..], &mut out, &params)?;
+    Ok(out.len())
+}
+
+pub fn build_release_site() -> anyhow::Result<()> {
+    install::web_tools()?;
+    run(Command::new("trunk").args(["build", "--release", "--offline"]).current_dir(install::root()))
+}
+
+pub fn measure() -> anyhow::Result<SiteSize> {
+    let dist = install::root().join("dist");
+    let mut size = SiteSize { wasm_raw: 0, wasm_gzip: 0, wasm_brotli: 0, app_gzip: 0 };
+    for entry in std::fs::read_dir(&dist).with_context(|| format!("reading {}", dist.display()))? {
+        let path = entry?.path();
+        let extension = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+        if !matches!(extension, "wasm" | "js" | "html") {
+            continue;
+        }
+        let bytes = std::fs::read(&path)?;
+        let zipped = gzip(&bytes)?;
+        size.app_gzip += zipped;
+        if extension == "wasm" {
+            size.wasm_raw += bytes.len();
+            size.wasm_gzip += zipped;
+            size.wasm_brotli += brotli(&bytes)?;
+        }
+    }
+    Ok(size)
+}
+
+pub fn print(size: &SiteSize) {
+    let mb = |bytes: usize| bytes as f64 / 1_000_000.0;
+    println!(
+        "size: wasm {:.2} MB raw, {:.2} MB gzip, {:.2} MB brotli; first visit (wasm + js + html) {:.2} MB gzip (budget 2.5 MB)",
+        mb(size.wasm_raw),
+        mb(size.wasm_gzip),
+        mb(size.wasm_brotli),
+        mb(size.app_gzip)
+    );
+}
+
+pub fn report() -> anyhow::Result<SiteSize> {
+    build_release_site()?;
+    let size = measure()?;
+    print(&size);
+    Ok(size)
+}

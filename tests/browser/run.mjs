@@ -1,0 +1,165 @@
+// Browser end-to-end test of the release site (cargo xtask test runs it).
+//
+//   node tests/browser/run.mjs DIST_DIR GOLDEN_PNG
+//
+// Serves DIST_DIR on 127.0.0.1, opens it in Debian's Chromium twice (WebGPU
+// on, then WebGPU unavailable so the app must fall back to WebGL2), waits for
+// the first frame, screenshots the viewport and checks the crate is drawn
+// (loosely against the native golden), records the backend and the time to
+// first frame, and fails on any console error. Prints one line per check and
+// `browser: N passed, M failed` last.
+
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+import fs from 'node:fs';
+import http from 'node:http';
+import os from 'node:os';
+import path from 'node:path';
+
+const [distDir, goldenPath] = process.argv.slice(2);
+if (!distDir || !goldenPath) {
+  console.error('usage: node run.mjs DIST_DIR GOLDEN_PNG');
+  process.exit(2);
+}
+const outDir = path.resolve('target/browser');
+fs.mkdirSync(outDir, { recursive: true });
+
+// Chromium as root in a sandbox-less container, with none of its background
+// network traffic (this machine's network is closed).
+const COMMON_FLAGS = [
+  '--headless', '--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync',
+];
+
+const CONFIGS = [
+  {
+    name: 'WebGPU',
+    // --enable-unsafe-webgpu alone gives navigator.gpu a SwiftShader adapter, but
+    // the headless compositor then cannot import WebGPU's shared images and the
+    // canvas stays empty (with shared-image errors in the log). Running Vulkan
+    // itself on SwiftShader, with ANGLE on SwiftShader too, lets the canvas
+    // present frames; --disable-gpu must be left out or WebGPU is gone.
+    flags: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'],
+    backend: 'WebGPU',
+  },
+  {
+    name: 'WebGL2',
+    // Without --enable-unsafe-webgpu navigator.gpu exists but yields no
+    // adapter: the app must detect that and fall back to WebGL2 (SwiftShader).
+    flags: ['--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
+    backend: 'WebGL2',
+  },
+];
+
+const FIRST_FRAME_TIMEOUT_MS = 180_000;
+const CLEAR_COLOR = [176, 196, 222]; // LightSteelBlue, the clear colour of every scene
+
+const CONTENT_TYPES = {
+  '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.ttf': 'font/ttf',
+  '.svg': 'image/svg+xml', '.png': 'image/png', '.dds': 'application/octet-stream', '.txt': 'text/plain',
+};
+
+function serve(root) {
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://127.0.0.1');
+    const relative = decodeURIComponent(url.pathname).replace(/^\/+/, '') || 'index.html';
+    const file = path.resolve(root, relative);
+    if (!file.startsWith(path.resolve(root)) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
+      res.writeHead(404).end('not found');
+      return;
+    }
+    res.writeHead(200, { 'content-type': CONTENT_TYPES[path.extname(file)] ?? 'application/octet-stream' });
+    fs.createReadStream(file).pipe(res);
+  });
+  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
+}
+
+// Loose picture statistics: share of background pixels, share of wood-brown
+// pixels and their mean colour. Both the screenshot and the golden show the
+// crate on LightSteelBlue; their sizes and aspect ratios differ.
+function stats(png) {
+  let background = 0, wood = 0;
+  const woodSum = [0, 0, 0];
+  const total = png.width * png.height;
+  for (let i = 0; i < total * 4; i += 4) {
+    const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
+    if (Math.abs(r - CLEAR_COLOR[0]) < 10 && Math.abs(g - CLEAR_COLOR[1]) < 10 && Math.abs(b - CLEAR_COLOR[2]) < 10) {
+      background++;
+    } else if (r > g && g > b && r - b > 40) {
+      wood++;
+      woodSum[0] += r; woodSum[1] += g; woodSum[2] += b;
+    }
+  }
+  return {
+    background: background / total,
+    wood: wood / total,
+    woodMean: woodSum.map((s) => (wood ? s / wood : 0)),
+  };
+}
+
+async function check(config, url, golden) {
+  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'texel-chromium-'));
+  const context = await chromium.launchPersistentContext(userDataDir, {
+    executablePath: '/usr/bin/chromium',
+    headless: true,
+    args: [...COMMON_FLAGS, ...config.flags],
+    viewport: { width: 1280, height: 720 },
+  });
+  const consoleErrors = [];
+  try {
+    const page = context.pages()[0] ?? (await context.newPage());
+    page.on('console', (message) => {
+      if (message.type() === 'error') consoleErrors.push(message.text());
+    });
+    page.on('pageerror', (error) => consoleErrors.push(`uncaught: ${error.message}`));
+    const started = Date.now();
+    await page.goto(url);
+    await page.waitForFunction(() => window.texelStatus !== undefined || !document.getElementById('texel-failure').hidden,
+      null, { timeout: FIRST_FRAME_TIMEOUT_MS });
+    const status = await page.evaluate(() => window.texelStatus ?? { failure: document.getElementById('texel-failure').textContent });
+    if (status.failure) throw new Error(`the page shows its failure message: ${status.failure}`);
+    // A few more frames so the screenshot shows a settled picture.
+    await page.waitForTimeout(500);
+    const [x, y, width, height] = status.viewport;
+    const shot = await page.screenshot({ clip: { x, y, width, height } });
+    const shotPath = path.join(outDir, `crate-${config.name}.png`);
+    fs.writeFileSync(shotPath, shot);
+    const seen = stats(PNG.sync.read(shot));
+
+    const problems = [];
+    if (status.backend !== config.backend) problems.push(`backend is ${status.backend}, expected ${config.backend}`);
+    if (seen.background < 0.3 || seen.background > 0.97) problems.push(`background covers ${(seen.background * 100).toFixed(1)}% of the viewport`);
+    if (seen.wood < 0.03) problems.push(`only ${(seen.wood * 100).toFixed(1)}% of the viewport is crate-coloured`);
+    const colourGap = Math.max(...seen.woodMean.map((c, i) => Math.abs(c - golden.woodMean[i])));
+    if (colourGap > 25) problems.push(`crate colour ${seen.woodMean.map(Math.round)} is far from the golden's ${golden.woodMean.map(Math.round)}`);
+    if (consoleErrors.length) problems.push(`console errors: ${consoleErrors.join(' | ')}`);
+    const summary = {
+      config: config.name, backend: status.backend, adapter: status.adapter,
+      firstFrameMs: Math.round(status.firstFrameMs), wallMs: Date.now() - started,
+      background: +seen.background.toFixed(3), wood: +seen.wood.toFixed(3), screenshot: shotPath,
+    };
+    return { ok: problems.length === 0, summary, problems };
+  } finally {
+    await context.close();
+    fs.rmSync(userDataDir, { recursive: true, force: true });
+  }
+}
+
+const golden = stats(PNG.sync.read(fs.readFileSync(goldenPath)));
+const server = await serve(distDir);
+const url = `http://127.0.0.1:${server.address().port}/index.html#scene=crate`;
+let passed = 0, failed = 0;
+for (const config of CONFIGS) {
+  try {
+    const { ok, summary, problems } = await check(config, url, golden);
+    console.log(`${ok ? 'ok' : 'FAILED'} ${config.name}: ${JSON.stringify(summary)}`);
+    for (const problem of problems) console.log(`  - ${problem}`);
+    ok ? passed++ : failed++;
+  } catch (error) {
+    console.log(`FAILED ${config.name}: ${error.message}`);
+    failed++;
+  }
+}
+server.close();
+console.log(`browser: ${passed} passed, ${failed} failed`);
+process.exit(failed ? 1 : 0);
