@@ -97,9 +97,9 @@ impl TexelApp {
                 self.switch_to(entry);
             }
         });
-        let caps = self.gpu.caps.clone();
+        let anisotropy_supported = self.gpu.caps.anisotropic_filtering;
         if let Some(sampler) = self.scene.sampler_mut() {
-            section(ui, "Sampler", |ui| panels::sampler::ui(ui, sampler, &caps));
+            section(ui, "Sampler", |ui| panels::sampler::ui(ui, sampler, anisotropy_supported));
         }
         if let Some(tiling) = self.scene.texture_tiling_mut() {
             section(ui, "Texture", |ui| panels::texture::tiling_ui(ui, tiling));

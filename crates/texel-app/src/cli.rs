@@ -162,9 +162,11 @@ mod tests {
     use super::*;
 
     fn args(assignments: &[&str]) -> RenderArgs {
-        RenderArgs::parse_from(
-            ["render"].into_iter().chain(assignments.iter().flat_map(|a| ["--set", a])).collect::<Vec<_>>(),
-        )
+        let argv = ["texel", "render"].into_iter().chain(assignments.iter().flat_map(|a| ["--set", a]));
+        match Cli::parse_from(argv).command {
+            Some(Command::Render(args)) => args,
+            other => panic!("parsed as {other:?}"),
+        }
     }
 
     #[test]

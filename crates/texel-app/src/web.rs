@@ -123,7 +123,7 @@ pub fn report_first_frame(caps: &texel_render::Capabilities, first_frame_seconds
         let _ = js_sys::Reflect::set(&status, &JsValue::from_str(key), &value);
     };
     set("backend", JsValue::from_str(caps.backend_label()));
-    set("adapter", JsValue::from_str(&caps.adapter_name));
+    set("adapter", JsValue::from_str(&caps.adapter_label()));
     set("firstFrameMs", JsValue::from_f64(first_frame_seconds * 1000.0));
     let rect = js_sys::Array::new();
     for value in [viewport.min.x, viewport.min.y, viewport.width(), viewport.height()] {

@@ -45,6 +45,15 @@ impl Capabilities {
         }
     }
 
+    /// The adapter's name; browsers often hide it, so say so rather than show nothing.
+    pub fn adapter_label(&self) -> String {
+        match (self.adapter_name.trim(), self.device_type) {
+            ("", wgpu::DeviceType::Cpu) => "software adapter (name hidden by the browser)".to_owned(),
+            ("", _) => "adapter name hidden by the browser".to_owned(),
+            (name, _) => name.to_owned(),
+        }
+    }
+
     /// "WebGPU", "WebGL2", "Vulkan", ... as the status line shows it.
     pub fn backend_label(&self) -> &'static str {
         match self.backend {

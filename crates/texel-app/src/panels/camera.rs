@@ -11,10 +11,8 @@ pub fn ui(ui: &mut egui::Ui, camera: &mut OrbitCamera, default: &OrbitCamera) {
     camera.theta = theta.to_radians();
     camera.phi = phi.to_radians();
     camera.clamp();
-    ui.horizontal(|ui| {
-        if ui.button("Reset camera").clicked() {
-            *camera = *default;
-        }
-        ui.weak("drag: rotate · wheel / right-drag / pinch: zoom · double-click: reset");
-    });
+    if ui.button("Reset camera").clicked() {
+        *camera = *default;
+    }
+    ui.weak("Drag to rotate; wheel, right-drag or pinch to zoom; double-click to reset.");
 }

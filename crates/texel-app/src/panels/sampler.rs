@@ -2,9 +2,9 @@
 //! static samplers s0-s5.
 
 use texel_core::sampler::SamplerChoice;
-use texel_render::Capabilities;
 
-pub fn ui(ui: &mut egui::Ui, sampler: &mut SamplerChoice, caps: &Capabilities) {
+/// `anisotropy_supported`: whether the device filters anisotropically at all.
+pub fn ui(ui: &mut egui::Ui, sampler: &mut SamplerChoice, anisotropy_supported: bool) {
     ui.horizontal(|ui| {
         ui.label("Filter");
         for filter in SamplerChoice::ALL_FILTERS {
@@ -19,7 +19,7 @@ pub fn ui(ui: &mut egui::Ui, sampler: &mut SamplerChoice, caps: &Capabilities) {
     });
     ui.label(format!("Static sampler: {}", sampler.static_sampler_name()));
     if sampler.filter == texel_core::sampler::BasicFilter::Anisotropic {
-        if caps.anisotropic_filtering {
+        if anisotropy_supported {
             ui.weak("Anisotropic filtering uses linear min, mag and mip filters: WebGPU allows anisotropy only then.");
         } else {
             ui.colored_label(ui.visuals().warn_fg_color, "This device has no anisotropic filtering: it samples trilinearly.");

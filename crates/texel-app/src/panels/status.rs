@@ -23,7 +23,7 @@ impl FrameStats {
 
 pub fn ui(ui: &mut egui::Ui, caps: &Capabilities, stats: &FrameStats, message: Option<&str>) {
     ui.horizontal(|ui| {
-        ui.label(format!("{} · {}", caps.backend_label(), caps.adapter_name));
+        ui.label(format!("{} · {}", caps.backend_label(), caps.adapter_label()));
         ui.separator();
         ui.label(format!("frame {:.1} ms CPU", stats.cpu_ms));
         if stats.interval_ms > 0.0 {
