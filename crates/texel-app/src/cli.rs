@@ -24,6 +24,8 @@ enum Command {
     },
     /// Render one frame of a scene to a PNG file, without a window.
     Render(RenderArgs),
+    /// Frame benchmark: render a scene offscreen many times and report frame times.
+    Bench(BenchArgs),
     /// List the scenes.
     Scenes,
     /// Print a scene's default state as JSON (edit it and pass it to `render --state`).
@@ -57,6 +59,22 @@ struct RenderArgs {
     adapter: Option<String>,
 }
 
+#[derive(Debug, clap::Args)]
+struct BenchArgs {
+    /// Scenes to measure (default: all).
+    #[arg(long)]
+    scene: Vec<String>,
+    #[arg(long, default_value_t = 1920)]
+    width: u32,
+    #[arg(long, default_value_t = 1080)]
+    height: u32,
+    /// Frames measured per scene, after a warm-up of a tenth as many.
+    #[arg(long, default_value_t = 300)]
+    frames: u32,
+    #[arg(long)]
+    adapter: Option<String>,
+}
+
 pub fn main() -> ExitCode {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
     let cli = Cli::parse();
@@ -64,6 +82,7 @@ pub fn main() -> ExitCode {
         None => run_app(None),
         Some(Command::App { scene }) => run_app(scene),
         Some(Command::Render(args)) => render(&args),
+        Some(Command::Bench(args)) => bench(&args),
         Some(Command::Scenes) => {
             for entry in registry::SCENES {
                 println!("{:<16} {}", entry.name, entry.summary);
@@ -139,6 +158,51 @@ fn render(args: &RenderArgs) -> anyhow::Result<()> {
         gpu.caps.adapter_name,
         gpu.caps.backend_label()
     );
+    Ok(())
+}
+
+/// Each frame is encoded, submitted and waited for, so the time is what one
+/// frame costs end to end (CPU encoding + GPU work), as at 60 FPS with vsync.
+fn bench(args: &BenchArgs) -> anyhow::Result<()> {
+    let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
+    let entries: Vec<&registry::SceneEntry> = if args.scene.is_empty() {
+        registry::SCENES.iter().collect()
+    } else {
+        args.scene.iter().map(|name| registry::find(name)).collect::<Result<_, _>>()?
+    };
+    let target = texel_render::RenderTarget::new(&gpu, args.width, args.height, None)?;
+    println!("bench: {} x {} on {} ({})", args.width, args.height, gpu.caps.adapter_name, gpu.caps.backend_label());
+    for entry in entries {
+        let mut scene = (entry.create)(&gpu)?;
+        let mut times = Vec::with_capacity(args.frames as usize);
+        let warm_up = (args.frames / 10).max(1);
+        for frame in 0..warm_up + args.frames {
+            let started = std::time::Instant::now();
+            let mut encoder = gpu
+                .device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("texel_app::bench::encoder") });
+            scene.render(&gpu, &mut encoder, &target, FrameInfo { time: frame as f32 / 60.0 });
+            gpu.queue.submit([encoder.finish()]);
+            gpu.device
+                .poll(wgpu::PollType::Wait { submission_index: None, timeout: None })
+                .map_err(|e| anyhow::anyhow!("waiting for the GPU: {e}"))?;
+            if frame >= warm_up {
+                times.push(started.elapsed().as_secs_f64() * 1000.0);
+            }
+        }
+        times.sort_by(f64::total_cmp);
+        let mean = times.iter().sum::<f64>() / times.len() as f64;
+        let percentile = |p: f64| times[((times.len() - 1) as f64 * p) as usize];
+        println!(
+            "bench: {:<14} mean {mean:.3} ms, median {:.3} ms, p95 {:.3} ms, max {:.3} ms ({:.0} FPS at the mean) over {} frames",
+            entry.name,
+            percentile(0.5),
+            percentile(0.95),
+            percentile(1.0),
+            1000.0 / mean,
+            times.len()
+        );
+    }
     Ok(())
 }
 

@@ -15,17 +15,22 @@ use texel_render::{registry::SCENES, scene::render_to_image, FrameInfo, GpuConte
 const GOLDEN_WIDTH: u32 = 480;
 const GOLDEN_HEIGHT: u32 = 270;
 
-/// FLIP thresholds. Set on lavapipe (Mesa 22.3, llvmpipe 256 bits), where
-/// re-renders are bit-identical (mean 0): the headroom is for other drivers
-/// (an NVIDIA H100 renders these within mean 0.004, 99th percentile 0.06)
-/// while a changed texture, light or camera moves the mean past 0.02.
+/// FLIP thresholds, set on lavapipe (Mesa 22.3.6, llvmpipe LLVM 15, 256 bits),
+/// where re-renders are bit-identical (mean 0): the headroom is for other
+/// drivers' rounding and filtering, while a changed texture, light or camera
+/// moves the mean past it (2 degrees of camera turn: 0.027; the key light
+/// 0.6 -> 0.5: 0.030; see `small_changes_fail_the_comparison`).
 const MAX_MEAN_FLIP: f32 = 0.012;
 /// 99th percentile of per-pixel FLIP: catches a local change (a missing
 /// corner plate, a shifted edge) that the mean would average away.
 const MAX_P99_FLIP: f32 = 0.25;
 
+/// `tests/golden` of this checkout; `TEXEL_GOLDEN_DIR` points a test binary
+/// that was copied to another machine at its copy.
 fn golden_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/golden")
+    std::env::var_os("TEXEL_GOLDEN_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/golden"))
 }
 
 fn gpu() -> GpuContext {
@@ -49,39 +54,49 @@ fn save(path: &Path, image: &texel_core::RgbaImage) -> anyhow::Result<()> {
         .with_context(|| format!("writing {}", path.display()))
 }
 
-fn check(name: &str, actual: &texel_core::RgbaImage, bless: bool) -> anyhow::Result<()> {
-    let path = golden_dir().join(format!("{name}.png"));
-    if bless {
-        save(&path, actual)?;
-        println!("blessed {} (look at it before committing)", path.display());
-        return Ok(());
-    }
-    if !path.exists() {
-        bail!("{name}: golden {} is missing; render it with `cargo xtask bless` and look at it", path.display());
-    }
-    let golden = image::open(&path).with_context(|| format!("reading {}", path.display()))?.to_rgba8();
-    if golden.dimensions() != (actual.width, actual.height) {
-        bail!("{name}: golden is {:?}, the render is {}x{}", golden.dimensions(), actual.width, actual.height);
-    }
-    let golden = texel_core::RgbaImage::from_pixels(golden.width(), golden.height(), golden.into_raw())?;
+/// FLIP error image and its mean and 99th percentile against a stored golden.
+fn flip(golden: &texel_core::RgbaImage, actual: &texel_core::RgbaImage) -> (nv_flip::FlipImageFloat, f32, f32) {
     let error = nv_flip::flip(
-        nv_flip::FlipImageRgb8::with_data(golden.width, golden.height, &rgb(&golden)),
+        nv_flip::FlipImageRgb8::with_data(golden.width, golden.height, &rgb(golden)),
         nv_flip::FlipImageRgb8::with_data(actual.width, actual.height, &rgb(actual)),
         nv_flip::DEFAULT_PIXELS_PER_DEGREE,
     );
     let mut pool = nv_flip::FlipPool::from_image(&error);
     let (mean, p99) = (pool.mean(), pool.get_percentile(0.99, false));
+    (error, mean, p99)
+}
+
+fn load_golden(name: &str) -> anyhow::Result<texel_core::RgbaImage> {
+    let path = golden_dir().join(format!("{name}.png"));
+    if !path.exists() {
+        bail!("{name}: golden {} is missing; render it with `cargo xtask bless` and look at it", path.display());
+    }
+    let golden = image::open(&path).with_context(|| format!("reading {}", path.display()))?.to_rgba8();
+    Ok(texel_core::RgbaImage::from_pixels(golden.width(), golden.height(), golden.into_raw())?)
+}
+
+fn check(name: &str, actual: &texel_core::RgbaImage, bless: bool) -> anyhow::Result<()> {
+    if bless {
+        let path = golden_dir().join(format!("{name}.png"));
+        save(&path, actual)?;
+        println!("blessed {} (look at it before committing)", path.display());
+        return Ok(());
+    }
+    let golden = load_golden(name)?;
+    if (golden.width, golden.height) != (actual.width, actual.height) {
+        bail!("{name}: golden is {}x{}, the render is {}x{}", golden.width, golden.height, actual.width, actual.height);
+    }
+    let (error, mean, p99) = flip(&golden, actual);
     println!("{name}: FLIP mean {mean:.5}, 99th percentile {p99:.5}");
     if mean > MAX_MEAN_FLIP || p99 > MAX_P99_FLIP {
-        let stem = golden_dir().join(name);
-        save(&stem.with_file_name(format!("{name}-actual.png")), actual)?;
+        save(&golden_dir().join(format!("{name}-actual.png")), actual)?;
         let difference = error.apply_color_lut(&nv_flip::magma_lut());
         let difference = texel_core::RgbaImage::from_pixels(
             difference.width(),
             difference.height(),
             difference.to_vec().chunks_exact(3).flat_map(|p| [p[0], p[1], p[2], 255]).collect(),
         )?;
-        save(&stem.with_file_name(format!("{name}-difference.png")), &difference)?;
+        save(&golden_dir().join(format!("{name}-difference.png")), &difference)?;
         bail!(
             "{name}: FLIP mean {mean:.5} (max {MAX_MEAN_FLIP}), 99th percentile {p99:.5} (max {MAX_P99_FLIP}); \
              see {name}-actual.png and {name}-difference.png in {}",
@@ -89,6 +104,19 @@ fn check(name: &str, actual: &texel_core::RgbaImage, bless: bool) -> anyhow::Res
         );
     }
     Ok(())
+}
+
+/// Renders a registered scene in its default state changed by `assignments`.
+fn render_state(gpu: &GpuContext, scene: &str, assignments: &[&str]) -> anyhow::Result<texel_core::RgbaImage> {
+    let entry = texel_render::registry::find(scene)?;
+    let mut scene = (entry.create)(gpu)?;
+    let mut state = (entry.default_state)();
+    for assignment in assignments {
+        let (path, value) = assignment.split_once('=').context("golden states are path=value")?;
+        texel_core::state::set_path(&mut state, path, value)?;
+    }
+    scene.set_state_json(state)?;
+    Ok(render_to_image(gpu, scene.as_mut(), GOLDEN_WIDTH, GOLDEN_HEIGHT, FrameInfo::default())?)
 }
 
 #[test]
@@ -103,15 +131,7 @@ fn every_scene_matches_its_goldens() {
         for (state_name, assignments) in entry.golden_states {
             let name = format!("{}-{state_name}", entry.name);
             let result = (|| -> anyhow::Result<()> {
-                let mut scene = (entry.create)(&gpu)?;
-                let assignments: Vec<String> = assignments.iter().map(|a| a.to_string()).collect();
-                let mut state = (entry.default_state)();
-                for assignment in &assignments {
-                    let (path, value) = assignment.split_once('=').context("golden states are path=value")?;
-                    texel_core::state::set_path(&mut state, path, value)?;
-                }
-                scene.set_state_json(state)?;
-                let image = render_to_image(&gpu, scene.as_mut(), GOLDEN_WIDTH, GOLDEN_HEIGHT, FrameInfo::default())?;
+                let image = render_state(&gpu, entry.name, assignments)?;
                 let errors = gpu.errors.take();
                 if !errors.is_empty() {
                     bail!("{name}: the GPU reported errors: {}", errors.join("; "));
@@ -138,4 +158,20 @@ fn renders_are_deterministic_on_one_adapter() {
     // The crate covers the centre; the corner shows the LightSteelBlue clear colour.
     assert_eq!(&first.pixels[0..4], &[176, 196, 222, 255]);
     assert_ne!(first.get(32, 18), first.get(0, 0));
+}
+
+/// The thresholds are tight enough to notice a small change: the crate seen
+/// 2 degrees further round, or a light a little dimmer, fails.
+#[test]
+fn small_changes_fail_the_comparison() {
+    let gpu = gpu();
+    let golden = load_golden("crate-default").expect("the default crate golden");
+    let default_theta = texel_core::OrbitCamera::default().theta;
+    let turned = format!("camera.theta={}", default_theta + 2f32.to_radians());
+    for assignments in [vec![turned.as_str()], vec!["light_strengths.0=0.5"]] {
+        let image = render_state(&gpu, "crate", &assignments).expect("render");
+        let (_, mean, p99) = flip(&golden, &image);
+        println!("{assignments:?}: FLIP mean {mean:.5}, 99th percentile {p99:.5}");
+        assert!(mean > MAX_MEAN_FLIP || p99 > MAX_P99_FLIP, "{assignments:?} passed as the default crate (mean {mean}, p99 {p99})");
+    }
 }
