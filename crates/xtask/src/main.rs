@@ -5,6 +5,7 @@
 //! - `test`: every native test on lavapipe, the release site, the browser tests.
 //! - `bless`: rewrite the golden images (look at each before committing).
 //! - `size`: the release wasm's size, raw, gzip and brotli.
+//! - `bench`: the frame benchmark (`texel bench`, release build), 1080p.
 //! - `assets`: regenerate `assets/` (the UI fonts the web build fetches).
 
 mod install;
@@ -20,6 +21,7 @@ fn main() -> std::process::ExitCode {
         Some("test") => tasks::test(),
         Some("bless") => tasks::bless(),
         Some("size") => size::report().map(|_| ()),
+        Some("bench") => tasks::bench(&args[1..]),
         Some("assets") => tasks::assets(),
         other => usage(other),
     };
@@ -33,7 +35,7 @@ fn main() -> std::process::ExitCode {
 }
 
 fn usage(task: Option<&str>) -> anyhow::Result<()> {
-    eprintln!("usage: cargo xtask serve | test | bless | size | assets");
+    eprintln!("usage: cargo xtask serve | test | bless | size | bench | assets");
     match task {
         Some(task) => bail!("unknown task `{task}`"),
         None => bail!("no task given"),

@@ -97,6 +97,15 @@ pub fn test() -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The frame benchmark in a release build; extra arguments go to `texel bench`
+/// (`--adapter nvidia`, `--width 3840 --height 2160`, `--scene crate`).
+pub fn bench(extra: &[String]) -> anyhow::Result<()> {
+    run(Command::new("cargo")
+        .args(["run", "--release", "-p", "texel-app", "--bin", "texel", "--", "bench"])
+        .args(extra)
+        .current_dir(root()))
+}
+
 pub fn bless() -> anyhow::Result<()> {
     install::debian_packages(&TEST_DEBIAN_PACKAGES[..2])?;
     run(Command::new("cargo")
