@@ -5,13 +5,16 @@
 //! procedural textures and their mip chains.
 
 pub mod camera;
+pub mod geometry;
 pub mod image;
 pub mod lighting;
 pub mod mesh;
 pub mod mip;
 pub mod procedural;
+pub mod random;
 pub mod sampler;
 pub mod state;
+pub mod waves;
 
 pub use camera::OrbitCamera;
 pub use image::RgbaImage;
