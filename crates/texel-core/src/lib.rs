@@ -14,6 +14,7 @@ pub mod procedural;
 pub mod random;
 pub mod sampler;
 pub mod state;
+pub mod texture_transform;
 pub mod waves;
 
 pub use camera::OrbitCamera;
