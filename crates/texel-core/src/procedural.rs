@@ -154,3 +154,113 @@ mod tests {
         }
     }
 }
+
+/// A tiling texture from a per-texel colour function of uv in [0, 1).
+fn tiling_texture(size: u32, texel: impl Fn(Vec2) -> Vec3) -> Result<RgbaImage, ImageError> {
+    let mut image = RgbaImage::new(size, size)?;
+    for y in 0..size {
+        for x in 0..size {
+            let uv = (Vec2::new(x as f32, y as f32) + 0.5) / size as f32;
+            let [r, g, b] = texel(uv).to_array().map(srgb::linear_to_byte);
+            image.put(x, y, [r, g, b, 255]);
+        }
+    }
+    Ok(image)
+}
+
+/// Noise that tiles with period 1 in uv (wrapped lattice), so WRAP shows no seams.
+fn tiling_noise(uv: Vec2, cells: u32, seed: u32) -> f32 {
+    let p = uv * cells as f32;
+    let cell = p.floor();
+    let f = p - cell;
+    let s = f * f * (Vec2::splat(3.0) - 2.0 * f);
+    let wrap = |v: i32| v.rem_euclid(cells as i32);
+    let (x, y) = (cell.x as i32, cell.y as i32);
+    let h = |dx: i32, dy: i32| hash(wrap(x + dx), wrap(y + dy), seed);
+    let top = h(0, 0) + (h(1, 0) - h(0, 0)) * s.x;
+    let bottom = h(0, 1) + (h(1, 1) - h(0, 1)) * s.x;
+    top + (bottom - top) * s.y
+}
+
+fn tiling_fbm(uv: Vec2, cells: u32, seed: u32) -> f32 {
+    (0..4).map(|o| tiling_noise(uv, cells << o, seed + o) / (1 << o) as f32).sum::<f32>() / 1.875
+}
+
+/// Grass for the Hills demo's land (tiles seamlessly).
+pub fn grass(size: u32) -> Result<RgbaImage, ImageError> {
+    tiling_texture(size, |uv| {
+        let blades = tiling_fbm(uv, 32, 5);
+        let patches = tiling_fbm(uv, 4, 6);
+        Vec3::new(0.05, 0.16, 0.03).lerp(Vec3::new(0.22, 0.42, 0.08), 0.55 * blades + 0.45 * patches)
+    })
+}
+
+/// Water for the Waves demo (tiles seamlessly; the scroll shows its ripples moving).
+pub fn water(size: u32) -> Result<RgbaImage, ImageError> {
+    tiling_texture(size, |uv| {
+        let ripples = tiling_fbm(uv, 8, 21);
+        let glints = smoothstep(0.62, 0.75, tiling_fbm(uv + Vec2::splat(0.37), 16, 22));
+        Vec3::new(0.02, 0.10, 0.30).lerp(Vec3::new(0.10, 0.35, 0.60), ripples) + Vec3::splat(0.35 * glints)
+    })
+}
+
+/// Grey stone (`stone0` of the Shapes demo).
+pub fn stone(size: u32) -> Result<RgbaImage, ImageError> {
+    tiling_texture(size, |uv| {
+        let grain = tiling_fbm(uv, 16, 31);
+        let blotches = tiling_fbm(uv, 4, 32);
+        Vec3::splat(0.12 + 0.25 * grain + 0.15 * blotches) * Vec3::new(1.0, 0.97, 0.93)
+    })
+}
+
+/// Running-bond bricks with mortar (`bricks0`): 4 rows, 2 bricks a row.
+pub fn bricks(size: u32) -> Result<RgbaImage, ImageError> {
+    tiling_texture(size, |uv| {
+        let rows = 4.0;
+        let row = (uv.y * rows).floor();
+        let shift = if row as i32 % 2 == 0 { 0.0 } else { 0.25 };
+        let u = (uv.x + shift).rem_euclid(1.0) * 2.0;
+        let (brick_u, brick_v) = (u.fract(), (uv.y * rows).fract());
+        let id = (row as i32) * 2 + u.floor() as i32;
+        let mortar = brick_u.min(1.0 - brick_u) * 2.0 < 0.06 || brick_v.min(1.0 - brick_v) < 0.06;
+        if mortar {
+            return Vec3::splat(0.35 + 0.1 * tiling_fbm(uv, 32, 41));
+        }
+        let tone = 0.8 + 0.4 * hash(id, 1, 42);
+        Vec3::new(0.38, 0.10, 0.06) * tone * (0.8 + 0.4 * tiling_fbm(uv, 32, 43))
+    })
+}
+
+/// Square floor tiles with grout (`tile0`): 4 x 4 tiles.
+pub fn tile(size: u32) -> Result<RgbaImage, ImageError> {
+    tiling_texture(size, |uv| {
+        let cell = uv * 4.0;
+        let f = cell.fract();
+        let edge = f.x.min(1.0 - f.x).min(f.y).min(1.0 - f.y);
+        if edge < 0.04 {
+            return Vec3::splat(0.25);
+        }
+        let id = (cell.x.floor() as i32) + 4 * (cell.y.floor() as i32);
+        let tone = 0.85 + 0.15 * hash(id, 2, 51);
+        Vec3::new(0.75, 0.72, 0.66) * tone * (0.9 + 0.1 * tiling_fbm(uv, 16, 52)) * (0.75 + 0.25 * smoothstep(0.04, 0.1, edge))
+    })
+}
+
+#[cfg(test)]
+mod tiling_tests {
+    use super::*;
+
+    #[test]
+    fn tiling_textures_wrap_without_seams() {
+        for (name, make) in [("grass", grass as fn(u32) -> _), ("water", water), ("stone", stone), ("bricks", bricks), ("tile", tile)] {
+            let image = make(64).expect("texture");
+            // Opposite edges differ about as much as neighbouring columns inside.
+            let diff = |x0: u32, x1: u32| -> u32 {
+                (0..64).map(|y| (0..3).map(|c| image.get(x0, y)[c].abs_diff(image.get(x1, y)[c]) as u32).sum::<u32>()).sum()
+            };
+            let seam = diff(63, 0);
+            let inside = diff(31, 32).max(diff(15, 16)).max(64 * 3 * 8);
+            assert!(seam <= 3 * inside, "{name}: seam {seam} vs inside {inside}");
+        }
+    }
+}

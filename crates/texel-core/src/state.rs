@@ -134,3 +134,117 @@ mod tests {
         assert_eq!(state.light_strengths, [0.6, 0.3, 0.15]);
     }
 }
+
+/// Texture transforms of a scene, by name: each object's `gTexTransform`
+/// and each material's `gMatTransform`. A name a scene does not know is
+/// ignored; one it knows but the state lacks is the identity.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct TextureTransforms {
+    pub objects: std::collections::BTreeMap<String, crate::texture_transform::TextureTransform>,
+    pub materials: std::collections::BTreeMap<String, crate::texture_transform::TextureTransform>,
+}
+
+impl TextureTransforms {
+    pub fn object(&self, name: &str) -> crate::texture_transform::TextureTransform {
+        self.objects.get(name).copied().unwrap_or_default()
+    }
+
+    pub fn material(&self, name: &str) -> crate::texture_transform::TextureTransform {
+        self.materials.get(name).copied().unwrap_or_default()
+    }
+
+    pub fn is_animated(&self) -> bool {
+        self.objects.values().chain(self.materials.values()).any(|t| t.is_animated())
+    }
+}
+
+fn transforms(objects: &[(&str, [f32; 2])], materials: &[(&str, crate::texture_transform::TextureTransform)]) -> TextureTransforms {
+    use crate::texture_transform::TextureTransform;
+    TextureTransforms {
+        objects: objects.iter().map(|(name, [u, v])| ((*name).to_owned(), TextureTransform::tiling(*u, *v))).collect(),
+        materials: materials.iter().map(|(name, t)| ((*name).to_owned(), *t)).collect(),
+    }
+}
+
+/// State of the Hills and Waves scene (the book's TexWaves demo).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct HillsWavesState {
+    pub camera: OrbitCamera,
+    pub sampler: SamplerChoice,
+    pub light_strengths: [f32; 3],
+    /// Seed of the random disturbances: the same seed and time give the same waves.
+    pub seed: u64,
+    /// The demo's random disturbance every 0.25 s.
+    pub disturbances: bool,
+    pub texture_transforms: TextureTransforms,
+}
+
+impl Default for HillsWavesState {
+    fn default() -> Self {
+        use crate::texture_transform::TextureTransform;
+        let scrolling_water = TextureTransform { translation_per_second: [0.1, 0.02], ..TextureTransform::default() };
+        Self {
+            camera: OrbitCamera::new(1.5 * std::f32::consts::PI, std::f32::consts::FRAC_PI_2 - 0.1, 50.0),
+            sampler: SamplerChoice::default(),
+            light_strengths: [0.9, 0.5, 0.2],
+            seed: 7,
+            disturbances: true,
+            texture_transforms: transforms(
+                &[("land", [5.0, 5.0]), ("water", [5.0, 5.0]), ("box", [2.0, 3.0])],
+                &[("grass", TextureTransform::default()), ("water", scrolling_water), ("wood_crate", TextureTransform::default())],
+            ),
+        }
+    }
+}
+
+/// State of the Shapes scene (the book's TexColumns demo).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ShapesState {
+    pub camera: OrbitCamera,
+    pub sampler: SamplerChoice,
+    pub light_strengths: [f32; 3],
+    pub texture_transforms: TextureTransforms,
+}
+
+impl Default for ShapesState {
+    fn default() -> Self {
+        use crate::texture_transform::TextureTransform;
+        Self {
+            camera: OrbitCamera::new(1.5 * std::f32::consts::PI, 0.2 * std::f32::consts::PI, 15.0),
+            sampler: SamplerChoice::default(),
+            light_strengths: [0.8, 0.4, 0.2],
+            texture_transforms: transforms(
+                &[("grid", [8.0, 8.0]), ("box", [1.0, 1.0]), ("cylinders", [1.0, 1.0]), ("spheres", [1.0, 1.0])],
+                &[("tile0", TextureTransform::default()), ("stone0", TextureTransform::default()), ("bricks0", TextureTransform::default())],
+            ),
+        }
+    }
+}
+
+#[cfg(test)]
+mod scene_state_tests {
+    use super::*;
+
+    #[test]
+    fn hills_waves_defaults_follow_the_book_and_the_slides() {
+        let state = HillsWavesState::default();
+        assert_eq!(state.texture_transforms.object("land").scale, [5.0, 5.0]);
+        assert_eq!(state.texture_transforms.object("box").scale, [2.0, 3.0]);
+        assert_eq!(state.texture_transforms.material("water").translation_per_second, [0.1, 0.02]);
+        assert!(state.texture_transforms.is_animated());
+        assert_eq!(state.camera.radius, 50.0);
+        let edited = apply_assignments(&state, &["texture_transforms.objects.land.scale=[8,8]".into(), "seed=3".into()])
+            .expect("nested names are settable");
+        assert_eq!(edited.texture_transforms.object("land").scale, [8.0, 8.0]);
+        assert_eq!(edited.seed, 3);
+    }
+
+    #[test]
+    fn shapes_grid_tiles_eight_times() {
+        assert_eq!(ShapesState::default().texture_transforms.object("grid").scale, [8.0, 8.0]);
+        assert!(!ShapesState::default().texture_transforms.is_animated());
+    }
+}
