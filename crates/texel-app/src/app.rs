@@ -2,7 +2,7 @@
 //! the middle, the status line at the bottom.
 
 use crate::clock::now_seconds;
-use crate::panels::{self, section, status::FrameStats};
+use crate::panels::{self, animation::AnimationClock, section, status::FrameStats, texture::TransformPanel};
 use crate::viewport::SceneViewport;
 use texel_core::camera::OrbitCamera;
 use texel_render::registry::{self, SceneEntry};
@@ -19,8 +19,9 @@ pub struct TexelApp {
     default_camera: OrbitCamera,
     viewport: SceneViewport,
     stats: FrameStats,
-    /// Time the current scene started, for its animations.
-    scene_started_at: f64,
+    /// The scene's animation time (play, pause, step, scrub).
+    clock: AnimationClock,
+    transform_panel: TransformPanel,
     last_frame_at: Option<f64>,
     /// The latest error, shown in the status line until the next one.
     message: Option<String>,
@@ -60,7 +61,8 @@ impl TexelApp {
             scene,
             viewport,
             stats: FrameStats::default(),
-            scene_started_at: now_seconds(),
+            clock: AnimationClock::default(),
+            transform_panel: TransformPanel::default(),
             last_frame_at: None,
             message,
             frames_shown: 0,
@@ -75,7 +77,8 @@ impl TexelApp {
                 self.scene = scene;
                 self.entry = entry;
                 self.default_camera = default_camera(entry);
-                self.scene_started_at = now_seconds();
+                self.clock = AnimationClock::default();
+                self.transform_panel = TransformPanel::default();
                 #[cfg(target_arch = "wasm32")]
                 crate::web::set_scene_link(entry.name);
             }
@@ -101,8 +104,12 @@ impl TexelApp {
         if let Some(sampler) = self.scene.sampler_mut() {
             section(ui, "Sampler", |ui| panels::sampler::ui(ui, sampler, anisotropy_supported));
         }
-        if let Some(tiling) = self.scene.texture_tiling_mut() {
-            section(ui, "Texture", |ui| panels::texture::tiling_ui(ui, tiling));
+        if self.scene.is_animated() {
+            section(ui, "Animation", |ui| self.clock.ui(ui));
+        }
+        let time = self.clock.time;
+        if let Some(facet) = self.scene.texture_transforms_mut() {
+            section(ui, "Texture transform", |ui| self.transform_panel.ui(ui, facet, time));
         }
         if let Some(camera) = self.scene.camera_mut() {
             let default = self.default_camera;
@@ -117,6 +124,7 @@ impl TexelApp {
         ui.separator();
         if ui.button("Reset to the book's values").clicked() {
             self.scene.reset();
+            self.clock = AnimationClock::default();
         }
     }
 }
@@ -150,7 +158,11 @@ impl eframe::App for TexelApp {
         egui::Panel::left("texel_app::settings").resizable(true).default_size(300.0).show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| self.settings_ui(ui));
         });
-        let frame_info = FrameInfo { time: (frame_start - self.scene_started_at) as f32 };
+        let interval = self.last_frame_at.map_or(0.0, |last| frame_start - last);
+        if self.scene.is_animated() {
+            self.clock.advance(interval as f32);
+        }
+        let frame_info = FrameInfo { time: self.clock.time };
         let shown = egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
             self.viewport.show(ui, &self.gpu, &self.render_state, self.scene.as_mut(), frame_info, &self.default_camera)
         });
@@ -161,12 +173,13 @@ impl eframe::App for TexelApp {
         }
 
         let frame_end = now_seconds();
-        let interval = self.last_frame_at.map_or(0.0, |last| frame_start - last);
         self.stats.record((frame_end - frame_start) * 1000.0, interval * 1000.0);
         self.last_frame_at = Some(frame_start);
         self.frames_shown += 1;
         if self.frames_shown == 1 {
             self.first_frame_at = Some(frame_end);
+        }
+        if self.frames_shown == 1 || (self.scene.is_animated() && self.clock.playing) {
             ui.ctx().request_repaint();
         }
     }

@@ -5,6 +5,7 @@ use egui_kittest::Harness;
 use texel_app::panels;
 use texel_core::camera::OrbitCamera;
 use texel_core::sampler::{BasicAddress, BasicFilter, SamplerChoice};
+use texel_core::texture_transform::TextureTransform;
 
 #[test]
 fn sampler_panel_picks_filter_and_address_and_names_the_static_sampler() {
@@ -37,9 +38,32 @@ fn camera_panel_resets_to_the_scenes_default() {
 }
 
 #[test]
-fn tiling_panel_keeps_tiling_positive() {
-    let mut harness = Harness::new_ui_state(|ui, tiling: &mut [f32; 2]| panels::texture::tiling_ui(ui, tiling), [-3.0, 2.0]);
+fn transform_editor_keeps_the_scale_positive_and_shows_the_hlsl_matrix() {
+    let start = TextureTransform { scale: [-3.0, 2.0], translation: [0.25, 0.5], ..TextureTransform::default() };
+    let mut harness =
+        Harness::new_ui_state(|ui, t: &mut TextureTransform| panels::texture::transform_ui(ui, t, 0.0, "test"), start);
     harness.run();
-    // A zero or negative scale would collapse or mirror the texture: the panel clamps it.
-    assert_eq!(*harness.state(), [0.01, 2.0]);
+    // A zero or negative scale would collapse or mirror the texture: the editor clamps it.
+    assert_eq!(harness.state().scale, [0.01, 2.0]);
+    // Row 3 of the HLSL matrix holds the translation.
+    harness.get_by_label("  0.250");
+    harness.get_by_label("  0.500");
+}
+
+#[test]
+fn transform_panel_edits_the_selected_objects_and_its_materials_transforms() {
+    use texel_core::state::HillsWavesState;
+    const LINKS: &[(&str, &str)] = &[("land", "grass"), ("water", "water")];
+    let state = HillsWavesState::default().texture_transforms;
+    let mut panel = panels::texture::TransformPanel::default();
+    let mut harness = Harness::new_ui_state(
+        move |ui, transforms: &mut texel_core::state::TextureTransforms| {
+            panel.ui(ui, texel_render::scene::TransformsFacet { transforms, links: LINKS }, 0.0)
+        },
+        state,
+    );
+    harness.get_by_label("water").click();
+    harness.run();
+    harness.get_by_label("gMatTransform of water (per material)");
+    harness.get_by_label("gTexTransform of water (per object)");
 }

@@ -16,9 +16,9 @@ pub struct CrateState {
     pub material: Material,
     /// Directional light strengths (grey), key / fill / back.
     pub light_strengths: [f32; 3],
-    /// Repeats of the texture across each face: the crate's own gTexTransform
-    /// scale. Above 1 it makes WRAP and CLAMP visibly different.
-    pub texture_tiling: [f32; 2],
+    /// The box's gTexTransform and the wood's gMatTransform. A scale above 1
+    /// makes WRAP and CLAMP visibly different.
+    pub texture_transforms: TextureTransforms,
 }
 
 impl Default for CrateState {
@@ -28,7 +28,10 @@ impl Default for CrateState {
             sampler: SamplerChoice::default(),
             material: Material::default(),
             light_strengths: [0.6, 0.3, 0.15],
-            texture_tiling: [1.0, 1.0],
+            texture_transforms: transforms(
+                &[("box", [1.0, 1.0])],
+                &[("wood_crate", crate::texture_transform::TextureTransform::default())],
+            ),
         }
     }
 }

@@ -8,6 +8,7 @@
 pub mod context;
 pub mod error;
 pub mod lit;
+pub mod lit_world;
 pub mod registry;
 pub mod sampler;
 pub mod scene;

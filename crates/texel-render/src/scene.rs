@@ -7,6 +7,13 @@ use texel_core::camera::OrbitCamera;
 use texel_core::lighting::Material;
 use texel_core::sampler::SamplerChoice;
 
+/// A scene's texture transforms, with which material each object uses.
+pub struct TransformsFacet<'a> {
+    pub transforms: &'a mut texel_core::state::TextureTransforms,
+    /// (object, material) name pairs, one per distinct object name.
+    pub links: &'static [(&'static str, &'static str)],
+}
+
 /// What changes from frame to frame outside the scene's own state.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FrameInfo {
@@ -40,9 +47,13 @@ pub trait Scene {
     fn light_strengths_mut(&mut self) -> Option<&mut [f32; 3]> {
         None
     }
-    /// Repeats of the diffuse texture (a texture-transform scale).
-    fn texture_tiling_mut(&mut self) -> Option<&mut [f32; 2]> {
+    /// The objects' gTexTransform and the materials' gMatTransform.
+    fn texture_transforms_mut(&mut self) -> Option<TransformsFacet<'_>> {
         None
+    }
+    /// Whether the picture changes with time (the app then redraws every frame).
+    fn is_animated(&self) -> bool {
+        false
     }
     /// Back to the scene's default state (the book's values).
     fn reset(&mut self);

@@ -2,6 +2,7 @@
 //! scene's state (camera, sampler, ...), so it works for every scene that
 //! has that facet and can be tested without a GPU.
 
+pub mod animation;
 pub mod camera;
 pub mod lighting;
 pub mod sampler;

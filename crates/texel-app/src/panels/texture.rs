@@ -1,10 +1,85 @@
-//! How often the diffuse texture repeats across a face (a texture-transform scale).
+//! The texture-transform panel: for the selected object its gTexTransform
+//! (per object) and its material's gMatTransform (per material), each as
+//! scale, translation and rotation with optional animation, and the 4x4
+//! matrices as the HLSL shader receives them.
 
-pub fn tiling_ui(ui: &mut egui::Ui, tiling: &mut [f32; 2]) {
+use texel_core::texture_transform::{Pivot, TextureTransform};
+use texel_render::scene::TransformsFacet;
+
+/// Which object the panel edits, kept across frames.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct TransformPanel {
+    pub selected: usize,
+}
+
+impl TransformPanel {
+    pub fn ui(&mut self, ui: &mut egui::Ui, facet: TransformsFacet<'_>, time: f32) {
+        let TransformsFacet { transforms, links } = facet;
+        if links.is_empty() {
+            return;
+        }
+        self.selected = self.selected.min(links.len() - 1);
+        if links.len() > 1 {
+            ui.horizontal_wrapped(|ui| {
+                ui.label("Object");
+                for (index, (object, _)) in links.iter().enumerate() {
+                    ui.selectable_value(&mut self.selected, index, *object);
+                }
+            });
+        }
+        let (object, material) = links[self.selected];
+        ui.weak(
+            "The lecture tiles with the per-object gTexTransform and scrolls the water with the per-material \
+             gMatTransform: texC = (uv, 0, 1) × gTexTransform × gMatTransform.",
+        );
+        egui::CollapsingHeader::new(format!("gTexTransform of {object} (per object)")).default_open(true).show(ui, |ui| {
+            transform_ui(ui, transforms.objects.entry(object.to_owned()).or_default(), time, object);
+        });
+        egui::CollapsingHeader::new(format!("gMatTransform of {material} (per material)")).default_open(true).show(ui, |ui| {
+            transform_ui(ui, transforms.materials.entry(material.to_owned()).or_default(), time, material);
+        });
+    }
+}
+
+fn pair(ui: &mut egui::Ui, label: &str, value: &mut [f32; 2], speed: f64) {
     ui.horizontal(|ui| {
-        ui.label("Tiling");
-        ui.add(egui::DragValue::new(&mut tiling[0]).speed(0.05).range(0.01..=64.0).prefix("u × "));
-        ui.add(egui::DragValue::new(&mut tiling[1]).speed(0.05).range(0.01..=64.0).prefix("v × "));
+        ui.label(label);
+        ui.add(egui::DragValue::new(&mut value[0]).speed(speed).prefix("u "));
+        ui.add(egui::DragValue::new(&mut value[1]).speed(speed).prefix("v "));
     });
-    ui.weak("Above 1 the texture coordinates leave [0, 1]: Wrap repeats the texture, Clamp stretches its edge texels.");
+}
+
+/// One transform's editor and matrix.
+pub fn transform_ui(ui: &mut egui::Ui, transform: &mut TextureTransform, time: f32, id: &str) {
+    ui.horizontal(|ui| {
+        ui.label("Scale");
+        ui.add(egui::DragValue::new(&mut transform.scale[0]).speed(0.05).range(0.01..=64.0).prefix("u "));
+        ui.add(egui::DragValue::new(&mut transform.scale[1]).speed(0.05).range(0.01..=64.0).prefix("v "));
+    });
+    pair(ui, "Translation", &mut transform.translation, 0.01);
+    ui.horizontal(|ui| {
+        ui.label("Rotation");
+        ui.add(egui::DragValue::new(&mut transform.rotation_degrees).speed(1.0).suffix("°"));
+        ui.radio_value(&mut transform.pivot, Pivot::Origin, "about (0, 0)");
+        ui.radio_value(&mut transform.pivot, Pivot::Center, "about the centre");
+    });
+    pair(ui, "Scroll / s", &mut transform.translation_per_second, 0.005);
+    ui.horizontal(|ui| {
+        ui.label("Spin / s");
+        ui.add(egui::DragValue::new(&mut transform.rotation_degrees_per_second).speed(1.0).suffix("°"));
+        ui.checkbox(&mut transform.wrap_translation, "wrap translation below 1");
+    });
+    ui.label("As the shader receives it (HLSL rows, translation in row 3):");
+    matrix_ui(ui, &transform.hlsl_rows_at(time), id);
+}
+
+pub fn matrix_ui(ui: &mut egui::Ui, rows: &[[f32; 4]; 4], id: &str) {
+    egui::Grid::new(("matrix", id)).striped(true).show(ui, |ui| {
+        for row in rows {
+            for value in row {
+                ui.monospace(format!("{value:>7.3}"));
+            }
+            ui.end_row();
+        }
+    });
 }

@@ -5,6 +5,8 @@ use std::borrow::Cow;
 
 pub const LIGHTING: &str = include_str!("lighting.wgsl");
 pub const DISPLAY_BLIT: &str = include_str!("display_blit.wgsl");
+/// The book's Default.hlsl of chapter 9: prepend [`LIGHTING`] with [`lit`].
+pub const DEFAULT: &str = include_str!("default.wgsl");
 
 /// A lit scene's full shader: the shared lighting code, then its own.
 pub fn lit(scene_source: &str) -> String {

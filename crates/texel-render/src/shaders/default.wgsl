@@ -1,4 +1,5 @@
-// The book's Crate demo shader (Default.hlsl of chapter 9), in WGSL.
+// The book's Default.hlsl of chapter 9 (Crate, TexWaves, TexColumns), in WGSL:
+// one lit, textured object with its texture and material transforms.
 // Prepended with shaders/lighting.wgsl.
 
 @group(0) @binding(0) var<uniform> pass_data: Pass;

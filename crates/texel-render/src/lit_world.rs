@@ -1,0 +1,194 @@
+//! A lit, textured world: the book's chapter 9 demos are lists of render
+//! items (mesh, world matrix, material with a texture) drawn with
+//! Default.hlsl. Scenes describe their items; this draws them.
+
+use crate::context::GpuContext;
+use crate::lit::{clear_color, GpuMesh, LitPipeline, UniformBuffer};
+use crate::sampler::SamplerCache;
+use crate::target::RenderTarget;
+use crate::uniforms::{MaterialUniform, ObjectUniform, PassUniform};
+use glam::Mat4;
+use std::collections::HashMap;
+use texel_core::camera::OrbitCamera;
+use texel_core::lighting::{three_point_rig, Material};
+use texel_core::sampler::SamplerChoice;
+use texel_core::state::TextureTransforms;
+
+/// A material: lighting constants and a diffuse texture. Its name keys its
+/// `gMatTransform` in [`TextureTransforms::materials`].
+pub struct WorldMaterial {
+    pub name: &'static str,
+    pub material: Material,
+    pub texture: wgpu::TextureView,
+}
+
+/// A render item. Its name keys its `gTexTransform` in
+/// [`TextureTransforms::objects`]; items may share a name (the ten columns).
+#[derive(Clone, Debug)]
+pub struct WorldObject {
+    pub name: &'static str,
+    pub mesh: usize,
+    pub material: usize,
+    pub world_from_object: Mat4,
+}
+
+struct GpuObject {
+    object: UniformBuffer<ObjectUniform>,
+    material: UniformBuffer<MaterialUniform>,
+    bind_group: wgpu::BindGroup,
+}
+
+/// What a frame needs besides the world itself.
+pub struct WorldFrame<'a> {
+    pub camera: &'a OrbitCamera,
+    pub light_strengths: [f32; 3],
+    pub transforms: &'a TextureTransforms,
+    pub sampler: SamplerChoice,
+    pub time: f32,
+}
+
+pub struct LitWorld {
+    scene: &'static str,
+    pipeline: LitPipeline,
+    pass: UniformBuffer<PassUniform>,
+    pass_bind_group: wgpu::BindGroup,
+    meshes: Vec<GpuMesh>,
+    materials: Vec<WorldMaterial>,
+    objects: Vec<(WorldObject, GpuObject)>,
+    samplers: SamplerCache,
+    texture_bind_groups: HashMap<(usize, SamplerChoice), wgpu::BindGroup>,
+}
+
+impl LitWorld {
+    /// Objects are drawn in the order given (the Waves demo draws the water last).
+    pub fn new(
+        gpu: &GpuContext,
+        scene: &'static str,
+        meshes: Vec<GpuMesh>,
+        materials: Vec<WorldMaterial>,
+        objects: Vec<WorldObject>,
+    ) -> Self {
+        let pipeline = LitPipeline::new(gpu, scene, crate::shaders::DEFAULT);
+        let label = |what: &str| format!("texel_render::{scene}::{what}");
+        let identity = PassUniform::new(Mat4::IDENTITY, glam::Vec3::ZERO, 0.0, &three_point_rig([0.0; 3]));
+        let pass = UniformBuffer::new(gpu, &label("pass"), identity);
+        let pass_bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(&label("pass_bind_group")),
+            layout: &pipeline.pass_layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: pass.buffer.as_entire_binding() }],
+        });
+        let objects = objects
+            .into_iter()
+            .map(|item| {
+                let material = &materials[item.material].material;
+                let object = UniformBuffer::new(
+                    gpu,
+                    &label(&format!("{}::object", item.name)),
+                    ObjectUniform { world_from_object: item.world_from_object.to_cols_array_2d(), tex_transform: Mat4::IDENTITY.to_cols_array_2d() },
+                );
+                let material = UniformBuffer::new(gpu, &label(&format!("{}::material", item.name)), MaterialUniform::new(material, Mat4::IDENTITY));
+                let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some(&label(&format!("{}::object_bind_group", item.name))),
+                    layout: &pipeline.object_layout,
+                    entries: &[
+                        wgpu::BindGroupEntry { binding: 0, resource: object.buffer.as_entire_binding() },
+                        wgpu::BindGroupEntry { binding: 1, resource: material.buffer.as_entire_binding() },
+                    ],
+                });
+                (item, GpuObject { object, material, bind_group })
+            })
+            .collect();
+        Self {
+            scene,
+            pipeline,
+            pass,
+            pass_bind_group,
+            meshes,
+            materials,
+            objects,
+            samplers: SamplerCache::default(),
+            texture_bind_groups: HashMap::new(),
+        }
+    }
+
+    pub fn mesh(&self, index: usize) -> &GpuMesh {
+        &self.meshes[index]
+    }
+
+    pub fn material_mut(&mut self, index: usize) -> &mut Material {
+        &mut self.materials[index].material
+    }
+
+    fn ensure_texture_bind_group(&mut self, gpu: &GpuContext, material: usize, choice: SamplerChoice) {
+        if self.texture_bind_groups.contains_key(&(material, choice)) {
+            return;
+        }
+        let label = format!("texel_render::{}::{}::texture_bind_group", self.scene, self.materials[material].name);
+        let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(&label),
+            layout: &self.pipeline.texture_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&self.materials[material].texture) },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(self.samplers.get(gpu, choice)) },
+            ],
+        });
+        self.texture_bind_groups.insert((material, choice), bind_group);
+    }
+
+    pub fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: &WorldFrame<'_>) {
+        let camera = frame.camera;
+        self.pass.set(
+            gpu,
+            PassUniform::new(camera.clip_from_world(target.aspect()), camera.eye(), frame.time, &three_point_rig(frame.light_strengths)),
+        );
+        for (item, gpu_object) in &mut self.objects {
+            let tex = frame.transforms.object(item.name).matrix_at(frame.time);
+            let material = &self.materials[item.material];
+            let mat = frame.transforms.material(material.name).matrix_at(frame.time);
+            gpu_object.object.set(
+                gpu,
+                ObjectUniform { world_from_object: item.world_from_object.to_cols_array_2d(), tex_transform: tex.to_cols_array_2d() },
+            );
+            gpu_object.material.set(gpu, MaterialUniform::new(&material.material, mat));
+        }
+        for material in 0..self.materials.len() {
+            self.ensure_texture_bind_group(gpu, material, frame.sampler);
+        }
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some(&format!("texel_render::{}::pass", self.scene)),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: target.color_view(),
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear_color()), store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: target.depth_view(),
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&self.pipeline.pipeline);
+        pass.set_bind_group(0, &self.pass_bind_group, &[]);
+        for (item, gpu_object) in &self.objects {
+            pass.set_bind_group(1, &gpu_object.bind_group, &[]);
+            pass.set_bind_group(2, &self.texture_bind_groups[&(item.material, frame.sampler)], &[]);
+            self.meshes[item.mesh].draw(&mut pass);
+        }
+    }
+}
+
+/// A procedural colour texture with its linear-space mip chain, ready to bind.
+pub fn colour_texture(
+    gpu: &GpuContext,
+    label: &str,
+    image: texel_core::RgbaImage,
+) -> Result<wgpu::TextureView, crate::RenderError> {
+    use texel_core::mip::{ColorSpace, MipChain};
+    let chain = MipChain::generate(image, ColorSpace::Srgb)?;
+    let texture = crate::texture::upload_mip_chain(gpu, label, &chain, ColorSpace::Srgb);
+    Ok(texture.create_view(&wgpu::TextureViewDescriptor { label: Some(label), ..Default::default() }))
+}
