@@ -54,6 +54,9 @@ struct RenderArgs {
     /// Seconds into the scene's animation.
     #[arg(long, default_value_t = 0.0)]
     time: f32,
+    /// Seed of the scene's random source (the waves' disturbances): same seed and time, same picture.
+    #[arg(long)]
+    seed: Option<u64>,
     /// Adapter to render on: part of its name or backend (`llvmpipe`, `lavapipe`, `nvidia`, `vulkan`, `gl`).
     #[arg(long)]
     adapter: Option<String>,
@@ -115,7 +118,8 @@ fn build_state(entry: &registry::SceneEntry, args: &RenderArgs) -> anyhow::Resul
             serde_json::from_str(&text).with_context(|| format!("{} is not valid JSON", path.display()))?;
         merge(&mut state, file);
     }
-    for assignment in &args.assignments {
+    let seed = args.seed.map(|seed| format!("seed={seed}"));
+    for assignment in seed.iter().chain(&args.assignments) {
         let Some((path, value)) = assignment.split_once('=') else {
             bail!("`--set {assignment}` is not of the form path=value (for example camera.radius=4)");
         };

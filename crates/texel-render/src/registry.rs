@@ -19,6 +19,8 @@ pub struct SceneEntry {
     pub shader_source: fn() -> String,
     /// States the golden tests render: a name and `path=value` assignments.
     pub golden_states: &'static [(&'static str, &'static [&'static str])],
+    /// Animation time (seconds) at which the goldens are rendered.
+    pub golden_time: f32,
 }
 
 impl std::fmt::Debug for SceneEntry {
@@ -29,6 +31,8 @@ impl std::fmt::Debug for SceneEntry {
 
 pub static SCENES: &[SceneEntry] = &[
     scenes::crate_box::ENTRY,
+    scenes::shapes::ENTRY,
+    scenes::hills_waves::ENTRY,
 ];
 
 pub fn find(name: &str) -> Result<&'static SceneEntry, RenderError> {

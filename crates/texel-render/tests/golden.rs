@@ -108,6 +108,11 @@ fn check(name: &str, actual: &texel_core::RgbaImage, bless: bool) -> anyhow::Res
 
 /// Renders a registered scene in its default state changed by `assignments`.
 fn render_state(gpu: &GpuContext, scene: &str, assignments: &[&str]) -> anyhow::Result<texel_core::RgbaImage> {
+    let time = texel_render::registry::find(scene)?.golden_time;
+    render_at(gpu, scene, assignments, time)
+}
+
+fn render_at(gpu: &GpuContext, scene: &str, assignments: &[&str], time: f32) -> anyhow::Result<texel_core::RgbaImage> {
     let entry = texel_render::registry::find(scene)?;
     let mut scene = (entry.create)(gpu)?;
     let mut state = (entry.default_state)();
@@ -116,7 +121,7 @@ fn render_state(gpu: &GpuContext, scene: &str, assignments: &[&str]) -> anyhow::
         texel_core::state::set_path(&mut state, path, value)?;
     }
     scene.set_state_json(state)?;
-    Ok(render_to_image(gpu, scene.as_mut(), GOLDEN_WIDTH, GOLDEN_HEIGHT, FrameInfo::default())?)
+    Ok(render_to_image(gpu, scene.as_mut(), GOLDEN_WIDTH, GOLDEN_HEIGHT, FrameInfo { time })?)
 }
 
 #[test]
@@ -174,4 +179,30 @@ fn small_changes_fail_the_comparison() {
         println!("{assignments:?}: FLIP mean {mean:.5}, 99th percentile {p99:.5}");
         assert!(mean > MAX_MEAN_FLIP || p99 > MAX_P99_FLIP, "{assignments:?} passed as the default crate (mean {mean}, p99 {p99})");
     }
+}
+
+/// Half a second later only the water has moved: the land and the box stay
+/// (but for a few shoreline pixels the waves cover and uncover).
+#[test]
+fn hills_and_waves_change_only_in_the_water_over_time() {
+    let gpu = gpu();
+    let early = render_at(&gpu, "hills-waves", &[], 2.5).expect("render");
+    let late = render_at(&gpu, "hills-waves", &[], 3.0).expect("render");
+    let again = render_at(&gpu, "hills-waves", &[], 2.5).expect("render");
+    assert_eq!(early, again, "the same time and seed give the same picture");
+    let (mut land, mut land_same, mut water, mut water_changed) = (0u32, 0u32, 0u32, 0u32);
+    for (a, b) in early.pixels.chunks_exact(4).zip(late.pixels.chunks_exact(4)) {
+        let (r, g, bl) = (i32::from(a[0]), i32::from(a[1]), i32::from(a[2]));
+        if g > r + 10 && g > bl + 10 {
+            land += 1;
+            land_same += u32::from(a == b);
+        } else if bl > r + 60 && bl > g + 20 {
+            water += 1;
+            water_changed += u32::from(a != b);
+        }
+    }
+    println!("land {land} pixels, {land_same} unchanged; water {water} pixels, {water_changed} changed");
+    assert!(land > 1000 && water > 1000, "both land and water are in view");
+    assert!(land_same as f32 >= 0.99 * land as f32, "the land changed: {land_same} of {land} pixels unchanged");
+    assert!(water_changed as f32 >= 0.3 * water as f32, "the water hardly moved: {water_changed} of {water} pixels changed");
 }

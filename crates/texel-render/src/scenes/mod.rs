@@ -1,3 +1,6 @@
-//! One folder per scene: `mod.rs` and `shader.wgsl`.
+//! One folder per scene: `mod.rs`, and `shader.wgsl` where the scene needs
+//! its own (the chapter 9 demos share `shaders/default.wgsl`).
 
 pub mod crate_box;
+pub mod hills_waves;
+pub mod shapes;

@@ -38,6 +38,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
         ("tiled-clamp", &["texture_transforms.objects.box.scale=[3,3]", "sampler.address=clamp"]),
         ("tiled-wrap-linear", &["texture_transforms.objects.box.scale=[3,3]", "sampler.filter=linear"]),
     ],
+    golden_time: 0.0,
 };
 
 pub struct CrateScene {

@@ -1,0 +1,179 @@
+//! The book's TexWaves demo (chapter 9): textured hills, animated water
+//! whose texture scrolls through its material transform, and a wooden box.
+
+use crate::context::GpuContext;
+use crate::error::RenderError;
+use crate::lit::GpuMesh;
+use crate::lit_world::{colour_texture, LitWorld, WorldFrame, WorldMaterial, WorldObject};
+use crate::registry::SceneEntry;
+use crate::scene::{FrameInfo, Scene, TransformsFacet};
+use crate::target::RenderTarget;
+use glam::{Mat4, Vec3};
+use texel_core::camera::OrbitCamera;
+use texel_core::geometry::{create_grid, create_hills, create_subdivided_box};
+use texel_core::lighting::Material;
+use texel_core::mesh::Vertex;
+use texel_core::sampler::SamplerChoice;
+use texel_core::state::HillsWavesState;
+use texel_core::waves::{WaveParams, Waves};
+
+/// Tiling textures repeat 5x, so 256 texels keep them sharp at the demo's distance.
+const TEXTURE_SIZE: u32 = 256;
+/// The simulation advances in frames of this length, whatever the display
+/// rate, so a given time always gives the same water.
+const SIMULATION_FRAME: f32 = 1.0 / 60.0;
+const LINKS: &[(&str, &str)] = &[("land", "grass"), ("water", "water"), ("box", "wood_crate")];
+const WATER_MESH: usize = 1;
+
+pub const ENTRY: SceneEntry = SceneEntry {
+    name: "hills-waves",
+    title: "Hills and Waves",
+    summary: "The book's TexWaves demo: grass tiled 5x on the hills, water scrolling through its material transform",
+    create: |gpu| Ok(Box::new(HillsWavesScene::new(gpu)?)),
+    default_state: || serde_json::to_value(HillsWavesState::default()).unwrap_or_default(),
+    shader_source: || crate::shaders::lit(crate::shaders::DEFAULT),
+    golden_states: &[
+        ("default", &[]),
+        ("tiled-8-clamp", &["texture_transforms.objects.land.scale=[8,8]", "sampler.address=clamp"]),
+        ("rotated-water", &["texture_transforms.materials.water.rotation_degrees=45", "texture_transforms.materials.water.pivot=center"]),
+    ],
+    golden_time: 2.5,
+};
+
+pub struct HillsWavesScene {
+    state: HillsWavesState,
+    world: LitWorld,
+    waves: Waves,
+    /// Simulated time of `waves`; rendering a time before it restarts the simulation.
+    simulated: f32,
+    vertices: Vec<Vertex>,
+}
+
+fn materials(gpu: &GpuContext) -> Result<Vec<WorldMaterial>, RenderError> {
+    let label = |name: &str| format!("texel_render::hills-waves::{name}");
+    Ok(vec![
+        WorldMaterial {
+            name: "grass",
+            material: Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.01; 3], roughness: 0.125 },
+            texture: colour_texture(gpu, &label("grass"), texel_core::procedural::grass(TEXTURE_SIZE)?)?,
+        },
+        WorldMaterial {
+            name: "water",
+            material: Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.2; 3], roughness: 0.0 },
+            texture: colour_texture(gpu, &label("water"), texel_core::procedural::water(TEXTURE_SIZE)?)?,
+        },
+        WorldMaterial {
+            name: "wood_crate",
+            material: Material::default(),
+            texture: colour_texture(gpu, &label("wood_crate"), texel_core::procedural::wood_crate(TEXTURE_SIZE)?)?,
+        },
+    ])
+}
+
+impl HillsWavesScene {
+    pub fn new(gpu: &GpuContext) -> Result<Self, RenderError> {
+        let state = HillsWavesState::default();
+        let waves = Waves::new(WaveParams::default(), state.seed);
+        let mut vertices = Vec::new();
+        waves.write_vertices(&mut vertices);
+        let params = waves.params();
+        let mut water = create_grid(waves.width(), waves.depth(), params.rows, params.columns);
+        water.vertices.clone_from(&vertices);
+        let meshes = vec![
+            GpuMesh::new(gpu, "texel_render::hills-waves::land", &create_hills(160.0, 160.0, 50, 50)),
+            GpuMesh::new(gpu, "texel_render::hills-waves::water", &water),
+            GpuMesh::new(gpu, "texel_render::hills-waves::box", &create_subdivided_box(8.0, 8.0, 8.0, 3)),
+        ];
+        // Land first, water last, as the demo draws them.
+        let objects = vec![
+            WorldObject { name: "land", mesh: 0, material: 0, world_from_object: Mat4::IDENTITY },
+            WorldObject { name: "box", mesh: 2, material: 2, world_from_object: Mat4::from_translation(Vec3::new(3.0, 5.0, -9.0)) },
+            WorldObject { name: "water", mesh: WATER_MESH, material: 1, world_from_object: Mat4::IDENTITY },
+        ];
+        let world = LitWorld::new(gpu, "hills-waves", meshes, materials(gpu)?, objects);
+        Ok(Self { state, world, waves, simulated: 0.0, vertices })
+    }
+
+    /// Brings the water to `time`: forwards in fixed frames, or from the start
+    /// when asked for an earlier time (scrubbing back) or a new seed.
+    fn simulate_to(&mut self, time: f32) -> bool {
+        let time = if time.is_finite() { time.max(0.0) } else { 0.0 };
+        if time + 1e-6 < self.simulated {
+            self.restart();
+        }
+        let before = self.waves.steps();
+        while self.simulated + SIMULATION_FRAME <= time + 1e-6 {
+            self.waves.update(SIMULATION_FRAME, self.state.disturbances);
+            self.simulated += SIMULATION_FRAME;
+        }
+        self.waves.steps() != before
+    }
+
+    fn restart(&mut self) {
+        self.waves = Waves::new(*self.waves.params(), self.state.seed);
+        self.simulated = 0.0;
+    }
+
+    /// CPU cost of the water alone (the benchmark measures it).
+    pub fn waves_mut(&mut self) -> &mut Waves {
+        &mut self.waves
+    }
+}
+
+impl Scene for HillsWavesScene {
+    fn state_json(&self) -> serde_json::Value {
+        serde_json::to_value(&self.state).unwrap_or_default()
+    }
+
+    fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
+        let mut state: HillsWavesState = serde_json::from_value(state).map_err(texel_core::state::StateError::from)?;
+        state.camera.clamp();
+        let reseed = state.seed != self.state.seed || state.disturbances != self.state.disturbances;
+        self.state = state;
+        if reseed {
+            self.restart();
+        }
+        Ok(())
+    }
+
+    fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
+        Some(&mut self.state.camera)
+    }
+
+    fn sampler_mut(&mut self) -> Option<&mut SamplerChoice> {
+        Some(&mut self.state.sampler)
+    }
+
+    fn light_strengths_mut(&mut self) -> Option<&mut [f32; 3]> {
+        Some(&mut self.state.light_strengths)
+    }
+
+    fn texture_transforms_mut(&mut self) -> Option<TransformsFacet<'_>> {
+        Some(TransformsFacet { transforms: &mut self.state.texture_transforms, links: LINKS })
+    }
+
+    fn is_animated(&self) -> bool {
+        true
+    }
+
+    fn reset(&mut self) {
+        self.state = HillsWavesState::default();
+        self.restart();
+    }
+
+    fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: FrameInfo) {
+        if self.simulate_to(frame.time) || self.simulated == 0.0 {
+            // Same buffer every step: the grid's size never changes.
+            self.waves.write_vertices(&mut self.vertices);
+            gpu.queue.write_buffer(&self.world.mesh(WATER_MESH).vertices, 0, bytemuck::cast_slice(&self.vertices));
+        }
+        let frame = WorldFrame {
+            camera: &self.state.camera,
+            light_strengths: self.state.light_strengths,
+            transforms: &self.state.texture_transforms,
+            sampler: self.state.sampler,
+            time: frame.time,
+        };
+        self.world.render(gpu, encoder, target, &frame);
+    }
+}
