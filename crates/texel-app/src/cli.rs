@@ -165,8 +165,9 @@ fn render(args: &RenderArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Each frame is encoded, submitted and waited for, so the time is what one
-/// frame costs end to end (CPU encoding + GPU work), as at 60 FPS with vsync.
+/// Each frame is updated, encoded, submitted and waited for, so the frame
+/// time is what one frame costs end to end (CPU + GPU); the CPU time is the
+/// scene's update and encoding alone (the wave simulation included).
 fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
     let entries: Vec<&registry::SceneEntry> = if args.scene.is_empty() {
@@ -179,6 +180,7 @@ fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     for entry in entries {
         let mut scene = (entry.create)(&gpu)?;
         let mut times = Vec::with_capacity(args.frames as usize);
+        let mut cpu_times = Vec::with_capacity(args.frames as usize);
         let warm_up = (args.frames / 10).max(1);
         for frame in 0..warm_up + args.frames {
             let started = std::time::Instant::now();
@@ -186,19 +188,24 @@ fn bench(args: &BenchArgs) -> anyhow::Result<()> {
                 .device
                 .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("texel_app::bench::encoder") });
             scene.render(&gpu, &mut encoder, &target, FrameInfo { time: frame as f32 / 60.0 });
-            gpu.queue.submit([encoder.finish()]);
+            let command_buffer = encoder.finish();
+            let cpu = started.elapsed().as_secs_f64() * 1000.0;
+            gpu.queue.submit([command_buffer]);
             gpu.device
                 .poll(wgpu::PollType::Wait { submission_index: None, timeout: None })
                 .map_err(|e| anyhow::anyhow!("waiting for the GPU: {e}"))?;
             if frame >= warm_up {
                 times.push(started.elapsed().as_secs_f64() * 1000.0);
+                cpu_times.push(cpu);
             }
         }
         times.sort_by(f64::total_cmp);
         let mean = times.iter().sum::<f64>() / times.len() as f64;
         let percentile = |p: f64| times[((times.len() - 1) as f64 * p) as usize];
+        let cpu_mean = cpu_times.iter().sum::<f64>() / cpu_times.len() as f64;
         println!(
-            "bench: {:<14} mean {mean:.3} ms, median {:.3} ms, p95 {:.3} ms, max {:.3} ms ({:.0} FPS at the mean) over {} frames",
+            "bench: {:<14} frame mean {mean:.3} ms, median {:.3} ms, p95 {:.3} ms, max {:.3} ms ({:.0} FPS at the mean); \
+             CPU (update + encode) mean {cpu_mean:.3} ms; {} frames",
             entry.name,
             percentile(0.5),
             percentile(0.95),
