@@ -6,7 +6,8 @@
 // on, then WebGPU unavailable so the app must fall back to WebGL2), waits for
 // the first frame, screenshots the viewport and checks the crate is drawn
 // (loosely against the native golden), records the backend and the time to
-// first frame, and fails on any console error. Prints one line per check and
+// first frame, checks the Hills and Waves water moves, and fails on any
+// console error. Prints one line per check and
 // `browser: N passed, M failed` last.
 
 import { chromium } from 'playwright-core';
@@ -97,6 +98,49 @@ function stats(png) {
   };
 }
 
+// Opens `url` in a new page of `context`, waits for the first frame and
+// returns the page and the status the app reported.
+async function openApp(context, url, consoleErrors) {
+  const page = await context.newPage();
+  page.on('console', (message) => {
+    if (message.type() === 'error') consoleErrors.push(message.text());
+  });
+  page.on('pageerror', (error) => consoleErrors.push(`uncaught: ${error.message}`));
+  await page.goto(url);
+  await page.waitForFunction(() => window.texelStatus !== undefined || !document.getElementById('texel-failure').hidden,
+    null, { timeout: FIRST_FRAME_TIMEOUT_MS });
+  const status = await page.evaluate(() => window.texelStatus ?? { failure: document.getElementById('texel-failure').textContent });
+  if (status.failure) throw new Error(`the page shows its failure message: ${status.failure}`);
+  return { page, status };
+}
+
+function viewportShot(page, status) {
+  const [x, y, width, height] = status.viewport;
+  return page.screenshot({ clip: { x, y, width, height } });
+}
+
+// The Hills and Waves scene animates: two screenshots a moment apart differ.
+async function checkAnimation(config, context, baseUrl) {
+  const consoleErrors = [];
+  const { page, status } = await openApp(context, `${baseUrl}#scene=hills-waves`, consoleErrors);
+  await page.waitForTimeout(300);
+  const first = PNG.sync.read(await viewportShot(page, status));
+  await page.waitForTimeout(1500);
+  const secondShot = await viewportShot(page, status);
+  fs.writeFileSync(path.join(outDir, `hills-waves-${config.name}.png`), secondShot);
+  const second = PNG.sync.read(secondShot);
+  let changed = 0;
+  for (let i = 0; i < first.data.length; i += 4) {
+    if (first.data[i] !== second.data[i] || first.data[i + 1] !== second.data[i + 1] || first.data[i + 2] !== second.data[i + 2]) changed++;
+  }
+  const share = changed / (first.width * first.height);
+  const problems = [];
+  if (share < 0.01) problems.push(`only ${(share * 100).toFixed(2)}% of the viewport changed in 1.5 s: the water is not moving`);
+  if (consoleErrors.length) problems.push(`console errors: ${consoleErrors.join(' | ')}`);
+  await page.close();
+  return { ok: problems.length === 0, summary: { config: `${config.name} hills-waves`, changed: +share.toFixed(3) }, problems };
+}
+
 async function check(config, url, golden) {
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'texel-chromium-'));
   const context = await chromium.launchPersistentContext(userDataDir, {
@@ -107,21 +151,11 @@ async function check(config, url, golden) {
   });
   const consoleErrors = [];
   try {
-    const page = context.pages()[0] ?? (await context.newPage());
-    page.on('console', (message) => {
-      if (message.type() === 'error') consoleErrors.push(message.text());
-    });
-    page.on('pageerror', (error) => consoleErrors.push(`uncaught: ${error.message}`));
     const started = Date.now();
-    await page.goto(url);
-    await page.waitForFunction(() => window.texelStatus !== undefined || !document.getElementById('texel-failure').hidden,
-      null, { timeout: FIRST_FRAME_TIMEOUT_MS });
-    const status = await page.evaluate(() => window.texelStatus ?? { failure: document.getElementById('texel-failure').textContent });
-    if (status.failure) throw new Error(`the page shows its failure message: ${status.failure}`);
+    const { page, status } = await openApp(context, url, consoleErrors);
     // A few more frames so the screenshot shows a settled picture.
     await page.waitForTimeout(500);
-    const [x, y, width, height] = status.viewport;
-    const shot = await page.screenshot({ clip: { x, y, width, height } });
+    const shot = await viewportShot(page, status);
     const shotPath = path.join(outDir, `crate-${config.name}.png`);
     fs.writeFileSync(shotPath, shot);
     const seen = stats(PNG.sync.read(shot));
@@ -138,7 +172,10 @@ async function check(config, url, golden) {
       firstFrameMs: Math.round(status.firstFrameMs), wallMs: Date.now() - started,
       background: +seen.background.toFixed(3), wood: +seen.wood.toFixed(3), screenshot: shotPath,
     };
-    return { ok: problems.length === 0, summary, problems };
+    await page.close();
+    const results = [{ ok: problems.length === 0, summary, problems }];
+    results.push(await checkAnimation(config, context, url.split('#')[0]));
+    return results;
   } finally {
     await context.close();
     fs.rmSync(userDataDir, { recursive: true, force: true });
@@ -151,10 +188,11 @@ const url = `http://127.0.0.1:${server.address().port}/index.html#scene=crate`;
 let passed = 0, failed = 0;
 for (const config of CONFIGS) {
   try {
-    const { ok, summary, problems } = await check(config, url, golden);
-    console.log(`${ok ? 'ok' : 'FAILED'} ${config.name}: ${JSON.stringify(summary)}`);
-    for (const problem of problems) console.log(`  - ${problem}`);
-    ok ? passed++ : failed++;
+    for (const { ok, summary, problems } of await check(config, url, golden)) {
+      console.log(`${ok ? 'ok' : 'FAILED'} ${summary.config}: ${JSON.stringify(summary)}`);
+      for (const problem of problems) console.log(`  - ${problem}`);
+      ok ? passed++ : failed++;
+    }
   } catch (error) {
     console.log(`FAILED ${config.name}: ${error.message}`);
     failed++;
