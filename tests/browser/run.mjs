@@ -50,6 +50,12 @@ const CONFIGS = [
     flags: ['--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
     backend: 'WebGL2',
   },
+  {
+    name: 'no-GPU',
+    // WebGL off and WebGPU without an adapter: the page must say so plainly.
+    flags: ['--disable-3d-apis'],
+    expectFailure: /needs WebGPU or WebGL2/,
+  },
 ];
 
 const FIRST_FRAME_TIMEOUT_MS = 180_000;
@@ -141,6 +147,17 @@ async function checkAnimation(config, context, baseUrl) {
   return { ok: problems.length === 0, summary: { config: `${config.name} hills-waves`, changed: +share.toFixed(3) }, problems };
 }
 
+// Neither backend: the app shows its plain message instead of a blank page.
+async function checkFailureMessage(config, context, url) {
+  const page = await context.newPage();
+  await page.goto(url);
+  await page.waitForFunction(() => !document.getElementById('texel-failure').hidden, null, { timeout: FIRST_FRAME_TIMEOUT_MS });
+  const text = await page.evaluate(() => document.getElementById('texel-failure').textContent);
+  fs.writeFileSync(path.join(outDir, `${config.name}.png`), await page.screenshot());
+  const problems = config.expectFailure.test(text) ? [] : [`the failure message reads: ${text}`];
+  return [{ ok: problems.length === 0, summary: { config: config.name, message: text.slice(0, 120) }, problems }];
+}
+
 async function check(config, url, golden) {
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'texel-chromium-'));
   const context = await chromium.launchPersistentContext(userDataDir, {
@@ -151,6 +168,7 @@ async function check(config, url, golden) {
   });
   const consoleErrors = [];
   try {
+    if (config.expectFailure) return await checkFailureMessage(config, context, url);
     const started = Date.now();
     const { page, status } = await openApp(context, url, consoleErrors);
     // A few more frames so the screenshot shows a settled picture.
