@@ -116,7 +116,7 @@ fn build_state(entry: &registry::SceneEntry, args: &RenderArgs) -> anyhow::Resul
         let text = std::fs::read_to_string(path).with_context(|| format!("reading the state file {}", path.display()))?;
         let file: serde_json::Value =
             serde_json::from_str(&text).with_context(|| format!("{} is not valid JSON", path.display()))?;
-        merge(&mut state, file);
+        texel_core::state::merge(&mut state, file);
     }
     let seed = args.seed.map(|seed| format!("seed={seed}"));
     for assignment in seed.iter().chain(&args.assignments) {
@@ -126,18 +126,6 @@ fn build_state(entry: &registry::SceneEntry, args: &RenderArgs) -> anyhow::Resul
         texel_core::state::set_path(&mut state, path.trim(), value.trim())?;
     }
     Ok(state)
-}
-
-/// Overlays `patch` on `base`, object by object.
-fn merge(base: &mut serde_json::Value, patch: serde_json::Value) {
-    match (base, patch) {
-        (serde_json::Value::Object(base), serde_json::Value::Object(patch)) => {
-            for (key, value) in patch {
-                merge(base.entry(key).or_insert(serde_json::Value::Null), value);
-            }
-        }
-        (base, patch) => *base = patch,
-    }
 }
 
 fn render(args: &RenderArgs) -> anyhow::Result<()> {
@@ -257,7 +245,7 @@ mod tests {
     #[test]
     fn state_files_overlay_the_defaults() {
         let mut base = serde_json::json!({"camera": {"radius": 2.5, "theta": 1.0}, "sampler": {"filter": "linear"}});
-        merge(&mut base, serde_json::json!({"camera": {"radius": 7}}));
+        texel_core::state::merge(&mut base, serde_json::json!({"camera": {"radius": 7}}));
         assert_eq!(base, serde_json::json!({"camera": {"radius": 7, "theta": 1.0}, "sampler": {"filter": "linear"}}));
     }
 }

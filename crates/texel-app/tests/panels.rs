@@ -54,7 +54,7 @@ fn transform_editor_keeps_the_scale_positive_and_shows_the_hlsl_matrix() {
 fn transform_panel_edits_the_selected_objects_and_its_materials_transforms() {
     use texel_core::state::HillsWavesState;
     const LINKS: &[(&str, &str)] = &[("land", "grass"), ("water", "water")];
-    let state = HillsWavesState::default().texture_transforms;
+    let state = HillsWavesState::default().view.texture_transforms;
     let mut panel = panels::texture::TransformPanel::default();
     let mut harness = Harness::new_ui_state(
         move |ui, transforms: &mut texel_core::state::TextureTransforms| {

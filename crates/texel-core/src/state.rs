@@ -7,31 +7,54 @@ use crate::sampler::SamplerChoice;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
+/// What every lit, textured scene lets the user change: the camera, the
+/// sampler, the three lights and the texture transforms. Flattened into each
+/// scene's state, so its fields sit at the top level (`camera.radius`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct LitView {
+    pub camera: OrbitCamera,
+    pub sampler: SamplerChoice,
+    /// Directional light strengths (grey), key / fill / back.
+    pub light_strengths: [f32; 3],
+    /// The objects' gTexTransform and the materials' gMatTransform.
+    pub texture_transforms: TextureTransforms,
+}
+
+impl Default for LitView {
+    fn default() -> Self {
+        Self {
+            camera: OrbitCamera::default(),
+            sampler: SamplerChoice::default(),
+            light_strengths: [0.5; 3],
+            texture_transforms: TextureTransforms::default(),
+        }
+    }
+}
+
 /// State of the Crate scene (the book's Crate demo).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct CrateState {
-    pub camera: OrbitCamera,
-    pub sampler: SamplerChoice,
+    /// A texture scale above 1 makes WRAP and CLAMP visibly different.
+    #[serde(flatten)]
+    pub view: LitView,
     pub material: Material,
-    /// Directional light strengths (grey), key / fill / back.
-    pub light_strengths: [f32; 3],
-    /// The box's gTexTransform and the wood's gMatTransform. A scale above 1
-    /// makes WRAP and CLAMP visibly different.
-    pub texture_transforms: TextureTransforms,
 }
 
 impl Default for CrateState {
     fn default() -> Self {
         Self {
-            camera: OrbitCamera::default(),
-            sampler: SamplerChoice::default(),
+            view: LitView {
+                camera: OrbitCamera::default(),
+                sampler: SamplerChoice::default(),
+                light_strengths: [0.6, 0.3, 0.15],
+                texture_transforms: transforms(
+                    &[("box", [1.0, 1.0])],
+                    &[("wood_crate", crate::texture_transform::TextureTransform::default())],
+                ),
+            },
             material: Material::default(),
-            light_strengths: [0.6, 0.3, 0.15],
-            texture_transforms: transforms(
-                &[("box", [1.0, 1.0])],
-                &[("wood_crate", crate::texture_transform::TextureTransform::default())],
-            ),
         }
     }
 }
@@ -83,6 +106,30 @@ fn describe_fields(node: &Value) -> String {
     }
 }
 
+/// Overlays `patch` on `base`, object by object (arrays and values replace).
+pub fn merge(base: &mut Value, patch: Value) {
+    match (base, patch) {
+        (Value::Object(base), Value::Object(patch)) => {
+            for (key, value) in patch {
+                merge(base.entry(key).or_insert(Value::Null), value);
+            }
+        }
+        (base, patch) => *base = patch,
+    }
+}
+
+/// A typed state from JSON that may name only some fields: the rest keep
+/// the scene's defaults (not each field type's own default: the Hills
+/// camera is not the Crate camera).
+pub fn from_partial_json<T>(partial: Value) -> Result<T, StateError>
+where
+    T: Default + Serialize + for<'de> Deserialize<'de>,
+{
+    let mut full = serde_json::to_value(T::default())?;
+    merge(&mut full, partial);
+    Ok(serde_json::from_value(full)?)
+}
+
 /// Applies `path=value` assignments to a typed state, checking the result
 /// still deserialises (so `camera.radius=far` is refused with a reason).
 pub fn apply_assignments<T>(state: &T, assignments: &[String]) -> Result<T, StateError>
@@ -112,9 +159,9 @@ mod tests {
             &["camera.radius=4".into(), "sampler.filter=point".into(), "light_strengths.1=0.9".into()],
         )
         .expect("valid assignments");
-        assert_eq!(state.camera.radius, 4.0);
-        assert_eq!(state.sampler.filter, crate::sampler::BasicFilter::Point);
-        assert_eq!(state.light_strengths[1], 0.9);
+        assert_eq!(state.view.camera.radius, 4.0);
+        assert_eq!(state.view.sampler.filter, crate::sampler::BasicFilter::Point);
+        assert_eq!(state.view.light_strengths[1], 0.9);
     }
 
     #[test]
@@ -130,11 +177,22 @@ mod tests {
     }
 
     #[test]
+    fn partial_json_keeps_each_scenes_own_defaults() {
+        let partial = serde_json::from_str(r#"{"camera":{"radius":3},"seed":9}"#).expect("JSON");
+        let state: HillsWavesState = from_partial_json(partial).expect("partial");
+        assert_eq!((state.view.camera.radius, state.seed), (3.0, 9));
+        assert_eq!(state.view.camera.phi, HillsWavesState::default().view.camera.phi);
+        assert_eq!(state.view.light_strengths, [0.9, 0.5, 0.2]);
+        assert_eq!(state.view.texture_transforms, HillsWavesState::default().view.texture_transforms);
+    }
+
+    #[test]
     fn partial_json_fills_in_defaults() {
-        let state: CrateState = serde_json::from_str(r#"{"camera":{"radius":3}}"#).expect("partial");
-        assert_eq!(state.camera.radius, 3.0);
-        assert_eq!(state.camera.theta, OrbitCamera::default().theta);
-        assert_eq!(state.light_strengths, [0.6, 0.3, 0.15]);
+        let partial = serde_json::from_str(r#"{"camera":{"radius":3}}"#).expect("JSON");
+        let state: CrateState = from_partial_json(partial).expect("partial");
+        assert_eq!(state.view.camera.radius, 3.0);
+        assert_eq!(state.view.camera.theta, OrbitCamera::default().theta);
+        assert_eq!(state.view.light_strengths, [0.6, 0.3, 0.15]);
     }
 }
 
@@ -174,14 +232,12 @@ fn transforms(objects: &[(&str, [f32; 2])], materials: &[(&str, crate::texture_t
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct HillsWavesState {
-    pub camera: OrbitCamera,
-    pub sampler: SamplerChoice,
-    pub light_strengths: [f32; 3],
+    #[serde(flatten)]
+    pub view: LitView,
     /// Seed of the random disturbances: the same seed and time give the same waves.
     pub seed: u64,
     /// The demo's random disturbance every 0.25 s.
     pub disturbances: bool,
-    pub texture_transforms: TextureTransforms,
 }
 
 impl Default for HillsWavesState {
@@ -189,15 +245,17 @@ impl Default for HillsWavesState {
         use crate::texture_transform::TextureTransform;
         let scrolling_water = TextureTransform { translation_per_second: [0.1, 0.02], ..TextureTransform::default() };
         Self {
-            camera: OrbitCamera::new(1.5 * std::f32::consts::PI, std::f32::consts::FRAC_PI_2 - 0.1, 50.0),
-            sampler: SamplerChoice::default(),
-            light_strengths: [0.9, 0.5, 0.2],
+            view: LitView {
+                camera: OrbitCamera::new(1.5 * std::f32::consts::PI, std::f32::consts::FRAC_PI_2 - 0.1, 50.0),
+                sampler: SamplerChoice::default(),
+                light_strengths: [0.9, 0.5, 0.2],
+                texture_transforms: transforms(
+                    &[("land", [5.0, 5.0]), ("water", [5.0, 5.0]), ("box", [2.0, 3.0])],
+                    &[("grass", TextureTransform::default()), ("water", scrolling_water), ("wood_crate", TextureTransform::default())],
+                ),
+            },
             seed: 7,
             disturbances: true,
-            texture_transforms: transforms(
-                &[("land", [5.0, 5.0]), ("water", [5.0, 5.0]), ("box", [2.0, 3.0])],
-                &[("grass", TextureTransform::default()), ("water", scrolling_water), ("wood_crate", TextureTransform::default())],
-            ),
         }
     }
 }
@@ -206,23 +264,23 @@ impl Default for HillsWavesState {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct ShapesState {
-    pub camera: OrbitCamera,
-    pub sampler: SamplerChoice,
-    pub light_strengths: [f32; 3],
-    pub texture_transforms: TextureTransforms,
+    #[serde(flatten)]
+    pub view: LitView,
 }
 
 impl Default for ShapesState {
     fn default() -> Self {
         use crate::texture_transform::TextureTransform;
         Self {
-            camera: OrbitCamera::new(1.5 * std::f32::consts::PI, 0.2 * std::f32::consts::PI, 15.0),
-            sampler: SamplerChoice::default(),
-            light_strengths: [0.8, 0.4, 0.2],
-            texture_transforms: transforms(
-                &[("grid", [8.0, 8.0]), ("box", [1.0, 1.0]), ("cylinders", [1.0, 1.0]), ("spheres", [1.0, 1.0])],
-                &[("tile0", TextureTransform::default()), ("stone0", TextureTransform::default()), ("bricks0", TextureTransform::default())],
-            ),
+            view: LitView {
+                camera: OrbitCamera::new(1.5 * std::f32::consts::PI, 0.2 * std::f32::consts::PI, 15.0),
+                sampler: SamplerChoice::default(),
+                light_strengths: [0.8, 0.4, 0.2],
+                texture_transforms: transforms(
+                    &[("grid", [8.0, 8.0]), ("box", [1.0, 1.0]), ("cylinders", [1.0, 1.0]), ("spheres", [1.0, 1.0])],
+                    &[("tile0", TextureTransform::default()), ("stone0", TextureTransform::default()), ("bricks0", TextureTransform::default())],
+                ),
+            },
         }
     }
 }
@@ -234,20 +292,20 @@ mod scene_state_tests {
     #[test]
     fn hills_waves_defaults_follow_the_book_and_the_slides() {
         let state = HillsWavesState::default();
-        assert_eq!(state.texture_transforms.object("land").scale, [5.0, 5.0]);
-        assert_eq!(state.texture_transforms.object("box").scale, [2.0, 3.0]);
-        assert_eq!(state.texture_transforms.material("water").translation_per_second, [0.1, 0.02]);
-        assert!(state.texture_transforms.is_animated());
-        assert_eq!(state.camera.radius, 50.0);
+        assert_eq!(state.view.texture_transforms.object("land").scale, [5.0, 5.0]);
+        assert_eq!(state.view.texture_transforms.object("box").scale, [2.0, 3.0]);
+        assert_eq!(state.view.texture_transforms.material("water").translation_per_second, [0.1, 0.02]);
+        assert!(state.view.texture_transforms.is_animated());
+        assert_eq!(state.view.camera.radius, 50.0);
         let edited = apply_assignments(&state, &["texture_transforms.objects.land.scale=[8,8]".into(), "seed=3".into()])
             .expect("nested names are settable");
-        assert_eq!(edited.texture_transforms.object("land").scale, [8.0, 8.0]);
+        assert_eq!(edited.view.texture_transforms.object("land").scale, [8.0, 8.0]);
         assert_eq!(edited.seed, 3);
     }
 
     #[test]
     fn shapes_grid_tiles_eight_times() {
-        assert_eq!(ShapesState::default().texture_transforms.object("grid").scale, [8.0, 8.0]);
-        assert!(!ShapesState::default().texture_transforms.is_animated());
+        assert_eq!(ShapesState::default().view.texture_transforms.object("grid").scale, [8.0, 8.0]);
+        assert!(!ShapesState::default().view.texture_transforms.is_animated());
     }
 }

@@ -47,6 +47,18 @@ pub struct WorldFrame<'a> {
     pub time: f32,
 }
 
+impl<'a> WorldFrame<'a> {
+    pub fn new(view: &'a texel_core::state::LitView, time: f32) -> Self {
+        Self {
+            camera: &view.camera,
+            light_strengths: view.light_strengths,
+            transforms: &view.texture_transforms,
+            sampler: view.sampler,
+            time,
+        }
+    }
+}
+
 pub struct LitWorld {
     scene: &'static str,
     pipeline: LitPipeline,

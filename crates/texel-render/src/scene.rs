@@ -6,6 +6,7 @@ use crate::target::RenderTarget;
 use texel_core::camera::OrbitCamera;
 use texel_core::lighting::Material;
 use texel_core::sampler::SamplerChoice;
+use texel_core::state::LitView;
 
 /// A scene's texture transforms, with which material each object uses.
 pub struct TransformsFacet<'a> {
@@ -34,22 +35,33 @@ pub trait Scene {
     /// Replaces the whole state; invalid JSON is refused and the old state kept.
     fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError>;
 
-    fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
+    /// The camera, sampler, lights and texture transforms of a lit scene;
+    /// the facets below read it unless a scene overrides them.
+    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
         None
     }
+    /// (object, material) name pairs for the texture-transform panel.
+    fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
+        &[]
+    }
+
+    fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
+        self.lit_view_mut().map(|view| &mut view.camera)
+    }
     fn sampler_mut(&mut self) -> Option<&mut SamplerChoice> {
-        None
+        self.lit_view_mut().map(|view| &mut view.sampler)
     }
     fn material_mut(&mut self) -> Option<&mut Material> {
         None
     }
     /// Grey strengths of the three directional lights.
     fn light_strengths_mut(&mut self) -> Option<&mut [f32; 3]> {
-        None
+        self.lit_view_mut().map(|view| &mut view.light_strengths)
     }
     /// The objects' gTexTransform and the materials' gMatTransform.
     fn texture_transforms_mut(&mut self) -> Option<TransformsFacet<'_>> {
-        None
+        let links = self.transform_links();
+        self.lit_view_mut().map(|view| TransformsFacet { transforms: &mut view.texture_transforms, links })
     }
     /// Whether the picture changes with time (the app then redraws every frame).
     fn is_animated(&self) -> bool {
@@ -60,6 +72,20 @@ pub trait Scene {
 
     /// Records the draw of one frame into `target`.
     fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: FrameInfo);
+}
+
+/// A scene's state as JSON (what [`Scene::state_json`] returns).
+pub fn state_to_json<T: serde::Serialize>(state: &T) -> serde_json::Value {
+    serde_json::to_value(state).unwrap_or_default()
+}
+
+/// A scene's state from JSON naming some or all of its fields (the rest
+/// keep the scene's defaults), for [`Scene::set_state_json`].
+pub fn state_from_json<T>(value: serde_json::Value) -> Result<T, RenderError>
+where
+    T: Default + serde::Serialize + for<'de> serde::Deserialize<'de>,
+{
+    Ok(texel_core::state::from_partial_json(value)?)
 }
 
 /// Renders one frame of `scene` and reads it back (CLI and tests).

@@ -5,14 +5,12 @@ use crate::error::RenderError;
 use crate::lit::GpuMesh;
 use crate::lit_world::{colour_texture, LitWorld, WorldFrame, WorldMaterial, WorldObject};
 use crate::registry::SceneEntry;
-use crate::scene::{FrameInfo, Scene, TransformsFacet};
+use crate::scene::{state_from_json, state_to_json, FrameInfo, Scene};
 use crate::target::RenderTarget;
 use glam::Mat4;
-use texel_core::camera::OrbitCamera;
 use texel_core::lighting::Material;
 use texel_core::mesh::create_box;
-use texel_core::sampler::SamplerChoice;
-use texel_core::state::CrateState;
+use texel_core::state::{CrateState, LitView};
 
 /// 512 texels a side: enough that point sampling shows single texels up
 /// close, small enough to generate in a few milliseconds in the browser.
@@ -63,38 +61,30 @@ impl CrateScene {
 
 impl Scene for CrateScene {
     fn state_json(&self) -> serde_json::Value {
-        serde_json::to_value(&self.state).unwrap_or_default()
+        state_to_json(&self.state)
     }
 
     fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
-        let mut state: CrateState = serde_json::from_value(state).map_err(texel_core::state::StateError::from)?;
-        state.camera.clamp();
+        let mut state: CrateState = state_from_json(state)?;
+        state.view.camera.clamp();
         self.state = state;
         Ok(())
     }
 
-    fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
-        Some(&mut self.state.camera)
+    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
+        Some(&mut self.state.view)
     }
 
-    fn sampler_mut(&mut self) -> Option<&mut SamplerChoice> {
-        Some(&mut self.state.sampler)
+    fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
+        LINKS
     }
 
     fn material_mut(&mut self) -> Option<&mut Material> {
         Some(&mut self.state.material)
     }
 
-    fn light_strengths_mut(&mut self) -> Option<&mut [f32; 3]> {
-        Some(&mut self.state.light_strengths)
-    }
-
-    fn texture_transforms_mut(&mut self) -> Option<TransformsFacet<'_>> {
-        Some(TransformsFacet { transforms: &mut self.state.texture_transforms, links: LINKS })
-    }
-
     fn is_animated(&self) -> bool {
-        self.state.texture_transforms.is_animated()
+        self.state.view.texture_transforms.is_animated()
     }
 
     fn reset(&mut self) {
@@ -103,13 +93,6 @@ impl Scene for CrateScene {
 
     fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: FrameInfo) {
         *self.world.material_mut(0) = self.state.material;
-        let frame = WorldFrame {
-            camera: &self.state.camera,
-            light_strengths: self.state.light_strengths,
-            transforms: &self.state.texture_transforms,
-            sampler: self.state.sampler,
-            time: frame.time,
-        };
-        self.world.render(gpu, encoder, target, &frame);
+        self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
     }
 }

@@ -6,15 +6,13 @@ use crate::error::RenderError;
 use crate::lit::GpuMesh;
 use crate::lit_world::{colour_texture, LitWorld, WorldFrame, WorldMaterial, WorldObject};
 use crate::registry::SceneEntry;
-use crate::scene::{FrameInfo, Scene, TransformsFacet};
+use crate::scene::{state_from_json, state_to_json, FrameInfo, Scene};
 use crate::target::RenderTarget;
 use glam::{Mat4, Vec3};
-use texel_core::camera::OrbitCamera;
 use texel_core::geometry::{create_grid, create_hills, create_subdivided_box};
 use texel_core::lighting::Material;
 use texel_core::mesh::Vertex;
-use texel_core::sampler::SamplerChoice;
-use texel_core::state::HillsWavesState;
+use texel_core::state::{HillsWavesState, LitView};
 use texel_core::waves::{WaveParams, Waves};
 
 /// Tiling textures repeat 5x, so 256 texels keep them sharp at the demo's distance.
@@ -122,12 +120,12 @@ impl HillsWavesScene {
 
 impl Scene for HillsWavesScene {
     fn state_json(&self) -> serde_json::Value {
-        serde_json::to_value(&self.state).unwrap_or_default()
+        state_to_json(&self.state)
     }
 
     fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
-        let mut state: HillsWavesState = serde_json::from_value(state).map_err(texel_core::state::StateError::from)?;
-        state.camera.clamp();
+        let mut state: HillsWavesState = state_from_json(state)?;
+        state.view.camera.clamp();
         let reseed = state.seed != self.state.seed || state.disturbances != self.state.disturbances;
         self.state = state;
         if reseed {
@@ -136,20 +134,12 @@ impl Scene for HillsWavesScene {
         Ok(())
     }
 
-    fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
-        Some(&mut self.state.camera)
+    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
+        Some(&mut self.state.view)
     }
 
-    fn sampler_mut(&mut self) -> Option<&mut SamplerChoice> {
-        Some(&mut self.state.sampler)
-    }
-
-    fn light_strengths_mut(&mut self) -> Option<&mut [f32; 3]> {
-        Some(&mut self.state.light_strengths)
-    }
-
-    fn texture_transforms_mut(&mut self) -> Option<TransformsFacet<'_>> {
-        Some(TransformsFacet { transforms: &mut self.state.texture_transforms, links: LINKS })
+    fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
+        LINKS
     }
 
     fn is_animated(&self) -> bool {
@@ -167,13 +157,6 @@ impl Scene for HillsWavesScene {
             self.waves.write_vertices(&mut self.vertices);
             gpu.queue.write_buffer(&self.world.mesh(WATER_MESH).vertices, 0, bytemuck::cast_slice(&self.vertices));
         }
-        let frame = WorldFrame {
-            camera: &self.state.camera,
-            light_strengths: self.state.light_strengths,
-            transforms: &self.state.texture_transforms,
-            sampler: self.state.sampler,
-            time: frame.time,
-        };
-        self.world.render(gpu, encoder, target, &frame);
+        self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
     }
 }

@@ -7,14 +7,12 @@ use crate::error::RenderError;
 use crate::lit::GpuMesh;
 use crate::lit_world::{colour_texture, LitWorld, WorldFrame, WorldMaterial, WorldObject};
 use crate::registry::SceneEntry;
-use crate::scene::{FrameInfo, Scene, TransformsFacet};
+use crate::scene::{state_from_json, state_to_json, FrameInfo, Scene};
 use crate::target::RenderTarget;
 use glam::{Mat4, Vec3};
-use texel_core::camera::OrbitCamera;
 use texel_core::geometry::{create_cylinder, create_grid, create_sphere, create_subdivided_box};
 use texel_core::lighting::Material;
-use texel_core::sampler::SamplerChoice;
-use texel_core::state::ShapesState;
+use texel_core::state::{LitView, ShapesState};
 
 const TEXTURE_SIZE: u32 = 256;
 const LINKS: &[(&str, &str)] = &[("grid", "tile0"), ("box", "stone0"), ("cylinders", "bricks0"), ("spheres", "stone0")];
@@ -87,34 +85,26 @@ impl ShapesScene {
 
 impl Scene for ShapesScene {
     fn state_json(&self) -> serde_json::Value {
-        serde_json::to_value(&self.state).unwrap_or_default()
+        state_to_json(&self.state)
     }
 
     fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
-        let mut state: ShapesState = serde_json::from_value(state).map_err(texel_core::state::StateError::from)?;
-        state.camera.clamp();
+        let mut state: ShapesState = state_from_json(state)?;
+        state.view.camera.clamp();
         self.state = state;
         Ok(())
     }
 
-    fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
-        Some(&mut self.state.camera)
+    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
+        Some(&mut self.state.view)
     }
 
-    fn sampler_mut(&mut self) -> Option<&mut SamplerChoice> {
-        Some(&mut self.state.sampler)
-    }
-
-    fn light_strengths_mut(&mut self) -> Option<&mut [f32; 3]> {
-        Some(&mut self.state.light_strengths)
-    }
-
-    fn texture_transforms_mut(&mut self) -> Option<TransformsFacet<'_>> {
-        Some(TransformsFacet { transforms: &mut self.state.texture_transforms, links: LINKS })
+    fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
+        LINKS
     }
 
     fn is_animated(&self) -> bool {
-        self.state.texture_transforms.is_animated()
+        self.state.view.texture_transforms.is_animated()
     }
 
     fn reset(&mut self) {
@@ -122,13 +112,6 @@ impl Scene for ShapesScene {
     }
 
     fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: FrameInfo) {
-        let frame = WorldFrame {
-            camera: &self.state.camera,
-            light_strengths: self.state.light_strengths,
-            transforms: &self.state.texture_transforms,
-            sampler: self.state.sampler,
-            time: frame.time,
-        };
-        self.world.render(gpu, encoder, target, &frame);
+        self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
     }
 }
