@@ -5,6 +5,7 @@
 //! procedural textures and their mip chains.
 
 pub mod camera;
+pub mod d3d12_sampler;
 pub mod geometry;
 pub mod image;
 pub mod lighting;
