@@ -162,7 +162,7 @@ impl eframe::App for TexelApp {
         if self.scene.is_animated() {
             self.clock.advance(interval as f32);
         }
-        let frame_info = FrameInfo { time: self.clock.time };
+        let frame_info = FrameInfo { time: self.clock.time, interactive: true };
         let shown = egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
             self.viewport.show(ui, &self.gpu, &self.render_state, self.scene.as_mut(), frame_info, &self.default_camera)
         });

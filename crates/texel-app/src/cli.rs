@@ -51,8 +51,8 @@ struct RenderArgs {
     /// Set one part of the state, e.g. `--set camera.radius=4 --set sampler.filter=point`.
     #[arg(long = "set", value_name = "PATH=VALUE")]
     assignments: Vec<String>,
-    /// Seconds into the scene's animation.
-    #[arg(long, default_value_t = 0.0)]
+    /// Seconds into the scene's animation (0 to 600: the water is simulated from 0).
+    #[arg(long, default_value_t = 0.0, value_parser = parse_time)]
     time: f32,
     /// Seed of the scene's random source (the waves' disturbances): same seed and time, same picture.
     #[arg(long)]
@@ -76,6 +76,15 @@ struct BenchArgs {
     frames: u32,
     #[arg(long)]
     adapter: Option<String>,
+}
+
+fn parse_time(text: &str) -> Result<f32, String> {
+    let max = texel_render::scenes::hills_waves::MAX_SIMULATED_SECONDS;
+    match text.parse::<f32>() {
+        Ok(time) if (0.0..=max).contains(&time) => Ok(time),
+        Ok(_) => Err(format!("the time must be between 0 and {max} seconds")),
+        Err(_) => Err(format!("`{text}` is not a number of seconds")),
+    }
 }
 
 pub fn main() -> ExitCode {
@@ -134,7 +143,7 @@ fn render(args: &RenderArgs) -> anyhow::Result<()> {
     let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
     let mut scene = (entry.create)(&gpu)?;
     scene.set_state_json(state).context("the state does not fit this scene")?;
-    let image = render_to_image(&gpu, scene.as_mut(), args.width, args.height, FrameInfo { time: args.time })?;
+    let image = render_to_image(&gpu, scene.as_mut(), args.width, args.height, FrameInfo { time: args.time, interactive: false })?;
     let errors = gpu.errors.take();
     if !errors.is_empty() {
         bail!("the GPU reported errors while rendering: {}", errors.join("; "));
@@ -175,7 +184,7 @@ fn bench(args: &BenchArgs) -> anyhow::Result<()> {
             let mut encoder = gpu
                 .device
                 .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("texel_app::bench::encoder") });
-            scene.render(&gpu, &mut encoder, &target, FrameInfo { time: frame as f32 / 60.0 });
+            scene.render(&gpu, &mut encoder, &target, FrameInfo { time: frame as f32 / 60.0, interactive: false });
             let command_buffer = encoder.finish();
             let cpu = started.elapsed().as_secs_f64() * 1000.0;
             gpu.queue.submit([command_buffer]);
@@ -240,6 +249,15 @@ mod tests {
         assert_eq!(state["sampler"]["filter"], "point");
         assert!(build_state(entry, &args(&["camera.radios=4"])).is_err());
         assert!(build_state(entry, &args(&["radius"])).is_err());
+    }
+
+    #[test]
+    fn times_outside_the_simulated_range_are_refused() {
+        assert_eq!(parse_time("2.5"), Ok(2.5));
+        assert!(parse_time("-1").is_err());
+        assert!(parse_time("1e9").is_err());
+        assert!(parse_time("NaN").is_err());
+        assert!(parse_time("soon").is_err());
     }
 
     #[test]

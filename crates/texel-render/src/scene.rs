@@ -21,6 +21,10 @@ pub struct FrameInfo {
     /// Seconds since the scene started (animations read this, so a given
     /// time always gives the same picture).
     pub time: f32,
+    /// An interactive frame (the app) must come quickly: a simulation that
+    /// is far behind `time` catches up over several frames instead of
+    /// freezing the UI. Off (CLI, tests), every frame is exactly `time`.
+    pub interactive: bool,
 }
 
 /// A scene: made from the device, updated from its state and the time,

@@ -136,7 +136,7 @@ fn render_at(gpu: &GpuContext, scene: &str, assignments: &[&str], time: f32) -> 
         texel_core::state::set_path(&mut state, path, value)?;
     }
     scene.set_state_json(state)?;
-    Ok(render_to_image(gpu, scene.as_mut(), GOLDEN_WIDTH, GOLDEN_HEIGHT, FrameInfo { time })?)
+    Ok(render_to_image(gpu, scene.as_mut(), GOLDEN_WIDTH, GOLDEN_HEIGHT, FrameInfo { time, interactive: false })?)
 }
 
 #[test]
@@ -222,4 +222,24 @@ fn hills_and_waves_change_only_in_the_water_over_time() {
     assert!(land > 1000 && water > 1000, "both land and water are in view");
     assert!(land_same as f32 >= 0.99 * land as f32, "the land changed: {land_same} of {land} pixels unchanged");
     assert!(water_changed as f32 >= 0.3 * water as f32, "the water hardly moved: {water_changed} of {water} pixels changed");
+}
+
+/// In the app a far jump in time (scrubbing ahead) catches up over a few
+/// frames instead of freezing the UI, and ends on exactly the water the CLI
+/// renders for that time.
+#[test]
+fn interactive_frames_catch_up_to_the_same_water() {
+    let gpu = gpu();
+    let entry = texel_render::registry::find("hills-waves").expect("registered");
+    let mut scene = (entry.create)(&gpu).expect("scene");
+    let frame = FrameInfo { time: 10.0, interactive: true };
+    let first = render_to_image(&gpu, scene.as_mut(), GOLDEN_WIDTH, GOLDEN_HEIGHT, frame).expect("render");
+    let mut latest = first.clone();
+    // 10 s is 600 simulation frames; the app runs at most 120 of them per frame.
+    for _ in 0..5 {
+        latest = render_to_image(&gpu, scene.as_mut(), GOLDEN_WIDTH, GOLDEN_HEIGHT, frame).expect("render");
+    }
+    let exact = render_at(&gpu, "hills-waves", &[], 10.0).expect("render");
+    assert_ne!(first, exact, "the first interactive frame is still catching up");
+    assert_eq!(latest, exact, "after catching up the water is the CLI's");
 }

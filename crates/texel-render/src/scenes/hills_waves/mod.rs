@@ -20,6 +20,14 @@ const TEXTURE_SIZE: u32 = 256;
 /// The simulation advances in frames of this length, whatever the display
 /// rate, so a given time always gives the same water.
 const SIMULATION_FRAME: f32 = 1.0 / 60.0;
+/// Latest time the water is simulated to. Reaching time t means simulating
+/// from 0 (about 35 ms of CPU per simulated second here), so this bounds the
+/// work a single frame can ask for; later frames keep the last water while
+/// the texture still scrolls.
+pub const MAX_SIMULATED_SECONDS: f32 = 600.0;
+/// In the app, at most this many simulation frames per displayed frame
+/// (about 4 ms of CPU): scrubbing far ahead catches up over a few frames.
+const MAX_CATCH_UP_FRAMES: u32 = 120;
 const LINKS: &[(&str, &str)] = &[("land", "grass"), ("water", "water"), ("box", "wood_crate")];
 const WATER_MESH: usize = 1;
 
@@ -92,17 +100,20 @@ impl HillsWavesScene {
         Ok(Self { state, world, waves, simulated: 0.0, vertices })
     }
 
-    /// Brings the water to `time`: forwards in fixed frames, or from the start
-    /// when asked for an earlier time (scrubbing back) or a new seed.
-    fn simulate_to(&mut self, time: f32) -> bool {
-        let time = if time.is_finite() { time.max(0.0) } else { 0.0 };
+    /// Brings the water towards `time`: forwards in fixed frames, or from the
+    /// start when asked for an earlier time (scrubbing back) or a new seed.
+    /// `budget` caps the simulation frames run now (`None`: all of them).
+    fn simulate_to(&mut self, time: f32, budget: Option<u32>) -> bool {
+        let time = if time.is_finite() { time.clamp(0.0, MAX_SIMULATED_SECONDS) } else { 0.0 };
         if time + 1e-6 < self.simulated {
             self.restart();
         }
         let before = self.waves.steps();
-        while self.simulated + SIMULATION_FRAME <= time + 1e-6 {
+        let mut frames = 0;
+        while self.simulated + SIMULATION_FRAME <= time + 1e-6 && budget.is_none_or(|b| frames < b) {
             self.waves.update(SIMULATION_FRAME, self.state.disturbances);
             self.simulated += SIMULATION_FRAME;
+            frames += 1;
         }
         self.waves.steps() != before
     }
@@ -152,7 +163,8 @@ impl Scene for HillsWavesScene {
     }
 
     fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: FrameInfo) {
-        if self.simulate_to(frame.time) || self.simulated == 0.0 {
+        let budget = frame.interactive.then_some(MAX_CATCH_UP_FRAMES);
+        if self.simulate_to(frame.time, budget) || self.simulated == 0.0 {
             // Same buffer every step: the grid's size never changes.
             self.waves.write_vertices(&mut self.vertices);
             gpu.queue.write_buffer(&self.world.mesh(WATER_MESH).vertices, 0, bytemuck::cast_slice(&self.vertices));
