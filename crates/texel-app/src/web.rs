@@ -20,8 +20,8 @@ fn document() -> Option<web_sys::Document> {
 }
 
 pub fn start() {
-    // Logs go to the browser console; warnings and errors only, so the
-    // console stays readable for students.
+    // Logs go to the browser console: info and above (the adapter, the
+    // first-frame time), so a student can see what the app runs on.
     eframe::WebLogger::init(log::LevelFilter::Info).ok();
     wasm_bindgen_futures::spawn_local(async {
         if let Err(message) = run().await {
