@@ -53,6 +53,8 @@ pub struct HillsWavesScene {
     /// Simulated time of `waves`; rendering a time before it restarts the simulation.
     simulated: f32,
     vertices: Vec<Vertex>,
+    /// The GPU still holds water from before a restart, even if no step has run since.
+    upload_pending: bool,
 }
 
 fn materials(gpu: &GpuContext) -> Result<Vec<WorldMaterial>, RenderError> {
@@ -97,7 +99,7 @@ impl HillsWavesScene {
             WorldObject { name: "water", mesh: WATER_MESH, material: 1, world_from_object: Mat4::IDENTITY },
         ];
         let world = LitWorld::new(gpu, "hills-waves", meshes, materials(gpu)?, objects);
-        Ok(Self { state, world, waves, simulated: 0.0, vertices })
+        Ok(Self { state, world, waves, simulated: 0.0, vertices, upload_pending: false })
     }
 
     /// Brings the water towards `time`: forwards in fixed frames, or from the
@@ -121,6 +123,7 @@ impl HillsWavesScene {
     fn restart(&mut self) {
         self.waves = Waves::new(*self.waves.params(), self.state.seed);
         self.simulated = 0.0;
+        self.upload_pending = true;
     }
 
     /// CPU cost of the water alone (the benchmark measures it).
@@ -164,7 +167,10 @@ impl Scene for HillsWavesScene {
 
     fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: FrameInfo) {
         let budget = frame.interactive.then_some(MAX_CATCH_UP_FRAMES);
-        if self.simulate_to(frame.time, budget) || self.simulated == 0.0 {
+        // Upload only when the water changed: at time 0 (paused after a reset)
+        // the same 128 x 128 vertices would otherwise be re-sent every frame.
+        if self.simulate_to(frame.time, budget) || self.upload_pending {
+            self.upload_pending = false;
             // Same buffer every step: the grid's size never changes.
             self.waves.write_vertices(&mut self.vertices);
             gpu.queue.write_buffer(&self.world.mesh(WATER_MESH).vertices, 0, bytemuck::cast_slice(&self.vertices));
