@@ -100,9 +100,9 @@ impl TexelApp {
                 self.switch_to(entry);
             }
         });
-        let anisotropy_supported = self.gpu.caps.anisotropic_filtering;
+        let support = texel_render::sampling::backend_support(&self.gpu.caps);
         if let Some(sampler) = self.scene.sampler_mut() {
-            section(ui, "Sampler", |ui| panels::sampler::ui(ui, sampler, anisotropy_supported));
+            section(ui, "Sampler", |ui| panels::sampler::ui(ui, sampler, support));
         }
         if self.scene.is_animated() {
             section(ui, "Animation", |ui| self.clock.ui(ui));

@@ -48,7 +48,7 @@ struct RenderArgs {
     /// A JSON state file (as `texel state` prints; missing fields keep their defaults).
     #[arg(long)]
     state: Option<PathBuf>,
-    /// Set one part of the state, e.g. `--set camera.radius=4 --set sampler.filter=point`.
+    /// Set one part of the state, e.g. `--set camera.radius=4 --set sampler.filter=MIN_MAG_MIP_POINT`.
     #[arg(long = "set", value_name = "PATH=VALUE")]
     assignments: Vec<String>,
     /// Seconds into the scene's animation (0 to 600: the water is simulated from 0).
@@ -244,9 +244,9 @@ mod tests {
     #[test]
     fn state_builds_from_defaults_and_assignments() {
         let entry = registry::find("crate").expect("crate");
-        let state = build_state(entry, &args(&["camera.radius=4", "sampler.filter=point"])).expect("valid");
+        let state = build_state(entry, &args(&["camera.radius=4", "sampler.filter=MIN_MAG_MIP_POINT"])).expect("valid");
         assert_eq!(state["camera"]["radius"], 4.0);
-        assert_eq!(state["sampler"]["filter"], "point");
+        assert_eq!(state["sampler"]["filter"], "MIN_MAG_MIP_POINT");
         assert!(build_state(entry, &args(&["camera.radios=4"])).is_err());
         assert!(build_state(entry, &args(&["radius"])).is_err());
     }

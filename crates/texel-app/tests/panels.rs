@@ -4,25 +4,50 @@ use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use texel_app::panels;
 use texel_core::camera::OrbitCamera;
-use texel_core::sampler::{BasicAddress, BasicFilter, SamplerChoice};
+use texel_core::d3d12_sampler::{AddressMode, Filter, SamplerDesc, StaticSamplerPreset};
+use texel_core::sampler_plan::BackendSupport;
+use texel_core::state::book_default_sampler;
 use texel_core::texture_transform::TextureTransform;
 
+const WEB: BackendSupport = BackendSupport { clamp_to_border: false, anisotropic_filtering: true };
+
+fn sampler_harness(support: BackendSupport) -> Harness<'static, SamplerDesc> {
+    Harness::new_ui_state(move |ui, desc: &mut SamplerDesc| panels::sampler::ui(ui, desc, support), book_default_sampler())
+}
+
 #[test]
-fn sampler_panel_picks_filter_and_address_and_names_the_static_sampler() {
-    let mut harness = Harness::new_ui_state(|ui, sampler: &mut SamplerChoice| panels::sampler::ui(ui, sampler, true), SamplerChoice::default());
-    harness.get_by_label("Point").click();
+fn sampler_panel_picks_the_books_static_samplers() {
+    let mut harness = sampler_harness(WEB);
     harness.run();
-    harness.get_by_label("Clamp").click();
+    harness.get_by_label("s1 pointClamp").click();
     harness.run();
-    assert_eq!(*harness.state(), SamplerChoice { filter: BasicFilter::Point, address: BasicAddress::Clamp });
-    harness.get_by_label("Static sampler: s1 pointClamp");
+    assert_eq!(*harness.state(), StaticSamplerPreset::all()[1].desc);
+    harness.get_by_label("A plain WebGPU sampler does all of this.");
+}
+
+#[test]
+fn sampler_panel_says_what_the_web_emulates() {
+    let mut harness = sampler_harness(WEB);
+    harness.state_mut().address_u = AddressMode::Border;
+    harness.state_mut().mip_lod_bias = 1.0;
+    harness.run();
+    harness.get_by_label("Custom D3D12_SAMPLER_DESC (none of the book's s0-s5).");
+    harness.get_by_label_contains("AddressU = BORDER");
+    harness.get_by_label_contains("MipLODBias = 1");
 }
 
 #[test]
 fn sampler_panel_explains_the_anisotropy_rule_and_missing_support() {
-    let mut harness = Harness::new_ui_state(|ui, sampler: &mut SamplerChoice| panels::sampler::ui(ui, sampler, false), SamplerChoice::default());
+    let mut harness = sampler_harness(BackendSupport { anisotropic_filtering: false, ..WEB });
     harness.run();
     harness.get_by_label_contains("no anisotropic filtering");
+    let mut harness = sampler_harness(WEB);
+    harness.state_mut().filter = Filter::MinMagMipLinear;
+    harness.run();
+    harness.get_by_label_contains("has no effect: D3D12 uses it only with ANISOTROPIC");
+    harness.get_by_label("ANISOTROPIC").click();
+    harness.run();
+    assert_eq!(harness.state().filter, Filter::Anisotropic);
 }
 
 #[test]

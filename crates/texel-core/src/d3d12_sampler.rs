@@ -92,7 +92,8 @@ macro_rules! d3d12_filters {
         /// and mip, `ANISOTROPIC`, and the same nine in the `COMPARISON_`,
         /// `MINIMUM_` and `MAXIMUM_` families. Serialises as the name without
         /// the `D3D12_FILTER_` prefix (`"MIN_MAG_MIP_LINEAR"`).
-        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+        /// Deserialises from the name with or without the prefix, in any case.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
         #[serde(rename_all = "SCREAMING_SNAKE_CASE")]
         pub enum Filter {
             $( #[doc = concat!("`D3D12_FILTER_", $suffix, "` (", stringify!($value), ").")] $variant, )*
@@ -157,6 +158,13 @@ d3d12_filters! {
     MaximumMinMagLinearMipPoint = 0x194, "MAXIMUM_MIN_MAG_LINEAR_MIP_POINT";
     MaximumMinMagMipLinear = 0x195, "MAXIMUM_MIN_MAG_MIP_LINEAR";
     MaximumAnisotropic = 0x1d5, "MAXIMUM_ANISOTROPIC";
+}
+
+impl<'de> Deserialize<'de> for Filter {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(deserializer)?;
+        Filter::from_d3d12_name(&name).map_err(serde::de::Error::custom)
+    }
 }
 
 /// `D3D12_FILTER_` prefix, optional when parsing.

@@ -13,7 +13,7 @@ pub mod mesh;
 pub mod mip;
 pub mod procedural;
 pub mod random;
-pub mod sampler;
+pub mod sampler_plan;
 pub mod state;
 pub mod texture_transform;
 pub mod waves;

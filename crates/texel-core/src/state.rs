@@ -3,7 +3,7 @@
 
 use crate::camera::OrbitCamera;
 use crate::lighting::Material;
-use crate::sampler::SamplerChoice;
+use crate::d3d12_sampler::{SamplerDesc, StaticSamplerPreset};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
@@ -14,7 +14,8 @@ use serde_json::Value;
 #[serde(default)]
 pub struct LitView {
     pub camera: OrbitCamera,
-    pub sampler: SamplerChoice,
+    /// The full `D3D12_SAMPLER_DESC`; the book's scenes start with s4 anisotropicWrap.
+    pub sampler: SamplerDesc,
     /// Directional light strengths (grey), key / fill / back.
     pub light_strengths: [f32; 3],
     /// The objects' gTexTransform and the materials' gMatTransform.
@@ -25,7 +26,7 @@ impl Default for LitView {
     fn default() -> Self {
         Self {
             camera: OrbitCamera::default(),
-            sampler: SamplerChoice::default(),
+            sampler: book_default_sampler(),
             light_strengths: [0.5; 3],
             texture_transforms: TextureTransforms::default(),
         }
@@ -47,7 +48,7 @@ impl Default for CrateState {
         Self {
             view: LitView {
                 camera: OrbitCamera::default(),
-                sampler: SamplerChoice::default(),
+                sampler: book_default_sampler(),
                 light_strengths: [0.6, 0.3, 0.15],
                 texture_transforms: transforms(
                     &[("box", [1.0, 1.0])],
@@ -57,6 +58,11 @@ impl Default for CrateState {
             material: Material::default(),
         }
     }
+}
+
+/// The sampler every lit scene of the book starts with: s4 anisotropicWrap.
+pub fn book_default_sampler() -> SamplerDesc {
+    StaticSamplerPreset::all()[4].desc
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -73,7 +79,7 @@ pub enum StateError {
 
 /// Sets `path` (dot-separated, e.g. `camera.radius` or `light_strengths.0`)
 /// in a JSON state to `raw`, read as JSON where it parses (numbers, arrays,
-/// booleans) and as a string otherwise (`sampler.filter=point`). Only fields
+/// booleans) and as a string otherwise (`sampler.filter=MIN_MAG_MIP_POINT`). Only fields
 /// that already exist can be set, so a typo is an error, not a silent no-op.
 pub fn set_path(state: &mut Value, path: &str, raw: &str) -> Result<(), StateError> {
     let mut node = state;
@@ -156,11 +162,11 @@ mod tests {
     fn assignments_reach_nested_fields() {
         let state = apply_assignments(
             &CrateState::default(),
-            &["camera.radius=4".into(), "sampler.filter=point".into(), "light_strengths.1=0.9".into()],
+            &["camera.radius=4".into(), "sampler.filter=min_mag_mip_point".into(), "light_strengths.1=0.9".into()],
         )
         .expect("valid assignments");
         assert_eq!(state.view.camera.radius, 4.0);
-        assert_eq!(state.view.sampler.filter, crate::sampler::BasicFilter::Point);
+        assert_eq!(state.view.sampler.filter, crate::d3d12_sampler::Filter::MinMagMipPoint);
         assert_eq!(state.view.light_strengths[1], 0.9);
     }
 
@@ -247,7 +253,7 @@ impl Default for HillsWavesState {
         Self {
             view: LitView {
                 camera: OrbitCamera::new(1.5 * std::f32::consts::PI, std::f32::consts::FRAC_PI_2 - 0.1, 50.0),
-                sampler: SamplerChoice::default(),
+                sampler: book_default_sampler(),
                 light_strengths: [0.9, 0.5, 0.2],
                 texture_transforms: transforms(
                     &[("land", [5.0, 5.0]), ("water", [5.0, 5.0]), ("box", [2.0, 3.0])],
@@ -274,7 +280,7 @@ impl Default for ShapesState {
         Self {
             view: LitView {
                 camera: OrbitCamera::new(1.5 * std::f32::consts::PI, 0.2 * std::f32::consts::PI, 15.0),
-                sampler: SamplerChoice::default(),
+                sampler: book_default_sampler(),
                 light_strengths: [0.8, 0.4, 0.2],
                 texture_transforms: transforms(
                     &[("grid", [8.0, 8.0]), ("box", [1.0, 1.0]), ("cylinders", [1.0, 1.0]), ("spheres", [1.0, 1.0])],

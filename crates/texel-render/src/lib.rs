@@ -10,7 +10,7 @@ pub mod error;
 pub mod lit;
 pub mod lit_world;
 pub mod registry;
-pub mod sampler;
+pub mod sampling;
 pub mod scene;
 pub mod scenes;
 pub mod shaders;

@@ -15,7 +15,8 @@ fn uniform_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
     }
 }
 
-/// Group 0: pass; group 1: object + material; group 2: diffuse texture + sampler.
+/// Group 0: pass; group 1: object + material; group 2: diffuse texture,
+/// sampler and its `SamplingParams` (see `shaders/sampling.wgsl`).
 pub struct LitPipeline {
     pub pipeline: wgpu::RenderPipeline,
     pub pass_layout: wgpu::BindGroupLayout,
@@ -41,24 +42,7 @@ impl LitPipeline {
         });
         let texture_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some(&label("texture_layout")),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                },
-            ],
+            entries: &crate::sampling::layout_entries(0),
         });
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some(&label("pipeline_layout")),

@@ -4,14 +4,13 @@
 
 use crate::context::GpuContext;
 use crate::lit::{clear_color, GpuMesh, LitPipeline, UniformBuffer};
-use crate::sampler::SamplerCache;
+use crate::sampling::{plan_for, SampledBinding, SampledTexture, SamplerCache};
 use crate::target::RenderTarget;
 use crate::uniforms::{MaterialUniform, ObjectUniform, PassUniform};
 use glam::Mat4;
-use std::collections::HashMap;
 use texel_core::camera::OrbitCamera;
 use texel_core::lighting::{three_point_rig, Material};
-use texel_core::sampler::SamplerChoice;
+use texel_core::d3d12_sampler::SamplerDesc;
 use texel_core::state::TextureTransforms;
 
 /// A material: lighting constants and a diffuse texture. Its name keys its
@@ -19,7 +18,7 @@ use texel_core::state::TextureTransforms;
 pub struct WorldMaterial {
     pub name: &'static str,
     pub material: Material,
-    pub texture: wgpu::TextureView,
+    pub texture: SampledTexture,
 }
 
 /// A render item. Its name keys its `gTexTransform` in
@@ -43,7 +42,7 @@ pub struct WorldFrame<'a> {
     pub camera: &'a OrbitCamera,
     pub light_strengths: [f32; 3],
     pub transforms: &'a TextureTransforms,
-    pub sampler: SamplerChoice,
+    pub sampler: SamplerDesc,
     pub time: f32,
 }
 
@@ -65,10 +64,10 @@ pub struct LitWorld {
     pass: UniformBuffer<PassUniform>,
     pass_bind_group: wgpu::BindGroup,
     meshes: Vec<GpuMesh>,
-    materials: Vec<WorldMaterial>,
+    materials: Vec<(&'static str, Material)>,
+    textures: Vec<SampledBinding>,
     objects: Vec<(WorldObject, GpuObject)>,
     samplers: SamplerCache,
-    texture_bind_groups: HashMap<(usize, SamplerChoice), wgpu::BindGroup>,
 }
 
 impl LitWorld {
@@ -110,16 +109,20 @@ impl LitWorld {
                 (item, GpuObject { object, material, bind_group })
             })
             .collect();
+        let textures = materials
+            .iter()
+            .map(|m| SampledBinding::new(gpu, &label(m.name), m.texture.clone()))
+            .collect();
         Self {
             scene,
             pipeline,
             pass,
             pass_bind_group,
             meshes,
-            materials,
+            materials: materials.into_iter().map(|m| (m.name, m.material)).collect(),
+            textures,
             objects,
             samplers: SamplerCache::default(),
-            texture_bind_groups: HashMap::new(),
         }
     }
 
@@ -128,23 +131,12 @@ impl LitWorld {
     }
 
     pub fn material_mut(&mut self, index: usize) -> &mut Material {
-        &mut self.materials[index].material
+        &mut self.materials[index].1
     }
 
-    fn ensure_texture_bind_group(&mut self, gpu: &GpuContext, material: usize, choice: SamplerChoice) {
-        if self.texture_bind_groups.contains_key(&(material, choice)) {
-            return;
-        }
-        let label = format!("texel_render::{}::{}::texture_bind_group", self.scene, self.materials[material].name);
-        let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some(&label),
-            layout: &self.pipeline.texture_layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&self.materials[material].texture) },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(self.samplers.get(gpu, choice)) },
-            ],
-        });
-        self.texture_bind_groups.insert((material, choice), bind_group);
+    /// Replaces a material's diffuse texture (a loaded file, for example).
+    pub fn set_texture(&mut self, index: usize, texture: SampledTexture) {
+        self.textures[index].set_texture(texture);
     }
 
     pub fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: &WorldFrame<'_>) {
@@ -155,16 +147,17 @@ impl LitWorld {
         );
         for (item, gpu_object) in &mut self.objects {
             let tex = frame.transforms.object(item.name).matrix_at(frame.time);
-            let material = &self.materials[item.material];
-            let mat = frame.transforms.material(material.name).matrix_at(frame.time);
+            let (material_name, material) = &self.materials[item.material];
+            let mat = frame.transforms.material(material_name).matrix_at(frame.time);
             gpu_object.object.set(
                 gpu,
                 ObjectUniform { world_from_object: item.world_from_object.to_cols_array_2d(), tex_transform: tex.to_cols_array_2d() },
             );
-            gpu_object.material.set(gpu, MaterialUniform::new(&material.material, mat));
+            gpu_object.material.set(gpu, MaterialUniform::new(material, mat));
         }
-        for material in 0..self.materials.len() {
-            self.ensure_texture_bind_group(gpu, material, frame.sampler);
+        let plan = plan_for(&gpu.caps, &frame.sampler);
+        for texture in &mut self.textures {
+            texture.prepare(gpu, &mut self.samplers, &self.pipeline.texture_layout, &plan);
         }
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some(&format!("texel_render::{}::pass", self.scene)),
@@ -187,7 +180,8 @@ impl LitWorld {
         pass.set_bind_group(0, &self.pass_bind_group, &[]);
         for (item, gpu_object) in &self.objects {
             pass.set_bind_group(1, &gpu_object.bind_group, &[]);
-            pass.set_bind_group(2, &self.texture_bind_groups[&(item.material, frame.sampler)], &[]);
+            let Some(textures) = self.textures[item.material].bind_group(&plan.native) else { continue };
+            pass.set_bind_group(2, textures, &[]);
             self.meshes[item.mesh].draw(&mut pass);
         }
     }
@@ -198,9 +192,9 @@ pub fn colour_texture(
     gpu: &GpuContext,
     label: &str,
     image: texel_core::RgbaImage,
-) -> Result<wgpu::TextureView, crate::RenderError> {
+) -> Result<SampledTexture, crate::RenderError> {
     use texel_core::mip::{ColorSpace, MipChain};
     let chain = MipChain::generate(image, ColorSpace::Srgb)?;
     let texture = crate::texture::upload_mip_chain(gpu, label, &chain, ColorSpace::Srgb);
-    Ok(texture.create_view(&wgpu::TextureViewDescriptor { label: Some(label), ..Default::default() }))
+    Ok(SampledTexture::new(&texture, label))
 }

@@ -5,7 +5,7 @@ use crate::error::RenderError;
 use crate::target::RenderTarget;
 use texel_core::camera::OrbitCamera;
 use texel_core::lighting::Material;
-use texel_core::sampler::SamplerChoice;
+use texel_core::d3d12_sampler::SamplerDesc;
 use texel_core::state::LitView;
 
 /// A scene's texture transforms, with which material each object uses.
@@ -52,7 +52,7 @@ pub trait Scene {
     fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
         self.lit_view_mut().map(|view| &mut view.camera)
     }
-    fn sampler_mut(&mut self) -> Option<&mut SamplerChoice> {
+    fn sampler_mut(&mut self) -> Option<&mut SamplerDesc> {
         self.lit_view_mut().map(|view| &mut view.sampler)
     }
     fn material_mut(&mut self) -> Option<&mut Material> {

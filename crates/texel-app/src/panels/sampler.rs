@@ -1,28 +1,192 @@
-//! The basic sampler choice: the filter and address mode of the book's six
-//! static samplers s0-s5.
+//! The sampler panel every textured scene shares: the book's six static
+//! samplers as presets and every `D3D12_SAMPLER_DESC` field, with what this
+//! backend emulates spelled out.
 
-use texel_core::sampler::SamplerChoice;
+use texel_core::d3d12_sampler::{
+    AddressMode, AnisotropyUse, Filter, FilterMode, FilterReduction, SamplerDesc, StaticSamplerPreset,
+    MAX_MAX_ANISOTROPY,
+};
+use texel_core::sampler_plan::{self, BackendSupport, PlanOptions};
 
-/// `anisotropy_supported`: whether the device filters anisotropically at all.
-pub fn ui(ui: &mut egui::Ui, sampler: &mut SamplerChoice, anisotropy_supported: bool) {
-    ui.horizontal(|ui| {
-        ui.label("Filter");
-        for filter in SamplerChoice::ALL_FILTERS {
-            ui.radio_value(&mut sampler.filter, filter, filter.label());
+/// D3D12 clamps MipLODBias to [-16, 15.99] (`D3D12_MIP_LOD_BIAS_MIN/MAX`).
+const BIAS_RANGE: std::ops::RangeInclusive<f32> = -16.0..=15.99;
+/// Enough for a 2^15 texel chain; beyond it MaxLOD is "no limit" (FLT_MAX).
+const LOD_SLIDER_MAX: f32 = 15.0;
+/// `D3D12_FLOAT32_MAX`, the book's (and CD3DX12's) MaxLOD.
+const FLOAT32_MAX: f32 = f32::MAX;
+
+/// The three border colours D3D12 static samplers can have, plus any float4.
+const BORDER_PRESETS: [(&str, [f32; 4]); 3] = [
+    ("transparent black", [0.0, 0.0, 0.0, 0.0]),
+    ("opaque black", [0.0, 0.0, 0.0, 1.0]),
+    ("opaque white", [1.0, 1.0, 1.0, 1.0]),
+];
+
+fn mode_label(mode: FilterMode) -> &'static str {
+    match mode {
+        FilterMode::Point => "point",
+        FilterMode::Linear => "linear",
+    }
+}
+
+pub fn ui(ui: &mut egui::Ui, desc: &mut SamplerDesc, support: BackendSupport) {
+    presets_ui(ui, desc);
+    ui.separator();
+    filter_ui(ui, desc);
+    address_ui(ui, desc);
+    lod_ui(ui, desc);
+    anisotropy_ui(ui, desc, support);
+    backend_notes_ui(ui, desc, support);
+}
+
+fn presets_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
+    let current = StaticSamplerPreset::matching(desc);
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Static sampler");
+        for preset in StaticSamplerPreset::all() {
+            let selected = current.is_some_and(|c| c.register == preset.register);
+            if ui.selectable_label(selected, preset.label()).clicked() {
+                *desc = preset.desc;
+            }
         }
     });
+    if current.is_none() {
+        ui.weak("Custom D3D12_SAMPLER_DESC (none of the book's s0-s5).");
+    }
+}
+
+fn filter_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
     ui.horizontal(|ui| {
-        ui.label("Address");
-        for address in SamplerChoice::ALL_ADDRESSES {
-            ui.radio_value(&mut sampler.address, address, address.label());
+        egui::ComboBox::new("sampler_filter", "Filter")
+            .selected_text(desc.filter.short_name())
+            .width(260.0)
+            .show_ui(ui, |ui| {
+                for filter in Filter::ALL {
+                    let usable = filter.reduction() == FilterReduction::Standard;
+                    let response = ui.add_enabled(
+                        usable,
+                        egui::Button::selectable(desc.filter == filter, filter.short_name()),
+                    );
+                    let response = if usable {
+                        response
+                    } else {
+                        response.on_disabled_hover_text(format!(
+                            "Not applicable to colour sampling on WebGPU: {}",
+                            filter.webgpu_colour_support().explanation()
+                        ))
+                    };
+                    if response.clicked() {
+                        desc.filter = filter;
+                    }
+                }
+            });
+    });
+    let anisotropic = desc.filter.is_anisotropic();
+    ui.add_enabled_ui(!anisotropic, |ui| {
+        ui.horizontal(|ui| {
+            let (mut min, mut mag, mut mip) = (desc.filter.min(), desc.filter.mag(), desc.filter.mip());
+            for (name, mode) in [("min", &mut min), ("mag", &mut mag), ("mip", &mut mip)] {
+                egui::ComboBox::new(("sampler_stage", name), name)
+                    .selected_text(mode_label(*mode))
+                    .width(60.0)
+                    .show_ui(ui, |ui| {
+                        for option in [FilterMode::Point, FilterMode::Linear] {
+                            ui.selectable_value(mode, option, mode_label(option));
+                        }
+                    });
+            }
+            if !anisotropic {
+                desc.filter = Filter::from_modes(min, mag, mip, FilterReduction::Standard);
+            }
+        });
+    });
+    let mut wants_anisotropic = anisotropic;
+    if ui
+        .checkbox(&mut wants_anisotropic, "ANISOTROPIC")
+        .on_hover_text("D3D12_FILTER_ANISOTROPIC: min, mag and mip all linear, plus up to MaxAnisotropy taps")
+        .changed()
+    {
+        desc.filter = if wants_anisotropic { Filter::Anisotropic } else { Filter::MinMagMipLinear };
+    }
+}
+
+fn address_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
+    ui.horizontal_wrapped(|ui| {
+        for (name, mode) in [("AddressU", &mut desc.address_u), ("AddressV", &mut desc.address_v), ("AddressW", &mut desc.address_w)]
+        {
+            egui::ComboBox::new(("sampler_address", name), name)
+                .selected_text(mode.d3d12_name().trim_start_matches("D3D12_TEXTURE_ADDRESS_MODE_"))
+                .show_ui(ui, |ui| {
+                    for option in AddressMode::ALL {
+                        ui.selectable_value(mode, option, option.d3d12_name().trim_start_matches("D3D12_TEXTURE_ADDRESS_MODE_"));
+                    }
+                });
         }
     });
-    ui.label(format!("Static sampler: {}", sampler.static_sampler_name()));
-    if sampler.filter == texel_core::sampler::BasicFilter::Anisotropic {
-        if anisotropy_supported {
-            ui.weak("Anisotropic filtering uses linear min, mag and mip filters: WebGPU allows anisotropy only then.");
-        } else {
+    let border_used = [desc.address_u, desc.address_v, desc.address_w].contains(&AddressMode::Border);
+    ui.horizontal_wrapped(|ui| {
+        ui.label("BorderColor");
+        let mut rgba = egui::Rgba::from_rgba_premultiplied(
+            desc.border_color[0],
+            desc.border_color[1],
+            desc.border_color[2],
+            desc.border_color[3],
+        );
+        if egui::color_picker::color_edit_button_rgba(ui, &mut rgba, egui::color_picker::Alpha::OnlyBlend).changed() {
+            desc.border_color = rgba.to_array();
+        }
+        for (name, value) in BORDER_PRESETS {
+            if ui.selectable_label(desc.border_color == value, name).clicked() {
+                desc.border_color = value;
+            }
+        }
+    });
+    if !border_used {
+        ui.weak("The border colour is used only where an address mode is BORDER.");
+    }
+}
+
+fn lod_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
+    ui.add(egui::Slider::new(&mut desc.mip_lod_bias, BIAS_RANGE).text("MipLODBias").step_by(0.05));
+    ui.add(egui::Slider::new(&mut desc.min_lod, 0.0..=LOD_SLIDER_MAX).text("MinLOD").step_by(0.05));
+    let mut unlimited = desc.max_lod >= FLOAT32_MAX;
+    ui.horizontal(|ui| {
+        if ui.checkbox(&mut unlimited, "MaxLOD = D3D12_FLOAT32_MAX").changed() {
+            desc.max_lod = if unlimited { FLOAT32_MAX } else { LOD_SLIDER_MAX };
+        }
+    });
+    if !unlimited {
+        ui.add(egui::Slider::new(&mut desc.max_lod, 0.0..=LOD_SLIDER_MAX).text("MaxLOD").step_by(0.05));
+    }
+    if desc.min_lod > desc.max_lod {
+        ui.colored_label(ui.visuals().warn_fg_color, "MinLOD > MaxLOD: D3D12 then always samples at MinLOD.");
+    }
+}
+
+fn anisotropy_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc, support: BackendSupport) {
+    ui.add(egui::Slider::new(&mut desc.max_anisotropy, 1..=MAX_MAX_ANISOTROPY).text("MaxAnisotropy"));
+    match desc.anisotropy_use() {
+        Ok(AnisotropyUse::Off) => {}
+        Ok(AnisotropyUse::Active { .. }) if !support.anisotropic_filtering => {
             ui.colored_label(ui.visuals().warn_fg_color, "This device has no anisotropic filtering: it samples trilinearly.");
         }
+        Ok(rule) => {
+            ui.weak(rule.explanation());
+        }
+        Err(err) => {
+            ui.colored_label(ui.visuals().error_fg_color, err.to_string());
+        }
+    }
+}
+
+fn backend_notes_ui(ui: &mut egui::Ui, desc: &SamplerDesc, support: BackendSupport) {
+    let plan = sampler_plan::plan(desc, support, PlanOptions::default());
+    if plan.emulations.is_empty() {
+        ui.weak("A plain WebGPU sampler does all of this.");
+        return;
+    }
+    ui.label("Emulated in the shader (WebGPU lacks it):");
+    for emulation in &plan.emulations {
+        ui.label(format!("• {}: {}", emulation.feature, emulation.instead));
     }
 }

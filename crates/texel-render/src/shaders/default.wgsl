@@ -1,12 +1,13 @@
 // The book's Default.hlsl of chapter 9 (Crate, TexWaves, TexColumns), in WGSL:
 // one lit, textured object with its texture and material transforms.
-// Prepended with shaders/lighting.wgsl.
+// Prepended with shaders/lighting.wgsl and shaders/sampling.wgsl.
 
 @group(0) @binding(0) var<uniform> pass_data: Pass;
 @group(1) @binding(0) var<uniform> object: Object;
 @group(1) @binding(1) var<uniform> material: Material;
 @group(2) @binding(0) var diffuse_map: texture_2d<f32>;
 @group(2) @binding(1) var diffuse_sampler: sampler;
+@group(2) @binding(2) var<uniform> sampling: SamplingParams;
 
 struct VertexIn {
     @location(0) position: vec3<f32>,
@@ -39,7 +40,7 @@ fn vs_main(vin: VertexIn) -> VertexOut {
 
 @fragment
 fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
-    let diffuse_albedo = textureSample(diffuse_map, diffuse_sampler, pin.uv) * material.diffuse_albedo;
+    let diffuse_albedo = d3d12_sample(pin.uv) * material.diffuse_albedo;
     let normal = normalize(pin.world_normal);
     let to_eye = normalize(pass_data.eye_position - pin.world_position);
     let ambient = pass_data.ambient_light * diffuse_albedo;

@@ -31,10 +31,10 @@ pub const ENTRY: SceneEntry = SceneEntry {
     shader_source: || crate::shaders::lit(crate::shaders::DEFAULT),
     golden_states: &[
         ("default", &[]),
-        ("point-magnified", &["sampler.filter=point", MAGNIFIED[0], MAGNIFIED[1], MAGNIFIED[2], MAGNIFIED[3]]),
-        ("linear-magnified", &["sampler.filter=linear", MAGNIFIED[0], MAGNIFIED[1], MAGNIFIED[2], MAGNIFIED[3]]),
-        ("tiled-clamp", &["texture_transforms.objects.box.scale=[3,3]", "sampler.address=clamp"]),
-        ("tiled-wrap-linear", &["texture_transforms.objects.box.scale=[3,3]", "sampler.filter=linear"]),
+        ("point-magnified", &["sampler.filter=MIN_MAG_MIP_POINT", MAGNIFIED[0], MAGNIFIED[1], MAGNIFIED[2], MAGNIFIED[3]]),
+        ("linear-magnified", &["sampler.filter=MIN_MAG_MIP_LINEAR", MAGNIFIED[0], MAGNIFIED[1], MAGNIFIED[2], MAGNIFIED[3]]),
+        ("tiled-clamp", &["texture_transforms.objects.box.scale=[3,3]", "sampler.address_u=clamp", "sampler.address_v=clamp"]),
+        ("tiled-wrap-linear", &["texture_transforms.objects.box.scale=[3,3]", "sampler.filter=MIN_MAG_MIP_LINEAR"]),
     ],
     golden_time: 0.0,
 };

@@ -40,7 +40,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     shader_source: || crate::shaders::lit(crate::shaders::DEFAULT),
     golden_states: &[
         ("default", &[]),
-        ("tiled-8-clamp", &["texture_transforms.objects.land.scale=[8,8]", "sampler.address=clamp"]),
+        ("tiled-8-clamp", &["texture_transforms.objects.land.scale=[8,8]", "sampler.address_u=clamp", "sampler.address_v=clamp"]),
         ("rotated-water", &["texture_transforms.materials.water.rotation_degrees=45", "texture_transforms.materials.water.pivot=center"]),
     ],
     golden_time: 2.5,

@@ -26,7 +26,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     shader_source: || crate::shaders::lit(crate::shaders::DEFAULT),
     golden_states: &[
         ("default", &[]),
-        ("floor-x2-point", &["texture_transforms.objects.grid.scale=[2,2]", "sampler.filter=point"]),
+        ("floor-x2-point", &["texture_transforms.objects.grid.scale=[2,2]", "sampler.filter=MIN_MAG_MIP_POINT"]),
     ],
     golden_time: 0.0,
 };
