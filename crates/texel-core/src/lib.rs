@@ -12,10 +12,12 @@ pub mod image;
 pub mod lighting;
 pub mod mesh;
 pub mod mip;
+pub mod normal_map;
 pub mod procedural;
 pub mod random;
 pub mod sampler_plan;
 pub mod state;
+pub mod tangent;
 pub mod texture_transform;
 pub mod waves;
 

@@ -246,6 +246,123 @@ pub fn tile(size: u32) -> Result<RgbaImage, ImageError> {
     })
 }
 
+// Height fields and normal maps for the bricks and tile colour textures: the
+// same layouts (rows, shift, joint widths, tile grid) so grooves sit exactly
+// under the mortar and grout of the colour maps.
+
+/// How deep the mortar grooves of [`bricks_height`] are, in texture widths
+/// (height 0 to 1 spans this much when the normal map is made).
+pub const BRICKS_DEPTH: f32 = 0.012;
+/// How deep the grout lines of [`tile_height`] are, in texture widths.
+pub const TILE_DEPTH: f32 = 0.008;
+
+/// Distance from a brick's nearest edge in the units [`bricks`] tests its
+/// mortar in (a quarter of the texture: one row's height), and the brick id.
+/// Below 0.06 is mortar, exactly as in the colour texture.
+fn brick_edge(uv: Vec2) -> (f32, i32) {
+    let rows = 4.0;
+    let row = (uv.y * rows).floor();
+    let shift = if row as i32 % 2 == 0 { 0.0 } else { 0.25 };
+    let u = (uv.x + shift).rem_euclid(1.0) * 2.0;
+    let (brick_u, brick_v) = (u.fract(), (uv.y * rows).fract());
+    let id = (row as i32) * 2 + u.floor() as i32;
+    (((brick_u.min(1.0 - brick_u)) * 2.0).min(brick_v.min(1.0 - brick_v)), id)
+}
+
+/// Mortar half width in [`brick_edge`] units (the colour texture's 0.06).
+const MORTAR: f32 = 0.06;
+
+/// Height of the brick wall at `uv` (tiles with period 1): about 0.1 in the
+/// mortar, rising over a rounded bevel to about 0.9 on the brick faces, with
+/// a little noise on both.
+pub fn bricks_height(uv: Vec2) -> f32 {
+    let (edge, id) = brick_edge(uv);
+    let face = smoothstep(MORTAR, MORTAR + 0.05, edge);
+    let mortar = 0.05 + 0.1 * tiling_fbm(uv, 32, 44);
+    // Each brick sits a little higher or lower than its neighbours.
+    // Gentle undulation plus fine grit: fired clay is not smooth.
+    let brick = 0.7 + 0.1 * hash(id, 3, 46) + 0.12 * tiling_fbm(uv, 16, 45) + 0.08 * tiling_fbm(uv, 64, 49);
+    mortar + (brick - mortar) * face
+}
+
+/// Gloss (normal-map alpha) of the brick wall: dull mortar, glossier bricks.
+pub fn bricks_gloss(uv: Vec2) -> f32 {
+    let (edge, _) = brick_edge(uv);
+    if edge < MORTAR {
+        return 0.15 + 0.1 * tiling_fbm(uv, 32, 47);
+    }
+    0.65 + 0.3 * tiling_fbm(uv, 16, 48)
+}
+
+/// Distance from a tile's nearest edge in tile units, as [`tile`] measures
+/// it; below 0.04 is grout.
+fn tile_edge(uv: Vec2) -> f32 {
+    let f = (uv * 4.0).fract();
+    f.x.min(1.0 - f.x).min(f.y).min(1.0 - f.y)
+}
+
+/// Grout half width in [`tile_edge`] units (the colour texture's 0.04).
+const GROUT: f32 = 0.04;
+
+/// Height of the tiled floor at `uv` (period 1): grout near 0, tiles near 1
+/// with rounded edges over the band the colour map darkens (0.04 to 0.1).
+pub fn tile_height(uv: Vec2) -> f32 {
+    let edge = tile_edge(uv);
+    let grout = 0.05 * tiling_fbm(uv, 32, 53);
+    let tile = 0.96 + 0.04 * tiling_fbm(uv, 8, 54);
+    grout + (tile - grout) * smoothstep(GROUT, 0.1, edge)
+}
+
+/// Gloss of the tiled floor: matte grout, glazed tiles.
+pub fn tile_gloss(uv: Vec2) -> f32 {
+    if tile_edge(uv) < GROUT {
+        return 0.1 + 0.05 * tiling_fbm(uv, 32, 55);
+    }
+    0.9 + 0.1 * tiling_fbm(uv, 8, 56)
+}
+
+/// `size x size` samples of `f` at texel centres ((x + 0.5) / size), row-major,
+/// top row first: the layout [`crate::normal_map::from_height`] reads.
+pub fn height_field(size: u32, f: impl Fn(Vec2) -> f32) -> Result<Vec<f32>, ImageError> {
+    // Refuse sizes whose image would not fit before allocating anything.
+    RgbaImage::byte_len(size, size).ok_or(ImageError::TooLarge { width: size, height: size })?;
+    let mut samples = Vec::with_capacity(size as usize * size as usize);
+    for y in 0..size {
+        for x in 0..size {
+            samples.push(f((Vec2::new(x as f32, y as f32) + 0.5) / size as f32));
+        }
+    }
+    Ok(samples)
+}
+
+/// A tiling normal map (RGBA8, linear data, DirectX convention) from a
+/// height function `depth` texture widths deep and a gloss function.
+fn normal_map_from(
+    size: u32,
+    depth: f32,
+    height: impl Fn(Vec2) -> f32,
+    gloss: impl Fn(Vec2) -> f32,
+) -> Result<RgbaImage, crate::normal_map::NormalMapError> {
+    use crate::normal_map::{encode_image, from_height};
+    let heights = height_field(size, height)?;
+    // A groove `depth` texture widths deep is `depth * size` texels deep.
+    let normals = from_height(&heights, size, size, depth * size as f32, true)?;
+    encode_image(&normals, &height_field(size, gloss)?, size, size)
+}
+
+/// The normal map of [`bricks`] (`bricks0`'s `_nmap`): mortar grooves with
+/// bevelled brick edges, gloss in alpha. Upload as UNORM (not sRGB) and make
+/// its mips with [`crate::normal_map::mip_chain`].
+pub fn bricks_normal_map(size: u32) -> Result<RgbaImage, crate::normal_map::NormalMapError> {
+    normal_map_from(size, BRICKS_DEPTH, bricks_height, bricks_gloss)
+}
+
+/// The normal map of [`tile`] (`tile0`'s `_nmap`): grout lines and rounded
+/// tile edges, gloss in alpha.
+pub fn tile_normal_map(size: u32) -> Result<RgbaImage, crate::normal_map::NormalMapError> {
+    normal_map_from(size, TILE_DEPTH, tile_height, tile_gloss)
+}
+
 #[cfg(test)]
 mod tiling_tests {
     use super::*;
