@@ -70,6 +70,20 @@ pub struct NativeSampler {
 }
 
 impl NativeSampler {
+    /// The manual path reads texels with `textureLoad` and never samples, so
+    /// every manual plan binds this one sampler. (Software rasterisers such
+    /// as lavapipe compile a shader variant per sampler state: fewer states,
+    /// fewer variants.)
+    pub const UNUSED_BY_MANUAL_PATH: NativeSampler = NativeSampler {
+        address: [NativeAddress::ClampToEdge; 3],
+        mag: FilterMode::Linear,
+        min: FilterMode::Linear,
+        mip: FilterMode::Linear,
+        lod_min_bits: 0,
+        lod_max_bits: NATIVE_MAX_LOD.to_bits(),
+        anisotropy_clamp: 1,
+    };
+
     pub fn lod_min_clamp(&self) -> f32 {
         f32::from_bits(self.lod_min_bits)
     }
@@ -249,14 +263,18 @@ pub fn plan(desc: &SamplerDesc, support: BackendSupport, options: PlanOptions) -
         notes.push(format!("MaxAnisotropy {} is outside 1-16; D3D12 would refuse it with ANISOTROPIC", desc.max_anisotropy));
     }
 
-    let native = NativeSampler {
-        address: [native_address(desc.address_u), native_address(desc.address_v), native_address(desc.address_w)],
-        mag: filter.mag(),
-        min: filter.min(),
-        mip: filter.mip(),
-        lod_min_bits: lod_min.to_bits(),
-        lod_max_bits: lod_max.to_bits(),
-        anisotropy_clamp,
+    let native = if path == SamplePath::Manual {
+        NativeSampler::UNUSED_BY_MANUAL_PATH
+    } else {
+        NativeSampler {
+            address: [native_address(desc.address_u), native_address(desc.address_v), native_address(desc.address_w)],
+            mag: filter.mag(),
+            min: filter.min(),
+            mip: filter.mip(),
+            lod_min_bits: lod_min.to_bits(),
+            lod_max_bits: lod_max.to_bits(),
+            anisotropy_clamp,
+        }
     };
 
     let bit = |mode: FilterMode, value: u32| if mode == FilterMode::Linear { value } else { 0 };

@@ -185,6 +185,10 @@ impl SampledBinding {
         self.texture.info
     }
 
+    pub fn texture(&self) -> &SampledTexture {
+        &self.texture
+    }
+
     /// Replaces the texture (a loaded file, a toggled coloured-mip texture).
     pub fn set_texture(&mut self, texture: SampledTexture) {
         self.texture = texture;

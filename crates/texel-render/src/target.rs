@@ -204,21 +204,50 @@ impl RenderTarget {
 #[cfg(not(target_arch = "wasm32"))]
 pub fn read_back(gpu: &GpuContext, target: &RenderTarget) -> Result<texel_core::RgbaImage, RenderError> {
     let (width, height) = target.size();
-    let unpadded = width * 4;
-    let padded = unpadded.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-    let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+    let pixels = read_texture(gpu, &target.color, 4)?;
+    Ok(texel_core::RgbaImage::from_pixels(width, height, pixels)?)
+}
+
+/// The bytes of mip 0 of a 2D texture, rows tightly packed, top row first.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn read_texture(gpu: &GpuContext, texture: &wgpu::Texture, bytes_per_pixel: u32) -> Result<Vec<u8>, RenderError> {
+    let buffer = readback_buffer(gpu, texture, bytes_per_pixel);
+    read_texture_into(gpu, texture, bytes_per_pixel, &buffer)
+}
+
+fn padded_row(width: u32, bytes_per_pixel: u32) -> u32 {
+    (width * bytes_per_pixel).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT
+}
+
+/// A mappable buffer the size [`read_texture_into`] needs for `texture`.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn readback_buffer(gpu: &GpuContext, texture: &wgpu::Texture, bytes_per_pixel: u32) -> wgpu::Buffer {
+    gpu.device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("texel_render::target::readback"),
-        size: u64::from(padded) * u64::from(height),
+        size: u64::from(padded_row(texture.width(), bytes_per_pixel)) * u64::from(texture.height()),
         usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
         mapped_at_creation: false,
-    });
+    })
+}
+
+/// [`read_texture`] through a buffer from [`readback_buffer`] (reused by callers that read often).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn read_texture_into(
+    gpu: &GpuContext,
+    texture: &wgpu::Texture,
+    bytes_per_pixel: u32,
+    buffer: &wgpu::Buffer,
+) -> Result<Vec<u8>, RenderError> {
+    let (width, height) = (texture.width(), texture.height());
+    let unpadded = width * bytes_per_pixel;
+    let padded = padded_row(width, bytes_per_pixel);
     let mut encoder = gpu
         .device
         .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("texel_render::target::readback") });
     encoder.copy_texture_to_buffer(
-        target.color.as_image_copy(),
+        texture.as_image_copy(),
         wgpu::TexelCopyBufferInfo {
-            buffer: &buffer,
+            buffer,
             layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(padded), rows_per_image: Some(height) },
         },
         wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
@@ -227,7 +256,7 @@ pub fn read_back(gpu: &GpuContext, target: &RenderTarget) -> Result<texel_core::
     let slice = buffer.slice(..);
     let (sender, receiver) = std::sync::mpsc::channel();
     slice.map_async(wgpu::MapMode::Read, move |result| {
-        // The receiver only goes away if read_back itself has returned.
+        // The receiver only goes away if read_texture itself has returned.
         let _ = sender.send(result);
     });
     gpu.device
@@ -244,5 +273,5 @@ pub fn read_back(gpu: &GpuContext, target: &RenderTarget) -> Result<texel_core::
     }
     drop(mapped);
     buffer.unmap();
-    Ok(texel_core::RgbaImage::from_pixels(width, height, pixels)?)
+    Ok(pixels)
 }

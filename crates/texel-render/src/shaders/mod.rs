@@ -24,7 +24,8 @@ pub fn sampled(scene_source: &str) -> String {
 /// Every complete shader the renderer compiles, by name: the naga test
 /// validates each, and checks every `.wgsl` file is part of one.
 pub fn all() -> Vec<(&'static str, Cow<'static, str>)> {
-    let mut shaders = vec![("display_blit", Cow::Borrowed(DISPLAY_BLIT))];
+    let mut shaders =
+        vec![("display_blit", Cow::Borrowed(DISPLAY_BLIT)), ("probe", Cow::Owned(crate::probe::shader_source()))];
     for entry in crate::registry::SCENES {
         shaders.push((entry.name, Cow::Owned((entry.shader_source)())));
     }

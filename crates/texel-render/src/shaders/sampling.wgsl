@@ -35,6 +35,8 @@ const FILTER_MIP_LINEAR: u32 = 4u;
 const FILTER_ANISOTROPIC: u32 = 8u;
 // Texel coordinates are kept within +-2^23 so they stay exact in f32 and i32.
 const MAX_TEXEL_COORDINATE: f32 = 8388608.0;
+// f32 rounding of major^2 / |det| (a few ulps at ratio 1, where it matters).
+const ANISOTROPY_RATIO_SLACK: f32 = 1e-4;
 
 // One tap's texel along an axis of `size` texels, or -1 for the border colour.
 fn d3d12_address(t: i32, size: i32, mode: u32) -> i32 {
@@ -128,30 +130,36 @@ fn d3d12_manual(uv: vec2<f32>, footprint: D3d12Footprint) -> vec4<f32> {
     let linear = select((bits & FILTER_MIN_LINEAR) != 0u, (bits & FILTER_MAG_LINEAR) != 0u, magnified);
     let last = i32(sampling.texture_size.z) - 1;
     // Mip point: floor(L + 0.5); mip linear: floor(L) and floor(L) + 1 by frac(L).
-    var lower = 0;
-    var upper = 0;
+    var first = 0;
+    var level_count = 1;
     var blend = 0.0;
     if !magnified {
         if (bits & FILTER_MIP_LINEAR) != 0u {
             let whole = floor(l);
-            lower = min(i32(whole), last);
-            upper = min(i32(whole) + 1, last);
+            first = min(i32(whole), last);
             blend = l - whole;
+            if first < last && blend > 0.0 {
+                level_count = 2;
+            }
         } else {
-            lower = min(i32(floor(l + 0.5)), last);
-            upper = lower;
+            first = min(i32(floor(l + 0.5)), last);
         }
     }
-    let steps = max(i32(ceil(footprint.ratio)), 1);
+    // ceil(ratio) taps; the slack keeps an isotropic footprint whose f32
+    // ratio comes out as 1.0000001 at one tap, as the reference's f64 does.
+    let steps = max(i32(ceil(footprint.ratio - ANISOTROPY_RATIO_SLACK)), 1);
     var sum = vec4<f32>(0.0);
-    for (var step = 0; step < steps; step++) {
+    // One loop over steps x levels, so the filtering code exists once
+    // (software rasterisers compile a shader copy per sampler state).
+    for (var i = 0; i < steps * level_count; i++) {
+        let step = i / level_count;
+        let k = i % level_count;
         let offset = (f32(step) + 0.5) / f32(steps) - 0.5;
-        let p = uv + offset * footprint.axis;
-        var value = d3d12_filter_level(lower, p, linear);
-        if upper != lower && blend > 0.0 {
-            value = mix(value, d3d12_filter_level(upper, p, linear), blend);
+        var weight = 1.0;
+        if level_count == 2 {
+            weight = select(1.0 - blend, blend, k == 1);
         }
-        sum += value;
+        sum += weight * d3d12_filter_level(first + k, uv + offset * footprint.axis, linear);
     }
     return sum / f32(steps);
 }
@@ -162,34 +170,55 @@ fn d3d12_mirror_once_sign(uv: vec2<f32>) -> vec2<f32> {
     return select(vec2<f32>(1.0), select(vec2<f32>(1.0), vec2<f32>(-1.0), uv < vec2<f32>(0.0)), fold);
 }
 
-// HLSL Sample(s, uv) with derivatives ddx(uv), ddy(uv).
-fn d3d12_sample_grad(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec4<f32> {
+// Every HLSL call in one place: SampleGrad (explicit_lod false) or
+// SampleLevel (explicit_lod true, `lod` used, derivatives ignored).
+fn d3d12_sample_with(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>, explicit_lod: bool, lod: f32) -> vec4<f32> {
     if sampling.modes.z == PATH_MANUAL {
-        return d3d12_manual(uv, d3d12_footprint(ddx, ddy));
+        var footprint = D3d12Footprint(lod, 1.0, vec2<f32>(0.0));
+        if !explicit_lod {
+            footprint = d3d12_footprint(ddx, ddy);
+        }
+        return d3d12_manual(uv, footprint);
     }
     let sign = d3d12_mirror_once_sign(uv);
+    if explicit_lod {
+        return textureSampleLevel(diffuse_map, diffuse_sampler, uv * sign, lod + sampling.lod.x);
+    }
     // A bias b scales the footprint by 2^b: log2(2^b |d|) = LOD + b.
     let scale = exp2(sampling.lod.x);
     return textureSampleGrad(diffuse_map, diffuse_sampler, uv * sign, ddx * sign * scale, ddy * sign * scale);
+}
+
+// HLSL SampleGrad(s, uv, ddx, ddy).
+fn d3d12_sample_grad(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec4<f32> {
+    return d3d12_sample_with(uv, ddx, ddy, false, 0.0);
+}
+
+// Whether Sample can leave the derivatives to the hardware (no BORDER, no MIRROR_ONCE).
+fn d3d12_hardware_takes_derivatives() -> bool {
+    let folds = sampling.modes.x == ADDRESS_MIRROR_ONCE || sampling.modes.y == ADDRESS_MIRROR_ONCE;
+    return sampling.modes.z != PATH_MANUAL && !folds;
+}
+
+// Sample on the hardware path: MipLODBias as the shader's bias; the
+// sampler's LOD clamps apply after it, as D3D12's do.
+fn d3d12_sample_hardware_bias(uv: vec2<f32>) -> vec4<f32> {
+    return textureSampleBias(diffuse_map, diffuse_sampler, uv, sampling.lod.x);
 }
 
 // HLSL Sample(s, uv): derivatives from the neighbouring pixels.
 fn d3d12_sample(uv: vec2<f32>) -> vec4<f32> {
     let ddx = dpdx(uv);
     let ddy = dpdy(uv);
-    if sampling.modes.z == PATH_MANUAL || any(d3d12_mirror_once_sign(vec2<f32>(-1.0)) < vec2<f32>(0.0)) {
-        return d3d12_sample_grad(uv, ddx, ddy);
+    if d3d12_hardware_takes_derivatives() {
+        return d3d12_sample_hardware_bias(uv);
     }
-    return textureSampleBias(diffuse_map, diffuse_sampler, uv, sampling.lod.x);
+    return d3d12_sample_with(uv, ddx, ddy, false, 0.0);
 }
 
 // HLSL SampleLevel(s, uv, lod).
 fn d3d12_sample_level(uv: vec2<f32>, lod: f32) -> vec4<f32> {
-    if sampling.modes.z == PATH_MANUAL {
-        return d3d12_manual(uv, D3d12Footprint(lod, 1.0, vec2<f32>(0.0)));
-    }
-    let sign = d3d12_mirror_once_sign(uv);
-    return textureSampleLevel(diffuse_map, diffuse_sampler, uv * sign, lod + sampling.lod.x);
+    return d3d12_sample_with(uv, vec2<f32>(0.0), vec2<f32>(0.0), true, lod);
 }
 
 // The LOD the sample uses (after bias and clamps), for the LOD heat map.
