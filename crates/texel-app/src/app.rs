@@ -6,6 +6,7 @@ use crate::panels::{self, animation::AnimationClock, section, status::FrameStats
 use crate::viewport::SceneViewport;
 use texel_core::camera::OrbitCamera;
 use texel_render::registry::{self, SceneEntry};
+use texel_render::scene::SceneOptions;
 use texel_render::{FrameInfo, GpuContext, Scene};
 
 /// Longest error text kept for the status line.
@@ -100,9 +101,19 @@ impl TexelApp {
                 self.switch_to(entry);
             }
         });
+        match self.scene.options_mut() {
+            Some(SceneOptions::AddressModes(state)) => section(ui, "Address modes", |ui| panels::address_modes::ui(ui, state)),
+            Some(SceneOptions::Filtering(state)) => section(ui, "Filtering", |ui| panels::filtering::ui(ui, state)),
+            None => {}
+        }
         let support = texel_render::sampling::backend_support(&self.gpu.caps);
         if let Some(sampler) = self.scene.sampler_mut() {
             section(ui, "Sampler", |ui| panels::sampler::ui(ui, sampler, support));
+            let plan = texel_render::sampling::plan_for(&self.gpu.caps, sampler);
+            let desc = *sampler;
+            egui::CollapsingHeader::new("Code: D3D12 and WebGPU").default_open(false).show(ui, |ui| {
+                panels::code::ui(ui, &desc, &plan);
+            });
         }
         if self.scene.is_animated() {
             section(ui, "Animation", |ui| self.clock.ui(ui));

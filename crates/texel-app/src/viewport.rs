@@ -57,6 +57,10 @@ impl SceneViewport {
         gpu.queue.submit([encoder.finish()]);
         let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
         ui.painter().image(texture_id, rect, uv, egui::Color32::WHITE);
+        for label in scene.labels(width, height) {
+            let at = rect.min + egui::vec2(label.at[0] * rect.width(), label.at[1] * rect.height());
+            ui.painter().text(at, egui::Align2::CENTER_CENTER, label.text, egui::FontId::monospace(13.0), egui::Color32::WHITE);
+        }
         Ok((width, height))
     }
 

@@ -9,6 +9,7 @@ pub mod context;
 pub mod error;
 pub mod lit;
 pub mod lit_world;
+pub mod probe;
 pub mod registry;
 pub mod sampling;
 pub mod scene;
@@ -17,6 +18,7 @@ pub mod shaders;
 pub mod target;
 pub mod texture;
 pub mod uniforms;
+pub mod unlit;
 
 pub use context::{Capabilities, GpuContext};
 pub use error::RenderError;

@@ -33,6 +33,8 @@ pub static SCENES: &[SceneEntry] = &[
     scenes::crate_box::ENTRY,
     scenes::shapes::ENTRY,
     scenes::hills_waves::ENTRY,
+    scenes::address_modes::ENTRY,
+    scenes::filtering::ENTRY,
 ];
 
 pub fn find(name: &str) -> Result<&'static SceneEntry, RenderError> {

@@ -15,6 +15,21 @@ pub struct TransformsFacet<'a> {
     pub links: &'static [(&'static str, &'static str)],
 }
 
+/// A scene's own options, for its panel in the app (one variant per scene
+/// that has options beyond the shared facets).
+pub enum SceneOptions<'a> {
+    AddressModes(&'a mut texel_core::lab::AddressModesState),
+    Filtering(&'a mut texel_core::lab::FilteringState),
+}
+
+/// A text the app draws over the picture (the five-up view's mode names).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    /// Centre of the text, in 0..1 of the target's width and height.
+    pub at: [f32; 2],
+    pub text: String,
+}
+
 /// What changes from frame to frame outside the scene's own state.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FrameInfo {
@@ -66,6 +81,14 @@ pub trait Scene {
     fn texture_transforms_mut(&mut self) -> Option<TransformsFacet<'_>> {
         let links = self.transform_links();
         self.lit_view_mut().map(|view| TransformsFacet { transforms: &mut view.texture_transforms, links })
+    }
+    /// The scene's own options (see [`SceneOptions`]).
+    fn options_mut(&mut self) -> Option<SceneOptions<'_>> {
+        None
+    }
+    /// Texts to draw over a picture of `width` x `height` pixels.
+    fn labels(&self, _width: u32, _height: u32) -> Vec<Label> {
+        Vec::new()
     }
     /// Whether the picture changes with time (the app then redraws every frame).
     fn is_animated(&self) -> bool {

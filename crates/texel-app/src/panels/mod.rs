@@ -2,9 +2,13 @@
 //! scene's state (camera, sampler, ...), so it works for every scene that
 //! has that facet and can be tested without a GPU.
 
+pub mod address_modes;
 pub mod animation;
 pub mod camera;
+pub mod code;
+pub mod filtering;
 pub mod lighting;
+pub mod normal_map;
 pub mod sampler;
 pub mod scene_picker;
 pub mod status;

@@ -24,6 +24,23 @@ struct Probe {
     mode: vec4<u32>,
 }
 
+// SampleGrad (explicit_lod false) or SampleLevel (explicit_lod true) with the
+// manual path's code once: this probe's single entry (software rasterisers
+// compile a copy of every inlined call, per sampler state).
+fn d3d12_sample_with(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>, explicit_lod: bool, lod: f32) -> vec4<f32> {
+    if sampling.modes.z == PATH_MANUAL {
+        var footprint = D3d12Footprint(lod, 1.0, vec2<f32>(0.0));
+        if !explicit_lod {
+            footprint = d3d12_footprint(ddx, ddy);
+        }
+        return d3d12_manual(uv, footprint);
+    }
+    if explicit_lod {
+        return d3d12_hardware_level(uv, lod);
+    }
+    return d3d12_hardware_grad(uv, ddx, ddy);
+}
+
 @vertex
 fn vs_main(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
     // One triangle that covers the whole target.
@@ -46,8 +63,8 @@ fn fs_main(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
         ddy = probe.ddy;
     }
     // Sample as the scenes run it (d3d12_sample, with its code once).
-    if probe.mode.x == 0u && d3d12_hardware_takes_derivatives() {
-        return d3d12_sample_hardware_bias(uv);
+    if probe.mode.x == 0u && !d3d12_needs_own_derivatives() {
+        return textureSampleBias(diffuse_map, diffuse_sampler, uv, sampling.lod.x);
     }
     let block = min(row / rows, 3u);
     return d3d12_sample_with(uv, ddx, ddy, probe.mode.x == 1u, probe.lods[block]);

@@ -170,55 +170,53 @@ fn d3d12_mirror_once_sign(uv: vec2<f32>) -> vec2<f32> {
     return select(vec2<f32>(1.0), select(vec2<f32>(1.0), vec2<f32>(-1.0), uv < vec2<f32>(0.0)), fold);
 }
 
-// Every HLSL call in one place: SampleGrad (explicit_lod false) or
-// SampleLevel (explicit_lod true, `lod` used, derivatives ignored).
-fn d3d12_sample_with(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>, explicit_lod: bool, lod: f32) -> vec4<f32> {
-    if sampling.modes.z == PATH_MANUAL {
-        var footprint = D3d12Footprint(lod, 1.0, vec2<f32>(0.0));
-        if !explicit_lod {
-            footprint = d3d12_footprint(ddx, ddy);
-        }
-        return d3d12_manual(uv, footprint);
-    }
+// The hardware path of SampleGrad: MIRROR_ONCE folded; a bias b scales the
+// footprint by 2^b, since log2(2^b |d|) = LOD + b.
+fn d3d12_hardware_grad(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec4<f32> {
     let sign = d3d12_mirror_once_sign(uv);
-    if explicit_lod {
-        return textureSampleLevel(diffuse_map, diffuse_sampler, uv * sign, lod + sampling.lod.x);
-    }
-    // A bias b scales the footprint by 2^b: log2(2^b |d|) = LOD + b.
     let scale = exp2(sampling.lod.x);
     return textureSampleGrad(diffuse_map, diffuse_sampler, uv * sign, ddx * sign * scale, ddy * sign * scale);
 }
 
+// The hardware path of SampleLevel: MIRROR_ONCE folded, the bias added.
+fn d3d12_hardware_level(uv: vec2<f32>, lod: f32) -> vec4<f32> {
+    let sign = d3d12_mirror_once_sign(uv);
+    return textureSampleLevel(diffuse_map, diffuse_sampler, uv * sign, lod + sampling.lod.x);
+}
+
 // HLSL SampleGrad(s, uv, ddx, ddy).
 fn d3d12_sample_grad(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec4<f32> {
-    return d3d12_sample_with(uv, ddx, ddy, false, 0.0);
+    if sampling.modes.z == PATH_MANUAL {
+        return d3d12_manual(uv, d3d12_footprint(ddx, ddy));
+    }
+    return d3d12_hardware_grad(uv, ddx, ddy);
 }
 
-// Whether Sample can leave the derivatives to the hardware (no BORDER, no MIRROR_ONCE).
-fn d3d12_hardware_takes_derivatives() -> bool {
-    let folds = sampling.modes.x == ADDRESS_MIRROR_ONCE || sampling.modes.y == ADDRESS_MIRROR_ONCE;
-    return sampling.modes.z != PATH_MANUAL && !folds;
-}
-
-// Sample on the hardware path: MipLODBias as the shader's bias; the
-// sampler's LOD clamps apply after it, as D3D12's do.
-fn d3d12_sample_hardware_bias(uv: vec2<f32>) -> vec4<f32> {
-    return textureSampleBias(diffuse_map, diffuse_sampler, uv, sampling.lod.x);
+// Whether Sample needs the shader's own derivatives (BORDER's manual path,
+// MIRROR_ONCE's fold); otherwise the hardware takes them (textureSampleBias).
+// Callers keep textureSampleBias at their top level after this check:
+// lavapipe (Mesa 22.3) aborted ("stack smashing detected") compiling the lit
+// shaders when textureSampleBias sat inside the if, behind a helper function.
+fn d3d12_needs_own_derivatives() -> bool {
+    return sampling.modes.z == PATH_MANUAL || any(d3d12_mirror_once_sign(vec2<f32>(-1.0)) < vec2<f32>(0.0));
 }
 
 // HLSL Sample(s, uv): derivatives from the neighbouring pixels.
 fn d3d12_sample(uv: vec2<f32>) -> vec4<f32> {
     let ddx = dpdx(uv);
     let ddy = dpdy(uv);
-    if d3d12_hardware_takes_derivatives() {
-        return d3d12_sample_hardware_bias(uv);
+    if d3d12_needs_own_derivatives() {
+        return d3d12_sample_grad(uv, ddx, ddy);
     }
-    return d3d12_sample_with(uv, ddx, ddy, false, 0.0);
+    return textureSampleBias(diffuse_map, diffuse_sampler, uv, sampling.lod.x);
 }
 
 // HLSL SampleLevel(s, uv, lod).
 fn d3d12_sample_level(uv: vec2<f32>, lod: f32) -> vec4<f32> {
-    return d3d12_sample_with(uv, vec2<f32>(0.0), vec2<f32>(0.0), true, lod);
+    if sampling.modes.z == PATH_MANUAL {
+        return d3d12_manual(uv, D3d12Footprint(lod, 1.0, vec2<f32>(0.0)));
+    }
+    return d3d12_hardware_level(uv, lod);
 }
 
 // The LOD the sample uses (after bias and clamps), for the LOD heat map.

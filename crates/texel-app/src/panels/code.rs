@@ -1,0 +1,34 @@
+//! The code panel: the D3D12 C++ and HLSL that match the current sampler,
+//! beside the wgpu Rust and WGSL that actually run, with copy buttons and
+//! a note wherever the web needs emulation.
+
+use texel_core::d3d12_sampler::SamplerDesc;
+use texel_core::sampler_code::sampler_code;
+use texel_core::sampler_plan::SamplerPlan;
+
+fn listing(ui: &mut egui::Ui, title: &str, text: &str) {
+    ui.horizontal(|ui| {
+        ui.strong(title);
+        if ui.small_button("Copy").on_hover_text(format!("Copy the {title} to the clipboard")).clicked() {
+            ui.ctx().copy_text(text.to_owned());
+        }
+    });
+    let mut shown = text;
+    ui.add(egui::TextEdit::multiline(&mut shown).code_editor().desired_rows(2).desired_width(f32::INFINITY));
+}
+
+pub fn ui(ui: &mut egui::Ui, desc: &SamplerDesc, plan: &SamplerPlan) {
+    let code = sampler_code(desc, plan);
+    listing(ui, "D3D12 C++", &code.d3d12_cpp);
+    listing(ui, "HLSL", &code.hlsl);
+    listing(ui, "wgpu (Rust)", &code.wgpu_rust);
+    listing(ui, "WGSL", &code.wgsl);
+    if code.notes.is_empty() {
+        ui.weak("Nothing emulated: the WebGPU sampler matches the D3D12 one.");
+    } else {
+        ui.label("What the web emulates:");
+        for note in &code.notes {
+            ui.label(format!("• {note}"));
+        }
+    }
+}
