@@ -26,6 +26,8 @@ enum Command {
     Render(RenderArgs),
     /// Frame benchmark: render a scene offscreen many times and report frame times.
     Bench(BenchArgs),
+    /// One sample from the CPU reference sampler (and with --gpu from the GPU), with the taps it used.
+    Sample(crate::cli_sample::SampleArgs),
     /// List the scenes.
     Scenes,
     /// Print a scene's default state as JSON (edit it and pass it to `render --state`).
@@ -95,6 +97,7 @@ pub fn main() -> ExitCode {
         Some(Command::App { scene }) => run_app(scene),
         Some(Command::Render(args)) => render(&args),
         Some(Command::Bench(args)) => bench(&args),
+        Some(Command::Sample(args)) => crate::cli_sample::run(&args),
         Some(Command::Scenes) => {
             for entry in registry::SCENES {
                 println!("{:<16} {}", entry.name, entry.summary);

@@ -11,6 +11,8 @@ pub mod viewport;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+mod cli_sample;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
