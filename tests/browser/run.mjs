@@ -147,6 +147,53 @@ async function checkAnimation(config, context, baseUrl) {
   return { ok: problems.length === 0, summary: { config: `${config.name} hills-waves`, changed: +share.toFixed(3) }, problems };
 }
 
+// Share of the viewport's pixels for which `test(r, g, b)` holds.
+function share(png, test) {
+  let count = 0;
+  for (let i = 0; i < png.data.length; i += 4) {
+    if (test(png.data[i], png.data[i + 1], png.data[i + 2])) count++;
+  }
+  return count / (png.width * png.height);
+}
+
+// The sampler lab's two scenes: Address modes shows nine copies of its red
+// "F" with light frames on dark grey; Filtering shows a black and white
+// checkerboard plane under the LightSteelBlue sky.
+async function checkSamplerScenes(config, context, baseUrl) {
+  const results = [];
+  const scenes = [
+    ['address-modes', (png) => {
+      const letter = share(png, (r, g, b) => r > 180 && g < 70 && b < 70);
+      const frame = share(png, (r, g, b) => r > 220 && g > 220 && b > 220);
+      const problems = [];
+      if (letter < 0.03) problems.push(`only ${(letter * 100).toFixed(1)}% of the viewport shows the red letter`);
+      if (frame < 0.01) problems.push(`only ${(frame * 100).toFixed(1)}% shows the light frames`);
+      return { measured: { letter: +letter.toFixed(3), frame: +frame.toFixed(3) }, problems };
+    }],
+    ['filtering', (png) => {
+      const sky = share(png, (r, g, b) => Math.abs(r - CLEAR_COLOR[0]) < 12 && Math.abs(g - CLEAR_COLOR[1]) < 12 && Math.abs(b - CLEAR_COLOR[2]) < 12);
+      const dark = share(png, (r, g, b) => r < 50 && g < 50 && b < 50);
+      const light = share(png, (r, g, b) => r > 200 && g > 200 && b > 200);
+      const problems = [];
+      if (sky < 0.15 || sky > 0.8) problems.push(`the sky covers ${(sky * 100).toFixed(1)}% of the viewport`);
+      if (dark < 0.05 || light < 0.05) problems.push(`the checkerboard is missing: ${(dark * 100).toFixed(1)}% dark, ${(light * 100).toFixed(1)}% light`);
+      return { measured: { sky: +sky.toFixed(3), dark: +dark.toFixed(3), light: +light.toFixed(3) }, problems };
+    }],
+  ];
+  for (const [scene, judge] of scenes) {
+    const consoleErrors = [];
+    const { page, status } = await openApp(context, `${baseUrl}#scene=${scene}`, consoleErrors);
+    await page.waitForTimeout(500);
+    const shot = await viewportShot(page, status);
+    fs.writeFileSync(path.join(outDir, `${scene}-${config.name}.png`), shot);
+    const { measured, problems } = judge(PNG.sync.read(shot));
+    if (consoleErrors.length) problems.push(`console errors: ${consoleErrors.join(' | ')}`);
+    await page.close();
+    results.push({ ok: problems.length === 0, summary: { config: `${config.name} ${scene}`, ...measured }, problems });
+  }
+  return results;
+}
+
 // Neither backend: the app shows its plain message instead of a blank page.
 async function checkFailureMessage(config, context, url) {
   const page = await context.newPage();
@@ -193,6 +240,7 @@ async function check(config, url, golden) {
     await page.close();
     const results = [{ ok: problems.length === 0, summary, problems }];
     results.push(await checkAnimation(config, context, url.split('#')[0]));
+    results.push(...(await checkSamplerScenes(config, context, url.split('#')[0])));
     return results;
   } finally {
     await context.close();
