@@ -92,3 +92,47 @@ fn transform_panel_edits_the_selected_objects_and_its_materials_transforms() {
     harness.get_by_label("gMatTransform of water (per material)");
     harness.get_by_label("gTexTransform of water (per object)");
 }
+
+#[test]
+fn address_modes_panel_switches_to_five_up_and_back_to_the_books_range() {
+    use texel_core::lab::{AddressLayout, AddressModesState};
+    let mut harness = Harness::new_ui_state(|ui, state: &mut AddressModesState| panels::address_modes::ui(ui, state), AddressModesState::default());
+    harness.state_mut().uv_min = [0.0, 0.0];
+    harness.run();
+    harness.get_by_label("All five side by side").click();
+    harness.run();
+    harness.get_by_label("Book's range: -1 to 2").click();
+    harness.run();
+    assert_eq!(harness.state().layout, AddressLayout::FiveUp);
+    assert_eq!(harness.state().uv_min, [-1.0, -1.0]);
+}
+
+#[test]
+fn filtering_panel_turns_on_coloured_mips_and_the_heat_map() {
+    use texel_core::lab::{FilteringState, FilteringTexture};
+    let mut harness = Harness::new_ui_state(|ui, state: &mut FilteringState| panels::filtering::ui(ui, state), FilteringState::default());
+    harness.run();
+    harness.get_by_label("Coloured mips").click();
+    harness.run();
+    harness.get_by_label("LOD heat map").click();
+    harness.run();
+    assert_eq!(harness.state().texture, FilteringTexture::ColouredMips);
+    assert!(harness.state().lod_heat_map);
+    harness.get_by_label_contains("Level 0 red");
+}
+
+#[test]
+fn code_panel_shows_the_static_sampler_and_the_emulation_notes() {
+    use texel_core::sampler_plan::{plan, PlanOptions};
+    let s4 = StaticSamplerPreset::all()[4].desc;
+    let plan_s4 = plan(&s4, WEB, PlanOptions::default());
+    let mut harness = Harness::new_ui(move |ui| panels::code::ui(ui, &s4, &plan_s4));
+    harness.run();
+    harness.get_by_label("Nothing emulated: the WebGPU sampler matches the D3D12 one.");
+    let border = SamplerDesc { address_u: AddressMode::Border, ..s4 };
+    let plan_border = plan(&border, WEB, PlanOptions::default());
+    let mut harness = Harness::new_ui(move |ui| panels::code::ui(ui, &border, &plan_border));
+    harness.run();
+    harness.get_by_label("What the web emulates:");
+    harness.get_by_label_contains("AddressU = BORDER");
+}

@@ -9,6 +9,8 @@ pub mod context;
 pub mod error;
 pub mod lit;
 pub mod lit_world;
+/// Native only: the tests and `texel sample` read samples back.
+#[cfg(not(target_arch = "wasm32"))]
 pub mod probe;
 pub mod registry;
 pub mod sampling;

@@ -215,6 +215,7 @@ pub fn read_texture(gpu: &GpuContext, texture: &wgpu::Texture, bytes_per_pixel: 
     read_texture_into(gpu, texture, bytes_per_pixel, &buffer)
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn padded_row(width: u32, bytes_per_pixel: u32) -> u32 {
     (width * bytes_per_pixel).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT
 }

@@ -8,7 +8,6 @@ pub mod camera;
 pub mod code;
 pub mod filtering;
 pub mod lighting;
-pub mod normal_map;
 pub mod sampler;
 pub mod scene_picker;
 pub mod status;

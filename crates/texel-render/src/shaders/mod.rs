@@ -24,8 +24,9 @@ pub fn sampled(scene_source: &str) -> String {
 /// Every complete shader the renderer compiles, by name: the naga test
 /// validates each, and checks every `.wgsl` file is part of one.
 pub fn all() -> Vec<(&'static str, Cow<'static, str>)> {
-    let mut shaders =
-        vec![("display_blit", Cow::Borrowed(DISPLAY_BLIT)), ("probe", Cow::Owned(crate::probe::shader_source()))];
+    let mut shaders = vec![("display_blit", Cow::Borrowed(DISPLAY_BLIT))];
+    #[cfg(not(target_arch = "wasm32"))]
+    shaders.push(("probe", Cow::Owned(crate::probe::shader_source())));
     for entry in crate::registry::SCENES {
         shaders.push((entry.name, Cow::Owned((entry.shader_source)())));
     }
