@@ -30,6 +30,10 @@ pub struct TexelApp {
     first_frame_at: Option<f64>,
     /// Where the viewport is, in points (CSS pixels on the web).
     viewport_rect: egui::Rect,
+    /// Files picked or dropped, handed to the scene each frame.
+    inbox: crate::file_open::Inbox,
+    /// The path typed into the native "Open" field (unused on the web).
+    open_path: String,
 }
 
 impl TexelApp {
@@ -69,6 +73,8 @@ impl TexelApp {
             frames_shown: 0,
             first_frame_at: None,
             viewport_rect: egui::Rect::NOTHING,
+            inbox: crate::file_open::Inbox::default(),
+            open_path: String::new(),
         })
     }
 
@@ -84,6 +90,17 @@ impl TexelApp {
                 crate::web::set_scene_link(entry.name);
             }
             Err(err) => self.show_message(format!("the {} scene could not start: {err}", entry.title)),
+        }
+    }
+
+    /// Hands opened files to the scene; a refusal is a message, never a crash.
+    fn deliver_files(&mut self) {
+        for file in self.inbox.take() {
+            let result = file.and_then(|(name, bytes)| self.scene.open_file(&self.gpu, &name, bytes).map_err(|e| e.to_string()));
+            match result {
+                Ok(done) => self.message = Some(done),
+                Err(err) => self.show_message(err),
+            }
         }
     }
 
@@ -104,6 +121,13 @@ impl TexelApp {
         match self.scene.options_mut() {
             Some(SceneOptions::AddressModes(state)) => section(ui, "Address modes", |ui| panels::address_modes::ui(ui, state)),
             Some(SceneOptions::Filtering(state)) => section(ui, "Filtering", |ui| panels::filtering::ui(ui, state)),
+            Some(SceneOptions::DdsViewer(facet)) => {
+                section(ui, "File", |ui| {
+                    open_file_ui(ui, &self.inbox, &mut self.open_path);
+                    panels::dds_viewer::header_ui(ui, &facet);
+                });
+                section(ui, "View", |ui| panels::dds_viewer::view_ui(ui, facet));
+            }
             None => {}
         }
         let support = texel_render::sampling::backend_support(&self.gpu.caps);
@@ -140,6 +164,25 @@ impl TexelApp {
     }
 }
 
+/// "Open a file" for the scene: the browser's file dialog, or a path natively;
+/// dropping a file on the window works on both.
+fn open_file_ui(ui: &mut egui::Ui, inbox: &crate::file_open::Inbox, open_path: &mut String) {
+    #[cfg(target_arch = "wasm32")]
+    let _ = open_path;
+    #[cfg(target_arch = "wasm32")]
+    if ui.button("Open a .dds file…").clicked() {
+        crate::web::pick_file(inbox.clone(), ".dds");
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    ui.horizontal(|ui| {
+        ui.add(egui::TextEdit::singleline(open_path).hint_text("path/to/file.dds").desired_width(180.0));
+        if ui.button("Open").clicked() {
+            inbox.push(crate::file_open::read_path(std::path::Path::new(open_path.trim())));
+        }
+    });
+    ui.weak("Or drop a .dds file on the window.");
+}
+
 /// The scene's default camera, for double-click and "Reset camera".
 fn default_camera(entry: &SceneEntry) -> OrbitCamera {
     (entry.default_state)()
@@ -156,6 +199,8 @@ impl eframe::App for TexelApp {
             #[cfg(target_arch = "wasm32")]
             crate::web::report_first_frame(&self.gpu.caps, self.first_frame_at.unwrap_or(frame_start), self.viewport_rect);
         }
+        self.inbox.collect_dropped(ui.ctx());
+        self.deliver_files();
         for error in self.gpu.errors.take() {
             self.show_message(format!("GPU error: {error}"));
         }

@@ -50,6 +50,9 @@ struct RenderArgs {
     /// A JSON state file (as `texel state` prints; missing fields keep their defaults).
     #[arg(long)]
     state: Option<PathBuf>,
+    /// A file for the scene to open first (the DDS viewer: a .dds file).
+    #[arg(long)]
+    open: Option<PathBuf>,
     /// Set one part of the state, e.g. `--set camera.radius=4 --set sampler.filter=MIN_MAG_MIP_POINT`.
     #[arg(long = "set", value_name = "PATH=VALUE")]
     assignments: Vec<String>,
@@ -145,6 +148,11 @@ fn render(args: &RenderArgs) -> anyhow::Result<()> {
     let state = build_state(entry, args)?;
     let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
     let mut scene = (entry.create)(&gpu)?;
+    if let Some(path) = &args.open {
+        let (name, bytes) = crate::file_open::read_path(path).map_err(anyhow::Error::msg)?;
+        let done = scene.open_file(&gpu, &name, bytes)?;
+        eprintln!("{done}");
+    }
     scene.set_state_json(state).context("the state does not fit this scene")?;
     let image = render_to_image(&gpu, scene.as_mut(), args.width, args.height, FrameInfo { time: args.time, interactive: false })?;
     let errors = gpu.errors.take();

@@ -4,6 +4,7 @@
 
 pub mod app;
 pub mod clock;
+pub mod file_open;
 pub mod fonts;
 pub mod panels;
 pub mod setup;

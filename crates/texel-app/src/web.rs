@@ -135,3 +135,30 @@ pub fn report_first_frame(caps: &texel_render::Capabilities, first_frame_seconds
     }
     log::info!("first frame after {:.0} ms on {}", first_frame_seconds * 1000.0, caps.backend_label());
 }
+
+/// Opens the browser's file dialog; the chosen file's bytes go to `inbox`.
+pub fn pick_file(inbox: crate::file_open::Inbox, accept: &str) {
+    let Some(document) = document() else { return };
+    let Ok(element) = document.create_element("input") else { return };
+    let Ok(input) = element.dyn_into::<web_sys::HtmlInputElement>() else { return };
+    input.set_type("file");
+    input.set_accept(accept);
+    let reader_input = input.clone();
+    let on_change = wasm_bindgen::closure::Closure::once_into_js(move || {
+        let Some(file) = reader_input.files().and_then(|files| files.get(0)) else { return };
+        let name = file.name();
+        if file.size() > crate::file_open::MAX_FILE_BYTES as f64 {
+            inbox.push(Err(format!("{name} is too large to open ({} MB)", (file.size() / 1_048_576.0) as u64)));
+            return;
+        }
+        wasm_bindgen_futures::spawn_local(async move {
+            let result = JsFuture::from(file.array_buffer())
+                .await
+                .map(|buffer| js_sys::Uint8Array::new(&buffer).to_vec())
+                .map_err(|e| format!("{name} could not be read: {}", js_error(e)));
+            inbox.push(result.map(|bytes| (name, bytes)));
+        });
+    });
+    input.set_onchange(Some(on_change.unchecked_ref()));
+    input.click();
+}

@@ -21,4 +21,8 @@ pub enum RenderError {
     State(#[from] StateError),
     #[error(transparent)]
     Image(#[from] texel_core::image::ImageError),
+    #[error(transparent)]
+    Dds(#[from] texel_core::dds::DdsError),
+    #[error("{0}")]
+    FileNotAccepted(String),
 }

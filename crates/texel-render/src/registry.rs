@@ -35,6 +35,7 @@ pub static SCENES: &[SceneEntry] = &[
     scenes::hills_waves::ENTRY,
     scenes::address_modes::ENTRY,
     scenes::filtering::ENTRY,
+    scenes::dds_viewer::ENTRY,
 ];
 
 pub fn find(name: &str) -> Result<&'static SceneEntry, RenderError> {

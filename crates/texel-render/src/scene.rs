@@ -19,6 +19,7 @@ pub struct TransformsFacet<'a> {
 /// that has options beyond the shared facets).
 pub enum SceneOptions<'a> {
     AddressModes(&'a mut texel_core::lab::AddressModesState),
+    DdsViewer(crate::scenes::dds_viewer::DdsViewerFacet<'a>),
     Filtering(&'a mut texel_core::lab::FilteringState),
 }
 
@@ -85,6 +86,12 @@ pub trait Scene {
     /// The scene's own options (see [`SceneOptions`]).
     fn options_mut(&mut self) -> Option<SceneOptions<'_>> {
         None
+    }
+    /// Opens a file the user picked or dropped (`name` for messages and to
+    /// tell the format). Returns what was done, in words; on an error the
+    /// scene keeps what it had.
+    fn open_file(&mut self, _gpu: &GpuContext, name: &str, _bytes: Vec<u8>) -> Result<String, RenderError> {
+        Err(RenderError::FileNotAccepted(format!("this scene does not open files (not opening {name}); the DDS viewer does")))
     }
     /// Texts to draw over a picture of `width` x `height` pixels.
     fn labels(&self, _width: u32, _height: u32) -> Vec<Label> {

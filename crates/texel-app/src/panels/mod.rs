@@ -6,6 +6,7 @@ pub mod address_modes;
 pub mod animation;
 pub mod camera;
 pub mod code;
+pub mod dds_viewer;
 pub mod filtering;
 pub mod lighting;
 pub mod sampler;

@@ -3,6 +3,7 @@
 
 pub mod address_modes;
 pub mod crate_box;
+pub mod dds_viewer;
 pub mod filtering;
 pub mod hills_waves;
 pub mod shapes;

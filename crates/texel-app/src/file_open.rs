@@ -1,0 +1,67 @@
+//! Files the user opens: picked with the browser's file dialog or a path
+//! (native), or dropped on the window (both). They arrive in an inbox the
+//! app empties every frame and hands to the scene.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+/// Largest file accepted before reading it: far above any lecture texture
+/// (a 16K BC7 chain is 360 MB), and a cap on what a dropped file can cost.
+pub const MAX_FILE_BYTES: u64 = 512 * 1024 * 1024;
+
+/// Opened files (name, bytes) or the reason one could not be read.
+#[derive(Clone, Default)]
+pub struct Inbox {
+    files: Rc<RefCell<Vec<Result<(String, Vec<u8>), String>>>>,
+}
+
+impl Inbox {
+    pub fn push(&self, file: Result<(String, Vec<u8>), String>) {
+        self.files.borrow_mut().push(file);
+    }
+
+    pub fn take(&self) -> Vec<Result<(String, Vec<u8>), String>> {
+        std::mem::take(&mut *self.files.borrow_mut())
+    }
+
+    /// Files dropped on the window this frame: read natively from their
+    /// path, on the web asynchronously from the browser's file handle.
+    pub fn collect_dropped(&self, ctx: &egui::Context) {
+        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
+        for file in dropped {
+            #[cfg(not(target_arch = "wasm32"))]
+            self.push(read_path(file.path()));
+            #[cfg(target_arch = "wasm32")]
+            {
+                let inbox = self.clone();
+                let name = file.path().display().to_string();
+                wasm_bindgen_futures::spawn_local(async move {
+                    let result = file.bytes_async().await.map_err(|e| format!("{name} could not be read: {e}"));
+                    inbox.push(result.map(|bytes| (name, bytes)));
+                });
+            }
+        }
+    }
+}
+
+/// Reads a file from disk, refusing ones above [`MAX_FILE_BYTES`] before reading.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn read_path(path: &std::path::Path) -> Result<(String, Vec<u8>), String> {
+    let name = path.file_name().map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned());
+    let size = std::fs::metadata(path).map_err(|e| format!("{}: {e}", path.display()))?.len();
+    if size > MAX_FILE_BYTES {
+        return Err(format!("{name} is {} MB; files above {} MB are not opened", size >> 20, MAX_FILE_BYTES >> 20));
+    }
+    std::fs::read(path).map(|bytes| (name, bytes)).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn missing_files_are_reported_not_panicked_on() {
+        let error = read_path(std::path::Path::new("/no/such/file.dds")).unwrap_err();
+        assert!(error.contains("/no/such/file.dds"), "{error}");
+    }
+}

@@ -1,0 +1,97 @@
+//! The DDS viewer's panel: the header table of the open file, which surface
+//! to show (mip, layer, face, slice) and how (zoom, channels, exposure, grid).
+
+use texel_core::dds::CUBE_FACE_NAMES;
+use texel_core::dds_view::MAX_ZOOM;
+use texel_render::scenes::dds_viewer::DdsViewerFacet;
+
+/// Zoom steps offered as buttons (pixels per texel); 0 is "fit".
+const ZOOM_STEPS: [f32; 7] = [0.0, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0];
+
+fn bytes(n: u64) -> String {
+    match n {
+        0..1024 => format!("{n} B"),
+        1024..1_048_576 => format!("{:.1} KiB", n as f64 / 1024.0),
+        _ => format!("{:.2} MiB", n as f64 / 1_048_576.0),
+    }
+}
+
+pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet<'_>) {
+    let info = facet.info;
+    ui.strong(facet.name);
+    if let Some(error) = facet.error {
+        ui.colored_label(ui.visuals().error_fg_color, error);
+    }
+    egui::Grid::new("dds_header").num_columns(2).striped(true).show(ui, |ui| {
+        let mut row = |name: &str, value: String| {
+            ui.label(name);
+            ui.monospace(value);
+            ui.end_row();
+        };
+        row("DXGI format", format!("DXGI_FORMAT_{}", info.format));
+        row("Legacy FourCC", info.legacy_fourcc.clone().unwrap_or_else(|| "- (DX10 header)".to_owned()));
+        row("Header", info.header.to_owned());
+        row("Size", format!("{} x {} x {}", info.width, info.height, info.depth));
+        row("Mip levels", info.mip_levels.to_string());
+        row("Array size", info.array_size.to_string());
+        row("Dimension", format!("{}{}", info.dimension, if info.is_cube { " (cube map: 6 faces)" } else { "" }));
+        row("Total bytes", bytes(info.total_bytes));
+        row("vs RGBA8", format!("{:.2} : 1", info.compression_ratio));
+        row("Decoded as", info.decodes_to.to_owned());
+    });
+    egui::CollapsingHeader::new("Bytes per level").default_open(false).show(ui, |ui| {
+        for (level, size) in info.bytes_per_level.iter().enumerate() {
+            ui.monospace(format!("mip {level}: {}", bytes(*size)));
+        }
+    });
+}
+
+pub fn view_ui(ui: &mut egui::Ui, facet: DdsViewerFacet<'_>) {
+    let info = facet.info;
+    let state = facet.state;
+    ui.label(format!("Showing {}", facet.showing));
+    let last_mip = info.mip_levels.saturating_sub(1);
+    ui.add_enabled(last_mip > 0, egui::Slider::new(&mut state.mip, 0..=last_mip).text("mip level"));
+    if info.array_size > 1 {
+        ui.add(egui::Slider::new(&mut state.layer, 0..=info.array_size - 1).text("array layer"));
+    }
+    if info.is_cube {
+        ui.checkbox(&mut state.cube_cross, "All faces as a cross");
+        if !state.cube_cross {
+            ui.horizontal(|ui| {
+                for (index, name) in CUBE_FACE_NAMES.iter().enumerate().take(info.faces as usize) {
+                    ui.radio_value(&mut state.face, index as u32, *name);
+                }
+            });
+        }
+    }
+    if info.is_volume {
+        let depth = (info.depth >> state.mip).max(1);
+        ui.add(egui::Slider::new(&mut state.slice, 0..=depth - 1).text("depth slice"));
+    }
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Zoom");
+        for step in ZOOM_STEPS {
+            let label = if step == 0.0 { "fit".to_owned() } else { format!("{step}x") };
+            if ui.selectable_label(state.zoom == step, label).clicked() {
+                state.zoom = step;
+            }
+        }
+    });
+    if state.zoom > 0.0 {
+        ui.add(egui::Slider::new(&mut state.zoom, 1.0..=MAX_ZOOM).logarithmic(true).text("pixels per texel"));
+        ui.add(egui::Slider::new(&mut state.centre[0], 0.0..=1.0).text("centre u"));
+        ui.add(egui::Slider::new(&mut state.centre[1], 0.0..=1.0).text("centre v"));
+    }
+    ui.horizontal(|ui| {
+        ui.label("Channels");
+        for (index, name) in ["R", "G", "B", "A"].iter().enumerate() {
+            ui.toggle_value(&mut state.channels[index], *name);
+        }
+    });
+    if info.is_float {
+        ui.add(egui::Slider::new(&mut state.exposure, -10.0..=10.0).text("exposure (stops)"));
+    }
+    ui.checkbox(&mut state.texel_grid, "Texel grid (from 6 pixels per texel)");
+    ui.weak("Point sampled: every screen pixel shows exactly one stored texel.");
+}

@@ -1,0 +1,250 @@
+//! DDS viewer (the lecture's "DDS Overview" and "Loading DDS Files"): open a
+//! .dds file, read its header table, and look at any mip level, array layer,
+//! cube face (or all six unfolded) and volume slice texel by texel, with
+//! channel toggles, exposure for HDR formats and a texel grid.
+
+use crate::context::GpuContext;
+use crate::error::RenderError;
+use crate::registry::SceneEntry;
+use crate::scene::{state_from_json, state_to_json, FrameInfo, Scene, SceneOptions};
+use crate::target::RenderTarget;
+use crate::unlit;
+use bytemuck::{Pod, Zeroable};
+use texel_core::dds::{encode_dds, DdsFile, DdsInfo, DdsLimits, EncodeFormat, EncodeOptions};
+use texel_core::dds_view::{view_image, DdsViewState};
+use wgpu::util::DeviceExt;
+
+/// The file shown before any is opened: the Crate's texture as the book
+/// ships it, BC1 with a full mip chain (made in code, not downloaded).
+const SAMPLE_NAME: &str = "wood_crate.dds (generated: BC1 sRGB, 256 x 256, 9 mips)";
+const SAMPLE_SIZE: u32 = 256;
+
+pub const ENTRY: SceneEntry = SceneEntry {
+    name: "dds-viewer",
+    title: "DDS viewer",
+    summary: "Open a DDS file: its header, every mip level, array layer, cube face and volume slice, texel by texel",
+    create: |gpu| Ok(Box::new(DdsViewerScene::new(gpu)?)),
+    default_state: || state_to_json(&DdsViewState::default()),
+    shader_source: || include_str!("shader.wgsl").to_owned(),
+    golden_states: &[
+        ("default", &[]),
+        ("mip-3-zoom-8-grid", &["mip=3", "zoom=8"]),
+        ("alpha-only", &["channels=[false,false,false,true]"]),
+        ("red-only", &["channels=[true,false,false,false]"]),
+    ],
+    golden_time: 0.0,
+};
+
+/// What the panel reads and edits.
+pub struct DdsViewerFacet<'a> {
+    pub state: &'a mut DdsViewState,
+    pub name: &'a str,
+    pub info: &'a DdsInfo,
+    /// What the picture shows, in words.
+    pub showing: String,
+    /// The last file that could not be opened, and why.
+    pub error: Option<&'a str>,
+}
+
+/// Mirrors `View` in shader.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+struct ViewUniform {
+    sizes: [f32; 4],
+    placement: [f32; 4],
+    channels: [u32; 4],
+    options: [u32; 4],
+}
+const _: () = assert!(size_of::<ViewUniform>() == 64);
+
+struct Loaded {
+    name: String,
+    file: DdsFile,
+    info: DdsInfo,
+}
+
+/// The decoded picture on the GPU and the state it was made from.
+struct Shown {
+    key: (u32, u32, u32, u32, u32, bool, u64),
+    size: [u32; 2],
+    bind_group: wgpu::BindGroup,
+}
+
+pub struct DdsViewerScene {
+    state: DdsViewState,
+    loaded: Loaded,
+    /// Counts opened files, so a new file with the same indices redraws.
+    generation: u64,
+    error: Option<String>,
+    pipeline: wgpu::RenderPipeline,
+    layout: wgpu::BindGroupLayout,
+    view: wgpu::Buffer,
+    shown: Option<Shown>,
+}
+
+fn sample_file() -> Result<Loaded, RenderError> {
+    let image = texel_core::procedural::wood_crate(SAMPLE_SIZE)?;
+    let options = EncodeOptions { format: EncodeFormat::Bc1, srgb: true, mips: true, ..EncodeOptions::default() };
+    let bytes = encode_dds(&[image], &options)?;
+    let file = DdsFile::parse_owned(bytes, &DdsLimits::default())?;
+    Ok(Loaded { name: SAMPLE_NAME.to_owned(), info: file.info(), file })
+}
+
+impl DdsViewerScene {
+    pub fn new(gpu: &GpuContext) -> Result<Self, RenderError> {
+        let label = |what: &str| format!("texel_render::dds_viewer::{what}");
+        let layout = gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some(&label("layout")),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: None },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let module = crate::shaders::module(&gpu.device, &label("shader"), include_str!("shader.wgsl"));
+        let pipeline = unlit::pipeline(gpu, &label("pipeline"), &module, &[&layout], "vs_main", false);
+        let view = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(&label("view")),
+            contents: bytemuck::bytes_of(&ViewUniform::default()),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        });
+        Ok(Self {
+            state: DdsViewState::default(),
+            loaded: sample_file()?,
+            generation: 0,
+            error: None,
+            pipeline,
+            layout,
+            view,
+            shown: None,
+        })
+    }
+
+    /// Decodes and uploads the picture when what it shows changed.
+    fn ensure_shown(&mut self, gpu: &GpuContext) -> Result<(), RenderError> {
+        self.state.clamp_to(&self.loaded.file);
+        let s = &self.state;
+        let key = (s.mip, s.layer, s.face, s.slice, s.exposure.to_bits(), s.cube_cross, self.generation);
+        if self.shown.as_ref().is_some_and(|shown| shown.key == key) {
+            return Ok(());
+        }
+        let image = view_image(&self.loaded.file, s)?;
+        let max = gpu.caps.max_texture_side;
+        if image.width > max || image.height > max {
+            return Err(RenderError::TargetTooLarge { width: image.width, height: image.height, max });
+        }
+        let texture = gpu.device.create_texture_with_data(
+            &gpu.queue,
+            &wgpu::TextureDescriptor {
+                label: Some("texel_render::dds_viewer::image"),
+                size: wgpu::Extent3d { width: image.width, height: image.height, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                // Display-ready bytes, decoded to linear in the shader.
+                format: wgpu::TextureFormat::Rgba8Unorm,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING,
+                view_formats: &[],
+            },
+            wgpu::util::TextureDataOrder::LayerMajor,
+            &image.pixels,
+        );
+        let texture_view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+        let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("texel_render::dds_viewer::bind_group"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: self.view.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&texture_view) },
+            ],
+        });
+        self.shown = Some(Shown { key, size: [image.width, image.height], bind_group });
+        Ok(())
+    }
+}
+
+impl Scene for DdsViewerScene {
+    fn state_json(&self) -> serde_json::Value {
+        state_to_json(&self.state)
+    }
+
+    fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
+        let mut state: DdsViewState = state_from_json(state)?;
+        state.clamp_to(&self.loaded.file);
+        self.state = state;
+        Ok(())
+    }
+
+    fn options_mut(&mut self) -> Option<SceneOptions<'_>> {
+        let showing = self.state.describe(&self.loaded.file);
+        Some(SceneOptions::DdsViewer(DdsViewerFacet {
+            state: &mut self.state,
+            name: &self.loaded.name,
+            info: &self.loaded.info,
+            showing,
+            error: self.error.as_deref(),
+        }))
+    }
+
+    fn open_file(&mut self, _gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+        match DdsFile::parse_owned(bytes, &DdsLimits::default()) {
+            Ok(file) => {
+                let info = file.info();
+                let summary = format!(
+                    "opened {name}: {} {} x {} x {}, {} mips, {} layer(s)",
+                    info.format, info.width, info.height, info.depth, info.mip_levels, info.array_size
+                );
+                self.loaded = Loaded { name: name.to_owned(), info, file };
+                self.generation += 1;
+                self.error = None;
+                self.state = DdsViewState { channels: self.state.channels, texel_grid: self.state.texel_grid, ..DdsViewState::default() };
+                Ok(summary)
+            }
+            Err(err) => {
+                let message = format!("{name} could not be opened: {err}");
+                self.error = Some(message.clone());
+                Err(RenderError::FileNotAccepted(message))
+            }
+        }
+    }
+
+    fn reset(&mut self) {
+        self.state = DdsViewState::default();
+    }
+
+    fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, _frame: FrameInfo) {
+        if let Err(err) = self.ensure_shown(gpu) {
+            // Shown in the panel; the last good picture stays.
+            self.error = Some(format!("{} could not be shown: {err}", self.loaded.name));
+        }
+        let Some(shown) = &self.shown else { return };
+        let (width, height) = target.size();
+        let [w, h] = shown.size.map(|v| v as f32);
+        let zoom = if self.state.zoom > 0.0 { self.state.zoom } else { (width as f32 / w).min(height as f32 / h) * 0.95 };
+        let centre = if self.state.zoom > 0.0 { [self.state.centre[0] * w, self.state.centre[1] * h] } else { [w / 2.0, h / 2.0] };
+        let uniform = ViewUniform {
+            sizes: [w, h, width as f32, height as f32],
+            placement: [centre[0], centre[1], zoom.max(1e-3), 0.0],
+            channels: self.state.channels.map(u32::from),
+            options: [u32::from(self.state.texel_grid), 0, 0, 0],
+        };
+        gpu.queue.write_buffer(&self.view, 0, bytemuck::bytes_of(&uniform));
+        let mut pass = unlit::begin_pass(encoder, "texel_render::dds_viewer::pass", target, unlit::lab_background());
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &shown.bind_group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+}
