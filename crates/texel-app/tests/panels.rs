@@ -136,3 +136,33 @@ fn code_panel_shows_the_static_sampler_and_the_emulation_notes() {
     harness.get_by_label("What the web emulates:");
     harness.get_by_label_contains("AddressU = BORDER");
 }
+
+#[test]
+fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
+    use texel_core::dds::{encode_dds, DdsFile, DdsLimits, EncodeFormat, EncodeOptions};
+    use texel_core::dds_view::DdsViewState;
+    use texel_render::scenes::dds_viewer::DdsViewerFacet;
+    let image = texel_core::lab::checker(64, 8).expect("image");
+    let options = EncodeOptions { format: EncodeFormat::Bc1, srgb: true, mips: true, ..EncodeOptions::default() };
+    let bytes = encode_dds(&[image], &options).expect("encode");
+    let info = DdsFile::parse(&bytes, &DdsLimits::default()).expect("parse").info();
+    let mut harness = Harness::new_ui_state(
+        move |ui, state: &mut DdsViewState| {
+            let facet = DdsViewerFacet { state, name: "checker.dds", info: &info, showing: String::new(), error: Some("bad.dds could not be opened: the file is empty") };
+            panels::dds_viewer::header_ui(ui, &facet);
+            panels::dds_viewer::view_ui(ui, facet);
+        },
+        DdsViewState::default(),
+    );
+    harness.run();
+    harness.get_by_label("DXGI_FORMAT_BC1_UNORM_SRGB");
+    harness.get_by_label_contains(" : 1");
+    harness.get_by_label("7");
+    harness.get_by_label_contains("the file is empty");
+    harness.get_by_label("8x").click();
+    harness.run();
+    assert_eq!(harness.state().zoom, 8.0);
+    harness.get_by_label("A").click();
+    harness.run();
+    assert!(!harness.state().channels[3]);
+}

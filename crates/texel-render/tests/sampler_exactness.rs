@@ -51,9 +51,10 @@ const HARDWARE_ANISOTROPIC_TOLERANCE: f32 = f32::INFINITY;
 /// the centre, within the texels' 8-bit rounding and the hardware's tap
 /// placement and weights (lavapipe: 4.3/255 at most).
 const RAMP_TOLERANCE: f32 = 6.0 / 255.0;
-/// The GPU's sRGB-to-linear decode against the exact transfer function
-/// (lavapipe uses a table: 0.30/255 at most); added to every tolerance on sRGB textures.
-const SRGB_DECODE_SLACK: f32 = 1.5e-3;
+/// The GPU's sRGB-to-linear decode against the exact transfer function,
+/// added to every tolerance on sRGB textures. Measured: lavapipe 0.30/255,
+/// NVIDIA H100 (driver 580.159) 0.79/255; both decode through tables.
+const SRGB_DECODE_SLACK: f32 = 1.0 / 255.0;
 
 /// 8 x 8 with its four levels (8, 4, 2, 1): small, so every level and both
 /// edges of every address mode show in a 32-pixel probe.
