@@ -79,6 +79,7 @@ fn floats<const N: usize>(text: &str, what: &str) -> anyhow::Result<[f32; N]> {
 }
 
 /// RGBA8 levels (level 0 first) and whether they are sRGB.
+#[derive(Debug)]
 struct Levels {
     levels: Vec<RgbaImage>,
     srgb: bool,
