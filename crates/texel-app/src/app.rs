@@ -128,6 +128,7 @@ impl TexelApp {
                 });
                 section(ui, "View", |ui| panels::dds_viewer::view_ui(ui, facet));
             }
+            Some(SceneOptions::NormalMap(options)) => section(ui, "Normal mapping", |ui| panels::normal_map::ui(ui, options)),
             None => {}
         }
         let support = texel_render::sampling::backend_support(&self.gpu.caps);

@@ -15,6 +15,7 @@ pub mod lighting;
 pub mod mesh;
 pub mod mip;
 pub mod normal_map;
+pub mod normal_map_scene;
 pub mod procedural;
 pub mod random;
 pub mod sampler_code;

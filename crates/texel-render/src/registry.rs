@@ -33,6 +33,7 @@ pub static SCENES: &[SceneEntry] = &[
     scenes::crate_box::ENTRY,
     scenes::shapes::ENTRY,
     scenes::hills_waves::ENTRY,
+    scenes::normal_map::ENTRY,
     scenes::address_modes::ENTRY,
     scenes::filtering::ENTRY,
     scenes::dds_viewer::ENTRY,

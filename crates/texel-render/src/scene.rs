@@ -21,6 +21,7 @@ pub enum SceneOptions<'a> {
     AddressModes(&'a mut texel_core::lab::AddressModesState),
     DdsViewer(crate::scenes::dds_viewer::DdsViewerFacet<'a>),
     Filtering(&'a mut texel_core::lab::FilteringState),
+    NormalMap(&'a mut texel_core::normal_map_scene::NormalMapOptions),
 }
 
 /// A text the app draws over the picture (the five-up view's mode names).

@@ -9,6 +9,7 @@ pub mod code;
 pub mod dds_viewer;
 pub mod filtering;
 pub mod lighting;
+pub mod normal_map;
 pub mod sampler;
 pub mod scene_picker;
 pub mod status;

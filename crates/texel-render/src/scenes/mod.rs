@@ -6,4 +6,5 @@ pub mod crate_box;
 pub mod dds_viewer;
 pub mod filtering;
 pub mod hills_waves;
+pub mod normal_map;
 pub mod shapes;
