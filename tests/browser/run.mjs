@@ -194,6 +194,39 @@ async function checkSamplerScenes(config, context, baseUrl) {
   return results;
 }
 
+// Normal mapping on and off (the lecture's "Without / With normal mapping"),
+// with the light held still: the bricks' pixels must differ.
+async function checkNormalMapping(config, context, baseUrl) {
+  const still = 'set=normal_map.light_orbit=false';
+  const shots = [];
+  const consoleErrors = [];
+  for (const [label, link] of [['on', still], ['off', `${still}&set=normal_map.enabled=false`]]) {
+    const { page, status } = await openApp(context, `${baseUrl}#scene=normal-map&${link}`, consoleErrors);
+    await page.waitForTimeout(500);
+    const shot = await viewportShot(page, status);
+    fs.writeFileSync(path.join(outDir, `normal-map-${label}-${config.name}.png`), shot);
+    shots.push(PNG.sync.read(shot));
+    await page.close();
+  }
+  const [on, off] = shots;
+  let bricks = 0, changed = 0;
+  for (let i = 0; i < on.data.length && i < off.data.length; i += 4) {
+    const [r, g, b] = [off.data[i], off.data[i + 1], off.data[i + 2]];
+    if (r > 110 && r > g + 40 && r > b + 40) {
+      bricks++;
+      const gap = Math.max(...[0, 1, 2].map((c) => Math.abs(on.data[i + c] - off.data[i + c])));
+      if (gap > 8) changed++;
+    }
+  }
+  const brickShare = bricks / (on.width * on.height);
+  const changedShare = bricks ? changed / bricks : 0;
+  const problems = [];
+  if (brickShare < 0.03) problems.push(`only ${(brickShare * 100).toFixed(1)}% of the viewport shows bricks`);
+  if (changedShare < 0.1) problems.push(`only ${(changedShare * 100).toFixed(1)}% of the brick pixels change with normal mapping`);
+  if (consoleErrors.length) problems.push(`console errors: ${consoleErrors.join(' | ')}`);
+  return { ok: problems.length === 0, summary: { config: `${config.name} normal-map on/off`, bricks: +brickShare.toFixed(3), changed: +changedShare.toFixed(3) }, problems };
+}
+
 // Neither backend: the app shows its plain message instead of a blank page.
 async function checkFailureMessage(config, context, url) {
   const page = await context.newPage();
@@ -241,6 +274,7 @@ async function check(config, url, golden) {
     const results = [{ ok: problems.length === 0, summary, problems }];
     results.push(await checkAnimation(config, context, url.split('#')[0]));
     results.push(...(await checkSamplerScenes(config, context, url.split('#')[0])));
+    results.push(await checkNormalMapping(config, context, url.split('#')[0]));
     return results;
   } finally {
     await context.close();

@@ -57,6 +57,18 @@ impl SceneViewport {
         gpu.queue.submit([encoder.finish()]);
         let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
         ui.painter().image(texture_id, rect, uv, egui::Color32::WHITE);
+        if let Some(pointer) = response.hover_pos() {
+            let at = [(pointer.x - rect.min.x) / rect.width(), (pointer.y - rect.min.y) / rect.height()];
+            let rows = scene.inspect(at, width as f32 / height.max(1) as f32, frame.time);
+            if !rows.is_empty() {
+                let text: Vec<String> = rows.iter().map(|(name, value)| format!("{name}: {value}")).collect();
+                let corner = rect.left_top() + egui::vec2(8.0, 8.0);
+                let galley = ui.painter().layout_no_wrap(text.join("\n"), egui::FontId::monospace(12.0), egui::Color32::WHITE);
+                let backdrop = egui::Rect::from_min_size(corner, galley.size()).expand(6.0);
+                ui.painter().rect_filled(backdrop, 4.0, egui::Color32::from_black_alpha(180));
+                ui.painter().galley(corner, galley, egui::Color32::WHITE);
+            }
+        }
         for label in scene.labels(width, height) {
             let at = rect.min + egui::vec2(label.at[0] * rect.width(), label.at[1] * rect.height());
             ui.painter().text(at, egui::Align2::CENTER_CENTER, label.text, egui::FontId::monospace(13.0), egui::Color32::WHITE);

@@ -95,6 +95,17 @@ fn scene_from_link() -> Option<String> {
     hash.trim_start_matches('#').split('&').find_map(|part| part.strip_prefix("scene=")).map(str::to_owned)
 }
 
+/// `#scene=NAME&set=PATH=VALUE&set=...`: state assignments a link carries
+/// (the same `path=value` form as `texel render --set`), URL-decoded.
+pub fn assignments_from_link() -> Vec<String> {
+    let Some(hash) = web_sys::window().and_then(|w| w.location().hash().ok()) else { return Vec::new() };
+    hash.trim_start_matches('#')
+        .split('&')
+        .filter_map(|part| part.strip_prefix("set="))
+        .filter_map(|raw| js_sys::decode_uri_component(raw).ok().and_then(|s| s.as_string()))
+        .collect()
+}
+
 /// Keeps the address bar's link on the scene being shown.
 pub fn set_scene_link(name: &str) {
     if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {

@@ -16,6 +16,7 @@ pub mod mesh;
 pub mod mip;
 pub mod normal_map;
 pub mod normal_map_scene;
+pub mod pick;
 pub mod procedural;
 pub mod random;
 pub mod sampler_code;

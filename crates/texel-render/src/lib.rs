@@ -19,6 +19,7 @@ pub mod scenes;
 pub mod shaders;
 pub mod target;
 pub mod texture;
+pub mod texture_file;
 pub mod uniforms;
 pub mod unlit;
 

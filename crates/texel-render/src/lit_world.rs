@@ -136,7 +136,19 @@ impl LitWorld {
 
     /// Replaces a material's diffuse texture (a loaded file, for example).
     pub fn set_texture(&mut self, index: usize, texture: SampledTexture) {
-        self.textures[index].set_texture(texture);
+        if let Some(binding) = self.textures.get_mut(index) {
+            binding.set_texture(texture);
+        }
+    }
+
+    /// A PNG, JPEG or DDS file the user opened, as material `index`'s diffuse map.
+    pub fn open_colour_file(&mut self, gpu: &GpuContext, index: usize, name: &str, bytes: Vec<u8>) -> Result<String, crate::RenderError> {
+        let file = crate::texture_file::decode(name, bytes)?;
+        let description = file.description.clone();
+        let material = self.materials.get(index).map_or("?", |(material, _)| material);
+        let texture = file.upload_colour(gpu, &format!("texel_render::{}::opened::{name}", self.scene))?;
+        self.set_texture(index, texture);
+        Ok(format!("{name} ({description}) is now the {material} material's diffuse map"))
     }
 
     pub fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: &WorldFrame<'_>) {

@@ -88,11 +88,21 @@ pub trait Scene {
     fn options_mut(&mut self) -> Option<SceneOptions<'_>> {
         None
     }
+    /// Which files [`Scene::open_file`] takes, as a file dialog's `accept`
+    /// list (".dds" or ".png,.jpg,.jpeg,.dds"); `None` when it takes none.
+    fn accepted_files(&self) -> Option<&'static str> {
+        None
+    }
     /// Opens a file the user picked or dropped (`name` for messages and to
     /// tell the format). Returns what was done, in words; on an error the
     /// scene keeps what it had.
     fn open_file(&mut self, _gpu: &GpuContext, name: &str, _bytes: Vec<u8>) -> Result<String, RenderError> {
         Err(RenderError::FileNotAccepted(format!("this scene does not open files (not opening {name}); the DDS viewer does")))
+    }
+    /// Rows (name, value) about what is under the cursor at `at` (0..1 across
+    /// the target, top-left origin), for the texel inspector.
+    fn inspect(&self, _at: [f32; 2], _aspect: f32, _time: f32) -> Vec<(String, String)> {
+        Vec::new()
     }
     /// Texts to draw over a picture of `width` x `height` pixels.
     fn labels(&self, _width: u32, _height: u32) -> Vec<Label> {

@@ -10,6 +10,7 @@ pub mod dds_viewer;
 pub mod filtering;
 pub mod lighting;
 pub mod normal_map;
+pub mod normal_map_code;
 pub mod sampler;
 pub mod scene_picker;
 pub mod status;

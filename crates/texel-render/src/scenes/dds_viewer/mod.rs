@@ -198,6 +198,10 @@ impl Scene for DdsViewerScene {
             error: self.error.as_deref(),
         }))
     }
+    fn accepted_files(&self) -> Option<&'static str> {
+        Some(".dds")
+    }
+
 
     fn open_file(&mut self, _gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
         match DdsFile::parse_owned(bytes, &DdsLimits::default()) {

@@ -159,6 +159,15 @@ impl Scene for HillsWavesScene {
     fn is_animated(&self) -> bool {
         true
     }
+    fn accepted_files(&self) -> Option<&'static str> {
+        Some(".png,.jpg,.jpeg,.dds")
+    }
+
+
+    /// A PNG, JPEG or DDS file becomes the first material's diffuse map.
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+        self.world.open_colour_file(gpu, 0, name, bytes)
+    }
 
     fn reset(&mut self) {
         self.state = HillsWavesState::default();

@@ -361,6 +361,10 @@ pub struct NormalMapScene {
     samplers: SamplerCache,
     tbn_vertices: wgpu::Buffer,
     tbn_vertex_count: u32,
+    /// CPU copies for the texel readout under the cursor: the meshes (by
+    /// item mesh index) and each material's level-0 normal map.
+    cpu_meshes: Vec<MeshData>,
+    normal_images: Vec<texel_core::RgbaImage>,
 }
 
 impl NormalMapScene {
@@ -388,6 +392,7 @@ impl NormalMapScene {
 
         let bricks_normal = procedural_normal_map("bricks", procedural::bricks_normal_map(TEXTURE_SIZE))?;
         let tile_normal = procedural_normal_map("tile", procedural::tile_normal_map(TEXTURE_SIZE))?;
+        let normal_images = vec![bricks_normal.clone(), tile_normal.clone(), bricks_normal.clone()];
         let bricks_normal = normal_map_texture(gpu, &label("bricks_nmap"), bricks_normal)?;
         let tile_normal = normal_map_texture(gpu, &label("tile_nmap"), tile_normal)?;
         // The book's NormalMap demo's bricks0 and tile0; the sphere is the
@@ -462,6 +467,8 @@ impl NormalMapScene {
             samplers: SamplerCache::default(),
             tbn_vertices,
             tbn_vertex_count: tbn.len() as u32,
+            cpu_meshes: vec![wall, floor, sphere],
+            normal_images,
         })
     }
 
@@ -549,6 +556,74 @@ impl Scene for NormalMapScene {
 
     fn is_animated(&self) -> bool {
         self.state.normal_map.light_orbit || self.state.view.texture_transforms.is_animated()
+    }
+    fn accepted_files(&self) -> Option<&'static str> {
+        Some(".png,.jpg,.jpeg,.dds")
+    }
+
+
+    /// A PNG, JPEG or DDS file for the brick wall: a normal map when its name
+    /// says so (`*_n.png`, `*normal*`, `*_nrm*`), otherwise its colour map.
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+        let file = crate::texture_file::decode(name, bytes)?;
+        let description = file.description.clone();
+        let label = format!("texel_render::normal_map::opened::{name}");
+        if crate::texture_file::looks_like_normal_map(name) {
+            let two_channel_file = file.two_channel;
+            let base = file.levels.into_iter().next().ok_or_else(|| RenderError::FileNotAccepted(format!("{name} has no image")))?;
+            let two_channel = two_channel_file;
+            let texture = normal_map_texture(gpu, &label, base.clone())?;
+            self.set_normal_map(gpu, 0, &texture);
+            if let Some(image) = self.normal_images.get_mut(0) {
+                *image = base;
+            }
+            self.state.normal_map.two_channel = two_channel;
+            let note = if two_channel { "; two-channel (z reconstructed) switched on" } else { "" };
+            Ok(format!("{name} ({description}) is now the wall's normal map{note}"))
+        } else {
+            let texture = file.upload_colour(gpu, &label)?;
+            self.set_colour_map(0, texture);
+            Ok(format!("{name} ({description}) is now the wall's colour map (name a file *_n.png or *normal* to load a normal map)"))
+        }
+    }
+
+    /// The normal-map texel under the cursor (level 0, nearest texel): as
+    /// stored, decoded to tangent space, and turned into the world normal the
+    /// lighting uses, with the interpolated vertex normal and tangent.
+    fn inspect(&self, at: [f32; 2], aspect: f32, time: f32) -> Vec<(String, String)> {
+        let view = &self.state.view;
+        let Some((origin, direction)) = texel_core::pick::ray_through(view.camera.clip_from_world(aspect), at.into()) else {
+            return Vec::new();
+        };
+        let meshes: Vec<(&MeshData, Mat4)> = self
+            .items
+            .iter()
+            .filter_map(|item| self.cpu_meshes.get(item.mesh).map(|mesh| (mesh, item.world_from_object)))
+            .collect();
+        let Some(hit) = texel_core::pick::pick(&meshes, origin, direction) else { return Vec::new() };
+        let Some(item) = self.items.get(hit.object) else { return Vec::new() };
+        let Some(image) = self.normal_images.get(item.material) else { return Vec::new() };
+        let material_name = self.materials.get(item.material).map_or("?", |m| m.name);
+        // texC = (uv, 0, 1) * gTexTransform * gMatTransform, as the vertex shader.
+        let tex = view.texture_transforms.object(item.name).matrix_at(time);
+        let mat = view.texture_transforms.material(material_name).matrix_at(time);
+        let uv = (mat * tex).transform_point3(hit.uv.extend(0.0)).truncate();
+        // WRAP addressing and the nearest texel of level 0.
+        let texel = |coordinate: f32, size: u32| ((coordinate.rem_euclid(1.0) * size as f32) as u32).min(size.saturating_sub(1));
+        let (x, y) = (texel(uv.x, image.width), texel(uv.y, image.height));
+        let stored = image.get(x, y);
+        let readout = texel_core::normal_map_scene::texel_readout(stored, &self.state.normal_map, hit.tangent, hit.normal);
+        let v = |v: Vec3| format!("({:+.3}, {:+.3}, {:+.3})", v.x, v.y, v.z);
+        vec![
+            ("object".to_owned(), format!("{} ({material_name})", item.name)),
+            ("uv".to_owned(), format!("({:.4}, {:.4}) -> texel ({x}, {y}) of {} x {}", uv.x, uv.y, image.width, image.height)),
+            ("stored rgba".to_owned(), format!("{:?}", readout.stored)),
+            ("n_tangent = 2c - 1".to_owned(), v(readout.tangent_space)),
+            ("vertex normal N".to_owned(), v(hit.normal)),
+            ("vertex tangent T".to_owned(), v(hit.tangent)),
+            ("world normal".to_owned(), v(readout.world)),
+            ("gloss (alpha)".to_owned(), format!("{:.3}", readout.gloss)),
+        ]
     }
 
     fn reset(&mut self) {

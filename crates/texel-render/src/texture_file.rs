@@ -1,0 +1,112 @@
+//! Textures a user opens (PNG, JPEG, DDS) turned into what a scene binds:
+//! colour maps in sRGB with a linear-light mip chain (or a DDS file's own
+//! chain, as stored), normal maps in UNORM with renormalised mips.
+
+use crate::context::GpuContext;
+use crate::error::RenderError;
+use crate::sampling::SampledTexture;
+use texel_core::dds::{DdsFile, DdsLimits};
+use texel_core::mip::{ColorSpace, MipChain};
+use texel_core::RgbaImage;
+
+/// The largest side accepted from a PNG or JPEG before decoding it (a DDS
+/// file is checked by its own limits).
+const MAX_IMAGE_SIDE: u32 = 16384;
+
+/// A decoded file: its levels (one for PNG/JPEG) and whether they are sRGB.
+pub struct TextureFile {
+    pub levels: Vec<RgbaImage>,
+    pub srgb: bool,
+    /// "PNG 512 x 512" / "DDS BC1_UNORM_SRGB 256 x 256, 9 mips".
+    pub description: String,
+    /// Only red and green are stored (BC5, R8G8): a normal map's z must be
+    /// reconstructed.
+    pub two_channel: bool,
+}
+
+/// Whether a file name says it holds a normal map (`*_n.png`, `*normal*`, `*_nrm*`).
+pub fn looks_like_normal_map(name: &str) -> bool {
+    let lower = name.to_ascii_lowercase();
+    let stem = lower.rsplit_once('.').map_or(lower.as_str(), |(stem, _)| stem);
+    stem.contains("normal") || stem.ends_with("_n") || stem.ends_with("-n") || stem.contains("_nrm") || stem.ends_with("_nm")
+}
+
+pub fn decode(name: &str, bytes: Vec<u8>) -> Result<TextureFile, RenderError> {
+    if bytes.starts_with(b"DDS ") {
+        let file = DdsFile::parse_owned(bytes, &DdsLimits::default())?;
+        let mut levels = Vec::new();
+        for mip in 0..file.mip_levels() {
+            levels.push(file.decode(0, 0, mip, 0)?.to_rgba_image(0.0)?);
+        }
+        let format = file.format_name();
+        let description = format!("DDS {format} {} x {}, {} mips", file.width(), file.height(), file.mip_levels());
+        let two_channel = format.starts_with("BC5") || format.starts_with("R8G8_") || format.starts_with("R16G16_");
+        return Ok(TextureFile { levels, srgb: file.is_srgb(), description, two_channel });
+    }
+    let format = image::guess_format(&bytes)
+        .map_err(|_| RenderError::FileNotAccepted(format!("{name} is not a PNG, JPEG or DDS file")))?;
+    let reader = image::ImageReader::with_format(std::io::Cursor::new(&bytes), format);
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(MAX_IMAGE_SIDE);
+    limits.max_image_height = Some(MAX_IMAGE_SIDE);
+    let mut reader = reader;
+    reader.limits(limits);
+    let decoded = reader
+        .decode()
+        .map_err(|e| RenderError::FileNotAccepted(format!("{name} could not be decoded: {e}")))?
+        .to_rgba8();
+    let (width, height) = decoded.dimensions();
+    let image = RgbaImage::from_pixels(width, height, decoded.into_raw())?;
+    Ok(TextureFile { levels: vec![image], srgb: true, description: format!("{format:?} {width} x {height}"), two_channel: false })
+}
+
+impl TextureFile {
+    /// A colour map: the file's own mips if it has a full chain, else a
+    /// chain filtered in linear light.
+    pub fn upload_colour(self, gpu: &GpuContext, label: &str) -> Result<SampledTexture, RenderError> {
+        let space = if self.srgb { ColorSpace::Srgb } else { ColorSpace::Linear };
+        let base = self.levels.first().ok_or_else(|| RenderError::FileNotAccepted("the file has no image".to_owned()))?;
+        let full = texel_core::mip::full_mip_count(base.width, base.height) as usize;
+        let chain = if self.levels.len() == full {
+            MipChain { levels: self.levels }
+        } else {
+            let mut levels = self.levels;
+            MipChain::generate(levels.swap_remove(0), space)?
+        };
+        check_side(gpu, &chain)?;
+        let texture = crate::texture::upload_mip_chain(gpu, label, &chain, space);
+        Ok(SampledTexture::new(&texture, label))
+    }
+
+}
+
+fn check_side(gpu: &GpuContext, chain: &MipChain) -> Result<(), RenderError> {
+    let base = chain.base();
+    let max = gpu.caps.max_texture_side;
+    if base.width > max || base.height > max {
+        return Err(RenderError::TargetTooLarge { width: base.width, height: base.height, max });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn normal_map_names_are_recognised() {
+        for name in ["bricks_n.png", "BricksNormal.dds", "tile_nrm.png", "stone-n.jpg", "rock_nm.png"] {
+            assert!(looks_like_normal_map(name), "{name}");
+        }
+        for name in ["bricks.png", "snow.dds", "crate.png"] {
+            assert!(!looks_like_normal_map(name), "{name}");
+        }
+    }
+
+    #[test]
+    fn bad_files_are_refused_with_their_name() {
+        let err = decode("notes.txt", b"hello".to_vec()).err().map(|e| e.to_string()).unwrap_or_default();
+        assert!(err.contains("notes.txt"), "{err}");
+        assert!(decode("empty.dds", b"DDS ".to_vec()).is_err());
+    }
+}

@@ -1,0 +1,40 @@
+//! The normal-map scene's texel readout: the texel under the cursor, its
+//! decoded tangent-space vector and the world normal (issue 6's inspector).
+
+use texel_render::{registry, GpuContext};
+
+fn gpu() -> GpuContext {
+    let adapter = std::env::var("TEXEL_ADAPTER").unwrap_or_else(|_| "llvmpipe".to_owned());
+    pollster::block_on(GpuContext::headless(Some(&adapter))).unwrap_or_else(|err| {
+        panic!(
+            "the inspector test needs the `{adapter}` wgpu adapter: {err}\n\
+             Install lavapipe with `apt-get install mesa-vulkan-drivers libvulkan1` (or run `cargo xtask test`)"
+        )
+    })
+}
+
+fn value<'a>(rows: &'a [(String, String)], name: &str) -> &'a str {
+    rows.iter().find(|(n, _)| n == name).map_or("", |(_, v)| v.as_str())
+}
+
+#[test]
+fn the_readout_names_the_object_and_the_vectors_under_the_cursor() {
+    let gpu = gpu();
+    let entry = registry::find("normal-map").expect("scene");
+    let mut scene = (entry.create)(&gpu).expect("create");
+    // The default view has the wall at the upper left and the floor at the bottom.
+    let wall = scene.inspect([0.25, 0.35], 16.0 / 9.0, 0.0);
+    assert!(value(&wall, "object").starts_with("wall"), "{wall:?}");
+    assert!(value(&wall, "stored rgba").starts_with('['), "{wall:?}");
+    assert!(value(&wall, "vertex normal N").contains("-1.000"), "the wall faces -z: {wall:?}");
+    let floor = scene.inspect([0.5, 0.97], 16.0 / 9.0, 0.0);
+    assert!(value(&floor, "object").starts_with("floor"), "{floor:?}");
+    assert!(scene.inspect([0.5, 0.02], 16.0 / 9.0, 0.0).is_empty(), "the sky has no texel");
+    // Switching normal mapping off gives the vertex normal as the world normal.
+    let mut state = scene.state_json();
+    state["normal_map"]["enabled"] = serde_json::json!(false);
+    scene.set_state_json(state).expect("state");
+    let flat = scene.inspect([0.25, 0.35], 16.0 / 9.0, 0.0);
+    assert_eq!(value(&flat, "world normal"), value(&flat, "vertex normal N"), "{flat:?}");
+    let _ = scene.as_mut();
+}
