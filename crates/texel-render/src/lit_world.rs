@@ -171,23 +171,7 @@ impl LitWorld {
         for texture in &mut self.textures {
             texture.prepare(gpu, &mut self.samplers, &self.pipeline.texture_layout, &plan);
         }
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some(&format!("texel_render::{}::pass", self.scene)),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: target.color_view(),
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear_color()), store: wgpu::StoreOp::Store },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: target.depth_view(),
-                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let mut pass = target.begin_clear_pass(encoder, &format!("texel_render::{}::pass", self.scene), clear_color());
         pass.set_pipeline(&self.pipeline.pipeline);
         pass.set_bind_group(0, &self.pass_bind_group, &[]);
         for (item, gpu_object) in &self.objects {

@@ -160,6 +160,28 @@ impl RenderTarget {
         &self.color
     }
 
+    /// A pass over the target that clears colour to `clear` and depth to far:
+    /// how every scene starts its frame.
+    pub fn begin_clear_pass<'e>(&self, encoder: &'e mut wgpu::CommandEncoder, label: &str, clear: wgpu::Color) -> wgpu::RenderPass<'e> {
+        encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some(label),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &self.color_view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &self.depth_view,
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        })
+    }
+
     pub fn color_view(&self) -> &wgpu::TextureView {
         &self.color_view
     }

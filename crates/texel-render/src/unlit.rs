@@ -1,8 +1,8 @@
 //! What the unlit sampler-lab scenes share: a pipeline for a scene shader
-//! that draws without vertex buffers, and a pass that clears the target.
+//! that draws without vertex buffers, uniform bind groups and the background.
 
 use crate::context::GpuContext;
-use crate::target::{RenderTarget, COLOR_FORMAT, DEPTH_FORMAT};
+use crate::target::{COLOR_FORMAT, DEPTH_FORMAT};
 
 /// A pipeline of `module`'s `vertex_entry` / `fs_main` into the scene target.
 pub fn pipeline(
@@ -62,27 +62,6 @@ pub fn uniform_bind_group(gpu: &GpuContext, label: &str, layout: &wgpu::BindGrou
         label: Some(label),
         layout,
         entries: &[wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() }],
-    })
-}
-
-/// A pass over `target` that clears colour to `clear` and depth to far.
-pub fn begin_pass<'e>(encoder: &'e mut wgpu::CommandEncoder, label: &str, target: &RenderTarget, clear: wgpu::Color) -> wgpu::RenderPass<'e> {
-    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-        label: Some(label),
-        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-            view: target.color_view(),
-            depth_slice: None,
-            resolve_target: None,
-            ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Store },
-        })],
-        depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-            view: target.depth_view(),
-            depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
-            stencil_ops: None,
-        }),
-        timestamp_writes: None,
-        occlusion_query_set: None,
-        multiview_mask: None,
     })
 }
 

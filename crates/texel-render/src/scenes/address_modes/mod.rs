@@ -186,7 +186,7 @@ impl Scene for AddressModesScene {
             panel.texture.prepare(gpu, &mut self.samplers, &self.texture_layout, &plan_for(&gpu.caps, desc));
         }
         let plans: Vec<_> = samplers.iter().map(|desc| plan_for(&gpu.caps, desc).native).collect();
-        let mut pass = unlit::begin_pass(encoder, "texel_render::address_modes::pass", target, unlit::lab_background());
+        let mut pass = target.begin_clear_pass(encoder, "texel_render::address_modes::pass", unlit::lab_background());
         pass.set_pipeline(&self.pipeline);
         for (panel, native) in self.panels.iter().zip(&plans) {
             let Some(textures) = panel.texture.bind_group(native) else { continue };

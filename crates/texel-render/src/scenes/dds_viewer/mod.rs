@@ -246,7 +246,7 @@ impl Scene for DdsViewerScene {
             options: [u32::from(self.state.texel_grid), 0, 0, 0],
         };
         gpu.queue.write_buffer(&self.view, 0, bytemuck::bytes_of(&uniform));
-        let mut pass = unlit::begin_pass(encoder, "texel_render::dds_viewer::pass", target, unlit::lab_background());
+        let mut pass = target.begin_clear_pass(encoder, "texel_render::dds_viewer::pass", unlit::lab_background());
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &shown.bind_group, &[]);
         pass.draw(0..3, 0..1);

@@ -180,7 +180,7 @@ impl Scene for FilteringScene {
         self.plane.prepare(gpu, &mut self.samplers, &self.texture_layout, &plan);
         self.close_up.prepare(gpu, &mut self.samplers, &self.texture_layout, &plan);
 
-        let mut pass = unlit::begin_pass(encoder, "texel_render::filtering::pass", target, crate::lit::clear_color());
+        let mut pass = target.begin_clear_pass(encoder, "texel_render::filtering::pass", crate::lit::clear_color());
         pass.set_bind_group(0, &self.frame_bind_group, &[]);
         if let Some(textures) = self.plane.bind_group(&plan.native) {
             pass.set_pipeline(&self.plane_pipeline);

@@ -22,7 +22,7 @@ use glam::{Mat4, Vec3};
 use std::collections::HashSet;
 use texel_core::geometry::{create_grid, create_sphere, create_subdivided_box};
 use texel_core::lighting::{three_point_rig, Material};
-use texel_core::mesh::{MeshData, Vertex};
+use texel_core::mesh::MeshData;
 use texel_core::mip::ColorSpace;
 use texel_core::normal_map::NormalMapError;
 use texel_core::normal_map_scene::NormalMapState;
@@ -117,8 +117,6 @@ pub struct TbnVertex {
 }
 const _: () = assert!(size_of::<TbnVertex>() == 40);
 
-const MESH_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x2];
 const TBN_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32];
 
@@ -283,36 +281,8 @@ fn pipelines(gpu: &GpuContext, layouts: &Layouts) -> (wgpu::RenderPipeline, wgpu
         bind_group_layouts: &[Some(&layouts.pass), Some(&layouts.object), Some(&layouts.texture), Some(&layouts.normal_map)],
         immediate_size: 0,
     });
-    let lit = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some(&label("pipeline")),
-        layout: Some(&lit_layout),
-        vertex: wgpu::VertexState {
-            module: &module,
-            entry_point: Some("vs_main"),
-            compilation_options: Default::default(),
-            buffers: &[Some(wgpu::VertexBufferLayout {
-                array_stride: size_of::<Vertex>() as u64,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &MESH_ATTRIBUTES,
-            })],
-        },
-        primitive: wgpu::PrimitiveState {
-            // D3D12's default rasterizer state: clockwise front faces, back faces culled.
-            front_face: wgpu::FrontFace::Cw,
-            cull_mode: Some(wgpu::Face::Back),
-            ..Default::default()
-        },
-        depth_stencil: Some(depth(wgpu::CompareFunction::Less)),
-        multisample: wgpu::MultisampleState::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: &module,
-            entry_point: Some("fs_main"),
-            compilation_options: Default::default(),
-            targets: &targets,
-        }),
-        multiview_mask: None,
-        cache: None,
-    });
+    // The book's NormalMap pipeline is the lit mesh pipeline with a fourth group (the normal map).
+    let lit = crate::lit::mesh_pipeline(device, &label("pipeline"), &module, &lit_layout);
     let tbn_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some(&label("tbn_pipeline_layout")),
         bind_group_layouts: &[Some(&layouts.pass)],
@@ -657,23 +627,7 @@ impl Scene for NormalMapScene {
             material.diffuse.prepare(gpu, &mut self.samplers, &self.layouts.texture, &plan);
         }
 
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some(&label("pass")),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: target.color_view(),
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear_color()), store: wgpu::StoreOp::Store },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: target.depth_view(),
-                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let mut pass = target.begin_clear_pass(encoder, &label("pass"), clear_color());
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.pass_bind_group, &[]);
         for item in &self.items {
