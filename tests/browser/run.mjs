@@ -227,6 +227,68 @@ async function checkNormalMapping(config, context, baseUrl) {
   return { ok: problems.length === 0, summary: { config: `${config.name} normal-map on/off`, bricks: +brickShare.toFixed(3), changed: +changedShare.toFixed(3) }, problems };
 }
 
+// A tiny uncompressed DDS (legacy header, A8B8G8R8 masks): `side` x `side` texels of one colour.
+function solidDds(side, [r, g, b, a]) {
+  const header = new DataView(new ArrayBuffer(128));
+  header.setUint32(0, 0x20534444, true); // "DDS "
+  header.setUint32(4, 124, true); // dwSize
+  header.setUint32(8, 0x1 | 0x2 | 0x4 | 0x8 | 0x1000, true); // CAPS HEIGHT WIDTH PITCH PIXELFORMAT
+  header.setUint32(12, side, true);
+  header.setUint32(16, side, true);
+  header.setUint32(20, side * 4, true);
+  header.setUint32(76, 32, true); // ddspf.dwSize
+  header.setUint32(80, 0x41, true); // RGB | ALPHAPIXELS
+  header.setUint32(88, 32, true);
+  header.setUint32(92, 0x000000ff, true);
+  header.setUint32(96, 0x0000ff00, true);
+  header.setUint32(100, 0x00ff0000, true);
+  header.setUint32(104, 0xff000000, true);
+  header.setUint32(108, 0x1000, true); // DDSCAPS_TEXTURE
+  const bytes = new Uint8Array(128 + side * side * 4);
+  bytes.set(new Uint8Array(header.buffer), 0);
+  for (let i = 128; i < bytes.length; i += 4) bytes.set([r, g, b, a], i);
+  return Array.from(bytes);
+}
+
+// Drops `bytes` as a file named `name` on the app's canvas, as a user would.
+async function dropFile(page, name, bytes) {
+  await page.evaluate(([name, bytes]) => {
+    const transfer = new DataTransfer();
+    transfer.items.add(new File([new Uint8Array(bytes)], name, { type: 'application/octet-stream' }));
+    const canvas = document.getElementById('texel-canvas');
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: transfer, bubbles: true, cancelable: true }));
+    }
+  }, [name, bytes]);
+}
+
+// The DDS viewer shows its generated BC1 crate, then a dropped file; a
+// broken file gets a message and the picture stays.
+async function checkDdsViewer(config, context, baseUrl) {
+  const consoleErrors = [];
+  const { page, status } = await openApp(context, `${baseUrl}#scene=dds-viewer`, consoleErrors);
+  await page.waitForTimeout(500);
+  const wood = (png) => share(png, (r, g, b) => r > g && g > b && r - b > 40);
+  const green = (png) => share(png, (r, g, b) => g > 180 && r < 60 && b < 60);
+  const before = PNG.sync.read(await viewportShot(page, status));
+  await dropFile(page, 'green.dds', solidDds(16, [20, 220, 30, 255]));
+  await page.waitForTimeout(1000);
+  const dropped = await viewportShot(page, status);
+  fs.writeFileSync(path.join(outDir, `dds-viewer-dropped-${config.name}.png`), dropped);
+  const after = PNG.sync.read(dropped);
+  await dropFile(page, 'broken.dds', [0x44, 0x44, 0x53, 0x20, 1, 2, 3]);
+  await page.waitForTimeout(1000);
+  const still = PNG.sync.read(await viewportShot(page, status));
+  const problems = [];
+  if (wood(before) < 0.2) problems.push(`the generated crate texture covers only ${(wood(before) * 100).toFixed(1)}% of the viewport`);
+  if (green(after) < 0.2) problems.push(`the dropped green DDS covers only ${(green(after) * 100).toFixed(1)}% of the viewport`);
+  if (green(still) < 0.2) problems.push('a broken file replaced the picture');
+  const failures = consoleErrors.filter((e) => !/broken\.dds/.test(e));
+  if (failures.length) problems.push(`console errors: ${failures.join(' | ')}`);
+  await page.close();
+  return { ok: problems.length === 0, summary: { config: `${config.name} dds-viewer`, wood: +wood(before).toFixed(3), dropped: +green(after).toFixed(3) }, problems };
+}
+
 // Neither backend: the app shows its plain message instead of a blank page.
 async function checkFailureMessage(config, context, url) {
   const page = await context.newPage();
@@ -275,6 +337,7 @@ async function check(config, url, golden) {
     results.push(await checkAnimation(config, context, url.split('#')[0]));
     results.push(...(await checkSamplerScenes(config, context, url.split('#')[0])));
     results.push(await checkNormalMapping(config, context, url.split('#')[0]));
+    results.push(await checkDdsViewer(config, context, url.split('#')[0]));
     return results;
   } finally {
     await context.close();

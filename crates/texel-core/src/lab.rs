@@ -62,6 +62,8 @@ pub enum FilteringTexture {
     /// Each mip level a different colour (the book's exercise): shows which
     /// level every pixel reads and, with MIP_LINEAR, the blend.
     ColouredMips,
+    /// A file the user opened (the checkerboard until one is).
+    Opened,
 }
 
 /// State of the Filtering scene.

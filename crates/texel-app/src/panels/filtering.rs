@@ -9,6 +9,7 @@ pub fn ui(ui: &mut egui::Ui, state: &mut FilteringState) {
         ui.label("Plane texture");
         ui.radio_value(&mut state.texture, FilteringTexture::Checker, "Checkerboard");
         ui.radio_value(&mut state.texture, FilteringTexture::ColouredMips, "Coloured mips");
+        ui.radio_value(&mut state.texture, FilteringTexture::Opened, "Your file");
     });
     if state.texture == FilteringTexture::ColouredMips {
         ui.weak("Level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan, 5 blue, 6 purple: the colour says which level is read.");

@@ -162,6 +162,21 @@ impl Scene for AddressModesScene {
             .collect()
     }
 
+    fn accepted_files(&self) -> Option<&'static str> {
+        Some(".png,.jpg,.jpeg,.dds")
+    }
+
+    /// A PNG, JPEG or DDS file replaces the letter texture on every quad.
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+        let file = crate::texture_file::decode(name, bytes)?;
+        let description = file.description.clone();
+        let texture = file.upload_colour(gpu, &format!("texel_render::address_modes::opened::{name}"))?;
+        for panel in &mut self.panels {
+            panel.texture.set_texture(texture.clone());
+        }
+        Ok(format!("{name} ({description}) is now the quads' texture"))
+    }
+
     fn reset(&mut self) {
         self.state = AddressModesState::default();
     }

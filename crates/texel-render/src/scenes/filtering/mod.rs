@@ -66,9 +66,11 @@ const _: () = assert!(size_of::<FrameUniform>() == 112);
 
 pub struct FilteringScene {
     state: FilteringState,
-    shown_texture: FilteringTexture,
+    /// What the plane's binding holds; `None` forces a rebind.
+    shown_texture: Option<FilteringTexture>,
     checker: SampledTexture,
     coloured: SampledTexture,
+    opened: Option<SampledTexture>,
     plane_pipeline: wgpu::RenderPipeline,
     close_up_pipeline: wgpu::RenderPipeline,
     texture_layout: wgpu::BindGroupLayout,
@@ -109,9 +111,10 @@ impl FilteringScene {
         let close_up = SampledBinding::new(gpu, &label("close_up_texture"), small);
         Ok(Self {
             state: FilteringState::default(),
-            shown_texture: FilteringTexture::Checker,
+            shown_texture: Some(FilteringTexture::Checker),
             checker,
             coloured,
+            opened: None,
             plane_pipeline,
             close_up_pipeline,
             texture_layout,
@@ -148,18 +151,34 @@ impl Scene for FilteringScene {
         Some(SceneOptions::Filtering(&mut self.state))
     }
 
+    fn accepted_files(&self) -> Option<&'static str> {
+        Some(".png,.jpg,.jpeg,.dds")
+    }
+
+    /// A PNG, JPEG or DDS file on the ground plane.
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+        let file = crate::texture_file::decode(name, bytes)?;
+        let description = file.description.clone();
+        self.opened = Some(file.upload_colour(gpu, &format!("texel_render::filtering::opened::{name}"))?);
+        self.state.texture = FilteringTexture::Opened;
+        // Shown afresh even if an opened file was already on the plane.
+        self.shown_texture = None;
+        Ok(format!("{name} ({description}) is now on the ground plane"))
+    }
+
     fn reset(&mut self) {
         self.state = FilteringState::default();
     }
 
     fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, _frame: FrameInfo) {
-        if self.shown_texture != self.state.texture {
+        if self.shown_texture != Some(self.state.texture) {
             let texture = match self.state.texture {
                 FilteringTexture::Checker => self.checker.clone(),
                 FilteringTexture::ColouredMips => self.coloured.clone(),
+                FilteringTexture::Opened => self.opened.clone().unwrap_or_else(|| self.checker.clone()),
             };
             self.plane.set_texture(texture);
-            self.shown_texture = self.state.texture;
+            self.shown_texture = Some(self.state.texture);
         }
         let (width, height) = target.size();
         let (w, h) = (width as f32, height as f32);
