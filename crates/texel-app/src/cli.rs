@@ -28,6 +28,8 @@ enum Command {
     Bench(BenchArgs),
     /// One sample from the CPU reference sampler (and with --gpu from the GPU), with the taps it used.
     Sample(crate::cli_sample::SampleArgs),
+    /// DDS files: `dds info FILE`, `dds decode FILE --mip N --out level.png`, `dds encode IN.png --format bc7 --out OUT.dds`.
+    Dds(crate::cli_dds::DdsArgs),
     /// List the scenes.
     Scenes,
     /// Print a scene's default state as JSON (edit it and pass it to `render --state`).
@@ -101,6 +103,7 @@ pub fn main() -> ExitCode {
         Some(Command::Render(args)) => render(&args),
         Some(Command::Bench(args)) => bench(&args),
         Some(Command::Sample(args)) => crate::cli_sample::run(&args),
+        Some(Command::Dds(args)) => crate::cli_dds::run(&args),
         Some(Command::Scenes) => {
             for entry in registry::SCENES {
                 println!("{:<16} {}", entry.name, entry.summary);

@@ -13,6 +13,7 @@ pub mod viewport;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 #[cfg(not(target_arch = "wasm32"))]
+mod cli_dds;
 #[cfg(not(target_arch = "wasm32"))]
 mod cli_sample;
 #[cfg(target_arch = "wasm32")]

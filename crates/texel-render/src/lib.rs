@@ -6,6 +6,7 @@
 //! read the same target back with [`target::read_back`].
 
 pub mod context;
+pub mod dds_upload;
 pub mod error;
 pub mod lit;
 pub mod lit_world;

@@ -6,11 +6,13 @@
 //! - `bless`: rewrite the golden images (look at each before committing).
 //! - `size`: the release wasm's size, raw, gzip and brotli.
 //! - `bench`: the frame benchmark (`texel bench`, release build), 1080p.
-//! - `assets`: regenerate `assets/` (the UI fonts the web build fetches).
+//! - `assets`: regenerate `assets/`: the UI fonts the web build fetches, and
+//!   `assets/textures/*.dds`, the lecture's textures made by our own code.
 
 mod install;
 mod size;
 mod tasks;
+mod textures;
 
 use anyhow::bail;
 

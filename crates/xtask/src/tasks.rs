@@ -151,7 +151,7 @@ pub fn assets() -> anyhow::Result<()> {
         std::fs::copy(source.join(file), target.join(file)).with_context(|| format!("copying {file}"))?;
         println!("xtask: assets/fonts/{file}");
     }
-    Ok(())
+    crate::textures::write_all(&root().join("assets/textures"))
 }
 
 #[cfg(test)]
