@@ -1,7 +1,7 @@
 //! The side panel's sections, driven as a user would (egui_kittest), without a GPU.
 
-use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
 use texel_app::panels;
 use texel_core::camera::OrbitCamera;
 use texel_core::d3d12_sampler::{AddressMode, Filter, SamplerDesc, StaticSamplerPreset};
@@ -12,7 +12,10 @@ use texel_core::texture_transform::TextureTransform;
 const WEB: BackendSupport = BackendSupport { clamp_to_border: false, anisotropic_filtering: true };
 
 fn sampler_harness(support: BackendSupport) -> Harness<'static, SamplerDesc> {
-    Harness::new_ui_state(move |ui, desc: &mut SamplerDesc| panels::sampler::ui(ui, desc, support), book_default_sampler())
+    Harness::new_ui_state(
+        move |ui, desc: &mut SamplerDesc| panels::sampler::ui(ui, desc, support),
+        book_default_sampler(),
+    )
 }
 
 #[test]
@@ -54,7 +57,8 @@ fn sampler_panel_explains_the_anisotropy_rule_and_missing_support() {
 fn camera_panel_resets_to_the_scenes_default() {
     let default = OrbitCamera::default();
     let moved = OrbitCamera { radius: 9.0, theta: 0.5, ..default };
-    let mut harness = Harness::new_ui_state(move |ui, camera: &mut OrbitCamera| panels::camera::ui(ui, camera, &default), moved);
+    let mut harness =
+        Harness::new_ui_state(move |ui, camera: &mut OrbitCamera| panels::camera::ui(ui, camera, &default), moved);
     harness.run();
     assert_eq!(harness.state().radius, 9.0);
     harness.get_by_label("Reset camera").click();
@@ -96,7 +100,10 @@ fn transform_panel_edits_the_selected_objects_and_its_materials_transforms() {
 #[test]
 fn address_modes_panel_switches_to_five_up_and_back_to_the_books_range() {
     use texel_core::lab::{AddressLayout, AddressModesState};
-    let mut harness = Harness::new_ui_state(|ui, state: &mut AddressModesState| panels::address_modes::ui(ui, state), AddressModesState::default());
+    let mut harness = Harness::new_ui_state(
+        |ui, state: &mut AddressModesState| panels::address_modes::ui(ui, state),
+        AddressModesState::default(),
+    );
     harness.state_mut().uv_min = [0.0, 0.0];
     harness.run();
     harness.get_by_label("All five side by side").click();
@@ -110,7 +117,10 @@ fn address_modes_panel_switches_to_five_up_and_back_to_the_books_range() {
 #[test]
 fn filtering_panel_turns_on_coloured_mips_and_the_heat_map() {
     use texel_core::lab::{FilteringState, FilteringTexture};
-    let mut harness = Harness::new_ui_state(|ui, state: &mut FilteringState| panels::filtering::ui(ui, state), FilteringState::default());
+    let mut harness = Harness::new_ui_state(
+        |ui, state: &mut FilteringState| panels::filtering::ui(ui, state),
+        FilteringState::default(),
+    );
     harness.run();
     harness.get_by_label("Coloured mips").click();
     harness.run();
@@ -123,7 +133,7 @@ fn filtering_panel_turns_on_coloured_mips_and_the_heat_map() {
 
 #[test]
 fn code_panel_shows_the_static_sampler_and_the_emulation_notes() {
-    use texel_core::sampler_plan::{plan, PlanOptions};
+    use texel_core::sampler_plan::{PlanOptions, plan};
     let s4 = StaticSamplerPreset::all()[4].desc;
     let plan_s4 = plan(&s4, WEB, PlanOptions::default());
     let mut harness = Harness::new_ui(move |ui| panels::code::ui(ui, &s4, &plan_s4));
@@ -139,7 +149,7 @@ fn code_panel_shows_the_static_sampler_and_the_emulation_notes() {
 
 #[test]
 fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
-    use texel_core::dds::{encode_dds, DdsFile, DdsLimits, EncodeFormat, EncodeOptions};
+    use texel_core::dds::{DdsFile, DdsLimits, EncodeFormat, EncodeOptions, encode_dds};
     use texel_core::dds_view::DdsViewState;
     use texel_render::scenes::dds_viewer::DdsViewerFacet;
     let image = texel_core::lab::checker(64, 8).expect("image");
@@ -148,7 +158,14 @@ fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
     let info = DdsFile::parse(&bytes, &DdsLimits::default()).expect("parse").info();
     let mut harness = Harness::new_ui_state(
         move |ui, state: &mut DdsViewState| {
-            let facet = DdsViewerFacet { state, name: "checker.dds", info: &info, showing: String::new(), error: Some("bad.dds could not be opened: the file is empty") };
+            let facet = DdsViewerFacet {
+                state,
+                name: "checker.dds",
+                info: &info,
+                showing: String::new(),
+                error: Some("bad.dds could not be opened: the file is empty"),
+                upload: "BC1_UNORM_SRGB uploaded natively",
+            };
             panels::dds_viewer::header_ui(ui, &facet);
             panels::dds_viewer::view_ui(ui, facet);
         },
@@ -159,6 +176,7 @@ fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
     harness.get_by_label_contains(" : 1");
     harness.get_by_label("7");
     harness.get_by_label_contains("the file is empty");
+    harness.get_by_label("BC1_UNORM_SRGB uploaded natively");
     harness.get_by_label("8x").click();
     harness.run();
     assert_eq!(harness.state().zoom, 8.0);

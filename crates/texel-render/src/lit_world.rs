@@ -3,14 +3,14 @@
 //! Default.hlsl. Scenes describe their items; this draws them.
 
 use crate::context::GpuContext;
-use crate::lit::{clear_color, GpuMesh, LitPipeline, UniformBuffer};
-use crate::sampling::{plan_for, SampledBinding, SampledTexture, SamplerCache};
+use crate::lit::{GpuMesh, LitPipeline, UniformBuffer, clear_color};
+use crate::sampling::{SampledBinding, SampledTexture, SamplerCache, plan_for};
 use crate::target::RenderTarget;
 use crate::uniforms::{MaterialUniform, ObjectUniform, PassUniform};
 use glam::Mat4;
 use texel_core::camera::OrbitCamera;
-use texel_core::lighting::{three_point_rig, Material};
 use texel_core::d3d12_sampler::SamplerDesc;
+use texel_core::lighting::{Material, three_point_rig};
 use texel_core::state::TextureTransforms;
 
 /// A material: lighting constants and a diffuse texture. Its name keys its
@@ -95,9 +95,16 @@ impl LitWorld {
                 let object = UniformBuffer::new(
                     gpu,
                     &label(&format!("{}::object", item.name)),
-                    ObjectUniform { world_from_object: item.world_from_object.to_cols_array_2d(), tex_transform: Mat4::IDENTITY.to_cols_array_2d() },
+                    ObjectUniform {
+                        world_from_object: item.world_from_object.to_cols_array_2d(),
+                        tex_transform: Mat4::IDENTITY.to_cols_array_2d(),
+                    },
                 );
-                let material = UniformBuffer::new(gpu, &label(&format!("{}::material", item.name)), MaterialUniform::new(material, Mat4::IDENTITY));
+                let material = UniformBuffer::new(
+                    gpu,
+                    &label(&format!("{}::material", item.name)),
+                    MaterialUniform::new(material, Mat4::IDENTITY),
+                );
                 let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
                     label: Some(&label(&format!("{}::object_bind_group", item.name))),
                     layout: &pipeline.object_layout,
@@ -109,10 +116,7 @@ impl LitWorld {
                 (item, GpuObject { object, material, bind_group })
             })
             .collect();
-        let textures = materials
-            .iter()
-            .map(|m| SampledBinding::new(gpu, &label(m.name), m.texture.clone()))
-            .collect();
+        let textures = materials.iter().map(|m| SampledBinding::new(gpu, &label(m.name), m.texture.clone())).collect();
         Self {
             scene,
             pipeline,
@@ -142,20 +146,37 @@ impl LitWorld {
     }
 
     /// A PNG, JPEG or DDS file the user opened, as material `index`'s diffuse map.
-    pub fn open_colour_file(&mut self, gpu: &GpuContext, index: usize, name: &str, bytes: Vec<u8>) -> Result<String, crate::RenderError> {
+    pub fn open_colour_file(
+        &mut self,
+        gpu: &GpuContext,
+        index: usize,
+        name: &str,
+        bytes: Vec<u8>,
+    ) -> Result<String, crate::RenderError> {
         let file = crate::texture_file::decode(name, bytes)?;
         let description = file.description.clone();
         let material = self.materials.get(index).map_or("?", |(material, _)| material);
-        let texture = file.upload_colour(gpu, &format!("texel_render::{}::opened::{name}", self.scene))?;
+        let (texture, upload) = file.upload_colour(gpu, &format!("texel_render::{}::opened::{name}", self.scene))?;
         self.set_texture(index, texture);
-        Ok(format!("{name} ({description}) is now the {material} material's diffuse map"))
+        Ok(format!("{name} ({description}; {upload}) is now the {material} material's diffuse map"))
     }
 
-    pub fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: &WorldFrame<'_>) {
+    pub fn render(
+        &mut self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &RenderTarget,
+        frame: &WorldFrame<'_>,
+    ) {
         let camera = frame.camera;
         self.pass.set(
             gpu,
-            PassUniform::new(camera.clip_from_world(target.aspect()), camera.eye(), frame.time, &three_point_rig(frame.light_strengths)),
+            PassUniform::new(
+                camera.clip_from_world(target.aspect()),
+                camera.eye(),
+                frame.time,
+                &three_point_rig(frame.light_strengths),
+            ),
         );
         for (item, gpu_object) in &mut self.objects {
             let tex = frame.transforms.object(item.name).matrix_at(frame.time);
@@ -163,7 +184,10 @@ impl LitWorld {
             let mat = frame.transforms.material(material_name).matrix_at(frame.time);
             gpu_object.object.set(
                 gpu,
-                ObjectUniform { world_from_object: item.world_from_object.to_cols_array_2d(), tex_transform: tex.to_cols_array_2d() },
+                ObjectUniform {
+                    world_from_object: item.world_from_object.to_cols_array_2d(),
+                    tex_transform: tex.to_cols_array_2d(),
+                },
             );
             gpu_object.material.set(gpu, MaterialUniform::new(material, mat));
         }
@@ -176,7 +200,9 @@ impl LitWorld {
         pass.set_bind_group(0, &self.pass_bind_group, &[]);
         for (item, gpu_object) in &self.objects {
             pass.set_bind_group(1, &gpu_object.bind_group, &[]);
-            let Some(textures) = self.textures[item.material].bind_group(&plan.native) else { continue };
+            let Some(textures) = self.textures[item.material].bind_group(&plan.native) else {
+                continue;
+            };
             pass.set_bind_group(2, textures, &[]);
             self.meshes[item.mesh].draw(&mut pass);
         }

@@ -119,10 +119,26 @@ pub struct SampledTexture {
 }
 
 impl SampledTexture {
+    /// A view made elsewhere (a DDS upload) of `texture`.
+    pub fn from_view(view: wgpu::TextureView, texture: &wgpu::Texture) -> Self {
+        Self {
+            view,
+            info: TextureInfo {
+                width: texture.width(),
+                height: texture.height(),
+                mip_levels: texture.mip_level_count(),
+            },
+        }
+    }
+
     pub fn new(texture: &wgpu::Texture, label: &str) -> Self {
         Self {
             view: texture.create_view(&wgpu::TextureViewDescriptor { label: Some(label), ..Default::default() }),
-            info: TextureInfo { width: texture.width(), height: texture.height(), mip_levels: texture.mip_level_count() },
+            info: TextureInfo {
+                width: texture.width(),
+                height: texture.height(),
+                mip_levels: texture.mip_level_count(),
+            },
         }
     }
 }
@@ -216,7 +232,10 @@ impl SampledBinding {
                 layout,
                 entries: &[
                     wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&texture.view) },
-                    wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(samplers.get(gpu, &plan.native)) },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::Sampler(samplers.get(gpu, &plan.native)),
+                    },
                     wgpu::BindGroupEntry { binding: 2, resource: buffer.as_entire_binding() },
                 ],
             })

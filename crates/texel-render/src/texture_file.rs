@@ -5,9 +5,9 @@
 use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::sampling::SampledTexture;
+use texel_core::RgbaImage;
 use texel_core::dds::{DdsFile, DdsLimits};
 use texel_core::mip::{ColorSpace, MipChain};
-use texel_core::RgbaImage;
 
 /// The largest side accepted from a PNG or JPEG before decoding it (a DDS
 /// file is checked by its own limits).
@@ -22,13 +22,20 @@ pub struct TextureFile {
     /// Only red and green are stored (BC5, R8G8): a normal map's z must be
     /// reconstructed.
     pub two_channel: bool,
+    /// A plain 2D DDS file, uploaded as stored (natively where it can) when
+    /// used as a colour map.
+    dds: Option<DdsFile>,
 }
 
 /// Whether a file name says it holds a normal map (`*_n.png`, `*normal*`, `*_nrm*`).
 pub fn looks_like_normal_map(name: &str) -> bool {
     let lower = name.to_ascii_lowercase();
     let stem = lower.rsplit_once('.').map_or(lower.as_str(), |(stem, _)| stem);
-    stem.contains("normal") || stem.ends_with("_n") || stem.ends_with("-n") || stem.contains("_nrm") || stem.ends_with("_nm")
+    stem.contains("normal")
+        || stem.ends_with("_n")
+        || stem.ends_with("-n")
+        || stem.contains("_nrm")
+        || stem.ends_with("_nm")
 }
 
 pub fn decode(name: &str, bytes: Vec<u8>) -> Result<TextureFile, RenderError> {
@@ -41,7 +48,9 @@ pub fn decode(name: &str, bytes: Vec<u8>) -> Result<TextureFile, RenderError> {
         let format = file.format_name();
         let description = format!("DDS {format} {} x {}, {} mips", file.width(), file.height(), file.mip_levels());
         let two_channel = format.starts_with("BC5") || format.starts_with("R8G8_") || format.starts_with("R16G16_");
-        return Ok(TextureFile { levels, srgb: file.is_srgb(), description, two_channel });
+        let plain_2d = !file.is_cube() && !file.is_volume() && file.array_size() == 1;
+        let srgb = file.is_srgb();
+        return Ok(TextureFile { levels, srgb, description, two_channel, dds: plain_2d.then_some(file) });
     }
     let format = image::guess_format(&bytes)
         .map_err(|_| RenderError::FileNotAccepted(format!("{name} is not a PNG, JPEG or DDS file")))?;
@@ -57,16 +66,30 @@ pub fn decode(name: &str, bytes: Vec<u8>) -> Result<TextureFile, RenderError> {
         .to_rgba8();
     let (width, height) = decoded.dimensions();
     let image = RgbaImage::from_pixels(width, height, decoded.into_raw())?;
-    Ok(TextureFile { levels: vec![image], srgb: true, description: format!("{format:?} {width} x {height}"), two_channel: false })
+    Ok(TextureFile {
+        levels: vec![image],
+        srgb: true,
+        description: format!("{format:?} {width} x {height}"),
+        two_channel: false,
+        dds: None,
+    })
 }
 
 impl TextureFile {
     /// A colour map: the file's own mips if it has a full chain, else a
     /// chain filtered in linear light.
-    pub fn upload_colour(self, gpu: &GpuContext, label: &str) -> Result<SampledTexture, RenderError> {
+    /// Returns the texture and how it was uploaded, in words.
+    pub fn upload_colour(self, gpu: &GpuContext, label: &str) -> Result<(SampledTexture, String), RenderError> {
+        if let Some(dds) = &self.dds {
+            let uploaded = crate::dds_upload::upload_dds(gpu, label, dds)
+                .map_err(|e| RenderError::FileNotAccepted(e.to_string()))?;
+            return Ok((SampledTexture::from_view(uploaded.view(), &uploaded.texture), uploaded.describe()));
+        }
         let space = if self.srgb { ColorSpace::Srgb } else { ColorSpace::Linear };
-        let base = self.levels.first().ok_or_else(|| RenderError::FileNotAccepted("the file has no image".to_owned()))?;
+        let base =
+            self.levels.first().ok_or_else(|| RenderError::FileNotAccepted("the file has no image".to_owned()))?;
         let full = texel_core::mip::full_mip_count(base.width, base.height) as usize;
+        let srgb = self.srgb;
         let chain = if self.levels.len() == full {
             MipChain { levels: self.levels }
         } else {
@@ -75,9 +98,9 @@ impl TextureFile {
         };
         check_side(gpu, &chain)?;
         let texture = crate::texture::upload_mip_chain(gpu, label, &chain, space);
-        Ok(SampledTexture::new(&texture, label))
+        let note = format!("{} levels in {}", chain.levels.len(), if srgb { "RGBA8 sRGB" } else { "RGBA8" });
+        Ok((SampledTexture::new(&texture, label), note))
     }
-
 }
 
 fn check_side(gpu: &GpuContext, chain: &MipChain) -> Result<(), RenderError> {

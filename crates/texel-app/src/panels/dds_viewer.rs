@@ -38,6 +38,7 @@ pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet<'_>) {
         row("Total bytes", bytes(info.total_bytes));
         row("vs RGBA8", format!("{:.2} : 1", info.compression_ratio));
         row("Decoded as", info.decodes_to.to_owned());
+        row("GPU upload", facet.upload.to_owned());
     });
     egui::CollapsingHeader::new("Bytes per level").default_open(false).show(ui, |ui| {
         for (level, size) in info.bytes_per_level.iter().enumerate() {

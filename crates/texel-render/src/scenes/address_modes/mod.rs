@@ -6,13 +6,13 @@
 use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::registry::SceneEntry;
-use crate::sampling::{plan_for, SampledBinding, SampledTexture, SamplerCache};
-use crate::scene::{state_from_json, state_to_json, FrameInfo, Label, Scene, SceneOptions};
+use crate::sampling::{SampledBinding, SampledTexture, SamplerCache, plan_for};
+use crate::scene::{FrameInfo, Label, Scene, SceneOptions, state_from_json, state_to_json};
 use crate::target::RenderTarget;
 use crate::unlit;
 use bytemuck::{Pod, Zeroable};
 use texel_core::d3d12_sampler::SamplerDesc;
-use texel_core::lab::{address_texture, AddressLayout, AddressModesState, FIVE_UP};
+use texel_core::lab::{AddressLayout, AddressModesState, FIVE_UP, address_texture};
 use texel_core::mip::{ColorSpace, MipChain};
 use wgpu::util::DeviceExt;
 
@@ -38,7 +38,15 @@ pub const ENTRY: SceneEntry = SceneEntry {
         ("mirror-once", &["sampler.address_u=mirror_once", "sampler.address_v=mirror_once"]),
         ("wrap-u-clamp-v-linear", &["sampler.address_v=clamp", "sampler.filter=MIN_MAG_MIP_LINEAR"]),
         ("five-up", &["layout=five_up"]),
-        ("border-custom-linear", &["sampler.address_u=border", "sampler.address_v=border", "sampler.border_color=[1,0.5,0,0.5]", "sampler.filter=MIN_MAG_MIP_LINEAR"]),
+        (
+            "border-custom-linear",
+            &[
+                "sampler.address_u=border",
+                "sampler.address_v=border",
+                "sampler.border_color=[1,0.5,0,0.5]",
+                "sampler.filter=MIN_MAG_MIP_LINEAR",
+            ],
+        ),
     ],
     golden_time: 0.0,
 };
@@ -101,7 +109,8 @@ impl AddressModesScene {
             entries: &crate::sampling::layout_entries(0),
         });
         let module = crate::shaders::module(&gpu.device, &label("shader"), &shader_source());
-        let pipeline = unlit::pipeline(gpu, &label("pipeline"), &module, &[&panel_layout, &texture_layout], "vs_main", false);
+        let pipeline =
+            unlit::pipeline(gpu, &label("pipeline"), &module, &[&panel_layout, &texture_layout], "vs_main", false);
         let panels = (0..FIVE_UP.len())
             .map(|i| {
                 let uniform = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -109,12 +118,19 @@ impl AddressModesScene {
                     contents: bytemuck::bytes_of(&PanelUniform::default()),
                     usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
                 });
-                let bind_group = unlit::uniform_bind_group(gpu, &label(&format!("panel{i}_bind_group")), &panel_layout, &uniform);
+                let bind_group =
+                    unlit::uniform_bind_group(gpu, &label(&format!("panel{i}_bind_group")), &panel_layout, &uniform);
                 let texture = SampledBinding::new(gpu, &label(&format!("panel{i}_texture")), texture.clone());
                 Panel { uniform, bind_group, texture }
             })
             .collect();
-        Ok(Self { state: AddressModesState::default(), pipeline, texture_layout, samplers: SamplerCache::default(), panels })
+        Ok(Self {
+            state: AddressModesState::default(),
+            pipeline,
+            texture_layout,
+            samplers: SamplerCache::default(),
+            panels,
+        })
     }
 
     /// The sampler each quad uses: the state's, or with both axes set to the
@@ -170,18 +186,24 @@ impl Scene for AddressModesScene {
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
         let file = crate::texture_file::decode(name, bytes)?;
         let description = file.description.clone();
-        let texture = file.upload_colour(gpu, &format!("texel_render::address_modes::opened::{name}"))?;
+        let (texture, upload) = file.upload_colour(gpu, &format!("texel_render::address_modes::opened::{name}"))?;
         for panel in &mut self.panels {
             panel.texture.set_texture(texture.clone());
         }
-        Ok(format!("{name} ({description}) is now the quads' texture"))
+        Ok(format!("{name} ({description}; {upload}) is now the quads' texture"))
     }
 
     fn reset(&mut self) {
         self.state = AddressModesState::default();
     }
 
-    fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, _frame: FrameInfo) {
+    fn render(
+        &mut self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &RenderTarget,
+        _frame: FrameInfo,
+    ) {
         let (width, height) = target.size();
         let rects = layout(&self.state, width, height);
         let samplers = self.panel_samplers();
@@ -204,7 +226,9 @@ impl Scene for AddressModesScene {
         let mut pass = target.begin_clear_pass(encoder, "texel_render::address_modes::pass", unlit::lab_background());
         pass.set_pipeline(&self.pipeline);
         for (panel, native) in self.panels.iter().zip(&plans) {
-            let Some(textures) = panel.texture.bind_group(native) else { continue };
+            let Some(textures) = panel.texture.bind_group(native) else {
+                continue;
+            };
             pass.set_bind_group(0, &panel.bind_group, &[]);
             pass.set_bind_group(1, textures, &[]);
             pass.draw(0..6, 0..1);

@@ -6,12 +6,12 @@
 use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::registry::SceneEntry;
-use crate::scene::{state_from_json, state_to_json, FrameInfo, Scene, SceneOptions};
+use crate::scene::{FrameInfo, Scene, SceneOptions, state_from_json, state_to_json};
 use crate::target::RenderTarget;
 use crate::unlit;
 use bytemuck::{Pod, Zeroable};
-use texel_core::dds::{encode_dds, DdsFile, DdsInfo, DdsLimits, EncodeFormat, EncodeOptions};
-use texel_core::dds_view::{view_image, DdsViewState};
+use texel_core::dds::{DdsFile, DdsInfo, DdsLimits, EncodeFormat, EncodeOptions, encode_dds};
+use texel_core::dds_view::{DdsViewState, view_image};
 use wgpu::util::DeviceExt;
 
 /// The file shown before any is opened: the Crate's texture as the book
@@ -44,6 +44,9 @@ pub struct DdsViewerFacet<'a> {
     pub showing: String,
     /// The last file that could not be opened, and why.
     pub error: Option<&'a str>,
+    /// How this device uploads the file when a scene binds it ("BC7_UNORM
+    /// uploaded natively", or why it is decoded on the CPU).
+    pub upload: &'a str,
 }
 
 /// Mirrors `View` in shader.wgsl.
@@ -61,6 +64,16 @@ struct Loaded {
     name: String,
     file: DdsFile,
     info: DdsInfo,
+    upload: String,
+}
+
+/// Uploads the file as a scene would bind it, to learn (and show) the path
+/// this device takes; the viewer itself shows the CPU decode, texel by texel.
+fn upload_path(gpu: &GpuContext, file: &DdsFile) -> String {
+    match crate::dds_upload::upload_dds(gpu, "texel_render::dds_viewer::upload_check", file) {
+        Ok(uploaded) => uploaded.describe(),
+        Err(err) => format!("not uploadable here: {err}"),
+    }
 }
 
 /// The decoded picture on the GPU and the state it was made from.
@@ -82,12 +95,12 @@ pub struct DdsViewerScene {
     shown: Option<Shown>,
 }
 
-fn sample_file() -> Result<Loaded, RenderError> {
+fn sample_file(gpu: &GpuContext) -> Result<Loaded, RenderError> {
     let image = texel_core::procedural::wood_crate(SAMPLE_SIZE)?;
     let options = EncodeOptions { format: EncodeFormat::Bc1, srgb: true, mips: true, ..EncodeOptions::default() };
     let bytes = encode_dds(&[image], &options)?;
     let file = DdsFile::parse_owned(bytes, &DdsLimits::default())?;
-    Ok(Loaded { name: SAMPLE_NAME.to_owned(), info: file.info(), file })
+    Ok(Loaded { name: SAMPLE_NAME.to_owned(), info: file.info(), upload: upload_path(gpu, &file), file })
 }
 
 impl DdsViewerScene {
@@ -99,7 +112,11 @@ impl DdsViewerScene {
                 wgpu::BindGroupLayoutEntry {
                     binding: 0,
                     visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: None },
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
                     count: None,
                 },
                 wgpu::BindGroupLayoutEntry {
@@ -123,7 +140,7 @@ impl DdsViewerScene {
         });
         Ok(Self {
             state: DdsViewState::default(),
-            loaded: sample_file()?,
+            loaded: sample_file(gpu)?,
             generation: 0,
             error: None,
             pipeline,
@@ -196,14 +213,14 @@ impl Scene for DdsViewerScene {
             info: &self.loaded.info,
             showing,
             error: self.error.as_deref(),
+            upload: &self.loaded.upload,
         }))
     }
     fn accepted_files(&self) -> Option<&'static str> {
         Some(".dds")
     }
 
-
-    fn open_file(&mut self, _gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
         match DdsFile::parse_owned(bytes, &DdsLimits::default()) {
             Ok(file) => {
                 let info = file.info();
@@ -211,10 +228,15 @@ impl Scene for DdsViewerScene {
                     "opened {name}: {} {} x {} x {}, {} mips, {} layer(s)",
                     info.format, info.width, info.height, info.depth, info.mip_levels, info.array_size
                 );
-                self.loaded = Loaded { name: name.to_owned(), info, file };
+                let upload = upload_path(gpu, &file);
+                self.loaded = Loaded { name: name.to_owned(), info, upload, file };
                 self.generation += 1;
                 self.error = None;
-                self.state = DdsViewState { channels: self.state.channels, texel_grid: self.state.texel_grid, ..DdsViewState::default() };
+                self.state = DdsViewState {
+                    channels: self.state.channels,
+                    texel_grid: self.state.texel_grid,
+                    ..DdsViewState::default()
+                };
                 Ok(summary)
             }
             Err(err) => {
@@ -229,7 +251,13 @@ impl Scene for DdsViewerScene {
         self.state = DdsViewState::default();
     }
 
-    fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, _frame: FrameInfo) {
+    fn render(
+        &mut self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &RenderTarget,
+        _frame: FrameInfo,
+    ) {
         if let Err(err) = self.ensure_shown(gpu) {
             // Shown in the panel; the last good picture stays.
             self.error = Some(format!("{} could not be shown: {err}", self.loaded.name));
@@ -237,8 +265,13 @@ impl Scene for DdsViewerScene {
         let Some(shown) = &self.shown else { return };
         let (width, height) = target.size();
         let [w, h] = shown.size.map(|v| v as f32);
-        let zoom = if self.state.zoom > 0.0 { self.state.zoom } else { (width as f32 / w).min(height as f32 / h) * 0.95 };
-        let centre = if self.state.zoom > 0.0 { [self.state.centre[0] * w, self.state.centre[1] * h] } else { [w / 2.0, h / 2.0] };
+        let zoom =
+            if self.state.zoom > 0.0 { self.state.zoom } else { (width as f32 / w).min(height as f32 / h) * 0.95 };
+        let centre = if self.state.zoom > 0.0 {
+            [self.state.centre[0] * w, self.state.centre[1] * h]
+        } else {
+            [w / 2.0, h / 2.0]
+        };
         let uniform = ViewUniform {
             sizes: [w, h, width as f32, height as f32],
             placement: [centre[0], centre[1], zoom.max(1e-3), 0.0],

@@ -7,14 +7,14 @@
 use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::registry::SceneEntry;
-use crate::sampling::{plan_for, SampledBinding, SampledTexture, SamplerCache};
-use crate::scene::{state_from_json, state_to_json, FrameInfo, Scene, SceneOptions};
+use crate::sampling::{SampledBinding, SampledTexture, SamplerCache, plan_for};
+use crate::scene::{FrameInfo, Scene, SceneOptions, state_from_json, state_to_json};
 use crate::target::RenderTarget;
 use crate::unlit;
 use bytemuck::{Pod, Zeroable};
 use texel_core::camera::OrbitCamera;
 use texel_core::d3d12_sampler::SamplerDesc;
-use texel_core::lab::{checker_chain, coloured_mips, magnification_texture, FilteringState, FilteringTexture};
+use texel_core::lab::{FilteringState, FilteringTexture, checker_chain, coloured_mips, magnification_texture};
 use texel_core::mip::{ColorSpace, MipChain};
 use wgpu::util::DeviceExt;
 
@@ -40,7 +40,10 @@ pub const ENTRY: SceneEntry = SceneEntry {
         ("bilinear-mip-point", &["sampler.filter=MIN_MAG_LINEAR_MIP_POINT"]),
         ("anisotropic-16", &["sampler.filter=ANISOTROPIC", "sampler.max_anisotropy=16"]),
         ("coloured-mips", &["texture=coloured_mips"]),
-        ("coloured-mips-anisotropic", &["texture=coloured_mips", "sampler.filter=ANISOTROPIC", "sampler.max_anisotropy=16"]),
+        (
+            "coloured-mips-anisotropic",
+            &["texture=coloured_mips", "sampler.filter=ANISOTROPIC", "sampler.max_anisotropy=16"],
+        ),
         ("heat-map", &["lod_heat_map=true"]),
         ("bias-2", &["texture=coloured_mips", "sampler.mip_lod_bias=2"]),
         ("max-lod-1", &["texture=coloured_mips", "sampler.max_lod=1"]),
@@ -91,7 +94,8 @@ impl FilteringScene {
         let label = |what: &str| format!("texel_render::filtering::{what}");
         let checker = upload(gpu, &label("checker"), &checker_chain(PLANE_TEXTURE_SIZE)?);
         let coloured = upload(gpu, &label("coloured_mips"), &coloured_mips(PLANE_TEXTURE_SIZE)?);
-        let small = upload(gpu, &label("magnification"), &MipChain::generate(magnification_texture()?, ColorSpace::Srgb)?);
+        let small =
+            upload(gpu, &label("magnification"), &MipChain::generate(magnification_texture()?, ColorSpace::Srgb)?);
         let frame_layout = unlit::uniform_layout(gpu, &label("frame_layout"));
         let texture_layout = gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some(&label("texture_layout")),
@@ -100,7 +104,8 @@ impl FilteringScene {
         let module = crate::shaders::module(&gpu.device, &label("shader"), &shader_source());
         let layouts = [&frame_layout, &texture_layout];
         let plane_pipeline = unlit::pipeline(gpu, &label("plane_pipeline"), &module, &layouts, "vs_plane", true);
-        let close_up_pipeline = unlit::pipeline(gpu, &label("close_up_pipeline"), &module, &layouts, "vs_close_up", false);
+        let close_up_pipeline =
+            unlit::pipeline(gpu, &label("close_up_pipeline"), &module, &layouts, "vs_close_up", false);
         let frame = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some(&label("frame")),
             contents: bytemuck::bytes_of(&FrameUniform::default()),
@@ -159,18 +164,25 @@ impl Scene for FilteringScene {
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
         let file = crate::texture_file::decode(name, bytes)?;
         let description = file.description.clone();
-        self.opened = Some(file.upload_colour(gpu, &format!("texel_render::filtering::opened::{name}"))?);
+        let (texture, upload) = file.upload_colour(gpu, &format!("texel_render::filtering::opened::{name}"))?;
+        self.opened = Some(texture);
         self.state.texture = FilteringTexture::Opened;
         // Shown afresh even if an opened file was already on the plane.
         self.shown_texture = None;
-        Ok(format!("{name} ({description}) is now on the ground plane"))
+        Ok(format!("{name} ({description}; {upload}) is now on the ground plane"))
     }
 
     fn reset(&mut self) {
         self.state = FilteringState::default();
     }
 
-    fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, _frame: FrameInfo) {
+    fn render(
+        &mut self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &RenderTarget,
+        _frame: FrameInfo,
+    ) {
         if self.shown_texture != Some(self.state.texture) {
             let texture = match self.state.texture {
                 FilteringTexture::Checker => self.checker.clone(),

@@ -10,18 +10,18 @@
 
 use crate::context::GpuContext;
 use crate::error::RenderError;
-use crate::lit::{clear_color, GpuMesh, UniformBuffer};
+use crate::lit::{GpuMesh, UniformBuffer, clear_color};
 use crate::lit_world::colour_texture;
 use crate::registry::SceneEntry;
-use crate::sampling::{plan_for, SampledBinding, SampledTexture, SamplerCache};
-use crate::scene::{state_from_json, state_to_json, FrameInfo, Scene, SceneOptions};
-use crate::target::{RenderTarget, COLOR_FORMAT, DEPTH_FORMAT};
+use crate::sampling::{SampledBinding, SampledTexture, SamplerCache, plan_for};
+use crate::scene::{FrameInfo, Scene, SceneOptions, state_from_json, state_to_json};
+use crate::target::{COLOR_FORMAT, DEPTH_FORMAT, RenderTarget};
 use crate::uniforms::{MaterialUniform, ObjectUniform, PassUniform};
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec3};
 use std::collections::HashSet;
 use texel_core::geometry::{create_grid, create_sphere, create_subdivided_box};
-use texel_core::lighting::{three_point_rig, Material};
+use texel_core::lighting::{Material, three_point_rig};
 use texel_core::mesh::MeshData;
 use texel_core::mip::ColorSpace;
 use texel_core::normal_map::NormalMapError;
@@ -51,7 +51,8 @@ pub const MATERIALS: [&str; 3] = ["bricks0", "tile0", "stone0"];
 
 /// The wall's left end up close, where single bricks and their bevels fill
 /// the picture (the lecture's "Without / With" comparison).
-const CLOSE_UP: [&str; 4] = ["camera.radius=2.2", "camera.target=[-1.8,1.6,1.75]", "camera.theta=4.4", "camera.phi=1.45"];
+const CLOSE_UP: [&str; 4] =
+    ["camera.radius=2.2", "camera.target=[-1.8,1.6,1.75]", "camera.theta=4.4", "camera.phi=1.45"];
 
 pub const ENTRY: SceneEntry = SceneEntry {
     name: SCENE,
@@ -171,7 +172,11 @@ fn wall_mesh(size: [f32; 3], units_per_repeat: f32) -> MeshData {
 
 /// A normal map on the GPU: UNORM (the values are data, not colours) with
 /// its mips renormalised per level (`texel_core::normal_map::mip_chain`).
-pub fn normal_map_texture(gpu: &GpuContext, label: &str, image: texel_core::RgbaImage) -> Result<SampledTexture, RenderError> {
+pub fn normal_map_texture(
+    gpu: &GpuContext,
+    label: &str,
+    image: texel_core::RgbaImage,
+) -> Result<SampledTexture, RenderError> {
     let chain = texel_core::normal_map::mip_chain(image)?;
     let texture = crate::texture::upload_mip_chain(gpu, label, &chain, ColorSpace::Linear);
     Ok(SampledTexture::new(&texture, label))
@@ -226,7 +231,11 @@ fn uniform_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-        ty: wgpu::BindingType::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: None },
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
         count: None,
     }
 }
@@ -278,7 +287,12 @@ fn pipelines(gpu: &GpuContext, layouts: &Layouts) -> (wgpu::RenderPipeline, wgpu
     })];
     let lit_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some(&label("pipeline_layout")),
-        bind_group_layouts: &[Some(&layouts.pass), Some(&layouts.object), Some(&layouts.texture), Some(&layouts.normal_map)],
+        bind_group_layouts: &[
+            Some(&layouts.pass),
+            Some(&layouts.object),
+            Some(&layouts.texture),
+            Some(&layouts.normal_map),
+        ],
         immediate_size: 0,
     });
     // The book's NormalMap pipeline is the lit mesh pipeline with a fourth group (the normal map).
@@ -483,10 +497,16 @@ impl Item {
         let object = UniformBuffer::new(
             gpu,
             &label(&format!("{name}::object")),
-            ObjectUniform { world_from_object: world_from_object.to_cols_array_2d(), tex_transform: Mat4::IDENTITY.to_cols_array_2d() },
+            ObjectUniform {
+                world_from_object: world_from_object.to_cols_array_2d(),
+                tex_transform: Mat4::IDENTITY.to_cols_array_2d(),
+            },
         );
-        let material_uniform =
-            UniformBuffer::new(gpu, &label(&format!("{name}::material")), MaterialUniform::new(material_value, Mat4::IDENTITY));
+        let material_uniform = UniformBuffer::new(
+            gpu,
+            &label(&format!("{name}::material")),
+            MaterialUniform::new(material_value, Mat4::IDENTITY),
+        );
         let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some(&label(&format!("{name}::object_bind_group"))),
             layout: &layouts.object,
@@ -531,7 +551,6 @@ impl Scene for NormalMapScene {
         Some(".png,.jpg,.jpeg,.dds")
     }
 
-
     /// A PNG, JPEG or DDS file for the brick wall: a normal map when its name
     /// says so (`*_n.png`, `*normal*`, `*_nrm*`), otherwise its colour map.
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
@@ -540,7 +559,11 @@ impl Scene for NormalMapScene {
         let label = format!("texel_render::normal_map::opened::{name}");
         if crate::texture_file::looks_like_normal_map(name) {
             let two_channel_file = file.two_channel;
-            let base = file.levels.into_iter().next().ok_or_else(|| RenderError::FileNotAccepted(format!("{name} has no image")))?;
+            let base = file
+                .levels
+                .into_iter()
+                .next()
+                .ok_or_else(|| RenderError::FileNotAccepted(format!("{name} has no image")))?;
             let two_channel = two_channel_file;
             let texture = normal_map_texture(gpu, &label, base.clone())?;
             self.set_normal_map(gpu, 0, &texture);
@@ -551,9 +574,11 @@ impl Scene for NormalMapScene {
             let note = if two_channel { "; two-channel (z reconstructed) switched on" } else { "" };
             Ok(format!("{name} ({description}) is now the wall's normal map{note}"))
         } else {
-            let texture = file.upload_colour(gpu, &label)?;
+            let (texture, upload) = file.upload_colour(gpu, &label)?;
             self.set_colour_map(0, texture);
-            Ok(format!("{name} ({description}) is now the wall's colour map (name a file *_n.png or *normal* to load a normal map)"))
+            Ok(format!(
+                "{name} ({description}; {upload}) is now the wall's colour map (name a file *_n.png or *normal* to load a normal map)"
+            ))
         }
     }
 
@@ -562,7 +587,8 @@ impl Scene for NormalMapScene {
     /// lighting uses, with the interpolated vertex normal and tangent.
     fn inspect(&self, at: [f32; 2], aspect: f32, time: f32) -> Vec<(String, String)> {
         let view = &self.state.view;
-        let Some((origin, direction)) = texel_core::pick::ray_through(view.camera.clip_from_world(aspect), at.into()) else {
+        let Some((origin, direction)) = texel_core::pick::ray_through(view.camera.clip_from_world(aspect), at.into())
+        else {
             return Vec::new();
         };
         let meshes: Vec<(&MeshData, Mat4)> = self
@@ -570,23 +596,35 @@ impl Scene for NormalMapScene {
             .iter()
             .filter_map(|item| self.cpu_meshes.get(item.mesh).map(|mesh| (mesh, item.world_from_object)))
             .collect();
-        let Some(hit) = texel_core::pick::pick(&meshes, origin, direction) else { return Vec::new() };
-        let Some(item) = self.items.get(hit.object) else { return Vec::new() };
-        let Some(image) = self.normal_images.get(item.material) else { return Vec::new() };
+        let Some(hit) = texel_core::pick::pick(&meshes, origin, direction) else {
+            return Vec::new();
+        };
+        let Some(item) = self.items.get(hit.object) else {
+            return Vec::new();
+        };
+        let Some(image) = self.normal_images.get(item.material) else {
+            return Vec::new();
+        };
         let material_name = self.materials.get(item.material).map_or("?", |m| m.name);
         // texC = (uv, 0, 1) * gTexTransform * gMatTransform, as the vertex shader.
         let tex = view.texture_transforms.object(item.name).matrix_at(time);
         let mat = view.texture_transforms.material(material_name).matrix_at(time);
         let uv = (mat * tex).transform_point3(hit.uv.extend(0.0)).truncate();
         // WRAP addressing and the nearest texel of level 0.
-        let texel = |coordinate: f32, size: u32| ((coordinate.rem_euclid(1.0) * size as f32) as u32).min(size.saturating_sub(1));
+        let texel = |coordinate: f32, size: u32| {
+            ((coordinate.rem_euclid(1.0) * size as f32) as u32).min(size.saturating_sub(1))
+        };
         let (x, y) = (texel(uv.x, image.width), texel(uv.y, image.height));
         let stored = image.get(x, y);
-        let readout = texel_core::normal_map_scene::texel_readout(stored, &self.state.normal_map, hit.tangent, hit.normal);
+        let readout =
+            texel_core::normal_map_scene::texel_readout(stored, &self.state.normal_map, hit.tangent, hit.normal);
         let v = |v: Vec3| format!("({:+.3}, {:+.3}, {:+.3})", v.x, v.y, v.z);
         vec![
             ("object".to_owned(), format!("{} ({material_name})", item.name)),
-            ("uv".to_owned(), format!("({:.4}, {:.4}) -> texel ({x}, {y}) of {} x {}", uv.x, uv.y, image.width, image.height)),
+            (
+                "uv".to_owned(),
+                format!("({:.4}, {:.4}) -> texel ({x}, {y}) of {} x {}", uv.x, uv.y, image.width, image.height),
+            ),
             ("stored rgba".to_owned(), format!("{:?}", readout.stored)),
             ("n_tangent = 2c - 1".to_owned(), v(readout.tangent_space)),
             ("vertex normal N".to_owned(), v(hit.normal)),
@@ -600,7 +638,13 @@ impl Scene for NormalMapScene {
         self.state = NormalMapState::default();
     }
 
-    fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: FrameInfo) {
+    fn render(
+        &mut self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &RenderTarget,
+        frame: FrameInfo,
+    ) {
         // The app edits the options directly; draw with sane values without
         // rewriting what the panel shows.
         let mut options = self.state.normal_map.clone();
@@ -610,7 +654,8 @@ impl Scene for NormalMapScene {
         let camera = &view.camera;
         let mut lights = three_point_rig(view.light_strengths);
         lights[0].direction = options.key_light_direction(frame.time).to_array();
-        self.pass.set(gpu, PassUniform::new(camera.clip_from_world(target.aspect()), camera.eye(), frame.time, &lights));
+        self.pass
+            .set(gpu, PassUniform::new(camera.clip_from_world(target.aspect()), camera.eye(), frame.time, &lights));
         self.params.set(gpu, NormalMapParams::new(options));
         for item in &mut self.items {
             let tex = view.texture_transforms.object(item.name).matrix_at(frame.time);
@@ -618,7 +663,10 @@ impl Scene for NormalMapScene {
             let mat = view.texture_transforms.material(material.name).matrix_at(frame.time);
             item.object.set(
                 gpu,
-                ObjectUniform { world_from_object: item.world_from_object.to_cols_array_2d(), tex_transform: tex.to_cols_array_2d() },
+                ObjectUniform {
+                    world_from_object: item.world_from_object.to_cols_array_2d(),
+                    tex_transform: tex.to_cols_array_2d(),
+                },
             );
             item.material_uniform.set(gpu, MaterialUniform::new(&material.material, mat));
         }
@@ -632,7 +680,9 @@ impl Scene for NormalMapScene {
         pass.set_bind_group(0, &self.pass_bind_group, &[]);
         for item in &self.items {
             let material = &self.materials[item.material];
-            let Some(textures) = material.diffuse.bind_group(&plan.native) else { continue };
+            let Some(textures) = material.diffuse.bind_group(&plan.native) else {
+                continue;
+            };
             pass.set_bind_group(1, &item.bind_group, &[]);
             pass.set_bind_group(2, textures, &[]);
             pass.set_bind_group(3, &material.normal_bind_group, &[]);
