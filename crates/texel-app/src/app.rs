@@ -41,12 +41,16 @@ impl TexelApp {
     /// deep link or the command line; an unknown name falls back to the first
     /// scene with a message.
     pub fn new(cc: &eframe::CreationContext<'_>, initial_scene: Option<&str>) -> Result<Self, String> {
-        let render_state = cc
-            .wgpu_render_state
-            .clone()
-            .ok_or("eframe started without its wgpu renderer, which Texel Lab needs")?;
-        let gpu = GpuContext::from_parts(&render_state.adapter, render_state.device.clone(), render_state.queue.clone());
-        log::info!("Texel Lab on {} ({}), features {:?}", gpu.caps.adapter_name, gpu.caps.backend_label(), gpu.caps.features);
+        let render_state =
+            cc.wgpu_render_state.clone().ok_or("eframe started without its wgpu renderer, which Texel Lab needs")?;
+        let gpu =
+            GpuContext::from_parts(&render_state.adapter, render_state.device.clone(), render_state.queue.clone());
+        log::info!(
+            "Texel Lab on {} ({}), features {:?}",
+            gpu.caps.adapter_name,
+            gpu.caps.backend_label(),
+            gpu.caps.features
+        );
         let mut message = None;
         let entry = match initial_scene.map(registry::find) {
             Some(Ok(entry)) => entry,
@@ -57,7 +61,8 @@ impl TexelApp {
             None => &registry::SCENES[0],
         };
         #[cfg_attr(not(target_arch = "wasm32"), allow(unused_mut))]
-        let mut scene = (entry.create)(&gpu).map_err(|err| format!("the {} scene could not start: {err}", entry.title))?;
+        let mut scene =
+            (entry.create)(&gpu).map_err(|err| format!("the {} scene could not start: {err}", entry.title))?;
         #[cfg(target_arch = "wasm32")]
         if let Err(err) = apply_assignments(scene.as_mut(), &crate::web::assignments_from_link()) {
             message = Some(err);
@@ -101,7 +106,8 @@ impl TexelApp {
     /// Hands opened files to the scene; a refusal is a message, never a crash.
     fn deliver_files(&mut self) {
         for file in self.inbox.take() {
-            let result = file.and_then(|(name, bytes)| self.scene.open_file(&self.gpu, &name, bytes).map_err(|e| e.to_string()));
+            let result =
+                file.and_then(|(name, bytes)| self.scene.open_file(&self.gpu, &name, bytes).map_err(|e| e.to_string()));
             match result {
                 Ok(done) => self.message = Some(done),
                 Err(err) => self.show_message(err),
@@ -124,7 +130,9 @@ impl TexelApp {
             }
         });
         match self.scene.options_mut() {
-            Some(SceneOptions::AddressModes(state)) => section(ui, "Address modes", |ui| panels::address_modes::ui(ui, state)),
+            Some(SceneOptions::AddressModes(state)) => {
+                section(ui, "Address modes", |ui| panels::address_modes::ui(ui, state))
+            }
             Some(SceneOptions::Filtering(state)) => section(ui, "Filtering", |ui| panels::filtering::ui(ui, state)),
             Some(SceneOptions::DdsViewer(facet)) => {
                 section(ui, "File", |ui| {
@@ -135,7 +143,9 @@ impl TexelApp {
             }
             Some(SceneOptions::NormalMap(options)) => {
                 section(ui, "Normal mapping", |ui| panels::normal_map::ui(ui, options));
-                egui::CollapsingHeader::new("Code: HLSL and WGSL").default_open(false).show(ui, panels::normal_map_code::ui);
+                egui::CollapsingHeader::new("Code: HLSL and WGSL")
+                    .default_open(false)
+                    .show(ui, panels::normal_map_code::ui);
             }
             None => {}
         }
@@ -162,7 +172,11 @@ impl TexelApp {
         if let Some(strengths) = self.scene.light_strengths_mut() {
             section(ui, "Lights", |ui| panels::lighting::lights_ui(ui, strengths));
         }
-        if let Some(accept) = self.scene.accepted_files().filter(|_| !matches!(self.scene.options_mut(), Some(SceneOptions::DdsViewer(_)))) {
+        if let Some(accept) = self
+            .scene
+            .accepted_files()
+            .filter(|_| !matches!(self.scene.options_mut(), Some(SceneOptions::DdsViewer(_))))
+        {
             section(ui, "Your texture", |ui| {
                 ui.weak("A PNG, JPEG or DDS file replaces the scene's first texture (the normal-map scene: *_n.png or *normal* files are normal maps).");
                 open_file_ui(ui, &self.inbox, &mut self.open_path, accept);
@@ -230,7 +244,11 @@ impl eframe::App for TexelApp {
         if self.frames_shown == 1 {
             // The first frame has been presented by the time the second starts.
             #[cfg(target_arch = "wasm32")]
-            crate::web::report_first_frame(&self.gpu.caps, self.first_frame_at.unwrap_or(frame_start), self.viewport_rect);
+            crate::web::report_first_frame(
+                &self.gpu.caps,
+                self.first_frame_at.unwrap_or(frame_start),
+                self.viewport_rect,
+            );
         }
         self.inbox.collect_dropped(ui.ctx());
         self.deliver_files();

@@ -1,11 +1,11 @@
 //! The native command line: render any scene and state to PNG, list the
 //! scenes, print a scene's state; with no arguments, the desktop app.
 
-use anyhow::{bail, Context};
+use anyhow::{Context, bail};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
-use texel_render::{registry, scene::render_to_image, FrameInfo, GpuContext};
+use texel_render::{FrameInfo, GpuContext, registry, scene::render_to_image};
 
 #[derive(Debug, Parser)]
 #[command(name = "texel", version, about = "Texel Lab: the texturing lecture's scenes, rendered with wgpu")]
@@ -131,7 +131,8 @@ fn print_state(scene: &str) -> anyhow::Result<()> {
 fn build_state(entry: &registry::SceneEntry, args: &RenderArgs) -> anyhow::Result<serde_json::Value> {
     let mut state = (entry.default_state)();
     if let Some(path) = &args.state {
-        let text = std::fs::read_to_string(path).with_context(|| format!("reading the state file {}", path.display()))?;
+        let text =
+            std::fs::read_to_string(path).with_context(|| format!("reading the state file {}", path.display()))?;
         let file: serde_json::Value =
             serde_json::from_str(&text).with_context(|| format!("{} is not valid JSON", path.display()))?;
         texel_core::state::merge(&mut state, file);
@@ -157,7 +158,13 @@ fn render(args: &RenderArgs) -> anyhow::Result<()> {
         eprintln!("{done}");
     }
     scene.set_state_json(state).context("the state does not fit this scene")?;
-    let image = render_to_image(&gpu, scene.as_mut(), args.width, args.height, FrameInfo { time: args.time, interactive: false })?;
+    let image = render_to_image(
+        &gpu,
+        scene.as_mut(),
+        args.width,
+        args.height,
+        FrameInfo { time: args.time, interactive: false },
+    )?;
     let errors = gpu.errors.take();
     if !errors.is_empty() {
         bail!("the GPU reported errors while rendering: {}", errors.join("; "));

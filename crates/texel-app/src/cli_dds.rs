@@ -2,13 +2,13 @@
 //! look inside any DDS file, from the command line. Bad input ends with a
 //! one-line error and exit status 1 (the caller prints `error: ...`).
 
-use anyhow::{anyhow, bail, Context};
+use anyhow::{Context, anyhow, bail};
 use clap::Subcommand;
 use std::path::{Path, PathBuf};
-use texel_core::dds::{
-    encode_dds, DdsFile, DdsInfo, DdsLimits, EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind, CUBE_FACE_NAMES,
-};
 use texel_core::RgbaImage;
+use texel_core::dds::{
+    CUBE_FACE_NAMES, DdsFile, DdsInfo, DdsLimits, EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind, encode_dds,
+};
 
 #[derive(Debug, clap::Args)]
 pub struct DdsArgs {
@@ -314,7 +314,9 @@ mod tests {
     #[test]
     fn parses_the_three_subcommands() {
         match parse(&["info", "a.dds", "--json"]).expect("info") {
-            DdsCommand::Info { file, json } => assert_eq!((file, json), (PathBuf::from("a.dds"), true)),
+            DdsCommand::Info { file, json } => {
+                assert_eq!((file, json), (PathBuf::from("a.dds"), true))
+            }
             other => panic!("{other:?}"),
         }
         match parse(&[
@@ -352,7 +354,9 @@ mod tests {
             other => panic!("{other:?}"),
         }
         match parse(&["encode", "in.png", "--format", "dxt1", "--out", "o.dds"]).expect("encode") {
-            DdsCommand::Encode(args) => assert_eq!(choose_header(&args, 1), (HeaderKind::Legacy, None)),
+            DdsCommand::Encode(args) => {
+                assert_eq!(choose_header(&args, 1), (HeaderKind::Legacy, None))
+            }
             other => panic!("{other:?}"),
         }
     }

@@ -2,19 +2,29 @@
 //! and with `--gpu` what the GPU returns for the same sample (one pixel
 //! rendered through sampling.wgsl and read back), and their difference.
 
-use anyhow::{anyhow, bail, Context};
+use anyhow::{Context, anyhow, bail};
 use serde_json::json;
 use std::path::Path;
-use texel_core::d3d12_sampler::{sample, AddressMode, Filter, Lod, SampleResult, SamplerDesc, Texture2d};
-use texel_core::mip::{ColorSpace, MipChain};
 use texel_core::RgbaImage;
-use texel_render::probe::{upload_rgba8_levels, ProbeLod, ProbeRequest, SamplerProbe};
-use texel_render::sampling::plan_for;
+use texel_core::d3d12_sampler::{AddressMode, Filter, Lod, SampleResult, SamplerDesc, Texture2d, sample};
+use texel_core::mip::{ColorSpace, MipChain};
 use texel_render::GpuContext;
+use texel_render::probe::{ProbeLod, ProbeRequest, SamplerProbe, upload_rgba8_levels};
+use texel_render::sampling::plan_for;
 
 /// The generated textures `--texture` accepts by name, with the size each is made at.
-const NAMED_TEXTURES: &[&str] =
-    &["checker", "coloured-mips", "address", "magnification", "wood-crate", "bricks", "tile", "stone", "grass", "water"];
+const NAMED_TEXTURES: &[&str] = &[
+    "checker",
+    "coloured-mips",
+    "address",
+    "magnification",
+    "wood-crate",
+    "bricks",
+    "tile",
+    "stone",
+    "grass",
+    "water",
+];
 /// Side of the generated textures (the coloured-mip one gets nine levels).
 const NAMED_SIZE: u32 = 256;
 
@@ -88,7 +98,9 @@ struct Levels {
 fn generated(name: &str) -> anyhow::Result<Levels> {
     use texel_core::{lab, procedural};
     let base = match name {
-        "coloured-mips" => return Ok(Levels { levels: lab::coloured_mips(NAMED_SIZE)?.levels, srgb: true }),
+        "coloured-mips" => {
+            return Ok(Levels { levels: lab::coloured_mips(NAMED_SIZE)?.levels, srgb: true });
+        }
         "checker" => lab::checker(NAMED_SIZE, 8)?,
         "address" => lab::address_texture(64)?,
         "magnification" => lab::magnification_texture()?,
@@ -113,7 +125,8 @@ fn from_png(path: &Path) -> anyhow::Result<Levels> {
 fn from_dds(path: &Path) -> anyhow::Result<(Texture2d, Option<Levels>)> {
     use texel_core::dds::{DdsFile, DdsLimits, DecodedPixels};
     let bytes = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
-    let file = DdsFile::parse_owned(bytes, &DdsLimits::default()).with_context(|| format!("{} is not a usable DDS file", path.display()))?;
+    let file = DdsFile::parse_owned(bytes, &DdsLimits::default())
+        .with_context(|| format!("{} is not a usable DDS file", path.display()))?;
     let texture = file.to_texture2d(0, 0)?;
     let mut levels = Vec::new();
     let mut srgb = false;
@@ -135,9 +148,16 @@ fn reference_texture(levels: &Levels) -> anyhow::Result<Texture2d> {
     Ok(Texture2d::from_mip_chain(&MipChain { levels: levels.levels.clone() }, space)?)
 }
 
-fn gpu_sample(args: &SampleArgs, desc: &SamplerDesc, levels: &Levels, uv: [f32; 2], lod: Lod) -> anyhow::Result<[f32; 4]> {
+fn gpu_sample(
+    args: &SampleArgs,
+    desc: &SamplerDesc,
+    levels: &Levels,
+    uv: [f32; 2],
+    lod: Lod,
+) -> anyhow::Result<[f32; 4]> {
     let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
-    let slices: Vec<(u32, u32, &[u8])> = levels.levels.iter().map(|l| (l.width, l.height, l.pixels.as_slice())).collect();
+    let slices: Vec<(u32, u32, &[u8])> =
+        levels.levels.iter().map(|l| (l.width, l.height, l.pixels.as_slice())).collect();
     let texture = upload_rgba8_levels(&gpu, "texel_sample::texture", &slices, levels.srgb)?;
     let mut probe = SamplerProbe::new(&gpu);
     let mut binding = probe.bind(&gpu, texture);
@@ -171,7 +191,9 @@ pub fn run(args: &SampleArgs) -> anyhow::Result<()> {
     let uv = floats::<2>(&args.uv, "--uv")?;
     let lod = match (args.lod, &args.ddx, &args.ddy) {
         (Some(lod), _, _) => Lod::Explicit(lod),
-        (None, Some(ddx), Some(ddy)) => Lod::Gradients { ddx: floats::<2>(ddx, "--ddx")?, ddy: floats::<2>(ddy, "--ddy")? },
+        (None, Some(ddx), Some(ddy)) => {
+            Lod::Gradients { ddx: floats::<2>(ddx, "--ddx")?, ddy: floats::<2>(ddy, "--ddy")? }
+        }
         _ => bail!("give either --lod L (as SampleLevel) or --ddx a,b --ddy c,d (as Sample)"),
     };
     let path = Path::new(&args.texture);
@@ -187,7 +209,8 @@ pub fn run(args: &SampleArgs) -> anyhow::Result<()> {
     };
     let SampleResult { color, report } = sample(&texture, &desc, uv, lod, 0.0)?;
     let gpu = if args.gpu {
-        let levels = gpu_levels.as_ref().ok_or_else(|| anyhow!("--gpu takes 8-bit textures; this DDS decodes to float"))?;
+        let levels =
+            gpu_levels.as_ref().ok_or_else(|| anyhow!("--gpu takes 8-bit textures; this DDS decodes to float"))?;
         Some(gpu_sample(args, &desc, levels, uv, lod)?)
     } else {
         None
@@ -226,7 +249,10 @@ pub fn run(args: &SampleArgs) -> anyhow::Result<()> {
     }
     for tap in report.taps.iter().filter(|t| t.weight > 0.0) {
         let texel = tap.texel.map_or("border".to_owned(), |[x, y]| format!("({x}, {y})"));
-        println!("  tap level {} {:?} -> {texel} weight {:.4} value {:?}", tap.level, tap.unaddressed, tap.weight, tap.value);
+        println!(
+            "  tap level {} {:?} -> {texel} weight {:.4} value {:?}",
+            tap.level, tap.unaddressed, tap.weight, tap.value
+        );
     }
     println!("cpu  {color:?}");
     if let (Some(g), Some(d)) = (gpu, difference) {

@@ -63,7 +63,8 @@ impl SceneViewport {
             if !rows.is_empty() {
                 let text: Vec<String> = rows.iter().map(|(name, value)| format!("{name}: {value}")).collect();
                 let corner = rect.left_top() + egui::vec2(8.0, 8.0);
-                let galley = ui.painter().layout_no_wrap(text.join("\n"), egui::FontId::monospace(12.0), egui::Color32::WHITE);
+                let galley =
+                    ui.painter().layout_no_wrap(text.join("\n"), egui::FontId::monospace(12.0), egui::Color32::WHITE);
                 let backdrop = egui::Rect::from_min_size(corner, galley.size()).expand(6.0);
                 ui.painter().rect_filled(backdrop, 4.0, egui::Color32::from_black_alpha(180));
                 ui.painter().galley(corner, galley, egui::Color32::WHITE);
@@ -71,7 +72,13 @@ impl SceneViewport {
         }
         for label in scene.labels(width, height) {
             let at = rect.min + egui::vec2(label.at[0] * rect.width(), label.at[1] * rect.height());
-            ui.painter().text(at, egui::Align2::CENTER_CENTER, label.text, egui::FontId::monospace(13.0), egui::Color32::WHITE);
+            ui.painter().text(
+                at,
+                egui::Align2::CENTER_CENTER,
+                label.text,
+                egui::FontId::monospace(13.0),
+                egui::Color32::WHITE,
+            );
         }
         Ok((width, height))
     }
@@ -92,7 +99,9 @@ impl SceneViewport {
         let filter = wgpu::FilterMode::Nearest;
         match self.texture_id {
             Some(id) => renderer.update_egui_texture_from_wgpu_texture(&gpu.device, target.display_view(), filter, id),
-            None => self.texture_id = Some(renderer.register_native_texture(&gpu.device, target.display_view(), filter)),
+            None => {
+                self.texture_id = Some(renderer.register_native_texture(&gpu.device, target.display_view(), filter))
+            }
         }
         self.target = Some(target);
         Ok(())

@@ -98,7 +98,9 @@ fn scene_from_link() -> Option<String> {
 /// `#scene=NAME&set=PATH=VALUE&set=...`: state assignments a link carries
 /// (the same `path=value` form as `texel render --set`), URL-decoded.
 pub fn assignments_from_link() -> Vec<String> {
-    let Some(hash) = web_sys::window().and_then(|w| w.location().hash().ok()) else { return Vec::new() };
+    let Some(hash) = web_sys::window().and_then(|w| w.location().hash().ok()) else {
+        return Vec::new();
+    };
     hash.trim_start_matches('#')
         .split('&')
         .filter_map(|part| part.strip_prefix("set="))
@@ -150,13 +152,19 @@ pub fn report_first_frame(caps: &texel_render::Capabilities, first_frame_seconds
 /// Opens the browser's file dialog; the chosen file's bytes go to `inbox`.
 pub fn pick_file(inbox: crate::file_open::Inbox, accept: &str) {
     let Some(document) = document() else { return };
-    let Ok(element) = document.create_element("input") else { return };
-    let Ok(input) = element.dyn_into::<web_sys::HtmlInputElement>() else { return };
+    let Ok(element) = document.create_element("input") else {
+        return;
+    };
+    let Ok(input) = element.dyn_into::<web_sys::HtmlInputElement>() else {
+        return;
+    };
     input.set_type("file");
     input.set_accept(accept);
     let reader_input = input.clone();
     let on_change = wasm_bindgen::closure::Closure::once_into_js(move || {
-        let Some(file) = reader_input.files().and_then(|files| files.get(0)) else { return };
+        let Some(file) = reader_input.files().and_then(|files| files.get(0)) else {
+            return;
+        };
         let name = file.name();
         if file.size() > crate::file_open::MAX_FILE_BYTES as f64 {
             inbox.push(Err(format!("{name} is too large to open ({} MB)", (file.size() / 1_048_576.0) as u64)));

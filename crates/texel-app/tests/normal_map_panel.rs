@@ -1,7 +1,7 @@
 //! The Normal-map panel driven as a user would (egui_kittest), without a GPU.
 
-use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
 use texel_app::panels;
 use texel_core::normal_map_scene::{NormalMapOptions, NormalMapView};
 
@@ -40,7 +40,12 @@ fn switches_and_the_convention_note() {
     harness.run();
     harness.get_by_label_contains("the DirectX convention");
     // One click a frame, as a user would.
-    for label in ["Flip green (OpenGL-convention map)", "Two-channel map (BC5 / RG): z = √(1 − x² − y²)", "Show T, B, N", "Key light orbits"] {
+    for label in [
+        "Flip green (OpenGL-convention map)",
+        "Two-channel map (BC5 / RG): z = √(1 − x² − y²)",
+        "Show T, B, N",
+        "Key light orbits",
+    ] {
         harness.get_by_label(label).click();
         harness.run();
     }

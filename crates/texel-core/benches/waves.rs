@@ -3,7 +3,7 @@
 //!
 //! `cargo bench -p texel-core --bench waves`
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use texel_core::waves::{WaveParams, Waves};
 

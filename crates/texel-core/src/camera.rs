@@ -44,8 +44,7 @@ impl OrbitCamera {
     pub fn eye(&self) -> Vec3 {
         let (sin_phi, cos_phi) = self.phi.sin_cos();
         let (sin_theta, cos_theta) = self.theta.sin_cos();
-        Vec3::from(self.target)
-            + self.radius * Vec3::new(sin_phi * cos_theta, cos_phi, sin_phi * sin_theta)
+        Vec3::from(self.target) + self.radius * Vec3::new(sin_phi * cos_theta, cos_phi, sin_phi * sin_theta)
     }
 
     pub fn view_from_world(&self) -> Mat4 {

@@ -13,7 +13,7 @@ use std::str::FromStr;
 
 use serde::{Deserialize, Serialize};
 
-use crate::image::{srgb, RgbaImage};
+use crate::image::{RgbaImage, srgb};
 use crate::mip::{ColorSpace, MipChain};
 
 // ---------------------------------------------------------------------------
@@ -535,7 +535,9 @@ impl AnisotropyUse {
                 } else {
                     "WebGPU additionally refuses anisotropyClamp > 1 unless min, mag and mip are all linear"
                 };
-                format!("MaxAnisotropy {max_anisotropy} has no effect: D3D12 uses it only with ANISOTROPIC filters; {webgpu}")
+                format!(
+                    "MaxAnisotropy {max_anisotropy} has no effect: D3D12 uses it only with ANISOTROPIC filters; {webgpu}"
+                )
             }
         }
     }
@@ -686,7 +688,10 @@ impl Level {
         if x >= self.width || y >= self.height {
             return None;
         }
-        let index = usize::try_from(y).ok()?.checked_mul(usize::try_from(self.width).ok()?)?.checked_add(usize::try_from(x).ok()?)?;
+        let index = usize::try_from(y)
+            .ok()?
+            .checked_mul(usize::try_from(self.width).ok()?)?
+            .checked_add(usize::try_from(x).ok()?)?;
         self.texels.get(index).copied()
     }
 }
@@ -958,8 +963,7 @@ pub fn sample(
     // ANISOTROPIC's stages all decode as linear, which is what each step uses.
     let texel_filter = if magnified { desc.filter.mag() } else { desc.filter.min() };
     let mip_filter = desc.filter.mip();
-    let levels =
-        if magnified { vec![(0, 1.0)] } else { mip_levels(clamped_lod, mip_filter, texture.levels.len()) };
+    let levels = if magnified { vec![(0, 1.0)] } else { mip_levels(clamped_lod, mip_filter, texture.levels.len()) };
 
     // ceil(ratio) is in 1..=16 because the ratio is capped by MaxAnisotropy.
     let steps = (footprint.ratio.ceil() as u32).max(1);
@@ -1087,13 +1091,7 @@ mod tests {
     }
 
     fn desc(filter: Filter, address: AddressMode) -> SamplerDesc {
-        SamplerDesc {
-            filter,
-            address_u: address,
-            address_v: address,
-            border_color: BORDER,
-            ..SamplerDesc::default()
-        }
+        SamplerDesc { filter, address_u: address, address_v: address, border_color: BORDER, ..SamplerDesc::default() }
     }
 
     // --- address modes ---
@@ -1126,14 +1124,10 @@ mod tests {
     #[test]
     fn clamp_holds_the_edge_texel() {
         let clamp = |t| AddressMode::Clamp.resolve(t, 4);
-        assert_eq!([clamp(-1_000_000), clamp(-1), clamp(0), clamp(3), clamp(4), clamp(1_000_000)], [
-            Some(0),
-            Some(0),
-            Some(0),
-            Some(3),
-            Some(3),
-            Some(3)
-        ]);
+        assert_eq!(
+            [clamp(-1_000_000), clamp(-1), clamp(0), clamp(3), clamp(4), clamp(1_000_000)],
+            [Some(0), Some(0), Some(0), Some(3), Some(3), Some(3)]
+        );
         assert_eq!(AddressMode::Clamp.resolve(i64::MIN, 4), Some(0));
     }
 
@@ -1148,13 +1142,10 @@ mod tests {
     #[test]
     fn mirror_once_mirrors_around_zero_then_clamps() {
         let once = |t| AddressMode::MirrorOnce.resolve(t, 4);
-        assert_eq!([once(-1), once(-2), once(-4), once(-5), once(-1_000_000)], [
-            Some(0),
-            Some(1),
-            Some(3),
-            Some(3),
-            Some(3)
-        ]);
+        assert_eq!(
+            [once(-1), once(-2), once(-4), once(-5), once(-1_000_000)],
+            [Some(0), Some(1), Some(3), Some(3), Some(3)]
+        );
         assert_eq!([once(0), once(3), once(4), once(1_000_000)], [Some(0), Some(3), Some(3), Some(3)]);
         // Unlike MIRROR it does not come back: texel -9 stays on the edge.
         assert_eq!(AddressMode::Mirror.resolve(-9, 4), Some(0));
@@ -1192,15 +1183,21 @@ mod tests {
         assert!((w1 - 0.88).abs() < 1e-6, "{w1}");
         assert!((w0 - 0.12).abs() < 1e-6, "{w0}");
 
-        let result =
-            sample(&ramp(256), &desc(Filter::MinMagMipLinear, AddressMode::Clamp), [0.126_484_375, 0.5], Lod::Explicit(0.0), 0.0)
-                .unwrap();
+        let result = sample(
+            &ramp(256),
+            &desc(Filter::MinMagMipLinear, AddressMode::Clamp),
+            [0.126_484_375, 0.5],
+            Lod::Explicit(0.0),
+            0.0,
+        )
+        .unwrap();
         // The ramp stores the texel index, so the red channel is 31 * 0.12 + 32 * 0.88.
         assert!(close(result.color[0], 31.88, 1e-4), "{:?}", result.color);
         let report = &result.report;
         assert!(report.magnified);
         assert_eq!(report.texel_filter, FilterMode::Linear);
-        let x_weights: Vec<_> = report.taps.iter().filter(|tap| tap.unaddressed[1] == 0).map(|t| (t.unaddressed[0], t.weight)).collect();
+        let x_weights: Vec<_> =
+            report.taps.iter().filter(|tap| tap.unaddressed[1] == 0).map(|t| (t.unaddressed[0], t.weight)).collect();
         assert_eq!(x_weights.len(), 2);
         assert_eq!(x_weights[0].0, 31);
         // v = 0.5 on a 1-texel row is s = 0: row 0 carries all the weight.
@@ -1216,7 +1213,9 @@ mod tests {
         assert_eq!(axis_taps(-0.01, 4, FilterMode::Point)[0].0, -1);
         assert_eq!(axis_taps(1e6, 256, FilterMode::Point)[0].0, 256_000_000);
         assert_eq!(axis_taps(1e30, 256, FilterMode::Point)[0].0, i64::MAX);
-        let result = sample(&ramp(4), &desc(Filter::MinMagMipPoint, AddressMode::Wrap), [1.3, 0.5], Lod::Explicit(0.0), 0.0).unwrap();
+        let result =
+            sample(&ramp(4), &desc(Filter::MinMagMipPoint, AddressMode::Wrap), [1.3, 0.5], Lod::Explicit(0.0), 0.0)
+                .unwrap();
         assert_eq!(result.color, [1.0, 0.0, 0.0, 1.0]); // floor(5.2) = 5 -> wraps to texel 1
         assert_eq!(result.report.taps.len(), 1);
         assert_eq!(result.report.taps[0].texel, Some([1, 0]));
@@ -1237,7 +1236,9 @@ mod tests {
         let edge = sample(&texture, &linear, [0.0, 0.5], Lod::Explicit(0.0), 0.0).unwrap();
         assert_color(edge.color, std::array::from_fn(|c| 0.5 * BORDER[c] + 0.5 * RED[c]));
         // The same tap under CLAMP never sees the border.
-        let clamped = sample(&texture, &desc(Filter::MinMagMipLinear, AddressMode::Clamp), [0.0, 0.5], Lod::Explicit(0.0), 0.0).unwrap();
+        let clamped =
+            sample(&texture, &desc(Filter::MinMagMipLinear, AddressMode::Clamp), [0.0, 0.5], Lod::Explicit(0.0), 0.0)
+                .unwrap();
         assert_color(clamped.color, RED);
     }
 
@@ -1380,7 +1381,8 @@ mod tests {
         assert_eq!(full.report.anisotropy_ratio, 16.0);
         assert!(close(full.report.computed_lod, 0.0, 1e-6)); // the minor axis: 1 texel
         // The same footprint without ANISOTROPIC is isotropic: LOD from the major axis.
-        let trilinear = sample(&texture, &desc(Filter::MinMagMipLinear, AddressMode::Wrap), [0.5, 0.5], grads, 0.0).unwrap();
+        let trilinear =
+            sample(&texture, &desc(Filter::MinMagMipLinear, AddressMode::Wrap), [0.5, 0.5], grads, 0.0).unwrap();
         assert_eq!(trilinear.report.anisotropy_ratio, 1.0);
         assert!(close(trilinear.report.computed_lod, 4.0, 1e-6));
         // SampleLevel ignores derivatives, so ANISOTROPIC degrades to trilinear.
@@ -1466,7 +1468,10 @@ mod tests {
             let expected = filter.reduction() == FilterReduction::Standard;
             assert_eq!(filter.applies_to_colour_sampling_on_webgpu(), expected, "{filter}");
         }
-        assert_eq!(Filter::ComparisonMinMagMipLinear.webgpu_colour_support(), WebGpuColourSupport::ComparisonIsDepthOnly);
+        assert_eq!(
+            Filter::ComparisonMinMagMipLinear.webgpu_colour_support(),
+            WebGpuColourSupport::ComparisonIsDepthOnly
+        );
         assert_eq!(Filter::MinimumAnisotropic.webgpu_colour_support(), WebGpuColourSupport::NoMinMaxReduction);
         assert!(WebGpuColourSupport::ComparisonIsDepthOnly.explanation().contains("depth"));
     }
@@ -1474,7 +1479,8 @@ mod tests {
     #[test]
     fn min_max_reductions_pick_among_weighted_taps_and_comparison_is_refused() {
         let texture = ramp(2); // texels 0 and 1
-        let at_middle = |filter| sample(&texture, &desc(filter, AddressMode::Clamp), [0.5, 0.5], Lod::Explicit(0.0), 0.0);
+        let at_middle =
+            |filter| sample(&texture, &desc(filter, AddressMode::Clamp), [0.5, 0.5], Lod::Explicit(0.0), 0.0);
         assert_color(at_middle(Filter::MinMagMipLinear).unwrap().color, [0.5, 0.0, 0.0, 1.0]);
         assert_color(at_middle(Filter::MinimumMinMagMipLinear).unwrap().color, [0.0, 0.0, 0.0, 1.0]);
         assert_color(at_middle(Filter::MaximumMinMagMipLinear).unwrap().color, [1.0, 0.0, 0.0, 1.0]);
@@ -1484,15 +1490,21 @@ mod tests {
     #[test]
     fn the_six_static_samplers() {
         let presets = StaticSamplerPreset::all();
-        let summary: Vec<_> = presets.iter().map(|p| (p.register, p.name, p.desc.filter, p.desc.address_u, p.desc.max_anisotropy)).collect();
-        assert_eq!(summary, [
-            (0, "pointWrap", Filter::MinMagMipPoint, AddressMode::Wrap, 16),
-            (1, "pointClamp", Filter::MinMagMipPoint, AddressMode::Clamp, 16),
-            (2, "linearWrap", Filter::MinMagMipLinear, AddressMode::Wrap, 16),
-            (3, "linearClamp", Filter::MinMagMipLinear, AddressMode::Clamp, 16),
-            (4, "anisotropicWrap", Filter::Anisotropic, AddressMode::Wrap, 8),
-            (5, "anisotropicClamp", Filter::Anisotropic, AddressMode::Clamp, 8),
-        ]);
+        let summary: Vec<_> = presets
+            .iter()
+            .map(|p| (p.register, p.name, p.desc.filter, p.desc.address_u, p.desc.max_anisotropy))
+            .collect();
+        assert_eq!(
+            summary,
+            [
+                (0, "pointWrap", Filter::MinMagMipPoint, AddressMode::Wrap, 16),
+                (1, "pointClamp", Filter::MinMagMipPoint, AddressMode::Clamp, 16),
+                (2, "linearWrap", Filter::MinMagMipLinear, AddressMode::Wrap, 16),
+                (3, "linearClamp", Filter::MinMagMipLinear, AddressMode::Clamp, 16),
+                (4, "anisotropicWrap", Filter::Anisotropic, AddressMode::Wrap, 8),
+                (5, "anisotropicClamp", Filter::Anisotropic, AddressMode::Clamp, 8),
+            ]
+        );
         for preset in presets {
             assert_eq!(preset.desc.address_v, preset.desc.address_u);
             assert_eq!(preset.desc.address_w, preset.desc.address_u);
@@ -1516,7 +1528,10 @@ mod tests {
         assert_eq!(from_empty, default);
         let partial: SamplerDesc =
             serde_json::from_str(r#"{"filter":"ANISOTROPIC","address_u":"mirror_once","max_anisotropy":4}"#).unwrap();
-        assert_eq!((partial.filter, partial.address_u, partial.address_v), (Filter::Anisotropic, AddressMode::MirrorOnce, AddressMode::Wrap));
+        assert_eq!(
+            (partial.filter, partial.address_u, partial.address_v),
+            (Filter::Anisotropic, AddressMode::MirrorOnce, AddressMode::Wrap)
+        );
         let round_trip: SamplerDesc = serde_json::from_str(&serde_json::to_string(&partial).unwrap()).unwrap();
         assert_eq!(round_trip, partial);
     }
@@ -1539,7 +1554,9 @@ mod tests {
         assert!(at([1e6, -1e6], Lod::Gradients { ddx: [f32::MAX, f32::MAX], ddy: [f32::MIN, 0.0] }, 0.0).is_ok());
         assert!(at([0.5, 0.5], Lod::Explicit(f32::NEG_INFINITY), 0.0).is_ok());
         let huge_aniso = SamplerDesc { filter: Filter::Anisotropic, ..SamplerDesc::default() };
-        let result = sample(&texture, &huge_aniso, [0.5, 0.5], Lod::Gradients { ddx: [f32::MAX, 0.0], ddy: [0.0, 0.0] }, 0.0).unwrap();
+        let result =
+            sample(&texture, &huge_aniso, [0.5, 0.5], Lod::Gradients { ddx: [f32::MAX, 0.0], ddy: [0.0, 0.0] }, 0.0)
+                .unwrap();
         assert_eq!(result.report.anisotropic_steps, 16);
 
         let nan_bias = SamplerDesc { mip_lod_bias: f32::NAN, ..SamplerDesc::default() };
@@ -1553,7 +1570,10 @@ mod tests {
     fn malformed_textures_are_errors() {
         let sampler = SamplerDesc::default();
         let empty = Texture2d { levels: vec![] };
-        assert_eq!(sample(&empty, &sampler, [0.0; 2], Lod::Explicit(0.0), 0.0), Err(SampleError::Texture(TextureError::NoLevels)));
+        assert_eq!(
+            sample(&empty, &sampler, [0.0; 2], Lod::Explicit(0.0), 0.0),
+            Err(SampleError::Texture(TextureError::NoLevels))
+        );
         let zero = Texture2d { levels: vec![Level { width: 0, height: 4, texels: vec![] }] };
         assert!(matches!(
             sample(&zero, &sampler, [0.0; 2], Lod::Explicit(0.0), 0.0),

@@ -2,7 +2,7 @@
 //! (mip, array layer, cube face, depth slice), or a cube map unfolded as a
 //! cross, as display-ready RGBA8 (HDR formats scaled by the exposure).
 
-use crate::dds::{DdsError, DdsFile, CUBE_FACE_NAMES};
+use crate::dds::{CUBE_FACE_NAMES, DdsError, DdsFile};
 use crate::image::RgbaImage;
 use serde::{Deserialize, Serialize};
 
@@ -114,7 +114,7 @@ pub fn view_image(file: &DdsFile, state: &DdsViewState) -> Result<RgbaImage, Dds
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dds::{encode_dds, DdsLimits, EncodeFormat, EncodeOptions};
+    use crate::dds::{DdsLimits, EncodeFormat, EncodeOptions, encode_dds};
 
     fn solid(size: u32, rgba: [u8; 4]) -> RgbaImage {
         let mut image = RgbaImage::new(size, size).expect("image");
@@ -141,7 +141,8 @@ mod tests {
         assert_eq!(cross.get(5, 1)[0], 80, "+Y on top");
         assert_eq!(cross.get(5, 5)[0], 160, "+Z in the middle");
         assert_eq!(cross.get(0, 0), [0, 0, 0, 0], "outside the cross stays transparent");
-        let one = view_image(&file, &DdsViewState { cube_cross: false, face: 3, ..DdsViewState::default() }).expect("face");
+        let one =
+            view_image(&file, &DdsViewState { cube_cross: false, face: 3, ..DdsViewState::default() }).expect("face");
         assert_eq!(one.get(0, 0)[0], 120);
     }
 

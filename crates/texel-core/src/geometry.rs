@@ -2,7 +2,7 @@
 //! cylinder, sphere, and the Hills demo's height function. Every mesh has
 //! normals, tangents (along +u) and uvs, with clockwise front faces.
 
-use crate::mesh::{create_box, MeshData, Vertex};
+use crate::mesh::{MeshData, Vertex, create_box};
 use glam::{Vec2, Vec3};
 use std::f32::consts::{PI, TAU};
 
@@ -111,7 +111,12 @@ fn add_cylinder_cap(mesh: &mut MeshData, radius: f32, height: f32, slices: u32, 
         let (s, c) = (j as f32 * TAU / slices as f32).sin_cos();
         let (x, z) = (radius * c, radius * s);
         // Cap texture coordinates scale with the height, as the book's do.
-        mesh.vertices.push(Vertex::new([x, y, z], [0.0, ny, 0.0], [1.0, 0.0, 0.0], [x / height + 0.5, z / height + 0.5]));
+        mesh.vertices.push(Vertex::new(
+            [x, y, z],
+            [0.0, ny, 0.0],
+            [1.0, 0.0, 0.0],
+            [x / height + 0.5, z / height + 0.5],
+        ));
     }
     mesh.vertices.push(Vertex::new([0.0, y, 0.0], [0.0, ny, 0.0], [1.0, 0.0, 0.0], [0.5, 0.5]));
     let center = mesh.vertices.len() as u32 - 1;
@@ -237,7 +242,9 @@ mod tests {
     fn assert_tangents_follow_u(name: &str, mesh: &MeshData) {
         let is_pole = |v: &Vertex| v.normal[1].abs() == 1.0 && v.position[0] == 0.0 && v.position[2] == 0.0;
         for triangle in mesh.triangles() {
-            let Some(from_uv) = triangle_tangent(triangle) else { continue };
+            let Some(from_uv) = triangle_tangent(triangle) else {
+                continue;
+            };
             for v in triangle.into_iter().filter(|v| !is_pole(v)) {
                 assert!(Vec3::from(v.tangent).dot(from_uv) > 0.5, "{name}: tangent opposes the uv direction");
             }

@@ -4,7 +4,7 @@
 use crate::camera::OrbitCamera;
 use crate::d3d12_sampler::{AddressMode, Filter, SamplerDesc, StaticSamplerPreset};
 use crate::image::{ImageError, RgbaImage};
-use crate::mip::{level_size, full_mip_count, ColorSpace, MipChain};
+use crate::mip::{ColorSpace, MipChain, full_mip_count, level_size};
 use serde::{Deserialize, Serialize};
 
 /// The five address modes side by side, in the lecture's order.
@@ -180,7 +180,9 @@ pub fn coloured_mips(size: u32) -> Result<MipChain, ImageError> {
         for y in 0..h {
             for x in 0..w {
                 let light = ((x / cell) + (y / cell)) % 2 == 0;
-                let scale = |c: u8| if light { c } else { (u16::from(c) * 3 / 4) as u8 };
+                let scale = |c: u8| {
+                    if light { c } else { (u16::from(c) * 3 / 4) as u8 }
+                };
                 image.put(x, y, [scale(r), scale(g), scale(b), 255]);
             }
         }

@@ -31,9 +31,9 @@ pub struct MeshData {
 
 impl MeshData {
     pub fn triangles(&self) -> impl Iterator<Item = [&Vertex; 3]> {
-        self.indices.chunks_exact(3).map(|t| {
-            [&self.vertices[t[0] as usize], &self.vertices[t[1] as usize], &self.vertices[t[2] as usize]]
-        })
+        self.indices
+            .chunks_exact(3)
+            .map(|t| [&self.vertices[t[0] as usize], &self.vertices[t[1] as usize], &self.vertices[t[2] as usize]])
     }
 }
 

@@ -2,7 +2,7 @@
 //! sRGB-encoded bytes would darken every level (a black/white checker would
 //! turn 128 grey instead of 188).
 
-use crate::image::{srgb, ImageError, RgbaImage};
+use crate::image::{ImageError, RgbaImage, srgb};
 
 /// How the bytes of a texture relate to light.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

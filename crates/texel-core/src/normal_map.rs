@@ -28,7 +28,7 @@
 //! ([`crate::tangent::tangent_to_world`]), the shader's `mul(normalT, TBN)`.
 
 use crate::image::{ImageError, RgbaImage};
-use crate::mip::{full_mip_count, MipChain};
+use crate::mip::{MipChain, full_mip_count};
 use glam::Vec3;
 
 #[derive(Debug, thiserror::Error, PartialEq)]

@@ -10,7 +10,7 @@
 use crate::camera::OrbitCamera;
 use crate::lighting::KEY_LIGHT_DIRECTIONS;
 use crate::normal_map::reconstruct_z;
-use crate::state::{book_default_sampler, LitView, TextureTransforms};
+use crate::state::{LitView, TextureTransforms, book_default_sampler};
 use crate::tangent::{bitangent, gram_schmidt, tangent_to_world};
 use crate::texture_transform::TextureTransform;
 use glam::{Mat3, Vec3};
@@ -115,7 +115,8 @@ impl NormalMapOptions {
     /// The key light's angle (degrees) at `time` seconds.
     pub fn key_light_angle(&self, time: f32) -> f32 {
         let time = if time.is_finite() { time } else { 0.0 };
-        let angle = if self.light_orbit { self.light_angle + ORBIT_DEGREES_PER_SECOND * time } else { self.light_angle };
+        let angle =
+            if self.light_orbit { self.light_angle + ORBIT_DEGREES_PER_SECOND * time } else { self.light_angle };
         angle.rem_euclid(360.0)
     }
 
@@ -146,11 +147,17 @@ impl Default for NormalMapState {
         let materials = ["bricks0", "tile0", "stone0"];
         Self {
             view: LitView {
-                camera: OrbitCamera { target: [0.5, 1.3, 1.0], ..OrbitCamera::new(1.45 * std::f32::consts::PI, 0.45 * std::f32::consts::PI, 6.0) },
+                camera: OrbitCamera {
+                    target: [0.5, 1.3, 1.0],
+                    ..OrbitCamera::new(1.45 * std::f32::consts::PI, 0.45 * std::f32::consts::PI, 6.0)
+                },
                 sampler: book_default_sampler(),
                 light_strengths: [0.8, 0.4, 0.2],
                 texture_transforms: TextureTransforms {
-                    objects: objects.iter().map(|(name, [u, v])| ((*name).to_owned(), TextureTransform::tiling(*u, *v))).collect(),
+                    objects: objects
+                        .iter()
+                        .map(|(name, [u, v])| ((*name).to_owned(), TextureTransform::tiling(*u, *v)))
+                        .collect(),
                     materials: materials.iter().map(|name| ((*name).to_owned(), TextureTransform::default())).collect(),
                 },
             },
@@ -246,7 +253,10 @@ mod tests {
         assert!(close(down.world, Vec3::new(0.0, -0.6, -0.8)), "{down:?}");
         let flipped = NormalMapOptions { flip_green: true, ..options.clone() };
         let up = texel_readout(encode_texel(Vec3::new(0.0, 0.6, 0.8), 1.0), &flipped, Vec3::X, Vec3::NEG_Z);
-        assert!(close(up.tangent_space, Vec3::new(0.0, -0.6, 0.8)) && close(up.world, Vec3::new(0.0, 0.6, -0.8)), "{up:?}");
+        assert!(
+            close(up.tangent_space, Vec3::new(0.0, -0.6, 0.8)) && close(up.world, Vec3::new(0.0, 0.6, -0.8)),
+            "{up:?}"
+        );
         // Off: the vertex normal, whatever the texel says.
         let off = NormalMapOptions { enabled: false, ..options };
         assert_eq!(texel_readout(encode_texel(tilt, 1.0), &off, Vec3::X, Vec3::NEG_Z).world, Vec3::NEG_Z);
@@ -256,7 +266,8 @@ mod tests {
     fn strength_scales_the_tilt_and_zero_is_flat() {
         let texel = encode_texel(Vec3::new(0.6, 0.0, 0.8), 1.0);
         let at = |strength: f32| {
-            texel_readout(texel, &NormalMapOptions { strength, ..NormalMapOptions::default() }, Vec3::X, Vec3::Y).tangent_space
+            texel_readout(texel, &NormalMapOptions { strength, ..NormalMapOptions::default() }, Vec3::X, Vec3::Y)
+                .tangent_space
         };
         assert!(close(at(0.0), Vec3::Z));
         assert!(close(at(2.0), Vec3::new(1.2, 0.0, 0.8).normalize()));
@@ -276,9 +287,15 @@ mod tests {
     #[test]
     fn world_normal_uses_gram_schmidt_on_a_skewed_tangent() {
         // An interpolated tangent that is no longer perpendicular to N still gives a unit normal.
-        let n = texel_readout([128, 128, 255, 255], &NormalMapOptions::default(), Vec3::new(1.0, 0.5, 0.0), Vec3::Y).world;
+        let n =
+            texel_readout([128, 128, 255, 255], &NormalMapOptions::default(), Vec3::new(1.0, 0.5, 0.0), Vec3::Y).world;
         assert!(close(n, Vec3::Y));
-        let tilted = texel_readout(encode_texel(Vec3::new(0.6, 0.0, 0.8), 1.0), &NormalMapOptions::default(), Vec3::new(1.0, 0.5, 0.0), Vec3::Y);
+        let tilted = texel_readout(
+            encode_texel(Vec3::new(0.6, 0.0, 0.8), 1.0),
+            &NormalMapOptions::default(),
+            Vec3::new(1.0, 0.5, 0.0),
+            Vec3::Y,
+        );
         assert!(close(tilted.world, Vec3::new(0.6, 0.8, 0.0)), "{tilted:?}");
     }
 

@@ -43,22 +43,23 @@ pub fn pick(meshes: &[(&MeshData, Mat4)], origin: Vec3, direction: Vec3) -> Opti
     for (object, (mesh, world_from_object)) in meshes.iter().enumerate() {
         let normal_matrix = world_from_object.inverse().transpose();
         for triangle in mesh.indices.chunks_exact(3) {
-            let Some(v) = triangle
-                .iter()
-                .map(|&i| mesh.vertices.get(i as usize))
-                .collect::<Option<Vec<_>>>()
-            else {
+            let Some(v) = triangle.iter().map(|&i| mesh.vertices.get(i as usize)).collect::<Option<Vec<_>>>() else {
                 continue;
             };
             let p: Vec<Vec3> = v.iter().map(|v| world_from_object.transform_point3(Vec3::from(v.position))).collect();
-            let Some((distance, b1, b2)) = intersect(origin, direction, p[0], p[1], p[2]) else { continue };
+            let Some((distance, b1, b2)) = intersect(origin, direction, p[0], p[1], p[2]) else {
+                continue;
+            };
             if best.is_some_and(|hit| hit.distance <= distance) {
                 continue;
             }
             let b0 = 1.0 - b1 - b2;
-            let mix3 = |a: [f32; 3], b: [f32; 3], c: [f32; 3]| Vec3::from(a) * b0 + Vec3::from(b) * b1 + Vec3::from(c) * b2;
-            let normal = normal_matrix.transform_vector3(mix3(v[0].normal, v[1].normal, v[2].normal)).normalize_or_zero();
-            let tangent = world_from_object.transform_vector3(mix3(v[0].tangent, v[1].tangent, v[2].tangent)).normalize_or_zero();
+            let mix3 =
+                |a: [f32; 3], b: [f32; 3], c: [f32; 3]| Vec3::from(a) * b0 + Vec3::from(b) * b1 + Vec3::from(c) * b2;
+            let normal =
+                normal_matrix.transform_vector3(mix3(v[0].normal, v[1].normal, v[2].normal)).normalize_or_zero();
+            let tangent =
+                world_from_object.transform_vector3(mix3(v[0].tangent, v[1].tangent, v[2].tangent)).normalize_or_zero();
             let uv = Vec2::from(v[0].uv) * b0 + Vec2::from(v[1].uv) * b1 + Vec2::from(v[2].uv) * b2;
             best = Some(Hit { object, distance, position: origin + direction * distance, uv, normal, tangent });
         }

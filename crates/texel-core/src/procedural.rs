@@ -1,11 +1,12 @@
 //! Textures made by our own code, so nothing is downloaded or embedded.
 
-use crate::image::{srgb, ImageError, RgbaImage};
+use crate::image::{ImageError, RgbaImage, srgb};
 use glam::{Vec2, Vec3};
 
 /// Integer hash to [0, 1) (a small avalanche hash, good enough for texture noise).
 fn hash(x: i32, y: i32, seed: u32) -> f32 {
-    let mut h = (x as u32).wrapping_mul(0x8da6_b343) ^ (y as u32).wrapping_mul(0xd816_3841) ^ seed.wrapping_mul(0xcb1a_b31f);
+    let mut h =
+        (x as u32).wrapping_mul(0x8da6_b343) ^ (y as u32).wrapping_mul(0xd816_3841) ^ seed.wrapping_mul(0xcb1a_b31f);
     h ^= h >> 13;
     h = h.wrapping_mul(0x5bd1_e995);
     h ^= h >> 15;
@@ -24,7 +25,8 @@ fn value_noise(p: Vec2, seed: u32) -> f32 {
 }
 
 fn fbm(p: Vec2, seed: u32) -> f32 {
-    (0..4).map(|octave| value_noise(p * (1 << octave) as f32, seed + octave) / (1 << octave) as f32).sum::<f32>() / 1.875
+    (0..4).map(|octave| value_noise(p * (1 << octave) as f32, seed + octave) / (1 << octave) as f32).sum::<f32>()
+        / 1.875
 }
 
 fn smoothstep(edge0: f32, edge1: f32, x: f32) -> f32 {
@@ -242,7 +244,10 @@ pub fn tile(size: u32) -> Result<RgbaImage, ImageError> {
         }
         let id = (cell.x.floor() as i32) + 4 * (cell.y.floor() as i32);
         let tone = 0.85 + 0.15 * hash(id, 2, 51);
-        Vec3::new(0.75, 0.72, 0.66) * tone * (0.9 + 0.1 * tiling_fbm(uv, 16, 52)) * (0.75 + 0.25 * smoothstep(0.04, 0.1, edge))
+        Vec3::new(0.75, 0.72, 0.66)
+            * tone
+            * (0.9 + 0.1 * tiling_fbm(uv, 16, 52))
+            * (0.75 + 0.25 * smoothstep(0.04, 0.1, edge))
     })
 }
 
@@ -369,11 +374,15 @@ mod tiling_tests {
 
     #[test]
     fn tiling_textures_wrap_without_seams() {
-        for (name, make) in [("grass", grass as fn(u32) -> _), ("water", water), ("stone", stone), ("bricks", bricks), ("tile", tile)] {
+        for (name, make) in
+            [("grass", grass as fn(u32) -> _), ("water", water), ("stone", stone), ("bricks", bricks), ("tile", tile)]
+        {
             let image = make(64).expect("texture");
             // Opposite edges differ about as much as neighbouring columns inside.
             let diff = |x0: u32, x1: u32| -> u32 {
-                (0..64).map(|y| (0..3).map(|c| image.get(x0, y)[c].abs_diff(image.get(x1, y)[c]) as u32).sum::<u32>()).sum()
+                (0..64)
+                    .map(|y| (0..3).map(|c| image.get(x0, y)[c].abs_diff(image.get(x1, y)[c]) as u32).sum::<u32>())
+                    .sum()
             };
             let seam = diff(63, 0);
             let inside = diff(31, 32).max(diff(15, 16)).max(64 * 3 * 8);

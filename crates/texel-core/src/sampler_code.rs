@@ -1,7 +1,7 @@
 //! The code panel's text: for a sampler description, the D3D12 C++ and HLSL
 //! a student would write, and the wgpu Rust and WGSL that actually run here.
 
-use crate::d3d12_sampler::{AddressMode, FilterMode, SamplerDesc, StaticSamplerPreset, MAX_MAX_ANISOTROPY};
+use crate::d3d12_sampler::{AddressMode, FilterMode, MAX_MAX_ANISOTROPY, SamplerDesc, StaticSamplerPreset};
 use crate::sampler_plan::{NativeAddress, NativeBorder, SamplePath, SamplerPlan};
 use std::fmt::Write as _;
 
@@ -35,7 +35,8 @@ fn hlsl_name(preset: Option<StaticSamplerPreset>) -> (String, u32) {
     match preset {
         Some(p) => {
             let mut chars = p.name.chars();
-            let capitalised = chars.next().map(|c| c.to_ascii_uppercase().to_string() + chars.as_str()).unwrap_or_default();
+            let capitalised =
+                chars.next().map(|c| c.to_ascii_uppercase().to_string() + chars.as_str()).unwrap_or_default();
             (format!("gsam{capitalised}"), p.register)
         }
         None => ("gsamCustom".to_owned(), 0),
@@ -56,7 +57,12 @@ fn d3d12_cpp(desc: &SamplerDesc, preset: Option<StaticSamplerPreset>) -> String 
         if desc.max_anisotropy == MAX_MAX_ANISOTROPY {
             text.push_str("); // addressW\n");
         } else {
-            let _ = write!(text, ", // addressW\n    {}, // mipLODBias\n    {}); // maxAnisotropy\n", cpp_float(desc.mip_lod_bias), desc.max_anisotropy);
+            let _ = write!(
+                text,
+                ", // addressW\n    {}, // mipLODBias\n    {}); // maxAnisotropy\n",
+                cpp_float(desc.mip_lod_bias),
+                desc.max_anisotropy
+            );
         }
         text.push_str("// ... passed in the root signature's static sampler array.\n");
         return text;
@@ -177,19 +183,22 @@ fn wgsl(desc: &SamplerDesc, plan: &SamplerPlan) -> String {
              // out-of-range taps replaced by sampling.border_color.\n\
              let diffuse_albedo = d3d12_sample(pin.uv) * material.diffuse_albedo;\n"
             .to_owned(),
-        SamplePath::Hardware if folds => "// MIRROR_ONCE: |uv| through a ClampToEdge sampler, derivatives sign-flipped.\n\
+        SamplePath::Hardware if folds => {
+            "// MIRROR_ONCE: |uv| through a ClampToEdge sampler, derivatives sign-flipped.\n\
              let s = select(vec2(1.0), select(vec2(1.0), vec2(-1.0), uv < vec2(0.0)), mirror_once_axes);\n\
              let scale = exp2(mip_lod_bias); // MipLODBias as a footprint scale\n\
              let diffuse_albedo = textureSampleGrad(diffuse_map, diffuse_sampler, uv * s,\n    \
              dpdx(uv) * s * scale, dpdy(uv) * s * scale) * material.diffuse_albedo;\n"
-            .to_owned(),
+                .to_owned()
+        }
         SamplePath::Hardware if desc.mip_lod_bias != 0.0 => format!(
             "// MipLODBias {}: WebGPU samplers have none, so the shader passes it.\n\
              let diffuse_albedo = textureSampleBias(diffuse_map, diffuse_sampler, pin.uv, {:?}) * material.diffuse_albedo;\n",
             desc.mip_lod_bias, desc.mip_lod_bias
         ),
         SamplePath::Hardware => {
-            "let diffuse_albedo = textureSample(diffuse_map, diffuse_sampler, pin.uv) * material.diffuse_albedo;\n".to_owned()
+            "let diffuse_albedo = textureSample(diffuse_map, diffuse_sampler, pin.uv) * material.diffuse_albedo;\n"
+                .to_owned()
         }
     };
     format!("{declarations}// In fs_main:\n{call}")
@@ -199,14 +208,20 @@ pub fn sampler_code(desc: &SamplerDesc, plan: &SamplerPlan) -> SamplerCode {
     let preset = StaticSamplerPreset::matching(desc);
     let mut notes: Vec<String> = plan.emulations.iter().map(|e| format!("{}: {}", e.feature, e.instead)).collect();
     notes.extend(plan.notes.iter().cloned());
-    SamplerCode { d3d12_cpp: d3d12_cpp(desc, preset), hlsl: hlsl(preset), wgpu_rust: wgpu_rust(plan), wgsl: wgsl(desc, plan), notes }
+    SamplerCode {
+        d3d12_cpp: d3d12_cpp(desc, preset),
+        hlsl: hlsl(preset),
+        wgpu_rust: wgpu_rust(plan),
+        wgsl: wgsl(desc, plan),
+        notes,
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::d3d12_sampler::Filter;
-    use crate::sampler_plan::{plan, BackendSupport, PlanOptions};
+    use crate::sampler_plan::{BackendSupport, PlanOptions, plan};
 
     const WEB: BackendSupport = BackendSupport { clamp_to_border: false, anisotropic_filtering: true };
 

@@ -190,9 +190,8 @@ pub fn plan(desc: &SamplerDesc, support: BackendSupport, options: PlanOptions) -
         });
     }
 
-    let border_natively = options.native_border
-        && support.clamp_to_border
-        && NativeBorder::matching(desc.border_color).is_some();
+    let border_natively =
+        options.native_border && support.clamp_to_border && NativeBorder::matching(desc.border_color).is_some();
     let uses_border = [desc.address_u, desc.address_v].contains(&AddressMode::Border);
     let path = if uses_border && !border_natively { SamplePath::Manual } else { SamplePath::Hardware };
 
@@ -226,8 +225,9 @@ pub fn plan(desc: &SamplerDesc, support: BackendSupport, options: PlanOptions) -
     if desc.mip_lod_bias != 0.0 {
         emulations.push(Emulation {
             feature: format!("MipLODBias = {}", desc.mip_lod_bias),
-            instead: "WebGPU samplers have no LOD bias: the shader adds it (textureSampleBias, or to SampleLevel's LOD)"
-                .to_owned(),
+            instead:
+                "WebGPU samplers have no LOD bias: the shader adds it (textureSampleBias, or to SampleLevel's LOD)"
+                    .to_owned(),
         });
     }
 
@@ -237,8 +237,9 @@ pub fn plan(desc: &SamplerDesc, support: BackendSupport, options: PlanOptions) -
     let lod_max = if desc.min_lod > desc.max_lod {
         emulations.push(Emulation {
             feature: format!("MinLOD {} > MaxLOD {}", desc.min_lod, desc.max_lod),
-            instead: "WebGPU refuses lodMinClamp > lodMaxClamp; D3D12 then always uses MinLOD, so both clamps get MinLOD"
-                .to_owned(),
+            instead:
+                "WebGPU refuses lodMinClamp > lodMaxClamp; D3D12 then always uses MinLOD, so both clamps get MinLOD"
+                    .to_owned(),
         });
         lod_min
     } else {
@@ -260,7 +261,10 @@ pub fn plan(desc: &SamplerDesc, support: BackendSupport, options: PlanOptions) -
         _ => {}
     }
     if desc.max_anisotropy > crate::d3d12_sampler::MAX_MAX_ANISOTROPY || desc.max_anisotropy == 0 {
-        notes.push(format!("MaxAnisotropy {} is outside 1-16; D3D12 would refuse it with ANISOTROPIC", desc.max_anisotropy));
+        notes.push(format!(
+            "MaxAnisotropy {} is outside 1-16; D3D12 would refuse it with ANISOTROPIC",
+            desc.max_anisotropy
+        ));
     }
 
     let native = if path == SamplePath::Manual {

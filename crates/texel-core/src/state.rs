@@ -2,8 +2,8 @@
 //! `--set path=value` or a JSON file, and links will carry it.
 
 use crate::camera::OrbitCamera;
-use crate::lighting::Material;
 use crate::d3d12_sampler::{SamplerDesc, StaticSamplerPreset};
+use crate::lighting::Material;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
@@ -144,8 +144,7 @@ where
 {
     let mut json = serde_json::to_value(state)?;
     for assignment in assignments {
-        let (path, raw) =
-            assignment.split_once('=').ok_or_else(|| StateError::NotAnAssignment(assignment.clone()))?;
+        let (path, raw) = assignment.split_once('=').ok_or_else(|| StateError::NotAnAssignment(assignment.clone()))?;
         set_path(&mut json, path.trim(), raw.trim())?;
         if let Err(err) = serde_json::from_value::<T>(json.clone()) {
             return Err(StateError::BadValue { path: path.to_owned(), value: raw.to_owned(), reason: err.to_string() });
@@ -226,7 +225,10 @@ impl TextureTransforms {
     }
 }
 
-fn transforms(objects: &[(&str, [f32; 2])], materials: &[(&str, crate::texture_transform::TextureTransform)]) -> TextureTransforms {
+fn transforms(
+    objects: &[(&str, [f32; 2])],
+    materials: &[(&str, crate::texture_transform::TextureTransform)],
+) -> TextureTransforms {
     use crate::texture_transform::TextureTransform;
     TextureTransforms {
         objects: objects.iter().map(|(name, [u, v])| ((*name).to_owned(), TextureTransform::tiling(*u, *v))).collect(),
@@ -257,7 +259,11 @@ impl Default for HillsWavesState {
                 light_strengths: [0.9, 0.5, 0.2],
                 texture_transforms: transforms(
                     &[("land", [5.0, 5.0]), ("water", [5.0, 5.0]), ("box", [2.0, 3.0])],
-                    &[("grass", TextureTransform::default()), ("water", scrolling_water), ("wood_crate", TextureTransform::default())],
+                    &[
+                        ("grass", TextureTransform::default()),
+                        ("water", scrolling_water),
+                        ("wood_crate", TextureTransform::default()),
+                    ],
                 ),
             },
             seed: 7,
@@ -284,7 +290,11 @@ impl Default for ShapesState {
                 light_strengths: [0.8, 0.4, 0.2],
                 texture_transforms: transforms(
                     &[("grid", [8.0, 8.0]), ("box", [1.0, 1.0]), ("cylinders", [1.0, 1.0]), ("spheres", [1.0, 1.0])],
-                    &[("tile0", TextureTransform::default()), ("stone0", TextureTransform::default()), ("bricks0", TextureTransform::default())],
+                    &[
+                        ("tile0", TextureTransform::default()),
+                        ("stone0", TextureTransform::default()),
+                        ("bricks0", TextureTransform::default()),
+                    ],
                 ),
             },
         }
@@ -303,8 +313,9 @@ mod scene_state_tests {
         assert_eq!(state.view.texture_transforms.material("water").translation_per_second, [0.1, 0.02]);
         assert!(state.view.texture_transforms.is_animated());
         assert_eq!(state.view.camera.radius, 50.0);
-        let edited = apply_assignments(&state, &["texture_transforms.objects.land.scale=[8,8]".into(), "seed=3".into()])
-            .expect("nested names are settable");
+        let edited =
+            apply_assignments(&state, &["texture_transforms.objects.land.scale=[8,8]".into(), "seed=3".into()])
+                .expect("nested names are settable");
         assert_eq!(edited.view.texture_transforms.object("land").scale, [8.0, 8.0]);
         assert_eq!(edited.seed, 3);
     }

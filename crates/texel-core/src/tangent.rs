@@ -48,11 +48,7 @@ pub fn gram_schmidt(t0: Vec3, n: Vec3) -> Vec3 {
     let t = t0 - t0.dot(n) * n;
     let length = t.length();
     // Relative threshold: a t0 within ~1e-5 rad of n has no reliable direction.
-    if length.is_finite() && length > 1e-5 * t0.length() && length > 1e-20 {
-        t / length
-    } else {
-        perpendicular(n)
-    }
+    if length.is_finite() && length > 1e-5 * t0.length() && length > 1e-20 { t / length } else { perpendicular(n) }
 }
 
 /// The lecture's bitangent `B = N x T` (the shader's `cross(N, T)`), which is
@@ -65,11 +61,7 @@ pub fn bitangent(n: Vec3, t: Vec3) -> Vec3 {
 /// uv chart's bitangent `b` (its dP/dv), -1 when the chart is mirrored.
 /// A `b` perpendicular to `cross(N, T)` (no information) counts as +1.
 pub fn handedness(n: Vec3, t: Vec3, b: Vec3) -> f32 {
-    if bitangent(n, t).dot(b) < 0.0 {
-        -1.0
-    } else {
-        1.0
-    }
+    if bitangent(n, t).dot(b) < 0.0 { -1.0 } else { 1.0 }
 }
 
 /// A tangent-space vector in world space: `n_t * [T; B; N]`, the shader's
@@ -153,7 +145,9 @@ pub fn generate(mesh: &MeshData) -> Vec<[f32; 4]> {
         for &i in &corners {
             face_normals[i] += area_normal;
         }
-        let Some((dp_du, dp_dv)) = triangle_uv_frame(p, uv) else { continue };
+        let Some((dp_du, dp_dv)) = triangle_uv_frame(p, uv) else {
+            continue;
+        };
         for k in 0..3 {
             let i = corners[k];
             let angle = corner_angle(p[k], p[(k + 1) % 3], p[(k + 2) % 3]);

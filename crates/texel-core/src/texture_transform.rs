@@ -69,7 +69,10 @@ impl TextureTransform {
             let value = base + rate * time;
             if self.wrap_translation && rate != 0.0 { value.rem_euclid(1.0) } else { value }
         };
-        [animated(self.translation[0], self.translation_per_second[0]), animated(self.translation[1], self.translation_per_second[1])]
+        [
+            animated(self.translation[0], self.translation_per_second[0]),
+            animated(self.translation[1], self.translation_per_second[1]),
+        ]
     }
 
     pub fn rotation_at(&self, time: f32) -> f32 {

@@ -3,7 +3,7 @@
 //! chain, and every level of every surface decodes.
 
 use std::path::{Path, PathBuf};
-use texel_core::dds::{max_mip_levels, DdsFile, DdsLimits, DecodedPixels};
+use texel_core::dds::{DdsFile, DdsLimits, DecodedPixels, max_mip_levels};
 
 fn textures() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/textures")

@@ -10,7 +10,7 @@
 //! Run: `TEXEL_DDS_CORPUS=../shared/corpus/dds cargo test -p texel-core --test dds_corpus -- --nocapture`
 
 use std::collections::BTreeMap;
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::{Path, PathBuf};
 
 use image::DynamicImage;
@@ -25,7 +25,9 @@ enum Outcome {
 #[test]
 fn third_party_corpus() {
     let Some(var) = std::env::var_os("TEXEL_DDS_CORPUS") else {
-        println!("dds_corpus: skipped, TEXEL_DDS_CORPUS is not set (point it at a folder of .dds files, e.g. ../shared/corpus/dds)");
+        println!(
+            "dds_corpus: skipped, TEXEL_DDS_CORPUS is not set (point it at a folder of .dds files, e.g. ../shared/corpus/dds)"
+        );
         return;
     };
     let root = resolve(Path::new(&var));
@@ -112,7 +114,9 @@ fn resolve(path: &Path) -> PathBuf {
 }
 
 fn collect_dds(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else { return };
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
     for entry in entries.flatten() {
         let path = entry.path();
         if path.is_dir() {
@@ -126,7 +130,9 @@ fn collect_dds(dir: &Path, out: &mut Vec<PathBuf>) {
 fn check(path: &Path, bytes: &[u8]) -> Outcome {
     let file = match DdsFile::parse(bytes, &DdsLimits::default()) {
         Ok(file) => file,
-        Err(error) => return Outcome::Refused { kind: error.kind(), message: error.to_string() },
+        Err(error) => {
+            return Outcome::Refused { kind: error.kind(), message: error.to_string() };
+        }
     };
     let _ = serde_json::to_string(&file.info());
     let mut count = 0;

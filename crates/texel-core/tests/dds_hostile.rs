@@ -5,10 +5,10 @@
 
 use std::time::{Duration, Instant};
 
-use texel_core::dds::{
-    encode_dds, DdsError, DdsFile, DdsLimits, EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind,
-};
 use texel_core::RgbaImage;
+use texel_core::dds::{
+    DdsError, DdsFile, DdsLimits, EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind, encode_dds,
+};
 
 const DXT1: u32 = u32::from_le_bytes(*b"DXT1");
 const DX10: u32 = u32::from_le_bytes(*b"DX10");

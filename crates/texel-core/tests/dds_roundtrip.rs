@@ -7,13 +7,13 @@
 //! reader assembles blocks and clips edges right), and must stay within the
 //! documented error of the source (see `BC_TOLERANCES`).
 
+use texel_core::RgbaImage;
 use texel_core::dds::{
-    encode_dds, write_dds, BcFormat, DdsError, DdsFile, DdsLimits, DecodedPixels, DxgiFormat, EncodeFormat,
-    EncodeOptions, EncodeQuality, HeaderKind, TextureKind,
+    BcFormat, DdsError, DdsFile, DdsLimits, DecodedPixels, DxgiFormat, EncodeFormat, EncodeOptions, EncodeQuality,
+    HeaderKind, TextureKind, encode_dds, write_dds,
 };
 use texel_core::image::srgb;
 use texel_core::mip::{ColorSpace, MipChain};
-use texel_core::RgbaImage;
 
 /// A test card like a photo's texture: gradients, a soft ring and an alpha ramp.
 fn pattern(width: u32, height: u32, seed: u32) -> RgbaImage {
@@ -296,8 +296,10 @@ fn invalid_requests_are_refused() {
         refuse(std::slice::from_ref(&image), options(EncodeFormat::Bc7, HeaderKind::Legacy, false)).contains("DX10")
     );
     assert!(refuse(std::slice::from_ref(&image), options(EncodeFormat::Bc5, HeaderKind::Dx10, true)).contains("sRGB"));
-    assert!(refuse(&[image.clone(), image.clone()], options(EncodeFormat::Rgba8, HeaderKind::Legacy, false))
-        .contains("arrays"));
+    assert!(
+        refuse(&[image.clone(), image.clone()], options(EncodeFormat::Rgba8, HeaderKind::Legacy, false))
+            .contains("arrays")
+    );
     let cube = EncodeOptions { cube: true, ..options(EncodeFormat::Bc1, HeaderKind::Dx10, false) };
     assert!(refuse(&vec![image.clone(); 5], cube).contains("six"));
     assert!(refuse(&vec![pattern(8, 4, 0); 6], cube).contains("square"));
@@ -505,7 +507,7 @@ fn float_formats_decode_to_f32() {
 #[ignore = "writes the fuzz seed corpus; run on purpose"]
 fn write_fuzz_seeds() {
     use dds::header::{
-        Dx10Header, Dx9Header, Dx9PixelFormat, DxgiFormat as D, FourCC, Header, MaskPixelFormat, PixelFormatFlags,
+        Dx9Header, Dx9PixelFormat, Dx10Header, DxgiFormat as D, FourCC, Header, MaskPixelFormat, PixelFormatFlags,
         RgbBitCount,
     };
     let Some(dir) = std::env::var_os("TEXEL_FUZZ_SEEDS") else {

@@ -2,11 +2,11 @@
 //! gloss mask (issue 6, part 2).
 
 use glam::{Vec2, Vec3};
-use texel_core::image::{srgb, RgbaImage};
+use texel_core::image::{RgbaImage, srgb};
 use texel_core::mip::{ColorSpace, MipChain};
 use texel_core::normal_map::{
-    self, decode, decode_channel, decode_two_channel, encode, encode_channel, encode_texel, flip_green,
-    flip_green_texel, from_height, mip_chain, reconstruct_z, NormalMapError,
+    self, NormalMapError, decode, decode_channel, decode_two_channel, encode, encode_channel, encode_texel, flip_green,
+    flip_green_texel, from_height, mip_chain, reconstruct_z,
 };
 use texel_core::procedural::{self, bricks_normal_map, tile_normal_map};
 use texel_core::tangent::{bitangent, tangent_to_world};
@@ -182,11 +182,7 @@ fn gloss_split(normal_map: &RgbaImage, colour: &RgbaImage, is_joint: impl Fn([u8
     let (mut joint, mut face) = (Vec::new(), Vec::new());
     for (n, c) in normal_map.pixels.chunks_exact(4).zip(colour.pixels.chunks_exact(4)) {
         let alpha = f32::from(n[3]) / 255.0;
-        if is_joint([c[0], c[1], c[2], c[3]]) {
-            joint.push(alpha)
-        } else {
-            face.push(alpha)
-        }
+        if is_joint([c[0], c[1], c[2], c[3]]) { joint.push(alpha) } else { face.push(alpha) }
     }
     let mean = |v: &[f32]| v.iter().sum::<f32>() / v.len().max(1) as f32;
     let max = joint.iter().copied().fold(0.0, f32::max);

@@ -3,7 +3,7 @@
 
 use glam::{Vec2, Vec3};
 use texel_core::geometry::{create_cylinder, create_grid, create_hills, create_sphere, create_subdivided_box};
-use texel_core::mesh::{create_box, MeshData, Vertex};
+use texel_core::mesh::{MeshData, Vertex, create_box};
 use texel_core::tangent::{self, bitangent, gram_schmidt, handedness, tangent_to_world, triangle_uv_frame};
 use texel_core::waves::{WaveParams, Waves};
 
@@ -66,7 +66,9 @@ fn analytic_tangents_follow_increasing_u_on_every_triangle() {
     for (name, mesh) in meshes() {
         let mut checked = 0;
         for triangle in mesh.triangles() {
-            let Some((dp_du, _)) = frame(triangle) else { continue };
+            let Some((dp_du, _)) = frame(triangle) else {
+                continue;
+            };
             for v in triangle.into_iter().filter(|v| !is_pole(v)) {
                 let t = Vec3::from(v.tangent);
                 assert!(t.dot(dp_du) > 0.0, "{name}: tangent {t} opposes dP/du {dp_du} at {:?}", v.position);
@@ -89,7 +91,9 @@ fn generated_tangents_are_unit_perpendicular_and_follow_u() {
         }
         for (k, triangle) in mesh.indices.chunks_exact(3).enumerate() {
             let corners = [triangle[0], triangle[1], triangle[2]].map(|i| &mesh.vertices[i as usize]);
-            let Some((dp_du, _)) = frame(corners) else { continue };
+            let Some((dp_du, _)) = frame(corners) else {
+                continue;
+            };
             for &i in triangle.iter().filter(|&&i| !is_pole(&mesh.vertices[i as usize])) {
                 let g = generated[i as usize];
                 let t = Vec3::new(g[0], g[1], g[2]);

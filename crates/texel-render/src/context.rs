@@ -28,7 +28,11 @@ pub struct Capabilities {
 }
 
 impl Capabilities {
-    pub fn new(adapter_info: &wgpu::AdapterInfo, device: &wgpu::Device, downlevel: &wgpu::DownlevelCapabilities) -> Self {
+    pub fn new(
+        adapter_info: &wgpu::AdapterInfo,
+        device: &wgpu::Device,
+        downlevel: &wgpu::DownlevelCapabilities,
+    ) -> Self {
         let features = device.features();
         Self {
             backend: adapter_info.backend,
@@ -186,8 +190,11 @@ impl GpuContext {
             let info = a.get_info();
             format!("{} ({:?})", info.name, info.backend)
         };
-        let available =
-            if adapters.is_empty() { "none".to_owned() } else { adapters.iter().map(describe).collect::<Vec<_>>().join(", ") };
+        let available = if adapters.is_empty() {
+            "none".to_owned()
+        } else {
+            adapters.iter().map(describe).collect::<Vec<_>>().join(", ")
+        };
         let adapter = match filter {
             Some(wanted) => adapters.into_iter().find(|a| adapter_matches(&a.get_info(), wanted)),
             None => match instance {

@@ -28,9 +28,7 @@ pub enum DdsUploadError {
     TooLarge { width: u32, height: u32, depth: String, max: u32 },
     #[error("this texture has {layers} layers (array layers times cube faces), more than this device allows ({max})")]
     TooManyLayers { layers: u32, max: u32 },
-    #[error(
-        "{format} cannot be shown: there is no block layout to upload (bi-planar video formats are not supported)"
-    )]
+    #[error("{format} cannot be shown: there is no block layout to upload (bi-planar video formats are not supported)")]
     NoBlockLayout { format: String },
     #[error(transparent)]
     Dds(#[from] DdsError),
@@ -69,7 +67,9 @@ impl CpuReason {
             CpuReason::Float32NotFilterable => {
                 "because this device cannot filter RGBA32F textures (it can filter RGBA16F)".to_owned()
             }
-            CpuReason::NoNativeFormat { format } => format!("because the GPU has no format that stores {format} as it is"),
+            CpuReason::NoNativeFormat { format } => {
+                format!("because the GPU has no format that stores {format} as it is")
+            }
         }
     }
 }

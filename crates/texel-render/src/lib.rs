@@ -26,6 +26,6 @@ pub mod unlit;
 
 pub use context::{Capabilities, GpuContext};
 pub use error::RenderError;
-pub use registry::{SceneEntry, SCENES};
+pub use registry::{SCENES, SceneEntry};
 pub use scene::{FrameInfo, Scene};
 pub use target::RenderTarget;

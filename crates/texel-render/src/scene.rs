@@ -4,8 +4,8 @@ use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::target::RenderTarget;
 use texel_core::camera::OrbitCamera;
-use texel_core::lighting::Material;
 use texel_core::d3d12_sampler::SamplerDesc;
+use texel_core::lighting::Material;
 use texel_core::state::LitView;
 
 /// A scene's texture transforms, with which material each object uses.
@@ -97,7 +97,9 @@ pub trait Scene {
     /// tell the format). Returns what was done, in words; on an error the
     /// scene keeps what it had.
     fn open_file(&mut self, _gpu: &GpuContext, name: &str, _bytes: Vec<u8>) -> Result<String, RenderError> {
-        Err(RenderError::FileNotAccepted(format!("this scene does not open files (not opening {name}); the DDS viewer does")))
+        Err(RenderError::FileNotAccepted(format!(
+            "this scene does not open files (not opening {name}); the DDS viewer does"
+        )))
     }
     /// Rows (name, value) about what is under the cursor at `at` (0..1 across
     /// the target, top-left origin), for the texel inspector.

@@ -134,7 +134,10 @@ impl RenderTarget {
                 let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
                     label: Some("texel_render::display_blit::bind_group"),
                     layout: &blit.layout,
-                    entries: &[wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&color_view) }],
+                    entries: &[wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: wgpu::BindingResource::TextureView(&color_view),
+                    }],
                 });
                 Display::Copy { view, bind_group }
             }
@@ -162,7 +165,12 @@ impl RenderTarget {
 
     /// A pass over the target that clears colour to `clear` and depth to far:
     /// how every scene starts its frame.
-    pub fn begin_clear_pass<'e>(&self, encoder: &'e mut wgpu::CommandEncoder, label: &str, clear: wgpu::Color) -> wgpu::RenderPass<'e> {
+    pub fn begin_clear_pass<'e>(
+        &self,
+        encoder: &'e mut wgpu::CommandEncoder,
+        label: &str,
+        clear: wgpu::Color,
+    ) -> wgpu::RenderPass<'e> {
         encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some(label),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -271,7 +279,11 @@ pub fn read_texture_into(
         texture.as_image_copy(),
         wgpu::TexelCopyBufferInfo {
             buffer,
-            layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(padded), rows_per_image: Some(height) },
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded),
+                rows_per_image: Some(height),
+            },
         },
         wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
     );

@@ -29,7 +29,11 @@ pub fn upload_mip_chain(gpu: &GpuContext, label: &str, chain: &MipChain, space: 
                 aspect: wgpu::TextureAspect::All,
             },
             &image.pixels,
-            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(image.width * 4), rows_per_image: Some(image.height) },
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(image.width * 4),
+                rows_per_image: Some(image.height),
+            },
             wgpu::Extent3d { width: image.width, height: image.height, depth_or_array_layers: 1 },
         );
     }

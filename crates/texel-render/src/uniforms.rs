@@ -3,7 +3,7 @@
 
 use bytemuck::{Pod, Zeroable};
 use glam::Mat4;
-use texel_core::lighting::{DirectionalLight, Material, AMBIENT_LIGHT};
+use texel_core::lighting::{AMBIENT_LIGHT, DirectionalLight, Material};
 
 /// The book's `Light` (directional lights use strength and direction only).
 #[repr(C)]

@@ -9,14 +9,14 @@
 //! has no compute shaders: those checks say so and are skipped there.
 //! `TEXEL_DDS_DEBUG=1` prints the texels where the GPU's decode differs most.
 
-use texel_core::dds::{
-    encode_dds, DdsFile, DdsLimits, DecodedPixels, EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind,
-};
 use texel_core::RgbaImage;
-use texel_render::dds_upload::{
-    to_f16_bytes, upload_dds, upload_dds_with, CpuReason, DdsUploadError, UploadOptions, UploadPath, UploadedDds,
+use texel_core::dds::{
+    DdsFile, DdsLimits, DecodedPixels, EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind, encode_dds,
 };
 use texel_render::GpuContext;
+use texel_render::dds_upload::{
+    CpuReason, DdsUploadError, UploadOptions, UploadPath, UploadedDds, to_f16_bytes, upload_dds, upload_dds_with,
+};
 
 fn gpu() -> GpuContext {
     let adapter = std::env::var("TEXEL_ADAPTER").unwrap_or_else(|_| "llvmpipe".to_owned());
@@ -324,7 +324,9 @@ fn load_texels(gpu: &GpuContext, texture: &wgpu::Texture, mip: u32) -> Vec<[f32;
 /// 1/255 (DESIGN section 4); sRGB compared after encoding the GPU's linear
 /// value back to a byte, with one more step of slack.
 fn check_gpu_decode(gpu: &GpuContext, dds: &DdsFile, up: &UploadedDds, what: &str) {
-    let UploadPath::NativeBc { format } = up.path else { return };
+    let UploadPath::NativeBc { format } = up.path else {
+        return;
+    };
     if gpu.device.limits().max_compute_invocations_per_workgroup == 0 {
         println!("{what}: no compute shaders on this device (WebGL2 limits); the GPU's decode is not compared");
         return;

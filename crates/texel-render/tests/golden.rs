@@ -6,9 +6,9 @@
 //! A missing golden fails. `TEXEL_ADAPTER` picks another adapter (default
 //! `llvmpipe`, the name lavapipe gives itself).
 
-use anyhow::{bail, Context};
+use anyhow::{Context, bail};
 use std::path::{Path, PathBuf};
-use texel_render::{registry::SCENES, scene::render_to_image, FrameInfo, GpuContext};
+use texel_render::{FrameInfo, GpuContext, registry::SCENES, scene::render_to_image};
 
 /// Small enough for lavapipe to render every state in well under a second,
 /// large enough for the crate's texels and edges to matter.
@@ -39,7 +39,13 @@ const GPU_LIMITS: Limits = Limits { mean: 0.035, p99: 0.30 };
 /// H100, filtering-coloured-mips-anisotropic reached mean 0.112 / 99th
 /// percentile 0.97 and filtering-bias-2 0.090 / 0.29 against the lavapipe
 /// goldens. On a GPU these keep only a loose mean.
-const VENDOR_LOD_STATES: &[&str] = &["filtering-coloured-mips", "filtering-coloured-mips-anisotropic", "filtering-bias-2", "filtering-max-lod-1", "filtering-min-lod-3"];
+const VENDOR_LOD_STATES: &[&str] = &[
+    "filtering-coloured-mips",
+    "filtering-coloured-mips-anisotropic",
+    "filtering-bias-2",
+    "filtering-max-lod-1",
+    "filtering-min-lod-3",
+];
 const VENDOR_LOD_GPU_LIMITS: Limits = Limits { mean: 0.15, p99: 1.0 };
 /// Point-sampled, magnified texture edges (the address-mode figures): a GPU
 /// rasterises texel edges a pixel apart from lavapipe, which the 99th
@@ -57,7 +63,6 @@ fn limits(gpu: &GpuContext, state: &str) -> Limits {
         GPU_LIMITS
     }
 }
-
 
 /// `tests/golden` of this checkout; `TEXEL_GOLDEN_DIR` points a test binary
 /// that was copied to another machine at its copy.
@@ -215,7 +220,10 @@ fn small_changes_fail_the_comparison() {
         let image = render_state(&gpu, "crate", &assignments).expect("render");
         let (_, mean, p99) = flip(&golden, &image);
         println!("{assignments:?}: FLIP mean {mean:.5}, 99th percentile {p99:.5}");
-        assert!(mean > limits.mean || p99 > limits.p99, "{assignments:?} passed as the default crate (mean {mean}, p99 {p99})");
+        assert!(
+            mean > limits.mean || p99 > limits.p99,
+            "{assignments:?} passed as the default crate (mean {mean}, p99 {p99})"
+        );
     }
 }
 
@@ -242,7 +250,10 @@ fn hills_and_waves_change_only_in_the_water_over_time() {
     println!("land {land} pixels, {land_same} unchanged; water {water} pixels, {water_changed} changed");
     assert!(land > 1000 && water > 1000, "both land and water are in view");
     assert!(land_same as f32 >= 0.99 * land as f32, "the land changed: {land_same} of {land} pixels unchanged");
-    assert!(water_changed as f32 >= 0.3 * water as f32, "the water hardly moved: {water_changed} of {water} pixels changed");
+    assert!(
+        water_changed as f32 >= 0.3 * water as f32,
+        "the water hardly moved: {water_changed} of {water} pixels changed"
+    );
 }
 
 /// In the app a far jump in time (scrubbing ahead) catches up over a few

@@ -1,7 +1,7 @@
 //! The normal-map scene's texel readout: the texel under the cursor, its
 //! decoded tangent-space vector and the world normal (issue 6's inspector).
 
-use texel_render::{registry, GpuContext};
+use texel_render::{GpuContext, registry};
 
 fn gpu() -> GpuContext {
     let adapter = std::env::var("TEXEL_ADAPTER").unwrap_or_else(|_| "llvmpipe".to_owned());

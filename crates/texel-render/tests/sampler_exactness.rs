@@ -19,13 +19,13 @@
 
 use std::collections::BTreeMap;
 use texel_core::d3d12_sampler::{
-    sample, AddressMode, Filter, FilterMode, FilterReduction, Level, Lod, SamplerDesc, Texture2d,
+    AddressMode, Filter, FilterMode, FilterReduction, Level, Lod, SamplerDesc, Texture2d, sample,
 };
 use texel_core::random::SplitMix64;
-use texel_core::sampler_plan::{plan, PlanOptions, SamplePath, SamplerPlan};
-use texel_render::probe::{upload_rgba8_levels, ProbeLod, ProbeRequest, SamplerProbe};
-use texel_render::sampling::{backend_support, SampledBinding};
+use texel_core::sampler_plan::{PlanOptions, SamplePath, SamplerPlan, plan};
 use texel_render::GpuContext;
+use texel_render::probe::{ProbeLod, ProbeRequest, SamplerProbe, upload_rgba8_levels};
+use texel_render::sampling::{SampledBinding, backend_support};
 
 /// Exact: a point sample returns one texel's value (tiny slack for the
 /// unorm-to-float conversion's last bit).
@@ -71,7 +71,8 @@ const PROBE_STEP: f32 = 7.0 / 64.0;
 const LEVEL_LODS: [f32; 4] = [-0.7, 0.35, 1.3, 2.6];
 /// Sample with 2.6 level-0 texels per pixel: LOD log2(2.6) = 1.38.
 const MINIFIED_STEP: f32 = 2.6 / TEXTURE_SIZE as f32;
-const BORDERS: [[f32; 4]; 4] = [[0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0], [1.0, 1.0, 1.0, 1.0], [0.25, 0.5, 0.75, 0.6]];
+const BORDERS: [[f32; 4]; 4] =
+    [[0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0], [1.0, 1.0, 1.0, 1.0], [0.25, 0.5, 0.75, 0.6]];
 
 fn gpu() -> GpuContext {
     let adapter = std::env::var("TEXEL_ADAPTER").unwrap_or_else(|_| "llvmpipe".to_owned());
@@ -135,7 +136,12 @@ impl Class {
 }
 
 /// Which tolerance a reference sample falls under.
-fn classify(report: &texel_core::d3d12_sampler::SampleReport, path: SamplePath, desc: &SamplerDesc, lod: &Lod) -> Class {
+fn classify(
+    report: &texel_core::d3d12_sampler::SampleReport,
+    path: SamplePath,
+    desc: &SamplerDesc,
+    lod: &Lod,
+) -> Class {
     let hardware_lod = path == SamplePath::Hardware && matches!(lod, Lod::Gradients { .. });
     if desc.filter.is_anisotropic() && path == SamplePath::Hardware {
         return Class::HardwareAnisotropic;
@@ -184,7 +190,14 @@ impl Bench {
         self.binding = self.probe.bind(&self.gpu, self.binding.texture().clone());
     }
 
-    fn check(&mut self, label: &str, desc: &SamplerDesc, plan: &SamplerPlan, request: &ProbeRequest, errors: &mut Errors) {
+    fn check(
+        &mut self,
+        label: &str,
+        desc: &SamplerDesc,
+        plan: &SamplerPlan,
+        request: &ProbeRequest,
+        errors: &mut Errors,
+    ) {
         let gpu_values = match self.probe.run(&self.gpu, &mut self.binding, plan, request) {
             Ok(values) => values,
             Err(err) => {
@@ -221,9 +234,7 @@ impl Bench {
                         format!(
                             "{label}: pixel ({x}, {y}) uv {uv:?}: GPU {got:?}, reference {:?} ({class:?}, error {error}, \
                              tolerance {tolerance}; LOD {}, levels {:?})",
-                            reference.color,
-                            reference.report.clamped_lod,
-                            reference.report.levels
+                            reference.color, reference.report.clamped_lod, reference.report.levels
                         ),
                     ));
                 }
@@ -299,7 +310,13 @@ fn every_filter_address_and_border_matches_the_reference() {
                     bench.check(&format!("{label}, Sample"), &desc, &app, &minified, &mut errors);
                     let native = plan(&desc, support, PlanOptions { native_border: true });
                     if native.path != app.path {
-                        bench.check(&format!("{label}, SampleLevel, native border"), &desc, &native, &level, &mut errors);
+                        bench.check(
+                            &format!("{label}, SampleLevel, native border"),
+                            &desc,
+                            &native,
+                            &level,
+                            &mut errors,
+                        );
                         bench.check(&format!("{label}, Sample, native border"), &desc, &native, &minified, &mut errors);
                     }
                 }
@@ -319,8 +336,20 @@ fn lod_bias_and_clamps_match_the_reference_on_both_paths() {
     let mut errors = Errors::default();
     // (MipLODBias, MinLOD, MaxLOD): bias up and down, a floor, a ceiling,
     // MinLOD above MaxLOD (MinLOD wins), a negative MinLOD and MaxLOD.
-    let controls = [(0.75, 0.0, f32::MAX), (-1.2, 0.0, f32::MAX), (0.0, 1.4, f32::MAX), (0.0, 0.0, 0.6), (0.3, 2.2, 1.0), (0.0, -3.0, -1.0)];
-    for filter in [Filter::MinMagMipPoint, Filter::MinMagMipLinear, Filter::MinLinearMagPointMipLinear, Filter::MinPointMagLinearMipPoint] {
+    let controls = [
+        (0.75, 0.0, f32::MAX),
+        (-1.2, 0.0, f32::MAX),
+        (0.0, 1.4, f32::MAX),
+        (0.0, 0.0, 0.6),
+        (0.3, 2.2, 1.0),
+        (0.0, -3.0, -1.0),
+    ];
+    for filter in [
+        Filter::MinMagMipPoint,
+        Filter::MinMagMipLinear,
+        Filter::MinLinearMagPointMipLinear,
+        Filter::MinPointMagLinearMipPoint,
+    ] {
         for address in [AddressMode::Wrap, AddressMode::Border, AddressMode::MirrorOnce] {
             for (mip_lod_bias, min_lod, max_lod) in controls {
                 let desc = SamplerDesc {
@@ -334,9 +363,16 @@ fn lod_bias_and_clamps_match_the_reference_on_both_paths() {
                     ..SamplerDesc::default()
                 };
                 let app = plan(&desc, support, PlanOptions::default());
-                let label = format!("{} {address} bias {mip_lod_bias} MinLOD {min_lod} MaxLOD {max_lod}", filter.short_name());
+                let label =
+                    format!("{} {address} bias {mip_lod_bias} MinLOD {min_lod} MaxLOD {max_lod}", filter.short_name());
                 bench.check(&format!("{label}, SampleLevel"), &desc, &app, &level_request(), &mut errors);
-                bench.check(&format!("{label}, Sample"), &desc, &app, &implicit_request([MINIFIED_STEP; 2]), &mut errors);
+                bench.check(
+                    &format!("{label}, Sample"),
+                    &desc,
+                    &app,
+                    &implicit_request([MINIFIED_STEP; 2]),
+                    &mut errors,
+                );
             }
         }
     }
@@ -380,10 +416,7 @@ fn srgb_textures_filter_in_linear_space_and_borders_stay_linear() {
     let slices: Vec<(u32, u32, &[u8])> = levels.iter().map(|(w, h, b)| (*w, *h, b.as_slice())).collect();
     let texture = upload_rgba8_levels(&gpu, "sampler_exactness::srgb", &slices, true).expect("texture");
     let reference = Texture2d::new(
-        levels
-            .iter()
-            .map(|(w, h, bytes)| Level::from_srgb_rgba8(*w, *h, bytes).expect("level"))
-            .collect(),
+        levels.iter().map(|(w, h, bytes)| Level::from_srgb_rgba8(*w, *h, bytes).expect("level")).collect(),
     )
     .expect("chain");
     let probe = SamplerProbe::new(&gpu);
@@ -392,7 +425,13 @@ fn srgb_textures_filter_in_linear_space_and_borders_stay_linear() {
     let support = backend_support(&bench.gpu.caps);
     let mut errors = Errors::default();
     for filter in [Filter::MinMagMipPoint, Filter::MinMagMipLinear] {
-        let desc = SamplerDesc { filter, address_u: AddressMode::Border, address_v: AddressMode::Mirror, border_color: BORDERS[3], ..SamplerDesc::default() };
+        let desc = SamplerDesc {
+            filter,
+            address_u: AddressMode::Border,
+            address_v: AddressMode::Mirror,
+            border_color: BORDERS[3],
+            ..SamplerDesc::default()
+        };
         let app = plan(&desc, support, PlanOptions::default());
         bench.check(&format!("sRGB {}", filter.short_name()), &desc, &app, &level_request(), &mut errors);
     }
@@ -437,8 +476,20 @@ fn anisotropic_hardware_filters_a_linear_ramp_exactly() {
     // level up to 3 (8 x 8) reaches the clamped edge.
     let texel = 1.0 / 64.0;
     let requests = [
-        ProbeRequest { width: 16, height: 16, origin: [0.35, 0.35], step: [4.0 * texel, texel], lod: ProbeLod::Implicit },
-        ProbeRequest { width: 16, height: 16, origin: [0.35, 0.35], step: [texel, 6.0 * texel], lod: ProbeLod::Implicit },
+        ProbeRequest {
+            width: 16,
+            height: 16,
+            origin: [0.35, 0.35],
+            step: [4.0 * texel, texel],
+            lod: ProbeLod::Implicit,
+        },
+        ProbeRequest {
+            width: 16,
+            height: 16,
+            origin: [0.35, 0.35],
+            step: [texel, 6.0 * texel],
+            lod: ProbeLod::Implicit,
+        },
         ProbeRequest {
             width: 16,
             height: 16,
@@ -457,7 +508,13 @@ fn anisotropic_hardware_filters_a_linear_ramp_exactly() {
         };
         let app = plan(&desc, support, PlanOptions::default());
         for (index, request) in requests.iter().enumerate() {
-            bench.check(&format!("ramp ANISOTROPIC x{max_anisotropy} footprint {index}"), &desc, &app, request, &mut errors);
+            bench.check(
+                &format!("ramp ANISOTROPIC x{max_anisotropy} footprint {index}"),
+                &desc,
+                &app,
+                request,
+                &mut errors,
+            );
         }
     }
     finish("anisotropic ramp", &bench, errors);

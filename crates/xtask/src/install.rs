@@ -1,7 +1,7 @@
 //! Installs the tools the site and the tests need, each only when it is
 //! missing or at another version.
 
-use anyhow::{bail, Context};
+use anyhow::{Context, bail};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -64,7 +64,9 @@ pub fn wasm_bindgen() -> anyhow::Result<()> {
     let version = locked_wasm_bindgen_version()?;
     let trunk_toml = std::fs::read_to_string(root().join("Trunk.toml")).context("reading Trunk.toml")?;
     if !trunk_toml.contains(&format!("wasm_bindgen = \"{version}\"")) {
-        bail!("Trunk.toml must pin `wasm_bindgen = \"{version}\"` (the version in Cargo.lock) so Trunk never downloads it");
+        bail!(
+            "Trunk.toml must pin `wasm_bindgen = \"{version}\"` (the version in Cargo.lock) so Trunk never downloads it"
+        );
     }
     if version_of("wasm-bindgen", "--version").is_some_and(|v| v.trim() == format!("wasm-bindgen {version}")) {
         return Ok(());
@@ -103,7 +105,10 @@ pub fn debian_packages(names: &[&str]) -> anyhow::Result<()> {
     }
     println!("xtask: installing Debian packages {}", missing.join(" "));
     run(Command::new("apt-get").arg("update"))?;
-    run(Command::new("apt-get").args(["install", "-y", "--no-install-recommends"]).args(&missing).env("DEBIAN_FRONTEND", "noninteractive"))
+    run(Command::new("apt-get")
+        .args(["install", "-y", "--no-install-recommends"])
+        .args(&missing)
+        .env("DEBIAN_FRONTEND", "noninteractive"))
 }
 
 /// The browser tests' npm packages (playwright-core, pngjs), from the lock file.

@@ -2,7 +2,7 @@
 
 use crate::install::{self, root, run};
 use crate::size;
-use anyhow::{bail, Context};
+use anyhow::{Context, bail};
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
 use std::time::Instant;
@@ -59,7 +59,10 @@ fn parse_cargo_test(line: &str) -> Option<Counts> {
 fn parse_browser_test(line: &str) -> Option<Counts> {
     let rest = line.strip_prefix("browser: ")?;
     let (passed, failed) = rest.split_once(" passed, ")?;
-    Some(Counts { passed: passed.trim().parse().ok()?, failed: failed.trim_end_matches(" failed").trim().parse().ok()? })
+    Some(Counts {
+        passed: passed.trim().parse().ok()?,
+        failed: failed.trim_end_matches(" failed").trim().parse().ok()?,
+    })
 }
 
 pub fn test() -> anyhow::Result<()> {
@@ -67,7 +70,8 @@ pub fn test() -> anyhow::Result<()> {
     install::debian_packages(&TEST_DEBIAN_PACKAGES)?;
     assets_present()?;
 
-    let (native, native_ok) = run_counting(Command::new("cargo").args(["test", "--workspace"]).current_dir(root()), parse_cargo_test)?;
+    let (native, native_ok) =
+        run_counting(Command::new("cargo").args(["test", "--workspace"]).current_dir(root()), parse_cargo_test)?;
     let native_seconds = started.elapsed().as_secs();
 
     size::build_release_site()?;
@@ -75,7 +79,9 @@ pub fn test() -> anyhow::Result<()> {
     size::print(&site);
     install::browser_test_packages()?;
     let (browser, browser_ok) = run_counting(
-        Command::new("node").args(["tests/browser/run.mjs", "dist", "tests/golden/crate-default.png"]).current_dir(root()),
+        Command::new("node")
+            .args(["tests/browser/run.mjs", "dist", "tests/golden/crate-default.png"])
+            .current_dir(root()),
         parse_browser_test,
     )?;
 
@@ -118,8 +124,15 @@ pub fn bless() -> anyhow::Result<()> {
 
 /// The UI fonts egui ships with, which the web build fetches from
 /// `assets/fonts/` instead of embedding (see texel-app's fonts.rs).
-const FONT_FILES: [&str; 7] =
-    ["Ubuntu-Light.ttf", "UFL.txt", "Hack-Regular.ttf", "Hack-Regular.txt", "egui-icons.ttf", "egui-icons.txt", "OFL.txt"];
+const FONT_FILES: [&str; 7] = [
+    "Ubuntu-Light.ttf",
+    "UFL.txt",
+    "Hack-Regular.ttf",
+    "Hack-Regular.txt",
+    "egui-icons.ttf",
+    "egui-icons.txt",
+    "OFL.txt",
+];
 
 fn assets_present() -> anyhow::Result<()> {
     let fonts = root().join("assets/fonts");
@@ -160,7 +173,8 @@ mod tests {
 
     #[test]
     fn reads_test_result_lines() {
-        let counts = parse_cargo_test("test result: ok. 12 passed; 1 failed; 0 ignored; 0 measured").expect("a result line");
+        let counts =
+            parse_cargo_test("test result: ok. 12 passed; 1 failed; 0 ignored; 0 measured").expect("a result line");
         assert_eq!((counts.passed, counts.failed), (12, 1));
         assert!(parse_cargo_test("running 3 tests").is_none());
         let counts = parse_browser_test("browser: 2 passed, 0 failed").expect("a browser line");

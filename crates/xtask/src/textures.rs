@@ -9,9 +9,9 @@
 
 use anyhow::Context;
 use std::path::Path;
-use texel_core::dds::{write_dds, EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind};
+use texel_core::dds::{EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind, write_dds};
 use texel_core::mip::{ColorSpace, MipChain};
-use texel_core::{lab, normal_map, procedural, RgbaImage};
+use texel_core::{RgbaImage, lab, normal_map, procedural};
 
 /// Colour maps at the book's 512 (BC1 keeps them at 4 bits a texel);
 /// normal maps, the checker and the coloured mips at 256 so the set stays

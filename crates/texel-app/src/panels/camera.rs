@@ -1,6 +1,6 @@
 //! The orbit camera: angles, distance, and how the mouse drives them.
 
-use texel_core::camera::{OrbitCamera, MAX_RADIUS, MIN_RADIUS};
+use texel_core::camera::{MAX_RADIUS, MIN_RADIUS, OrbitCamera};
 
 pub fn ui(ui: &mut egui::Ui, camera: &mut OrbitCamera, default: &OrbitCamera) {
     let mut theta = camera.theta.to_degrees();

@@ -12,10 +12,13 @@ pub fn ui(ui: &mut egui::Ui, state: &mut FilteringState) {
         ui.radio_value(&mut state.texture, FilteringTexture::Opened, "Your file");
     });
     if state.texture == FilteringTexture::ColouredMips {
-        ui.weak("Level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan, 5 blue, 6 purple: the colour says which level is read.");
+        ui.weak(
+            "Level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan, 5 blue, 6 purple: the colour says which level is read.",
+        );
     }
-    ui.checkbox(&mut state.lod_heat_map, "LOD heat map")
-        .on_hover_text("Colour by the LOD after MipLODBias, MinLOD and MaxLOD: white magnified, then the level colours");
+    ui.checkbox(&mut state.lod_heat_map, "LOD heat map").on_hover_text(
+        "Colour by the LOD after MipLODBias, MinLOD and MaxLOD: white magnified, then the level colours",
+    );
     ui.checkbox(&mut state.close_up, "Magnification close-up (8 x 8 texels)");
     ui.add(egui::Slider::new(&mut state.tiling, 1.0..=400.0).logarithmic(true).text("copies across the plane"));
 }

@@ -1,6 +1,6 @@
 //! The three directional lights and the material (the book's values by default).
 
-use texel_core::lighting::{shininess_exponent, Material};
+use texel_core::lighting::{Material, shininess_exponent};
 
 pub fn lights_ui(ui: &mut egui::Ui, strengths: &mut [f32; 3]) {
     for (strength, name) in strengths.iter_mut().zip(["Key light", "Fill light", "Back light"]) {

@@ -45,14 +45,18 @@ pub fn excerpt(source: &str, names: &[&str]) -> String {
     let lines: Vec<&str> = source.lines().collect();
     let mut out = String::new();
     for name in names {
-        let start = lines.iter().position(|l| l.starts_with(&format!("fn {name}(")) || l.starts_with(&format!("struct {name} {{")));
+        let start = lines
+            .iter()
+            .position(|l| l.starts_with(&format!("fn {name}(")) || l.starts_with(&format!("struct {name} {{")));
         let Some(start) = start else { continue };
         // Keep the comment lines right above it.
         let mut first = start;
         while first > 0 && lines[first - 1].starts_with("//") {
             first -= 1;
         }
-        let Some(end) = lines[start..].iter().position(|l| *l == "}") else { continue };
+        let Some(end) = lines[start..].iter().position(|l| *l == "}") else {
+            continue;
+        };
         for line in &lines[first..=start + end] {
             out.push_str(line);
             out.push('\n');
@@ -64,7 +68,9 @@ pub fn excerpt(source: &str, names: &[&str]) -> String {
 
 pub fn ui(ui: &mut egui::Ui) {
     let wgsl = excerpt(SHADER, &["VertexIn", "decode_tangent_normal", "normal_sample_to_world_space"]);
-    for (title, text) in [("HLSL (the lecture's NormalMap.hlsl)", LECTURE_HLSL), ("WGSL (what runs here)", wgsl.as_str())] {
+    for (title, text) in
+        [("HLSL (the lecture's NormalMap.hlsl)", LECTURE_HLSL), ("WGSL (what runs here)", wgsl.as_str())]
+    {
         ui.horizontal(|ui| {
             ui.strong(title);
             if ui.small_button("Copy").clicked() {

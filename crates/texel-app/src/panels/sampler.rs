@@ -3,8 +3,8 @@
 //! backend emulates spelled out.
 
 use texel_core::d3d12_sampler::{
-    AddressMode, AnisotropyUse, Filter, FilterMode, FilterReduction, SamplerDesc, StaticSamplerPreset,
-    MAX_MAX_ANISOTROPY,
+    AddressMode, AnisotropyUse, Filter, FilterMode, FilterReduction, MAX_MAX_ANISOTROPY, SamplerDesc,
+    StaticSamplerPreset,
 };
 use texel_core::sampler_plan::{self, BackendSupport, PlanOptions};
 
@@ -57,16 +57,13 @@ fn presets_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
 
 fn filter_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
     ui.horizontal(|ui| {
-        egui::ComboBox::new("sampler_filter", "Filter")
-            .selected_text(desc.filter.short_name())
-            .width(260.0)
-            .show_ui(ui, |ui| {
+        egui::ComboBox::new("sampler_filter", "Filter").selected_text(desc.filter.short_name()).width(260.0).show_ui(
+            ui,
+            |ui| {
                 for filter in Filter::ALL {
                     let usable = filter.reduction() == FilterReduction::Standard;
-                    let response = ui.add_enabled(
-                        usable,
-                        egui::Button::selectable(desc.filter == filter, filter.short_name()),
-                    );
+                    let response =
+                        ui.add_enabled(usable, egui::Button::selectable(desc.filter == filter, filter.short_name()));
                     let response = if usable {
                         response
                     } else {
@@ -79,7 +76,8 @@ fn filter_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
                         desc.filter = filter;
                     }
                 }
-            });
+            },
+        );
     });
     let anisotropic = desc.filter.is_anisotropic();
     ui.add_enabled_ui(!anisotropic, |ui| {
@@ -112,13 +110,18 @@ fn filter_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
 
 fn address_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
     ui.horizontal_wrapped(|ui| {
-        for (name, mode) in [("AddressU", &mut desc.address_u), ("AddressV", &mut desc.address_v), ("AddressW", &mut desc.address_w)]
+        for (name, mode) in
+            [("AddressU", &mut desc.address_u), ("AddressV", &mut desc.address_v), ("AddressW", &mut desc.address_w)]
         {
             egui::ComboBox::new(("sampler_address", name), name)
                 .selected_text(mode.d3d12_name().trim_start_matches("D3D12_TEXTURE_ADDRESS_MODE_"))
                 .show_ui(ui, |ui| {
                     for option in AddressMode::ALL {
-                        ui.selectable_value(mode, option, option.d3d12_name().trim_start_matches("D3D12_TEXTURE_ADDRESS_MODE_"));
+                        ui.selectable_value(
+                            mode,
+                            option,
+                            option.d3d12_name().trim_start_matches("D3D12_TEXTURE_ADDRESS_MODE_"),
+                        );
                     }
                 });
         }
@@ -168,7 +171,10 @@ fn anisotropy_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc, support: BackendSupp
     match desc.anisotropy_use() {
         Ok(AnisotropyUse::Off) => {}
         Ok(AnisotropyUse::Active { .. }) if !support.anisotropic_filtering => {
-            ui.colored_label(ui.visuals().warn_fg_color, "This device has no anisotropic filtering: it samples trilinearly.");
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                "This device has no anisotropic filtering: it samples trilinearly.",
+            );
         }
         Ok(rule) => {
             ui.weak(rule.explanation());

@@ -15,7 +15,9 @@ impl FrameStats {
     /// Exponential smoothing over roughly the last 20 frames.
     pub fn record(&mut self, cpu_ms: f64, interval_ms: f64) {
         const KEEP: f64 = 0.95;
-        let smooth = |old: f64, new: f64| if old == 0.0 { new } else { old * KEEP + new * (1.0 - KEEP) };
+        let smooth = |old: f64, new: f64| {
+            if old == 0.0 { new } else { old * KEEP + new * (1.0 - KEEP) }
+        };
         self.cpu_ms = smooth(self.cpu_ms, cpu_ms);
         self.interval_ms = smooth(self.interval_ms, interval_ms.min(1000.0));
     }

@@ -32,12 +32,18 @@ impl TransformPanel {
             "The lecture tiles with the per-object gTexTransform and scrolls the water with the per-material \
              gMatTransform: texC = (uv, 0, 1) × gTexTransform × gMatTransform.",
         );
-        egui::CollapsingHeader::new(format!("gTexTransform of {object} (per object)")).default_open(true).show(ui, |ui| {
-            transform_ui(ui, transforms.objects.entry(object.to_owned()).or_default(), time, object);
-        });
-        egui::CollapsingHeader::new(format!("gMatTransform of {material} (per material)")).default_open(true).show(ui, |ui| {
-            transform_ui(ui, transforms.materials.entry(material.to_owned()).or_default(), time, material);
-        });
+        egui::CollapsingHeader::new(format!("gTexTransform of {object} (per object)")).default_open(true).show(
+            ui,
+            |ui| {
+                transform_ui(ui, transforms.objects.entry(object.to_owned()).or_default(), time, object);
+            },
+        );
+        egui::CollapsingHeader::new(format!("gMatTransform of {material} (per material)")).default_open(true).show(
+            ui,
+            |ui| {
+                transform_ui(ui, transforms.materials.entry(material.to_owned()).or_default(), time, material);
+            },
+        );
     }
 }
 

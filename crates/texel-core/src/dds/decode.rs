@@ -21,7 +21,7 @@
 //! masks it does not list and luminance, which are decoded here.
 
 use crate::d3d12_sampler::{Level, Texture2d};
-use crate::image::{srgb, RgbaImage};
+use crate::image::{RgbaImage, srgb};
 
 use super::error::DdsError;
 use super::format::{BcFormat, Codec, Mask};

@@ -19,10 +19,14 @@ pub enum DdsError {
         hint: String,
     },
 
-    #[error("the file is too short to be a DDS file: it has {len} bytes, but the magic 'DDS ' and the header alone take 128")]
+    #[error(
+        "the file is too short to be a DDS file: it has {len} bytes, but the magic 'DDS ' and the header alone take 128"
+    )]
     TruncatedHeader { len: u64 },
 
-    #[error("the header says a DX10 header follows (FourCC 'DX10'), but the file ends after {len} bytes; a DDS file with a DX10 header has at least 148")]
+    #[error(
+        "the header says a DX10 header follows (FourCC 'DX10'), but the file ends after {len} bytes; a DDS file with a DX10 header has at least 148"
+    )]
     MissingDx10Header { len: u64 },
 
     #[error("the DDS header is invalid: {reason}")]
@@ -101,11 +105,7 @@ impl DdsError {
 
 /// " x 16" for volumes, "" otherwise: how sizes read in messages.
 pub(crate) fn depth_text(depth: u32, is_volume: bool) -> String {
-    if is_volume {
-        format!(" x {depth}")
-    } else {
-        String::new()
-    }
+    if is_volume { format!(" x {depth}") } else { String::new() }
 }
 
 /// Translates the `dds` crate's header errors into ours.
@@ -128,7 +128,9 @@ pub(crate) fn from_header_error(error: &dds::HeaderError) -> DdsError {
         H::InvalidResourceDimension(dimension) => {
             format!("the DX10 header's resource dimension is {dimension}; a texture must be 2 (1D), 3 (2D) or 4 (3D)")
         }
-        H::InvalidAlphaMode(mode) => format!("the DX10 header's alpha mode is {mode}; only 0 to 4 exist"),
+        H::InvalidAlphaMode(mode) => {
+            format!("the DX10 header's alpha mode is {mode}; only 0 to 4 exist")
+        }
         H::InvalidArraySizeForTexture3D(size) => {
             format!("a volume (3D) texture must have array size 1, this one says {size}")
         }

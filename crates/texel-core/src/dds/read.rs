@@ -4,9 +4,9 @@
 use dds::header::{Caps2, Header, MiscFlags, ParseOptions, ResourceDimension};
 use serde::{Deserialize, Serialize};
 
-use super::error::{depth_text, from_header_error, not_dds, DdsError};
-use super::format::{describe, BcFormat, BlockInfo, DxgiFormat, FormatDesc, Storage};
-use super::limits::{add, max_mip_levels, mip_dimension, mul, to_usize, DdsLimits};
+use super::error::{DdsError, depth_text, from_header_error, not_dds};
+use super::format::{BcFormat, BlockInfo, DxgiFormat, FormatDesc, Storage, describe};
+use super::limits::{DdsLimits, add, max_mip_levels, mip_dimension, mul, to_usize};
 
 /// Which header a file has (or a writer should write).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -168,7 +168,7 @@ impl Layout {
                     (_, true) => {
                         return Err(DdsError::invalid_header(
                             "the DX10 header says cube map, but only a 2D texture can be one",
-                        ))
+                        ));
                     }
                     (ResourceDimension::Texture1D, false) => TextureKind::Texture1d,
                     (ResourceDimension::Texture2D, false) => TextureKind::Texture2d,

@@ -4,12 +4,12 @@
 
 use std::num::NonZeroU32;
 
-use block_compression::{encode::compress_rgba8, BC7Settings, CompressionVariant};
-use dds::header::{Dx10Header, Dx9Header, Dx9PixelFormat, DxgiFormat as CrateDxgi, FourCC, Header};
+use block_compression::{BC7Settings, CompressionVariant, encode::compress_rgba8};
+use dds::header::{Dx9Header, Dx9PixelFormat, Dx10Header, DxgiFormat as CrateDxgi, FourCC, Header};
 use serde::{Deserialize, Serialize};
 
 use crate::image::RgbaImage;
-use crate::mip::{level_size, ColorSpace, MipChain};
+use crate::mip::{ColorSpace, MipChain, level_size};
 
 use super::error::DdsError;
 use super::limits::{add, max_mip_levels, mul, to_usize};

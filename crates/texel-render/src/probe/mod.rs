@@ -5,7 +5,7 @@
 
 use crate::context::GpuContext;
 use crate::error::RenderError;
-use crate::sampling::{layout_entries, SampledBinding, SampledTexture, SamplerCache};
+use crate::sampling::{SampledBinding, SampledTexture, SamplerCache, layout_entries};
 use bytemuck::{Pod, Zeroable};
 use texel_core::sampler_plan::SamplerPlan;
 use wgpu::util::DeviceExt;
@@ -97,7 +97,11 @@ impl SamplerProbe {
             entries: &[wgpu::BindGroupLayoutEntry {
                 binding: 0,
                 visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: None },
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
                 count: None,
             }],
         });
@@ -142,7 +146,14 @@ impl SamplerProbe {
             multiview_mask: None,
             cache: None,
         });
-        Self { pipeline, texture_layout, probe_buffer, probe_bind_group, samplers: SamplerCache::default(), target: None }
+        Self {
+            pipeline,
+            texture_layout,
+            probe_buffer,
+            probe_bind_group,
+            samplers: SamplerCache::default(),
+            target: None,
+        }
     }
 
     /// A binding for `texture` that [`Self::run`] can sample.
@@ -181,7 +192,8 @@ impl SamplerProbe {
         gpu.queue.write_buffer(&self.probe_buffer, 0, bytemuck::bytes_of(&uniform));
         let bind_group = texture.prepare(gpu, &mut self.samplers, &self.texture_layout, plan);
 
-        let size_matches = self.target.as_ref().is_some_and(|(t, _, _)| (t.width(), t.height()) == (request.width, request.height));
+        let size_matches =
+            self.target.as_ref().is_some_and(|(t, _, _)| (t.width(), t.height()) == (request.width, request.height));
         if !size_matches {
             let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("texel_render::probe::target"),
@@ -200,8 +212,9 @@ impl SamplerProbe {
         let Some((target, view, readback)) = &self.target else {
             return Err(RenderError::Readback("the probe target was not created".to_owned()));
         };
-        let mut encoder =
-            gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("texel_render::probe::encoder") });
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("texel_render::probe::encoder") });
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("texel_render::probe::pass"),
@@ -209,7 +222,10 @@ impl SamplerProbe {
                     view,
                     depth_slice: None,
                     resolve_target: None,
-                    ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT), store: wgpu::StoreOp::Store },
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                        store: wgpu::StoreOp::Store,
+                    },
                 })],
                 depth_stencil_attachment: None,
                 timestamp_writes: None,
@@ -225,7 +241,11 @@ impl SamplerProbe {
         let bytes = crate::target::read_texture_into(gpu, target, PROBE_BYTES_PER_PIXEL, readback)?;
         Ok(bytes
             .chunks_exact(PROBE_BYTES_PER_PIXEL as usize)
-            .map(|texel| std::array::from_fn(|c| f32::from_le_bytes([texel[4 * c], texel[4 * c + 1], texel[4 * c + 2], texel[4 * c + 3]])))
+            .map(|texel| {
+                std::array::from_fn(|c| {
+                    f32::from_le_bytes([texel[4 * c], texel[4 * c + 1], texel[4 * c + 2], texel[4 * c + 3]])
+                })
+            })
             .collect())
     }
 }
@@ -253,7 +273,12 @@ pub fn upload_rgba8_levels(
     });
     for (level, &(w, h, bytes)) in levels.iter().enumerate() {
         gpu.queue.write_texture(
-            wgpu::TexelCopyTextureInfo { texture: &texture, mip_level: level as u32, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+            wgpu::TexelCopyTextureInfo {
+                texture: &texture,
+                mip_level: level as u32,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
             bytes,
             wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(w * 4), rows_per_image: Some(h) },
             wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },

@@ -3,9 +3,9 @@
 use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::lit::GpuMesh;
-use crate::lit_world::{colour_texture, LitWorld, WorldFrame, WorldMaterial, WorldObject};
+use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject, colour_texture};
 use crate::registry::SceneEntry;
-use crate::scene::{state_from_json, state_to_json, FrameInfo, Scene};
+use crate::scene::{FrameInfo, Scene, state_from_json, state_to_json};
 use crate::target::RenderTarget;
 use glam::Mat4;
 use texel_core::lighting::Material;
@@ -19,8 +19,12 @@ const LINKS: &[(&str, &str)] = &[("box", "wood_crate")];
 
 /// The front face up close, the texture magnified ~10x: point shows square
 /// texels, linear blends them (the lecture's magnification slide).
-const MAGNIFIED: [&str; 4] =
-    ["texture_transforms.objects.box.scale=[0.08,0.08]", "camera.radius=1.2", "camera.phi=1.5708", "camera.theta=4.7124"];
+const MAGNIFIED: [&str; 4] = [
+    "texture_transforms.objects.box.scale=[0.08,0.08]",
+    "camera.radius=1.2",
+    "camera.phi=1.5708",
+    "camera.theta=4.7124",
+];
 
 pub const ENTRY: SceneEntry = SceneEntry {
     name: "crate",
@@ -31,9 +35,18 @@ pub const ENTRY: SceneEntry = SceneEntry {
     shader_source: || crate::shaders::lit(crate::shaders::DEFAULT),
     golden_states: &[
         ("default", &[]),
-        ("point-magnified", &["sampler.filter=MIN_MAG_MIP_POINT", MAGNIFIED[0], MAGNIFIED[1], MAGNIFIED[2], MAGNIFIED[3]]),
-        ("linear-magnified", &["sampler.filter=MIN_MAG_MIP_LINEAR", MAGNIFIED[0], MAGNIFIED[1], MAGNIFIED[2], MAGNIFIED[3]]),
-        ("tiled-clamp", &["texture_transforms.objects.box.scale=[3,3]", "sampler.address_u=clamp", "sampler.address_v=clamp"]),
+        (
+            "point-magnified",
+            &["sampler.filter=MIN_MAG_MIP_POINT", MAGNIFIED[0], MAGNIFIED[1], MAGNIFIED[2], MAGNIFIED[3]],
+        ),
+        (
+            "linear-magnified",
+            &["sampler.filter=MIN_MAG_MIP_LINEAR", MAGNIFIED[0], MAGNIFIED[1], MAGNIFIED[2], MAGNIFIED[3]],
+        ),
+        (
+            "tiled-clamp",
+            &["texture_transforms.objects.box.scale=[3,3]", "sampler.address_u=clamp", "sampler.address_v=clamp"],
+        ),
         ("tiled-wrap-linear", &["texture_transforms.objects.box.scale=[3,3]", "sampler.filter=MIN_MAG_MIP_LINEAR"]),
     ],
     golden_time: 0.0,
@@ -47,7 +60,11 @@ pub struct CrateScene {
 impl CrateScene {
     pub fn new(gpu: &GpuContext) -> Result<Self, RenderError> {
         let state = CrateState::default();
-        let texture = colour_texture(gpu, "texel_render::crate::wood_crate", texel_core::procedural::wood_crate(CRATE_TEXTURE_SIZE)?)?;
+        let texture = colour_texture(
+            gpu,
+            "texel_render::crate::wood_crate",
+            texel_core::procedural::wood_crate(CRATE_TEXTURE_SIZE)?,
+        )?;
         let world = LitWorld::new(
             gpu,
             "crate",
@@ -90,7 +107,6 @@ impl Scene for CrateScene {
         Some(".png,.jpg,.jpeg,.dds")
     }
 
-
     /// A PNG, JPEG or DDS file becomes the first material's diffuse map.
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
         self.world.open_colour_file(gpu, 0, name, bytes)
@@ -100,7 +116,13 @@ impl Scene for CrateScene {
         self.state = CrateState::default();
     }
 
-    fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: FrameInfo) {
+    fn render(
+        &mut self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &RenderTarget,
+        frame: FrameInfo,
+    ) {
         *self.world.material_mut(0) = self.state.material;
         self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
     }

@@ -4,9 +4,9 @@
 use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::lit::GpuMesh;
-use crate::lit_world::{colour_texture, LitWorld, WorldFrame, WorldMaterial, WorldObject};
+use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject, colour_texture};
 use crate::registry::SceneEntry;
-use crate::scene::{state_from_json, state_to_json, FrameInfo, Scene};
+use crate::scene::{FrameInfo, Scene, state_from_json, state_to_json};
 use crate::target::RenderTarget;
 use glam::{Mat4, Vec3};
 use texel_core::geometry::{create_grid, create_hills, create_subdivided_box};
@@ -40,8 +40,17 @@ pub const ENTRY: SceneEntry = SceneEntry {
     shader_source: || crate::shaders::lit(crate::shaders::DEFAULT),
     golden_states: &[
         ("default", &[]),
-        ("tiled-8-clamp", &["texture_transforms.objects.land.scale=[8,8]", "sampler.address_u=clamp", "sampler.address_v=clamp"]),
-        ("rotated-water", &["texture_transforms.materials.water.rotation_degrees=45", "texture_transforms.materials.water.pivot=center"]),
+        (
+            "tiled-8-clamp",
+            &["texture_transforms.objects.land.scale=[8,8]", "sampler.address_u=clamp", "sampler.address_v=clamp"],
+        ),
+        (
+            "rotated-water",
+            &[
+                "texture_transforms.materials.water.rotation_degrees=45",
+                "texture_transforms.materials.water.pivot=center",
+            ],
+        ),
     ],
     golden_time: 2.5,
 };
@@ -95,7 +104,12 @@ impl HillsWavesScene {
         // Land first, water last, as the demo draws them.
         let objects = vec![
             WorldObject { name: "land", mesh: 0, material: 0, world_from_object: Mat4::IDENTITY },
-            WorldObject { name: "box", mesh: 2, material: 2, world_from_object: Mat4::from_translation(Vec3::new(3.0, 5.0, -9.0)) },
+            WorldObject {
+                name: "box",
+                mesh: 2,
+                material: 2,
+                world_from_object: Mat4::from_translation(Vec3::new(3.0, 5.0, -9.0)),
+            },
             WorldObject { name: "water", mesh: WATER_MESH, material: 1, world_from_object: Mat4::IDENTITY },
         ];
         let world = LitWorld::new(gpu, "hills-waves", meshes, materials(gpu)?, objects);
@@ -163,7 +177,6 @@ impl Scene for HillsWavesScene {
         Some(".png,.jpg,.jpeg,.dds")
     }
 
-
     /// A PNG, JPEG or DDS file becomes the first material's diffuse map.
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
         self.world.open_colour_file(gpu, 0, name, bytes)
@@ -174,7 +187,13 @@ impl Scene for HillsWavesScene {
         self.restart();
     }
 
-    fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: FrameInfo) {
+    fn render(
+        &mut self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &RenderTarget,
+        frame: FrameInfo,
+    ) {
         let budget = frame.interactive.then_some(MAX_CATCH_UP_FRAMES);
         // Upload only when the water changed: at time 0 (paused after a reset)
         // the same 128 x 128 vertices would otherwise be re-sent every frame.

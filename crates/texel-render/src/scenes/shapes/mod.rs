@@ -5,9 +5,9 @@
 use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::lit::GpuMesh;
-use crate::lit_world::{colour_texture, LitWorld, WorldFrame, WorldMaterial, WorldObject};
+use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject, colour_texture};
 use crate::registry::SceneEntry;
-use crate::scene::{state_from_json, state_to_json, FrameInfo, Scene};
+use crate::scene::{FrameInfo, Scene, state_from_json, state_to_json};
 use crate::target::RenderTarget;
 use glam::{Mat4, Vec3};
 use texel_core::geometry::{create_cylinder, create_grid, create_sphere, create_subdivided_box};
@@ -68,15 +68,26 @@ impl ShapesScene {
                 mesh: 0,
                 material: 1,
                 // Scaled 2x and standing on the floor (DESIGN.md section 5: "box scale 2 at y 1").
-                world_from_object: Mat4::from_translation(Vec3::new(0.0, 1.0, 0.0)) * Mat4::from_scale(Vec3::splat(2.0)),
+                world_from_object: Mat4::from_translation(Vec3::new(0.0, 1.0, 0.0))
+                    * Mat4::from_scale(Vec3::splat(2.0)),
             },
             WorldObject { name: "grid", mesh: 1, material: 2, world_from_object: Mat4::IDENTITY },
         ];
         for i in 0..5 {
             let z = -10.0 + i as f32 * 5.0;
             for x in [-5.0, 5.0] {
-                objects.push(WorldObject { name: "cylinders", mesh: 3, material: 0, world_from_object: Mat4::from_translation(Vec3::new(x, 1.5, z)) });
-                objects.push(WorldObject { name: "spheres", mesh: 2, material: 1, world_from_object: Mat4::from_translation(Vec3::new(x, 3.5, z)) });
+                objects.push(WorldObject {
+                    name: "cylinders",
+                    mesh: 3,
+                    material: 0,
+                    world_from_object: Mat4::from_translation(Vec3::new(x, 1.5, z)),
+                });
+                objects.push(WorldObject {
+                    name: "spheres",
+                    mesh: 2,
+                    material: 1,
+                    world_from_object: Mat4::from_translation(Vec3::new(x, 3.5, z)),
+                });
             }
         }
         Ok(Self { state: ShapesState::default(), world: LitWorld::new(gpu, "shapes", meshes, materials, objects) })
@@ -110,7 +121,6 @@ impl Scene for ShapesScene {
         Some(".png,.jpg,.jpeg,.dds")
     }
 
-
     /// A PNG, JPEG or DDS file becomes the first material's diffuse map.
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
         self.world.open_colour_file(gpu, 0, name, bytes)
@@ -120,7 +130,13 @@ impl Scene for ShapesScene {
         self.state = ShapesState::default();
     }
 
-    fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: FrameInfo) {
+    fn render(
+        &mut self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &RenderTarget,
+        frame: FrameInfo,
+    ) {
         self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
     }
 }
