@@ -1,0 +1,321 @@
+//! The sampler description (`D3D12_SAMPLER_DESC` without `ComparisonFunc`),
+//! the book's static samplers s0-s5, the anisotropy rule, validation and the
+//! MinLOD/MaxLOD clamp.
+
+use serde::{Deserialize, Serialize};
+
+use super::{AddressMode, Filter, FilterMode};
+
+/// The largest `MaxAnisotropy` D3D12 accepts (`D3D12_MAX_MAXANISOTROPY`).
+pub const MAX_MAX_ANISOTROPY: u32 = 16;
+
+/// `D3D12_SAMPLER_DESC` without `ComparisonFunc` (colour sampling only).
+/// `address_w` is kept for fidelity; 2D sampling ignores it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SamplerDesc {
+    pub filter: Filter,
+    pub address_u: AddressMode,
+    pub address_v: AddressMode,
+    pub address_w: AddressMode,
+    pub mip_lod_bias: f32,
+    /// 1-16; only used by the `*ANISOTROPIC` filters.
+    pub max_anisotropy: u32,
+    /// Linear-space RGBA (never sRGB-decoded), any value.
+    pub border_color: [f32; 4],
+    pub min_lod: f32,
+    pub max_lod: f32,
+}
+
+impl Default for SamplerDesc {
+    /// `CD3DX12_STATIC_SAMPLER_DESC`'s defaults (wrap, bias 0, MaxAnisotropy 16,
+    /// MinLOD 0, MaxLOD `D3D12_FLOAT32_MAX`), except that the filter is
+    /// `MIN_MAG_MIP_LINEAR` and the border transparent black, which any float4
+    /// border can express.
+    fn default() -> Self {
+        Self {
+            filter: Filter::MinMagMipLinear,
+            address_u: AddressMode::Wrap,
+            address_v: AddressMode::Wrap,
+            address_w: AddressMode::Wrap,
+            mip_lod_bias: 0.0,
+            max_anisotropy: MAX_MAX_ANISOTROPY,
+            border_color: [0.0; 4],
+            min_lod: 0.0,
+            max_lod: f32::MAX,
+        }
+    }
+}
+
+/// The border `CD3DX12_STATIC_SAMPLER_DESC` uses unless told otherwise
+/// (`D3D12_STATIC_BORDER_COLOR_OPAQUE_WHITE`).
+pub const OPAQUE_WHITE: [f32; 4] = [1.0; 4];
+
+/// One of the book's static samplers (`GetStaticSamplers`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct StaticSamplerPreset {
+    /// The shader register: `s0` ... `s5`.
+    pub register: u32,
+    /// The book's variable name: `pointWrap` ... `anisotropicClamp`.
+    pub name: &'static str,
+    pub desc: SamplerDesc,
+}
+
+/// The `MaxAnisotropy` of the book's two anisotropic static samplers.
+pub const BOOK_ANISOTROPIC_MAX_ANISOTROPY: u32 = 8;
+
+impl StaticSamplerPreset {
+    /// s0-s5 as the book builds them with `CD3DX12_STATIC_SAMPLER_DESC`: only
+    /// the filter, the three address modes and (for s4/s5) MaxAnisotropy 8 are
+    /// given; everything else is the helper's default (MaxAnisotropy 16, opaque
+    /// white border, LOD range 0 to FLT_MAX).
+    pub fn all() -> [StaticSamplerPreset; 6] {
+        let preset = |register: u32, name: &'static str, filter: Filter, address: AddressMode, max_anisotropy: u32| {
+            StaticSamplerPreset {
+                register,
+                name,
+                desc: SamplerDesc {
+                    filter,
+                    address_u: address,
+                    address_v: address,
+                    address_w: address,
+                    max_anisotropy,
+                    border_color: OPAQUE_WHITE,
+                    ..SamplerDesc::default()
+                },
+            }
+        };
+        let aniso = BOOK_ANISOTROPIC_MAX_ANISOTROPY;
+        [
+            preset(0, "pointWrap", Filter::MinMagMipPoint, AddressMode::Wrap, MAX_MAX_ANISOTROPY),
+            preset(1, "pointClamp", Filter::MinMagMipPoint, AddressMode::Clamp, MAX_MAX_ANISOTROPY),
+            preset(2, "linearWrap", Filter::MinMagMipLinear, AddressMode::Wrap, MAX_MAX_ANISOTROPY),
+            preset(3, "linearClamp", Filter::MinMagMipLinear, AddressMode::Clamp, MAX_MAX_ANISOTROPY),
+            preset(4, "anisotropicWrap", Filter::Anisotropic, AddressMode::Wrap, aniso),
+            preset(5, "anisotropicClamp", Filter::Anisotropic, AddressMode::Clamp, aniso),
+        ]
+    }
+
+    /// The preset this description is exactly equal to, so the code panel can
+    /// show `CD3DX12_STATIC_SAMPLER_DESC` instead of a filled-in struct.
+    pub fn matching(desc: &SamplerDesc) -> Option<StaticSamplerPreset> {
+        Self::all().into_iter().find(|preset| preset.desc == *desc)
+    }
+
+    /// `s0 pointWrap`.
+    pub fn label(&self) -> String {
+        format!("s{} {}", self.register, self.name)
+    }
+}
+
+/// What `max_anisotropy` does with the current filter: the anisotropy rule,
+/// spelled out so the UI can explain it instead of changing values silently.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum AnisotropyUse {
+    /// Not an anisotropic filter and `max_anisotropy` is 1: nothing to explain.
+    Off,
+    /// An `*ANISOTROPIC` filter: up to `max_anisotropy` taps along the
+    /// footprint's major axis. WebGPU accepts `anisotropy_clamp = max_anisotropy`
+    /// because these filters are linear in min, mag and mip, which WebGPU requires.
+    Active { max_anisotropy: u32 },
+    /// `max_anisotropy > 1` with a filter that is not anisotropic: D3D12 ignores
+    /// the value, so the WebGPU sampler gets `anisotropy_clamp = 1`.
+    /// `all_stages_linear` says whether WebGPU would have accepted a clamp (it
+    /// needs min, mag and mip all linear); D3D12 still needs ANISOTROPIC.
+    IgnoredByFilter { max_anisotropy: u32, all_stages_linear: bool },
+}
+
+impl AnisotropyUse {
+    /// The `anisotropy_clamp` a faithful WebGPU sampler gets.
+    pub fn webgpu_anisotropy_clamp(self) -> u16 {
+        match self {
+            // `max_anisotropy` is checked to be 1..=16, so this always fits.
+            Self::Active { max_anisotropy } => u16::try_from(max_anisotropy).unwrap_or(1),
+            Self::Off | Self::IgnoredByFilter { .. } => 1,
+        }
+    }
+
+    pub fn explanation(self) -> String {
+        match self {
+            Self::Off => "anisotropic filtering is off (the filter is not ANISOTROPIC)".to_owned(),
+            Self::Active { max_anisotropy } => format!(
+                "ANISOTROPIC takes up to {max_anisotropy} taps along the footprint's long axis; on WebGPU this is \
+                 anisotropyClamp {max_anisotropy} with min, mag and mip all linear, which WebGPU requires"
+            ),
+            Self::IgnoredByFilter { max_anisotropy, all_stages_linear } => {
+                let webgpu = if all_stages_linear {
+                    "WebGPU would accept a clamp with this all-linear filter, but D3D12 only applies \
+                     MaxAnisotropy with ANISOTROPIC, so the WebGPU sampler gets anisotropyClamp 1"
+                } else {
+                    "WebGPU additionally refuses anisotropyClamp > 1 unless min, mag and mip are all linear"
+                };
+                format!(
+                    "MaxAnisotropy {max_anisotropy} has no effect: D3D12 uses it only with ANISOTROPIC filters; {webgpu}"
+                )
+            }
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum SamplerDescError {
+    #[error("MaxAnisotropy {0} is outside 1-16, the range D3D12 accepts for ANISOTROPIC filters")]
+    MaxAnisotropyOutOfRange(u32),
+    #[error("{field} is NaN; D3D12 needs a number (infinities are allowed for MinLOD/MaxLOD)")]
+    NotANumber { field: &'static str },
+    #[error("MipLODBias {0} is not finite")]
+    InfiniteBias(f32),
+}
+
+impl SamplerDesc {
+    /// The anisotropy rule for this description. Errors only where the value
+    /// matters (an anisotropic filter with MaxAnisotropy outside 1-16).
+    pub fn anisotropy_use(&self) -> Result<AnisotropyUse, SamplerDescError> {
+        let max_anisotropy = self.max_anisotropy;
+        if self.filter.is_anisotropic() {
+            if !(1..=MAX_MAX_ANISOTROPY).contains(&max_anisotropy) {
+                return Err(SamplerDescError::MaxAnisotropyOutOfRange(max_anisotropy));
+            }
+            return Ok(AnisotropyUse::Active { max_anisotropy });
+        }
+        if max_anisotropy > 1 {
+            let f = self.filter;
+            let all_stages_linear = [f.min(), f.mag(), f.mip()].iter().all(|mode| *mode == FilterMode::Linear);
+            return Ok(AnisotropyUse::IgnoredByFilter { max_anisotropy, all_stages_linear });
+        }
+        Ok(AnisotropyUse::Off)
+    }
+
+    /// Checks what D3D12 (and the reference sampler) cannot work with.
+    pub fn validate(&self) -> Result<(), SamplerDescError> {
+        self.anisotropy_use()?;
+        if self.mip_lod_bias.is_nan() {
+            return Err(SamplerDescError::NotANumber { field: "MipLODBias" });
+        }
+        if self.mip_lod_bias.is_infinite() {
+            return Err(SamplerDescError::InfiniteBias(self.mip_lod_bias));
+        }
+        if self.min_lod.is_nan() {
+            return Err(SamplerDescError::NotANumber { field: "MinLOD" });
+        }
+        if self.max_lod.is_nan() {
+            return Err(SamplerDescError::NotANumber { field: "MaxLOD" });
+        }
+        Ok(())
+    }
+}
+
+/// `clamp(lod, MinLOD, MaxLOD)` as `max(min(lod, MaxLOD), MinLOD)`: MaxLOD is
+/// applied first and MinLOD last, so when MinLOD > MaxLOD the result is always
+/// MinLOD. This follows D3D's precedence for minimum-LOD clamps (a min clamp
+/// that exceeds the sampler's MaxLOD wins, as the Vulkan-Docs issue #1836
+/// discussion of D3D's behaviour notes). D3D12 does not reject such a sampler;
+/// WebGPU does (`lodMinClamp <= lodMaxClamp`), so the web path must emulate it.
+/// Unlike `f32::clamp`, this never panics when the bounds are inverted.
+pub fn clamp_lod(lod: f32, min_lod: f32, max_lod: f32) -> f32 {
+    lod.min(max_lod).max(min_lod)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::d3d12_sampler::test_support::{assert_color, coloured_mips, desc};
+    use crate::d3d12_sampler::{Lod, SampleError, sample};
+
+    #[test]
+    fn anisotropy_rule_is_explained_not_applied_silently() {
+        let mut sampler = desc(Filter::Anisotropic, AddressMode::Wrap);
+        sampler.max_anisotropy = 8;
+        assert_eq!(sampler.anisotropy_use(), Ok(AnisotropyUse::Active { max_anisotropy: 8 }));
+        assert_eq!(sampler.anisotropy_use().unwrap().webgpu_anisotropy_clamp(), 8);
+        sampler.max_anisotropy = 0;
+        assert_eq!(sampler.anisotropy_use(), Err(SamplerDescError::MaxAnisotropyOutOfRange(0)));
+        sampler.max_anisotropy = 17;
+        assert_eq!(sampler.anisotropy_use(), Err(SamplerDescError::MaxAnisotropyOutOfRange(17)));
+        assert!(matches!(
+            sample(&coloured_mips(4), &sampler, [0.5, 0.5], Lod::Explicit(0.0), 0.0),
+            Err(SampleError::Sampler(SamplerDescError::MaxAnisotropyOutOfRange(17)))
+        ));
+
+        let linear = SamplerDesc { max_anisotropy: 4, ..desc(Filter::MinMagMipLinear, AddressMode::Wrap) };
+        let ignored = linear.anisotropy_use().unwrap();
+        assert_eq!(ignored, AnisotropyUse::IgnoredByFilter { max_anisotropy: 4, all_stages_linear: true });
+        assert_eq!(ignored.webgpu_anisotropy_clamp(), 1);
+        let point = SamplerDesc { max_anisotropy: 4, ..desc(Filter::MinMagLinearMipPoint, AddressMode::Wrap) };
+        let refused = point.anisotropy_use().unwrap();
+        assert_eq!(refused, AnisotropyUse::IgnoredByFilter { max_anisotropy: 4, all_stages_linear: false });
+        assert!(refused.explanation().contains("all linear"));
+        let off = SamplerDesc { max_anisotropy: 1, ..point };
+        assert_eq!(off.anisotropy_use(), Ok(AnisotropyUse::Off));
+        // A non-anisotropic filter does not care about an out-of-range value.
+        let ignored_zero = SamplerDesc { max_anisotropy: 0, ..point };
+        assert_eq!(ignored_zero.anisotropy_use(), Ok(AnisotropyUse::Off));
+    }
+
+    #[test]
+    fn the_six_static_samplers() {
+        let presets = StaticSamplerPreset::all();
+        let summary: Vec<_> = presets
+            .iter()
+            .map(|p| (p.register, p.name, p.desc.filter, p.desc.address_u, p.desc.max_anisotropy))
+            .collect();
+        assert_eq!(
+            summary,
+            [
+                (0, "pointWrap", Filter::MinMagMipPoint, AddressMode::Wrap, 16),
+                (1, "pointClamp", Filter::MinMagMipPoint, AddressMode::Clamp, 16),
+                (2, "linearWrap", Filter::MinMagMipLinear, AddressMode::Wrap, 16),
+                (3, "linearClamp", Filter::MinMagMipLinear, AddressMode::Clamp, 16),
+                (4, "anisotropicWrap", Filter::Anisotropic, AddressMode::Wrap, 8),
+                (5, "anisotropicClamp", Filter::Anisotropic, AddressMode::Clamp, 8),
+            ]
+        );
+        for preset in presets {
+            assert_eq!(preset.desc.address_v, preset.desc.address_u);
+            assert_eq!(preset.desc.address_w, preset.desc.address_u);
+            assert_eq!(StaticSamplerPreset::matching(&preset.desc), Some(preset));
+            assert_eq!((preset.desc.min_lod, preset.desc.max_lod, preset.desc.mip_lod_bias), (0.0, f32::MAX, 0.0));
+            assert!(preset.desc.validate().is_ok());
+        }
+        assert_eq!(presets[4].label(), "s4 anisotropicWrap");
+        assert_eq!(StaticSamplerPreset::matching(&SamplerDesc::default()), None);
+    }
+
+    #[test]
+    fn sampler_desc_defaults_and_serde() {
+        let default = SamplerDesc::default();
+        assert_eq!(default.filter, Filter::MinMagMipLinear);
+        assert_eq!(default.address_u, AddressMode::Wrap);
+        assert_eq!(default.max_anisotropy, 16);
+        assert_eq!(default.border_color, [0.0; 4]);
+        assert_eq!((default.min_lod, default.max_lod), (0.0, f32::MAX));
+        let from_empty: SamplerDesc = serde_json::from_str("{}").unwrap();
+        assert_eq!(from_empty, default);
+        let partial: SamplerDesc =
+            serde_json::from_str(r#"{"filter":"ANISOTROPIC","address_u":"mirror_once","max_anisotropy":4}"#).unwrap();
+        assert_eq!(
+            (partial.filter, partial.address_u, partial.address_v),
+            (Filter::Anisotropic, AddressMode::MirrorOnce, AddressMode::Wrap)
+        );
+        let round_trip: SamplerDesc = serde_json::from_str(&serde_json::to_string(&partial).unwrap()).unwrap();
+        assert_eq!(round_trip, partial);
+    }
+
+    #[test]
+    fn min_lod_wins_when_it_exceeds_max_lod() {
+        assert_eq!(clamp_lod(0.0, 3.0, 1.0), 3.0);
+        assert_eq!(clamp_lod(2.0, 3.0, 1.0), 3.0);
+        assert_eq!(clamp_lod(10.0, 3.0, 1.0), 3.0);
+        assert_eq!(clamp_lod(2.0, 1.0, 3.0), 2.0);
+        assert_eq!(clamp_lod(f32::NEG_INFINITY, 0.0, f32::MAX), 0.0);
+        assert_eq!(clamp_lod(f32::INFINITY, 0.0, f32::MAX), f32::MAX);
+        let texture = coloured_mips(16);
+        let mut sampler = desc(Filter::MinMagMipPoint, AddressMode::Wrap);
+        sampler.min_lod = 3.0;
+        sampler.max_lod = 1.0;
+        let result = sample(&texture, &sampler, [0.5, 0.5], Lod::Explicit(0.0), 0.0).unwrap();
+        assert_eq!(result.report.clamped_lod, 3.0);
+        assert_color(result.color, [3.0, 0.0, 0.0, 1.0]);
+    }
+}
