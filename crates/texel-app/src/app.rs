@@ -5,9 +5,8 @@ use crate::clock::now_seconds;
 use crate::panels::{self, animation::AnimationClock, section, status::FrameStats, texture::TransformPanel};
 use crate::viewport::SceneViewport;
 use texel_core::camera::OrbitCamera;
-use texel_render::registry::{self, SceneEntry};
-use texel_render::scene::SceneOptions;
 use texel_render::{FrameInfo, GpuContext, Scene};
+use texel_render::{SceneEntry, registry};
 
 /// Longest error text kept for the status line.
 const MAX_MESSAGE_CHARS: usize = 300;
@@ -64,8 +63,8 @@ impl TexelApp {
         let mut scene =
             (entry.create)(&gpu).map_err(|err| format!("the {} scene could not start: {err}", entry.title))?;
         #[cfg(target_arch = "wasm32")]
-        if let Err(err) = apply_assignments(scene.as_mut(), &crate::web::assignments_from_link()) {
-            message = Some(err);
+        if let Err(err) = texel_render::scene::apply_assignments(scene.as_mut(), &crate::web::assignments_from_link()) {
+            message = Some(format!("the link's state: {err}"));
         }
         let viewport = SceneViewport::new(&gpu);
         Ok(Self {
@@ -129,26 +128,12 @@ impl TexelApp {
                 self.switch_to(entry);
             }
         });
-        match self.scene.options_mut() {
-            Some(SceneOptions::AddressModes(state)) => {
-                section(ui, "Address modes", |ui| panels::address_modes::ui(ui, state))
-            }
-            Some(SceneOptions::Filtering(state)) => section(ui, "Filtering", |ui| panels::filtering::ui(ui, state)),
-            Some(SceneOptions::DdsViewer(facet)) => {
-                section(ui, "File", |ui| {
-                    open_file_ui(ui, &self.inbox, &mut self.open_path, ".dds");
-                    panels::dds_viewer::header_ui(ui, &facet);
-                });
-                section(ui, "View", |ui| panels::dds_viewer::view_ui(ui, facet));
-            }
-            Some(SceneOptions::NormalMap(options)) => {
-                section(ui, "Normal mapping", |ui| panels::normal_map::ui(ui, options));
-                egui::CollapsingHeader::new("Code: HLSL and WGSL")
-                    .default_open(false)
-                    .show(ui, panels::normal_map_code::ui);
-            }
-            None => {}
-        }
+        let mut files = crate::file_open::FileOpener { inbox: &self.inbox, path: &mut self.open_path };
+        let shown = self
+            .scene
+            .options_mut()
+            .and_then(|options| panels::OPTION_PANELS.iter().find(|panel| (panel.show)(ui, &mut *options, &mut files)));
+        let panel_opens_files = shown.is_some_and(|panel| panel.opens_files);
         let support = texel_render::sampling::backend_support(&self.gpu.caps);
         if let Some(sampler) = self.scene.sampler_mut() {
             section(ui, "Sampler", |ui| panels::sampler::ui(ui, sampler, support));
@@ -172,14 +157,10 @@ impl TexelApp {
         if let Some(strengths) = self.scene.light_strengths_mut() {
             section(ui, "Lights", |ui| panels::lighting::lights_ui(ui, strengths));
         }
-        if let Some(accept) = self
-            .scene
-            .accepted_files()
-            .filter(|_| !matches!(self.scene.options_mut(), Some(SceneOptions::DdsViewer(_))))
-        {
+        if let Some(accept) = self.scene.accepted_files().filter(|_| !panel_opens_files) {
             section(ui, "Your texture", |ui| {
                 ui.weak("A PNG, JPEG or DDS file replaces the scene's first texture (the normal-map scene: *_n.png or *normal* files are normal maps).");
-                open_file_ui(ui, &self.inbox, &mut self.open_path, accept);
+                crate::file_open::FileOpener { inbox: &self.inbox, path: &mut self.open_path }.ui(ui, accept);
             });
         }
         if let Some(material) = self.scene.material_mut() {
@@ -191,43 +172,6 @@ impl TexelApp {
             self.clock = AnimationClock::default();
         }
     }
-}
-
-/// "Open a file" for the scene: the browser's file dialog, or a path natively;
-/// dropping a file on the window works on both.
-fn open_file_ui(ui: &mut egui::Ui, inbox: &crate::file_open::Inbox, open_path: &mut String, accept: &str) {
-    #[cfg(target_arch = "wasm32")]
-    let _ = open_path;
-    #[cfg(target_arch = "wasm32")]
-    if ui.button(format!("Open a {} file…", accept.replace(',', " / "))).clicked() {
-        crate::web::pick_file(inbox.clone(), accept);
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    ui.horizontal(|ui| {
-        ui.add(egui::TextEdit::singleline(open_path).hint_text("path/to/file").desired_width(180.0));
-        if ui.button("Open").clicked() {
-            inbox.push(crate::file_open::read_path(std::path::Path::new(open_path.trim())));
-        }
-    });
-    #[cfg(not(target_arch = "wasm32"))]
-    let _ = accept;
-    ui.weak("Or drop a file on the window.");
-}
-
-/// Applies `path=value` assignments (from a link) to the scene's state; a
-/// bad one is refused with its reason and the state stays as it was.
-pub fn apply_assignments(scene: &mut dyn Scene, assignments: &[String]) -> Result<(), String> {
-    if assignments.is_empty() {
-        return Ok(());
-    }
-    let mut state = scene.state_json();
-    for assignment in assignments {
-        let (path, value) = assignment
-            .split_once('=')
-            .ok_or_else(|| format!("the link's `{assignment}` is not of the form path=value"))?;
-        texel_core::state::set_path(&mut state, path, value).map_err(|e| format!("the link's state: {e}"))?;
-    }
-    scene.set_state_json(state).map_err(|e| format!("the link's state: {e}"))
 }
 
 /// The scene's default camera, for double-click and "Reset camera".

@@ -5,7 +5,7 @@ use anyhow::{Context, bail};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
-use texel_render::{FrameInfo, GpuContext, registry, scene::render_to_image};
+use texel_render::{FrameInfo, GpuContext, SceneEntry, registry, scene::render_to_image};
 
 #[derive(Debug, Parser)]
 #[command(name = "texel", version, about = "Texel Lab: the texturing lecture's scenes, rendered with wgpu")]
@@ -128,7 +128,7 @@ fn print_state(scene: &str) -> anyhow::Result<()> {
 }
 
 /// The scene's default state, then the state file, then each `--set`.
-fn build_state(entry: &registry::SceneEntry, args: &RenderArgs) -> anyhow::Result<serde_json::Value> {
+fn build_state(entry: &SceneEntry, args: &RenderArgs) -> anyhow::Result<serde_json::Value> {
     let mut state = (entry.default_state)();
     if let Some(path) = &args.state {
         let text =
@@ -139,10 +139,7 @@ fn build_state(entry: &registry::SceneEntry, args: &RenderArgs) -> anyhow::Resul
     }
     let seed = args.seed.map(|seed| format!("seed={seed}"));
     for assignment in seed.iter().chain(&args.assignments) {
-        let Some((path, value)) = assignment.split_once('=') else {
-            bail!("`--set {assignment}` is not of the form path=value (for example camera.radius=4)");
-        };
-        texel_core::state::set_path(&mut state, path.trim(), value.trim())?;
+        texel_core::state::assign(&mut state, assignment).with_context(|| format!("`--set {assignment}`"))?;
     }
     Ok(state)
 }
@@ -188,7 +185,7 @@ fn render(args: &RenderArgs) -> anyhow::Result<()> {
 /// scene's update and encoding alone (the wave simulation included).
 fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
-    let entries: Vec<&registry::SceneEntry> = if args.scene.is_empty() {
+    let entries: Vec<&SceneEntry> = if args.scene.is_empty() {
         registry::SCENES.iter().collect()
     } else {
         args.scene.iter().map(|name| registry::find(name)).collect::<Result<_, _>>()?

@@ -9,8 +9,9 @@ use texel_core::RgbaImage;
 use texel_core::d3d12_sampler::{AddressMode, Filter, Lod, SampleResult, SamplerDesc, Texture2d, sample};
 use texel_core::mip::{ColorSpace, MipChain};
 use texel_render::GpuContext;
-use texel_render::probe::{ProbeLod, ProbeRequest, SamplerProbe, upload_rgba8_levels};
+use texel_render::probe::{ProbeLod, ProbeRequest, SamplerProbe};
 use texel_render::sampling::plan_for;
+use texel_render::texture::upload_rgba8_levels;
 
 /// The generated textures `--texture` accepts by name, with the size each is made at.
 const NAMED_TEXTURES: &[&str] = &[

@@ -65,3 +65,32 @@ mod tests {
         assert!(error.contains("/no/such/file.dds"), "{error}");
     }
 }
+
+/// "Open a file" for the scene: the browser's file dialog, or a path
+/// natively; dropping a file on the window works on both.
+pub struct FileOpener<'a> {
+    pub inbox: &'a Inbox,
+    /// The path typed into the native "Open" field (unused on the web).
+    pub path: &'a mut String,
+}
+
+impl FileOpener<'_> {
+    /// The open button (web) or path field (native) for `accept` (".dds", ".png,.jpg,...").
+    pub fn ui(&mut self, ui: &mut egui::Ui, accept: &str) {
+        #[cfg(target_arch = "wasm32")]
+        if ui.button(format!("Open a {} file…", accept.replace(',', " / "))).clicked() {
+            crate::web::pick_file(self.inbox.clone(), accept);
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let _ = accept;
+            ui.horizontal(|ui| {
+                ui.add(egui::TextEdit::singleline(self.path).hint_text("path/to/file").desired_width(180.0));
+                if ui.button("Open").clicked() {
+                    self.inbox.push(read_path(std::path::Path::new(self.path.trim())));
+                }
+            });
+        }
+        ui.weak("Or drop a file on the window.");
+    }
+}

@@ -3,7 +3,7 @@
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use texel_app::panels;
-use texel_core::normal_map_scene::{NormalMapOptions, NormalMapView};
+use texel_core::scenes::normal_map::{NormalMapOptions, NormalMapView};
 
 fn harness(options: NormalMapOptions) -> Harness<'static, NormalMapOptions> {
     Harness::new_ui_state(|ui, options: &mut NormalMapOptions| panels::normal_map::ui(ui, options), options)

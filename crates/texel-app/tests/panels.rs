@@ -81,7 +81,7 @@ fn transform_editor_keeps_the_scale_positive_and_shows_the_hlsl_matrix() {
 
 #[test]
 fn transform_panel_edits_the_selected_objects_and_its_materials_transforms() {
-    use texel_core::state::HillsWavesState;
+    use texel_core::scenes::hills_waves::HillsWavesState;
     const LINKS: &[(&str, &str)] = &[("land", "grass"), ("water", "water")];
     let state = HillsWavesState::default().view.texture_transforms;
     let mut panel = panels::texture::TransformPanel::default();
@@ -99,7 +99,7 @@ fn transform_panel_edits_the_selected_objects_and_its_materials_transforms() {
 
 #[test]
 fn address_modes_panel_switches_to_five_up_and_back_to_the_books_range() {
-    use texel_core::lab::{AddressLayout, AddressModesState};
+    use texel_core::scenes::address_modes::{AddressLayout, AddressModesState};
     let mut harness = Harness::new_ui_state(
         |ui, state: &mut AddressModesState| panels::address_modes::ui(ui, state),
         AddressModesState::default(),
@@ -116,7 +116,7 @@ fn address_modes_panel_switches_to_five_up_and_back_to_the_books_range() {
 
 #[test]
 fn filtering_panel_turns_on_coloured_mips_and_the_heat_map() {
-    use texel_core::lab::{FilteringState, FilteringTexture};
+    use texel_core::scenes::filtering::{FilteringState, FilteringTexture};
     let mut harness = Harness::new_ui_state(
         |ui, state: &mut FilteringState| panels::filtering::ui(ui, state),
         FilteringState::default(),
@@ -150,26 +150,30 @@ fn code_panel_shows_the_static_sampler_and_the_emulation_notes() {
 #[test]
 fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
     use texel_core::dds::{DdsFile, DdsLimits, EncodeFormat, EncodeOptions, encode_dds};
-    use texel_core::dds_view::DdsViewState;
+    use texel_core::scenes::dds_viewer::DdsViewState;
     use texel_render::scenes::dds_viewer::DdsViewerFacet;
     let image = texel_core::lab::checker(64, 8).expect("image");
     let options = EncodeOptions { format: EncodeFormat::Bc1, srgb: true, mips: true, ..EncodeOptions::default() };
     let bytes = encode_dds(&[image], &options).expect("encode");
     let info = DdsFile::parse(&bytes, &DdsLimits::default()).expect("parse").info();
+    let facet = DdsViewerFacet {
+        state: DdsViewState::default(),
+        name: "checker.dds".to_owned(),
+        info,
+        showing: String::new(),
+        error: Some("bad.dds could not be opened: the file is empty".to_owned()),
+        upload: "BC1_UNORM_SRGB uploaded natively".to_owned(),
+    };
+    let inbox = texel_app::file_open::Inbox::default();
     let mut harness = Harness::new_ui_state(
-        move |ui, state: &mut DdsViewState| {
-            let facet = DdsViewerFacet {
-                state,
-                name: "checker.dds",
-                info: &info,
-                showing: String::new(),
-                error: Some("bad.dds could not be opened: the file is empty"),
-                upload: "BC1_UNORM_SRGB uploaded natively",
-            };
-            panels::dds_viewer::header_ui(ui, &facet);
-            panels::dds_viewer::view_ui(ui, facet);
+        move |ui, facet: &mut DdsViewerFacet| {
+            let mut path = String::new();
+            let mut files = texel_app::file_open::FileOpener { inbox: &inbox, path: &mut path };
+            // Found through the app's panel table, as the app finds it.
+            let shown = panels::OPTION_PANELS.iter().find(|panel| (panel.show)(ui, facet, &mut files));
+            assert!(shown.is_some_and(|panel| panel.opens_files), "the DDS viewer's panel has its own file section");
         },
-        DdsViewState::default(),
+        facet,
     );
     harness.run();
     harness.get_by_label("DXGI_FORMAT_BC1_UNORM_SRGB");
@@ -179,8 +183,8 @@ fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
     harness.get_by_label("BC1_UNORM_SRGB uploaded natively");
     harness.get_by_label("8x").click();
     harness.run();
-    assert_eq!(harness.state().zoom, 8.0);
+    assert_eq!(harness.state().state.zoom, 8.0);
     harness.get_by_label("A").click();
     harness.run();
-    assert!(!harness.state().channels[3]);
+    assert!(!harness.state().state.channels[3]);
 }

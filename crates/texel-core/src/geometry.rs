@@ -207,6 +207,27 @@ pub fn create_hills(width: f32, depth: f32, m: u32, n: u32) -> MeshData {
     mesh
 }
 
+/// A box whose faces' uvs run over `units_per_repeat` world units per 0..1
+/// (instead of 0..1 per face), subdivided twice so the TBN view has
+/// vertices inside each face. Tangents stay along +u.
+pub fn create_wall(size: [f32; 3], units_per_repeat: f32) -> MeshData {
+    let [width, height, depth] = size;
+    let mut mesh = create_subdivided_box(width, height, depth, 2);
+    for vertex in &mut mesh.vertices {
+        let n = Vec3::from(vertex.normal).abs();
+        // The face's extent along its u and v directions, from which axis it faces.
+        let (along_u, along_v) = if n.z > 0.5 {
+            (width, height)
+        } else if n.y > 0.5 {
+            (width, depth)
+        } else {
+            (depth, height)
+        };
+        vertex.uv = [vertex.uv[0] * along_u / units_per_repeat, vertex.uv[1] * along_v / units_per_repeat];
+    }
+    mesh
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -300,5 +321,19 @@ mod tests {
         assert_well_formed("hills", &land);
         assert_clockwise("hills", &land);
         assert_tangents_follow_u("hills", &land);
+    }
+
+    #[test]
+    fn wall_bricks_keep_their_size_on_every_face() {
+        let wall = create_wall([6.0, 3.0, 0.5], 1.5);
+        let max_uv = |axis: Vec3| {
+            wall.vertices
+                .iter()
+                .filter(|v| Vec3::from(v.normal).dot(axis) > 0.5)
+                .fold([0.0f32; 2], |m, v| [m[0].max(v.uv[0]), m[1].max(v.uv[1])])
+        };
+        assert_eq!(max_uv(Vec3::NEG_Z), [4.0, 2.0]);
+        assert_eq!(max_uv(Vec3::Y), [4.0, 0.5 / 1.5]);
+        assert_eq!(max_uv(Vec3::X), [0.5 / 1.5, 2.0]);
     }
 }

@@ -1,100 +1,8 @@
-//! The sampler lab's two scenes (Address modes, Filtering): their state and
-//! the textures they make in code.
+//! The textures the sampler lab's scenes (Address modes, Filtering) make in
+//! code; their states are in [`crate::scenes`].
 
-use crate::camera::OrbitCamera;
-use crate::d3d12_sampler::{AddressMode, Filter, SamplerDesc, StaticSamplerPreset};
 use crate::image::{ImageError, RgbaImage};
 use crate::mip::{ColorSpace, MipChain, full_mip_count, level_size};
-use serde::{Deserialize, Serialize};
-
-/// The five address modes side by side, in the lecture's order.
-pub const FIVE_UP: [AddressMode; 5] =
-    [AddressMode::Wrap, AddressMode::Mirror, AddressMode::Clamp, AddressMode::Border, AddressMode::MirrorOnce];
-
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum AddressLayout {
-    /// One quad with the sampler's own AddressU / AddressV.
-    #[default]
-    Single,
-    /// WRAP / MIRROR / CLAMP / BORDER / MIRROR_ONCE on both axes, side by side.
-    FiveUp,
-}
-
-/// State of the Address modes scene (the book's figures 9.11-9.14).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct AddressModesState {
-    pub sampler: SamplerDesc,
-    /// Texture coordinates at the quad's top-left and bottom-right corners.
-    pub uv_min: [f32; 2],
-    pub uv_max: [f32; 2],
-    pub layout: AddressLayout,
-    /// Outline the [0, 1] square, where the texture itself lies.
-    pub outline_unit_square: bool,
-}
-
-impl Default for AddressModesState {
-    /// The book's figures: uv from -1 to 2 on both axes (nine copies), point
-    /// filtering so every texel is crisp, a blue border colour as in figure 9.12.
-    fn default() -> Self {
-        Self {
-            sampler: SamplerDesc {
-                filter: Filter::MinMagMipPoint,
-                border_color: [0.0, 0.0, 1.0, 1.0],
-                ..StaticSamplerPreset::all()[0].desc
-            },
-            uv_min: [-1.0, -1.0],
-            uv_max: [2.0, 2.0],
-            layout: AddressLayout::Single,
-            outline_unit_square: true,
-        }
-    }
-}
-
-/// Which texture the Filtering scene's ground plane shows.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum FilteringTexture {
-    /// A black-and-white checkerboard: aliasing and blur are easiest to see.
-    #[default]
-    Checker,
-    /// Each mip level a different colour (the book's exercise): shows which
-    /// level every pixel reads and, with MIP_LINEAR, the blend.
-    ColouredMips,
-    /// A file the user opened (the checkerboard until one is).
-    Opened,
-}
-
-/// State of the Filtering scene.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct FilteringState {
-    pub sampler: SamplerDesc,
-    pub camera: OrbitCamera,
-    pub texture: FilteringTexture,
-    /// Colour every pixel by the LOD the sampler uses (after bias and clamps).
-    pub lod_heat_map: bool,
-    /// The magnification close-up of a small texture in the corner.
-    pub close_up: bool,
-    /// Copies of the texture across the ground plane's side.
-    pub tiling: f32,
-}
-
-impl Default for FilteringState {
-    /// s2 linearWrap (trilinear), the camera low over a long plane so the
-    /// texture is minified more and more towards the horizon.
-    fn default() -> Self {
-        Self {
-            sampler: StaticSamplerPreset::all()[2].desc,
-            camera: OrbitCamera::new(1.5 * std::f32::consts::PI, 1.45, 6.0),
-            texture: FilteringTexture::Checker,
-            lod_heat_map: false,
-            close_up: true,
-            tiling: 100.0,
-        }
-    }
-}
 
 /// The Address modes scene's texture: asymmetric (an "F" on a gradient with
 /// a frame), so WRAP, MIRROR and MIRROR_ONCE are told apart at a glance.
@@ -199,13 +107,6 @@ pub fn checker_chain(size: u32) -> Result<MipChain, ImageError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn defaults_follow_the_books_figures() {
-        let state = AddressModesState::default();
-        assert_eq!((state.uv_min, state.uv_max), ([-1.0, -1.0], [2.0, 2.0]));
-        assert_eq!(FilteringState::default().sampler, StaticSamplerPreset::all()[2].desc);
-    }
 
     #[test]
     fn coloured_mips_differ_per_level() {

@@ -7,7 +7,6 @@
 pub mod camera;
 pub mod d3d12_sampler;
 pub mod dds;
-pub mod dds_view;
 pub mod geometry;
 pub mod image;
 pub mod lab;
@@ -15,14 +14,15 @@ pub mod lighting;
 pub mod mesh;
 pub mod mip;
 pub mod normal_map;
-pub mod normal_map_scene;
 pub mod pick;
 pub mod procedural;
 pub mod random;
 pub mod sampler_code;
 pub mod sampler_plan;
+pub mod scenes;
 pub mod state;
 pub mod tangent;
+pub mod tbn;
 pub mod texture_transform;
 pub mod waves;
 

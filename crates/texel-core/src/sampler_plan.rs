@@ -12,8 +12,8 @@
 //! - MipLODBias: the shader passes it as `textureSampleBias`'s bias, or adds
 //!   it to `SampleLevel`'s LOD; the sampler's LOD clamps then apply after it,
 //!   as D3D12's do.
-//! - BORDER: the shader samples by hand, as the CPU reference does (DESIGN.md
-//!   §4): the LOD from the uv derivatives, the mip levels, and every tap read
+//! - BORDER: the shader samples by hand, as the CPU reference does
+//!   (docs/ARCHITECTURE.md, "Sampler semantics"): the LOD from the uv derivatives, the mip levels, and every tap read
 //!   with `textureLoad` and addressed per tap, the border colour taking the
 //!   place of out-of-range taps. A native ClampToBorder sampler is used only
 //!   when a test asks for it as a cross-check.

@@ -3,7 +3,6 @@
 
 use crate::camera::OrbitCamera;
 use crate::d3d12_sampler::{SamplerDesc, StaticSamplerPreset};
-use crate::lighting::Material;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
@@ -29,33 +28,6 @@ impl Default for LitView {
             sampler: book_default_sampler(),
             light_strengths: [0.5; 3],
             texture_transforms: TextureTransforms::default(),
-        }
-    }
-}
-
-/// State of the Crate scene (the book's Crate demo).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct CrateState {
-    /// A texture scale above 1 makes WRAP and CLAMP visibly different.
-    #[serde(flatten)]
-    pub view: LitView,
-    pub material: Material,
-}
-
-impl Default for CrateState {
-    fn default() -> Self {
-        Self {
-            view: LitView {
-                camera: OrbitCamera::default(),
-                sampler: book_default_sampler(),
-                light_strengths: [0.6, 0.3, 0.15],
-                texture_transforms: transforms(
-                    &[("box", [1.0, 1.0])],
-                    &[("wood_crate", crate::texture_transform::TextureTransform::default())],
-                ),
-            },
-            material: Material::default(),
         }
     }
 }
@@ -144,8 +116,7 @@ where
 {
     let mut json = serde_json::to_value(state)?;
     for assignment in assignments {
-        let (path, raw) = assignment.split_once('=').ok_or_else(|| StateError::NotAnAssignment(assignment.clone()))?;
-        set_path(&mut json, path.trim(), raw.trim())?;
+        let (path, raw) = assign(&mut json, assignment)?;
         if let Err(err) = serde_json::from_value::<T>(json.clone()) {
             return Err(StateError::BadValue { path: path.to_owned(), value: raw.to_owned(), reason: err.to_string() });
         }
@@ -153,9 +124,21 @@ where
     Ok(serde_json::from_value(json)?)
 }
 
+/// One `path=value` assignment (a link's `set=`, the CLI's `--set`, a golden
+/// state) on a JSON state, with [`set_path`]'s rules. Returns the path and
+/// the value as written.
+pub fn assign<'a>(state: &mut Value, assignment: &'a str) -> Result<(&'a str, &'a str), StateError> {
+    let (path, raw) = assignment.split_once('=').ok_or_else(|| StateError::NotAnAssignment(assignment.to_owned()))?;
+    let (path, raw) = (path.trim(), raw.trim());
+    set_path(state, path, raw)?;
+    Ok((path, raw))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scenes::crate_box::CrateState;
+    use crate::scenes::hills_waves::HillsWavesState;
 
     #[test]
     fn assignments_reach_nested_fields() {
@@ -225,7 +208,8 @@ impl TextureTransforms {
     }
 }
 
-fn transforms(
+/// Transforms from (object, tiling) and (material, transform) pairs.
+pub fn transforms(
     objects: &[(&str, [f32; 2])],
     materials: &[(&str, crate::texture_transform::TextureTransform)],
 ) -> TextureTransforms {
@@ -233,96 +217,5 @@ fn transforms(
     TextureTransforms {
         objects: objects.iter().map(|(name, [u, v])| ((*name).to_owned(), TextureTransform::tiling(*u, *v))).collect(),
         materials: materials.iter().map(|(name, t)| ((*name).to_owned(), *t)).collect(),
-    }
-}
-
-/// State of the Hills and Waves scene (the book's TexWaves demo).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct HillsWavesState {
-    #[serde(flatten)]
-    pub view: LitView,
-    /// Seed of the random disturbances: the same seed and time give the same waves.
-    pub seed: u64,
-    /// The demo's random disturbance every 0.25 s.
-    pub disturbances: bool,
-}
-
-impl Default for HillsWavesState {
-    fn default() -> Self {
-        use crate::texture_transform::TextureTransform;
-        let scrolling_water = TextureTransform { translation_per_second: [0.1, 0.02], ..TextureTransform::default() };
-        Self {
-            view: LitView {
-                camera: OrbitCamera::new(1.5 * std::f32::consts::PI, std::f32::consts::FRAC_PI_2 - 0.1, 50.0),
-                sampler: book_default_sampler(),
-                light_strengths: [0.9, 0.5, 0.2],
-                texture_transforms: transforms(
-                    &[("land", [5.0, 5.0]), ("water", [5.0, 5.0]), ("box", [2.0, 3.0])],
-                    &[
-                        ("grass", TextureTransform::default()),
-                        ("water", scrolling_water),
-                        ("wood_crate", TextureTransform::default()),
-                    ],
-                ),
-            },
-            seed: 7,
-            disturbances: true,
-        }
-    }
-}
-
-/// State of the Shapes scene (the book's TexColumns demo).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct ShapesState {
-    #[serde(flatten)]
-    pub view: LitView,
-}
-
-impl Default for ShapesState {
-    fn default() -> Self {
-        use crate::texture_transform::TextureTransform;
-        Self {
-            view: LitView {
-                camera: OrbitCamera::new(1.5 * std::f32::consts::PI, 0.2 * std::f32::consts::PI, 15.0),
-                sampler: book_default_sampler(),
-                light_strengths: [0.8, 0.4, 0.2],
-                texture_transforms: transforms(
-                    &[("grid", [8.0, 8.0]), ("box", [1.0, 1.0]), ("cylinders", [1.0, 1.0]), ("spheres", [1.0, 1.0])],
-                    &[
-                        ("tile0", TextureTransform::default()),
-                        ("stone0", TextureTransform::default()),
-                        ("bricks0", TextureTransform::default()),
-                    ],
-                ),
-            },
-        }
-    }
-}
-
-#[cfg(test)]
-mod scene_state_tests {
-    use super::*;
-
-    #[test]
-    fn hills_waves_defaults_follow_the_book_and_the_slides() {
-        let state = HillsWavesState::default();
-        assert_eq!(state.view.texture_transforms.object("land").scale, [5.0, 5.0]);
-        assert_eq!(state.view.texture_transforms.object("box").scale, [2.0, 3.0]);
-        assert_eq!(state.view.texture_transforms.material("water").translation_per_second, [0.1, 0.02]);
-        assert!(state.view.texture_transforms.is_animated());
-        assert_eq!(state.view.camera.radius, 50.0);
-        let edited =
-            apply_assignments(&state, &["texture_transforms.objects.land.scale=[8,8]".into(), "seed=3".into()])
-                .expect("nested names are settable");
-        assert_eq!(edited.view.texture_transforms.object("land").scale, [8.0, 8.0]);
-        assert_eq!(edited.seed, 3);
-    }
-
-    #[test]
-    fn shapes_grid_tiles_eight_times() {
-        assert_eq!(ShapesState::default().view.texture_transforms.object("grid").scale, [8.0, 8.0]);
-        assert!(!ShapesState::default().view.texture_transforms.is_animated());
     }
 }

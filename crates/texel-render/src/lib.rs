@@ -4,10 +4,15 @@
 //! A [`scene::Scene`] draws into a [`target::RenderTarget`] (sRGB colour +
 //! depth). The app shows that target in its viewport, the CLI and the tests
 //! read the same target back with [`target::read_back`].
+//!
+//! Modules depend in one direction (docs/ARCHITECTURE.md): context, error,
+//! target, gpu, shaders, textures and samplers -> the shared scene parts
+//! (`lit`, `lit_world`, `unlit`) -> `scenes/*` -> `registry`.
 
 pub mod context;
 pub mod dds_upload;
 pub mod error;
+pub mod gpu;
 pub mod lit;
 pub mod lit_world;
 /// Native only: the tests and `texel sample` read samples back.
@@ -19,6 +24,9 @@ pub mod scene;
 pub mod scenes;
 pub mod shaders;
 pub mod target;
+/// Native only: the one way the tests get a GPU.
+#[cfg(not(target_arch = "wasm32"))]
+pub mod testing;
 pub mod texture;
 pub mod texture_file;
 pub mod uniforms;
@@ -26,6 +34,6 @@ pub mod unlit;
 
 pub use context::{Capabilities, GpuContext};
 pub use error::RenderError;
-pub use registry::{SCENES, SceneEntry};
-pub use scene::{FrameInfo, Scene};
+pub use registry::SCENES;
+pub use scene::{FrameInfo, Scene, SceneEntry};
 pub use target::RenderTarget;

@@ -2,30 +2,43 @@
 //! for `shaders/lighting.wgsl` + a scene shader, and uniform buffers.
 
 use crate::context::GpuContext;
-use crate::target::{COLOR_FORMAT, DEPTH_FORMAT};
+use crate::gpu::{self, uniform_entry};
 use texel_core::mesh::{MeshData, Vertex};
 use wgpu::util::DeviceExt;
 
-fn uniform_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
+/// A lit shader: the complete WGSL (from [`crate::shaders::lit`]) and the
+/// bind groups it has beyond the chapter 9 ones.
+pub struct LitShader {
+    pub source: String,
+    /// Group 0 binding 1: a scene uniform per frame (the normal-map switches).
+    pub pass_extra: Option<wgpu::Buffer>,
+    /// Group 3: each material's normal map (NormalMap.hlsl's `gNormalMap`),
+    /// sampled with group 2's sampler.
+    pub normal_maps: bool,
+}
+
+impl LitShader {
+    /// The book's Default.hlsl of chapter 9 (Crate, Shapes, Hills and Waves).
+    pub fn chapter_9() -> Self {
+        Self { source: chapter_9_source(), pass_extra: None, normal_maps: false }
     }
 }
 
+/// The complete WGSL of the chapter 9 demos (what their pipeline compiles).
+pub fn chapter_9_source() -> String {
+    crate::shaders::lit(crate::shaders::DEFAULT)
+}
+
 /// Group 0: pass; group 1: object + material; group 2: diffuse texture,
-/// sampler and its `SamplingParams` (see `shaders/sampling.wgsl`).
+/// sampler and its `SamplingParams` (see `shaders/sampling.wgsl`); group 3,
+/// where the shader has it, the material's normal map.
 pub struct LitPipeline {
     pub pipeline: wgpu::RenderPipeline,
+    pub module: wgpu::ShaderModule,
     pub pass_layout: wgpu::BindGroupLayout,
     pub object_layout: wgpu::BindGroupLayout,
     pub texture_layout: wgpu::BindGroupLayout,
+    pub normal_map_layout: Option<wgpu::BindGroupLayout>,
 }
 
 const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
@@ -59,23 +72,13 @@ pub fn mesh_pipeline(
             cull_mode: Some(wgpu::Face::Back),
             ..Default::default()
         },
-        depth_stencil: Some(wgpu::DepthStencilState {
-            format: DEPTH_FORMAT,
-            depth_write_enabled: Some(true),
-            depth_compare: Some(wgpu::CompareFunction::Less),
-            stencil: wgpu::StencilState::default(),
-            bias: wgpu::DepthBiasState::default(),
-        }),
+        depth_stencil: Some(gpu::depth_state(wgpu::CompareFunction::Less, true)),
         multisample: wgpu::MultisampleState::default(),
         fragment: Some(wgpu::FragmentState {
             module,
             entry_point: Some("fs_main"),
             compilation_options: Default::default(),
-            targets: &[Some(wgpu::ColorTargetState {
-                format: COLOR_FORMAT,
-                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
+            targets: &gpu::color_target(Some(wgpu::BlendState::ALPHA_BLENDING)),
         }),
         multiview_mask: None,
         cache: None,
@@ -84,30 +87,22 @@ pub fn mesh_pipeline(
 
 impl LitPipeline {
     /// `scene` names the GPU objects (`texel_render::<scene>::...`).
-    pub fn new(gpu: &GpuContext, scene: &str, scene_shader: &str) -> Self {
-        let device = &gpu.device;
-        let label = |what: &str| format!("texel_render::{scene}::{what}");
-        let pass_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some(&label("pass_layout")),
-            entries: &[uniform_entry(0)],
-        });
-        let object_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some(&label("object_layout")),
-            entries: &[uniform_entry(0), uniform_entry(1)],
-        });
-        let texture_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some(&label("texture_layout")),
-            entries: &crate::sampling::layout_entries(0),
-        });
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some(&label("pipeline_layout")),
-            bind_group_layouts: &[Some(&pass_layout), Some(&object_layout), Some(&texture_layout)],
-            immediate_size: 0,
-        });
-        let source = crate::shaders::lit(scene_shader);
-        let module = crate::shaders::module(device, &label("shader"), &source);
-        let pipeline = mesh_pipeline(device, &label("pipeline"), &module, &layout);
-        Self { pipeline, pass_layout, object_layout, texture_layout }
+    pub fn new(gpu: &GpuContext, scene: &str, shader: &LitShader) -> Self {
+        let label = |what: &str| gpu::label(scene, what);
+        let pass_entries = [uniform_entry(0), uniform_entry(1)];
+        let pass_entries = if shader.pass_extra.is_some() { &pass_entries[..] } else { &pass_entries[..1] };
+        let pass_layout = gpu::bind_group_layout(gpu, scene, "pass_layout", pass_entries);
+        let object_layout = gpu::bind_group_layout(gpu, scene, "object_layout", &[uniform_entry(0), uniform_entry(1)]);
+        let texture_layout = gpu::bind_group_layout(gpu, scene, "texture_layout", &crate::sampling::layout_entries(0));
+        let normal_map_layout = shader
+            .normal_maps
+            .then(|| gpu::bind_group_layout(gpu, scene, "normal_map_layout", &[gpu::texture_entry(0, true)]));
+        let mut layouts = vec![&pass_layout, &object_layout, &texture_layout];
+        layouts.extend(normal_map_layout.as_ref());
+        let layout = gpu::pipeline_layout(gpu, &label("pipeline_layout"), &layouts);
+        let module = gpu::shader_module(gpu, &label("shader"), &shader.source);
+        let pipeline = mesh_pipeline(&gpu.device, &label("pipeline"), &module, &layout);
+        Self { pipeline, module, pass_layout, object_layout, texture_layout, normal_map_layout }
     }
 }
 

@@ -1,33 +1,12 @@
-//! The one table of scenes: the app's picker, the CLI's `--scene`, deep
-//! links and the golden tests all read it. A new scene is its folder under
-//! `scenes/` plus one line here.
+//! The one table of scenes, and the only module that knows every scene: the
+//! app's picker, the CLI's `--scene`, deep links, the naga test and the
+//! golden tests all read it. A new scene is its folder under `scenes/`
+//! plus one line here (see docs/ARCHITECTURE.md, "How to add a scene").
 
-use crate::context::GpuContext;
 use crate::error::RenderError;
-use crate::scene::Scene;
+use crate::scene::SceneEntry;
 use crate::scenes;
-
-pub struct SceneEntry {
-    /// Stable name used on the command line and in links.
-    pub name: &'static str,
-    pub title: &'static str,
-    /// One line for the picker's tooltip and `texel scenes`.
-    pub summary: &'static str,
-    pub create: fn(&GpuContext) -> Result<Box<dyn Scene>, RenderError>,
-    pub default_state: fn() -> serde_json::Value,
-    /// The complete WGSL the scene compiles (validated by the naga test).
-    pub shader_source: fn() -> String,
-    /// States the golden tests render: a name and `path=value` assignments.
-    pub golden_states: &'static [(&'static str, &'static [&'static str])],
-    /// Animation time (seconds) at which the goldens are rendered.
-    pub golden_time: f32,
-}
-
-impl std::fmt::Debug for SceneEntry {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("SceneEntry").field("name", &self.name).finish_non_exhaustive()
-    }
-}
+use std::borrow::Cow;
 
 pub static SCENES: &[SceneEntry] = &[
     scenes::crate_box::ENTRY,
@@ -44,6 +23,19 @@ pub fn find(name: &str) -> Result<&'static SceneEntry, RenderError> {
         name: name.to_owned(),
         known: SCENES.iter().map(|entry| entry.name).collect::<Vec<_>>().join(", "),
     })
+}
+
+/// Every complete shader the renderer compiles, by name: each scene's, the
+/// display blit's and (natively) the probe's. The naga test validates each
+/// and checks that every `.wgsl` file is part of one.
+pub fn all_shaders() -> Vec<(&'static str, Cow<'static, str>)> {
+    let mut shaders = vec![("display_blit", Cow::Borrowed(crate::shaders::DISPLAY_BLIT))];
+    #[cfg(not(target_arch = "wasm32"))]
+    shaders.push(("probe", Cow::Owned(crate::probe::shader_source())));
+    for entry in SCENES {
+        shaders.push((entry.name, Cow::Owned((entry.shader_source)())));
+    }
+    shaders
 }
 
 #[cfg(test)]

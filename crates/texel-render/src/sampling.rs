@@ -147,32 +147,13 @@ impl SampledTexture {
 /// `SamplingParams`) starting at `first_binding`.
 pub fn layout_entries(first_binding: u32) -> [wgpu::BindGroupLayoutEntry; 3] {
     [
-        wgpu::BindGroupLayoutEntry {
-            binding: first_binding,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Texture {
-                sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                view_dimension: wgpu::TextureViewDimension::D2,
-                multisampled: false,
-            },
-            count: None,
-        },
-        wgpu::BindGroupLayoutEntry {
-            binding: first_binding + 1,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-            count: None,
-        },
-        wgpu::BindGroupLayoutEntry {
-            binding: first_binding + 2,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: false,
-                min_binding_size: wgpu::BufferSize::new(size_of::<SamplingParams>() as u64),
-            },
-            count: None,
-        },
+        crate::gpu::texture_entry(first_binding, true),
+        crate::gpu::sampler_entry(first_binding + 1),
+        crate::gpu::uniform_entry_sized(
+            first_binding + 2,
+            wgpu::ShaderStages::FRAGMENT,
+            wgpu::BufferSize::new(size_of::<SamplingParams>() as u64),
+        ),
     ]
 }
 

@@ -2,12 +2,11 @@
 
 use crate::context::GpuContext;
 use crate::error::RenderError;
+use crate::gpu;
 
-/// Scenes light in linear space and the hardware encodes to sRGB on write.
-pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+pub use crate::gpu::{COLOR_FORMAT, DEPTH_FORMAT};
 /// egui samples user textures as gamma-encoded bytes, so it gets a Unorm view.
 pub const DISPLAY_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
-pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
 /// How egui gets the picture: a second view of the same texture, or (where
 /// views cannot change format, WebGL2) a copy made by a small blit pass.
@@ -35,25 +34,9 @@ pub struct DisplayBlit {
 impl DisplayBlit {
     pub fn new(gpu: &GpuContext) -> Self {
         let device = &gpu.device;
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("texel_render::display_blit::bind_group_layout"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
-                },
-                count: None,
-            }],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("texel_render::display_blit::pipeline_layout"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let module = crate::shaders::module(device, "texel_render::display_blit::shader", crate::shaders::DISPLAY_BLIT);
+        let layout = gpu::bind_group_layout(gpu, "display_blit", "bind_group_layout", &[gpu::texture_entry(0, false)]);
+        let pipeline_layout = gpu::pipeline_layout(gpu, &gpu::label("display_blit", "pipeline_layout"), &[&layout]);
+        let module = gpu::shader_module(gpu, &gpu::label("display_blit", "shader"), crate::shaders::DISPLAY_BLIT);
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("texel_render::display_blit::pipeline"),
             layout: Some(&pipeline_layout),

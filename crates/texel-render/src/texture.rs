@@ -1,41 +1,34 @@
 //! Uploading textures. Colour maps go to sRGB formats, data maps to Unorm
-//! (learn-wgpu's rule), each with its whole mip chain.
+//! (learn-wgpu's rule), each with its whole mip chain, through the one
+//! uploader in [`crate::gpu`].
 
 use crate::context::GpuContext;
+use crate::error::RenderError;
+use crate::sampling::SampledTexture;
 use texel_core::mip::{ColorSpace, MipChain};
 
-pub fn upload_mip_chain(gpu: &GpuContext, label: &str, chain: &MipChain, space: ColorSpace) -> wgpu::Texture {
-    let base = chain.base();
-    let format = match space {
-        ColorSpace::Srgb => wgpu::TextureFormat::Rgba8UnormSrgb,
-        ColorSpace::Linear => wgpu::TextureFormat::Rgba8Unorm,
-    };
-    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some(label),
-        size: wgpu::Extent3d { width: base.width, height: base.height, depth_or_array_layers: 1 },
-        mip_level_count: chain.levels.len() as u32,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format,
-        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-        view_formats: &[],
-    });
-    for (level, image) in chain.levels.iter().enumerate() {
-        gpu.queue.write_texture(
-            wgpu::TexelCopyTextureInfo {
-                texture: &texture,
-                mip_level: level as u32,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            &image.pixels,
-            wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(image.width * 4),
-                rows_per_image: Some(image.height),
-            },
-            wgpu::Extent3d { width: image.width, height: image.height, depth_or_array_layers: 1 },
-        );
-    }
-    texture
+/// A mip chain as a sampled texture: sRGB for colour, Unorm for data.
+pub fn upload_mip_chain(
+    gpu: &GpuContext,
+    label: &str,
+    chain: &MipChain,
+    space: ColorSpace,
+) -> Result<SampledTexture, RenderError> {
+    let levels: Vec<(u32, u32, &[u8])> =
+        chain.levels.iter().map(|level| (level.width, level.height, level.pixels.as_slice())).collect();
+    upload_rgba8_levels(gpu, label, &levels, space == ColorSpace::Srgb)
+}
+
+/// RGBA8 levels `(width, height, bytes)`, level 0 first, as a texture the
+/// scenes and the probe can sample: `srgb` picks Rgba8UnormSrgb (colour) or
+/// Rgba8Unorm (data).
+pub fn upload_rgba8_levels(
+    gpu: &GpuContext,
+    label: &str,
+    levels: &[(u32, u32, &[u8])],
+    srgb: bool,
+) -> Result<SampledTexture, RenderError> {
+    let texture = crate::gpu::upload_rgba8_levels(gpu, label, levels, srgb)
+        .ok_or_else(|| RenderError::Readback("a texture needs at least one level".to_owned()))?;
+    Ok(SampledTexture::new(&texture, label))
 }

@@ -97,9 +97,9 @@ impl TextureFile {
             MipChain::generate(levels.swap_remove(0), space)?
         };
         check_side(gpu, &chain)?;
-        let texture = crate::texture::upload_mip_chain(gpu, label, &chain, space);
+        let texture = crate::texture::upload_mip_chain(gpu, label, &chain, space)?;
         let note = format!("{} levels in {}", chain.levels.len(), if srgb { "RGBA8 sRGB" } else { "RGBA8" });
-        Ok((SampledTexture::new(&texture, label), note))
+        Ok((texture, note))
     }
 }
 

@@ -4,13 +4,7 @@
 use texel_render::{GpuContext, registry};
 
 fn gpu() -> GpuContext {
-    let adapter = std::env::var("TEXEL_ADAPTER").unwrap_or_else(|_| "llvmpipe".to_owned());
-    pollster::block_on(GpuContext::headless(Some(&adapter))).unwrap_or_else(|err| {
-        panic!(
-            "the inspector test needs the `{adapter}` wgpu adapter: {err}\n\
-             Install lavapipe with `apt-get install mesa-vulkan-drivers libvulkan1` (or run `cargo xtask test`)"
-        )
-    })
+    texel_render::testing::gpu("the normal-map readout test")
 }
 
 fn value<'a>(rows: &'a [(String, String)], name: &str) -> &'a str {

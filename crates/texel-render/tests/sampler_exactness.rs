@@ -1,4 +1,4 @@
-//! The GPU samples as the CPU reference does (DESIGN.md §4, issue 3).
+//! The GPU samples as the CPU reference does (docs/ARCHITECTURE.md §4, issue 3).
 //!
 //! Every standard filter x AddressU x AddressV x border colour (three
 //! presets and one custom) is sampled on the GPU through `sampling.wgsl`
@@ -24,13 +24,14 @@ use texel_core::d3d12_sampler::{
 use texel_core::random::SplitMix64;
 use texel_core::sampler_plan::{PlanOptions, SamplePath, SamplerPlan, plan};
 use texel_render::GpuContext;
-use texel_render::probe::{ProbeLod, ProbeRequest, SamplerProbe, upload_rgba8_levels};
+use texel_render::probe::{ProbeLod, ProbeRequest, SamplerProbe};
 use texel_render::sampling::{SampledBinding, backend_support};
+use texel_render::texture::upload_rgba8_levels;
 
 /// Exact: a point sample returns one texel's value (tiny slack for the
 /// unorm-to-float conversion's last bit).
 const POINT_TOLERANCE: f32 = 1e-6;
-/// DESIGN.md §4: bilinear RGBA8 within 2/255.
+/// docs/ARCHITECTURE.md §4: bilinear RGBA8 within 2/255.
 const BILINEAR_TOLERANCE: f32 = 2.0 / 255.0;
 /// Trilinear at a given LOD (SampleLevel, or the shader's own LOD on the
 /// manual path): two bilinear results blended by frac(LOD), each within the
@@ -75,15 +76,7 @@ const BORDERS: [[f32; 4]; 4] =
     [[0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0], [1.0, 1.0, 1.0, 1.0], [0.25, 0.5, 0.75, 0.6]];
 
 fn gpu() -> GpuContext {
-    let adapter = std::env::var("TEXEL_ADAPTER").unwrap_or_else(|_| "llvmpipe".to_owned());
-    match pollster::block_on(GpuContext::headless(Some(&adapter))) {
-        Ok(gpu) => gpu,
-        Err(err) => panic!(
-            "the sampler exactness tests need the `{adapter}` wgpu adapter: {err}\n\
-             Install lavapipe with `apt-get install mesa-vulkan-drivers libvulkan1` (or run `cargo xtask test`), \
-             or set TEXEL_ADAPTER to another adapter's name"
-        ),
-    }
+    texel_render::testing::gpu("the sampler exactness tests")
 }
 
 /// Random RGBA8 texels on every level, so each tap is told apart.

@@ -24,14 +24,14 @@ fn wgsl_files(dir: &Path, found: &mut Vec<std::path::PathBuf>) {
 
 #[test]
 fn every_shader_validates_with_naga() {
-    let shaders = texel_render::shaders::all();
+    let shaders = texel_render::registry::all_shaders();
     let failures: Vec<String> = shaders.iter().filter_map(|(name, source)| validate(name, source).err()).collect();
     assert!(failures.is_empty(), "invalid WGSL:\n{}", failures.join("\n"));
 }
 
 #[test]
 fn every_wgsl_file_is_compiled_somewhere() {
-    let shaders = texel_render::shaders::all();
+    let shaders = texel_render::registry::all_shaders();
     let mut files = Vec::new();
     wgsl_files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"), &mut files);
     assert!(files.len() >= 3, "expected the lighting, blit and crate shaders, found {files:?}");
@@ -39,7 +39,7 @@ fn every_wgsl_file_is_compiled_somewhere() {
         let text = std::fs::read_to_string(&file).expect("readable shader");
         assert!(
             shaders.iter().any(|(_, source)| source.contains(text.trim())),
-            "{} is not part of any shader in texel_render::shaders::all(), so nothing validates it",
+            "{} is not part of any shader in texel_render::registry::all_shaders(), so nothing validates it",
             file.display()
         );
     }

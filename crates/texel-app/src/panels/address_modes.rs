@@ -2,10 +2,19 @@
 //! five-up view and the [0, 1] outline. (AddressU/V and the border colour
 //! are in the sampler panel.)
 
-use texel_core::lab::{AddressLayout, AddressModesState};
+use texel_core::scenes::address_modes::{AddressLayout, AddressModesState};
 
 /// The coordinate range the sliders offer: wide enough to show many copies.
 const UV_RANGE: std::ops::RangeInclusive<f32> = -4.0..=5.0;
+
+pub const PANEL: super::OptionsPanel = super::OptionsPanel {
+    show: |ui, options, _files| {
+        let Some(state) = options.downcast_mut::<AddressModesState>() else { return false };
+        super::section(ui, "Address modes", |ui| self::ui(ui, state));
+        true
+    },
+    opens_files: false,
+};
 
 pub fn ui(ui: &mut egui::Ui, state: &mut AddressModesState) {
     ui.horizontal(|ui| {

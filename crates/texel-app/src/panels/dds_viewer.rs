@@ -2,7 +2,7 @@
 //! to show (mip, layer, face, slice) and how (zoom, channels, exposure, grid).
 
 use texel_core::dds::CUBE_FACE_NAMES;
-use texel_core::dds_view::MAX_ZOOM;
+use texel_core::scenes::dds_viewer::MAX_ZOOM;
 use texel_render::scenes::dds_viewer::DdsViewerFacet;
 
 /// Zoom steps offered as buttons (pixels per texel); 0 is "fit".
@@ -16,10 +16,24 @@ fn bytes(n: u64) -> String {
     }
 }
 
-pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet<'_>) {
-    let info = facet.info;
-    ui.strong(facet.name);
-    if let Some(error) = facet.error {
+/// The file section (open a file, the header table) and the view section.
+pub const PANEL: super::OptionsPanel = super::OptionsPanel {
+    show: |ui, options, files| {
+        let Some(facet) = options.downcast_mut::<DdsViewerFacet>() else { return false };
+        super::section(ui, "File", |ui| {
+            files.ui(ui, ".dds");
+            header_ui(ui, facet);
+        });
+        super::section(ui, "View", |ui| view_ui(ui, facet));
+        true
+    },
+    opens_files: true,
+};
+
+pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet) {
+    let info = &facet.info;
+    ui.strong(&facet.name);
+    if let Some(error) = &facet.error {
         ui.colored_label(ui.visuals().error_fg_color, error);
     }
     egui::Grid::new("dds_header").num_columns(2).striped(true).show(ui, |ui| {
@@ -47,9 +61,9 @@ pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet<'_>) {
     });
 }
 
-pub fn view_ui(ui: &mut egui::Ui, facet: DdsViewerFacet<'_>) {
-    let info = facet.info;
-    let state = facet.state;
+pub fn view_ui(ui: &mut egui::Ui, facet: &mut DdsViewerFacet) {
+    let info = &facet.info;
+    let state = &mut facet.state;
     ui.label(format!("Showing {}", facet.showing));
     let last_mip = info.mip_levels.saturating_sub(1);
     ui.add_enabled(last_mip > 0, egui::Slider::new(&mut state.mip, 0..=last_mip).text("mip level"));

@@ -2,7 +2,16 @@
 //! heat map, the magnification close-up and the tiling. (Filters, LOD bias
 //! and clamps, MaxAnisotropy are in the sampler panel.)
 
-use texel_core::lab::{FilteringState, FilteringTexture};
+use texel_core::scenes::filtering::{FilteringState, FilteringTexture};
+
+pub const PANEL: super::OptionsPanel = super::OptionsPanel {
+    show: |ui, options, _files| {
+        let Some(state) = options.downcast_mut::<FilteringState>() else { return false };
+        super::section(ui, "Filtering", |ui| self::ui(ui, state));
+        true
+    },
+    opens_files: false,
+};
 
 pub fn ui(ui: &mut egui::Ui, state: &mut FilteringState) {
     ui.horizontal(|ui| {

@@ -20,3 +20,18 @@ pub mod texture;
 pub fn section(ui: &mut egui::Ui, title: &str, add_contents: impl FnOnce(&mut egui::Ui)) {
     egui::CollapsingHeader::new(title).default_open(true).show(ui, add_contents);
 }
+
+/// A scene's own options panel. The app shows the first one of
+/// [`OPTION_PANELS`] whose `show` accepts what the scene's `options_mut`
+/// returns (it downcasts to its own state type), so the app names no scene.
+pub struct OptionsPanel {
+    /// Draws the panel's sections and returns true when `options` is its
+    /// scene's; otherwise draws nothing and returns false.
+    pub show: fn(&mut egui::Ui, &mut dyn std::any::Any, &mut crate::file_open::FileOpener<'_>) -> bool,
+    /// The panel has its own file section (the app then adds no "Your texture").
+    pub opens_files: bool,
+}
+
+/// Every scene options panel: a new scene with options adds its line here.
+pub static OPTION_PANELS: &[OptionsPanel] =
+    &[address_modes::PANEL, filtering::PANEL, normal_map::PANEL, dds_viewer::PANEL];

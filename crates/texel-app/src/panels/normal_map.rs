@@ -3,7 +3,7 @@
 //! T, B, N lines and the orbiting key light. (Sampler, lights and texture
 //! transforms are in the shared panels.)
 
-use texel_core::normal_map_scene::{NormalMapOptions, NormalMapView, STRENGTH_RANGE, TBN_LENGTH_RANGE};
+use texel_core::scenes::normal_map::{NormalMapOptions, NormalMapView, STRENGTH_RANGE, TBN_LENGTH_RANGE};
 
 /// The view's name in the panel, as the lecture says it.
 pub fn view_label(view: NormalMapView) -> &'static str {
@@ -15,6 +15,17 @@ pub fn view_label(view: NormalMapView) -> &'static str {
         NormalMapView::WorldNormal => "World-space normal",
     }
 }
+
+/// The options, then the lecture's HLSL beside the WGSL that runs.
+pub const PANEL: super::OptionsPanel = super::OptionsPanel {
+    show: |ui, options, _files| {
+        let Some(options) = options.downcast_mut::<NormalMapOptions>() else { return false };
+        super::section(ui, "Normal mapping", |ui| self::ui(ui, options));
+        egui::CollapsingHeader::new("Code: HLSL and WGSL").default_open(false).show(ui, super::normal_map_code::ui);
+        true
+    },
+    opens_files: false,
+};
 
 pub fn ui(ui: &mut egui::Ui, options: &mut NormalMapOptions) {
     ui.horizontal(|ui| {

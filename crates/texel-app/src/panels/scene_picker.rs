@@ -1,6 +1,6 @@
 //! Chooses the scene, from the one registry table.
 
-use texel_render::registry::{SCENES, SceneEntry};
+use texel_render::{SCENES, SceneEntry};
 
 /// Returns the entry the user picked this frame, if they picked another.
 pub fn ui(ui: &mut egui::Ui, current: &str) -> Option<&'static SceneEntry> {

@@ -49,6 +49,11 @@ impl Default for DdsViewState {
     }
 }
 
+impl crate::scenes::SceneState for DdsViewState {
+    /// The indices are kept inside the open file by the viewer ([`DdsViewState::clamp_to`]).
+    fn sanitize(&mut self) {}
+}
+
 impl DdsViewState {
     /// Keeps every index inside the file (a new file may have fewer levels).
     pub fn clamp_to(&mut self, file: &DdsFile) {

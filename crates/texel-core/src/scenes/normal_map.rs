@@ -166,6 +166,19 @@ impl Default for NormalMapState {
     }
 }
 
+impl crate::scenes::SceneState for NormalMapState {
+    fn sanitize(&mut self) {
+        self.view.camera.clamp();
+        self.normal_map.sanitize();
+    }
+    fn lit_view(&self) -> Option<&LitView> {
+        Some(&self.view)
+    }
+    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
+        Some(&mut self.view)
+    }
+}
+
 /// A normal-map sample (each channel 0..1, as a UNORM texture returns it)
 /// to the tangent-space normal the shader uses, in the shader's order:
 /// decode `2c - 1`; flip green (y = -y); two-channel: z from x and y;

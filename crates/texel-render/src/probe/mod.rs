@@ -5,11 +5,13 @@
 
 use crate::context::GpuContext;
 use crate::error::RenderError;
+use crate::gpu;
 use crate::sampling::{SampledBinding, SampledTexture, SamplerCache, layout_entries};
 use bytemuck::{Pod, Zeroable};
 use texel_core::sampler_plan::SamplerPlan;
 use wgpu::util::DeviceExt;
 
+const PROBE: &str = "probe";
 /// Float output, so the comparison sees the sampler's value, not an 8-bit rounding of it.
 const PROBE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
 const PROBE_BYTES_PER_PIXEL: u32 = 16;
@@ -88,39 +90,23 @@ pub struct SamplerProbe {
 impl SamplerProbe {
     pub fn new(gpu: &GpuContext) -> Self {
         let device = &gpu.device;
-        let texture_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("texel_render::probe::texture_layout"),
-            entries: &layout_entries(0),
-        });
-        let probe_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("texel_render::probe::probe_layout"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
+        let texture_layout = gpu::bind_group_layout(gpu, PROBE, "texture_layout", &layout_entries(0));
+        let probe_layout = gpu::bind_group_layout(
+            gpu,
+            PROBE,
+            "probe_layout",
+            &[gpu::uniform_entry_sized(0, wgpu::ShaderStages::FRAGMENT, None)],
+        );
         let probe_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("texel_render::probe::probe_uniform"),
             contents: bytemuck::bytes_of(&ProbeUniform::default()),
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
         });
-        let probe_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("texel_render::probe::probe_bind_group"),
-            layout: &probe_layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: probe_buffer.as_entire_binding() }],
-        });
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("texel_render::probe::pipeline_layout"),
-            bind_group_layouts: &[Some(&texture_layout), Some(&probe_layout)],
-            immediate_size: 0,
-        });
-        let module = crate::shaders::module(device, "texel_render::probe::shader", &shader_source());
+        let probe_bind_group =
+            gpu::buffers_bind_group(gpu, &gpu::label(PROBE, "probe_bind_group"), &probe_layout, &[&probe_buffer]);
+        let layout =
+            gpu::pipeline_layout(gpu, &gpu::label(PROBE, "pipeline_layout"), &[&texture_layout, &probe_layout]);
+        let module = gpu::shader_module(gpu, &gpu::label(PROBE, "shader"), &shader_source());
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("texel_render::probe::pipeline"),
             layout: Some(&layout),
@@ -248,41 +234,4 @@ impl SamplerProbe {
             })
             .collect())
     }
-}
-
-/// Uploads RGBA8 levels (level 0 first) as a texture the probe and the
-/// scenes can sample: `srgb` picks Rgba8UnormSrgb (colour) or Rgba8Unorm (data).
-pub fn upload_rgba8_levels(
-    gpu: &GpuContext,
-    label: &str,
-    levels: &[(u32, u32, &[u8])],
-    srgb: bool,
-) -> Result<SampledTexture, RenderError> {
-    let Some(&(width, height, _)) = levels.first() else {
-        return Err(RenderError::Readback("a texture needs at least one level".to_owned()));
-    };
-    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some(label),
-        size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-        mip_level_count: levels.len() as u32,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: if srgb { wgpu::TextureFormat::Rgba8UnormSrgb } else { wgpu::TextureFormat::Rgba8Unorm },
-        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-        view_formats: &[],
-    });
-    for (level, &(w, h, bytes)) in levels.iter().enumerate() {
-        gpu.queue.write_texture(
-            wgpu::TexelCopyTextureInfo {
-                texture: &texture,
-                mip_level: level as u32,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            bytes,
-            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(w * 4), rows_per_image: Some(h) },
-            wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
-        );
-    }
-    Ok(SampledTexture::new(&texture, label))
 }

@@ -1,8 +1,7 @@
 //! WGSL sources. Lit scenes share `lighting.wgsl` (the book's
 //! LightingUtil.hlsl) and `sampling.wgsl` (D3D12 sampler semantics),
-//! prepended to their own `shader.wgsl`.
-
-use std::borrow::Cow;
+//! prepended to their own `shader.wgsl`. Which complete shaders exist is the
+//! registry's to say (`registry::all_shaders`).
 
 pub const LIGHTING: &str = include_str!("lighting.wgsl");
 /// D3D12 sampling on every backend (BORDER, MIRROR_ONCE, MipLODBias emulated).
@@ -19,23 +18,4 @@ pub fn lit(scene_source: &str) -> String {
 /// An unlit scene's shader: the sampling code, then its own.
 pub fn sampled(scene_source: &str) -> String {
     format!("{SAMPLING}\n{scene_source}")
-}
-
-/// Every complete shader the renderer compiles, by name: the naga test
-/// validates each, and checks every `.wgsl` file is part of one.
-pub fn all() -> Vec<(&'static str, Cow<'static, str>)> {
-    let mut shaders = vec![("display_blit", Cow::Borrowed(DISPLAY_BLIT))];
-    #[cfg(not(target_arch = "wasm32"))]
-    shaders.push(("probe", Cow::Owned(crate::probe::shader_source())));
-    for entry in crate::registry::SCENES {
-        shaders.push((entry.name, Cow::Owned((entry.shader_source)())));
-    }
-    shaders
-}
-
-pub fn module(device: &wgpu::Device, label: &str, source: &str) -> wgpu::ShaderModule {
-    device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some(label),
-        source: wgpu::ShaderSource::Wgsl(Cow::Borrowed(source)),
-    })
 }

@@ -1,4 +1,4 @@
-// D3D12 sampling on every backend (DESIGN.md §4). A scene shader that
+// D3D12 sampling on every backend (docs/ARCHITECTURE.md, "Sampler semantics"). A scene shader that
 // includes this declares, in its texture group:
 //   diffuse_map: texture_2d<f32>, diffuse_sampler: sampler,
 //   sampling: SamplingParams (a uniform)

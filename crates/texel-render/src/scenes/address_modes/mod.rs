@@ -5,15 +5,16 @@
 
 use crate::context::GpuContext;
 use crate::error::RenderError;
-use crate::registry::SceneEntry;
-use crate::sampling::{SampledBinding, SampledTexture, SamplerCache, plan_for};
-use crate::scene::{FrameInfo, Label, Scene, SceneOptions, state_from_json, state_to_json};
+use crate::gpu;
+use crate::sampling::{SampledBinding, SamplerCache, plan_for};
+use crate::scene::{FlipLimits, FrameInfo, GoldenState, Goldens, IMAGE_FILES, Label, Scene, SceneEntry};
 use crate::target::RenderTarget;
 use crate::unlit;
 use bytemuck::{Pod, Zeroable};
 use texel_core::d3d12_sampler::SamplerDesc;
-use texel_core::lab::{AddressLayout, AddressModesState, FIVE_UP, address_texture};
+use texel_core::lab::address_texture;
 use texel_core::mip::{ColorSpace, MipChain};
+use texel_core::scenes::address_modes::{AddressLayout, AddressModesState, FIVE_UP};
 use wgpu::util::DeviceExt;
 
 /// 64 texels: the letter and frame stay readable with point filtering while
@@ -22,23 +23,28 @@ const TEXTURE_SIZE: u32 = 64;
 /// Share of the target the quads fill (the rest is margin for the labels).
 const FILL: f32 = 0.9;
 const FIVE_UP_LABEL_GAP: f32 = 0.06;
+const SCENE: &str = "address-modes";
+/// Point-sampled, magnified texture edges: a GPU rasterises texel edges a
+/// pixel apart from lavapipe, which the 99th percentile sees (NVIDIA H100:
+/// up to 0.40 on address-modes-border, mean <= 0.025).
+const POINT_EDGES_GPU_LIMITS: FlipLimits = FlipLimits { mean: 0.035, p99: 0.5 };
 
 pub const ENTRY: SceneEntry = SceneEntry {
-    name: "address-modes",
+    name: SCENE,
     title: "Address modes",
     summary: "A quad with texture coordinates from -1 to 2: WRAP, MIRROR, CLAMP, BORDER and MIRROR_ONCE, per axis or side by side",
     create: |gpu| Ok(Box::new(AddressModesScene::new(gpu)?)),
-    default_state: || state_to_json(&AddressModesState::default()),
-    shader_source: shader_source,
-    golden_states: &[
-        ("wrap", &[]),
-        ("mirror", &["sampler.address_u=mirror", "sampler.address_v=mirror"]),
-        ("clamp", &["sampler.address_u=clamp", "sampler.address_v=clamp"]),
-        ("border", &["sampler.address_u=border", "sampler.address_v=border"]),
-        ("mirror-once", &["sampler.address_u=mirror_once", "sampler.address_v=mirror_once"]),
-        ("wrap-u-clamp-v-linear", &["sampler.address_v=clamp", "sampler.filter=MIN_MAG_MIP_LINEAR"]),
-        ("five-up", &["layout=five_up"]),
-        (
+    default_state: texel_core::scenes::default_json::<AddressModesState>,
+    shader_source,
+    goldens: Goldens::new(&[
+        GoldenState::new("wrap", &[]),
+        GoldenState::new("mirror", &["sampler.address_u=mirror", "sampler.address_v=mirror"]),
+        GoldenState::new("clamp", &["sampler.address_u=clamp", "sampler.address_v=clamp"]),
+        GoldenState::new("border", &["sampler.address_u=border", "sampler.address_v=border"]),
+        GoldenState::new("mirror-once", &["sampler.address_u=mirror_once", "sampler.address_v=mirror_once"]),
+        GoldenState::new("wrap-u-clamp-v-linear", &["sampler.address_v=clamp", "sampler.filter=MIN_MAG_MIP_LINEAR"]),
+        GoldenState::new("five-up", &["layout=five_up"]),
+        GoldenState::new(
             "border-custom-linear",
             &[
                 "sampler.address_u=border",
@@ -47,8 +53,8 @@ pub const ENTRY: SceneEntry = SceneEntry {
                 "sampler.filter=MIN_MAG_MIP_LINEAR",
             ],
         ),
-    ],
-    golden_time: 0.0,
+    ])
+    .gpu_limits(POINT_EDGES_GPU_LIMITS),
 };
 
 fn shader_source() -> String {
@@ -99,16 +105,12 @@ fn layout(state: &AddressModesState, width: u32, height: u32) -> Vec<[f32; 3]> {
 
 impl AddressModesScene {
     pub fn new(gpu: &GpuContext) -> Result<Self, RenderError> {
-        let label = |what: &str| format!("texel_render::address_modes::{what}");
+        let label = |what: &str| gpu::label(SCENE, what);
         let chain = MipChain::generate(address_texture(TEXTURE_SIZE)?, ColorSpace::Srgb)?;
-        let texture = crate::texture::upload_mip_chain(gpu, &label("texture"), &chain, ColorSpace::Srgb);
-        let texture = SampledTexture::new(&texture, &label("texture"));
-        let panel_layout = unlit::uniform_layout(gpu, &label("panel_layout"));
-        let texture_layout = gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some(&label("texture_layout")),
-            entries: &crate::sampling::layout_entries(0),
-        });
-        let module = crate::shaders::module(&gpu.device, &label("shader"), &shader_source());
+        let texture = crate::texture::upload_mip_chain(gpu, &label("texture"), &chain, ColorSpace::Srgb)?;
+        let panel_layout = gpu::bind_group_layout(gpu, SCENE, "panel_layout", &[gpu::uniform_entry(0)]);
+        let texture_layout = gpu::bind_group_layout(gpu, SCENE, "texture_layout", &crate::sampling::layout_entries(0));
+        let module = gpu::shader_module(gpu, &label("shader"), &shader_source());
         let pipeline =
             unlit::pipeline(gpu, &label("pipeline"), &module, &[&panel_layout, &texture_layout], "vs_main", false);
         let panels = (0..FIVE_UP.len())
@@ -119,7 +121,7 @@ impl AddressModesScene {
                     usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
                 });
                 let bind_group =
-                    unlit::uniform_bind_group(gpu, &label(&format!("panel{i}_bind_group")), &panel_layout, &uniform);
+                    gpu::buffers_bind_group(gpu, &label(&format!("panel{i}_bind_group")), &panel_layout, &[&uniform]);
                 let texture = SampledBinding::new(gpu, &label(&format!("panel{i}_texture")), texture.clone());
                 Panel { uniform, bind_group, texture }
             })
@@ -147,21 +149,10 @@ impl AddressModesScene {
 }
 
 impl Scene for AddressModesScene {
-    fn state_json(&self) -> serde_json::Value {
-        state_to_json(&self.state)
-    }
+    crate::scene_state!(state);
 
-    fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
-        self.state = state_from_json(state)?;
-        Ok(())
-    }
-
-    fn sampler_mut(&mut self) -> Option<&mut SamplerDesc> {
-        Some(&mut self.state.sampler)
-    }
-
-    fn options_mut(&mut self) -> Option<SceneOptions<'_>> {
-        Some(SceneOptions::AddressModes(&mut self.state))
+    fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut self.state)
     }
 
     fn labels(&self, width: u32, height: u32) -> Vec<Label> {
@@ -179,22 +170,18 @@ impl Scene for AddressModesScene {
     }
 
     fn accepted_files(&self) -> Option<&'static str> {
-        Some(".png,.jpg,.jpeg,.dds")
+        Some(IMAGE_FILES)
     }
 
     /// A PNG, JPEG or DDS file replaces the letter texture on every quad.
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
         let file = crate::texture_file::decode(name, bytes)?;
         let description = file.description.clone();
-        let (texture, upload) = file.upload_colour(gpu, &format!("texel_render::address_modes::opened::{name}"))?;
+        let (texture, upload) = file.upload_colour(gpu, &gpu::label(SCENE, &format!("opened::{name}")))?;
         for panel in &mut self.panels {
             panel.texture.set_texture(texture.clone());
         }
         Ok(format!("{name} ({description}; {upload}) is now the quads' texture"))
-    }
-
-    fn reset(&mut self) {
-        self.state = AddressModesState::default();
     }
 
     fn render(
@@ -223,7 +210,7 @@ impl Scene for AddressModesScene {
             panel.texture.prepare(gpu, &mut self.samplers, &self.texture_layout, &plan_for(&gpu.caps, desc));
         }
         let plans: Vec<_> = samplers.iter().map(|desc| plan_for(&gpu.caps, desc).native).collect();
-        let mut pass = target.begin_clear_pass(encoder, "texel_render::address_modes::pass", unlit::lab_background());
+        let mut pass = target.begin_clear_pass(encoder, &gpu::label(SCENE, "pass"), unlit::lab_background());
         pass.set_pipeline(&self.pipeline);
         for (panel, native) in self.panels.iter().zip(&plans) {
             let Some(textures) = panel.texture.bind_group(native) else {

@@ -4,13 +4,11 @@ use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::lit::GpuMesh;
 use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject, colour_texture};
-use crate::registry::SceneEntry;
-use crate::scene::{FrameInfo, Scene, state_from_json, state_to_json};
+use crate::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use crate::target::RenderTarget;
 use glam::Mat4;
-use texel_core::lighting::Material;
 use texel_core::mesh::create_box;
-use texel_core::state::{CrateState, LitView};
+use texel_core::scenes::crate_box::CrateState;
 
 /// 512 texels a side: enough that point sampling shows single texels up
 /// close, small enough to generate in a few milliseconds in the browser.
@@ -31,25 +29,27 @@ pub const ENTRY: SceneEntry = SceneEntry {
     title: "Crate",
     summary: "The book's Crate demo: a lit 1x1x1 box with a wood texture and its mip chain",
     create: |gpu| Ok(Box::new(CrateScene::new(gpu)?)),
-    default_state: || serde_json::to_value(CrateState::default()).unwrap_or_default(),
-    shader_source: || crate::shaders::lit(crate::shaders::DEFAULT),
-    golden_states: &[
-        ("default", &[]),
-        (
+    default_state: texel_core::scenes::default_json::<CrateState>,
+    shader_source: crate::lit::chapter_9_source,
+    goldens: Goldens::new(&[
+        GoldenState::new("default", &[]),
+        GoldenState::new(
             "point-magnified",
             &["sampler.filter=MIN_MAG_MIP_POINT", MAGNIFIED[0], MAGNIFIED[1], MAGNIFIED[2], MAGNIFIED[3]],
         ),
-        (
+        GoldenState::new(
             "linear-magnified",
             &["sampler.filter=MIN_MAG_MIP_LINEAR", MAGNIFIED[0], MAGNIFIED[1], MAGNIFIED[2], MAGNIFIED[3]],
         ),
-        (
+        GoldenState::new(
             "tiled-clamp",
             &["texture_transforms.objects.box.scale=[3,3]", "sampler.address_u=clamp", "sampler.address_v=clamp"],
         ),
-        ("tiled-wrap-linear", &["texture_transforms.objects.box.scale=[3,3]", "sampler.filter=MIN_MAG_MIP_LINEAR"]),
-    ],
-    golden_time: 0.0,
+        GoldenState::new(
+            "tiled-wrap-linear",
+            &["texture_transforms.objects.box.scale=[3,3]", "sampler.filter=MIN_MAG_MIP_LINEAR"],
+        ),
+    ]),
 };
 
 pub struct CrateScene {
@@ -62,14 +62,14 @@ impl CrateScene {
         let state = CrateState::default();
         let texture = colour_texture(
             gpu,
-            "texel_render::crate::wood_crate",
+            &crate::gpu::label("crate", "wood_crate"),
             texel_core::procedural::wood_crate(CRATE_TEXTURE_SIZE)?,
         )?;
         let world = LitWorld::new(
             gpu,
             "crate",
-            vec![GpuMesh::new(gpu, "texel_render::crate::box", &create_box(1.0, 1.0, 1.0))],
-            vec![WorldMaterial { name: "wood_crate", material: state.material, texture }],
+            vec![GpuMesh::new(gpu, &crate::gpu::label("crate", "box"), &create_box(1.0, 1.0, 1.0))],
+            vec![WorldMaterial::new("wood_crate", state.material, texture)],
             vec![WorldObject { name: "box", mesh: 0, material: 0, world_from_object: Mat4::IDENTITY }],
         );
         Ok(Self { state, world })
@@ -77,43 +77,14 @@ impl CrateScene {
 }
 
 impl Scene for CrateScene {
-    fn state_json(&self) -> serde_json::Value {
-        state_to_json(&self.state)
-    }
-
-    fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
-        let mut state: CrateState = state_from_json(state)?;
-        state.view.camera.clamp();
-        self.state = state;
-        Ok(())
-    }
-
-    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
-        Some(&mut self.state.view)
-    }
+    crate::scene_state!(state);
 
     fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
         LINKS
     }
 
-    fn material_mut(&mut self) -> Option<&mut Material> {
-        Some(&mut self.state.material)
-    }
-
-    fn is_animated(&self) -> bool {
-        self.state.view.texture_transforms.is_animated()
-    }
-    fn accepted_files(&self) -> Option<&'static str> {
-        Some(".png,.jpg,.jpeg,.dds")
-    }
-
-    /// A PNG, JPEG or DDS file becomes the first material's diffuse map.
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
-        self.world.open_colour_file(gpu, 0, name, bytes)
-    }
-
-    fn reset(&mut self) {
-        self.state = CrateState::default();
+    fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
+        Some(&mut self.world)
     }
 
     fn render(
@@ -123,7 +94,9 @@ impl Scene for CrateScene {
         target: &RenderTarget,
         frame: FrameInfo,
     ) {
-        *self.world.material_mut(0) = self.state.material;
+        if let Some(material) = self.world.material_mut(0) {
+            *material = self.state.material;
+        }
         self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
     }
 }

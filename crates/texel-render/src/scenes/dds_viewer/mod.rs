@@ -5,48 +5,55 @@
 
 use crate::context::GpuContext;
 use crate::error::RenderError;
-use crate::registry::SceneEntry;
-use crate::scene::{FrameInfo, Scene, SceneOptions, state_from_json, state_to_json};
+use crate::gpu;
+use crate::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use crate::target::RenderTarget;
 use crate::unlit;
 use bytemuck::{Pod, Zeroable};
 use texel_core::dds::{DdsFile, DdsInfo, DdsLimits, EncodeFormat, EncodeOptions, encode_dds};
-use texel_core::dds_view::{DdsViewState, view_image};
+use texel_core::scenes::AnyState;
+use texel_core::scenes::dds_viewer::{DdsViewState, view_image};
 use wgpu::util::DeviceExt;
 
 /// The file shown before any is opened: the Crate's texture as the book
 /// ships it, BC1 with a full mip chain (made in code, not downloaded).
 const SAMPLE_NAME: &str = "wood_crate.dds (generated: BC1 sRGB, 256 x 256, 9 mips)";
 const SAMPLE_SIZE: u32 = 256;
+const SCENE: &str = "dds-viewer";
 
 pub const ENTRY: SceneEntry = SceneEntry {
-    name: "dds-viewer",
+    name: SCENE,
     title: "DDS viewer",
     summary: "Open a DDS file: its header, every mip level, array layer, cube face and volume slice, texel by texel",
     create: |gpu| Ok(Box::new(DdsViewerScene::new(gpu)?)),
-    default_state: || state_to_json(&DdsViewState::default()),
-    shader_source: || include_str!("shader.wgsl").to_owned(),
-    golden_states: &[
-        ("default", &[]),
-        ("mip-3-zoom-8-grid", &["mip=3", "zoom=8"]),
-        ("alpha-only", &["channels=[false,false,false,true]"]),
-        ("red-only", &["channels=[true,false,false,false]"]),
-    ],
-    golden_time: 0.0,
+    default_state: texel_core::scenes::default_json::<DdsViewState>,
+    shader_source,
+    goldens: Goldens::new(&[
+        GoldenState::new("default", &[]),
+        GoldenState::new("mip-3-zoom-8-grid", &["mip=3", "zoom=8"]),
+        GoldenState::new("alpha-only", &["channels=[false,false,false,true]"]),
+        GoldenState::new("red-only", &["channels=[true,false,false,false]"]),
+    ]),
 };
 
-/// What the panel reads and edits.
-pub struct DdsViewerFacet<'a> {
-    pub state: &'a mut DdsViewState,
-    pub name: &'a str,
-    pub info: &'a DdsInfo,
+/// The complete WGSL the viewer compiles.
+pub fn shader_source() -> String {
+    include_str!("shader.wgsl").to_owned()
+}
+
+/// What the panel reads and edits: the view state and what the panel shows
+/// of the open file.
+pub struct DdsViewerFacet {
+    pub state: DdsViewState,
+    pub name: String,
+    pub info: DdsInfo,
     /// What the picture shows, in words.
     pub showing: String,
-    /// The last file that could not be opened, and why.
-    pub error: Option<&'a str>,
+    /// The last file that could not be opened or shown, and why.
+    pub error: Option<String>,
     /// How this device uploads the file when a scene binds it ("BC7_UNORM
     /// uploaded natively", or why it is decoded on the CPU).
-    pub upload: &'a str,
+    pub upload: String,
 }
 
 /// Mirrors `View` in shader.wgsl.
@@ -60,17 +67,10 @@ struct ViewUniform {
 }
 const _: () = assert!(size_of::<ViewUniform>() == 64);
 
-struct Loaded {
-    name: String,
-    file: DdsFile,
-    info: DdsInfo,
-    upload: String,
-}
-
 /// Uploads the file as a scene would bind it, to learn (and show) the path
 /// this device takes; the viewer itself shows the CPU decode, texel by texel.
 fn upload_path(gpu: &GpuContext, file: &DdsFile) -> String {
-    match crate::dds_upload::upload_dds(gpu, "texel_render::dds_viewer::upload_check", file) {
+    match crate::dds_upload::upload_dds(gpu, &gpu::label(SCENE, "upload_check"), file) {
         Ok(uploaded) => uploaded.describe(),
         Err(err) => format!("not uploadable here: {err}"),
     }
@@ -84,65 +84,52 @@ struct Shown {
 }
 
 pub struct DdsViewerScene {
-    state: DdsViewState,
-    loaded: Loaded,
+    /// The view state and the open file's description.
+    facet: DdsViewerFacet,
+    file: DdsFile,
     /// Counts opened files, so a new file with the same indices redraws.
     generation: u64,
-    error: Option<String>,
     pipeline: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
     view: wgpu::Buffer,
     shown: Option<Shown>,
 }
 
-fn sample_file(gpu: &GpuContext) -> Result<Loaded, RenderError> {
+fn sample_file() -> Result<DdsFile, RenderError> {
     let image = texel_core::procedural::wood_crate(SAMPLE_SIZE)?;
     let options = EncodeOptions { format: EncodeFormat::Bc1, srgb: true, mips: true, ..EncodeOptions::default() };
     let bytes = encode_dds(&[image], &options)?;
-    let file = DdsFile::parse_owned(bytes, &DdsLimits::default())?;
-    Ok(Loaded { name: SAMPLE_NAME.to_owned(), info: file.info(), upload: upload_path(gpu, &file), file })
+    Ok(DdsFile::parse_owned(bytes, &DdsLimits::default())?)
+}
+
+impl DdsViewerFacet {
+    fn new(gpu: &GpuContext, name: &str, file: &DdsFile, state: DdsViewState) -> Self {
+        let showing = state.describe(file);
+        Self { state, name: name.to_owned(), info: file.info(), showing, error: None, upload: upload_path(gpu, file) }
+    }
 }
 
 impl DdsViewerScene {
     pub fn new(gpu: &GpuContext) -> Result<Self, RenderError> {
-        let label = |what: &str| format!("texel_render::dds_viewer::{what}");
-        let layout = gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some(&label("layout")),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-            ],
-        });
-        let module = crate::shaders::module(&gpu.device, &label("shader"), include_str!("shader.wgsl"));
+        let label = |what: &str| gpu::label(SCENE, what);
+        let layout = gpu::bind_group_layout(
+            gpu,
+            SCENE,
+            "layout",
+            &[gpu::uniform_entry_sized(0, wgpu::ShaderStages::FRAGMENT, None), gpu::texture_entry(1, false)],
+        );
+        let module = gpu::shader_module(gpu, &label("shader"), &shader_source());
         let pipeline = unlit::pipeline(gpu, &label("pipeline"), &module, &[&layout], "vs_main", false);
         let view = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some(&label("view")),
             contents: bytemuck::bytes_of(&ViewUniform::default()),
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
         });
+        let file = sample_file()?;
         Ok(Self {
-            state: DdsViewState::default(),
-            loaded: sample_file(gpu)?,
+            facet: DdsViewerFacet::new(gpu, SAMPLE_NAME, &file, DdsViewState::default()),
+            file,
             generation: 0,
-            error: None,
             pipeline,
             layout,
             view,
@@ -152,13 +139,13 @@ impl DdsViewerScene {
 
     /// Decodes and uploads the picture when what it shows changed.
     fn ensure_shown(&mut self, gpu: &GpuContext) -> Result<(), RenderError> {
-        self.state.clamp_to(&self.loaded.file);
-        let s = &self.state;
+        self.facet.state.clamp_to(&self.file);
+        let s = &self.facet.state;
         let key = (s.mip, s.layer, s.face, s.slice, s.exposure.to_bits(), s.cube_cross, self.generation);
         if self.shown.as_ref().is_some_and(|shown| shown.key == key) {
             return Ok(());
         }
-        let image = view_image(&self.loaded.file, s)?;
+        let image = view_image(&self.file, s)?;
         let max = gpu.caps.max_texture_side;
         if image.width > max || image.height > max {
             return Err(RenderError::TargetTooLarge { width: image.width, height: image.height, max });
@@ -166,7 +153,7 @@ impl DdsViewerScene {
         let texture = gpu.device.create_texture_with_data(
             &gpu.queue,
             &wgpu::TextureDescriptor {
-                label: Some("texel_render::dds_viewer::image"),
+                label: Some(&gpu::label(SCENE, "image")),
                 size: wgpu::Extent3d { width: image.width, height: image.height, depth_or_array_layers: 1 },
                 mip_level_count: 1,
                 sample_count: 1,
@@ -181,7 +168,7 @@ impl DdsViewerScene {
         );
         let texture_view = texture.create_view(&wgpu::TextureViewDescriptor::default());
         let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("texel_render::dds_viewer::bind_group"),
+            label: Some(&gpu::label(SCENE, "bind_group")),
             layout: &self.layout,
             entries: &[
                 wgpu::BindGroupEntry { binding: 0, resource: self.view.as_entire_binding() },
@@ -194,28 +181,19 @@ impl DdsViewerScene {
 }
 
 impl Scene for DdsViewerScene {
-    fn state_json(&self) -> serde_json::Value {
-        state_to_json(&self.state)
-    }
+    crate::scene_state!(facet.state);
 
     fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
-        let mut state: DdsViewState = state_from_json(state)?;
-        state.clamp_to(&self.loaded.file);
-        self.state = state;
+        self.facet.state.set_json(state)?;
+        self.facet.state.clamp_to(&self.file);
         Ok(())
     }
 
-    fn options_mut(&mut self) -> Option<SceneOptions<'_>> {
-        let showing = self.state.describe(&self.loaded.file);
-        Some(SceneOptions::DdsViewer(DdsViewerFacet {
-            state: &mut self.state,
-            name: &self.loaded.name,
-            info: &self.loaded.info,
-            showing,
-            error: self.error.as_deref(),
-            upload: &self.loaded.upload,
-        }))
+    fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        self.facet.showing = self.facet.state.describe(&self.file);
+        Some(&mut self.facet)
     }
+
     fn accepted_files(&self) -> Option<&'static str> {
         Some(".dds")
     }
@@ -228,27 +206,22 @@ impl Scene for DdsViewerScene {
                     "opened {name}: {} {} x {} x {}, {} mips, {} layer(s)",
                     info.format, info.width, info.height, info.depth, info.mip_levels, info.array_size
                 );
-                let upload = upload_path(gpu, &file);
-                self.loaded = Loaded { name: name.to_owned(), info, upload, file };
-                self.generation += 1;
-                self.error = None;
-                self.state = DdsViewState {
-                    channels: self.state.channels,
-                    texel_grid: self.state.texel_grid,
+                let state = DdsViewState {
+                    channels: self.facet.state.channels,
+                    texel_grid: self.facet.state.texel_grid,
                     ..DdsViewState::default()
                 };
+                self.facet = DdsViewerFacet::new(gpu, name, &file, state);
+                self.file = file;
+                self.generation += 1;
                 Ok(summary)
             }
             Err(err) => {
                 let message = format!("{name} could not be opened: {err}");
-                self.error = Some(message.clone());
+                self.facet.error = Some(message.clone());
                 Err(RenderError::FileNotAccepted(message))
             }
         }
-    }
-
-    fn reset(&mut self) {
-        self.state = DdsViewState::default();
     }
 
     fn render(
@@ -260,26 +233,29 @@ impl Scene for DdsViewerScene {
     ) {
         if let Err(err) = self.ensure_shown(gpu) {
             // Shown in the panel; the last good picture stays.
-            self.error = Some(format!("{} could not be shown: {err}", self.loaded.name));
+            self.facet.error = Some(format!("{} could not be shown: {err}", self.facet.name));
         }
         let Some(shown) = &self.shown else { return };
         let (width, height) = target.size();
         let [w, h] = shown.size.map(|v| v as f32);
-        let zoom =
-            if self.state.zoom > 0.0 { self.state.zoom } else { (width as f32 / w).min(height as f32 / h) * 0.95 };
-        let centre = if self.state.zoom > 0.0 {
-            [self.state.centre[0] * w, self.state.centre[1] * h]
+        let zoom = if self.facet.state.zoom > 0.0 {
+            self.facet.state.zoom
+        } else {
+            (width as f32 / w).min(height as f32 / h) * 0.95
+        };
+        let centre = if self.facet.state.zoom > 0.0 {
+            [self.facet.state.centre[0] * w, self.facet.state.centre[1] * h]
         } else {
             [w / 2.0, h / 2.0]
         };
         let uniform = ViewUniform {
             sizes: [w, h, width as f32, height as f32],
             placement: [centre[0], centre[1], zoom.max(1e-3), 0.0],
-            channels: self.state.channels.map(u32::from),
-            options: [u32::from(self.state.texel_grid), 0, 0, 0],
+            channels: self.facet.state.channels.map(u32::from),
+            options: [u32::from(self.facet.state.texel_grid), 0, 0, 0],
         };
         gpu.queue.write_buffer(&self.view, 0, bytemuck::bytes_of(&uniform));
-        let mut pass = target.begin_clear_pass(encoder, "texel_render::dds_viewer::pass", unlit::lab_background());
+        let mut pass = target.begin_clear_pass(encoder, &gpu::label(SCENE, "pass"), unlit::lab_background());
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &shown.bind_group, &[]);
         pass.draw(0..3, 0..1);

@@ -6,16 +6,15 @@
 
 use crate::context::GpuContext;
 use crate::error::RenderError;
-use crate::registry::SceneEntry;
+use crate::gpu;
 use crate::sampling::{SampledBinding, SampledTexture, SamplerCache, plan_for};
-use crate::scene::{FrameInfo, Scene, SceneOptions, state_from_json, state_to_json};
+use crate::scene::{FlipLimits, FrameInfo, GoldenState, Goldens, IMAGE_FILES, Scene, SceneEntry};
 use crate::target::RenderTarget;
 use crate::unlit;
 use bytemuck::{Pod, Zeroable};
-use texel_core::camera::OrbitCamera;
-use texel_core::d3d12_sampler::SamplerDesc;
-use texel_core::lab::{FilteringState, FilteringTexture, checker_chain, coloured_mips, magnification_texture};
+use texel_core::lab::{checker_chain, coloured_mips, magnification_texture};
 use texel_core::mip::{ColorSpace, MipChain};
+use texel_core::scenes::filtering::{FilteringState, FilteringTexture};
 use wgpu::util::DeviceExt;
 
 /// 256 texels: nine mip levels, enough for the horizon to reach the last ones.
@@ -26,30 +25,38 @@ const PLANE_HALF_SIDE: f32 = 200.0;
 /// The close-up's side as a share of the target's smaller side.
 const CLOSE_UP_SHARE: f32 = 0.36;
 const CLOSE_UP_MARGIN: f32 = 0.03;
+const SCENE: &str = "filtering";
+/// States whose pictures depend on how the hardware picks mip levels (the
+/// coloured-mip figures exist to show exactly that). lavapipe approximates
+/// log2 of the footprint and filters anisotropically its own way; on an
+/// NVIDIA H100 filtering-coloured-mips-anisotropic reached mean 0.112 / 99th
+/// percentile 0.97 and filtering-bias-2 0.090 / 0.29 against the lavapipe
+/// goldens. On a GPU these keep only a loose mean.
+const VENDOR_LOD: FlipLimits = FlipLimits { mean: 0.15, p99: 1.0 };
 
 pub const ENTRY: SceneEntry = SceneEntry {
-    name: "filtering",
+    name: SCENE,
     title: "Filtering",
     summary: "A receding ground plane and a magnified close-up: point, linear and anisotropic filtering, mip levels, LOD bias and clamps",
     create: |gpu| Ok(Box::new(FilteringScene::new(gpu)?)),
-    default_state: || state_to_json(&FilteringState::default()),
-    shader_source: shader_source,
-    golden_states: &[
-        ("trilinear", &[]),
-        ("point", &["sampler.filter=MIN_MAG_MIP_POINT"]),
-        ("bilinear-mip-point", &["sampler.filter=MIN_MAG_LINEAR_MIP_POINT"]),
-        ("anisotropic-16", &["sampler.filter=ANISOTROPIC", "sampler.max_anisotropy=16"]),
-        ("coloured-mips", &["texture=coloured_mips"]),
-        (
+    default_state: texel_core::scenes::default_json::<FilteringState>,
+    shader_source,
+    goldens: Goldens::new(&[
+        GoldenState::new("trilinear", &[]),
+        GoldenState::new("point", &["sampler.filter=MIN_MAG_MIP_POINT"]),
+        GoldenState::new("bilinear-mip-point", &["sampler.filter=MIN_MAG_LINEAR_MIP_POINT"]),
+        GoldenState::new("anisotropic-16", &["sampler.filter=ANISOTROPIC", "sampler.max_anisotropy=16"]),
+        GoldenState::new("coloured-mips", &["texture=coloured_mips"]).gpu_limits(VENDOR_LOD),
+        GoldenState::new(
             "coloured-mips-anisotropic",
             &["texture=coloured_mips", "sampler.filter=ANISOTROPIC", "sampler.max_anisotropy=16"],
-        ),
-        ("heat-map", &["lod_heat_map=true"]),
-        ("bias-2", &["texture=coloured_mips", "sampler.mip_lod_bias=2"]),
-        ("max-lod-1", &["texture=coloured_mips", "sampler.max_lod=1"]),
-        ("min-lod-3", &["texture=coloured_mips", "sampler.min_lod=3"]),
-    ],
-    golden_time: 0.0,
+        )
+        .gpu_limits(VENDOR_LOD),
+        GoldenState::new("heat-map", &["lod_heat_map=true"]),
+        GoldenState::new("bias-2", &["texture=coloured_mips", "sampler.mip_lod_bias=2"]).gpu_limits(VENDOR_LOD),
+        GoldenState::new("max-lod-1", &["texture=coloured_mips", "sampler.max_lod=1"]).gpu_limits(VENDOR_LOD),
+        GoldenState::new("min-lod-3", &["texture=coloured_mips", "sampler.min_lod=3"]).gpu_limits(VENDOR_LOD),
+    ]),
 };
 
 fn shader_source() -> String {
@@ -84,24 +91,17 @@ pub struct FilteringScene {
     close_up: SampledBinding,
 }
 
-fn upload(gpu: &GpuContext, label: &str, chain: &MipChain) -> SampledTexture {
-    let texture = crate::texture::upload_mip_chain(gpu, label, chain, ColorSpace::Srgb);
-    SampledTexture::new(&texture, label)
-}
-
 impl FilteringScene {
     pub fn new(gpu: &GpuContext) -> Result<Self, RenderError> {
-        let label = |what: &str| format!("texel_render::filtering::{what}");
-        let checker = upload(gpu, &label("checker"), &checker_chain(PLANE_TEXTURE_SIZE)?);
-        let coloured = upload(gpu, &label("coloured_mips"), &coloured_mips(PLANE_TEXTURE_SIZE)?);
-        let small =
-            upload(gpu, &label("magnification"), &MipChain::generate(magnification_texture()?, ColorSpace::Srgb)?);
-        let frame_layout = unlit::uniform_layout(gpu, &label("frame_layout"));
-        let texture_layout = gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some(&label("texture_layout")),
-            entries: &crate::sampling::layout_entries(0),
-        });
-        let module = crate::shaders::module(&gpu.device, &label("shader"), &shader_source());
+        let label = |what: &str| gpu::label(SCENE, what);
+        let upload =
+            |what: &str, chain: &MipChain| crate::texture::upload_mip_chain(gpu, &label(what), chain, ColorSpace::Srgb);
+        let checker = upload("checker", &checker_chain(PLANE_TEXTURE_SIZE)?)?;
+        let coloured = upload("coloured_mips", &coloured_mips(PLANE_TEXTURE_SIZE)?)?;
+        let small = upload("magnification", &MipChain::generate(magnification_texture()?, ColorSpace::Srgb)?)?;
+        let frame_layout = gpu::bind_group_layout(gpu, SCENE, "frame_layout", &[gpu::uniform_entry(0)]);
+        let texture_layout = gpu::bind_group_layout(gpu, SCENE, "texture_layout", &crate::sampling::layout_entries(0));
+        let module = gpu::shader_module(gpu, &label("shader"), &shader_source());
         let layouts = [&frame_layout, &texture_layout];
         let plane_pipeline = unlit::pipeline(gpu, &label("plane_pipeline"), &module, &layouts, "vs_plane", true);
         let close_up_pipeline =
@@ -111,7 +111,7 @@ impl FilteringScene {
             contents: bytemuck::bytes_of(&FrameUniform::default()),
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
         });
-        let frame_bind_group = unlit::uniform_bind_group(gpu, &label("frame_bind_group"), &frame_layout, &frame);
+        let frame_bind_group = gpu::buffers_bind_group(gpu, &label("frame_bind_group"), &frame_layout, &[&frame]);
         let plane = SampledBinding::new(gpu, &label("plane_texture"), checker.clone());
         let close_up = SampledBinding::new(gpu, &label("close_up_texture"), small);
         Ok(Self {
@@ -133,47 +133,26 @@ impl FilteringScene {
 }
 
 impl Scene for FilteringScene {
-    fn state_json(&self) -> serde_json::Value {
-        state_to_json(&self.state)
-    }
+    crate::scene_state!(state);
 
-    fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
-        let mut state: FilteringState = state_from_json(state)?;
-        state.camera.clamp();
-        self.state = state;
-        Ok(())
-    }
-
-    fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
-        Some(&mut self.state.camera)
-    }
-
-    fn sampler_mut(&mut self) -> Option<&mut SamplerDesc> {
-        Some(&mut self.state.sampler)
-    }
-
-    fn options_mut(&mut self) -> Option<SceneOptions<'_>> {
-        Some(SceneOptions::Filtering(&mut self.state))
+    fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut self.state)
     }
 
     fn accepted_files(&self) -> Option<&'static str> {
-        Some(".png,.jpg,.jpeg,.dds")
+        Some(IMAGE_FILES)
     }
 
     /// A PNG, JPEG or DDS file on the ground plane.
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
         let file = crate::texture_file::decode(name, bytes)?;
         let description = file.description.clone();
-        let (texture, upload) = file.upload_colour(gpu, &format!("texel_render::filtering::opened::{name}"))?;
+        let (texture, upload) = file.upload_colour(gpu, &gpu::label(SCENE, &format!("opened::{name}")))?;
         self.opened = Some(texture);
         self.state.texture = FilteringTexture::Opened;
         // Shown afresh even if an opened file was already on the plane.
         self.shown_texture = None;
         Ok(format!("{name} ({description}; {upload}) is now on the ground plane"))
-    }
-
-    fn reset(&mut self) {
-        self.state = FilteringState::default();
     }
 
     fn render(
@@ -211,7 +190,7 @@ impl Scene for FilteringScene {
         self.plane.prepare(gpu, &mut self.samplers, &self.texture_layout, &plan);
         self.close_up.prepare(gpu, &mut self.samplers, &self.texture_layout, &plan);
 
-        let mut pass = target.begin_clear_pass(encoder, "texel_render::filtering::pass", crate::lit::clear_color());
+        let mut pass = target.begin_clear_pass(encoder, &gpu::label(SCENE, "pass"), crate::lit::clear_color());
         pass.set_bind_group(0, &self.frame_bind_group, &[]);
         if let Some(textures) = self.plane.bind_group(&plan.native) {
             pass.set_pipeline(&self.plane_pipeline);

@@ -5,14 +5,13 @@ use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::lit::GpuMesh;
 use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject, colour_texture};
-use crate::registry::SceneEntry;
-use crate::scene::{FrameInfo, Scene, state_from_json, state_to_json};
+use crate::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use crate::target::RenderTarget;
 use glam::{Mat4, Vec3};
 use texel_core::geometry::{create_grid, create_hills, create_subdivided_box};
 use texel_core::lighting::Material;
 use texel_core::mesh::Vertex;
-use texel_core::state::{HillsWavesState, LitView};
+use texel_core::scenes::hills_waves::HillsWavesState;
 use texel_core::waves::{WaveParams, Waves};
 
 /// Tiling textures repeat 5x, so 256 texels keep them sharp at the demo's distance.
@@ -30,29 +29,30 @@ pub const MAX_SIMULATED_SECONDS: f32 = 600.0;
 const MAX_CATCH_UP_FRAMES: u32 = 120;
 const LINKS: &[(&str, &str)] = &[("land", "grass"), ("water", "water"), ("box", "wood_crate")];
 const WATER_MESH: usize = 1;
+const SCENE: &str = "hills-waves";
 
 pub const ENTRY: SceneEntry = SceneEntry {
-    name: "hills-waves",
+    name: SCENE,
     title: "Hills and Waves",
     summary: "The book's TexWaves demo: grass tiled 5x on the hills, water scrolling through its material transform",
     create: |gpu| Ok(Box::new(HillsWavesScene::new(gpu)?)),
-    default_state: || serde_json::to_value(HillsWavesState::default()).unwrap_or_default(),
-    shader_source: || crate::shaders::lit(crate::shaders::DEFAULT),
-    golden_states: &[
-        ("default", &[]),
-        (
+    default_state: texel_core::scenes::default_json::<HillsWavesState>,
+    shader_source: crate::lit::chapter_9_source,
+    goldens: Goldens::new(&[
+        GoldenState::new("default", &[]),
+        GoldenState::new(
             "tiled-8-clamp",
             &["texture_transforms.objects.land.scale=[8,8]", "sampler.address_u=clamp", "sampler.address_v=clamp"],
         ),
-        (
+        GoldenState::new(
             "rotated-water",
             &[
                 "texture_transforms.materials.water.rotation_degrees=45",
                 "texture_transforms.materials.water.pivot=center",
             ],
         ),
-    ],
-    golden_time: 2.5,
+    ])
+    .at_time(2.5),
 };
 
 pub struct HillsWavesScene {
@@ -61,29 +61,32 @@ pub struct HillsWavesScene {
     waves: Waves,
     /// Simulated time of `waves`; rendering a time before it restarts the simulation.
     simulated: f32,
+    /// The seed and disturbance switch `waves` was simulated with; a state
+    /// with others (a link, the panel, a reset) restarts the simulation.
+    simulated_for: (u64, bool),
     vertices: Vec<Vertex>,
     /// The GPU still holds water from before a restart, even if no step has run since.
     upload_pending: bool,
 }
 
 fn materials(gpu: &GpuContext) -> Result<Vec<WorldMaterial>, RenderError> {
-    let label = |name: &str| format!("texel_render::hills-waves::{name}");
+    let label = |name: &str| crate::gpu::label(SCENE, name);
     Ok(vec![
-        WorldMaterial {
-            name: "grass",
-            material: Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.01; 3], roughness: 0.125 },
-            texture: colour_texture(gpu, &label("grass"), texel_core::procedural::grass(TEXTURE_SIZE)?)?,
-        },
-        WorldMaterial {
-            name: "water",
-            material: Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.2; 3], roughness: 0.0 },
-            texture: colour_texture(gpu, &label("water"), texel_core::procedural::water(TEXTURE_SIZE)?)?,
-        },
-        WorldMaterial {
-            name: "wood_crate",
-            material: Material::default(),
-            texture: colour_texture(gpu, &label("wood_crate"), texel_core::procedural::wood_crate(TEXTURE_SIZE)?)?,
-        },
+        WorldMaterial::new(
+            "grass",
+            Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.01; 3], roughness: 0.125 },
+            colour_texture(gpu, &label("grass"), texel_core::procedural::grass(TEXTURE_SIZE)?)?,
+        ),
+        WorldMaterial::new(
+            "water",
+            Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.2; 3], roughness: 0.0 },
+            colour_texture(gpu, &label("water"), texel_core::procedural::water(TEXTURE_SIZE)?)?,
+        ),
+        WorldMaterial::new(
+            "wood_crate",
+            Material::default(),
+            colour_texture(gpu, &label("wood_crate"), texel_core::procedural::wood_crate(TEXTURE_SIZE)?)?,
+        ),
     ])
 }
 
@@ -97,9 +100,9 @@ impl HillsWavesScene {
         let mut water = create_grid(waves.width(), waves.depth(), params.rows, params.columns);
         water.vertices.clone_from(&vertices);
         let meshes = vec![
-            GpuMesh::new(gpu, "texel_render::hills-waves::land", &create_hills(160.0, 160.0, 50, 50)),
-            GpuMesh::new(gpu, "texel_render::hills-waves::water", &water),
-            GpuMesh::new(gpu, "texel_render::hills-waves::box", &create_subdivided_box(8.0, 8.0, 8.0, 3)),
+            GpuMesh::new(gpu, &crate::gpu::label(SCENE, "land"), &create_hills(160.0, 160.0, 50, 50)),
+            GpuMesh::new(gpu, &crate::gpu::label(SCENE, "water"), &water),
+            GpuMesh::new(gpu, &crate::gpu::label(SCENE, "box"), &create_subdivided_box(8.0, 8.0, 8.0, 3)),
         ];
         // Land first, water last, as the demo draws them.
         let objects = vec![
@@ -112,8 +115,9 @@ impl HillsWavesScene {
             },
             WorldObject { name: "water", mesh: WATER_MESH, material: 1, world_from_object: Mat4::IDENTITY },
         ];
-        let world = LitWorld::new(gpu, "hills-waves", meshes, materials(gpu)?, objects);
-        Ok(Self { state, world, waves, simulated: 0.0, vertices, upload_pending: false })
+        let world = LitWorld::new(gpu, SCENE, meshes, materials(gpu)?, objects);
+        let simulated_for = (state.seed, state.disturbances);
+        Ok(Self { state, world, waves, simulated: 0.0, simulated_for, vertices, upload_pending: false })
     }
 
     /// Brings the water towards `time`: forwards in fixed frames, or from the
@@ -121,7 +125,7 @@ impl HillsWavesScene {
     /// `budget` caps the simulation frames run now (`None`: all of them).
     fn simulate_to(&mut self, time: f32, budget: Option<u32>) -> bool {
         let time = if time.is_finite() { time.clamp(0.0, MAX_SIMULATED_SECONDS) } else { 0.0 };
-        if time + 1e-6 < self.simulated {
+        if time + 1e-6 < self.simulated || self.simulated_for != (self.state.seed, self.state.disturbances) {
             self.restart();
         }
         let before = self.waves.steps();
@@ -135,6 +139,7 @@ impl HillsWavesScene {
     }
 
     fn restart(&mut self) {
+        self.simulated_for = (self.state.seed, self.state.disturbances);
         self.waves = Waves::new(*self.waves.params(), self.state.seed);
         self.simulated = 0.0;
         self.upload_pending = true;
@@ -147,24 +152,7 @@ impl HillsWavesScene {
 }
 
 impl Scene for HillsWavesScene {
-    fn state_json(&self) -> serde_json::Value {
-        state_to_json(&self.state)
-    }
-
-    fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
-        let mut state: HillsWavesState = state_from_json(state)?;
-        state.view.camera.clamp();
-        let reseed = state.seed != self.state.seed || state.disturbances != self.state.disturbances;
-        self.state = state;
-        if reseed {
-            self.restart();
-        }
-        Ok(())
-    }
-
-    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
-        Some(&mut self.state.view)
-    }
+    crate::scene_state!(state);
 
     fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
         LINKS
@@ -173,18 +161,8 @@ impl Scene for HillsWavesScene {
     fn is_animated(&self) -> bool {
         true
     }
-    fn accepted_files(&self) -> Option<&'static str> {
-        Some(".png,.jpg,.jpeg,.dds")
-    }
-
-    /// A PNG, JPEG or DDS file becomes the first material's diffuse map.
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
-        self.world.open_colour_file(gpu, 0, name, bytes)
-    }
-
-    fn reset(&mut self) {
-        self.state = HillsWavesState::default();
-        self.restart();
+    fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
+        Some(&mut self.world)
     }
 
     fn render(

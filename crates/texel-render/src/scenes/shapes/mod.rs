@@ -6,13 +6,12 @@ use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::lit::GpuMesh;
 use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject, colour_texture};
-use crate::registry::SceneEntry;
-use crate::scene::{FrameInfo, Scene, state_from_json, state_to_json};
+use crate::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use crate::target::RenderTarget;
 use glam::{Mat4, Vec3};
 use texel_core::geometry::{create_cylinder, create_grid, create_sphere, create_subdivided_box};
 use texel_core::lighting::Material;
-use texel_core::state::{LitView, ShapesState};
+use texel_core::scenes::shapes::ShapesState;
 
 const TEXTURE_SIZE: u32 = 256;
 const LINKS: &[(&str, &str)] = &[("grid", "tile0"), ("box", "stone0"), ("cylinders", "bricks0"), ("spheres", "stone0")];
@@ -22,13 +21,15 @@ pub const ENTRY: SceneEntry = SceneEntry {
     title: "Shapes",
     summary: "The book's TexColumns demo: tiled floor, stone box, brick columns and stone spheres",
     create: |gpu| Ok(Box::new(ShapesScene::new(gpu)?)),
-    default_state: || serde_json::to_value(ShapesState::default()).unwrap_or_default(),
-    shader_source: || crate::shaders::lit(crate::shaders::DEFAULT),
-    golden_states: &[
-        ("default", &[]),
-        ("floor-x2-point", &["texture_transforms.objects.grid.scale=[2,2]", "sampler.filter=MIN_MAG_MIP_POINT"]),
-    ],
-    golden_time: 0.0,
+    default_state: texel_core::scenes::default_json::<ShapesState>,
+    shader_source: crate::lit::chapter_9_source,
+    goldens: Goldens::new(&[
+        GoldenState::new("default", &[]),
+        GoldenState::new(
+            "floor-x2-point",
+            &["texture_transforms.objects.grid.scale=[2,2]", "sampler.filter=MIN_MAG_MIP_POINT"],
+        ),
+    ]),
 };
 
 pub struct ShapesScene {
@@ -38,23 +39,23 @@ pub struct ShapesScene {
 
 impl ShapesScene {
     pub fn new(gpu: &GpuContext) -> Result<Self, RenderError> {
-        let label = |name: &str| format!("texel_render::shapes::{name}");
+        let label = |name: &str| crate::gpu::label("shapes", name);
         let materials = vec![
-            WorldMaterial {
-                name: "bricks0",
-                material: Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.02; 3], roughness: 0.1 },
-                texture: colour_texture(gpu, &label("bricks"), texel_core::procedural::bricks(TEXTURE_SIZE)?)?,
-            },
-            WorldMaterial {
-                name: "stone0",
-                material: Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.05; 3], roughness: 0.3 },
-                texture: colour_texture(gpu, &label("stone"), texel_core::procedural::stone(TEXTURE_SIZE)?)?,
-            },
-            WorldMaterial {
-                name: "tile0",
-                material: Material { diffuse_albedo: [0.9, 0.9, 0.9, 1.0], fresnel_r0: [0.02; 3], roughness: 0.3 },
-                texture: colour_texture(gpu, &label("tile"), texel_core::procedural::tile(TEXTURE_SIZE)?)?,
-            },
+            WorldMaterial::new(
+                "bricks0",
+                Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.02; 3], roughness: 0.1 },
+                colour_texture(gpu, &label("bricks"), texel_core::procedural::bricks(TEXTURE_SIZE)?)?,
+            ),
+            WorldMaterial::new(
+                "stone0",
+                Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.05; 3], roughness: 0.3 },
+                colour_texture(gpu, &label("stone"), texel_core::procedural::stone(TEXTURE_SIZE)?)?,
+            ),
+            WorldMaterial::new(
+                "tile0",
+                Material { diffuse_albedo: [0.9, 0.9, 0.9, 1.0], fresnel_r0: [0.02; 3], roughness: 0.3 },
+                colour_texture(gpu, &label("tile"), texel_core::procedural::tile(TEXTURE_SIZE)?)?,
+            ),
         ];
         let meshes = vec![
             GpuMesh::new(gpu, &label("box"), &create_subdivided_box(1.0, 1.0, 1.0, 3)),
@@ -67,7 +68,7 @@ impl ShapesScene {
                 name: "box",
                 mesh: 0,
                 material: 1,
-                // Scaled 2x and standing on the floor (DESIGN.md section 5: "box scale 2 at y 1").
+                // Scaled 2x and standing on the floor (the book's TexColumns: box scale 2 at y 1).
                 world_from_object: Mat4::from_translation(Vec3::new(0.0, 1.0, 0.0))
                     * Mat4::from_scale(Vec3::splat(2.0)),
             },
@@ -95,39 +96,14 @@ impl ShapesScene {
 }
 
 impl Scene for ShapesScene {
-    fn state_json(&self) -> serde_json::Value {
-        state_to_json(&self.state)
-    }
-
-    fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
-        let mut state: ShapesState = state_from_json(state)?;
-        state.view.camera.clamp();
-        self.state = state;
-        Ok(())
-    }
-
-    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
-        Some(&mut self.state.view)
-    }
+    crate::scene_state!(state);
 
     fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
         LINKS
     }
 
-    fn is_animated(&self) -> bool {
-        self.state.view.texture_transforms.is_animated()
-    }
-    fn accepted_files(&self) -> Option<&'static str> {
-        Some(".png,.jpg,.jpeg,.dds")
-    }
-
-    /// A PNG, JPEG or DDS file becomes the first material's diffuse map.
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
-        self.world.open_colour_file(gpu, 0, name, bytes)
-    }
-
-    fn reset(&mut self) {
-        self.state = ShapesState::default();
+    fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
+        Some(&mut self.world)
     }
 
     fn render(

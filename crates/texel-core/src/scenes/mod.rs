@@ -1,0 +1,134 @@
+//! Every scene's state, one file per scene: plain serde data that the app
+//! edits, links and the CLI's `--set path=value` change, and the renderer
+//! reads. [`SceneState`] is what a state type implements; [`AnyState`] is
+//! the same state behind `dyn`, which the renderer's scenes hand out so that
+//! `state_json`, `set_state_json`, `reset` and the panels' facets are
+//! written once, not per scene.
+
+pub mod address_modes;
+pub mod crate_box;
+pub mod dds_viewer;
+pub mod filtering;
+pub mod hills_waves;
+pub mod normal_map;
+pub mod shapes;
+
+use crate::camera::OrbitCamera;
+use crate::d3d12_sampler::SamplerDesc;
+use crate::lighting::Material;
+use crate::state::{LitView, StateError, from_partial_json};
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+use serde_json::Value;
+use std::any::Any;
+
+/// A scene's state. The defaults are the book's values; the facets let a
+/// panel edit the camera, sampler, lights, texture transforms or material
+/// without knowing which scene it is.
+pub trait SceneState: Default + Serialize + DeserializeOwned + 'static {
+    /// Brings values a link or a JSON file may carry back into range (the
+    /// camera's clamps, slider ranges). Lit scenes clamp their camera.
+    fn sanitize(&mut self) {
+        if let Some(view) = self.lit_view_mut() {
+            view.camera.clamp();
+        }
+    }
+    /// The camera, sampler, lights and texture transforms of a lit scene.
+    fn lit_view(&self) -> Option<&LitView> {
+        None
+    }
+    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
+        None
+    }
+    fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
+        self.lit_view_mut().map(|view| &mut view.camera)
+    }
+    fn sampler_mut(&mut self) -> Option<&mut SamplerDesc> {
+        self.lit_view_mut().map(|view| &mut view.sampler)
+    }
+    fn material_mut(&mut self) -> Option<&mut Material> {
+        None
+    }
+}
+
+/// A [`SceneState`] behind `dyn`: every state type has it.
+pub trait AnyState {
+    /// The whole state as JSON (what `texel state` prints and links carry).
+    fn to_json(&self) -> Value;
+    /// Replaces the state from JSON naming some or all of its fields (the
+    /// rest keep the scene's defaults), sanitised; refused JSON keeps the old state.
+    fn set_json(&mut self, value: Value) -> Result<(), StateError>;
+    /// Back to the book's values.
+    fn reset(&mut self);
+    fn lit_view(&self) -> Option<&LitView>;
+    fn lit_view_mut(&mut self) -> Option<&mut LitView>;
+    fn camera_mut(&mut self) -> Option<&mut OrbitCamera>;
+    fn sampler_mut(&mut self) -> Option<&mut SamplerDesc>;
+    fn material_mut(&mut self) -> Option<&mut Material>;
+    /// The concrete state, for a scene's own options panel.
+    fn as_any_mut(&mut self) -> &mut dyn Any;
+}
+
+impl<T: SceneState> AnyState for T {
+    fn to_json(&self) -> Value {
+        default_json_of(self)
+    }
+    fn set_json(&mut self, value: Value) -> Result<(), StateError> {
+        let mut state: T = from_partial_json(value)?;
+        state.sanitize();
+        *self = state;
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = T::default();
+    }
+    fn lit_view(&self) -> Option<&LitView> {
+        SceneState::lit_view(self)
+    }
+    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
+        SceneState::lit_view_mut(self)
+    }
+    fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
+        SceneState::camera_mut(self)
+    }
+    fn sampler_mut(&mut self) -> Option<&mut SamplerDesc> {
+        SceneState::sampler_mut(self)
+    }
+    fn material_mut(&mut self) -> Option<&mut Material> {
+        SceneState::material_mut(self)
+    }
+    fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
+    }
+}
+
+/// `state` as JSON; a state that cannot be written (it always can: plain
+/// data) gives `null` rather than a panic.
+fn default_json_of<T: Serialize>(state: &T) -> Value {
+    serde_json::to_value(state).unwrap_or_default()
+}
+
+/// The default state of `T` as JSON (a scene entry's `default_state`).
+pub fn default_json<T: SceneState>() -> Value {
+    default_json_of(&T::default())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenes::crate_box::CrateState;
+
+    #[test]
+    fn set_json_keeps_the_old_state_on_refusal_and_sanitises() {
+        let mut state = CrateState::default();
+        let err = AnyState::set_json(&mut state, serde_json::json!({"camera": {"radius": "far"}}));
+        assert!(err.is_err());
+        assert_eq!(state, CrateState::default());
+        AnyState::set_json(&mut state, serde_json::json!({"camera": {"radius": -5.0}})).expect("a number");
+        let mut clamped = state.view.camera;
+        clamped.clamp();
+        assert_eq!(state.view.camera, clamped, "sanitised");
+        AnyState::reset(&mut state);
+        assert_eq!(state, CrateState::default());
+    }
+}

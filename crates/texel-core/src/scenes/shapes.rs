@@ -1,0 +1,55 @@
+//! The Shapes scene's state (the book's TexColumns demo, chapter 9).
+
+use crate::camera::OrbitCamera;
+use crate::scenes::SceneState;
+use crate::state::{LitView, book_default_sampler, transforms};
+use serde::{Deserialize, Serialize};
+
+/// State of the Shapes scene (the book's TexColumns demo).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ShapesState {
+    #[serde(flatten)]
+    pub view: LitView,
+}
+
+impl Default for ShapesState {
+    fn default() -> Self {
+        use crate::texture_transform::TextureTransform;
+        Self {
+            view: LitView {
+                camera: OrbitCamera::new(1.5 * std::f32::consts::PI, 0.2 * std::f32::consts::PI, 15.0),
+                sampler: book_default_sampler(),
+                light_strengths: [0.8, 0.4, 0.2],
+                texture_transforms: transforms(
+                    &[("grid", [8.0, 8.0]), ("box", [1.0, 1.0]), ("cylinders", [1.0, 1.0]), ("spheres", [1.0, 1.0])],
+                    &[
+                        ("tile0", TextureTransform::default()),
+                        ("stone0", TextureTransform::default()),
+                        ("bricks0", TextureTransform::default()),
+                    ],
+                ),
+            },
+        }
+    }
+}
+
+impl SceneState for ShapesState {
+    fn lit_view(&self) -> Option<&LitView> {
+        Some(&self.view)
+    }
+    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
+        Some(&mut self.view)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shapes_grid_tiles_eight_times() {
+        assert_eq!(ShapesState::default().view.texture_transforms.object("grid").scale, [8.0, 8.0]);
+        assert!(!ShapesState::default().view.texture_transforms.is_animated());
+    }
+}
