@@ -34,12 +34,7 @@ impl Default for CrateState {
 }
 
 impl SceneState for CrateState {
-    fn lit_view(&self) -> Option<&LitView> {
-        Some(&self.view)
-    }
-    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
-        Some(&mut self.view)
-    }
+    crate::lit_view_facets!();
     fn material_mut(&mut self) -> Option<&mut Material> {
         Some(&mut self.material)
     }

@@ -42,12 +42,7 @@ impl Default for HillsWavesState {
 }
 
 impl SceneState for HillsWavesState {
-    fn lit_view(&self) -> Option<&LitView> {
-        Some(&self.view)
-    }
-    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
-        Some(&mut self.view)
-    }
+    crate::lit_view_facets!();
 }
 
 #[cfg(test)]

@@ -51,6 +51,20 @@ pub trait SceneState: Default + Serialize + DeserializeOwned + 'static {
     }
 }
 
+/// `lit_view` / `lit_view_mut` of a [`SceneState`] whose `view` field is
+/// its [`LitView`]: `lit_view_facets!();` inside the impl.
+#[macro_export]
+macro_rules! lit_view_facets {
+    () => {
+        fn lit_view(&self) -> Option<&$crate::state::LitView> {
+            Some(&self.view)
+        }
+        fn lit_view_mut(&mut self) -> Option<&mut $crate::state::LitView> {
+            Some(&mut self.view)
+        }
+    };
+}
+
 /// A [`SceneState`] behind `dyn`: every state type has it.
 pub trait AnyState {
     /// The whole state as JSON (what `texel state` prints and links carry).

@@ -171,12 +171,7 @@ impl crate::scenes::SceneState for NormalMapState {
         self.view.camera.clamp();
         self.normal_map.sanitize();
     }
-    fn lit_view(&self) -> Option<&LitView> {
-        Some(&self.view)
-    }
-    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
-        Some(&mut self.view)
-    }
+    crate::lit_view_facets!();
 }
 
 /// A normal-map sample (each channel 0..1, as a UNORM texture returns it)

@@ -35,12 +35,7 @@ impl Default for ShapesState {
 }
 
 impl SceneState for ShapesState {
-    fn lit_view(&self) -> Option<&LitView> {
-        Some(&self.view)
-    }
-    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
-        Some(&mut self.view)
-    }
+    crate::lit_view_facets!();
 }
 
 #[cfg(test)]
