@@ -5,6 +5,8 @@ use crate::clock::now_seconds;
 use crate::panels::{self, animation::AnimationClock, section, status::FrameStats, texture::TransformPanel};
 use crate::viewport::SceneViewport;
 use texel_core::camera::OrbitCamera;
+use texel_core::lecture::lessons::LESSONS;
+use texel_core::link::Link;
 use texel_render::{FrameInfo, GpuContext, Scene};
 use texel_render::{SceneEntry, registry};
 
@@ -33,13 +35,16 @@ pub struct TexelApp {
     inbox: crate::file_open::Inbox,
     /// The path typed into the native "Open" field (unused on the web).
     open_path: String,
+    /// The lecture track: which lesson is followed, the 1D example, the byte pattern.
+    lecture: panels::lecture::LecturePanel,
 }
 
 impl TexelApp {
-    /// Builds the app on eframe's wgpu device. `initial_scene` comes from a
-    /// deep link or the command line; an unknown name falls back to the first
-    /// scene with a message.
-    pub fn new(cc: &eframe::CreationContext<'_>, initial_scene: Option<&str>) -> Result<Self, String> {
+    /// Builds the app on eframe's wgpu device, opened where `link` says (a
+    /// deep link or the command line): a lesson opens its scene and state,
+    /// then the link's `set=` assignments apply. An unknown scene or lesson
+    /// falls back to the first scene with a message.
+    pub fn new(cc: &eframe::CreationContext<'_>, link: &Link) -> Result<Self, String> {
         let render_state =
             cc.wgpu_render_state.clone().ok_or("eframe started without its wgpu renderer, which Texel Lab needs")?;
         let gpu =
@@ -51,6 +56,14 @@ impl TexelApp {
             gpu.caps.features
         );
         let mut message = None;
+        let lesson = link.lesson.as_deref().and_then(|id| {
+            let found = texel_core::lecture::lessons::find(id);
+            if found.is_none() {
+                message = Some(format!("the link names no lesson `{id}`"));
+            }
+            found
+        });
+        let initial_scene = lesson.map(|(_, lesson)| lesson.scene).or(link.scene.as_deref());
         let entry = match initial_scene.map(registry::find) {
             Some(Ok(entry)) => entry,
             Some(Err(err)) => {
@@ -59,13 +72,16 @@ impl TexelApp {
             }
             None => &registry::SCENES[0],
         };
-        #[cfg_attr(not(target_arch = "wasm32"), allow(unused_mut))]
         let mut scene =
             (entry.create)(&gpu).map_err(|err| format!("the {} scene could not start: {err}", entry.title))?;
-        #[cfg(target_arch = "wasm32")]
-        if let Err(err) = texel_render::scene::apply_assignments(scene.as_mut(), &crate::web::assignments_from_link()) {
-            message = Some(format!("the link's state: {err}"));
+        let lesson_set = lesson.filter(|(_, l)| l.scene == entry.name).map_or(&[][..], |(_, l)| l.set);
+        for set in [lesson_set, &link.set.iter().map(String::as_str).collect::<Vec<_>>()] {
+            if let Err(err) = texel_render::scene::apply_assignments(scene.as_mut(), set) {
+                message = Some(format!("the link's state: {err}"));
+            }
         }
+        let mut lecture = panels::lecture::LecturePanel::new();
+        lecture.current = lesson.map(|(index, _)| index);
         let viewport = SceneViewport::new(&gpu);
         Ok(Self {
             default_camera: default_camera(entry),
@@ -84,6 +100,7 @@ impl TexelApp {
             viewport_rect: egui::Rect::NOTHING,
             inbox: crate::file_open::Inbox::default(),
             open_path: String::new(),
+            lecture,
         })
     }
 
@@ -95,10 +112,57 @@ impl TexelApp {
                 self.default_camera = default_camera(entry);
                 self.clock = AnimationClock::default();
                 self.transform_panel = TransformPanel::default();
-                #[cfg(target_arch = "wasm32")]
-                crate::web::set_scene_link(entry.name);
+                self.update_link();
             }
             Err(err) => self.show_message(format!("the {} scene could not start: {err}", entry.title)),
+        }
+    }
+
+    /// The address bar's link: the scene, and the lesson while one is followed.
+    fn update_link(&self) {
+        let link = Link {
+            scene: Some(self.entry.name.to_owned()),
+            lesson: self.lecture.current.map(|index| LESSONS[index].id.to_owned()),
+            ..Link::default()
+        };
+        #[cfg(target_arch = "wasm32")]
+        crate::web::set_link(&link);
+        #[cfg(not(target_arch = "wasm32"))]
+        let _ = link;
+    }
+
+    /// Opens lesson `index`: its scene in the book's state changed by the lesson's assignments.
+    fn open_lesson(&mut self, index: usize) {
+        let Some(lesson) = LESSONS.get(index) else { return };
+        self.lecture.current = Some(index);
+        match registry::find(lesson.scene) {
+            Ok(entry) if entry.name != self.entry.name => self.switch_to(entry),
+            Ok(_) => {
+                self.scene.reset();
+                self.clock = AnimationClock::default();
+                self.update_link();
+            }
+            Err(err) => return self.show_message(err.to_string()),
+        }
+        if let Err(err) = texel_render::scene::apply_assignments(self.scene.as_mut(), lesson.set) {
+            self.show_message(format!("the lesson's state: {err}"));
+        }
+    }
+
+    fn lesson_action(&mut self, action: panels::lecture::LessonAction) {
+        use panels::lecture::LessonAction;
+        match action {
+            LessonAction::Open(index) => self.open_lesson(index),
+            LessonAction::Try(step) => {
+                let Some(lesson) = self.lecture.current.and_then(|index| LESSONS.get(index)) else { return };
+                if lesson.scene != self.entry.name {
+                    self.open_lesson(self.lecture.current.unwrap_or(0));
+                }
+                let set = lesson.tries.get(step).copied().unwrap_or(&[]);
+                if let Err(err) = texel_render::scene::apply_assignments(self.scene.as_mut(), set) {
+                    self.show_message(format!("the lesson's step: {err}"));
+                }
+            }
         }
     }
 
@@ -123,6 +187,12 @@ impl TexelApp {
         ui.heading("Texel Lab");
         ui.weak("Direct3D Foundations 9: Texturing");
         ui.separator();
+        let text = crate::lecture_text();
+        let mut action = None;
+        section(ui, text.lecture, |ui| action = self.lecture.ui(ui, text));
+        if let Some(action) = action {
+            self.lesson_action(action);
+        }
         section(ui, "Scene", |ui| {
             if let Some(entry) = panels::scene_picker::ui(ui, self.entry.name) {
                 self.switch_to(entry);

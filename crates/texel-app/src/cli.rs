@@ -5,6 +5,7 @@ use anyhow::{Context, bail};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
+use texel_core::link::Link;
 use texel_render::{FrameInfo, GpuContext, SceneEntry, registry, scene::render_to_image};
 
 #[derive(Debug, Parser)]
@@ -21,6 +22,9 @@ enum Command {
         /// Scene to start with.
         #[arg(long)]
         scene: Option<String>,
+        /// Lesson to start with (`texel lessons` lists them): its scene and state.
+        #[arg(long)]
+        lesson: Option<String>,
     },
     /// Render one frame of a scene to a PNG file, without a window.
     Render(RenderArgs),
@@ -32,6 +36,8 @@ enum Command {
     Dds(crate::cli_dds::DdsArgs),
     /// List the scenes.
     Scenes,
+    /// List the lecture's lessons in the slides' order: id, scene, title.
+    Lessons,
     /// Print a scene's default state as JSON (edit it and pass it to `render --state`).
     State {
         #[arg(long)]
@@ -98,12 +104,20 @@ pub fn main() -> ExitCode {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
     let cli = Cli::parse();
     let result = match cli.command {
-        None => run_app(None),
-        Some(Command::App { scene }) => run_app(scene),
+        None => run_app(Link::default()),
+        Some(Command::App { scene, lesson }) => run_app(Link { scene, lesson, ..Link::default() }),
         Some(Command::Render(args)) => render(&args),
         Some(Command::Bench(args)) => bench(&args),
         Some(Command::Sample(args)) => crate::cli_sample::run(&args),
         Some(Command::Dds(args)) => crate::cli_dds::run(&args),
+        Some(Command::Lessons) => {
+            let text = crate::lecture_text();
+            for lesson in texel_core::lecture::lessons::LESSONS {
+                let title = text.lesson(lesson.id).map_or("", |t| t.title);
+                println!("{:<28} {:<14} {title}", lesson.id, lesson.scene);
+            }
+            Ok(())
+        }
         Some(Command::Scenes) => {
             for entry in registry::SCENES {
                 println!("{:<16} {}", entry.name, entry.summary);
@@ -232,19 +246,15 @@ fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn run_app(scene: Option<String>) -> anyhow::Result<()> {
+fn run_app(link: Link) -> anyhow::Result<()> {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default().with_title("Texel Lab").with_inner_size([1280.0, 800.0]),
         renderer: eframe::Renderer::Wgpu,
         wgpu_options: crate::setup::wgpu_configuration(),
         ..Default::default()
     };
-    eframe::run_native(
-        "Texel Lab",
-        options,
-        Box::new(move |cc| Ok(Box::new(crate::TexelApp::new(cc, scene.as_deref())?))),
-    )
-    .map_err(|err| anyhow::anyhow!("the desktop app could not start: {err}"))
+    eframe::run_native("Texel Lab", options, Box::new(move |cc| Ok(Box::new(crate::TexelApp::new(cc, &link)?))))
+        .map_err(|err| anyhow::anyhow!("the desktop app could not start: {err}"))
 }
 
 #[cfg(test)]

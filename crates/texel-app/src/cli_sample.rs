@@ -25,6 +25,7 @@ const NAMED_TEXTURES: &[&str] = &[
     "stone",
     "grass",
     "water",
+    "strip",
 ];
 /// Side of the generated textures (the coloured-mip one gets nine levels).
 const NAMED_SIZE: u32 = 256;
@@ -101,6 +102,12 @@ fn generated(name: &str) -> anyhow::Result<Levels> {
     let base = match name {
         "coloured-mips" => {
             return Ok(Levels { levels: lab::coloured_mips(NAMED_SIZE)?.levels, srgb: true });
+        }
+        "strip" => {
+            // The lecture's 1D example: 256 texels in a row, texel i holding i (one level, UNORM).
+            let size = texel_core::lecture::magnification::SLIDE_SIZE;
+            let pixels = (0..size).flat_map(|i| [i as u8, 0, 0, 255]).collect();
+            return Ok(Levels { levels: vec![RgbaImage::from_pixels(size, 1, pixels)?], srgb: false });
         }
         "checker" => lab::checker(NAMED_SIZE, 8)?,
         "address" => lab::address_texture(64)?,

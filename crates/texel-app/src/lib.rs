@@ -20,3 +20,9 @@ mod cli_sample;
 pub mod web;
 
 pub use app::TexelApp;
+
+/// The lecture track's words in the UI's language (English until the
+/// Korean catalogue lands).
+pub fn lecture_text() -> &'static texel_core::lecture::catalogue::Catalogue {
+    &texel_core::lecture::catalogue::EN
+}

@@ -36,7 +36,7 @@ async fn run() -> Result<(), String> {
         .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
         .ok_or("the page has no canvas for Texel Lab")?;
     let fonts = fetch_fonts().await?;
-    let scene = scene_from_link();
+    let link = link_from_address();
     let options = eframe::WebOptions { wgpu_options: crate::setup::wgpu_configuration(), ..Default::default() };
     eframe::WebRunner::new()
         .start(
@@ -44,7 +44,7 @@ async fn run() -> Result<(), String> {
             options,
             Box::new(move |cc| {
                 cc.egui_ctx.set_fonts(crate::fonts::definitions_from(fonts));
-                Ok(Box::new(crate::TexelApp::new(cc, scene.as_deref())?))
+                Ok(Box::new(crate::TexelApp::new(cc, &link)?))
             }),
         )
         .await
@@ -89,31 +89,36 @@ async fn fetch_fonts() -> Result<Vec<(String, Vec<u8>)>, String> {
     Ok(fonts)
 }
 
-/// `#scene=NAME` picks the first scene.
-fn scene_from_link() -> Option<String> {
-    let hash = web_sys::window()?.location().hash().ok()?;
-    hash.trim_start_matches('#').split('&').find_map(|part| part.strip_prefix("scene=")).map(str::to_owned)
+/// `#scene=NAME&lesson=ID&set=PATH=VALUE&...`: where the page opens.
+fn link_from_address() -> texel_core::link::Link {
+    let hash = web_sys::window().and_then(|w| w.location().hash().ok()).unwrap_or_default();
+    texel_core::link::Link::parse(&hash)
 }
 
-/// `#scene=NAME&set=PATH=VALUE&set=...`: state assignments a link carries
-/// (the same `path=value` form as `texel render --set`), URL-decoded.
-pub fn assignments_from_link() -> Vec<String> {
-    let Some(hash) = web_sys::window().and_then(|w| w.location().hash().ok()) else {
-        return Vec::new();
-    };
-    hash.trim_start_matches('#')
-        .split('&')
-        .filter_map(|part| part.strip_prefix("set="))
-        .filter_map(|raw| js_sys::decode_uri_component(raw).ok().and_then(|s| s.as_string()))
-        .collect()
-}
-
-/// Keeps the address bar's link on the scene being shown.
-pub fn set_scene_link(name: &str) {
+/// Keeps the address bar's link on what is shown (scene and lesson).
+pub fn set_link(link: &texel_core::link::Link) {
     if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
         // Failing to update the link changes nothing on screen.
-        let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&format!("#scene={name}")));
+        let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&link.to_fragment()));
     }
+    report_lesson(link.lesson.as_deref());
+}
+
+/// `window.texelStatus.lesson` and `.lessons` for the browser tests.
+fn report_lesson(lesson: Option<&str>) {
+    let Some(window) = web_sys::window() else { return };
+    let status = js_sys::Reflect::get(&window, &JsValue::from_str("texelStatus"))
+        .ok()
+        .filter(|value| value.is_object())
+        .unwrap_or_else(|| js_sys::Object::new().into());
+    let _ =
+        js_sys::Reflect::set(&status, &JsValue::from_str("lesson"), &lesson.map_or(JsValue::NULL, JsValue::from_str));
+    let ids = js_sys::Array::new();
+    for lesson in texel_core::lecture::lessons::LESSONS {
+        ids.push(&JsValue::from_str(lesson.id));
+    }
+    let _ = js_sys::Reflect::set(&status, &JsValue::from_str("lessons"), &ids);
+    let _ = js_sys::Reflect::set(&window, &JsValue::from_str("texelStatus"), &status);
 }
 
 fn show_failure(message: &str) {

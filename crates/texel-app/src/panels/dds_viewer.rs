@@ -54,6 +54,7 @@ pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet) {
         row("Decoded as", info.decodes_to.to_owned());
         row("GPU upload", facet.upload.to_owned());
     });
+    super::formats::file_format_ui(ui, crate::lecture_text(), &info.format.to_string());
     egui::CollapsingHeader::new("Bytes per level").default_open(false).show(ui, |ui| {
         for (level, size) in info.bytes_per_level.iter().enumerate() {
             ui.monospace(format!("mip {level}: {}", bytes(*size)));

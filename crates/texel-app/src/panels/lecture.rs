@@ -1,0 +1,87 @@
+//! The lecture track: the slides' topics in order; picking one opens its
+//! scene and state, "try this" steps change one setting each, and lessons
+//! with something of their own (the format table, the 1D example) show it.
+
+use super::{formats, magnification_1d};
+use texel_core::lecture::catalogue::Catalogue;
+use texel_core::lecture::lessons::{LESSONS, LessonExtra};
+
+/// What the lecture panel keeps between frames.
+#[derive(Clone, Debug, Default)]
+pub struct LecturePanel {
+    /// Index into [`LESSONS`] of the lesson being followed.
+    pub current: Option<usize>,
+    pub strip: magnification_1d::Strip,
+    pub bytes: [u8; 4],
+}
+
+/// What the user asked for this frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LessonAction {
+    /// Open lesson `index` (its scene in its starting state).
+    Open(usize),
+    /// Apply try `step` of the current lesson.
+    Try(usize),
+}
+
+impl LecturePanel {
+    pub fn new() -> Self {
+        Self { bytes: [0x00, 0x80, 0xff, 0x40], ..Self::default() }
+    }
+
+    pub fn ui(&mut self, ui: &mut egui::Ui, text: &Catalogue) -> Option<LessonAction> {
+        let mut action = None;
+        let title = |index: usize| text.lesson(LESSONS[index].id).map_or(LESSONS[index].id, |t| t.title);
+        let shown = self.current.map_or_else(|| "—".to_owned(), |i| format!("{}. {}", i + 1, title(i)));
+        ui.horizontal(|ui| {
+            let previous = self.current.and_then(|i| i.checked_sub(1));
+            if ui.add_enabled(previous.is_some(), egui::Button::new(text.previous)).clicked() {
+                action = previous.map(LessonAction::Open);
+            }
+            let next = self.current.map_or(0, |i| i + 1);
+            if ui.add_enabled(next < LESSONS.len(), egui::Button::new(text.next)).clicked() {
+                action = Some(LessonAction::Open(next));
+            }
+        });
+        egui::ComboBox::from_id_salt("texel_app::lesson").selected_text(shown).width(260.0).show_ui(ui, |ui| {
+            for index in 0..LESSONS.len() {
+                if ui
+                    .selectable_label(self.current == Some(index), format!("{}. {}", index + 1, title(index)))
+                    .clicked()
+                {
+                    action = Some(LessonAction::Open(index));
+                }
+            }
+        });
+        let Some(index) = self.current else { return action };
+        let lesson = &LESSONS[index];
+        let Some(words) = text.lesson(lesson.id) else { return action };
+        ui.heading(words.title);
+        ui.label(words.explanation);
+        ui.add(egui::Label::new(egui::RichText::new(words.formula).monospace()).wrap());
+        ui.weak(format!("{}: {}", text.opens_scene, lesson.scene));
+        ui.strong(text.try_this);
+        for (step, sentence) in words.tries.iter().enumerate() {
+            if ui.button(format!("{}. {sentence}", step + 1)).clicked() {
+                action = Some(LessonAction::Try(step));
+            }
+        }
+        if ui.small_button(text.open_lesson).clicked() {
+            action = Some(LessonAction::Open(index));
+        }
+        match lesson.extra {
+            LessonExtra::None => {}
+            LessonExtra::Formats => {
+                ui.separator();
+                formats::table_ui(ui, text);
+                ui.separator();
+                formats::bytes_ui(ui, text, &mut self.bytes);
+            }
+            LessonExtra::Magnification1d => {
+                ui.separator();
+                magnification_1d::ui(ui, text, &mut self.strip);
+            }
+        }
+        action
+    }
+}

@@ -1,0 +1,56 @@
+//! The lecture's 1D magnification example: a strip of N texels at u, the
+//! slide's product, the texel nearest picks, and the two texels and weights
+//! linear filtering blends, from the CPU reference sampler.
+
+use texel_core::lecture::catalogue::Catalogue;
+use texel_core::lecture::magnification::{MAX_SIZE, SLIDE_SIZE, SLIDE_U, StripExample};
+
+/// The strip the student types in.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Strip {
+    pub size: u32,
+    pub u: f64,
+}
+
+impl Default for Strip {
+    fn default() -> Self {
+        Self { size: SLIDE_SIZE, u: SLIDE_U }
+    }
+}
+
+pub fn ui(ui: &mut egui::Ui, text: &Catalogue, strip: &mut Strip) {
+    ui.strong(text.strip_title);
+    ui.horizontal(|ui| {
+        ui.label(text.strip_size);
+        ui.add(egui::DragValue::new(&mut strip.size).range(1..=MAX_SIZE));
+        ui.label(text.strip_u);
+        ui.add(egui::DragValue::new(&mut strip.u).range(0.0..=1.0).speed(0.0005).max_decimals(9));
+        if ui.button(text.strip_slide).clicked() {
+            *strip = Strip::default();
+        }
+    });
+    match StripExample::new(strip.size, strip.u) {
+        Ok(example) => {
+            egui::Grid::new("texel_app::strip").num_columns(2).striped(true).show(ui, |ui| {
+                ui.label(text.strip_scaled);
+                ui.monospace(format!("{} × {} = {:.4}", example.size, example.u, example.scaled));
+                ui.end_row();
+                ui.label(text.strip_nearest);
+                ui.monospace(format!("texel {}", example.point.texel));
+                ui.end_row();
+                ui.label(text.strip_centred);
+                ui.monospace(format!("{:.4}", example.centred));
+                ui.end_row();
+                ui.label(text.strip_linear);
+                let [a, b] = example.linear;
+                ui.monospace(format!("texel {} × {:.4} + texel {} × {:.4}", a.texel, a.weight, b.texel, b.weight));
+                ui.end_row();
+            });
+        }
+        Err(err) => {
+            ui.colored_label(ui.visuals().error_fg_color, err.to_string());
+        }
+    }
+    ui.weak(text.strip_centres);
+    ui.weak(text.strip_source);
+}

@@ -1,0 +1,68 @@
+//! The lecture track end to end, natively: every lesson opens its scene in
+//! its state and every "try this" step changes that state (on a real
+//! device: lavapipe by default), every lesson link round-trips, and
+//! `texel sample` gives the 1D example's numbers the panel shows.
+
+use std::process::Command;
+use texel_core::lecture::lessons::{LESSONS, find};
+use texel_core::lecture::magnification::StripExample;
+use texel_core::link::Link;
+use texel_render::registry;
+use texel_render::scene::apply_assignments;
+
+#[test]
+fn every_lesson_opens_its_scene_and_every_try_changes_it() {
+    let gpu = texel_render::testing::gpu("the lesson test");
+    for lesson in LESSONS {
+        let entry = registry::find(lesson.scene).unwrap_or_else(|err| panic!("lesson {}: {err}", lesson.id));
+        let mut scene = (entry.create)(&gpu).expect("the scene starts");
+        apply_assignments(scene.as_mut(), lesson.set).unwrap_or_else(|err| panic!("lesson {}: {err}", lesson.id));
+        let start = scene.state_json();
+        if !lesson.set.is_empty() {
+            assert_ne!(start, (entry.default_state)(), "lesson {}'s state is the default", lesson.id);
+        }
+        for (step, set) in lesson.tries.iter().enumerate() {
+            scene.set_state_json(start.clone()).expect("back to the lesson's state");
+            apply_assignments(scene.as_mut(), set)
+                .unwrap_or_else(|err| panic!("lesson {} try {step}: {err}", lesson.id));
+            assert_ne!(scene.state_json(), start, "lesson {} try {step} changes nothing", lesson.id);
+        }
+    }
+}
+
+#[test]
+fn every_lesson_link_round_trips() {
+    for (index, lesson) in LESSONS.iter().enumerate() {
+        let link = Link { scene: Some(lesson.scene.to_owned()), lesson: Some(lesson.id.to_owned()), ..Link::default() };
+        let parsed = Link::parse(&link.to_fragment());
+        assert_eq!(parsed, link);
+        assert_eq!(parsed.lesson.as_deref().and_then(find).map(|(i, _)| i), Some(index));
+    }
+}
+
+#[test]
+fn texel_sample_gives_the_1d_examples_numbers() {
+    let example = StripExample::slide().expect("the slide's example");
+    let output = Command::new(env!("CARGO_BIN_EXE_texel"))
+        .args(["sample", "--texture", "strip", "--filter", "MIN_MAG_MIP_LINEAR", "--address-u", "clamp"])
+        .args(["--address-v", "clamp", "--uv", "0.126484375,0.5", "--lod", "0", "--json"])
+        .output()
+        .expect("texel runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let mut weights = std::collections::BTreeMap::<u64, f64>::new();
+    for tap in report["taps"].as_array().expect("taps") {
+        let x = tap["texel"][0].as_u64().expect("an addressed texel");
+        *weights.entry(x).or_default() += tap["weight"].as_f64().expect("weight");
+    }
+    weights.retain(|_, w| *w > 0.0);
+    let expected: Vec<(u64, f64)> =
+        example.linear.iter().map(|tap| (u64::from(tap.texel), f64::from(tap.weight))).collect();
+    let got: Vec<(u64, f64)> = weights.into_iter().collect();
+    assert_eq!(got.len(), 2, "{got:?}");
+    for ((x, w), (ex, ew)) in got.iter().zip(&expected) {
+        assert_eq!(x, ex);
+        assert!((w - ew).abs() < 1e-4, "texel {x}: {w} vs {ew}");
+    }
+    assert_eq!((got[0].0, got[1].0), (31, 32));
+}

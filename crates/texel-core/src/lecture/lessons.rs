@@ -1,0 +1,154 @@
+//! The lecture track: the slides' topics in their order, each opening a
+//! scene in a chosen state, with "try this" steps that change one setting.
+//! The words are in the catalogue ([`super::catalogue`]), one per language;
+//! this table holds only what is not words.
+
+/// Something a lesson shows beside its scene.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LessonExtra {
+    None,
+    /// The DXGI format table and one byte pattern read every way.
+    Formats,
+    /// The 1D magnification example (256 texels, u = 0.126484375).
+    Magnification1d,
+}
+
+/// One lesson: the scene it opens, the `path=value` assignments of its
+/// starting state, and for each "try this" step the assignments it makes.
+#[derive(Clone, Copy, Debug)]
+pub struct Lesson {
+    /// Stable name for `#lesson=` links.
+    pub id: &'static str,
+    pub scene: &'static str,
+    pub set: &'static [&'static str],
+    pub extra: LessonExtra,
+    pub tries: &'static [&'static [&'static str]],
+}
+
+const fn lesson(
+    id: &'static str,
+    scene: &'static str,
+    set: &'static [&'static str],
+    tries: &'static [&'static [&'static str]],
+) -> Lesson {
+    Lesson { id, scene, set, extra: LessonExtra::None, tries }
+}
+
+/// The lecture "Direct3D Foundations 9: Texturing", slide by slide.
+pub static LESSONS: &[Lesson] = &[
+    Lesson {
+        extra: LessonExtra::Formats,
+        ..lesson("textures-and-formats", "dds-viewer", &[], &[&["channels=[true,false,false,false]"], &["mip=4"]])
+    },
+    lesson(
+        "texture-coordinates",
+        "address-modes",
+        &["uv_min=[0,0]", "uv_max=[1,1]"],
+        &[&["uv_max=[2,2]"], &["uv_min=[0.25,0.25]", "uv_max=[0.75,0.75]"]],
+    ),
+    lesson("creating-and-loading", "dds-viewer", &[], &[&["mip=3", "zoom=8"], &["channels=[false,false,false,true]"]]),
+    lesson("srv-descriptor-heap", "crate", &[], &[&["sampler.filter=MIN_MAG_MIP_POINT"]]),
+    lesson("binding-to-the-pipeline", "crate", &[], &[&["texture_transforms.objects.box.scale=[2,2]"]]),
+    Lesson {
+        extra: LessonExtra::Magnification1d,
+        ..lesson(
+            "magnification",
+            "filtering",
+            &[],
+            &[&["sampler.filter=MIN_MAG_MIP_POINT"], &["sampler.filter=MIN_MAG_MIP_POINT", "lod_heat_map=true"]],
+        )
+    },
+    lesson(
+        "minification",
+        "filtering",
+        &["texture=coloured_mips", "sampler.filter=MIN_MAG_MIP_LINEAR"],
+        &[&["sampler.filter=MIN_MAG_LINEAR_MIP_POINT"], &["texture=checker", "sampler.max_lod=0"]],
+    ),
+    lesson(
+        "anisotropic-filtering",
+        "filtering",
+        &["sampler.filter=ANISOTROPIC", "sampler.max_anisotropy=16"],
+        &[&["sampler.filter=MIN_MAG_MIP_LINEAR"], &["texture=coloured_mips"]],
+    ),
+    lesson(
+        "address-modes",
+        "address-modes",
+        &[],
+        &[
+            &["sampler.address_u=mirror"],
+            &["sampler.address_u=border", "sampler.address_v=border"],
+            &["layout=five_up"],
+        ],
+    ),
+    lesson(
+        "static-samplers",
+        "crate",
+        &["camera.radius=1.2", "camera.phi=1.5708", "camera.theta=4.7124"],
+        &[
+            &["sampler.filter=MIN_MAG_MIP_POINT"],
+            &["sampler.address_u=clamp", "texture_transforms.objects.box.scale=[3,3]"],
+        ],
+    ),
+    lesson(
+        "sampling-in-a-shader",
+        "crate",
+        &[],
+        &[&["sampler.mip_lod_bias=3"], &["sampler.max_lod=0", "camera.radius=6"]],
+    ),
+    lesson("crate-demo", "crate", &[], &[&["light_strengths.0=0.1"], &["camera.radius=1.5"]]),
+    lesson(
+        "texture-transforms",
+        "crate",
+        &["texture_transforms.objects.box.scale=[3,3]"],
+        &[
+            &["texture_transforms.objects.box.rotation_degrees=45"],
+            &["texture_transforms.objects.box.translation_per_second=[0.25,0]"],
+        ],
+    ),
+    lesson(
+        "hills-and-waves",
+        "hills-waves",
+        &[],
+        &[
+            &["texture_transforms.materials.water.translation_per_second=[0,0]"],
+            &["texture_transforms.objects.land.scale=[1,1]"],
+        ],
+    ),
+    lesson("normal-mapping-motivation", "normal-map", &["normal_map.enabled=false"], &[&["normal_map.enabled=true"]]),
+    lesson(
+        "normal-maps",
+        "normal-map",
+        &["normal_map.view=normal_map"],
+        &[&["normal_map.view=lit"], &["normal_map.flip_green=true"]],
+    ),
+    lesson("texture-space", "normal-map", &["normal_map.view=tangent_normal"], &[&["normal_map.strength=2"]]),
+    lesson("vertex-tangent-space", "normal-map", &["normal_map.show_tbn=true"], &[&["normal_map.tbn_length=0.6"]]),
+    lesson(
+        "tangent-to-object-space",
+        "normal-map",
+        &["normal_map.view=world_normal"],
+        &[&["normal_map.view=lit"], &["normal_map.light_orbit=false", "normal_map.light_angle=270"]],
+    ),
+    lesson("normal-map-shader", "normal-map", &[], &[&["normal_map.two_channel=true"], &["normal_map.strength=0"]]),
+];
+
+/// The lesson called `id`.
+pub fn find(id: &str) -> Option<(usize, &'static Lesson)> {
+    LESSONS.iter().enumerate().find(|(_, lesson)| lesson.id == id)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ids_are_unique_and_link_safe() {
+        let mut ids: Vec<&str> = LESSONS.iter().map(|l| l.id).collect();
+        assert!(ids.iter().all(|id| id.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')));
+        ids.sort_unstable();
+        ids.dedup();
+        assert_eq!(ids.len(), LESSONS.len());
+        assert!(LESSONS.iter().all(|l| !l.tries.is_empty() && l.tries.len() <= 3), "1 to 3 things to try");
+        assert_eq!(find("magnification").map(|(_, l)| l.extra), Some(LessonExtra::Magnification1d));
+    }
+}

@@ -1,0 +1,8 @@
+//! The lecture "Direct3D Foundations 9: Texturing" as data: the lessons in
+//! the slides' order, the 1D magnification example, the DXGI format table,
+//! and the catalogue of their words.
+
+pub mod catalogue;
+pub mod formats;
+pub mod lessons;
+pub mod magnification;

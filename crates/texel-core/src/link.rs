@@ -1,0 +1,112 @@
+//! The address-bar fragment that opens Texel Lab in a given place:
+//! `#scene=NAME&lesson=ID&set=PATH=VALUE&set=...`. Parsing and writing it
+//! are plain string work (the web build reads and writes `location.hash`).
+
+/// What a link names. Unknown parts are ignored (and said in `ignored`).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Link {
+    pub scene: Option<String>,
+    pub lesson: Option<String>,
+    /// `path=value` assignments, percent-decoded.
+    pub set: Vec<String>,
+    /// Parts that are none of the above.
+    pub ignored: Vec<String>,
+}
+
+fn hex(byte: u8) -> Option<u8> {
+    match byte {
+        b'0'..=b'9' => Some(byte - b'0'),
+        b'a'..=b'f' => Some(byte - b'a' + 10),
+        b'A'..=b'F' => Some(byte - b'A' + 10),
+        _ => None,
+    }
+}
+
+/// `%XX` sequences decoded (a malformed one is kept as written).
+pub fn percent_decode(text: &str) -> String {
+    let bytes = text.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%'
+            && let (Some(high), Some(low)) =
+                (bytes.get(i + 1).copied().and_then(hex), bytes.get(i + 2).copied().and_then(hex))
+        {
+            out.push(high * 16 + low);
+            i += 3;
+            continue;
+        }
+        out.push(bytes[i]);
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Everything but letters, digits and `-_.~=,[]:` percent-encoded, so a
+/// value with `&` or `#` survives the fragment.
+pub fn percent_encode(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for byte in text.bytes() {
+        if byte.is_ascii_alphanumeric() || b"-_.~=,[]:".contains(&byte) {
+            out.push(char::from(byte));
+        } else {
+            out.push_str(&format!("%{byte:02X}"));
+        }
+    }
+    out
+}
+
+impl Link {
+    /// Reads a fragment, with or without its `#`.
+    pub fn parse(fragment: &str) -> Self {
+        let mut link = Link::default();
+        for part in fragment.trim_start_matches('#').split('&').filter(|p| !p.is_empty()) {
+            if let Some(scene) = part.strip_prefix("scene=") {
+                link.scene = Some(percent_decode(scene));
+            } else if let Some(lesson) = part.strip_prefix("lesson=") {
+                link.lesson = Some(percent_decode(lesson));
+            } else if let Some(set) = part.strip_prefix("set=") {
+                link.set.push(percent_decode(set));
+            } else {
+                link.ignored.push(percent_decode(part));
+            }
+        }
+        link
+    }
+
+    /// The fragment, with its `#`.
+    pub fn to_fragment(&self) -> String {
+        let mut parts = Vec::new();
+        if let Some(scene) = &self.scene {
+            parts.push(format!("scene={}", percent_encode(scene)));
+        }
+        if let Some(lesson) = &self.lesson {
+            parts.push(format!("lesson={}", percent_encode(lesson)));
+        }
+        parts.extend(self.set.iter().map(|set| format!("set={}", percent_encode(set))));
+        format!("#{}", parts.join("&"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn links_round_trip() {
+        let link = Link {
+            scene: Some("crate".into()),
+            lesson: Some("magnification".into()),
+            set: vec!["camera.radius=4".into(), "sampler.border_color=[1,0.5,0,1]".into(), "a=b&c#d".into()],
+            ignored: Vec::new(),
+        };
+        assert_eq!(Link::parse(&link.to_fragment()), link);
+        assert_eq!(Link::parse("#scene=normal-map&set=normal_map.enabled%3Dfalse").set, ["normal_map.enabled=false"]);
+        let odd = Link::parse("#lesson=x&junk&set=%zz");
+        assert_eq!(
+            (odd.lesson.as_deref(), odd.ignored.as_slice(), odd.set.as_slice()),
+            (Some("x"), &["junk".to_owned()][..], &["%zz".to_owned()][..])
+        );
+        assert_eq!(Link::parse(""), Link::default());
+    }
+}
