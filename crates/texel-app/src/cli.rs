@@ -64,6 +64,9 @@ struct RenderArgs {
     /// Set one part of the state, e.g. `--set camera.radius=4 --set sampler.filter=MIN_MAG_MIP_POINT`.
     #[arg(long = "set", value_name = "PATH=VALUE")]
     assignments: Vec<String>,
+    /// Start from a lesson (`texel lessons` lists them): its scene and state, before any `--set`.
+    #[arg(long)]
+    lesson: Option<String>,
     /// Seconds into the scene's animation (0 to 600: the water is simulated from 0).
     #[arg(long, default_value_t = 0.0, value_parser = parse_time)]
     time: f32,
@@ -152,14 +155,24 @@ fn build_state(entry: &SceneEntry, args: &RenderArgs) -> anyhow::Result<serde_js
         texel_core::state::merge(&mut state, file);
     }
     let seed = args.seed.map(|seed| format!("seed={seed}"));
-    for assignment in seed.iter().chain(&args.assignments) {
+    let from_lesson = lesson(args)?.map_or(&[][..], |lesson| lesson.set).iter().map(|set| (*set).to_owned());
+    for assignment in from_lesson.collect::<Vec<_>>().iter().chain(seed.iter()).chain(&args.assignments) {
         texel_core::state::assign(&mut state, assignment).with_context(|| format!("`--set {assignment}`"))?;
     }
     Ok(state)
 }
 
+/// The lesson `--lesson` names, if any.
+fn lesson(args: &RenderArgs) -> anyhow::Result<Option<&'static texel_core::lecture::lessons::Lesson>> {
+    let Some(id) = &args.lesson else { return Ok(None) };
+    match texel_core::lecture::lessons::find(id) {
+        Some((_, lesson)) => Ok(Some(lesson)),
+        None => bail!("no lesson is called `{id}`; `texel lessons` lists them"),
+    }
+}
+
 fn render(args: &RenderArgs) -> anyhow::Result<()> {
-    let entry = registry::find(&args.scene)?;
+    let entry = registry::find(lesson(args)?.map_or(args.scene.as_str(), |lesson| lesson.scene))?;
     let state = build_state(entry, args)?;
     let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
     let mut scene = (entry.create)(&gpu)?;
@@ -277,6 +290,20 @@ mod tests {
         assert_eq!(state["sampler"]["filter"], "MIN_MAG_MIP_POINT");
         assert!(build_state(entry, &args(&["camera.radios=4"])).is_err());
         assert!(build_state(entry, &args(&["radius"])).is_err());
+    }
+
+    #[test]
+    fn a_lesson_sets_its_scene_and_state_before_the_sets() {
+        let argv = ["texel", "render", "--lesson", "minification", "--set", "sampler.max_lod=2"];
+        let Some(Command::Render(args)) = Cli::parse_from(argv).command else { panic!("a render command") };
+        let entry = registry::find(lesson(&args).expect("known").expect("given").scene).expect("registered");
+        assert_eq!(entry.name, "filtering");
+        let state = build_state(entry, &args).expect("valid");
+        assert_eq!(state["texture"], "coloured_mips");
+        assert_eq!(state["sampler"]["max_lod"], 2.0);
+        let argv = ["texel", "render", "--lesson", "no-such"];
+        let Some(Command::Render(args)) = Cli::parse_from(argv).command else { panic!("a render command") };
+        assert!(lesson(&args).is_err());
     }
 
     #[test]

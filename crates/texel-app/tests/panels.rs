@@ -188,3 +188,72 @@ fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
     harness.run();
     assert!(!harness.state().state.channels[3]);
 }
+
+#[test]
+fn lecture_panel_walks_the_lessons_and_works_the_1d_example() {
+    use texel_app::panels::lecture::{LecturePanel, LessonAction};
+    use texel_core::lecture::lessons::{LESSONS, find};
+    let text = texel_app::lecture_text();
+    let mut harness = Harness::new_ui_state(
+        move |ui, (panel, action): &mut (LecturePanel, Option<LessonAction>)| {
+            if let Some(new) = panel.ui(ui, text) {
+                *action = Some(new);
+            }
+        },
+        (LecturePanel::new(), None),
+    );
+    harness.run();
+    harness.get_by_label(text.next).click();
+    harness.run();
+    assert_eq!(harness.state().1, Some(LessonAction::Open(0)));
+
+    let (magnification, _) = find("magnification").expect("the magnification lesson");
+    harness.state_mut().0.current = Some(magnification);
+    harness.state_mut().1 = None;
+    harness.run();
+    harness.get_by_label_contains("= 32.3800");
+    harness.get_by_label("texel 32");
+    harness.get_by_label_contains("texel 31 × 0.1200 + texel 32 × 0.8800");
+    harness.get_by_label_contains("1. Switch to point filtering").click();
+    harness.run();
+    assert_eq!(harness.state().1, Some(LessonAction::Try(0)));
+    harness.get_by_label(text.previous).click();
+    harness.run();
+    assert_eq!(harness.state().1, Some(LessonAction::Open(magnification - 1)));
+    assert!(magnification + 1 < LESSONS.len());
+}
+
+#[test]
+fn format_lesson_reads_one_byte_pattern_every_way() {
+    let text = texel_app::lecture_text();
+    let mut harness = Harness::new_ui_state(
+        move |ui, bytes: &mut [u8; 4]| panels::formats::bytes_ui(ui, text, bytes),
+        [0, 0x80, 0xff, 0x40],
+    );
+    harness.run();
+    // The bytes as stored, and the same numbers read as UINT.
+    assert_eq!(harness.get_all_by_label("[0, 128, 255, 64]").count(), 2);
+    harness.get_by_label("[0, -128, -1, 64]");
+    harness.get_by_label("[0.0000, -1.0000, -0.0079, 0.5039]");
+    harness.get_by_label_contains("R32_UINT 1090486272");
+}
+
+/// Every lesson's words draw with the fonts the site ships (egui's: a
+/// missing glyph fails the harness), and every lesson's panel has its
+/// widgets named for screen readers.
+#[test]
+fn every_lesson_draws_with_the_shipped_fonts() {
+    use texel_app::panels::lecture::LecturePanel;
+    let text = texel_app::lecture_text();
+    for index in 0..texel_core::lecture::lessons::LESSONS.len() {
+        let mut panel = LecturePanel::new();
+        panel.current = Some(index);
+        let mut harness = Harness::new_ui_state(
+            move |ui, panel: &mut LecturePanel| {
+                egui::ScrollArea::vertical().show(ui, |ui| panel.ui(ui, text));
+            },
+            panel,
+        );
+        harness.run();
+    }
+}

@@ -27,8 +27,8 @@ pub fn bytes_ui(ui: &mut egui::Ui, text: &Catalogue, bytes: &mut [u8; 4]) {
     ui.weak(text.bytes_hint);
     ui.horizontal(|ui| {
         for (byte, name) in bytes.iter_mut().zip(["R", "G", "B", "A"]) {
-            ui.label(name);
-            ui.add(egui::DragValue::new(byte).range(0..=255).hexadecimal(2, false, true));
+            let label = ui.label(name);
+            ui.add(egui::DragValue::new(byte).range(0..=255).hexadecimal(2, false, true)).labelled_by(label.id);
         }
     });
     let p = BytePattern::new(*bytes);

@@ -43,7 +43,7 @@ impl LecturePanel {
                 action = Some(LessonAction::Open(next));
             }
         });
-        egui::ComboBox::from_id_salt("texel_app::lesson").selected_text(shown).width(260.0).show_ui(ui, |ui| {
+        egui::ComboBox::new("texel_app::lesson", text.lesson_of).selected_text(shown).width(260.0).show_ui(ui, |ui| {
             for index in 0..LESSONS.len() {
                 if ui
                     .selectable_label(self.current == Some(index), format!("{}. {}", index + 1, title(index)))

@@ -21,10 +21,10 @@ impl Default for Strip {
 pub fn ui(ui: &mut egui::Ui, text: &Catalogue, strip: &mut Strip) {
     ui.strong(text.strip_title);
     ui.horizontal(|ui| {
-        ui.label(text.strip_size);
-        ui.add(egui::DragValue::new(&mut strip.size).range(1..=MAX_SIZE));
-        ui.label(text.strip_u);
-        ui.add(egui::DragValue::new(&mut strip.u).range(0.0..=1.0).speed(0.0005).max_decimals(9));
+        let label = ui.label(text.strip_size);
+        ui.add(egui::DragValue::new(&mut strip.size).range(1..=MAX_SIZE)).labelled_by(label.id);
+        let label = ui.label(text.strip_u);
+        ui.add(egui::DragValue::new(&mut strip.u).range(0.0..=1.0).speed(0.0005).max_decimals(9)).labelled_by(label.id);
         if ui.button(text.strip_slide).clicked() {
             *strip = Strip::default();
         }

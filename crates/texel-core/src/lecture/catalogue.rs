@@ -80,8 +80,8 @@ pub static EN: Catalogue = Catalogue {
     language: "English",
     lecture: "Lecture",
     lesson_of: "Lesson",
-    previous: "◀ Previous",
-    next: "Next ▶",
+    previous: "< Previous",
+    next: "Next >",
     open_lesson: "Open this lesson again",
     try_this: "Try this",
     opens_scene: "Opens the scene",
@@ -154,7 +154,7 @@ pub static EN: Catalogue = Catalogue {
             id: "magnification",
             title: "Magnification: nearest and bilinear",
             explanation: "When a texel covers many pixels the texture is magnified, and the sampler must decide what lies between texel centres. Point filtering takes the nearest texel, so texels show as squares; linear filtering blends the nearest 2 × 2 texels by distance, which is smooth but blurry. The close-up in the corner magnifies an 8 × 8 texture; the 1D example below works the slide's numbers.",
-            formula: "256 × 0.126484375 = 32.38  →  nearest: texel 32;  linear: 31.88 → texels 31, 32 at 0.12, 0.88",
+            formula: "256 × 0.126484375 = 32.38  ->  nearest: texel 32;  linear: 31.88 -> texels 31, 32 at 0.12, 0.88",
             tries: &[
                 "Switch to point filtering: the close-up shows square texels.",
                 "Point filtering with the LOD heat map: white pixels are magnified (LOD at most 0), coloured ones read that mip level.",
@@ -249,7 +249,7 @@ pub static EN: Catalogue = Catalogue {
             id: "normal-maps",
             title: "Normal maps",
             explanation: "A normal map stores a unit vector per texel in its RGB channels. A vector's components lie in −1..1, so they are compressed into 0..255 bytes and decompressed in the shader; mostly-flat normals point along +z, which is why normal maps look blue.",
-            formula: "f(x) = 255 (0.5 x + 0.5);   f⁻¹(c) = 2 c / 255 − 1  (the slide's inverse has a typo)",
+            formula: "f(x) = 255 (0.5 x + 0.5);   f^-1(c) = 2 c / 255 − 1  (the slide's inverse has a typo)",
             tries: &["Back to the lit view.", "Flip green (an OpenGL-convention map): the bricks look lit from below."],
         },
         LessonText {
