@@ -289,6 +289,34 @@ async function checkDdsViewer(config, context, baseUrl) {
   return { ok: problems.length === 0, summary: { config: `${config.name} dds-viewer`, wood: +wood(before).toFixed(3), dropped: +green(after).toFixed(3) }, problems };
 }
 
+// The lecture track: every lesson's link opens the app on that lesson (its
+// scene drawn, the lesson reported back) with no console error.
+async function checkLessons(config, context, baseUrl) {
+  const consoleErrors = [];
+  const first = await openApp(context, `${baseUrl}#lesson=textures-and-formats`, consoleErrors);
+  const lessons = first.status.lessons ?? [];
+  await first.page.close();
+  const problems = [];
+  if (lessons.length < 20) problems.push(`the app reports ${lessons.length} lessons`);
+  const walked = [];
+  for (const id of lessons) {
+    const { page, status } = await openApp(context, `${baseUrl}#lesson=${id}`, consoleErrors);
+    await page.waitForTimeout(200);
+    const shot = PNG.sync.read(await viewportShot(page, status));
+    // A drawn scene has more than a handful of colours in its viewport.
+    const colours = new Set();
+    for (let i = 0; i < shot.data.length && colours.size < 64; i += 4 * 97) colours.add(`${shot.data[i]},${shot.data[i + 1]},${shot.data[i + 2]}`);
+    if (status.lesson !== id) problems.push(`#lesson=${id} opened lesson ${status.lesson}`);
+    if (colours.size < 8) problems.push(`lesson ${id}: the viewport shows only ${colours.size} colours`);
+    const link = await page.evaluate(() => window.location.hash);
+    if (!link.includes(`lesson=${id}`)) problems.push(`lesson ${id}: the address reads ${link}`);
+    walked.push(id);
+    await page.close();
+  }
+  if (consoleErrors.length) problems.push(`console errors: ${consoleErrors.join(' | ')}`);
+  return { ok: problems.length === 0, summary: { config: `${config.name} lessons`, walked: walked.length }, problems };
+}
+
 // Neither backend: the app shows its plain message instead of a blank page.
 async function checkFailureMessage(config, context, url) {
   const page = await context.newPage();
@@ -338,6 +366,7 @@ async function check(config, url, golden) {
     results.push(...(await checkSamplerScenes(config, context, url.split('#')[0])));
     results.push(await checkNormalMapping(config, context, url.split('#')[0]));
     results.push(await checkDdsViewer(config, context, url.split('#')[0]));
+    results.push(await checkLessons(config, context, url.split('#')[0]));
     return results;
   } finally {
     await context.close();

@@ -37,6 +37,8 @@ pub struct TexelApp {
     open_path: String,
     /// The lecture track: which lesson is followed, the 1D example, the byte pattern.
     lecture: panels::lecture::LecturePanel,
+    /// The code panel's tab: 0 the sampler, then the D3D12 path's steps.
+    code_tab: usize,
 }
 
 impl TexelApp {
@@ -101,6 +103,7 @@ impl TexelApp {
             inbox: crate::file_open::Inbox::default(),
             open_path: String::new(),
             lecture,
+            code_tab: 0,
         })
     }
 
@@ -209,8 +212,10 @@ impl TexelApp {
             section(ui, "Sampler", |ui| panels::sampler::ui(ui, sampler, support));
             let plan = texel_render::sampling::plan_for(&self.gpu.caps, sampler);
             let desc = *sampler;
+            let texture = self.scene.texture_facts();
+            let selected = &mut self.code_tab;
             egui::CollapsingHeader::new("Code: D3D12 and WebGPU").default_open(false).show(ui, |ui| {
-                panels::code::ui(ui, &desc, &plan);
+                panels::code::path_ui(ui, selected, texture.as_ref(), &desc, &plan);
             });
         }
         if self.scene.is_animated() {
@@ -262,6 +267,7 @@ impl eframe::App for TexelApp {
                 &self.gpu.caps,
                 self.first_frame_at.unwrap_or(frame_start),
                 self.viewport_rect,
+                self.lecture.current.map(|index| LESSONS[index].id),
             );
         }
         self.inbox.collect_dropped(ui.ctx());

@@ -34,6 +34,9 @@ enum Command {
     Sample(crate::cli_sample::SampleArgs),
     /// DDS files: `dds info FILE`, `dds decode FILE --mip N --out level.png`, `dds encode IN.png --format bc7 --out OUT.dds`.
     Dds(crate::cli_dds::DdsArgs),
+    /// Print the lecture's D3D12 code path (C++, HLSL, texconv) for a scene's texture and sampler,
+    /// with the wgpu / WGSL that runs here; `--open FILE` for your own texture.
+    Code(CodeArgs),
     /// List the scenes.
     Scenes,
     /// List the lecture's lessons in the slides' order: id, scene, title.
@@ -43,6 +46,26 @@ enum Command {
         #[arg(long)]
         scene: String,
     },
+}
+
+#[derive(Debug, clap::Args)]
+struct CodeArgs {
+    #[arg(long, default_value = "crate")]
+    scene: String,
+    /// A file for the scene to open first (a PNG, JPEG or DDS texture).
+    #[arg(long)]
+    open: Option<PathBuf>,
+    #[arg(long = "set", value_name = "PATH=VALUE")]
+    assignments: Vec<String>,
+    /// Start from a lesson (its scene and state).
+    #[arg(long)]
+    lesson: Option<String>,
+    /// Only this step: load, heap, srv, root-signature, draw, shader, texconv.
+    #[arg(long)]
+    step: Option<String>,
+    /// GPU adapter by part of its name or backend.
+    #[arg(long)]
+    adapter: Option<String>,
 }
 
 #[derive(Debug, clap::Args)]
@@ -113,6 +136,7 @@ pub fn main() -> ExitCode {
         Some(Command::Bench(args)) => bench(&args),
         Some(Command::Sample(args)) => crate::cli_sample::run(&args),
         Some(Command::Dds(args)) => crate::cli_dds::run(&args),
+        Some(Command::Code(args)) => code(&args),
         Some(Command::Lessons) => {
             let text = crate::lecture_text();
             for lesson in texel_core::lecture::lessons::LESSONS {
@@ -256,6 +280,49 @@ fn bench(args: &BenchArgs) -> anyhow::Result<()> {
             times.len()
         );
     }
+    Ok(())
+}
+
+/// `texel code`: the code path for the scene's texture, as the code panel shows it.
+fn code(args: &CodeArgs) -> anyhow::Result<()> {
+    let lesson = match &args.lesson {
+        Some(id) => Some(
+            texel_core::lecture::lessons::find(id)
+                .map(|(_, lesson)| lesson)
+                .with_context(|| format!("no lesson is called `{id}`; `texel lessons` lists them"))?,
+        ),
+        None => None,
+    };
+    let entry = registry::find(lesson.map_or(args.scene.as_str(), |lesson| lesson.scene))?;
+    let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
+    let mut scene = (entry.create)(&gpu)?;
+    if let Some(path) = &args.open {
+        let (name, bytes) = crate::file_open::read_path(path).map_err(anyhow::Error::msg)?;
+        eprintln!("{}", scene.open_file(&gpu, &name, bytes)?);
+    }
+    let sets: Vec<&str> = lesson
+        .map_or(&[][..], |lesson| lesson.set)
+        .iter()
+        .copied()
+        .chain(args.assignments.iter().map(String::as_str))
+        .collect();
+    texel_render::scene::apply_assignments(scene.as_mut(), &sets)?;
+    let texture = scene.texture_facts().with_context(|| format!("the {} scene shows no texture", entry.name))?;
+    let sampler = scene.sampler_mut().map(|s| *s).unwrap_or_else(texel_core::state::book_default_sampler);
+    let plan = texel_render::sampling::plan_for(&gpu.caps, &sampler);
+    let steps = texel_core::lecture::code_path::code_path(&texture, &sampler, &plan);
+    let steps: Vec<_> = match &args.step {
+        Some(id) => {
+            let known = steps.iter().map(|s| s.id).collect::<Vec<_>>().join(", ");
+            let step = steps.into_iter().filter(|s| s.id == id).collect::<Vec<_>>();
+            if step.is_empty() {
+                bail!("no step is called `{id}`; steps are: {known}");
+            }
+            step
+        }
+        None => steps,
+    };
+    print!("{}", texel_core::lecture::code_path::as_text(&steps));
     Ok(())
 }
 

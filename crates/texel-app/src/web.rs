@@ -135,7 +135,12 @@ fn show_failure(message: &str) {
 
 /// `window.texelStatus = { backend, adapter, firstFrameMs, viewport: [x, y,
 /// width, height] }` for the page and the browser tests.
-pub fn report_first_frame(caps: &texel_render::Capabilities, first_frame_seconds: f64, viewport: egui::Rect) {
+pub fn report_first_frame(
+    caps: &texel_render::Capabilities,
+    first_frame_seconds: f64,
+    viewport: egui::Rect,
+    lesson: Option<&str>,
+) {
     let status = js_sys::Object::new();
     let set = |key: &str, value: JsValue| {
         let _ = js_sys::Reflect::set(&status, &JsValue::from_str(key), &value);
@@ -151,6 +156,7 @@ pub fn report_first_frame(caps: &texel_render::Capabilities, first_frame_seconds
     if let Some(window) = web_sys::window() {
         let _ = js_sys::Reflect::set(&window, &JsValue::from_str("texelStatus"), &status);
     }
+    report_lesson(lesson);
     log::info!("first frame after {:.0} ms on {}", first_frame_seconds * 1000.0, caps.backend_label());
 }
 

@@ -66,3 +66,33 @@ fn texel_sample_gives_the_1d_examples_numbers() {
     }
     assert_eq!((got[0].0, got[1].0), (31, 32));
 }
+
+/// `texel code` for a generated DDS with 10 mips opened in the Crate: the SRV
+/// names MipLevels = 10 and the file's DXGI format, and the root signature
+/// lists the six static samplers with the one on screen marked.
+#[test]
+fn texel_code_fills_the_srv_with_the_opened_files_values() {
+    use texel_core::dds::{EncodeFormat, EncodeOptions, encode_dds};
+    let dir = std::env::temp_dir().join(format!("texel-code-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let image = texel_core::procedural::bricks(512).expect("bricks");
+    let options = EncodeOptions { format: EncodeFormat::Bc1, srgb: true, mips: true, ..EncodeOptions::default() };
+    let path = dir.join("bricks.dds");
+    std::fs::write(&path, encode_dds(&[image], &options).expect("encode")).expect("write");
+    let output = Command::new(env!("CARGO_BIN_EXE_texel"))
+        .args(["code", "--scene", "crate", "--open"])
+        .arg(&path)
+        .output()
+        .expect("texel runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(text.contains("srvDesc.Texture2D.MipLevels = 10;"), "{text}");
+    assert!(text.contains("srvDesc.Format = DXGI_FORMAT_BC1_UNORM_SRGB;"), "{text}");
+    assert!(text.contains("Filename = L\"../../Textures/bricks.dds\""), "{text}");
+    assert!(text.contains("texconv -f BC1_UNORM_SRGB -m 0 -srgb"), "{text}");
+    assert_eq!(text.matches("<- the sampler on screen").count(), 1, "{text}");
+    let only = Command::new(env!("CARGO_BIN_EXE_texel")).args(["code", "--step", "nope"]).output().expect("runs");
+    assert!(!only.status.success());
+    assert!(String::from_utf8_lossy(&only.stderr).contains("steps are: load, heap, srv"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

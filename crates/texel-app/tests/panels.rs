@@ -163,6 +163,7 @@ fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
         showing: String::new(),
         error: Some("bad.dds could not be opened: the file is empty".to_owned()),
         upload: "BC1_UNORM_SRGB uploaded natively".to_owned(),
+        gpu_format: wgpu::TextureFormat::Bc1RgbaUnormSrgb,
     };
     let inbox = texel_app::file_open::Inbox::default();
     let mut harness = Harness::new_ui_state(

@@ -97,6 +97,16 @@ impl UploadPath {
     pub fn is_cpu_decoded(&self) -> bool {
         matches!(self, UploadPath::CpuDecoded { .. })
     }
+
+    /// One line for the UI about a file of `source_format` taking this path.
+    pub fn describe(&self, source_format: &str) -> String {
+        match self {
+            UploadPath::NativeBc { .. } | UploadPath::Native { .. } => format!("{source_format} uploaded natively"),
+            UploadPath::CpuDecoded { format, reason } => {
+                format!("{source_format} decoded on the CPU to {} {}", short_format_name(*format), reason.text())
+            }
+        }
+    }
 }
 
 /// Options for [`upload_dds_with`].
@@ -132,14 +142,7 @@ impl UploadedDds {
     /// One line for the UI: "BC7_UNORM uploaded natively" or "BC1_UNORM
     /// decoded on the CPU to RGBA8 because this device has no BC support".
     pub fn describe(&self) -> String {
-        match &self.path {
-            UploadPath::NativeBc { .. } | UploadPath::Native { .. } => {
-                format!("{} uploaded natively", self.source_format)
-            }
-            UploadPath::CpuDecoded { format, reason } => {
-                format!("{} decoded on the CPU to {} {}", self.source_format, short_format_name(*format), reason.text())
-            }
-        }
+        self.path.describe(&self.source_format)
     }
 
     /// A view of the whole resource with [`Self::dimension`].

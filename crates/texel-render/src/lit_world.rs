@@ -188,6 +188,12 @@ impl LitWorld {
         self.materials.get(index).map(|m| m.name)
     }
 
+    /// Material `index`'s diffuse texture as the code path describes it (its SRV heap slot is `index`).
+    pub fn texture_facts(&self, index: usize) -> Option<texel_core::lecture::code_path::TextureFacts> {
+        let slot = self.materials.get(index)?;
+        Some(slot.diffuse.texture().facts(index as u32, self.materials.len() as u32))
+    }
+
     pub fn material_mut(&mut self, index: usize) -> Option<&mut Material> {
         self.materials.get_mut(index).map(|m| &mut m.material)
     }

@@ -111,16 +111,23 @@ pub struct TextureInfo {
     pub mip_levels: u32,
 }
 
-/// A texture view with the facts `SamplingParams` needs.
+/// A texture view with the facts `SamplingParams` needs, and what the code
+/// panel says of it (its name and format).
 #[derive(Clone, Debug)]
 pub struct SampledTexture {
     pub view: wgpu::TextureView,
     pub info: TextureInfo,
+    pub format: wgpu::TextureFormat,
+    /// The last part of its label: the generated texture's or the file's name.
+    pub name: String,
+    /// The DXGI format of the file it came from, where that differs from
+    /// what the GPU holds (a BC file decoded on the CPU).
+    pub source_format: Option<String>,
 }
 
 impl SampledTexture {
-    /// A view made elsewhere (a DDS upload) of `texture`.
-    pub fn from_view(view: wgpu::TextureView, texture: &wgpu::Texture) -> Self {
+    /// A view made elsewhere (a DDS upload) of `texture`, labelled `label`.
+    pub fn from_view(view: wgpu::TextureView, texture: &wgpu::Texture, label: &str) -> Self {
         Self {
             view,
             info: TextureInfo {
@@ -128,19 +135,62 @@ impl SampledTexture {
                 height: texture.height(),
                 mip_levels: texture.mip_level_count(),
             },
+            format: texture.format(),
+            name: label.rsplit("::").next().unwrap_or(label).to_owned(),
+            source_format: None,
         }
     }
 
     pub fn new(texture: &wgpu::Texture, label: &str) -> Self {
-        Self {
-            view: texture.create_view(&wgpu::TextureViewDescriptor { label: Some(label), ..Default::default() }),
-            info: TextureInfo {
-                width: texture.width(),
-                height: texture.height(),
-                mip_levels: texture.mip_level_count(),
-            },
+        let view = texture.create_view(&wgpu::TextureViewDescriptor { label: Some(label), ..Default::default() });
+        Self::from_view(view, texture, label)
+    }
+
+    /// The facts the lecture's code path is filled with; `heap_index` of `heap_size` SRVs.
+    pub fn facts(&self, heap_index: u32, heap_size: u32) -> texel_core::lecture::code_path::TextureFacts {
+        texel_core::lecture::code_path::TextureFacts {
+            name: self.name.clone(),
+            dxgi_format: self.source_format.clone().unwrap_or_else(|| dxgi_name(self.format)),
+            wgpu_format: format!("{:?}", self.format),
+            width: self.info.width,
+            height: self.info.height,
+            mip_levels: self.info.mip_levels,
+            heap_index,
+            heap_size,
         }
     }
+}
+
+/// The DXGI format (without `DXGI_FORMAT_`) that holds what a wgpu format holds.
+pub fn dxgi_name(format: wgpu::TextureFormat) -> String {
+    use wgpu::TextureFormat as F;
+    let name = match format {
+        F::Rgba8Unorm => "R8G8B8A8_UNORM",
+        F::Rgba8UnormSrgb => "R8G8B8A8_UNORM_SRGB",
+        F::Rgba8Snorm => "R8G8B8A8_SNORM",
+        F::Bgra8Unorm => "B8G8R8A8_UNORM",
+        F::Bgra8UnormSrgb => "B8G8R8A8_UNORM_SRGB",
+        F::Rgba16Float => "R16G16B16A16_FLOAT",
+        F::Rgba32Float => "R32G32B32A32_FLOAT",
+        F::Rg8Unorm => "R8G8_UNORM",
+        F::R8Unorm => "R8_UNORM",
+        F::Bc1RgbaUnorm => "BC1_UNORM",
+        F::Bc1RgbaUnormSrgb => "BC1_UNORM_SRGB",
+        F::Bc2RgbaUnorm => "BC2_UNORM",
+        F::Bc2RgbaUnormSrgb => "BC2_UNORM_SRGB",
+        F::Bc3RgbaUnorm => "BC3_UNORM",
+        F::Bc3RgbaUnormSrgb => "BC3_UNORM_SRGB",
+        F::Bc4RUnorm => "BC4_UNORM",
+        F::Bc4RSnorm => "BC4_SNORM",
+        F::Bc5RgUnorm => "BC5_UNORM",
+        F::Bc5RgSnorm => "BC5_SNORM",
+        F::Bc6hRgbUfloat => "BC6H_UF16",
+        F::Bc6hRgbFloat => "BC6H_SF16",
+        F::Bc7RgbaUnorm => "BC7_UNORM",
+        F::Bc7RgbaUnormSrgb => "BC7_UNORM_SRGB",
+        other => return format!("{other:?}"),
+    };
+    name.to_owned()
 }
 
 /// The bind group layout entries of a sampled texture (texture, sampler,

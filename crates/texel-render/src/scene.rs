@@ -195,9 +195,18 @@ pub trait Scene {
         None
     }
     /// The lit world a scene draws with, where it has one: the default
-    /// [`Scene::open_file`] puts an opened image on its first material.
+    /// [`Scene::open_file`] puts an opened image on its first material, and
+    /// the default [`Scene::texture_facts`] describes that material's texture.
+    fn lit_world(&self) -> Option<&LitWorld> {
+        None
+    }
     fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
         None
+    }
+    /// The texture on screen (a lit scene's first material's), for the
+    /// lecture's D3D12 code path with live values.
+    fn texture_facts(&self) -> Option<texel_core::lecture::code_path::TextureFacts> {
+        self.lit_world().and_then(|world| world.texture_facts(0))
     }
     /// Which files [`Scene::open_file`] takes, as a file dialog's `accept`
     /// list (".dds" or [`IMAGE_FILES`]); `None` when it takes none. Lit

@@ -83,7 +83,9 @@ impl TextureFile {
         if let Some(dds) = &self.dds {
             let uploaded = crate::dds_upload::upload_dds(gpu, label, dds)
                 .map_err(|e| RenderError::FileNotAccepted(e.to_string()))?;
-            return Ok((SampledTexture::from_view(uploaded.view(), &uploaded.texture), uploaded.describe()));
+            let mut texture = SampledTexture::from_view(uploaded.view(), &uploaded.texture, label);
+            texture.source_format = Some(uploaded.source_format.clone());
+            return Ok((texture, uploaded.describe()));
         }
         let space = if self.srgb { ColorSpace::Srgb } else { ColorSpace::Linear };
         let base =

@@ -3,6 +3,7 @@
 //! a note wherever the web needs emulation.
 
 use texel_core::d3d12_sampler::SamplerDesc;
+use texel_core::lecture::code_path::{CodeStep, TextureFacts, code_path};
 use texel_core::sampler_code::sampler_code;
 use texel_core::sampler_plan::SamplerPlan;
 
@@ -29,6 +30,46 @@ pub fn ui(ui: &mut egui::Ui, desc: &SamplerDesc, plan: &SamplerPlan) {
         ui.label("What the web emulates:");
         for note in &code.notes {
             ui.label(format!("• {note}"));
+        }
+    }
+}
+
+/// The lecture's D3D12 path for the texture on screen, one tab per step
+/// (the sampler's own code first), each with the wgpu / WGSL that runs.
+pub fn path_ui(
+    ui: &mut egui::Ui,
+    selected: &mut usize,
+    texture: Option<&TextureFacts>,
+    desc: &SamplerDesc,
+    plan: &SamplerPlan,
+) {
+    let steps: Vec<CodeStep> = texture.map(|t| code_path(t, desc, plan)).unwrap_or_default();
+    ui.horizontal_wrapped(|ui| {
+        ui.selectable_value(selected, 0, "Sampler");
+        for (index, step) in steps.iter().enumerate() {
+            ui.selectable_value(selected, index + 1, step.title).on_hover_text(step.id);
+        }
+    });
+    if let Some(texture) = texture {
+        ui.weak(format!(
+            "Live values: {} ({}), {} x {}, {} mips, SRV heap slot {} of {}.",
+            texture.name,
+            texture.dxgi_format,
+            texture.width,
+            texture.height,
+            texture.mip_levels,
+            texture.heap_index,
+            texture.heap_size
+        ));
+    }
+    match selected.checked_sub(1).and_then(|index| steps.get(index)) {
+        Some(step) => {
+            listing(ui, "D3D12", &step.d3d12);
+            listing(ui, "wgpu / WGSL (what runs here)", &step.wgpu);
+        }
+        None => {
+            *selected = 0;
+            self::ui(ui, desc, plan);
         }
     }
 }

@@ -3,6 +3,7 @@
 //! and the catalogue of their words.
 
 pub mod catalogue;
+pub mod code_path;
 pub mod formats;
 pub mod lessons;
 pub mod magnification;

@@ -155,6 +155,10 @@ impl Scene for AddressModesScene {
         Some(&mut self.state)
     }
 
+    fn texture_facts(&self) -> Option<texel_core::lecture::code_path::TextureFacts> {
+        self.panels.first().map(|panel| panel.texture.texture().facts(0, 1))
+    }
+
     fn labels(&self, width: u32, height: u32) -> Vec<Label> {
         if self.state.layout != AddressLayout::FiveUp {
             return Vec::new();

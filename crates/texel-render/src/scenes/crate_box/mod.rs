@@ -83,6 +83,10 @@ impl Scene for CrateScene {
         LINKS
     }
 
+    fn lit_world(&self) -> Option<&LitWorld> {
+        Some(&self.world)
+    }
+
     fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
         Some(&mut self.world)
     }

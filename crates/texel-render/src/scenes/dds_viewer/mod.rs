@@ -54,6 +54,8 @@ pub struct DdsViewerFacet {
     /// How this device uploads the file when a scene binds it ("BC7_UNORM
     /// uploaded natively", or why it is decoded on the CPU).
     pub upload: String,
+    /// The wgpu format that upload lands in.
+    pub gpu_format: wgpu::TextureFormat,
 }
 
 /// Mirrors `View` in shader.wgsl.
@@ -67,13 +69,18 @@ struct ViewUniform {
 }
 const _: () = assert!(size_of::<ViewUniform>() == 64);
 
-/// Uploads the file as a scene would bind it, to learn (and show) the path
-/// this device takes; the viewer itself shows the CPU decode, texel by texel.
-fn upload_path(gpu: &GpuContext, file: &DdsFile) -> String {
-    match crate::dds_upload::upload_dds(gpu, &gpu::label(SCENE, "upload_check"), file) {
-        Ok(uploaded) => uploaded.describe(),
-        Err(err) => format!("not uploadable here: {err}"),
-    }
+/// The path this device takes when a scene binds the file, and the wgpu
+/// format it lands in, without uploading it (the viewer itself shows the CPU
+/// decode, texel by texel).
+fn upload_path(gpu: &GpuContext, file: &DdsFile) -> (String, wgpu::TextureFormat) {
+    let path = crate::dds_upload::choose_path(gpu, file, &crate::dds_upload::UploadOptions::default());
+    let max = gpu.caps.max_texture_side;
+    let text = if file.width() > max || file.height() > max {
+        format!("not uploadable here: {} x {} is over this device's {max} texels a side", file.width(), file.height())
+    } else {
+        path.describe(file.format_name())
+    };
+    (text, path.format())
 }
 
 /// The decoded picture on the GPU and the state it was made from.
@@ -105,7 +112,8 @@ fn sample_file() -> Result<DdsFile, RenderError> {
 impl DdsViewerFacet {
     fn new(gpu: &GpuContext, name: &str, file: &DdsFile, state: DdsViewState) -> Self {
         let showing = state.describe(file);
-        Self { state, name: name.to_owned(), info: file.info(), showing, error: None, upload: upload_path(gpu, file) }
+        let (upload, gpu_format) = upload_path(gpu, file);
+        Self { state, name: name.to_owned(), info: file.info(), showing, error: None, upload, gpu_format }
     }
 }
 
@@ -187,6 +195,21 @@ impl Scene for DdsViewerScene {
         self.facet.state.set_json(state)?;
         self.facet.state.clamp_to(&self.file);
         Ok(())
+    }
+
+    /// The open file, as the book would load it (the viewer itself shows a CPU decode).
+    fn texture_facts(&self) -> Option<texel_core::lecture::code_path::TextureFacts> {
+        let info = &self.facet.info;
+        Some(texel_core::lecture::code_path::TextureFacts {
+            name: self.facet.name.split(' ').next().unwrap_or("texture").to_owned(),
+            dxgi_format: info.format.to_string(),
+            wgpu_format: format!("{:?}", self.facet.gpu_format),
+            width: info.width,
+            height: info.height,
+            mip_levels: info.mip_levels,
+            heap_index: 0,
+            heap_size: 1,
+        })
     }
 
     fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {

@@ -139,6 +139,11 @@ impl Scene for FilteringScene {
         Some(&mut self.state)
     }
 
+    /// The ground plane's texture (the close-up's is the second SRV).
+    fn texture_facts(&self) -> Option<texel_core::lecture::code_path::TextureFacts> {
+        Some(self.plane.texture().facts(0, 2))
+    }
+
     fn accepted_files(&self) -> Option<&'static str> {
         Some(IMAGE_FILES)
     }

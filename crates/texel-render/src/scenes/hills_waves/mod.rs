@@ -161,6 +161,10 @@ impl Scene for HillsWavesScene {
     fn is_animated(&self) -> bool {
         true
     }
+    fn lit_world(&self) -> Option<&LitWorld> {
+        Some(&self.world)
+    }
+
     fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
         Some(&mut self.world)
     }

@@ -286,6 +286,10 @@ impl Scene for NormalMapScene {
         LINKS
     }
 
+    fn lit_world(&self) -> Option<&LitWorld> {
+        Some(&self.world)
+    }
+
     fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
         Some(&mut self.state.normal_map)
     }

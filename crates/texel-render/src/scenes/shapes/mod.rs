@@ -102,6 +102,10 @@ impl Scene for ShapesScene {
         LINKS
     }
 
+    fn lit_world(&self) -> Option<&LitWorld> {
+        Some(&self.world)
+    }
+
     fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
         Some(&mut self.world)
     }
