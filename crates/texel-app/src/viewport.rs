@@ -38,7 +38,9 @@ impl SceneViewport {
     ) -> Result<(u32, u32), RenderError> {
         let rect = ui.available_rect_before_wrap();
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        if let Some(camera) = scene.camera_mut() {
+        if !scene_drag(ui, &response, rect, scene)
+            && let Some(camera) = scene.camera_mut()
+        {
             orbit_input(ui, &response, camera, default_camera);
         }
         let pixels_per_point = ui.ctx().pixels_per_point();
@@ -106,6 +108,24 @@ impl SceneViewport {
         self.target = Some(target);
         Ok(())
     }
+}
+
+/// A one-finger or primary drag the scene takes for itself (its markers);
+/// returns whether it did, so the camera does not move too.
+fn scene_drag(ui: &egui::Ui, response: &egui::Response, rect: egui::Rect, scene: &mut dyn Scene) -> bool {
+    if !response.dragged_by(egui::PointerButton::Primary) || ui.input(|i| i.multi_touch().is_some()) {
+        return false;
+    }
+    let Some(pointer) = response.interact_pointer_pos() else { return false };
+    let relative = |p: egui::Pos2| [(p.x - rect.min.x) / rect.width(), (p.y - rect.min.y) / rect.height()];
+    let start = response.drag_started();
+    // On the first frame: where the press began (the marker grabbed); later, last frame's position.
+    let from = if start {
+        ui.input(|i| i.pointer.press_origin()).unwrap_or(pointer - response.drag_delta())
+    } else {
+        pointer - response.drag_delta()
+    };
+    scene.drag(relative(from), relative(pointer), [rect.width(), rect.height()], start)
 }
 
 /// Left-drag (or one finger) rotates, right-drag / wheel / pinch zooms,

@@ -96,3 +96,20 @@ fn texel_code_fills_the_srv_with_the_opened_files_values() {
     assert!(String::from_utf8_lossy(&only.stderr).contains("steps are: load, heap, srv"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The texture-coordinate scene takes a drag that starts on a vertex (and
+/// leaves the rest to the camera, which it does not have).
+#[test]
+fn dragging_a_vertex_moves_it() {
+    let gpu = texel_render::testing::gpu("the drag test");
+    let entry = registry::find("texture-coordinates").expect("registered");
+    let mut scene = (entry.create)(&gpu).expect("scene");
+    let before = scene.state_json();
+    let p0 = [0.15, 0.15];
+    assert!(scene.drag(p0, [0.3, 0.1], [800.0, 600.0], true), "a press on p0 grabs it");
+    assert!(scene.drag([0.3, 0.1], [0.35, 0.12], [800.0, 600.0], false), "and keeps it while dragging");
+    let after = scene.state_json();
+    assert_eq!(after["vertices"][0]["position"], serde_json::json!([0.35f32, 0.12f32]));
+    assert_ne!(before, after);
+    assert!(!scene.drag([0.6, 0.6], [0.7, 0.7], [800.0, 600.0], true), "a press on nothing is not taken");
+}

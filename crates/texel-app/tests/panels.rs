@@ -258,3 +258,25 @@ fn every_lesson_draws_with_the_shipped_fonts() {
         harness.run();
     }
 }
+
+#[test]
+fn texture_coordinate_panel_shows_the_probes_numbers() {
+    use texel_core::scenes::texture_coordinates::TextureCoordinatesState;
+    let mut state = TextureCoordinatesState::default();
+    // The middle of the top edge, between p0 (w 1, uv (0, 0)) and p1 (w 3, uv (1, 0)).
+    let [p0, p1] = [state.vertices[0].position, state.vertices[1].position];
+    state.point = [(p0[0] + p1[0]) / 2.0, (p0[1] + p1[1]) / 2.0];
+    let mut harness = Harness::new_ui_state(
+        |ui, state: &mut TextureCoordinatesState| panels::texture_coordinates::ui(ui, state),
+        state,
+    );
+    harness.run();
+    harness.get_by_label("0.500, 0.500, 0.000");
+    harness.get_by_label("0.750, 0.250, 0.000");
+    harness.get_by_label("0.2500, 0.0000");
+    harness.get_by_label_contains("-> texel (16, 0)");
+    harness.get_by_label(texel_app::lecture_text().texcoord_perspective).click();
+    harness.run();
+    assert!(!harness.state().perspective);
+    harness.get_by_label("0.5000, 0.0000");
+}

@@ -13,6 +13,7 @@ pub static SCENES: &[SceneEntry] = &[
     scenes::shapes::ENTRY,
     scenes::hills_waves::ENTRY,
     scenes::normal_map::ENTRY,
+    scenes::texture_coordinates::ENTRY,
     scenes::address_modes::ENTRY,
     scenes::filtering::ENTRY,
     scenes::dds_viewer::ENTRY,

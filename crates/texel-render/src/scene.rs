@@ -226,6 +226,13 @@ pub trait Scene {
             ))),
         }
     }
+    /// A drag in the picture that the scene handles itself instead of the
+    /// camera (the texture-coordinate scene's vertices): from `from` to `to`,
+    /// 0..1 across the picture of `size` pixels (or points), `start` on the
+    /// drag's first frame. Returns whether the scene used it.
+    fn drag(&mut self, _from: [f32; 2], _to: [f32; 2], _size: [f32; 2], _start: bool) -> bool {
+        false
+    }
     /// Rows (name, value) about what is under the cursor at `at` (0..1 across
     /// the target, top-left origin), for the texel inspector.
     fn inspect(&self, _at: [f32; 2], _aspect: f32, _time: f32) -> Vec<(String, String)> {

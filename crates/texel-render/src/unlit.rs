@@ -13,6 +13,18 @@ pub fn pipeline(
     vertex_entry: &str,
     depth_test: bool,
 ) -> wgpu::RenderPipeline {
+    pipeline_with(gpu, label, module, layouts, [vertex_entry, "fs_main"], depth_test)
+}
+
+/// A pipeline of `module`'s `[vertex, fragment]` entry points into the scene target.
+pub fn pipeline_with(
+    gpu: &GpuContext,
+    label: &str,
+    module: &wgpu::ShaderModule,
+    layouts: &[&wgpu::BindGroupLayout],
+    [vertex_entry, fragment_entry]: [&str; 2],
+    depth_test: bool,
+) -> wgpu::RenderPipeline {
     let layout = gpu::pipeline_layout(gpu, &format!("{label}::layout"), layouts);
     let compare = if depth_test { wgpu::CompareFunction::Less } else { wgpu::CompareFunction::Always };
     gpu.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
@@ -30,7 +42,7 @@ pub fn pipeline(
         multisample: wgpu::MultisampleState::default(),
         fragment: Some(wgpu::FragmentState {
             module,
-            entry_point: Some("fs_main"),
+            entry_point: Some(fragment_entry),
             compilation_options: Default::default(),
             targets: &gpu::color_target(None),
         }),

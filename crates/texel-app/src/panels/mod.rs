@@ -18,6 +18,7 @@ pub mod sampler;
 pub mod scene_picker;
 pub mod status;
 pub mod texture;
+pub mod texture_coordinates;
 
 /// A collapsible section of the side panel: the shell around a panel's `ui`.
 pub fn section(ui: &mut egui::Ui, title: &str, add_contents: impl FnOnce(&mut egui::Ui)) {
@@ -37,4 +38,4 @@ pub struct OptionsPanel {
 
 /// Every scene options panel: a new scene with options adds its line here.
 pub static OPTION_PANELS: &[OptionsPanel] =
-    &[address_modes::PANEL, filtering::PANEL, normal_map::PANEL, dds_viewer::PANEL];
+    &[address_modes::PANEL, filtering::PANEL, normal_map::PANEL, dds_viewer::PANEL, texture_coordinates::PANEL];

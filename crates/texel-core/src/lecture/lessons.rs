@@ -42,9 +42,9 @@ pub static LESSONS: &[Lesson] = &[
     },
     lesson(
         "texture-coordinates",
-        "address-modes",
-        &["uv_min=[0,0]", "uv_max=[1,1]"],
-        &[&["uv_max=[2,2]"], &["uv_min=[0.25,0.25]", "uv_max=[0.75,0.75]"]],
+        "texture-coordinates",
+        &[],
+        &[&["perspective=false"], &["vertices.1.uv=[2,0]", "vertices.2.uv=[0,2]"], &["vertices.1.depth=1"]],
     ),
     lesson("creating-and-loading", "dds-viewer", &[], &[&["mip=3", "zoom=8"], &["channels=[false,false,false,true]"]]),
     lesson("srv-descriptor-heap", "crate", &[], &[&["sampler.filter=MIN_MAG_MIP_POINT"]]),

@@ -12,6 +12,7 @@ pub mod filtering;
 pub mod hills_waves;
 pub mod normal_map;
 pub mod shapes;
+pub mod texture_coordinates;
 
 use crate::camera::OrbitCamera;
 use crate::d3d12_sampler::SamplerDesc;

@@ -8,3 +8,4 @@ pub mod filtering;
 pub mod hills_waves;
 pub mod normal_map;
 pub mod shapes;
+pub mod texture_coordinates;

@@ -1,0 +1,88 @@
+//! The Texture-coordinate scene's panel: each vertex's position, w and
+//! (u, v), the probe point, perspective vs affine, and the probe's numbers
+//! (barycentric weights, interpolated (u, v), the texel, the nearest and
+//! bilinear samples from the CPU reference sampler).
+
+use std::sync::OnceLock;
+use texel_core::d3d12_sampler::Texture2d;
+use texel_core::scenes::texture_coordinates::{MAX_DEPTH, TextureCoordinatesState, texture};
+
+pub const PANEL: super::OptionsPanel = super::OptionsPanel {
+    show: |ui, options, _files| {
+        let Some(state) = options.downcast_mut::<TextureCoordinatesState>() else { return false };
+        super::section(ui, crate::lecture_text().texcoord_title, |ui| self::ui(ui, state));
+        true
+    },
+    opens_files: false,
+};
+
+/// The scene's texture on the CPU, made once.
+fn cpu_texture() -> Option<&'static Texture2d> {
+    static TEXTURE: OnceLock<Option<Texture2d>> = OnceLock::new();
+    TEXTURE.get_or_init(|| texture().ok()).as_ref()
+}
+
+fn swatch(ui: &mut egui::Ui, linear: [f32; 4]) {
+    let [r, g, b, a] = linear;
+    let colour = egui::Rgba::from_rgba_premultiplied(r * a, g * a, b * a, a);
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(28.0, 14.0), egui::Sense::hover());
+    ui.painter().rect_filled(rect, 2.0, colour);
+}
+
+fn drag(ui: &mut egui::Ui, value: &mut f32, range: std::ops::RangeInclusive<f32>, name: &str) {
+    let label = ui.label(name);
+    ui.add(egui::DragValue::new(value).range(range).speed(0.01).max_decimals(3)).labelled_by(label.id);
+}
+
+pub fn ui(ui: &mut egui::Ui, state: &mut TextureCoordinatesState) {
+    let text = crate::lecture_text();
+    ui.weak(text.texcoord_drag);
+    for (index, vertex) in state.vertices.iter_mut().enumerate() {
+        ui.horizontal(|ui| {
+            ui.strong(format!("{} p{index}", text.texcoord_vertex));
+            drag(ui, &mut vertex.uv[0], -4.0..=4.0, "u");
+            drag(ui, &mut vertex.uv[1], -4.0..=4.0, "v");
+            drag(ui, &mut vertex.depth, 1.0..=MAX_DEPTH, text.texcoord_depth);
+        });
+    }
+    ui.checkbox(&mut state.perspective, text.texcoord_perspective);
+    ui.checkbox(&mut state.show_axes, text.texcoord_axes);
+    ui.weak(text.texcoord_perspective_why);
+    ui.separator();
+    ui.strong(text.texcoord_point);
+    let Some(probe) = cpu_texture().and_then(|t| state.probe(1.0, 1.0, t)) else { return };
+    if !probe.inside {
+        ui.colored_label(ui.visuals().warn_fg_color, text.texcoord_outside);
+    }
+    let three = |w: [f32; 3]| format!("{:.3}, {:.3}, {:.3}", w[0], w[1], w[2]);
+    egui::Grid::new("texel_app::texcoord_probe").num_columns(2).striped(true).show(ui, |ui| {
+        ui.label(text.texcoord_screen_weights);
+        ui.monospace(three(probe.screen_weights));
+        ui.end_row();
+        ui.label(text.texcoord_weights);
+        ui.monospace(three(probe.weights));
+        ui.end_row();
+        ui.label(text.texcoord_uv);
+        ui.monospace(format!("{:.4}, {:.4}", probe.uv[0], probe.uv[1]));
+        ui.end_row();
+        ui.label(text.texcoord_texel);
+        ui.monospace(format!(
+            "({:.2}, {:.2}) -> texel ({}, {})",
+            probe.texel_coordinate[0], probe.texel_coordinate[1], probe.texel[0], probe.texel[1]
+        ));
+        ui.end_row();
+        ui.label(text.texcoord_nearest);
+        ui.horizontal(|ui| {
+            swatch(ui, probe.nearest);
+            ui.monospace(format!("{:.3?}", probe.nearest));
+        });
+        ui.end_row();
+        ui.label(text.texcoord_bilinear);
+        ui.horizontal(|ui| {
+            swatch(ui, probe.bilinear);
+            ui.monospace(format!("{:.3?}", probe.bilinear));
+        });
+        ui.end_row();
+    });
+    ui.weak(text.texcoord_texel_is);
+}
