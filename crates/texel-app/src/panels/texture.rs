@@ -3,6 +3,7 @@
 //! scale, translation and rotation with optional animation, and the 4x4
 //! matrices as the HLSL shader receives them.
 
+use texel_core::lecture::transform_code::{TransformKind, VERTEX_SHADER, cpp};
 use texel_core::texture_transform::{Pivot, TextureTransform};
 use texel_render::scene::TransformsFacet;
 
@@ -35,13 +36,17 @@ impl TransformPanel {
         egui::CollapsingHeader::new(format!("gTexTransform of {object} (per object)")).default_open(true).show(
             ui,
             |ui| {
-                transform_ui(ui, transforms.objects.entry(object.to_owned()).or_default(), time, object);
+                let transform = transforms.objects.entry(object.to_owned()).or_default();
+                transform_ui(ui, transform, time, object);
+                code_ui(ui, TransformKind::Object, object, transform);
             },
         );
         egui::CollapsingHeader::new(format!("gMatTransform of {material} (per material)")).default_open(true).show(
             ui,
             |ui| {
-                transform_ui(ui, transforms.materials.entry(material.to_owned()).or_default(), time, material);
+                let transform = transforms.materials.entry(material.to_owned()).or_default();
+                transform_ui(ui, transform, time, material);
+                code_ui(ui, TransformKind::Material, material, transform);
             },
         );
     }
@@ -86,6 +91,19 @@ pub fn matrix_ui(ui: &mut egui::Ui, rows: &[[f32; 4]; 4], id: &str) {
                 ui.monospace(format!("{value:>7.3}"));
             }
             ui.end_row();
+        }
+    });
+}
+
+/// The C++ that builds this transform and the HLSL that applies it, with the current values.
+fn code_ui(ui: &mut egui::Ui, kind: TransformKind, name: &str, transform: &TextureTransform) {
+    egui::CollapsingHeader::new("C++ and HLSL").id_salt(("transform_code", name)).default_open(false).show(ui, |ui| {
+        for text in [cpp(kind, name, transform), VERTEX_SHADER.to_owned()] {
+            if ui.small_button("Copy").clicked() {
+                ui.ctx().copy_text(text.clone());
+            }
+            let mut shown = text.as_str();
+            ui.add(egui::TextEdit::multiline(&mut shown).code_editor().desired_rows(2).desired_width(f32::INFINITY));
         }
     });
 }

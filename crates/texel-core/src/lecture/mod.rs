@@ -7,3 +7,4 @@ pub mod code_path;
 pub mod formats;
 pub mod lessons;
 pub mod magnification;
+pub mod transform_code;
