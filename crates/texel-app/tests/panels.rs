@@ -280,3 +280,16 @@ fn texture_coordinate_panel_shows_the_probes_numbers() {
     assert!(!harness.state().perspective);
     harness.get_by_label("0.5000, 0.0000");
 }
+
+#[test]
+fn normal_compression_round_trips_an_edited_normal() {
+    let text = texel_app::lecture_text();
+    let mut harness = Harness::new_ui_state(
+        move |ui, normal: &mut [f32; 3]| panels::normal_lesson::compression_ui(ui, text, normal),
+        [0.0, 0.0, 1.0],
+    );
+    harness.run();
+    // (0, 0, 1): 127.5 rounds to 128 for x and y, 255 for z.
+    harness.get_by_label("(127.50, 127.50, 255.00) -> (128, 128, 255)");
+    harness.get_by_label_contains("(0.0039, 0.0039, 1.0000)");
+}

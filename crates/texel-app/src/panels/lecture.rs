@@ -2,7 +2,7 @@
 //! scene and state, "try this" steps change one setting each, and lessons
 //! with something of their own (the format table, the 1D example) show it.
 
-use super::{formats, magnification_1d};
+use super::{formats, magnification_1d, normal_lesson};
 use texel_core::lecture::catalogue::Catalogue;
 use texel_core::lecture::lessons::{LESSONS, LessonExtra};
 
@@ -13,6 +13,8 @@ pub struct LecturePanel {
     pub current: Option<usize>,
     pub strip: magnification_1d::Strip,
     pub bytes: [u8; 4],
+    /// The normal the compression example stores and decodes.
+    pub normal: [f32; 3],
 }
 
 /// What the user asked for this frame.
@@ -26,7 +28,7 @@ pub enum LessonAction {
 
 impl LecturePanel {
     pub fn new() -> Self {
-        Self { bytes: [0x00, 0x80, 0xff, 0x40], ..Self::default() }
+        Self { bytes: [0x00, 0x80, 0xff, 0x40], normal: [0.3, -0.2, 0.93], ..Self::default() }
     }
 
     pub fn ui(&mut self, ui: &mut egui::Ui, text: &Catalogue) -> Option<LessonAction> {
@@ -80,6 +82,14 @@ impl LecturePanel {
             LessonExtra::Magnification1d => {
                 ui.separator();
                 magnification_1d::ui(ui, text, &mut self.strip);
+            }
+            LessonExtra::NormalCompression => {
+                ui.separator();
+                normal_lesson::compression_ui(ui, text, &mut self.normal);
+            }
+            LessonExtra::TangentInputLayout => {
+                ui.separator();
+                normal_lesson::input_layout_ui(ui, text);
             }
         }
         action

@@ -12,6 +12,7 @@ pub mod formats;
 pub mod lecture;
 pub mod lighting;
 pub mod magnification_1d;
+pub mod normal_lesson;
 pub mod normal_map;
 pub mod normal_map_code;
 pub mod sampler;

@@ -62,6 +62,13 @@ pub struct Catalogue {
     pub texcoord_bilinear: &'static str,
     pub texcoord_outside: &'static str,
     pub texcoord_perspective_why: &'static str,
+    pub compression_title: &'static str,
+    pub compression_normal: &'static str,
+    pub compression_stored: &'static str,
+    pub compression_decoded: &'static str,
+    pub compression_error: &'static str,
+    pub compression_typo: &'static str,
+    pub layout_title: &'static str,
     pub lessons: &'static [LessonText],
 }
 
@@ -137,6 +144,13 @@ pub static EN: Catalogue = Catalogue {
     texcoord_bilinear: "Bilinear sample",
     texcoord_outside: "The point is outside the triangle: its weights are not all positive.",
     texcoord_perspective_why: "The rasterizer interpolates every attribute divided by w and divides back, so (u, v) is linear on the triangle in 3D, not on the screen. Affine interpolation (the switch off) makes the texture bend along the triangle's diagonal when one vertex is farther away, as early PlayStation games did.",
+    compression_title: "Compressing a normal into a texel and back",
+    compression_normal: "Normal (x, y, z), normalised",
+    compression_stored: "Stored bytes f(x) = 255 (0.5 x + 0.5), rounded",
+    compression_decoded: "Decoded f^-1(c) = 2 c / 255 - 1, renormalised",
+    compression_error: "Angle between the normal and its round trip",
+    compression_typo: "The slide writes the inverse with a slip; solving c = 255 (0.5 x + 0.5) for x gives x = 2 c / 255 - 1 (with c in 0..255), or x = 2 c - 1 with c read as UNORM in 0..1, which is what the shader does: normalT = 2.0f * normalMapSample - 1.0f.",
+    layout_title: "TangentU in the vertex and the input layout",
     lessons: &[
         LessonText {
             id: "textures-and-formats",

@@ -11,6 +11,10 @@ pub enum LessonExtra {
     Formats,
     /// The 1D magnification example (256 texels, u = 0.126484375).
     Magnification1d,
+    /// A normal the student edits, compressed to bytes and decoded back.
+    NormalCompression,
+    /// The vertex with TangentU in the input layout (C++ and wgpu).
+    TangentInputLayout,
 }
 
 /// One lesson: the scene it opens, the `path=value` assignments of its
@@ -115,14 +119,20 @@ pub static LESSONS: &[Lesson] = &[
         ],
     ),
     lesson("normal-mapping-motivation", "normal-map", &["normal_map.enabled=false"], &[&["normal_map.enabled=true"]]),
-    lesson(
-        "normal-maps",
-        "normal-map",
-        &["normal_map.view=normal_map"],
-        &[&["normal_map.view=lit"], &["normal_map.flip_green=true"]],
-    ),
+    Lesson {
+        extra: LessonExtra::NormalCompression,
+        ..lesson(
+            "normal-maps",
+            "normal-map",
+            &["normal_map.view=normal_map"],
+            &[&["normal_map.view=lit"], &["normal_map.flip_green=true"]],
+        )
+    },
     lesson("texture-space", "normal-map", &["normal_map.view=tangent_normal"], &[&["normal_map.strength=2"]]),
-    lesson("vertex-tangent-space", "normal-map", &["normal_map.show_tbn=true"], &[&["normal_map.tbn_length=0.6"]]),
+    Lesson {
+        extra: LessonExtra::TangentInputLayout,
+        ..lesson("vertex-tangent-space", "normal-map", &["normal_map.show_tbn=true"], &[&["normal_map.tbn_length=0.6"]])
+    },
     lesson(
         "tangent-to-object-space",
         "normal-map",

@@ -1,0 +1,71 @@
+//! The normal-mapping lessons' extras: a normal the student edits, stored
+//! as bytes f(x) = 255 (0.5 x + 0.5) and decoded back; and the vertex with
+//! TangentU in the book's input layout beside the wgpu vertex layout here.
+
+use glam::Vec3;
+use texel_core::lecture::catalogue::Catalogue;
+
+/// The C++ input layout of the book's normal-mapped vertex (Pos, Normal, TexC, TangentU).
+const INPUT_LAYOUT: &str = "struct Vertex { XMFLOAT3 Pos; XMFLOAT3 Normal; XMFLOAT2 TexC; XMFLOAT3 TangentU; };\n\n\
+mInputLayout =\n{\n\
+\x20   { \"POSITION\", 0, DXGI_FORMAT_R32G32B32_FLOAT, 0, 0, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 },\n\
+\x20   { \"NORMAL\", 0, DXGI_FORMAT_R32G32B32_FLOAT, 0, 12, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 },\n\
+\x20   { \"TEXCOORD\", 0, DXGI_FORMAT_R32G32_FLOAT, 0, 24, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 },\n\
+\x20   { \"TANGENT\", 0, DXGI_FORMAT_R32G32B32_FLOAT, 0, 32, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 },\n\
+};\n\n\
+// NormalMap.hlsl\n\
+struct VertexIn { float3 PosL : POSITION; float3 NormalL : NORMAL; float2 TexC : TEXCOORD; float3 TangentL : TANGENT; };\n";
+
+/// What runs here: texel_core::mesh::Vertex and its wgpu layout (texel_render::lit).
+const WGPU_LAYOUT: &str = "// texel_core::mesh::Vertex { position, normal, tangent, uv } (44 bytes)\n\
+wgpu::VertexBufferLayout {\n\
+\x20   array_stride: 44,\n\
+\x20   step_mode: wgpu::VertexStepMode::Vertex,\n\
+\x20   attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x2],\n\
+}\n\
+// shader.wgsl: struct VertexIn { @location(0) position, @location(1) normal, @location(2) tangent_u, @location(3) uv }\n";
+
+fn code(ui: &mut egui::Ui, text: &str) {
+    let mut shown = text;
+    ui.add(egui::TextEdit::multiline(&mut shown).code_editor().desired_rows(2).desired_width(f32::INFINITY));
+}
+
+pub fn input_layout_ui(ui: &mut egui::Ui, text: &Catalogue) {
+    ui.strong(text.layout_title);
+    code(ui, INPUT_LAYOUT);
+    code(ui, WGPU_LAYOUT);
+}
+
+/// `normal` is what the student edits (any length; it is normalised).
+pub fn compression_ui(ui: &mut egui::Ui, text: &Catalogue, normal: &mut [f32; 3]) {
+    ui.strong(text.compression_title);
+    ui.horizontal(|ui| {
+        for (value, name) in normal.iter_mut().zip(["x", "y", "z"]) {
+            let label = ui.label(name);
+            ui.add(egui::DragValue::new(value).range(-1.0..=1.0).speed(0.01).max_decimals(3)).labelled_by(label.id);
+        }
+    });
+    let n = Vec3::from(*normal).normalize_or(Vec3::Z);
+    let stored = texel_core::normal_map::encode_texel(n, 1.0);
+    let exact = n.to_array().map(|x| 255.0 * (0.5 * x + 0.5));
+    let decoded = texel_core::normal_map::decode_texel_normal(stored);
+    let error = n.dot(decoded).clamp(-1.0, 1.0).acos().to_degrees();
+    egui::Grid::new("texel_app::normal_compression").num_columns(2).striped(true).show(ui, |ui| {
+        ui.label(text.compression_normal);
+        ui.monospace(format!("({:.4}, {:.4}, {:.4})", n.x, n.y, n.z));
+        ui.end_row();
+        ui.label(text.compression_stored);
+        ui.monospace(format!(
+            "({:.2}, {:.2}, {:.2}) -> ({}, {}, {})",
+            exact[0], exact[1], exact[2], stored[0], stored[1], stored[2]
+        ));
+        ui.end_row();
+        ui.label(text.compression_decoded);
+        ui.monospace(format!("({:.4}, {:.4}, {:.4})", decoded.x, decoded.y, decoded.z));
+        ui.end_row();
+        ui.label(text.compression_error);
+        ui.monospace(format!("{error:.3}°"));
+        ui.end_row();
+    });
+    ui.weak(text.compression_typo);
+}
