@@ -280,6 +280,13 @@ async function checkDdsViewer(config, context, baseUrl) {
   await page.waitForTimeout(1000);
   const still = PNG.sync.read(await viewportShot(page, status));
   const problems = [];
+  // The sample files of every kind ship with the site and are fetched only when chosen.
+  const samples = await page.evaluate(async () => {
+    const names = ['sample_cube.dds', 'sample_array.dds', 'sample_volume.dds', 'sample_bricks_bc7.dds'];
+    const sizes = await Promise.all(names.map((n) => fetch(`assets/textures/${n}`).then((r) => (r.ok ? r.arrayBuffer() : null))));
+    return sizes.map((b) => (b ? b.byteLength : 0));
+  });
+  if (samples.some((n) => n < 128)) problems.push(`sample files missing from the site: ${samples}`);
   if (wood(before) < 0.2) problems.push(`the generated crate texture covers only ${(wood(before) * 100).toFixed(1)}% of the viewport`);
   if (green(after) < 0.2) problems.push(`the dropped green DDS covers only ${(green(after) * 100).toFixed(1)}% of the viewport`);
   if (green(still) < 0.2) problems.push('a broken file replaced the picture');

@@ -93,4 +93,18 @@ impl FileOpener<'_> {
         }
         ui.weak("Or drop a file on the window.");
     }
+
+    /// Opens one of the DDS viewer's sample files (`texel_core::dds::samples`):
+    /// fetched from the site's `assets/textures/` on the web (only when
+    /// chosen), made in memory natively.
+    pub fn open_sample(&self, name: &str) {
+        #[cfg(target_arch = "wasm32")]
+        crate::web::fetch_sample(self.inbox.clone(), name);
+        #[cfg(not(target_arch = "wasm32"))]
+        self.inbox.push(
+            texel_core::dds::samples::generate(name)
+                .map(|bytes| (name.to_owned(), bytes))
+                .map_err(|err| format!("{name} could not be made: {err}")),
+        );
+    }
 }

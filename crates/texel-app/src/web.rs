@@ -71,6 +71,21 @@ async fn fetch_bytes(promise: js_sys::Promise, url: &str) -> Result<Vec<u8>, Str
     Ok(js_sys::Uint8Array::new(&buffer).to_vec())
 }
 
+/// Where Trunk copies `assets/textures/` (the DDS viewer's sample files).
+const TEXTURE_URL: &str = "assets/textures/";
+
+/// Fetches the sample file `name` into `inbox`, as if the user had opened it.
+pub fn fetch_sample(inbox: crate::file_open::Inbox, name: &str) {
+    let Some(window) = web_sys::window() else { return };
+    let url = format!("{TEXTURE_URL}{name}");
+    let promise = window.fetch_with_str(&url);
+    let name = name.to_owned();
+    wasm_bindgen_futures::spawn_local(async move {
+        let result = fetch_bytes(promise, &url).await.map_err(|e| format!("{name} could not be fetched: {e}"));
+        inbox.push(result.map(|bytes| (name, bytes)));
+    });
+}
+
 /// Starts every font download at once, then collects them.
 async fn fetch_fonts() -> Result<Vec<(String, Vec<u8>)>, String> {
     let window = web_sys::window().ok_or("no browser window")?;

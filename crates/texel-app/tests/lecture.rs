@@ -113,3 +113,24 @@ fn dragging_a_vertex_moves_it() {
     assert_ne!(before, after);
     assert!(!scene.drag([0.6, 0.6], [0.7, 0.7], [800.0, 600.0], true), "a press on nothing is not taken");
 }
+
+/// Each sample file (cube, array, volume, BC7) opens in the DDS viewer and draws.
+#[test]
+fn sample_files_of_every_kind_open_in_the_dds_viewer() {
+    use texel_render::FrameInfo;
+    let gpu = texel_render::testing::gpu("the sample-file test");
+    let entry = registry::find("dds-viewer").expect("registered");
+    for (name, _) in texel_core::dds::samples::SAMPLES {
+        let mut scene = (entry.create)(&gpu).expect("scene");
+        let bytes = texel_core::dds::samples::generate(name).expect("made");
+        let done = scene.open_file(&gpu, name, bytes).unwrap_or_else(|err| panic!("{name}: {err}"));
+        assert!(done.contains(name), "{done}");
+        let image =
+            texel_render::scene::render_to_image(&gpu, scene.as_mut(), 160, 120, FrameInfo::default()).expect("render");
+        assert!(gpu.errors.take().is_empty(), "{name}: GPU errors");
+        let colours: std::collections::HashSet<[u8; 4]> =
+            image.pixels.chunks_exact(4).map(|p| [p[0], p[1], p[2], p[3]]).collect();
+        // The background, the surface and its label at least.
+        assert!(colours.len() >= 3, "{name} draws {} colours", colours.len());
+    }
+}

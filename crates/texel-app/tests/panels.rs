@@ -166,7 +166,8 @@ fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
         gpu_format: wgpu::TextureFormat::Bc1RgbaUnormSrgb,
     };
     let inbox = texel_app::file_open::Inbox::default();
-    let mut harness = Harness::new_ui_state(
+    let opened = inbox.clone();
+    let mut harness = Harness::builder().with_size(egui::vec2(800.0, 1000.0)).build_ui_state(
         move |ui, facet: &mut DdsViewerFacet| {
             let mut path = String::new();
             let mut files = texel_app::file_open::FileOpener { inbox: &inbox, path: &mut path };
@@ -188,6 +189,14 @@ fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
     harness.get_by_label("A").click();
     harness.run();
     assert!(!harness.state().state.channels[3]);
+    // A sample file of another kind (made in memory natively, fetched on the web) arrives like an opened file.
+    harness.get_by_label("sample_cube.dds").click();
+    harness.run();
+    let files = opened.take();
+    assert_eq!(files.len(), 1);
+    let (name, bytes) = files.into_iter().next().expect("one file").expect("made");
+    assert_eq!(name, "sample_cube.dds");
+    assert!(bytes.starts_with(b"DDS "));
 }
 
 #[test]

@@ -1,7 +1,8 @@
 //! `assets/textures/*.dds`: the lecture's textures, made by our own code
 //! (texel-core's procedural generators and mip chains, its DDS writer), in
 //! the formats the lecture uses: BC1 / BC3 colour maps, BC3, BC5 and
-//! uncompressed normal maps, a checkerboard and a coloured-mip texture.
+//! uncompressed normal maps, a checkerboard and a coloured-mip texture; and
+//! the DDS viewer's sample files of every kind (cube, array, volume, BC7).
 //!
 //! Everything here is deterministic (no clocks, no threads, fixed seeds in
 //! the generators), so regenerating gives the same bytes and `git status`
@@ -57,7 +58,7 @@ pub fn generate() -> anyhow::Result<Vec<Asset>> {
     let bricks_nmap = normal_map::mip_chain(procedural::bricks_normal_map(SMALL_SIZE)?)?;
     let tile_nmap = normal_map::mip_chain(procedural::tile_normal_map(SMALL_SIZE)?)?;
     let coloured = lab::coloured_mips(SMALL_SIZE)?;
-    Ok(vec![
+    let mut assets = vec![
         colour("wood_crate.dds", "WoodCrate, BC1 sRGB", procedural::wood_crate(COLOUR_SIZE)?, EncodeFormat::Bc1)?,
         colour("grass.dds", "grass, BC1 sRGB", procedural::grass(COLOUR_SIZE)?, EncodeFormat::Bc1)?,
         colour("water.dds", "water, BC3 sRGB", procedural::water(COLOUR_SIZE)?, EncodeFormat::Bc3)?,
@@ -105,7 +106,12 @@ pub fn generate() -> anyhow::Result<Vec<Asset>> {
             what: "coloured mips (each level its own colour), RGBA8 sRGB",
             bytes: write_dds(&[coloured.levels], &options(EncodeFormat::Rgba8, true, HeaderKind::Dx10))?,
         },
-    ])
+    ];
+    // The DDS viewer's sample files: a cube, an array, a volume and BC7 (texel_core::dds::samples).
+    for (name, what) in texel_core::dds::samples::SAMPLES {
+        assets.push(Asset { name, what, bytes: texel_core::dds::samples::generate(name)? });
+    }
+    Ok(assets)
 }
 
 /// Writes every asset into `dir`, printing each size and the total.

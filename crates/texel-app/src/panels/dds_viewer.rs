@@ -22,6 +22,14 @@ pub const PANEL: super::OptionsPanel = super::OptionsPanel {
         let Some(facet) = options.downcast_mut::<DdsViewerFacet>() else { return false };
         super::section(ui, "File", |ui| {
             files.ui(ui, ".dds");
+            ui.horizontal_wrapped(|ui| {
+                ui.label("Sample files:");
+                for (name, what) in texel_core::dds::samples::SAMPLES {
+                    if ui.small_button(name).on_hover_text(what).clicked() {
+                        files.open_sample(name);
+                    }
+                }
+            });
             header_ui(ui, facet);
         });
         super::section(ui, "View", |ui| view_ui(ui, facet));

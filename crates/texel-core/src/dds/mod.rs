@@ -25,6 +25,7 @@ mod error;
 mod format;
 mod limits;
 mod read;
+pub mod samples;
 mod write;
 
 pub use decode::{DecodedImage, DecodedPixels};
@@ -32,4 +33,4 @@ pub use error::DdsError;
 pub use format::{BcFormat, BlockInfo, DxgiFormat};
 pub use limits::{DdsLimits, max_mip_levels, mip_dimension};
 pub use read::{CUBE_FACE_NAMES, DdsFile, DdsInfo, HeaderKind, TextureKind};
-pub use write::{EncodeFormat, EncodeOptions, EncodeQuality, encode_dds, write_dds};
+pub use write::{EncodeFormat, EncodeOptions, EncodeQuality, encode_dds, write_dds, write_volume_dds};

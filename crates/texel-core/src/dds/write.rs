@@ -206,6 +206,35 @@ pub fn write_dds(surfaces: &[Vec<RgbaImage>], options: &EncodeOptions) -> Result
     Ok(out)
 }
 
+/// A volume (3D) texture of RGBA8 depth slices, one mip level, DX10 header:
+/// the slices in order, as Direct3D stores a 3D texture's level 0.
+pub fn write_volume_dds(slices: &[RgbaImage], srgb: bool) -> Result<Vec<u8>, DdsError> {
+    let first = slices.first().ok_or_else(|| DdsError::encode("a volume needs at least one slice"))?;
+    let (width, height) = (first.width, first.height);
+    if width == 0 || height == 0 {
+        return Err(DdsError::encode(format!("a {width} x {height} slice has no texels")));
+    }
+    for (index, slice) in slices.iter().enumerate() {
+        check_image(slice)?;
+        if (slice.width, slice.height) != (width, height) {
+            return Err(DdsError::encode(format!(
+                "slice {index} is {} x {}, slice 0 is {width} x {height}",
+                slice.width, slice.height
+            )));
+        }
+    }
+    let depth = u32::try_from(slices.len()).map_err(|_| DdsError::encode("too many slices"))?;
+    let dxgi = if srgb { CrateDxgi::R8G8B8A8_UNORM_SRGB } else { CrateDxgi::R8G8B8A8_UNORM };
+    let mut out = Vec::new();
+    Header::Dx10(Dx10Header::new_volume(width, height, depth, dxgi))
+        .write(&mut out)
+        .map_err(|e| DdsError::encode(e.to_string()))?;
+    for slice in slices {
+        out.extend_from_slice(&slice.pixels);
+    }
+    Ok(out)
+}
+
 fn check_image(image: &RgbaImage) -> Result<(), DdsError> {
     let expected = RgbaImage::byte_len(image.width, image.height);
     if expected != Some(image.pixels.len()) {
