@@ -134,3 +134,27 @@ fn sample_files_of_every_kind_open_in_the_dds_viewer() {
         assert!(colours.len() >= 3, "{name} draws {} colours", colours.len());
     }
 }
+
+/// With the grid's uv rule shown, hovering the Shapes floor names the grid
+/// vertex, its (u, v) = (j / (n - 1), i / (m - 1)) and its texC after the
+/// floor's 8 x 8 tiling.
+#[test]
+fn hovering_the_grid_names_the_vertex_and_its_uv() {
+    let gpu = texel_render::testing::gpu("the grid-uv test");
+    let entry = registry::find("shapes").expect("registered");
+    let mut scene = (entry.create)(&gpu).expect("scene");
+    assert!(scene.inspect([0.5, 0.9], 16.0 / 9.0, 0.0).is_empty(), "nothing while the rule is off");
+    apply_assignments(scene.as_mut(), &["grid_uv=true"]).expect("valid");
+    let rows = scene.inspect([0.5, 0.9], 16.0 / 9.0, 0.0);
+    let value = |name: &str| rows.iter().find(|(n, _)| n == name).map(|(_, v)| v.clone()).unwrap_or_default();
+    assert!(value("grid vertex").ends_with("of 60 x 40"), "{rows:?}");
+    let uv = value("(u, v)");
+    let numbers: Vec<f32> = uv
+        .rsplit_once("= (")
+        .map(|(_, rest)| rest.trim_end_matches(')').split(", ").filter_map(|n| n.parse().ok()).collect())
+        .unwrap_or_default();
+    assert_eq!(numbers.len(), 2, "{uv}");
+    let tex_c: Vec<f32> =
+        value("texC after transforms").trim_matches(['(', ')']).split(", ").filter_map(|n| n.parse().ok()).collect();
+    assert!((tex_c[0] - 8.0 * numbers[0]).abs() < 1e-3 && (tex_c[1] - 8.0 * numbers[1]).abs() < 1e-3, "{rows:?}");
+}

@@ -13,13 +13,12 @@ pub fn create_grid(width: f32, depth: f32, m: u32, n: u32) -> MeshData {
     let (m, n) = (m.max(2), n.max(2));
     let (half_width, half_depth) = (0.5 * width, 0.5 * depth);
     let (dx, dz) = (width / (n - 1) as f32, depth / (m - 1) as f32);
-    let (du, dv) = (1.0 / (n - 1) as f32, 1.0 / (m - 1) as f32);
     let mut vertices = Vec::with_capacity((m * n) as usize);
     for i in 0..m {
         let z = half_depth - i as f32 * dz;
         for j in 0..n {
             let x = -half_width + j as f32 * dx;
-            vertices.push(Vertex::new([x, 0.0, z], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [j as f32 * du, i as f32 * dv]));
+            vertices.push(Vertex::new([x, 0.0, z], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0], grid_uv(i, j, m, n)));
         }
     }
     let mut indices = Vec::with_capacity(((m - 1) * (n - 1) * 6) as usize);
@@ -30,6 +29,20 @@ pub fn create_grid(width: f32, depth: f32, m: u32, n: u32) -> MeshData {
         }
     }
     MeshData { vertices, indices }
+}
+
+/// The grid's texture-coordinate rule for vertex (i, j) of an m x n grid:
+/// `u_ij = j / (n - 1)`, `v_ij = i / (m - 1)` (the lecture's slide).
+pub fn grid_uv(i: u32, j: u32, m: u32, n: u32) -> [f32; 2] {
+    let (du, dv) = (1.0 / (n.max(2) - 1) as f32, 1.0 / (m.max(2) - 1) as f32);
+    [j as f32 * du, i as f32 * dv]
+}
+
+/// The (i, j) of the m x n grid vertex nearest the mesh coordinate `uv`.
+pub fn grid_vertex_at(uv: [f32; 2], m: u32, n: u32) -> (u32, u32) {
+    let (m, n) = (m.max(2), n.max(2));
+    let index = |c: f32, count: u32| ((c * (count - 1) as f32).round().max(0.0) as u32).min(count - 1);
+    (index(uv[1], m), index(uv[0], n))
 }
 
 fn midpoint(a: &Vertex, b: &Vertex) -> Vertex {
@@ -335,5 +348,19 @@ mod tests {
         assert_eq!(max_uv(Vec3::NEG_Z), [4.0, 2.0]);
         assert_eq!(max_uv(Vec3::Y), [4.0, 0.5 / 1.5]);
         assert_eq!(max_uv(Vec3::X), [0.5 / 1.5, 2.0]);
+    }
+
+    #[test]
+    fn the_grid_follows_the_slides_uv_rule() {
+        let (m, n) = (4, 5);
+        let grid = create_grid(8.0, 6.0, m, n);
+        for i in 0..m {
+            for j in 0..n {
+                assert_eq!(grid.vertices[(i * n + j) as usize].uv, grid_uv(i, j, m, n));
+                assert_eq!(grid_vertex_at(grid_uv(i, j, m, n), m, n), (i, j));
+            }
+        }
+        assert_eq!(grid_uv(3, 4, m, n), [1.0, 1.0]);
+        assert_eq!(grid_vertex_at([0.49, 0.2], m, n), (1, 2));
     }
 }

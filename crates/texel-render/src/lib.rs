@@ -13,6 +13,7 @@ pub mod context;
 pub mod dds_upload;
 pub mod error;
 pub mod gpu;
+pub mod grid_overlay;
 pub mod lit;
 pub mod lit_world;
 /// Native only: the tests and `texel sample` read samples back.

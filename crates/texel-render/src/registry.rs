@@ -30,7 +30,10 @@ pub fn find(name: &str) -> Result<&'static SceneEntry, RenderError> {
 /// display blit's and (natively) the probe's. The naga test validates each
 /// and checks that every `.wgsl` file is part of one.
 pub fn all_shaders() -> Vec<(&'static str, Cow<'static, str>)> {
-    let mut shaders = vec![("display_blit", Cow::Borrowed(crate::shaders::DISPLAY_BLIT))];
+    let mut shaders = vec![
+        ("display_blit", Cow::Borrowed(crate::shaders::DISPLAY_BLIT)),
+        ("grid_overlay", Cow::Owned(crate::grid_overlay::shader_source())),
+    ];
     #[cfg(not(target_arch = "wasm32"))]
     shaders.push(("probe", Cow::Owned(crate::probe::shader_source())));
     for entry in SCENES {

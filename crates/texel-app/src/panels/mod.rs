@@ -9,6 +9,7 @@ pub mod code;
 pub mod dds_viewer;
 pub mod filtering;
 pub mod formats;
+pub mod grid_uv;
 pub mod lecture;
 pub mod lighting;
 pub mod magnification_1d;
@@ -38,5 +39,11 @@ pub struct OptionsPanel {
 }
 
 /// Every scene options panel: a new scene with options adds its line here.
-pub static OPTION_PANELS: &[OptionsPanel] =
-    &[address_modes::PANEL, filtering::PANEL, normal_map::PANEL, dds_viewer::PANEL, texture_coordinates::PANEL];
+pub static OPTION_PANELS: &[OptionsPanel] = &[
+    address_modes::PANEL,
+    filtering::PANEL,
+    normal_map::PANEL,
+    dds_viewer::PANEL,
+    texture_coordinates::PANEL,
+    grid_uv::PANEL,
+];

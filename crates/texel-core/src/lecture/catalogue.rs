@@ -69,6 +69,11 @@ pub struct Catalogue {
     pub compression_error: &'static str,
     pub compression_typo: &'static str,
     pub layout_title: &'static str,
+    pub grid_title: &'static str,
+    pub grid_show: &'static str,
+    pub grid_rule: &'static str,
+    pub waves_seed: &'static str,
+    pub waves_disturbances: &'static str,
     pub lessons: &'static [LessonText],
 }
 
@@ -151,6 +156,11 @@ pub static EN: Catalogue = Catalogue {
     compression_error: "Angle between the normal and its round trip",
     compression_typo: "The slide writes the inverse with a slip; solving c = 255 (0.5 x + 0.5) for x gives x = 2 c / 255 - 1 (with c in 0..255), or x = 2 c - 1 with c read as UNORM in 0..1, which is what the shader does: normalT = 2.0f * normalMapSample - 1.0f.",
     layout_title: "TangentU in the vertex and the input layout",
+    grid_title: "The grid's texture coordinates",
+    grid_show: "Show the uv rule on the grid (red: u, green: v)",
+    grid_rule: "CreateGrid gives vertex (i, j) of an m x n grid u = j / (n - 1) and v = i / (m - 1): u runs across the columns, v down the rows, 0 to 1 over the whole grid. Hover a vertex for its i, j and (u, v), and for texC after the texture transforms (the tiling is gTexTransform).",
+    waves_seed: "Seed of the random waves",
+    waves_disturbances: "A random disturbance every 0.25 s (as the demo)",
     lessons: &[
         LessonText {
             id: "textures-and-formats",

@@ -15,6 +15,8 @@ pub struct HillsWavesState {
     pub seed: u64,
     /// The demo's random disturbance every 0.25 s.
     pub disturbances: bool,
+    /// Draw the land grid's uv rule on its vertices (hover one for i, j, (u, v)).
+    pub grid_uv: bool,
 }
 
 impl Default for HillsWavesState {
@@ -37,6 +39,7 @@ impl Default for HillsWavesState {
             },
             seed: 7,
             disturbances: true,
+            grid_uv: false,
         }
     }
 }

@@ -11,6 +11,8 @@ use serde::{Deserialize, Serialize};
 pub struct ShapesState {
     #[serde(flatten)]
     pub view: LitView,
+    /// Draw the floor grid's uv rule on its vertices (hover one for i, j, (u, v)).
+    pub grid_uv: bool,
 }
 
 impl Default for ShapesState {
@@ -30,6 +32,7 @@ impl Default for ShapesState {
                     ],
                 ),
             },
+            grid_uv: false,
         }
     }
 }

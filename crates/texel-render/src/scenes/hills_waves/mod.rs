@@ -3,6 +3,7 @@
 
 use crate::context::GpuContext;
 use crate::error::RenderError;
+use crate::grid_overlay::GridOverlay;
 use crate::lit::GpuMesh;
 use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject, colour_texture};
 use crate::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
@@ -29,6 +30,9 @@ pub const MAX_SIMULATED_SECONDS: f32 = 600.0;
 const MAX_CATCH_UP_FRAMES: u32 = 120;
 const LINKS: &[(&str, &str)] = &[("land", "grass"), ("water", "water"), ("box", "wood_crate")];
 const WATER_MESH: usize = 1;
+/// The land: `CreateGrid(160, 160, 50, 50)` lifted by the hills' height.
+const LAND_M: u32 = 50;
+const LAND_N: u32 = 50;
 const SCENE: &str = "hills-waves";
 
 pub const ENTRY: SceneEntry = SceneEntry {
@@ -40,6 +44,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     shader_source: crate::lit::chapter_9_source,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
+        GoldenState::new("grid-uv", &["grid_uv=true"]),
         GoldenState::new(
             "tiled-8-clamp",
             &["texture_transforms.objects.land.scale=[8,8]", "sampler.address_u=clamp", "sampler.address_v=clamp"],
@@ -58,6 +63,8 @@ pub const ENTRY: SceneEntry = SceneEntry {
 pub struct HillsWavesScene {
     state: HillsWavesState,
     world: LitWorld,
+    /// The land grid's uv rule, drawn when `grid_uv` is on.
+    grid: GridOverlay,
     waves: Waves,
     /// Simulated time of `waves`; rendering a time before it restarts the simulation.
     simulated: f32,
@@ -99,8 +106,9 @@ impl HillsWavesScene {
         let params = waves.params();
         let mut water = create_grid(waves.width(), waves.depth(), params.rows, params.columns);
         water.vertices.clone_from(&vertices);
+        let land = create_hills(160.0, 160.0, LAND_M, LAND_N);
         let meshes = vec![
-            GpuMesh::new(gpu, &crate::gpu::label(SCENE, "land"), &create_hills(160.0, 160.0, 50, 50)),
+            GpuMesh::new(gpu, &crate::gpu::label(SCENE, "land"), &land),
             GpuMesh::new(gpu, &crate::gpu::label(SCENE, "water"), &water),
             GpuMesh::new(gpu, &crate::gpu::label(SCENE, "box"), &create_subdivided_box(8.0, 8.0, 8.0, 3)),
         ];
@@ -116,8 +124,9 @@ impl HillsWavesScene {
             WorldObject { name: "water", mesh: WATER_MESH, material: 1, world_from_object: Mat4::IDENTITY },
         ];
         let world = LitWorld::new(gpu, SCENE, meshes, materials(gpu)?, objects);
+        let grid = GridOverlay::new(gpu, SCENE, &world, land, (LAND_M, LAND_N), Mat4::IDENTITY, ("land", "grass"));
         let simulated_for = (state.seed, state.disturbances);
-        Ok(Self { state, world, waves, simulated: 0.0, simulated_for, vertices, upload_pending: false })
+        Ok(Self { state, world, grid, waves, simulated: 0.0, simulated_for, vertices, upload_pending: false })
     }
 
     /// Brings the water towards `time`: forwards in fixed frames, or from the
@@ -161,6 +170,17 @@ impl Scene for HillsWavesScene {
     fn is_animated(&self) -> bool {
         true
     }
+
+    fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut self.state)
+    }
+
+    fn inspect(&self, at: [f32; 2], aspect: f32, time: f32) -> Vec<(String, String)> {
+        if !self.state.grid_uv {
+            return Vec::new();
+        }
+        self.grid.inspect(&self.state.view, at, aspect, time)
+    }
     fn lit_world(&self) -> Option<&LitWorld> {
         Some(&self.world)
     }
@@ -185,6 +205,9 @@ impl Scene for HillsWavesScene {
             self.waves.write_vertices(&mut self.vertices);
             gpu.queue.write_buffer(&self.world.mesh(WATER_MESH).vertices, 0, bytemuck::cast_slice(&self.vertices));
         }
-        self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
+        let mut pass = self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
+        if self.state.grid_uv {
+            self.grid.draw(&mut pass, &self.world);
+        }
     }
 }

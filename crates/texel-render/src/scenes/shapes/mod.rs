@@ -4,6 +4,7 @@
 
 use crate::context::GpuContext;
 use crate::error::RenderError;
+use crate::grid_overlay::GridOverlay;
 use crate::lit::GpuMesh;
 use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject, colour_texture};
 use crate::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
@@ -14,6 +15,9 @@ use texel_core::lighting::Material;
 use texel_core::scenes::shapes::ShapesState;
 
 const TEXTURE_SIZE: u32 = 256;
+/// The floor: `CreateGrid(20, 30, 60, 40)`, 60 rows of 40 vertices.
+const GRID_M: u32 = 60;
+const GRID_N: u32 = 40;
 const LINKS: &[(&str, &str)] = &[("grid", "tile0"), ("box", "stone0"), ("cylinders", "bricks0"), ("spheres", "stone0")];
 
 pub const ENTRY: SceneEntry = SceneEntry {
@@ -29,12 +33,14 @@ pub const ENTRY: SceneEntry = SceneEntry {
             "floor-x2-point",
             &["texture_transforms.objects.grid.scale=[2,2]", "sampler.filter=MIN_MAG_MIP_POINT"],
         ),
+        GoldenState::new("grid-uv", &["grid_uv=true"]),
     ]),
 };
 
 pub struct ShapesScene {
     state: ShapesState,
     world: LitWorld,
+    grid: GridOverlay,
 }
 
 impl ShapesScene {
@@ -57,9 +63,10 @@ impl ShapesScene {
                 colour_texture(gpu, &label("tile"), texel_core::procedural::tile(TEXTURE_SIZE)?)?,
             ),
         ];
+        let grid = create_grid(20.0, 30.0, GRID_M, GRID_N);
         let meshes = vec![
             GpuMesh::new(gpu, &label("box"), &create_subdivided_box(1.0, 1.0, 1.0, 3)),
-            GpuMesh::new(gpu, &label("grid"), &create_grid(20.0, 30.0, 60, 40)),
+            GpuMesh::new(gpu, &label("grid"), &grid),
             GpuMesh::new(gpu, &label("sphere"), &create_sphere(0.5, 20, 20)),
             GpuMesh::new(gpu, &label("cylinder"), &create_cylinder(0.5, 0.3, 3.0, 20, 20)),
         ];
@@ -91,7 +98,9 @@ impl ShapesScene {
                 });
             }
         }
-        Ok(Self { state: ShapesState::default(), world: LitWorld::new(gpu, "shapes", meshes, materials, objects) })
+        let world = LitWorld::new(gpu, "shapes", meshes, materials, objects);
+        let grid = GridOverlay::new(gpu, "shapes", &world, grid, (GRID_M, GRID_N), Mat4::IDENTITY, ("grid", "tile0"));
+        Ok(Self { state: ShapesState::default(), world, grid })
     }
 }
 
@@ -100,6 +109,17 @@ impl Scene for ShapesScene {
 
     fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
         LINKS
+    }
+
+    fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut self.state)
+    }
+
+    fn inspect(&self, at: [f32; 2], aspect: f32, time: f32) -> Vec<(String, String)> {
+        if !self.state.grid_uv {
+            return Vec::new();
+        }
+        self.grid.inspect(&self.state.view, at, aspect, time)
     }
 
     fn lit_world(&self) -> Option<&LitWorld> {
@@ -117,6 +137,9 @@ impl Scene for ShapesScene {
         target: &RenderTarget,
         frame: FrameInfo,
     ) {
-        self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
+        let mut pass = self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
+        if self.state.grid_uv {
+            self.grid.draw(&mut pass, &self.world);
+        }
     }
 }
