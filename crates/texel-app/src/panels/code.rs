@@ -45,14 +45,15 @@ pub fn path_ui(
 ) {
     let steps: Vec<CodeStep> = texture.map(|t| code_path(t, desc, plan)).unwrap_or_default();
     ui.horizontal_wrapped(|ui| {
-        ui.selectable_value(selected, 0, "Sampler");
+        ui.selectable_value(selected, 0, crate::lecture_text().code_sampler_tab);
         for (index, step) in steps.iter().enumerate() {
             ui.selectable_value(selected, index + 1, step.title).on_hover_text(step.id);
         }
     });
     if let Some(texture) = texture {
         ui.weak(format!(
-            "Live values: {} ({}), {} x {}, {} mips, SRV heap slot {} of {}.",
+            "{}: {} ({}), {} x {}, {} mips, SRV heap slot {} of {}.",
+            crate::lecture_text().code_live_values,
             texture.name,
             texture.dxgi_format,
             texture.width,
@@ -64,8 +65,9 @@ pub fn path_ui(
     }
     match selected.checked_sub(1).and_then(|index| steps.get(index)) {
         Some(step) => {
-            listing(ui, "D3D12", &step.d3d12);
-            listing(ui, "wgpu / WGSL (what runs here)", &step.wgpu);
+            let text = crate::lecture_text();
+            listing(ui, text.code_d3d12, &step.d3d12);
+            listing(ui, text.code_wgpu, &step.wgpu);
         }
         None => {
             *selected = 0;

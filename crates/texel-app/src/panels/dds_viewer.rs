@@ -23,7 +23,7 @@ pub const PANEL: super::OptionsPanel = super::OptionsPanel {
         super::section(ui, "File", |ui| {
             files.ui(ui, ".dds");
             ui.horizontal_wrapped(|ui| {
-                ui.label("Sample files:");
+                ui.label(crate::lecture_text().sample_files);
                 for (name, what) in texel_core::dds::samples::SAMPLES {
                     if ui.small_button(name).on_hover_text(what).clicked() {
                         files.open_sample(name);

@@ -97,13 +97,18 @@ pub fn matrix_ui(ui: &mut egui::Ui, rows: &[[f32; 4]; 4], id: &str) {
 
 /// The C++ that builds this transform and the HLSL that applies it, with the current values.
 fn code_ui(ui: &mut egui::Ui, kind: TransformKind, name: &str, transform: &TextureTransform) {
-    egui::CollapsingHeader::new("C++ and HLSL").id_salt(("transform_code", name)).default_open(false).show(ui, |ui| {
-        for text in [cpp(kind, name, transform), VERTEX_SHADER.to_owned()] {
-            if ui.small_button("Copy").clicked() {
-                ui.ctx().copy_text(text.clone());
+    egui::CollapsingHeader::new(crate::lecture_text().transform_code)
+        .id_salt(("transform_code", name))
+        .default_open(false)
+        .show(ui, |ui| {
+            for text in [cpp(kind, name, transform), VERTEX_SHADER.to_owned()] {
+                if ui.small_button("Copy").clicked() {
+                    ui.ctx().copy_text(text.clone());
+                }
+                let mut shown = text.as_str();
+                ui.add(
+                    egui::TextEdit::multiline(&mut shown).code_editor().desired_rows(2).desired_width(f32::INFINITY),
+                );
             }
-            let mut shown = text.as_str();
-            ui.add(egui::TextEdit::multiline(&mut shown).code_editor().desired_rows(2).desired_width(f32::INFINITY));
-        }
-    });
+        });
 }
