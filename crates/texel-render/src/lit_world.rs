@@ -238,12 +238,10 @@ impl LitWorld {
         name: &str,
         bytes: Vec<u8>,
     ) -> Result<String, crate::RenderError> {
-        let file = crate::texture_file::decode(name, bytes)?;
-        let description = file.description.clone();
+        let (texture, what) = crate::texture_file::open_colour(gpu, self.scene, name, bytes)?;
         let material = self.material_name(index).unwrap_or("?");
-        let (texture, upload) = file.upload_colour(gpu, &gpu::label(self.scene, &format!("opened::{name}")))?;
         self.set_texture(index, texture);
-        Ok(format!("{name} ({description}; {upload}) is now the {material} material's diffuse map"))
+        Ok(format!("{what} is now the {material} material's diffuse map"))
     }
 
     /// Draws every item; returns the pass so a scene can draw more into it.

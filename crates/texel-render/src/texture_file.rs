@@ -38,6 +38,21 @@ pub fn looks_like_normal_map(name: &str) -> bool {
         || stem.ends_with("_nm")
 }
 
+/// A PNG, JPEG or DDS file the user opened in `scene`, decoded and uploaded
+/// as a colour map. Returns the texture and `name (what it is; how it went
+/// up)` for the scene's message.
+pub fn open_colour(
+    gpu: &GpuContext,
+    scene: &str,
+    name: &str,
+    bytes: Vec<u8>,
+) -> Result<(SampledTexture, String), RenderError> {
+    let file = decode(name, bytes)?;
+    let description = file.description.clone();
+    let (texture, upload) = file.upload_colour(gpu, &crate::gpu::label(scene, &format!("opened::{name}")))?;
+    Ok((texture, format!("{name} ({description}; {upload})")))
+}
+
 pub fn decode(name: &str, bytes: Vec<u8>) -> Result<TextureFile, RenderError> {
     if bytes.starts_with(b"DDS ") {
         let file = DdsFile::parse_owned(bytes, &DdsLimits::default())?;

@@ -179,13 +179,11 @@ impl Scene for AddressModesScene {
 
     /// A PNG, JPEG or DDS file replaces the letter texture on every quad.
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
-        let file = crate::texture_file::decode(name, bytes)?;
-        let description = file.description.clone();
-        let (texture, upload) = file.upload_colour(gpu, &gpu::label(SCENE, &format!("opened::{name}")))?;
+        let (texture, what) = crate::texture_file::open_colour(gpu, SCENE, name, bytes)?;
         for panel in &mut self.panels {
             panel.texture.set_texture(texture.clone());
         }
-        Ok(format!("{name} ({description}; {upload}) is now the quads' texture"))
+        Ok(format!("{what} is now the quads' texture"))
     }
 
     fn render(

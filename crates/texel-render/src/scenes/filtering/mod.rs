@@ -150,14 +150,12 @@ impl Scene for FilteringScene {
 
     /// A PNG, JPEG or DDS file on the ground plane.
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
-        let file = crate::texture_file::decode(name, bytes)?;
-        let description = file.description.clone();
-        let (texture, upload) = file.upload_colour(gpu, &gpu::label(SCENE, &format!("opened::{name}")))?;
+        let (texture, what) = crate::texture_file::open_colour(gpu, SCENE, name, bytes)?;
         self.opened = Some(texture);
         self.state.texture = FilteringTexture::Opened;
         // Shown afresh even if an opened file was already on the plane.
         self.shown_texture = None;
-        Ok(format!("{name} ({description}; {upload}) is now on the ground plane"))
+        Ok(format!("{what} is now on the ground plane"))
     }
 
     fn render(

@@ -139,11 +139,9 @@ impl Scene for TextureCoordinatesScene {
 
     /// A PNG, JPEG or DDS file on the triangle (the probe's CPU samples keep the built-in texture).
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
-        let file = crate::texture_file::decode(name, bytes)?;
-        let description = file.description.clone();
-        let (texture, upload) = file.upload_colour(gpu, &gpu::label(SCENE, &format!("opened::{name}")))?;
+        let (texture, what) = crate::texture_file::open_colour(gpu, SCENE, name, bytes)?;
         self.texture.set_texture(texture);
-        Ok(format!("{name} ({description}; {upload}) is now on the triangle"))
+        Ok(format!("{what} is now on the triangle"))
     }
 
     fn drag(&mut self, from: [f32; 2], to: [f32; 2], size: [f32; 2], start: bool) -> bool {
