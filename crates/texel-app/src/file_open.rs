@@ -13,11 +13,18 @@ pub const MAX_FILE_BYTES: u64 = 512 * 1024 * 1024;
 #[derive(Clone, Default)]
 pub struct Inbox {
     files: Rc<RefCell<Vec<Result<(String, Vec<u8>), String>>>>,
+    /// The UI to wake when a file arrives: files read asynchronously (a
+    /// drop or a fetch on the web) land between frames, and egui draws the
+    /// next frame only when asked.
+    wake: Rc<RefCell<Option<egui::Context>>>,
 }
 
 impl Inbox {
     pub fn push(&self, file: Result<(String, Vec<u8>), String>) {
         self.files.borrow_mut().push(file);
+        if let Some(ctx) = self.wake.borrow().as_ref() {
+            ctx.request_repaint();
+        }
     }
 
     pub fn take(&self) -> Vec<Result<(String, Vec<u8>), String>> {
@@ -27,6 +34,9 @@ impl Inbox {
     /// Files dropped on the window this frame: read natively from their
     /// path, on the web asynchronously from the browser's file handle.
     pub fn collect_dropped(&self, ctx: &egui::Context) {
+        if self.wake.borrow().is_none() {
+            *self.wake.borrow_mut() = Some(ctx.clone());
+        }
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
         for file in dropped {
             #[cfg(not(target_arch = "wasm32"))]
