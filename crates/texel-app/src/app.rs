@@ -282,9 +282,14 @@ impl eframe::App for TexelApp {
         egui::Panel::bottom("texel_app::status").show(ui, |ui| {
             panels::status::ui(ui, &self.gpu.caps, &self.stats, self.message.as_deref());
         });
-        egui::Panel::left("texel_app::settings").resizable(true).default_size(300.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.settings_ui(ui));
-        });
+        // The viewport keeps at least half the window: long panel content wraps instead of widening it.
+        let max_panel = (ui.available_width() * 0.5).max(280.0);
+        egui::Panel::left("texel_app::settings").resizable(true).default_size(300.0).max_size(max_panel).show(
+            ui,
+            |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.settings_ui(ui));
+            },
+        );
         let interval = self.last_frame_at.map_or(0.0, |last| frame_start - last);
         if self.scene.is_animated() {
             self.clock.advance(interval as f32);

@@ -5,20 +5,26 @@ use texel_core::lecture::catalogue::Catalogue;
 use texel_core::lecture::formats::{BytePattern, SLIDE_FORMATS, channel_type_of};
 
 pub fn table_ui(ui: &mut egui::Ui, text: &Catalogue) {
-    egui::Grid::new("texel_app::formats").num_columns(4).striped(true).show(ui, |ui| {
+    egui::Grid::new("texel_app::formats").num_columns(3).striped(true).show(ui, |ui| {
         ui.strong(text.format_name);
         ui.strong(text.format_bits);
         ui.strong(text.format_channels);
-        ui.strong(text.format_type);
         ui.end_row();
         for row in SLIDE_FORMATS {
-            ui.monospace(format!("DXGI_FORMAT_{}", row.name));
+            ui.monospace(row.name);
             ui.label(format!("{}", row.bits_per_texel));
             ui.label(row.channels);
-            ui.label(text.channel_type(row.channel_type));
             ui.end_row();
         }
     });
+    ui.strong(text.format_type);
+    let mut shown = Vec::new();
+    for row in SLIDE_FORMATS {
+        if !shown.contains(&row.channel_type) {
+            shown.push(row.channel_type);
+            ui.label(text.channel_type(row.channel_type));
+        }
+    }
 }
 
 /// The byte editor and what each channel type makes of the bytes.
@@ -32,19 +38,12 @@ pub fn bytes_ui(ui: &mut egui::Ui, text: &Catalogue, bytes: &mut [u8; 4]) {
         }
     });
     let p = BytePattern::new(*bytes);
-    egui::Grid::new("texel_app::byte_pattern").num_columns(2).striped(true).show(ui, |ui| {
-        let mut row = |name: &str, values: String| {
-            ui.label(name);
-            ui.monospace(values);
-            ui.end_row();
-        };
-        row(text.read_as, format!("{:?}", p.bytes));
-        row("R8G8B8A8_UNORM", format!("{:.4?}", p.unorm));
-        row("R8G8B8A8_SNORM", format!("{:.4?}", p.snorm));
-        row("R8G8B8A8_UINT", format!("{:?}", p.uint));
-        row("R8G8B8A8_SINT", format!("{:?}", p.sint));
-        row("R8G8B8A8_UNORM_SRGB", format!("{:.4?}", p.srgb));
-    });
+    super::value_row(ui, text.read_as, format!("{:?}", p.bytes));
+    super::value_row(ui, "R8G8B8A8_UNORM", format!("{:.4?}", p.unorm));
+    super::value_row(ui, "R8G8B8A8_SNORM", format!("{:.4?}", p.snorm));
+    super::value_row(ui, "R8G8B8A8_UINT", format!("{:?}", p.uint));
+    super::value_row(ui, "R8G8B8A8_SINT", format!("{:?}", p.sint));
+    super::value_row(ui, "R8G8B8A8_UNORM_SRGB", format!("{:.4?}", p.srgb));
     ui.weak(text.r32_note);
     ui.monospace(format!("R32_UINT {}   R32_FLOAT {:e}", p.r32_uint, p.r32_float));
 }

@@ -31,21 +31,16 @@ pub fn ui(ui: &mut egui::Ui, text: &Catalogue, strip: &mut Strip) {
     });
     match StripExample::new(strip.size, strip.u) {
         Ok(example) => {
-            egui::Grid::new("texel_app::strip").num_columns(2).striped(true).show(ui, |ui| {
-                ui.label(text.strip_scaled);
-                ui.monospace(format!("{} × {} = {:.4}", example.size, example.u, example.scaled));
-                ui.end_row();
-                ui.label(text.strip_nearest);
-                ui.monospace(format!("texel {}", example.point.texel));
-                ui.end_row();
-                ui.label(text.strip_centred);
-                ui.monospace(format!("{:.4}", example.centred));
-                ui.end_row();
-                ui.label(text.strip_linear);
-                let [a, b] = example.linear;
-                ui.monospace(format!("texel {} × {:.4} + texel {} × {:.4}", a.texel, a.weight, b.texel, b.weight));
-                ui.end_row();
-            });
+            use super::value_row;
+            value_row(ui, text.strip_scaled, format!("{} × {} = {:.4}", example.size, example.u, example.scaled));
+            value_row(ui, text.strip_nearest, format!("texel {}", example.point.texel));
+            value_row(ui, text.strip_centred, format!("{:.4}", example.centred));
+            let [a, b] = example.linear;
+            value_row(
+                ui,
+                text.strip_linear,
+                format!("texel {} × {:.4} + texel {} × {:.4}", a.texel, a.weight, b.texel, b.weight),
+            );
         }
         Err(err) => {
             ui.colored_label(ui.visuals().error_fg_color, err.to_string());

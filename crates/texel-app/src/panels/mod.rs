@@ -22,6 +22,15 @@ pub mod status;
 pub mod texture;
 pub mod texture_coordinates;
 
+/// `name: value`, the value in monospace, wrapping onto the next line in a
+/// narrow panel (a grid of long names would widen the side panel instead).
+pub fn value_row(ui: &mut egui::Ui, name: &str, value: String) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label(format!("{name}:"));
+        ui.monospace(value);
+    });
+}
+
 /// A collapsible section of the side panel: the shell around a panel's `ui`.
 pub fn section(ui: &mut egui::Ui, title: &str, add_contents: impl FnOnce(&mut egui::Ui)) {
     egui::CollapsingHeader::new(title).default_open(true).show(ui, add_contents);

@@ -50,22 +50,14 @@ pub fn compression_ui(ui: &mut egui::Ui, text: &Catalogue, normal: &mut [f32; 3]
     let exact = n.to_array().map(|x| 255.0 * (0.5 * x + 0.5));
     let decoded = texel_core::normal_map::decode_texel_normal(stored);
     let error = n.dot(decoded).clamp(-1.0, 1.0).acos().to_degrees();
-    egui::Grid::new("texel_app::normal_compression").num_columns(2).striped(true).show(ui, |ui| {
-        ui.label(text.compression_normal);
-        ui.monospace(format!("({:.4}, {:.4}, {:.4})", n.x, n.y, n.z));
-        ui.end_row();
-        ui.label(text.compression_stored);
-        ui.monospace(format!(
-            "({:.2}, {:.2}, {:.2}) -> ({}, {}, {})",
-            exact[0], exact[1], exact[2], stored[0], stored[1], stored[2]
-        ));
-        ui.end_row();
-        ui.label(text.compression_decoded);
-        ui.monospace(format!("({:.4}, {:.4}, {:.4})", decoded.x, decoded.y, decoded.z));
-        ui.end_row();
-        ui.label(text.compression_error);
-        ui.monospace(format!("{error:.3}°"));
-        ui.end_row();
-    });
+    use super::value_row;
+    value_row(ui, text.compression_normal, format!("({:.4}, {:.4}, {:.4})", n.x, n.y, n.z));
+    value_row(
+        ui,
+        text.compression_stored,
+        format!("({:.2}, {:.2}, {:.2}) -> ({}, {}, {})", exact[0], exact[1], exact[2], stored[0], stored[1], stored[2]),
+    );
+    value_row(ui, text.compression_decoded, format!("({:.4}, {:.4}, {:.4})", decoded.x, decoded.y, decoded.z));
+    value_row(ui, text.compression_error, format!("{error:.3}°"));
     ui.weak(text.compression_typo);
 }

@@ -55,34 +55,24 @@ pub fn ui(ui: &mut egui::Ui, state: &mut TextureCoordinatesState) {
         ui.colored_label(ui.visuals().warn_fg_color, text.texcoord_outside);
     }
     let three = |w: [f32; 3]| format!("{:.3}, {:.3}, {:.3}", w[0], w[1], w[2]);
-    egui::Grid::new("texel_app::texcoord_probe").num_columns(2).striped(true).show(ui, |ui| {
-        ui.label(text.texcoord_screen_weights);
-        ui.monospace(three(probe.screen_weights));
-        ui.end_row();
-        ui.label(text.texcoord_weights);
-        ui.monospace(three(probe.weights));
-        ui.end_row();
-        ui.label(text.texcoord_uv);
-        ui.monospace(format!("{:.4}, {:.4}", probe.uv[0], probe.uv[1]));
-        ui.end_row();
-        ui.label(text.texcoord_texel);
-        ui.monospace(format!(
+    use super::value_row;
+    value_row(ui, text.texcoord_screen_weights, three(probe.screen_weights));
+    value_row(ui, text.texcoord_weights, three(probe.weights));
+    value_row(ui, text.texcoord_uv, format!("{:.4}, {:.4}", probe.uv[0], probe.uv[1]));
+    value_row(
+        ui,
+        text.texcoord_texel,
+        format!(
             "({:.2}, {:.2}) -> texel ({}, {})",
             probe.texel_coordinate[0], probe.texel_coordinate[1], probe.texel[0], probe.texel[1]
-        ));
-        ui.end_row();
-        ui.label(text.texcoord_nearest);
-        ui.horizontal(|ui| {
-            swatch(ui, probe.nearest);
-            ui.monospace(format!("{:.3?}", probe.nearest));
+        ),
+    );
+    for (name, colour) in [(text.texcoord_nearest, probe.nearest), (text.texcoord_bilinear, probe.bilinear)] {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(format!("{name}:"));
+            swatch(ui, colour);
+            ui.monospace(format!("{colour:.3?}"));
         });
-        ui.end_row();
-        ui.label(text.texcoord_bilinear);
-        ui.horizontal(|ui| {
-            swatch(ui, probe.bilinear);
-            ui.monospace(format!("{:.3?}", probe.bilinear));
-        });
-        ui.end_row();
-    });
+    }
     ui.weak(text.texcoord_texel_is);
 }

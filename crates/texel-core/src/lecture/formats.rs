@@ -20,6 +20,22 @@ pub enum ChannelType {
     BlockCompressed,
 }
 
+impl ChannelType {
+    /// The suffix that names it in DXGI: `UNORM`, `_SRGB`, `BC`, ...
+    pub fn short_name(self) -> &'static str {
+        match self {
+            ChannelType::Float => "FLOAT",
+            ChannelType::Unorm => "UNORM",
+            ChannelType::Snorm => "SNORM",
+            ChannelType::Uint => "UINT",
+            ChannelType::Sint => "SINT",
+            ChannelType::Typeless => "TYPELESS",
+            ChannelType::UnormSrgb => "UNORM_SRGB",
+            ChannelType::BlockCompressed => "BC",
+        }
+    }
+}
+
 /// One row of the lecture's format table.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FormatRow {
