@@ -109,7 +109,8 @@ function stats(png) {
 async function openApp(context, url, consoleErrors) {
   const page = await context.newPage();
   page.on('console', (message) => {
-    if (message.type() === 'error') consoleErrors.push(message.text());
+    // The app logs GPU validation errors (a shader the browser refuses) as warnings: they fail a check too.
+    if (message.type() === 'error' || /GPU error/.test(message.text())) consoleErrors.push(message.text());
   });
   page.on('pageerror', (error) => consoleErrors.push(`uncaught: ${error.message}`));
   await page.goto(url);
@@ -318,6 +319,12 @@ async function checkLessons(config, context, baseUrl) {
     const link = await page.evaluate(() => window.location.hash);
     if (!link.includes(`lesson=${id}`)) problems.push(`lesson ${id}: the address reads ${link}`);
     walked.push(id);
+    await page.close();
+  }
+  // Pipelines no lesson starts with: the grids' uv rule.
+  for (const link of ['#scene=shapes&set=grid_uv=true', '#scene=hills-waves&set=grid_uv=true']) {
+    const { page } = await openApp(context, `${baseUrl}${link}`, consoleErrors);
+    await page.waitForTimeout(300);
     await page.close();
   }
   if (consoleErrors.length) problems.push(`console errors: ${consoleErrors.join(' | ')}`);

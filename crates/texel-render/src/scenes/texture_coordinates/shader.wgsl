@@ -91,13 +91,17 @@ fn ring(pixel: vec2<f32>, at: vec2<f32>) -> bool {
 @fragment
 fn fs_markers(pin: MarkerOut) -> @location(0) vec4<f32> {
     let pixel = pin.clip_position.xy;
-    if ring(pixel, frame.point.xy) {
+    var vertex = false;
+    for (var i = 0; i < 3; i++) {
+        vertex = vertex || ring(pixel, frame.positions[i].xy);
+    }
+    let point = ring(pixel, frame.point.xy);
+    if !point && !vertex {
+        discard;
+    }
+    // (Tint wants a return on every path, discard or not.)
+    if point {
         return vec4<f32>(1.0, 0.85, 0.0, 1.0);
     }
-    for (var i = 0; i < 3; i++) {
-        if ring(pixel, frame.positions[i].xy) {
-            return vec4<f32>(1.0, 1.0, 1.0, 1.0);
-        }
-    }
-    discard;
+    return vec4<f32>(1.0, 1.0, 1.0, 1.0);
 }
