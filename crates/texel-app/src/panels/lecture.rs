@@ -45,16 +45,19 @@ impl LecturePanel {
                 action = Some(LessonAction::Open(next));
             }
         });
-        egui::ComboBox::new("texel_app::lesson", text.lesson_of).selected_text(shown).width(260.0).show_ui(ui, |ui| {
-            for index in 0..LESSONS.len() {
-                if ui
-                    .selectable_label(self.current == Some(index), format!("{}. {}", index + 1, title(index)))
-                    .clicked()
-                {
-                    action = Some(LessonAction::Open(index));
+        egui::ComboBox::new("texel_app::lesson", text.lesson_of)
+            .selected_text(shown)
+            .width((ui.available_width() - 70.0).clamp(120.0, 260.0))
+            .show_ui(ui, |ui| {
+                for index in 0..LESSONS.len() {
+                    if ui
+                        .selectable_label(self.current == Some(index), format!("{}. {}", index + 1, title(index)))
+                        .clicked()
+                    {
+                        action = Some(LessonAction::Open(index));
+                    }
                 }
-            }
-        });
+            });
         let Some(index) = self.current else { return action };
         let lesson = &LESSONS[index];
         let Some(words) = text.lesson(lesson.id) else { return action };

@@ -20,7 +20,7 @@ impl Default for Strip {
 
 pub fn ui(ui: &mut egui::Ui, text: &Catalogue, strip: &mut Strip) {
     ui.strong(text.strip_title);
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         let label = ui.label(text.strip_size);
         ui.add(egui::DragValue::new(&mut strip.size).range(1..=MAX_SIZE)).labelled_by(label.id);
         let label = ui.label(text.strip_u);

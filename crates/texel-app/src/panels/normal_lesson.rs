@@ -39,7 +39,7 @@ pub fn input_layout_ui(ui: &mut egui::Ui, text: &Catalogue) {
 /// `normal` is what the student edits (any length; it is normalised).
 pub fn compression_ui(ui: &mut egui::Ui, text: &Catalogue, normal: &mut [f32; 3]) {
     ui.strong(text.compression_title);
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         for (value, name) in normal.iter_mut().zip(["x", "y", "z"]) {
             let label = ui.label(name);
             ui.add(egui::DragValue::new(value).range(-1.0..=1.0).speed(0.01).max_decimals(3)).labelled_by(label.id);

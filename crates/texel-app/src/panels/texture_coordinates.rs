@@ -38,7 +38,7 @@ pub fn ui(ui: &mut egui::Ui, state: &mut TextureCoordinatesState) {
     let text = crate::lecture_text();
     ui.weak(text.texcoord_drag);
     for (index, vertex) in state.vertices.iter_mut().enumerate() {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.strong(format!("{} p{index}", text.texcoord_vertex));
             drag(ui, &mut vertex.uv[0], -4.0..=4.0, "u");
             drag(ui, &mut vertex.uv[1], -4.0..=4.0, "v");
