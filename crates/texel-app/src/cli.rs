@@ -179,16 +179,17 @@ fn build_state(entry: &SceneEntry, args: &RenderArgs) -> anyhow::Result<serde_js
         texel_core::state::merge(&mut state, file);
     }
     let seed = args.seed.map(|seed| format!("seed={seed}"));
-    let from_lesson = lesson(args)?.map_or(&[][..], |lesson| lesson.set).iter().map(|set| (*set).to_owned());
+    let from_lesson =
+        lesson(args.lesson.as_deref())?.map_or(&[][..], |lesson| lesson.set).iter().map(|set| (*set).to_owned());
     for assignment in from_lesson.collect::<Vec<_>>().iter().chain(seed.iter()).chain(&args.assignments) {
         texel_core::state::assign(&mut state, assignment).with_context(|| format!("`--set {assignment}`"))?;
     }
     Ok(state)
 }
 
-/// The lesson `--lesson` names, if any.
-fn lesson(args: &RenderArgs) -> anyhow::Result<Option<&'static texel_core::lecture::lessons::Lesson>> {
-    let Some(id) = &args.lesson else { return Ok(None) };
+/// The lesson `--lesson` names (for `render` and `code`), if any.
+fn lesson(id: Option<&str>) -> anyhow::Result<Option<&'static texel_core::lecture::lessons::Lesson>> {
+    let Some(id) = id else { return Ok(None) };
     match texel_core::lecture::lessons::find(id) {
         Some((_, lesson)) => Ok(Some(lesson)),
         None => bail!("no lesson is called `{id}`; `texel lessons` lists them"),
@@ -196,7 +197,7 @@ fn lesson(args: &RenderArgs) -> anyhow::Result<Option<&'static texel_core::lectu
 }
 
 fn render(args: &RenderArgs) -> anyhow::Result<()> {
-    let entry = registry::find(lesson(args)?.map_or(args.scene.as_str(), |lesson| lesson.scene))?;
+    let entry = registry::find(lesson(args.lesson.as_deref())?.map_or(args.scene.as_str(), |lesson| lesson.scene))?;
     let state = build_state(entry, args)?;
     let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
     let mut scene = (entry.create)(&gpu)?;
@@ -285,14 +286,7 @@ fn bench(args: &BenchArgs) -> anyhow::Result<()> {
 
 /// `texel code`: the code path for the scene's texture, as the code panel shows it.
 fn code(args: &CodeArgs) -> anyhow::Result<()> {
-    let lesson = match &args.lesson {
-        Some(id) => Some(
-            texel_core::lecture::lessons::find(id)
-                .map(|(_, lesson)| lesson)
-                .with_context(|| format!("no lesson is called `{id}`; `texel lessons` lists them"))?,
-        ),
-        None => None,
-    };
+    let lesson = lesson(args.lesson.as_deref())?;
     let entry = registry::find(lesson.map_or(args.scene.as_str(), |lesson| lesson.scene))?;
     let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
     let mut scene = (entry.create)(&gpu)?;
@@ -363,14 +357,15 @@ mod tests {
     fn a_lesson_sets_its_scene_and_state_before_the_sets() {
         let argv = ["texel", "render", "--lesson", "minification", "--set", "sampler.max_lod=2"];
         let Some(Command::Render(args)) = Cli::parse_from(argv).command else { panic!("a render command") };
-        let entry = registry::find(lesson(&args).expect("known").expect("given").scene).expect("registered");
+        let entry =
+            registry::find(lesson(args.lesson.as_deref()).expect("known").expect("given").scene).expect("registered");
         assert_eq!(entry.name, "filtering");
         let state = build_state(entry, &args).expect("valid");
         assert_eq!(state["texture"], "coloured_mips");
         assert_eq!(state["sampler"]["max_lod"], 2.0);
         let argv = ["texel", "render", "--lesson", "no-such"];
         let Some(Command::Render(args)) = Cli::parse_from(argv).command else { panic!("a render command") };
-        assert!(lesson(&args).is_err());
+        assert!(lesson(args.lesson.as_deref()).is_err());
     }
 
     #[test]
