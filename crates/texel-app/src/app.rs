@@ -208,8 +208,20 @@ impl TexelApp {
             .and_then(|options| panels::OPTION_PANELS.iter().find(|panel| (panel.show)(ui, &mut *options, &mut files)));
         let panel_opens_files = shown.is_some_and(|panel| panel.opens_files);
         let support = texel_render::sampling::backend_support(&self.gpu.caps);
+        let book_text = text.book;
+        let notes = self.scene.book_notes();
+        let book = panels::book::book_view(&(self.entry.default_state)());
+        if let Some(view) = self.scene.lit_view_mut() {
+            section(ui, book_text.colour_space_title, |ui| panels::book::colour_ui(ui, view, &notes, book_text));
+        }
+        let sampler_note = self.scene.sampler_note();
         if let Some(sampler) = self.scene.sampler_mut() {
-            section(ui, "Sampler", |ui| panels::sampler::ui(ui, sampler, support));
+            section(ui, "Sampler", |ui| {
+                if let Some(note) = sampler_note {
+                    ui.label(note);
+                }
+                panels::sampler::ui(ui, sampler, support);
+            });
             let plan = texel_render::sampling::plan_for(&self.gpu.caps, sampler);
             let desc = *sampler;
             let texture = self.scene.texture_facts();
@@ -227,10 +239,16 @@ impl TexelApp {
         }
         if let Some(camera) = self.scene.camera_mut() {
             let default = self.default_camera;
-            section(ui, "Camera", |ui| panels::camera::ui(ui, camera, &default));
+            section(ui, "Camera", |ui| {
+                panels::camera::ui(ui, camera, &default);
+                panels::book::lens_ui(ui, &mut camera.lens, &default.lens, book_text);
+            });
         }
-        if let Some(strengths) = self.scene.light_strengths_mut() {
-            section(ui, "Lights", |ui| panels::lighting::lights_ui(ui, strengths));
+        if let Some(view) = self.scene.lit_view_mut() {
+            section(ui, "Lights", |ui| {
+                panels::lighting::lights_ui(ui, &mut view.light_strengths);
+                panels::book::ambient_ui(ui, &mut view.ambient_light, book.ambient_light, book_text);
+            });
         }
         if let Some(accept) = self.scene.accepted_files().filter(|_| !panel_opens_files) {
             section(ui, "Your texture", |ui| {
@@ -238,8 +256,8 @@ impl TexelApp {
                 crate::file_open::FileOpener { inbox: &self.inbox, path: &mut self.open_path }.ui(ui, accept);
             });
         }
-        if let Some(material) = self.scene.material_mut() {
-            section(ui, "Material", |ui| panels::lighting::material_ui(ui, material));
+        if let Some(view) = self.scene.lit_view_mut().filter(|view| !view.materials.is_empty()) {
+            section(ui, book_text.materials_title, |ui| panels::book::materials_ui(ui, view, &book, book_text));
         }
         ui.separator();
         if ui.button("Reset to the book's values").clicked() {

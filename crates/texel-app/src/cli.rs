@@ -90,7 +90,7 @@ struct RenderArgs {
     /// Start from a lesson (`texel lessons` lists them): its scene and state, before any `--set`.
     #[arg(long)]
     lesson: Option<String>,
-    /// Seconds into the scene's animation (0 to 600: the water is simulated from 0).
+    /// Seconds into the scene's animation (0 to 86400).
     #[arg(long, default_value_t = 0.0, value_parser = parse_time)]
     time: f32,
     /// Seed of the scene's random source (the waves' disturbances): same seed and time, same picture.
@@ -117,8 +117,13 @@ struct BenchArgs {
     adapter: Option<String>,
 }
 
+/// Latest `--time`: a day. The water reaches any time in the cost of two
+/// simulated minutes (older waves have died away), and an f32 still
+/// resolves a day to 8 ms.
+const MAX_TIME_SECONDS: f32 = 86_400.0;
+
 fn parse_time(text: &str) -> Result<f32, String> {
-    let max = texel_render::scenes::hills_waves::MAX_SIMULATED_SECONDS;
+    let max = MAX_TIME_SECONDS;
     match text.parse::<f32>() {
         Ok(time) if (0.0..=max).contains(&time) => Ok(time),
         Ok(_) => Err(format!("the time must be between 0 and {max} seconds")),

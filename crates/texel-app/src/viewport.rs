@@ -6,9 +6,6 @@ use texel_core::camera::OrbitCamera;
 use texel_render::target::DisplayBlit;
 use texel_render::{FrameInfo, GpuContext, RenderError, RenderTarget, Scene};
 
-/// Radius factor per point of right-drag (the book's 0.005 units a pixel,
-/// made multiplicative so it feels the same near and far).
-const DRAG_ZOOM_PER_POINT: f32 = 0.005;
 /// Radius factor per point of wheel scrolling.
 const WHEEL_ZOOM_PER_POINT: f32 = 0.0015;
 
@@ -38,7 +35,9 @@ impl SceneViewport {
     ) -> Result<(u32, u32), RenderError> {
         let rect = ui.available_rect_before_wrap();
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        if !scene_drag(ui, &response, rect, scene)
+        let walking = walk_input(ui, &response, rect, scene);
+        if !walking
+            && !scene_drag(ui, &response, rect, scene)
             && let Some(camera) = scene.camera_mut()
         {
             orbit_input(ui, &response, camera, default_camera);
@@ -110,6 +109,49 @@ impl SceneViewport {
     }
 }
 
+/// Points from the press to full speed on the touch joystick.
+const JOYSTICK_RADIUS: f32 = 60.0;
+
+/// W/A/S/D (and the arrow keys) walk a first-person camera; on a touch
+/// screen a drag that starts in the left quarter of the picture is a
+/// joystick. Returns whether the drag was the joystick's (the look drag
+/// then does not also turn the camera). Keeps the app drawing while walking.
+fn walk_input(ui: &egui::Ui, response: &egui::Response, rect: egui::Rect, scene: &mut dyn Scene) -> bool {
+    // A walk of no time asks whether the scene walks at all.
+    if !scene.walk(0.0, 0.0, 0.0) {
+        return false;
+    }
+    let (forward, right, seconds, touch) = ui.input(|i| {
+        let held = |keys: [egui::Key; 2]| keys.iter().any(|k| i.key_down(*k));
+        let axis = |plus: [egui::Key; 2], minus: [egui::Key; 2]| {
+            f32::from(u8::from(held(plus))) - f32::from(u8::from(held(minus)))
+        };
+        let forward = axis([egui::Key::W, egui::Key::ArrowUp], [egui::Key::S, egui::Key::ArrowDown]);
+        let right = axis([egui::Key::D, egui::Key::ArrowRight], [egui::Key::A, egui::Key::ArrowLeft]);
+        (forward, right, i.stable_dt, i.any_touches())
+    });
+    // Keys count only while no text field has them.
+    let typing = ui.ctx().memory(|m| m.focused().is_some());
+    let mut joystick = None;
+    if touch
+        && response.dragged_by(egui::PointerButton::Primary)
+        && let (Some(origin), Some(pointer)) = (ui.input(|i| i.pointer.press_origin()), response.interact_pointer_pos())
+        && origin.x < rect.min.x + 0.25 * rect.width()
+    {
+        let offset = (pointer - origin) / JOYSTICK_RADIUS;
+        joystick = Some((-offset.y.clamp(-1.0, 1.0), offset.x.clamp(-1.0, 1.0)));
+    }
+    let (forward, right) = match joystick {
+        Some(stick) => stick,
+        None if !typing && (response.hovered() || response.has_focus()) => (forward, right),
+        None => (0.0, 0.0),
+    };
+    if (forward != 0.0 || right != 0.0) && scene.walk(forward, right, seconds) {
+        ui.ctx().request_repaint();
+    }
+    joystick.is_some()
+}
+
 /// A one-finger or primary drag the scene takes for itself (its markers);
 /// returns whether it did, so the camera does not move too.
 fn scene_drag(ui: &egui::Ui, response: &egui::Response, rect: egui::Rect, scene: &mut dyn Scene) -> bool {
@@ -141,7 +183,7 @@ fn orbit_input(ui: &egui::Ui, response: &egui::Response, camera: &mut OrbitCamer
         camera.rotate_by_pixels(delta.x, delta.y);
     }
     if response.dragged_by(egui::PointerButton::Secondary) {
-        camera.zoom_by((DRAG_ZOOM_PER_POINT * (delta.y - delta.x)).exp());
+        camera.zoom_by_drag(delta.x, delta.y);
     }
     if response.hovered() || response.dragged() {
         if zoom_delta != 1.0 {

@@ -3,7 +3,7 @@
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use texel_app::panels;
-use texel_core::scenes::normal_map::{NormalMapOptions, NormalMapView};
+use texel_core::scenes::normal_map::{CameraMode, NormalMapLayout, NormalMapOptions, NormalMapState, NormalMapView};
 
 fn harness(options: NormalMapOptions) -> Harness<'static, NormalMapOptions> {
     Harness::new_ui_state(|ui, options: &mut NormalMapOptions| panels::normal_map::ui(ui, options), options)
@@ -50,8 +50,36 @@ fn switches_and_the_convention_note() {
         harness.run();
     }
     let options = harness.state();
-    assert!(options.flip_green && options.two_channel && options.show_tbn && !options.light_orbit);
+    assert!(
+        options.flip_green && options.two_channel && options.show_tbn && options.light_orbit,
+        "the book's light is fixed; orbiting is the switch"
+    );
     harness.get_by_label_contains("T red, B green, N blue");
     // The slider and its text both carry the name.
-    assert!(harness.query_all_by_label("key light angle").count() >= 1);
+    assert!(harness.query_all_by_label("key light angle at time 0").count() >= 1, "orbiting: the angle is at time 0");
+}
+
+#[test]
+fn the_books_layout_and_the_stand_each_bring_their_camera() {
+    let text = texel_core::lecture::catalogue::EN.book;
+    let mut harness = Harness::new_ui_state(
+        |ui, state: &mut NormalMapState| {
+            panels::normal_map::layout_ui(ui, state, texel_core::lecture::catalogue::EN.book)
+        },
+        NormalMapState::default(),
+    );
+    harness.run();
+    assert_eq!(harness.state().normal_map.layout, NormalMapLayout::Book);
+    harness.get_by_label_contains("W/A/S/D walk");
+    harness.get_by_label_contains("(0.00, 2.00, -15.00)");
+    harness.get_by_label(text.layout_stand).click();
+    harness.run();
+    assert_eq!(harness.state().normal_map.layout, NormalMapLayout::Stand);
+    assert_eq!(harness.state().normal_map.camera, CameraMode::Orbit);
+    harness.get_by_label(text.reflections).click();
+    harness.run();
+    assert!(!harness.state().normal_map.reflections);
+    harness.get_by_label(text.layout_book).click();
+    harness.run();
+    assert_eq!(harness.state().normal_map.camera, CameraMode::FirstPerson);
 }

@@ -18,6 +18,45 @@ pub const MAX_RADIUS: f32 = 150.0;
 /// Keeps the camera off the poles, where the look-at up vector degenerates.
 const PHI_EPSILON: f32 = 0.01;
 
+/// The book's `SetLens(0.25 * pi, aspect, 1, 1000)`: vertical field of view
+/// in radians and the near and far planes.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Lens {
+    pub fov_y: f32,
+    pub near: f32,
+    pub far: f32,
+}
+
+impl Default for Lens {
+    fn default() -> Self {
+        Self { fov_y: FIELD_OF_VIEW_Y, near: NEAR_PLANE, far: FAR_PLANE }
+    }
+}
+
+impl Lens {
+    /// Into a range that gives a valid projection: 1 to 170 degrees, 0.01 <= near < far.
+    pub fn clamp(&mut self) {
+        let finite_or = |v: f32, d: f32| if v.is_finite() { v } else { d };
+        self.fov_y = finite_or(self.fov_y, FIELD_OF_VIEW_Y).clamp(1f32.to_radians(), 170f32.to_radians());
+        self.near = finite_or(self.near, NEAR_PLANE).clamp(0.01, 100.0);
+        self.far = finite_or(self.far, FAR_PLANE).clamp(self.near + 1.0, 100_000.0);
+    }
+
+    /// D3D-style projection (`XMMatrixPerspectiveFovLH`): left-handed, depth 0..1.
+    pub fn clip_from_view(&self, aspect: f32, near: f32) -> Mat4 {
+        let aspect = if aspect.is_finite() && aspect > 0.0 { aspect } else { 1.0 };
+        glam::camera::lh::proj::directx::perspective(self.fov_y, aspect, near, self.far)
+    }
+}
+
+/// What a scene is seen from: the orbit camera of the chapter 9 demos or
+/// the first-person camera of the NormalMap demo.
+pub trait Viewpoint {
+    fn eye(&self) -> Vec3;
+    fn clip_from_world(&self, aspect: f32) -> Mat4;
+}
+
 /// Spherical camera: `theta` around y, `phi` down from +y, `radius` from target.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -26,6 +65,7 @@ pub struct OrbitCamera {
     pub phi: f32,
     pub radius: f32,
     pub target: [f32; 3],
+    pub lens: Lens,
 }
 
 impl Default for OrbitCamera {
@@ -37,7 +77,7 @@ impl Default for OrbitCamera {
 
 impl OrbitCamera {
     pub fn new(theta: f32, phi: f32, radius: f32) -> Self {
-        Self { theta, phi, radius, target: [0.0; 3] }
+        Self { theta, phi, radius, target: [0.0; 3], lens: Lens::default() }
     }
 
     /// Eye position exactly as the book's `UpdateCamera` computes it.
@@ -51,27 +91,35 @@ impl OrbitCamera {
         glam::camera::lh::view::look_at_mat4(self.eye(), Vec3::from(self.target), Vec3::Y)
     }
 
-    /// The near plane: the book's 1.0, brought closer when zoomed in so that
-    /// close-ups of a texel stay visible instead of being clipped away.
+    /// The near plane: the lens's (the book's 1.0), brought closer when
+    /// zoomed in past the book's closest radius so that close-ups of a texel
+    /// stay visible instead of being clipped away.
     pub fn near_plane(&self) -> f32 {
-        NEAR_PLANE.min(self.radius * 0.25)
+        self.lens.near.min(self.radius * 0.25)
     }
 
     /// D3D-style projection: left-handed, depth 0..1 (what wgpu expects too).
     pub fn clip_from_view(&self, aspect: f32) -> Mat4 {
-        let aspect = if aspect.is_finite() && aspect > 0.0 { aspect } else { 1.0 };
-        glam::camera::lh::proj::directx::perspective(FIELD_OF_VIEW_Y, aspect, self.near_plane(), FAR_PLANE)
+        self.lens.clip_from_view(aspect, self.near_plane())
     }
 
     pub fn clip_from_world(&self, aspect: f32) -> Mat4 {
         self.clip_from_view(aspect) * self.view_from_world()
     }
 
-    /// The book's mouse rule: each pixel is a quarter of a degree.
+    /// The book's mouse rule (`OnMouseMove`): each pixel is a quarter of a
+    /// degree, added to the angles (`mTheta += dx; mPhi += dy`).
     pub fn rotate_by_pixels(&mut self, dx: f32, dy: f32) {
-        self.theta -= (0.25 * dx).to_radians();
-        self.phi -= (0.25 * dy).to_radians();
+        self.theta += (0.25 * dx).to_radians();
+        self.phi += (0.25 * dy).to_radians();
         self.clamp();
+    }
+
+    /// The book's right-drag zoom (`mRadius += dx - dy`, 0.05 units a pixel
+    /// in the Crate demo), made a factor (0.5 % a pixel) so it feels the same
+    /// near and far: dragging right or up moves away.
+    pub fn zoom_by_drag(&mut self, dx: f32, dy: f32) {
+        self.zoom_by((0.005 * (dx - dy)).exp());
     }
 
     /// Zoom by a factor (> 1 moves away). Multiplicative so the wheel feels
@@ -90,6 +138,98 @@ impl OrbitCamera {
             self.theta = 0.0;
         }
         self.theta = self.theta.rem_euclid(2.0 * PI);
+        self.lens.clamp();
+    }
+}
+
+impl Viewpoint for OrbitCamera {
+    fn eye(&self) -> Vec3 {
+        OrbitCamera::eye(self)
+    }
+    fn clip_from_world(&self, aspect: f32) -> Mat4 {
+        OrbitCamera::clip_from_world(self, aspect)
+    }
+}
+
+/// The book's `Camera` class (chapter 15), as the NormalMap demo uses it:
+/// a position and a heading; `W`/`S` walk, `A`/`D` strafe at 10 units a
+/// second, a drag pitches and turns a quarter of a degree a pixel.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct FirstPersonCamera {
+    pub position: [f32; 3],
+    /// Turn about the world's y axis from looking down +z, radians (`RotateY`).
+    pub yaw: f32,
+    /// Up and down about the camera's right axis, radians (`Pitch`; positive looks down).
+    pub pitch: f32,
+    pub lens: Lens,
+}
+
+/// Units a second the first-person camera walks (`mCamera.Walk(10.0f * dt)`).
+pub const WALK_SPEED: f32 = 10.0;
+
+impl Default for FirstPersonCamera {
+    /// The NormalMap demo's `mCamera.SetPosition(0.0f, 2.0f, -15.0f)`, looking down +z.
+    fn default() -> Self {
+        Self { position: [0.0, 2.0, -15.0], yaw: 0.0, pitch: 0.0, lens: Lens::default() }
+    }
+}
+
+impl FirstPersonCamera {
+    /// Where the camera looks (unit length).
+    pub fn look(&self) -> Vec3 {
+        let (sin_yaw, cos_yaw) = self.yaw.sin_cos();
+        let (sin_pitch, cos_pitch) = self.pitch.sin_cos();
+        Vec3::new(sin_yaw * cos_pitch, -sin_pitch, cos_yaw * cos_pitch)
+    }
+
+    /// The camera's right, in the ground plane.
+    pub fn right(&self) -> Vec3 {
+        let (sin_yaw, cos_yaw) = self.yaw.sin_cos();
+        Vec3::new(cos_yaw, 0.0, -sin_yaw)
+    }
+
+    /// The book's `OnMouseMove` for this camera: `Pitch(dy)`, `RotateY(dx)`,
+    /// a quarter of a degree a pixel.
+    pub fn turn_by_pixels(&mut self, dx: f32, dy: f32) {
+        self.yaw += (0.25 * dx).to_radians();
+        self.pitch += (0.25 * dy).to_radians();
+        self.clamp();
+    }
+
+    /// `Walk(forward * d)` and `Strafe(right * d)` with d = 10 units a second.
+    pub fn walk(&mut self, forward: f32, right: f32, seconds: f32) {
+        if !(seconds.is_finite() && seconds > 0.0) {
+            return;
+        }
+        let step = WALK_SPEED * seconds.min(0.25);
+        let moved = Vec3::from(self.position) + self.look() * forward * step + self.right() * right * step;
+        if moved.is_finite() {
+            self.position = moved.to_array();
+        }
+    }
+
+    pub fn view_from_world(&self) -> Mat4 {
+        glam::camera::lh::view::look_to_mat4(Vec3::from(self.position), self.look(), Vec3::Y)
+    }
+
+    pub fn clamp(&mut self) {
+        let limit = 89f32.to_radians();
+        self.pitch = if self.pitch.is_finite() { self.pitch.clamp(-limit, limit) } else { 0.0 };
+        self.yaw = if self.yaw.is_finite() { self.yaw.rem_euclid(2.0 * PI) } else { 0.0 };
+        if !Vec3::from(self.position).is_finite() {
+            self.position = Self::default().position;
+        }
+        self.lens.clamp();
+    }
+}
+
+impl Viewpoint for FirstPersonCamera {
+    fn eye(&self) -> Vec3 {
+        Vec3::from(self.position)
+    }
+    fn clip_from_world(&self, aspect: f32) -> Mat4 {
+        self.lens.clip_from_view(aspect, self.lens.near) * self.view_from_world()
     }
 }
 
@@ -151,9 +291,35 @@ mod tests {
     }
 
     #[test]
-    fn quarter_degree_per_pixel() {
+    fn a_drag_adds_to_the_angles_as_the_book_does() {
+        // OnMouseMove: mTheta += dx; mPhi += dy, a quarter of a degree a pixel.
         let mut camera = OrbitCamera::new(1.0, 1.0, 3.0);
         camera.rotate_by_pixels(4.0, 0.0);
-        assert!((camera.theta - (1.0 - 1.0f32.to_radians())).abs() < 1e-6);
+        assert!((camera.theta - (1.0 + 1.0f32.to_radians())).abs() < 1e-6, "positive dx increases theta");
+        camera.rotate_by_pixels(0.0, 8.0);
+        assert!((camera.phi - (1.0 + 2.0f32.to_radians())).abs() < 1e-6, "positive dy increases phi");
+        // Right-drag: mRadius += dx - dy, so right or up moves away.
+        let radius = camera.radius;
+        camera.zoom_by_drag(10.0, 0.0);
+        assert!(camera.radius > radius);
+        camera.zoom_by_drag(0.0, 30.0);
+        assert!(camera.radius < radius);
+    }
+
+    #[test]
+    fn first_person_camera_starts_where_the_normal_map_demo_does() {
+        let mut camera = FirstPersonCamera::default();
+        assert_eq!(Viewpoint::eye(&camera), Vec3::new(0.0, 2.0, -15.0));
+        // Looking down +z: the origin is in front, at the centre of the screen's width.
+        let clip = Viewpoint::clip_from_world(&camera, 1.0) * glam::Vec4::new(0.0, 2.0, 0.0, 1.0);
+        assert!(clip.w > 0.0 && (clip.x / clip.w).abs() < 1e-5);
+        camera.walk(1.0, 0.0, 0.1);
+        assert!((camera.position[2] + 14.0).abs() < 1e-5, "W walks 10 units a second");
+        camera.walk(0.0, 1.0, 0.1);
+        assert!((camera.position[0] - 1.0).abs() < 1e-5, "D strafes right (+x)");
+        camera.turn_by_pixels(360.0, 0.0);
+        assert!((camera.yaw - 90f32.to_radians()).abs() < 1e-5, "positive dx turns right");
+        camera.turn_by_pixels(0.0, 1.0e6);
+        assert!(camera.pitch <= 89f32.to_radians());
     }
 }

@@ -22,6 +22,7 @@ pub mod random;
 pub mod sampler_code;
 pub mod sampler_plan;
 pub mod scenes;
+pub mod sky;
 pub mod state;
 pub mod tangent;
 pub mod tbn;

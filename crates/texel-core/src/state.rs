@@ -3,11 +3,14 @@
 
 use crate::camera::OrbitCamera;
 use crate::d3d12_sampler::{SamplerDesc, StaticSamplerPreset};
+use crate::lighting::{AMBIENT_LIGHT, Material};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
+use std::collections::BTreeMap;
 
-/// What every lit, textured scene lets the user change: the camera, the
-/// sampler, the three lights and the texture transforms. Flattened into each
+/// What every lit, textured scene lets the user change: the camera (with
+/// its lens), the sampler, the lights, each material and its texture's mip
+/// levels, the texture transforms and the colour space. Flattened into each
 /// scene's state, so its fields sit at the top level (`camera.radius`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -17,6 +20,17 @@ pub struct LitView {
     pub sampler: SamplerDesc,
     /// Directional light strengths (grey), key / fill / back.
     pub light_strengths: [f32; 3],
+    /// `gAmbientLight`.
+    pub ambient_light: [f32; 4],
+    /// Each material's constants (`DiffuseAlbedo`, `FresnelR0`, `Roughness`), by name.
+    pub materials: BTreeMap<String, Material>,
+    /// Each material's diffuse texture: its full mip chain, or one level as
+    /// the book's bricks, stone and tile files have. A name not listed has the full chain.
+    pub mip_levels: BTreeMap<String, MipLevels>,
+    /// As the book (UNORM textures and back buffer) or sRGB-correct.
+    pub colour_space: ColourSpace,
+    /// The left half as the book, the right half sRGB-correct.
+    pub split_view: bool,
     /// The objects' gTexTransform and the materials' gMatTransform.
     pub texture_transforms: TextureTransforms,
 }
@@ -27,9 +41,80 @@ impl Default for LitView {
             camera: OrbitCamera::default(),
             sampler: book_default_sampler(),
             light_strengths: [0.5; 3],
+            ambient_light: AMBIENT_LIGHT,
+            materials: BTreeMap::new(),
+            mip_levels: BTreeMap::new(),
+            colour_space: ColourSpace::Book,
+            split_view: false,
             texture_transforms: TextureTransforms::default(),
         }
     }
+}
+
+impl LitView {
+    /// Material `name`'s constants (the Crate's `woodCrate` values for a name the state lacks).
+    pub fn material(&self, name: &str) -> Material {
+        self.materials.get(name).copied().unwrap_or_default()
+    }
+
+    pub fn mip_levels(&self, name: &str) -> MipLevels {
+        self.mip_levels.get(name).copied().unwrap_or_default()
+    }
+
+    /// Values a link or a panel may have pushed out of range, back in.
+    pub fn sanitize(&mut self) {
+        self.camera.clamp();
+        let finite = |v: &mut f32, max: f32| *v = if v.is_finite() { v.clamp(0.0, max) } else { 0.0 };
+        self.light_strengths.iter_mut().for_each(|s| finite(s, 10.0));
+        self.ambient_light.iter_mut().for_each(|s| finite(s, 10.0));
+        for material in self.materials.values_mut() {
+            material.diffuse_albedo.iter_mut().for_each(|s| finite(s, 1.0));
+            material.fresnel_r0.iter_mut().for_each(|s| finite(s, 1.0));
+            finite(&mut material.roughness, 1.0);
+        }
+    }
+}
+
+/// How a lit scene treats colour.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ColourSpace {
+    /// The book: textures and back buffer are `R8G8B8A8_UNORM`, so the
+    /// shader lights the stored (gamma-encoded) bytes and the screen shows
+    /// its result as is.
+    #[default]
+    Book,
+    /// `_SRGB` textures and back buffer: the hardware decodes texels to
+    /// linear light, the shader lights in linear, the output is encoded back.
+    SrgbCorrect,
+}
+
+impl ColourSpace {
+    pub const ALL: [ColourSpace; 2] = [ColourSpace::Book, ColourSpace::SrgbCorrect];
+
+    /// Whether colour textures and the target are `_SRGB` formats.
+    pub fn is_srgb(self) -> bool {
+        self == ColourSpace::SrgbCorrect
+    }
+
+    /// The DXGI format of colour textures and the back buffer.
+    pub fn dxgi_format(self) -> &'static str {
+        match self {
+            ColourSpace::Book => "DXGI_FORMAT_R8G8B8A8_UNORM",
+            ColourSpace::SrgbCorrect => "DXGI_FORMAT_R8G8B8A8_UNORM_SRGB",
+        }
+    }
+}
+
+/// A texture's mip levels.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MipLevels {
+    /// The whole chain down to 1 x 1, filtered in linear light (sRGB) or on the bytes (UNORM).
+    #[default]
+    Full,
+    /// Level 0 only, as the book's bricks, stone and tile DDS files are.
+    One,
 }
 
 /// The sampler every lit scene of the book starts with: s4 anisotropicWrap.
@@ -190,8 +275,8 @@ mod tests {
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct TextureTransforms {
-    pub objects: std::collections::BTreeMap<String, crate::texture_transform::TextureTransform>,
-    pub materials: std::collections::BTreeMap<String, crate::texture_transform::TextureTransform>,
+    pub objects: BTreeMap<String, crate::texture_transform::TextureTransform>,
+    pub materials: BTreeMap<String, crate::texture_transform::TextureTransform>,
 }
 
 impl TextureTransforms {
@@ -206,6 +291,11 @@ impl TextureTransforms {
     pub fn is_animated(&self) -> bool {
         self.objects.values().chain(self.materials.values()).any(|t| t.is_animated())
     }
+}
+
+/// Materials by name, from (name, constants) pairs.
+pub fn materials(list: &[(&str, Material)]) -> BTreeMap<String, Material> {
+    list.iter().map(|(name, m)| ((*name).to_owned(), *m)).collect()
 }
 
 /// Transforms from (object, tiling) and (material, transform) pairs.

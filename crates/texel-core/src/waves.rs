@@ -5,28 +5,70 @@
 use crate::mesh::Vertex;
 use crate::random::SplitMix64;
 use glam::Vec3;
+use serde::{Deserialize, Serialize};
 
-/// The Hills and Waves demo's parameters: `Waves(128, 128, 1.0f, 0.03f, 4.0f, 0.2f)`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The Hills and Waves demo's parameters: `Waves(128, 128, 1.0f, 0.03f, 4.0f, 0.2f)`
+/// and `UpdateWaves`' disturbance every 0.25 s of `RandF(0.2f, 0.5f)`. The
+/// grid's size and spacing are the mesh's, so a state does not carry them.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
 pub struct WaveParams {
+    #[serde(skip)]
     pub rows: u32,
+    #[serde(skip)]
     pub columns: u32,
     /// Grid spacing (dx), world units.
+    #[serde(skip)]
     pub spatial_step: f32,
-    /// Simulation time step (dt), seconds.
+    /// Simulation time step (dt), seconds: one solver step each.
     pub time_step: f32,
     pub speed: f32,
     pub damping: f32,
+    /// Seconds between random disturbances.
+    pub disturbance_interval: f32,
+    /// A disturbance raises a random point by a height in this range.
+    pub disturbance_magnitude: [f32; 2],
 }
 
 impl Default for WaveParams {
     fn default() -> Self {
-        Self { rows: 128, columns: 128, spatial_step: 1.0, time_step: 0.03, speed: 4.0, damping: 0.2 }
+        Self {
+            rows: 128,
+            columns: 128,
+            spatial_step: 1.0,
+            time_step: 0.03,
+            speed: 4.0,
+            damping: 0.2,
+            disturbance_interval: DISTURBANCE_INTERVAL,
+            disturbance_magnitude: [0.2, 0.5],
+        }
+    }
+}
+
+impl WaveParams {
+    /// The fastest stable speed for this time step and spacing: the explicit
+    /// scheme needs speed x dt / dx below 1/sqrt(2); 0.7 keeps a margin.
+    pub fn max_speed(&self) -> f32 {
+        0.7 * self.spatial_step / self.time_step
+    }
+
+    /// Into the range the solver stays stable and finite in.
+    pub fn sanitize(&mut self) {
+        let finite_or = |v: f32, d: f32| if v.is_finite() { v } else { d };
+        let book = Self::default();
+        self.time_step = finite_or(self.time_step, book.time_step).clamp(0.005, 0.1);
+        self.speed = finite_or(self.speed, book.speed).clamp(0.0, self.max_speed());
+        self.damping = finite_or(self.damping, book.damping).clamp(0.0, 10.0);
+        self.disturbance_interval = finite_or(self.disturbance_interval, book.disturbance_interval).clamp(0.01, 60.0);
+        let [low, high] = self.disturbance_magnitude.map(|m| finite_or(m, 0.0).clamp(0.0, 2.0));
+        self.disturbance_magnitude = [low.min(high), low.max(high)];
     }
 }
 
 /// Seconds between the demo's random disturbances.
 pub const DISTURBANCE_INTERVAL: f32 = 0.25;
+/// Most solver steps one `update` runs (a long pause is not made up all at once).
+const MAX_STEPS_PER_UPDATE: u32 = 16;
 
 #[derive(Clone, Debug)]
 pub struct Waves {
@@ -93,32 +135,67 @@ impl Waves {
         self.current[self.index(i, j)]
     }
 
-    /// Advances by `dt` seconds: a solver step only when the accumulated time
-    /// reaches the time step (as the book's `Update`), and with `disturb` the
-    /// demo's random disturbance every quarter second.
+    /// Advances by `dt` seconds: a solver step for every time step of
+    /// accumulated time, and with `disturb` the demo's random disturbance
+    /// every `disturbance_interval`. (The book's `Update` zeroes what it
+    /// accumulated after a step, so at 60 frames a second it steps every
+    /// other frame, 1/30 s, and its water runs 10 % slower than dt says.)
     pub fn update(&mut self, dt: f32, disturb: bool) {
         if !(dt.is_finite() && dt > 0.0) {
             return;
         }
         if disturb {
             self.since_disturbance += dt;
-            while self.since_disturbance >= DISTURBANCE_INTERVAL {
-                self.since_disturbance -= DISTURBANCE_INTERVAL;
+            while self.since_disturbance >= self.params.disturbance_interval {
+                self.since_disturbance -= self.params.disturbance_interval;
                 self.random_disturbance();
             }
         }
         self.pending += dt;
-        if self.pending >= self.params.time_step {
+        let mut steps = 0;
+        while self.pending >= self.params.time_step && steps < MAX_STEPS_PER_UPDATE {
             self.step();
-            self.pending = 0.0;
+            self.pending -= self.params.time_step;
+            steps += 1;
         }
+        if steps == MAX_STEPS_PER_UPDATE {
+            self.pending = self.pending.min(self.params.time_step);
+        }
+    }
+
+    /// Skips `steps` time steps without solving: the water is left still and
+    /// the disturbances of those steps are drawn (and dropped), so what
+    /// follows is what a full simulation gives once the dropped ones have
+    /// died away. With damping 0.2 an old wave is down to e^(-0.1 t) of its
+    /// height after t seconds: 2 minutes take it below 1e-5.
+    pub fn skip(&mut self, steps: u64, disturb: bool) {
+        self.previous.fill(0.0);
+        self.current.fill(0.0);
+        self.normals.fill(Vec3::Y);
+        self.tangents.fill(Vec3::X);
+        self.pending = 0.0;
+        if disturb {
+            let interval = f64::from(self.params.disturbance_interval);
+            let total = f64::from(self.since_disturbance) + steps as f64 * f64::from(self.params.time_step);
+            let count = (total / interval).floor();
+            for _ in 0..count as u64 {
+                self.draw_disturbance();
+            }
+            self.since_disturbance = (total - count * interval) as f32;
+        }
+        self.steps += steps;
+    }
+
+    fn draw_disturbance(&mut self) -> (u32, u32, f32) {
+        let i = self.random.range_u32(4, self.params.rows - 5);
+        let j = self.random.range_u32(4, self.params.columns - 5);
+        let [low, high] = self.params.disturbance_magnitude;
+        (i, j, self.random.range_f32(low, high))
     }
 
     /// The demo's `UpdateWaves` disturbance: a random interior point, a random magnitude.
     fn random_disturbance(&mut self) {
-        let i = self.random.range_u32(4, self.params.rows - 5);
-        let j = self.random.range_u32(4, self.params.columns - 5);
-        let magnitude = self.random.range_f32(0.2, 0.5);
+        let (i, j, magnitude) = self.draw_disturbance();
         self.disturb(i, j, magnitude);
     }
 
@@ -174,14 +251,17 @@ impl Waves {
         self.current.iter().zip(&self.previous).map(|(c, p)| c * c + (c - p) * (c - p)).sum()
     }
 
-    /// Writes the grid as vertices (the layout of `create_grid`), with uv
-    /// u = 0.5 + x / width, v = 0.5 - z / depth. `out` is resized only when its
-    /// length is wrong, so a frame's update reuses the same buffer.
+    /// Writes the grid as vertices (the layout of `create_grid`), with the
+    /// book's uv u = 0.5 + x / (n dx), v = 0.5 - z / (m dx): it divides by
+    /// the count of points times dx, one dx more than the grid spans, so u
+    /// runs 0.004..0.996, not 0..1. `out` is resized only when its length is
+    /// wrong, so a frame's update reuses the same buffer.
     pub fn write_vertices(&self, out: &mut Vec<Vertex>) {
         let count = self.current.len();
         out.resize(count, Vertex::new([0.0; 3], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0; 2]));
         let (width, depth) = (self.width(), self.depth());
         let dx = self.params.spatial_step;
+        let (uv_width, uv_depth) = (self.params.columns as f32 * dx, self.params.rows as f32 * dx);
         for i in 0..self.params.rows {
             let z = 0.5 * depth - i as f32 * dx;
             for j in 0..self.params.columns {
@@ -191,7 +271,7 @@ impl Waves {
                     [x, self.current[at], z],
                     self.normals[at].to_array(),
                     self.tangents[at].to_array(),
-                    [0.5 + x / width, 0.5 - z / depth],
+                    [0.5 + x / uv_width, 0.5 - z / uv_depth],
                 );
             }
         }
@@ -232,6 +312,30 @@ mod tests {
     }
 
     #[test]
+    fn one_step_every_time_step_of_simulated_time() {
+        // 60 frames of 1/60 s are one second: 33 steps of 0.03 s (the
+        // book's reset-to-zero would give 30).
+        let mut waves = Waves::new(small(), 1);
+        for _ in 0..60 {
+            waves.update(1.0 / 60.0, false);
+        }
+        assert_eq!(waves.steps(), 33);
+    }
+
+    #[test]
+    fn skipping_draws_the_same_disturbances_as_simulating() {
+        let (mut full, mut skipped) = (Waves::new(small(), 4), Waves::new(small(), 4));
+        // 1010 steps are 30.3 s: 121 disturbances, with no boundary within rounding.
+        for _ in 0..1010 {
+            full.update(0.03, true);
+        }
+        skipped.skip(1010, true);
+        assert_eq!(skipped.steps(), full.steps());
+        assert_eq!(skipped.random.next_u64(), full.random.next_u64(), "same draws consumed");
+        assert!(skipped.energy() == 0.0);
+    }
+
+    #[test]
     fn boundary_stays_at_zero() {
         let mut waves = Waves::new(small(), 3);
         for _ in 0..500 {
@@ -269,8 +373,9 @@ mod tests {
         waves.write_vertices(&mut vertices);
         assert_eq!(vertices.len(), 128 * 128);
         assert_eq!(vertices[0].position, [-63.5, 0.0, 63.5]);
-        assert_eq!(vertices[0].uv, [0.0, 0.0]);
-        assert_eq!(vertices[128 * 128 - 1].uv, [1.0, 1.0]);
+        // The book's uv divides by n dx = 128: 0.5 - 63.5 / 128 = 0.00390625.
+        assert_eq!(vertices[0].uv, [0.00390625, 0.00390625]);
+        assert_eq!(vertices[128 * 128 - 1].uv, [0.99609375, 0.99609375]);
         let capacity = vertices.capacity();
         waves.write_vertices(&mut vertices);
         assert_eq!(vertices.capacity(), capacity, "no reallocation per frame");

@@ -43,6 +43,18 @@ pub fn uniform_entry_sized(
 }
 
 /// A 2D float texture at `binding`, read by the fragment stage.
+/// A filterable float cube texture at `binding`, for the fragment stage.
+pub fn cube_texture_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable: true },
+            view_dimension: wgpu::TextureViewDimension::Cube,
+            multisampled: false,
+        },
+        ..texture_entry(binding, true)
+    }
+}
+
 pub fn texture_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,

@@ -109,7 +109,7 @@ impl GridOverlay {
     /// Draws the lines into the world's pass.
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, world: &LitWorld) {
         pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(0, world.pass_bind_group(), &[]);
+        pass.set_bind_group(0, world.pass_bind_group(texel_core::state::ColourSpace::Book), &[]);
         pass.set_vertex_buffer(0, self.lines.slice(..));
         pass.draw(0..self.count, 0..1);
     }

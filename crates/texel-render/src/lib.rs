@@ -16,6 +16,7 @@ pub mod gpu;
 pub mod grid_overlay;
 pub mod lit;
 pub mod lit_world;
+pub mod material_texture;
 /// Native only: the tests and `texel sample` read samples back.
 #[cfg(not(target_arch = "wasm32"))]
 pub mod probe;

@@ -15,12 +15,23 @@ pub struct LitShader {
     /// Group 3: each material's normal map (NormalMap.hlsl's `gNormalMap`),
     /// sampled with group 2's sampler.
     pub normal_maps: bool,
+    /// Group 3 bindings 1 and 2 (with `normal_maps`): the sky's cube map
+    /// (`gCubeMap`) and its sampler, which the shader reflects.
+    pub environment: Option<Environment>,
+}
+
+/// A cube map the lit shader reflects: by colour space (as the book: UNORM;
+/// sRGB-correct: `_SRGB`), with the sampler it is read through.
+#[derive(Clone)]
+pub struct Environment {
+    pub cubes: [wgpu::TextureView; 2],
+    pub sampler: wgpu::Sampler,
 }
 
 impl LitShader {
     /// The book's Default.hlsl of chapter 9 (Crate, Shapes, Hills and Waves).
     pub fn chapter_9() -> Self {
-        Self { source: chapter_9_source(), pass_extra: None, normal_maps: false }
+        Self { source: chapter_9_source(), pass_extra: None, normal_maps: false, environment: None }
     }
 }
 
@@ -46,7 +57,8 @@ const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
 
 /// The pipeline of a lit mesh shader (`vs_main` / `fs_main` over [`Vertex`]):
 /// D3D12's default rasterizer state (clockwise front faces, back faces
-/// culled), depth test Less, alpha blending into the scene target.
+/// culled), depth test Less, and the default blend state: blending off, as
+/// every chapter 9 demo's opaque PSO has it.
 pub fn mesh_pipeline(
     device: &wgpu::Device,
     label: &str,
@@ -78,7 +90,7 @@ pub fn mesh_pipeline(
             module,
             entry_point: Some("fs_main"),
             compilation_options: Default::default(),
-            targets: &gpu::color_target(Some(wgpu::BlendState::ALPHA_BLENDING)),
+            targets: &gpu::color_target(None),
         }),
         multiview_mask: None,
         cache: None,
@@ -94,9 +106,13 @@ impl LitPipeline {
         let pass_layout = gpu::bind_group_layout(gpu, scene, "pass_layout", pass_entries);
         let object_layout = gpu::bind_group_layout(gpu, scene, "object_layout", &[uniform_entry(0), uniform_entry(1)]);
         let texture_layout = gpu::bind_group_layout(gpu, scene, "texture_layout", &crate::sampling::layout_entries(0));
-        let normal_map_layout = shader
-            .normal_maps
-            .then(|| gpu::bind_group_layout(gpu, scene, "normal_map_layout", &[gpu::texture_entry(0, true)]));
+        let mut normal_map_entries = vec![gpu::texture_entry(0, true)];
+        if shader.environment.is_some() {
+            normal_map_entries.push(gpu::cube_texture_entry(1));
+            normal_map_entries.push(gpu::sampler_entry(2));
+        }
+        let normal_map_layout =
+            shader.normal_maps.then(|| gpu::bind_group_layout(gpu, scene, "normal_map_layout", &normal_map_entries));
         let mut layouts = vec![&pass_layout, &object_layout, &texture_layout];
         layouts.extend(normal_map_layout.as_ref());
         let layout = gpu::pipeline_layout(gpu, &label("pipeline_layout"), &layouts);
@@ -161,7 +177,8 @@ impl GpuMesh {
 }
 
 /// The clear colour: LightSteelBlue, given in sRGB and cleared in linear
-/// (the target is sRGB, so the hardware encodes it back to the same bytes).
+/// (the target is sRGB, so the hardware encodes it back to the same bytes:
+/// the book's UNORM back buffer cleared to the same values shows the same).
 pub fn clear_color() -> wgpu::Color {
     let [r, g, b, a] = texel_core::lighting::CLEAR_COLOR_SRGB;
     let linear = |c: f32| f64::from(texel_core::image::srgb::to_linear(c));

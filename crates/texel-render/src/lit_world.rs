@@ -2,38 +2,44 @@
 //! world matrix, material with a texture) drawn with one shader. Scenes
 //! describe their items; this draws them, with the chapter 9 Default.hlsl
 //! or a scene's own lit shader (the normal-map scene's NormalMap.hlsl, whose
-//! materials also carry a normal map).
+//! materials also carry a normal map and see the sky's cube map).
+//!
+//! Each frame follows the state's [`LitView`]: its materials, ambient light,
+//! colour space (as the book: UNORM textures and output; or sRGB-correct)
+//! and each texture's mip levels. The split view draws the left half as the
+//! book and the right half sRGB-correct, with the same camera.
 
 use crate::context::GpuContext;
 use crate::gpu;
 use crate::lit::{GpuMesh, LitPipeline, LitShader, UniformBuffer, clear_color};
-use crate::sampling::{SampledBinding, SampledTexture, SamplerCache, plan_for};
+use crate::material_texture::{MaterialTexture, TextureSource, Variant};
+use crate::sampling::{SampledTexture, SamplerCache, plan_for};
 use crate::target::RenderTarget;
 use crate::uniforms::{MaterialUniform, ObjectUniform, PassUniform};
 use glam::Mat4;
-use texel_core::camera::OrbitCamera;
-use texel_core::d3d12_sampler::SamplerDesc;
-use texel_core::lighting::{DirectionalLight, Material, three_point_rig};
-use texel_core::state::{LitView, TextureTransforms};
+use std::sync::Arc;
+use texel_core::camera::Viewpoint;
+use texel_core::lighting::{DirectionalLight, three_point_rig};
+use texel_core::state::{ColourSpace, LitView};
 
-/// A material: lighting constants, a diffuse texture and, for a shader with
-/// normal maps, its normal map. Its name keys its `gMatTransform` in
-/// [`TextureTransforms::materials`].
+/// A material: its name (which keys its constants in [`LitView::materials`],
+/// its mip levels and its `gMatTransform`), a diffuse texture and, for a
+/// shader with normal maps, its normal map.
 pub struct WorldMaterial {
     pub name: &'static str,
-    pub material: Material,
-    pub texture: SampledTexture,
+    pub texture: TextureSource,
     pub normal_map: Option<SampledTexture>,
 }
 
 impl WorldMaterial {
-    pub fn new(name: &'static str, material: Material, texture: SampledTexture) -> Self {
-        Self { name, material, texture, normal_map: None }
+    /// A material whose diffuse texture is made in code.
+    pub fn generated(name: &'static str, image: texel_core::RgbaImage) -> Self {
+        Self { name, texture: TextureSource::Image(Arc::new(image)), normal_map: None }
     }
 }
 
 /// A render item. Its name keys its `gTexTransform` in
-/// [`TextureTransforms::objects`]; items may share a name (the ten columns).
+/// [`texel_core::state::TextureTransforms::objects`]; items may share a name (the ten columns).
 #[derive(Clone, Debug)]
 pub struct WorldObject {
     pub name: &'static str,
@@ -46,42 +52,53 @@ struct GpuObject {
     object: UniformBuffer<ObjectUniform>,
     material: UniformBuffer<MaterialUniform>,
     bind_group: wgpu::BindGroup,
+    visible: bool,
 }
 
 struct MaterialSlot {
     name: &'static str,
-    material: Material,
-    diffuse: SampledBinding,
-    normal_map: Option<wgpu::BindGroup>,
+    diffuse: MaterialTexture,
+    /// Group 3 by colour space (book, sRGB-correct): the normal map and,
+    /// with an environment, that colour space's cube map.
+    normal_map: [Option<wgpu::BindGroup>; 2],
 }
 
 /// What a frame needs besides the world itself.
 pub struct WorldFrame<'a> {
-    pub camera: &'a OrbitCamera,
+    pub view: &'a LitView,
+    pub viewpoint: &'a dyn Viewpoint,
     pub lights: [DirectionalLight; 3],
-    pub transforms: &'a TextureTransforms,
-    pub sampler: SamplerDesc,
     pub time: f32,
 }
 
 impl<'a> WorldFrame<'a> {
-    /// The view's camera, sampler and transforms, with the book's three lights at its strengths.
+    /// The view's orbit camera, with the book's three lights at its strengths.
     pub fn new(view: &'a LitView, time: f32) -> Self {
-        Self {
-            camera: &view.camera,
-            lights: three_point_rig(view.light_strengths),
-            transforms: &view.texture_transforms,
-            sampler: view.sampler,
-            time,
+        Self { view, viewpoint: &view.camera, lights: three_point_rig(view.light_strengths), time }
+    }
+
+    /// The colour spaces drawn and where: the whole target in the view's, or
+    /// the left half as the book and the right half sRGB-correct.
+    pub fn halves(&self, target: &RenderTarget) -> Vec<(ColourSpace, [u32; 4])> {
+        let (width, height) = target.size();
+        if self.view.split_view && width >= 2 {
+            let left = width / 2;
+            vec![(ColourSpace::Book, [0, 0, left, height]), (ColourSpace::SrgbCorrect, [left, 0, width - left, height])]
+        } else {
+            vec![(self.view.colour_space, [0, 0, width, height])]
         }
     }
+}
+
+fn space_index(colour_space: ColourSpace) -> usize {
+    usize::from(colour_space.is_srgb())
 }
 
 pub struct LitWorld {
     scene: &'static str,
     pipeline: LitPipeline,
-    pass: UniformBuffer<PassUniform>,
-    pass_bind_group: wgpu::BindGroup,
+    /// By colour space: book, sRGB-correct.
+    passes: [(UniformBuffer<PassUniform>, wgpu::BindGroup); 2],
     meshes: Vec<GpuMesh>,
     materials: Vec<MaterialSlot>,
     objects: Vec<(WorldObject, GpuObject)>,
@@ -90,7 +107,7 @@ pub struct LitWorld {
 
 impl LitWorld {
     /// A world drawn with the chapter 9 shader. Objects are drawn in the
-    /// order given (the Waves demo draws the water last).
+    /// order given (the Waves demo draws the water first).
     pub fn new(
         gpu: &GpuContext,
         scene: &'static str,
@@ -112,16 +129,20 @@ impl LitWorld {
     ) -> Self {
         let pipeline = LitPipeline::new(gpu, scene, shader);
         let label = |what: &str| gpu::label(scene, what);
-        let identity = PassUniform::new(Mat4::IDENTITY, glam::Vec3::ZERO, 0.0, &three_point_rig([0.0; 3]));
-        let pass = UniformBuffer::new(gpu, &label("pass"), identity);
-        let mut pass_buffers = vec![&pass.buffer];
-        pass_buffers.extend(shader.pass_extra.as_ref());
-        let pass_bind_group =
-            gpu::buffers_bind_group(gpu, &label("pass_bind_group"), &pipeline.pass_layout, &pass_buffers);
+        let passes = ColourSpace::ALL.map(|space| {
+            let initial =
+                PassUniform::new(Mat4::IDENTITY, glam::Vec3::ZERO, 0.0, [0.0; 4], &three_point_rig([0.0; 3]), space);
+            let what = if space.is_srgb() { "pass::srgb" } else { "pass::book" };
+            let pass = UniformBuffer::new(gpu, &label(what), initial);
+            let mut buffers = vec![&pass.buffer];
+            buffers.extend(shader.pass_extra.as_ref());
+            let bind_group =
+                gpu::buffers_bind_group(gpu, &label(&format!("{what}_bind_group")), &pipeline.pass_layout, &buffers);
+            (pass, bind_group)
+        });
         let objects = objects
             .into_iter()
             .map(|item| {
-                let material = materials.get(item.material).map(|m| m.material).unwrap_or_default();
                 let object = UniformBuffer::new(
                     gpu,
                     &label(&format!("{}::object", item.name)),
@@ -133,7 +154,7 @@ impl LitWorld {
                 let material = UniformBuffer::new(
                     gpu,
                     &label(&format!("{}::material", item.name)),
-                    MaterialUniform::new(&material, Mat4::IDENTITY),
+                    MaterialUniform::new(&Default::default(), Mat4::IDENTITY),
                 );
                 let bind_group = gpu::buffers_bind_group(
                     gpu,
@@ -141,38 +162,56 @@ impl LitWorld {
                     &pipeline.object_layout,
                     &[&object.buffer, &material.buffer],
                 );
-                (item, GpuObject { object, material, bind_group })
+                (item, GpuObject { object, material, bind_group, visible: true })
             })
             .collect();
         let mut world = Self {
             scene,
             pipeline,
-            pass,
-            pass_bind_group,
+            passes,
             meshes,
             materials: Vec::with_capacity(materials.len()),
             objects,
             samplers: SamplerCache::default(),
         };
         for m in materials {
-            let diffuse = SampledBinding::new(gpu, &label(m.name), m.texture);
-            let normal_map =
-                m.normal_map.as_ref().and_then(|texture| world.normal_map_bind_group(gpu, m.name, texture));
-            world.materials.push(MaterialSlot { name: m.name, material: m.material, diffuse, normal_map });
+            let diffuse = MaterialTexture::new(&label(m.name), m.texture);
+            let normal_map = match &m.normal_map {
+                Some(texture) => world.normal_map_bind_groups(gpu, m.name, texture, shader),
+                None => [None, None],
+            };
+            world.materials.push(MaterialSlot { name: m.name, diffuse, normal_map });
         }
         world
     }
 
-    fn normal_map_bind_group(&self, gpu: &GpuContext, name: &str, texture: &SampledTexture) -> Option<wgpu::BindGroup> {
-        let layout = self.pipeline.normal_map_layout.as_ref()?;
-        Some(gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some(&gpu::label(self.scene, &format!("{name}::normal_map_bind_group"))),
-            layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: wgpu::BindingResource::TextureView(&texture.view),
-            }],
-        }))
+    fn normal_map_bind_groups(
+        &self,
+        gpu: &GpuContext,
+        name: &str,
+        texture: &SampledTexture,
+        shader: &LitShader,
+    ) -> [Option<wgpu::BindGroup>; 2] {
+        let Some(layout) = self.pipeline.normal_map_layout.as_ref() else { return [None, None] };
+        ColourSpace::ALL.map(|space| {
+            let mut entries =
+                vec![wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&texture.view) }];
+            if let Some(environment) = &shader.environment {
+                entries.push(wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&environment.cubes[space_index(space)]),
+                });
+                entries.push(wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: wgpu::BindingResource::Sampler(&environment.sampler),
+                });
+            }
+            Some(gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(&gpu::label(self.scene, &format!("{name}::normal_map_bind_group"))),
+                layout,
+                entries: &entries,
+            }))
+        })
     }
 
     pub fn mesh(&self, index: usize) -> &GpuMesh {
@@ -184,41 +223,54 @@ impl LitWorld {
         self.objects.iter().map(|(item, _)| item)
     }
 
+    /// Draws only the items `keep` accepts (a scene's layouts).
+    pub fn show_only(&mut self, keep: impl Fn(&WorldObject) -> bool) {
+        for (item, gpu_object) in &mut self.objects {
+            gpu_object.visible = keep(item);
+        }
+    }
+
+    /// Moves an item (the Waves demo's box, placed by the state).
+    pub fn set_world_from_object(&mut self, index: usize, world_from_object: Mat4) {
+        if let Some((item, _)) = self.objects.get_mut(index) {
+            item.world_from_object = world_from_object;
+        }
+    }
+
     pub fn material_name(&self, index: usize) -> Option<&'static str> {
         self.materials.get(index).map(|m| m.name)
     }
 
-    /// Material `index`'s diffuse texture as the code path describes it (its SRV heap slot is `index`).
-    pub fn texture_facts(&self, index: usize) -> Option<texel_core::lecture::code_path::TextureFacts> {
+    /// Material `index`'s diffuse texture as the code path describes it
+    /// (its SRV heap slot is `index`), in `view`'s colour space and mip levels.
+    pub fn texture_facts(&self, index: usize, view: &LitView) -> Option<texel_core::lecture::code_path::TextureFacts> {
         let slot = self.materials.get(index)?;
-        Some(slot.diffuse.texture().facts(index as u32, self.materials.len() as u32))
-    }
-
-    pub fn material_mut(&mut self, index: usize) -> Option<&mut Material> {
-        self.materials.get_mut(index).map(|m| &mut m.material)
+        let variant = Variant::new(view.colour_space, view.mip_levels(slot.name));
+        Some(slot.diffuse.facts(variant, index as u32, self.materials.len() as u32))
     }
 
     /// Replaces a material's diffuse texture (a loaded file, for example).
-    pub fn set_texture(&mut self, index: usize, texture: SampledTexture) {
+    pub fn set_texture(&mut self, index: usize, texture: TextureSource) {
         if let Some(m) = self.materials.get_mut(index) {
-            m.diffuse.set_texture(texture);
+            m.diffuse.set_source(texture);
         }
     }
 
     /// Replaces a material's normal map (a shader with normal maps only):
     /// upload it as UNORM with renormalised mips.
-    pub fn set_normal_map(&mut self, gpu: &GpuContext, index: usize, texture: &SampledTexture) {
+    pub fn set_normal_map(&mut self, gpu: &GpuContext, index: usize, texture: &SampledTexture, shader: &LitShader) {
         let Some(name) = self.material_name(index) else { return };
-        let bind_group = self.normal_map_bind_group(gpu, name, texture);
+        let bind_groups = self.normal_map_bind_groups(gpu, name, texture, shader);
         if let Some(m) = self.materials.get_mut(index) {
-            m.normal_map = bind_group;
+            m.normal_map = bind_groups;
         }
     }
 
-    /// The pass bind group (group 0), for a scene's extra pipelines that
-    /// draw into the same pass (the normal-map scene's TBN lines).
-    pub fn pass_bind_group(&self) -> &wgpu::BindGroup {
-        &self.pass_bind_group
+    /// The pass bind group (group 0) of a colour space, for a scene's extra
+    /// pipelines that draw into the same pass (the normal-map scene's TBN
+    /// lines and sky).
+    pub fn pass_bind_group(&self, colour_space: ColourSpace) -> &wgpu::BindGroup {
+        &self.passes[space_index(colour_space)].1
     }
 
     pub fn pass_layout(&self) -> &wgpu::BindGroupLayout {
@@ -233,18 +285,20 @@ impl LitWorld {
     /// A PNG, JPEG or DDS file the user opened, as material `index`'s diffuse map.
     pub fn open_colour_file(
         &mut self,
-        gpu: &GpuContext,
         index: usize,
         name: &str,
         bytes: Vec<u8>,
+        gpu: &GpuContext,
     ) -> Result<String, crate::RenderError> {
-        let (texture, what) = crate::texture_file::open_colour(gpu, self.scene, name, bytes)?;
+        let (texture, what) = crate::texture_file::open_colour_source(gpu, self.scene, name, bytes)?;
         let material = self.material_name(index).unwrap_or("?");
         self.set_texture(index, texture);
         Ok(format!("{what} is now the {material} material's diffuse map"))
     }
 
-    /// Draws every item; returns the pass so a scene can draw more into it.
+    /// Draws every visible item, in each half of the frame's colour spaces;
+    /// returns the pass (scissor back to the whole target) so a scene can
+    /// draw more into it.
     pub fn render<'e>(
         &mut self,
         gpu: &GpuContext,
@@ -252,15 +306,26 @@ impl LitWorld {
         target: &RenderTarget,
         frame: &WorldFrame<'_>,
     ) -> wgpu::RenderPass<'e> {
-        let camera = frame.camera;
-        self.pass.set(
-            gpu,
-            PassUniform::new(camera.clip_from_world(target.aspect()), camera.eye(), frame.time, &frame.lights),
-        );
+        let view = frame.view;
+        let halves = frame.halves(target);
+        let clip_from_world = frame.viewpoint.clip_from_world(target.aspect());
+        for (space, _) in &halves {
+            self.passes[space_index(*space)].0.set(
+                gpu,
+                PassUniform::new(
+                    clip_from_world,
+                    frame.viewpoint.eye(),
+                    frame.time,
+                    view.ambient_light,
+                    &frame.lights,
+                    *space,
+                ),
+            );
+        }
         for (item, gpu_object) in &mut self.objects {
-            let tex = frame.transforms.object(item.name).matrix_at(frame.time);
+            let tex = view.texture_transforms.object(item.name).matrix_at(frame.time);
             let Some(slot) = self.materials.get(item.material) else { continue };
-            let mat = frame.transforms.material(slot.name).matrix_at(frame.time);
+            let mat = view.texture_transforms.material(slot.name).matrix_at(frame.time);
             gpu_object.object.set(
                 gpu,
                 ObjectUniform {
@@ -268,41 +333,48 @@ impl LitWorld {
                     tex_transform: tex.to_cols_array_2d(),
                 },
             );
-            gpu_object.material.set(gpu, MaterialUniform::new(&slot.material, mat));
+            gpu_object.material.set(gpu, MaterialUniform::new(&view.material(slot.name), mat));
         }
-        let plan = plan_for(&gpu.caps, &frame.sampler);
-        for slot in &mut self.materials {
-            slot.diffuse.prepare(gpu, &mut self.samplers, &self.pipeline.texture_layout, &plan);
+        let plan = plan_for(&gpu.caps, &view.sampler);
+        for (space, _) in &halves {
+            for slot in &mut self.materials {
+                let variant = Variant::new(*space, view.mip_levels(slot.name));
+                if let Err(err) =
+                    slot.diffuse.prepare(gpu, variant, &mut self.samplers, &self.pipeline.texture_layout, &plan)
+                {
+                    log::error!("the {} texture could not be uploaded: {err}", slot.name);
+                }
+            }
         }
         let mut pass = target.begin_clear_pass(encoder, &gpu::label(self.scene, "pass"), clear_color());
         pass.set_pipeline(&self.pipeline.pipeline);
-        pass.set_bind_group(0, &self.pass_bind_group, &[]);
         let normal_maps = self.pipeline.normal_map_layout.is_some();
-        for (item, gpu_object) in &self.objects {
-            let Some(slot) = self.materials.get(item.material) else { continue };
-            let Some(textures) = slot.diffuse.bind_group(&plan.native) else { continue };
-            pass.set_bind_group(1, &gpu_object.bind_group, &[]);
-            pass.set_bind_group(2, textures, &[]);
-            if normal_maps {
-                // A material without its normal map cannot be drawn by this shader.
-                let Some(normal_map) = &slot.normal_map else { continue };
-                pass.set_bind_group(3, normal_map, &[]);
-            }
-            if let Some(mesh) = self.meshes.get(item.mesh) {
-                mesh.draw(&mut pass);
+        for (space, [x, y, width, height]) in &halves {
+            pass.set_scissor_rect(*x, *y, *width, *height);
+            pass.set_bind_group(0, &self.passes[space_index(*space)].1, &[]);
+            for (item, gpu_object) in &self.objects {
+                if !gpu_object.visible {
+                    continue;
+                }
+                let Some(slot) = self.materials.get(item.material) else { continue };
+                let variant = Variant::new(*space, view.mip_levels(slot.name));
+                let Some(textures) = slot.diffuse.binding(variant).and_then(|b| b.bind_group(&plan.native)) else {
+                    continue;
+                };
+                pass.set_bind_group(1, &gpu_object.bind_group, &[]);
+                pass.set_bind_group(2, textures, &[]);
+                if normal_maps {
+                    // A material without its normal map cannot be drawn by this shader.
+                    let Some(normal_map) = &slot.normal_map[space_index(*space)] else { continue };
+                    pass.set_bind_group(3, normal_map, &[]);
+                }
+                if let Some(mesh) = self.meshes.get(item.mesh) {
+                    mesh.draw(&mut pass);
+                }
             }
         }
+        let (width, height) = target.size();
+        pass.set_scissor_rect(0, 0, width, height);
         pass
     }
-}
-
-/// A procedural colour texture with its linear-space mip chain, ready to bind.
-pub fn colour_texture(
-    gpu: &GpuContext,
-    label: &str,
-    image: texel_core::RgbaImage,
-) -> Result<SampledTexture, crate::RenderError> {
-    use texel_core::mip::{ColorSpace, MipChain};
-    let chain = MipChain::generate(image, ColorSpace::Srgb)?;
-    crate::texture::upload_mip_chain(gpu, label, &chain, ColorSpace::Srgb)
 }

@@ -33,6 +33,7 @@ pub fn all_shaders() -> Vec<(&'static str, Cow<'static, str>)> {
     let mut shaders = vec![
         ("display_blit", Cow::Borrowed(crate::shaders::DISPLAY_BLIT)),
         ("grid_overlay", Cow::Owned(crate::grid_overlay::shader_source())),
+        ("normal-map-sky", Cow::Owned(scenes::normal_map::sky::shader_source())),
     ];
     #[cfg(not(target_arch = "wasm32"))]
     shaders.push(("probe", Cow::Owned(crate::probe::shader_source())));

@@ -11,7 +11,6 @@ use crate::lit_world::LitWorld;
 use crate::target::RenderTarget;
 use texel_core::camera::OrbitCamera;
 use texel_core::d3d12_sampler::SamplerDesc;
-use texel_core::lighting::Material;
 use texel_core::scenes::AnyState;
 use texel_core::state::{LitView, TextureTransforms};
 
@@ -177,9 +176,6 @@ pub trait Scene {
     fn sampler_mut(&mut self) -> Option<&mut SamplerDesc> {
         self.state_mut().sampler_mut()
     }
-    fn material_mut(&mut self) -> Option<&mut Material> {
-        self.state_mut().material_mut()
-    }
     /// Grey strengths of the three directional lights.
     fn light_strengths_mut(&mut self) -> Option<&mut [f32; 3]> {
         self.lit_view_mut().map(|view| &mut view.light_strengths)
@@ -206,7 +202,8 @@ pub trait Scene {
     /// The texture on screen (a lit scene's first material's), for the
     /// lecture's D3D12 code path with live values.
     fn texture_facts(&self) -> Option<texel_core::lecture::code_path::TextureFacts> {
-        self.lit_world().and_then(|world| world.texture_facts(0))
+        let view = self.state().lit_view()?;
+        self.lit_world().and_then(|world| world.texture_facts(0, view))
     }
     /// Which files [`Scene::open_file`] takes, as a file dialog's `accept`
     /// list (".dds" or [`IMAGE_FILES`]); `None` when it takes none. Lit
@@ -220,7 +217,7 @@ pub trait Scene {
     /// the lit world's first material's diffuse map.
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
         match self.lit_world_mut() {
-            Some(world) => world.open_colour_file(gpu, 0, name, bytes),
+            Some(world) => world.open_colour_file(0, name, bytes, gpu),
             None => Err(RenderError::FileNotAccepted(format!(
                 "this scene does not open files (not opening {name}); the DDS viewer does"
             ))),
@@ -233,20 +230,48 @@ pub trait Scene {
     fn drag(&mut self, _from: [f32; 2], _to: [f32; 2], _size: [f32; 2], _start: bool) -> bool {
         false
     }
+    /// What the panel says of the scene's fidelity: which source it follows
+    /// (the book's demo, or the slide where it differs) and what is easy to miss.
+    fn book_notes(&self) -> Vec<&'static str> {
+        Vec::new()
+    }
+    /// A note the sampler panel shows (the Crate's gsamLinear is pointWrap).
+    fn sampler_note(&self) -> Option<&'static str> {
+        None
+    }
+    /// Keys held (W/S forward and back, A/D left and right, -1..1) for
+    /// `seconds`: a scene with a first-person camera walks. Returns whether
+    /// it did (the app then keeps drawing).
+    fn walk(&mut self, _forward: f32, _right: f32, _seconds: f32) -> bool {
+        false
+    }
     /// Rows (name, value) about what is under the cursor at `at` (0..1 across
     /// the target, top-left origin), for the texel inspector.
     fn inspect(&self, _at: [f32; 2], _aspect: f32, _time: f32) -> Vec<(String, String)> {
         Vec::new()
     }
-    /// Texts to draw over a picture of `width` x `height` pixels.
+    /// Texts to draw over a picture of `width` x `height` pixels. A lit
+    /// scene in the split view names its two halves.
     fn labels(&self, _width: u32, _height: u32) -> Vec<Label> {
-        Vec::new()
+        split_view_labels(self.state().lit_view())
     }
     /// Whether the picture changes with time (the app then redraws every
     /// frame). Lit scenes animate when a texture transform does.
     fn is_animated(&self) -> bool {
         self.state().lit_view().is_some_and(|view| view.texture_transforms.is_animated())
     }
+}
+
+/// "As the book | sRGB-correct" over the halves of a lit scene's split view.
+pub fn split_view_labels(view: Option<&LitView>) -> Vec<Label> {
+    if !view.is_some_and(|view| view.split_view) {
+        return Vec::new();
+    }
+    let text = texel_core::lecture::catalogue::EN.book;
+    vec![
+        Label { at: [0.25, 0.04], text: text.colour_book.to_owned() },
+        Label { at: [0.75, 0.04], text: text.colour_srgb.to_owned() },
+    ]
 }
 
 /// `Scene::state` and `Scene::state_mut` for a scene whose state is the

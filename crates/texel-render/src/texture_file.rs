@@ -53,6 +53,36 @@ pub fn open_colour(
     Ok((texture, format!("{name} ({description}; {upload})")))
 }
 
+/// A PNG, JPEG or DDS file the user opened, as a lit material's diffuse
+/// texture: a DDS goes up as its header says (a format without _SRGB is
+/// never decoded as sRGB); a PNG or JPEG has no DXGI format, so it follows
+/// the scene's colour space as the textures made in code do (as the book:
+/// `R8G8B8A8_UNORM`, what `texconv -f R8G8B8A8_UNORM` makes of it).
+pub fn open_colour_source(
+    gpu: &GpuContext,
+    scene: &str,
+    name: &str,
+    bytes: Vec<u8>,
+) -> Result<(crate::material_texture::TextureSource, String), RenderError> {
+    use crate::material_texture::TextureSource;
+    let file = decode(name, bytes)?;
+    let description = file.description.clone();
+    if file.dds.is_some() {
+        let (texture, upload) = file.upload_colour(gpu, &crate::gpu::label(scene, &format!("opened::{name}")))?;
+        return Ok((TextureSource::Stored(texture), format!("{name} ({description}; {upload})")));
+    }
+    let base =
+        file.levels.into_iter().next().ok_or_else(|| RenderError::FileNotAccepted(format!("{name} has no image")))?;
+    let max = gpu.caps.max_texture_side;
+    if base.width > max || base.height > max {
+        return Err(RenderError::TargetTooLarge { width: base.width, height: base.height, max });
+    }
+    Ok((
+        TextureSource::Image(std::sync::Arc::new(base)),
+        format!("{name} ({description}; RGBA8, UNORM as the book or _SRGB as the colour space says)"),
+    ))
+}
+
 pub fn decode(name: &str, bytes: Vec<u8>) -> Result<TextureFile, RenderError> {
     if bytes.starts_with(b"DDS ") {
         let file = DdsFile::parse_owned(bytes, &DdsLimits::default())?;

@@ -3,7 +3,8 @@
 
 use bytemuck::{Pod, Zeroable};
 use glam::Mat4;
-use texel_core::lighting::{AMBIENT_LIGHT, DirectionalLight, Material};
+use texel_core::lighting::{DirectionalLight, Material};
+use texel_core::state::ColourSpace;
 
 /// The book's `Light` (directional lights use strength and direction only).
 #[repr(C)]
@@ -35,17 +36,28 @@ pub struct PassUniform {
     pub time: f32,
     pub ambient_light: [f32; 4],
     pub lights: [LightUniform; LIGHT_COUNT],
+    /// x: 1 as the book (the shader's result is the stored byte), 0
+    /// sRGB-correct (the target encodes it); yzw unused.
+    pub output: [f32; 4],
 }
-const _: () = assert!(size_of::<PassUniform>() == 240);
+const _: () = assert!(size_of::<PassUniform>() == 256);
 
 impl PassUniform {
-    pub fn new(clip_from_world: Mat4, eye: glam::Vec3, time: f32, lights: &[DirectionalLight; LIGHT_COUNT]) -> Self {
+    pub fn new(
+        clip_from_world: Mat4,
+        eye: glam::Vec3,
+        time: f32,
+        ambient_light: [f32; 4],
+        lights: &[DirectionalLight; LIGHT_COUNT],
+        colour_space: ColourSpace,
+    ) -> Self {
         Self {
             clip_from_world: clip_from_world.to_cols_array_2d(),
             eye_position: eye.to_array(),
             time,
-            ambient_light: AMBIENT_LIGHT,
+            ambient_light,
             lights: lights.each_ref().map(LightUniform::from),
+            output: [if colour_space.is_srgb() { 0.0 } else { 1.0 }, 0.0, 0.0, 0.0],
         }
     }
 }

@@ -214,11 +214,28 @@ fn interactive_frames_catch_up_to_the_same_water() {
     let frame = FrameInfo { time: 10.0, interactive: true };
     let first = render_to_image(&gpu, scene.as_mut(), GOLDEN_WIDTH, GOLDEN_HEIGHT, frame).expect("render");
     let mut latest = first.clone();
-    // 10 s is 600 simulation frames; the app runs at most 120 of them per frame.
+    // 10 s is 333 solver steps of 0.03 s; the app runs at most 120 of them per frame.
     for _ in 0..5 {
         latest = render_to_image(&gpu, scene.as_mut(), GOLDEN_WIDTH, GOLDEN_HEIGHT, frame).expect("render");
     }
     let exact = render_at(&gpu, "hills-waves", &[], 10.0).expect("render");
     assert_ne!(first, exact, "the first interactive frame is still catching up");
     assert_eq!(latest, exact, "after catching up the water is the CLI's");
+}
+
+/// The water keeps moving after ten minutes (the clock is not bounded, only
+/// the catch-up), and an hour in costs no more than two minutes: the same
+/// seed and time give the same water.
+#[test]
+fn the_water_never_freezes() {
+    let gpu = gpu();
+    let at = |time: f32| {
+        render_at(&gpu, "hills-waves", &["texture_transforms.materials.water.translation_per_second=[0,0]"], time)
+            .expect("render")
+    };
+    assert_ne!(at(900.0), at(901.0), "the water moves after 600 s");
+    let started = std::time::Instant::now();
+    let hour = at(3600.0);
+    println!("an hour in rendered in {:.2} s", started.elapsed().as_secs_f32());
+    assert_eq!(hour, at(3600.0), "the same time gives the same water");
 }

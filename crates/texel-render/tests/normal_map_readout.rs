@@ -16,7 +16,12 @@ fn the_readout_names_the_object_and_the_vectors_under_the_cursor() {
     let gpu = gpu();
     let entry = registry::find("normal-map").expect("scene");
     let mut scene = (entry.create)(&gpu).expect("create");
-    // The default view has the wall at the upper left and the floor at the bottom.
+    // The book's layout from (0, 2, -15): the mirror globe at the centre, the grid at the bottom.
+    let globe = scene.inspect([0.5, 0.5], 16.0 / 9.0, 0.0);
+    assert!(value(&globe, "object").starts_with("globe (mirror0)"), "{globe:?}");
+    assert!(value(&scene.inspect([0.5, 0.97], 16.0 / 9.0, 0.0), "object").starts_with("grid"));
+    texel_render::scene::apply_assignments(scene.as_mut(), &texel_core::scenes::normal_map::STAND).expect("stand");
+    // The stand's view has the wall at the upper left and the floor at the bottom.
     let wall = scene.inspect([0.25, 0.35], 16.0 / 9.0, 0.0);
     assert!(value(&wall, "object").starts_with("wall"), "{wall:?}");
     assert!(value(&wall, "stored rgba").starts_with('['), "{wall:?}");

@@ -20,6 +20,7 @@ pub const PANEL: super::OptionsPanel = super::OptionsPanel {
             });
             ui.checkbox(&mut state.disturbances, text.waves_disturbances);
         });
+        super::section(ui, text.book.waves_title, |ui| super::waves::ui(ui, state, text.book));
         true
     },
     opens_files: false,

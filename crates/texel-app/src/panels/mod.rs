@@ -4,6 +4,7 @@
 
 pub mod address_modes;
 pub mod animation;
+pub mod book;
 pub mod camera;
 pub mod code;
 pub mod dds_viewer;
@@ -21,6 +22,7 @@ pub mod scene_picker;
 pub mod status;
 pub mod texture;
 pub mod texture_coordinates;
+pub mod waves;
 
 /// `name: value`, the value in monospace, wrapping onto the next line in a
 /// narrow panel (a grid of long names would widen the side panel instead).

@@ -3,7 +3,10 @@
 //! T, B, N lines and the orbiting key light. (Sampler, lights and texture
 //! transforms are in the shared panels.)
 
-use texel_core::scenes::normal_map::{NormalMapOptions, NormalMapView, STRENGTH_RANGE, TBN_LENGTH_RANGE};
+use texel_core::camera::FirstPersonCamera;
+use texel_core::scenes::normal_map::{
+    CameraMode, NormalMapLayout, NormalMapOptions, NormalMapState, NormalMapView, STRENGTH_RANGE, TBN_LENGTH_RANGE,
+};
 
 /// The view's name in the panel, as the lecture says it.
 pub fn view_label(view: NormalMapView) -> &'static str {
@@ -19,13 +22,48 @@ pub fn view_label(view: NormalMapView) -> &'static str {
 /// The options, then the lecture's HLSL beside the WGSL that runs.
 pub const PANEL: super::OptionsPanel = super::OptionsPanel {
     show: |ui, options, _files| {
-        let Some(options) = options.downcast_mut::<NormalMapOptions>() else { return false };
-        super::section(ui, "Normal mapping", |ui| self::ui(ui, options));
+        let Some(state) = options.downcast_mut::<NormalMapState>() else { return false };
+        let text = crate::lecture_text().book;
+        super::section(ui, text.layout_title, |ui| layout_ui(ui, state, text));
+        super::section(ui, "Normal mapping", |ui| self::ui(ui, &mut state.normal_map));
         egui::CollapsingHeader::new("Code: HLSL and WGSL").default_open(false).show(ui, super::normal_map_code::ui);
         true
     },
     opens_files: false,
 };
+
+/// The book's layout or the stand (each with its camera), the camera, the reflections.
+pub fn layout_ui(ui: &mut egui::Ui, state: &mut NormalMapState, text: &texel_core::lecture::book_text::BookText) {
+    let options = &mut state.normal_map;
+    if ui.radio(options.layout == NormalMapLayout::Book, text.layout_book).clicked() {
+        options.layout = NormalMapLayout::Book;
+        options.camera = CameraMode::FirstPerson;
+    }
+    if ui.radio(options.layout == NormalMapLayout::Stand, text.layout_stand).clicked() {
+        options.layout = NormalMapLayout::Stand;
+        options.camera = CameraMode::Orbit;
+    }
+    ui.horizontal_wrapped(|ui| {
+        ui.radio_value(&mut options.camera, CameraMode::FirstPerson, text.camera_first_person);
+        ui.radio_value(&mut options.camera, CameraMode::Orbit, text.camera_orbit);
+    });
+    if options.camera == CameraMode::FirstPerson {
+        ui.weak(text.first_person_help);
+        let camera = &mut state.first_person;
+        let [x, y, z] = camera.position;
+        super::value_row(ui, "position", format!("({x:.2}, {y:.2}, {z:.2})"));
+        super::value_row(
+            ui,
+            "yaw, pitch",
+            format!("{:.1}°, {:.1}°", camera.yaw.to_degrees(), camera.pitch.to_degrees()),
+        );
+        if ui.button("Reset camera: (0, 2, -15)").clicked() {
+            *camera = FirstPersonCamera { lens: camera.lens, ..FirstPersonCamera::default() };
+        }
+        super::book::lens_ui(ui, &mut camera.lens, &FirstPersonCamera::default().lens, text);
+    }
+    ui.checkbox(&mut options.reflections, text.reflections);
+}
 
 pub fn ui(ui: &mut egui::Ui, options: &mut NormalMapOptions) {
     ui.horizontal(|ui| {

@@ -80,6 +80,8 @@ pub struct Catalogue {
     pub grid_rule: &'static str,
     pub waves_seed: &'static str,
     pub waves_disturbances: &'static str,
+    /// The "as the book / improved" switches.
+    pub book: &'static super::book_text::BookText,
     pub lessons: &'static [LessonText],
 }
 
@@ -173,6 +175,7 @@ pub static EN: Catalogue = Catalogue {
     grid_rule: "CreateGrid gives vertex (i, j) of an m x n grid u = j / (n - 1) and v = i / (m - 1): u runs across the columns, v down the rows, 0 to 1 over the whole grid. Hover a vertex for its i, j and (u, v), and for texC after the texture transforms (the tiling is gTexTransform).",
     waves_seed: "Seed of the random waves",
     waves_disturbances: "A random disturbance every 0.25 s (as the demo)",
+    book: &super::book_text::EN,
     lessons: &[
         LessonText {
             id: "textures-and-formats",
@@ -210,7 +213,9 @@ pub static EN: Catalogue = Catalogue {
             title: "SRVs and the descriptor heap",
             explanation: "A shader does not see a resource directly but through a view: a shader resource view (SRV) says which format, which mips and what kind of texture to read. Views live in a descriptor heap that is visible to shaders; CreateShaderResourceView writes one into a slot of the heap. The code panel shows the D3D12 C++ for the texture on screen beside the wgpu code that runs.",
             formula: "D3D12_SHADER_RESOURCE_VIEW_DESC { Format, ViewDimension, Texture2D.MipLevels, ... }",
-            tries: &["Switch to point filtering: the view stays the same, only the sampler changes."],
+            tries: &[
+                "The book's crate samples through s0, pointWrap. Switch to linear filtering: the view stays the same, only the sampler changes.",
+            ],
         },
         LessonText {
             id: "binding-to-the-pipeline",
@@ -266,7 +271,7 @@ pub static EN: Catalogue = Catalogue {
             explanation: "A sampler is its own object (D3D12_SAMPLER_DESC: filter, three address modes, LOD bias and clamps, anisotropy, border colour). The book declares six static samplers s0 to s5 in the root signature (point, linear and anisotropic, each with WRAP and CLAMP), so no sampler heap is needed; static samplers allow only three border colours. Pick presets in the sampler panel.",
             formula: "s0 pointWrap  s1 pointClamp  s2 linearWrap  s3 linearClamp  s4 anisotropicWrap  s5 anisotropicClamp",
             tries: &[
-                "Point filtering up close: single texels.",
+                "The book's crate is s0, pointWrap: single texels up close. Switch to linear filtering (s2's): they blend.",
                 "CLAMP with the texture tiled 3 times: the edge texels stretch to the border.",
             ],
         },

@@ -51,7 +51,7 @@ pub static LESSONS: &[Lesson] = &[
         &[&["perspective=false"], &["vertices.1.uv=[2,0]", "vertices.2.uv=[0,2]"], &["vertices.1.depth=1"]],
     ),
     lesson("creating-and-loading", "dds-viewer", &[], &[&["mip=3", "zoom=8"], &["channels=[false,false,false,true]"]]),
-    lesson("srv-descriptor-heap", "crate", &[], &[&["sampler.filter=MIN_MAG_MIP_POINT"]]),
+    lesson("srv-descriptor-heap", "crate", &[], &[&["sampler.filter=MIN_MAG_MIP_LINEAR"]]),
     lesson("binding-to-the-pipeline", "crate", &[], &[&["texture_transforms.objects.box.scale=[2,2]"]]),
     Lesson {
         extra: LessonExtra::Magnification1d,
@@ -89,7 +89,7 @@ pub static LESSONS: &[Lesson] = &[
         "crate",
         &["camera.radius=1.2", "camera.phi=1.5708", "camera.theta=4.7124"],
         &[
-            &["sampler.filter=MIN_MAG_MIP_POINT"],
+            &["sampler.filter=MIN_MAG_MIP_LINEAR"],
             &["sampler.address_u=clamp", "texture_transforms.objects.box.scale=[3,3]"],
         ],
     ),

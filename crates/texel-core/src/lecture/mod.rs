@@ -2,6 +2,7 @@
 //! the slides' order, the 1D magnification example, the DXGI format table,
 //! and the catalogue of their words.
 
+pub mod book_text;
 pub mod catalogue;
 pub mod code_path;
 pub mod formats;

@@ -16,7 +16,6 @@ pub mod texture_coordinates;
 
 use crate::camera::OrbitCamera;
 use crate::d3d12_sampler::SamplerDesc;
-use crate::lighting::Material;
 use crate::state::{LitView, StateError, from_partial_json};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
@@ -24,14 +23,14 @@ use serde_json::Value;
 use std::any::Any;
 
 /// A scene's state. The defaults are the book's values; the facets let a
-/// panel edit the camera, sampler, lights, texture transforms or material
+/// panel edit the camera, sampler, lights, materials or texture transforms
 /// without knowing which scene it is.
 pub trait SceneState: Default + Serialize + DeserializeOwned + 'static {
     /// Brings values a link or a JSON file may carry back into range (the
     /// camera's clamps, slider ranges). Lit scenes clamp their camera.
     fn sanitize(&mut self) {
         if let Some(view) = self.lit_view_mut() {
-            view.camera.clamp();
+            view.sanitize();
         }
     }
     /// The camera, sampler, lights and texture transforms of a lit scene.
@@ -46,9 +45,6 @@ pub trait SceneState: Default + Serialize + DeserializeOwned + 'static {
     }
     fn sampler_mut(&mut self) -> Option<&mut SamplerDesc> {
         self.lit_view_mut().map(|view| &mut view.sampler)
-    }
-    fn material_mut(&mut self) -> Option<&mut Material> {
-        None
     }
 }
 
@@ -79,7 +75,6 @@ pub trait AnyState {
     fn lit_view_mut(&mut self) -> Option<&mut LitView>;
     fn camera_mut(&mut self) -> Option<&mut OrbitCamera>;
     fn sampler_mut(&mut self) -> Option<&mut SamplerDesc>;
-    fn material_mut(&mut self) -> Option<&mut Material>;
     /// The concrete state, for a scene's own options panel.
     fn as_any_mut(&mut self) -> &mut dyn Any;
 }
@@ -108,9 +103,6 @@ impl<T: SceneState> AnyState for T {
     }
     fn sampler_mut(&mut self) -> Option<&mut SamplerDesc> {
         SceneState::sampler_mut(self)
-    }
-    fn material_mut(&mut self) -> Option<&mut Material> {
-        SceneState::material_mut(self)
     }
     fn as_any_mut(&mut self) -> &mut dyn Any {
         self

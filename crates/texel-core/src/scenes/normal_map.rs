@@ -7,10 +7,10 @@
 //! ([`texel_readout`]) says exactly what the picture shows (for one texel;
 //! the GPU filters between texels).
 
-use crate::camera::OrbitCamera;
-use crate::lighting::KEY_LIGHT_DIRECTIONS;
+use crate::camera::{FirstPersonCamera, OrbitCamera};
+use crate::lighting::{KEY_LIGHT_DIRECTIONS, Material};
 use crate::normal_map::reconstruct_z;
-use crate::state::{LitView, TextureTransforms, book_default_sampler};
+use crate::state::{LitView, TextureTransforms, book_default_sampler, materials};
 use crate::tangent::{bitangent, gram_schmidt, tangent_to_world};
 use crate::texture_transform::TextureTransform;
 use glam::{Mat3, Vec3};
@@ -58,6 +58,29 @@ impl NormalMapView {
     }
 }
 
+/// Which render items the scene draws.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NormalMapLayout {
+    /// The book's NormalMap demo: a box, a mirror globe, the grid, ten
+    /// columns with mirror spheres, under a sky sphere.
+    #[default]
+    Book,
+    /// A close-up stand: a brick wall, a tiled floor and a stone sphere.
+    Stand,
+}
+
+/// Which camera the scene is seen through.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CameraMode {
+    /// The book's first-person `Camera` (W/A/S/D and drag to look).
+    #[default]
+    FirstPerson,
+    /// The chapter 9 demos' orbit camera.
+    Orbit,
+}
+
 /// The scene's own switches (the panel edits these).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -82,6 +105,10 @@ pub struct NormalMapOptions {
     /// The key light's angle round the vertical axis, degrees (0: the book's
     /// direction); while orbiting, the angle at time 0.
     pub light_angle: f32,
+    pub layout: NormalMapLayout,
+    pub camera: CameraMode,
+    /// The book's reflection of the sky's cube map, weighted by Fresnel and shininess.
+    pub reflections: bool,
 }
 
 impl Default for NormalMapOptions {
@@ -94,8 +121,12 @@ impl Default for NormalMapOptions {
             view: NormalMapView::Lit,
             show_tbn: false,
             tbn_length: 0.25,
-            light_orbit: true,
+            // The book's lights are fixed; orbiting is a switch away.
+            light_orbit: false,
             light_angle: 0.0,
+            layout: NormalMapLayout::Book,
+            camera: CameraMode::FirstPerson,
+            reflections: true,
         }
     }
 }
@@ -135,16 +166,42 @@ pub struct NormalMapState {
     pub view: LitView,
     /// Set in links and on the command line as `normal_map.enabled=false` and so on.
     pub normal_map: NormalMapOptions,
+    /// The book's first-person camera, at (0, 2, -15) looking down +z.
+    pub first_person: FirstPersonCamera,
+}
+
+/// The close-up stand, seen through the orbit camera (`texel render --set` each).
+pub const STAND: [&str; 2] = ["normal_map.layout=stand", "normal_map.camera=orbit"];
+
+/// The book's NormalMap demo's materials (`BuildMaterials`), and the
+/// stand's stone sphere (TexColumns' stone0).
+pub fn book_materials() -> std::collections::BTreeMap<String, Material> {
+    materials(&[
+        ("bricks0", Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.1; 3], roughness: 0.3 }),
+        ("tile0", Material { diffuse_albedo: [0.9, 0.9, 0.9, 1.0], fresnel_r0: [0.2; 3], roughness: 0.1 }),
+        ("mirror0", Material { diffuse_albedo: [0.0, 0.0, 0.0, 1.0], fresnel_r0: [0.98, 0.97, 0.95], roughness: 0.1 }),
+        ("stone0", Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.05; 3], roughness: 0.3 }),
+    ])
 }
 
 impl Default for NormalMapState {
-    /// The camera looks at the brick wall from the front, a little above and
-    /// to the left, with the stone sphere in front of the wall; the lights
-    /// are the book's NormalMap demo's (0.8, 0.4, 0.2); the floor tiles 8 x 8
-    /// as the book's grid does.
+    /// The book's NormalMap demo: its layout, first-person camera, fixed
+    /// lights (0.8, 0.4, 0.2) and materials; the box's texture scale
+    /// (1, 0.5), the grid's 8 x 8 and the columns' (1.5, 2). The orbit
+    /// camera (for the stand) looks at the brick wall from the front, a
+    /// little above and to the left.
     fn default() -> Self {
-        let objects = [("wall", [1.0, 1.0]), ("floor", [8.0, 8.0]), ("sphere", [4.0, 2.0])];
-        let materials = ["bricks0", "tile0", "stone0"];
+        let objects = [
+            ("box", [1.0, 0.5]),
+            ("globe", [1.0, 1.0]),
+            ("grid", [8.0, 8.0]),
+            ("columns", [1.5, 2.0]),
+            ("spheres", [1.0, 1.0]),
+            ("wall", [1.0, 1.0]),
+            ("floor", [8.0, 8.0]),
+            ("sphere", [4.0, 2.0]),
+        ];
+        let materials = ["bricks0", "tile0", "mirror0", "stone0"];
         Self {
             view: LitView {
                 camera: OrbitCamera {
@@ -153,6 +210,7 @@ impl Default for NormalMapState {
                 },
                 sampler: book_default_sampler(),
                 light_strengths: [0.8, 0.4, 0.2],
+                materials: book_materials(),
                 texture_transforms: TextureTransforms {
                     objects: objects
                         .iter()
@@ -160,18 +218,36 @@ impl Default for NormalMapState {
                         .collect(),
                     materials: materials.iter().map(|name| ((*name).to_owned(), TextureTransform::default())).collect(),
                 },
+                ..LitView::default()
             },
             normal_map: NormalMapOptions::default(),
+            first_person: FirstPersonCamera::default(),
         }
     }
 }
 
 impl crate::scenes::SceneState for NormalMapState {
     fn sanitize(&mut self) {
-        self.view.camera.clamp();
+        self.view.sanitize();
+        self.first_person.clamp();
         self.normal_map.sanitize();
     }
     crate::lit_view_facets!();
+    /// The orbit camera only while it is the one in use (the first-person
+    /// camera has its own controls in the scene's panel).
+    fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
+        (self.normal_map.camera == CameraMode::Orbit).then_some(&mut self.view.camera)
+    }
+}
+
+impl NormalMapState {
+    /// The camera in use.
+    pub fn viewpoint(&self) -> &dyn crate::camera::Viewpoint {
+        match self.normal_map.camera {
+            CameraMode::FirstPerson => &self.first_person,
+            CameraMode::Orbit => &self.view.camera,
+        }
+    }
 }
 
 /// A normal-map sample (each channel 0..1, as a UNORM texture returns it)
@@ -315,7 +391,7 @@ mod tests {
         let turned = fixed.key_light_direction(0.0);
         assert!((turned.y - book.y).abs() < 1e-6 && (turned.length() - book.length()).abs() < 1e-5);
         assert!(turned.dot(Vec3::new(book.x, 0.0, book.z)).abs() < 1e-5, "a quarter turn: {turned}");
-        let orbiting = NormalMapOptions::default();
+        let orbiting = NormalMapOptions { light_orbit: true, ..NormalMapOptions::default() };
         assert!(close(orbiting.key_light_direction(0.0), book));
         assert!((orbiting.key_light_angle(3.0) - 90.0).abs() < 1e-4);
         assert!(orbiting.key_light_angle(f32::NAN).is_finite());

@@ -47,5 +47,5 @@ fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
     let shininess = 1.0 - material.roughness;
     let direct = compute_lighting(pass_data, normal, to_eye, diffuse_albedo, material.fresnel_r0, shininess);
     // The book takes alpha from the diffuse albedo.
-    return vec4<f32>(ambient.rgb + direct, diffuse_albedo.a);
+    return to_target(pass_data, vec4<f32>(ambient.rgb + direct, diffuse_albedo.a));
 }

@@ -19,6 +19,28 @@ struct Pass {
     time: f32,
     ambient_light: vec4<f32>,
     lights: array<Light, 3>,
+    // x: 1 as the book (UNORM back buffer), 0 sRGB-correct; yzw unused.
+    output: vec4<f32>,
+}
+
+// The sRGB decoding curve (IEC 61966-2-1), per channel.
+fn srgb_to_linear(c: vec3<f32>) -> vec3<f32> {
+    let v = saturate(c);
+    let low = v / 12.92;
+    let high = pow((v + 0.055) / 1.055, vec3<f32>(2.4));
+    return select(high, low, v <= vec3<f32>(0.04045));
+}
+
+// What a pixel shader returns to the scene target. The target is always an
+// _SRGB format, which encodes what is written. sRGB-correct: the shader
+// lit in linear light, so the encoding is what it needs. As the book: the
+// book's back buffer is R8G8B8A8_UNORM and shows the shader's value as the
+// stored byte, so write the value whose encoding is that byte.
+fn to_target(pass_data: Pass, colour: vec4<f32>) -> vec4<f32> {
+    if pass_data.output.x > 0.5 {
+        return vec4<f32>(srgb_to_linear(colour.rgb), colour.a);
+    }
+    return colour;
 }
 
 struct Object {

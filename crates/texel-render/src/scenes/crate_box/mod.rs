@@ -3,11 +3,11 @@
 use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::lit::GpuMesh;
-use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject, colour_texture};
+use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject};
 use crate::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use crate::target::RenderTarget;
 use glam::Mat4;
-use texel_core::mesh::create_box;
+use texel_core::geometry::create_subdivided_box;
 use texel_core::scenes::crate_box::CrateState;
 
 /// 512 texels a side: enough that point sampling shows single texels up
@@ -27,12 +27,14 @@ const MAGNIFIED: [&str; 4] = [
 pub const ENTRY: SceneEntry = SceneEntry {
     name: "crate",
     title: "Crate",
-    summary: "The book's Crate demo: a lit 1x1x1 box with a wood texture and its mip chain",
+    summary: "The book's Crate demo: a lit 1x1x1 box with a wood texture, point-filtered through s0 as the book's is",
     create: |gpu| Ok(Box::new(CrateScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<CrateState>,
     shader_source: crate::lit::chapter_9_source,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
+        GoldenState::new("srgb-correct", &["colour_space=srgb_correct"]),
+        GoldenState::new("split-view", &["split_view=true", "sampler.filter=MIN_MAG_MIP_LINEAR"]),
         GoldenState::new(
             "point-magnified",
             &["sampler.filter=MIN_MAG_MIP_POINT", MAGNIFIED[0], MAGNIFIED[1], MAGNIFIED[2], MAGNIFIED[3]],
@@ -60,16 +62,13 @@ pub struct CrateScene {
 impl CrateScene {
     pub fn new(gpu: &GpuContext) -> Result<Self, RenderError> {
         let state = CrateState::default();
-        let texture = colour_texture(
-            gpu,
-            &crate::gpu::label("crate", "wood_crate"),
-            texel_core::procedural::wood_crate(CRATE_TEXTURE_SIZE)?,
-        )?;
+        let texture = texel_core::procedural::wood_crate(CRATE_TEXTURE_SIZE)?;
         let world = LitWorld::new(
             gpu,
             "crate",
-            vec![GpuMesh::new(gpu, &crate::gpu::label("crate", "box"), &create_box(1.0, 1.0, 1.0))],
-            vec![WorldMaterial::new("wood_crate", state.material, texture)],
+            // CreateBox(1, 1, 1, 3): 1,152 vertices.
+            vec![GpuMesh::new(gpu, &crate::gpu::label("crate", "box"), &create_subdivided_box(1.0, 1.0, 1.0, 3))],
+            vec![WorldMaterial::generated("wood_crate", texture)],
             vec![WorldObject { name: "box", mesh: 0, material: 0, world_from_object: Mat4::IDENTITY }],
         );
         Ok(Self { state, world })
@@ -78,6 +77,14 @@ impl CrateScene {
 
 impl Scene for CrateScene {
     crate::scene_state!(state);
+
+    fn book_notes(&self) -> Vec<&'static str> {
+        vec![texel_core::lecture::catalogue::EN.book.follows_book]
+    }
+
+    fn sampler_note(&self) -> Option<&'static str> {
+        Some(texel_core::lecture::catalogue::EN.book.crate_sampler_note)
+    }
 
     fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
         LINKS
@@ -98,9 +105,6 @@ impl Scene for CrateScene {
         target: &RenderTarget,
         frame: FrameInfo,
     ) {
-        if let Some(material) = self.world.material_mut(0) {
-            *material = self.state.material;
-        }
         self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
     }
 }

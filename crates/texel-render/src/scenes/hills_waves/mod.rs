@@ -5,29 +5,26 @@ use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::grid_overlay::GridOverlay;
 use crate::lit::GpuMesh;
-use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject, colour_texture};
+use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject};
 use crate::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use crate::target::RenderTarget;
 use glam::{Mat4, Vec3};
 use texel_core::geometry::{create_grid, create_hills, create_subdivided_box};
-use texel_core::lighting::Material;
 use texel_core::mesh::Vertex;
-use texel_core::scenes::hills_waves::HillsWavesState;
+use texel_core::scenes::hills_waves::{BOOK_BOX, HillsWavesState};
 use texel_core::waves::{WaveParams, Waves};
 
 /// Tiling textures repeat 5x, so 256 texels keep them sharp at the demo's distance.
 const TEXTURE_SIZE: u32 = 256;
-/// The simulation advances in frames of this length, whatever the display
-/// rate, so a given time always gives the same water.
-const SIMULATION_FRAME: f32 = 1.0 / 60.0;
-/// Latest time the water is simulated to. Reaching time t means simulating
-/// from 0 (about 35 ms of CPU per simulated second here), so this bounds the
-/// work a single frame can ask for; later frames keep the last water while
-/// the texture still scrolls.
-pub const MAX_SIMULATED_SECONDS: f32 = 600.0;
-/// In the app, at most this many simulation frames per displayed frame
-/// (about 4 ms of CPU): scrubbing far ahead catches up over a few frames.
-const MAX_CATCH_UP_FRAMES: u32 = 120;
+/// In the app, at most this many solver steps per displayed frame (a few
+/// ms of CPU): scrubbing ahead catches up over a few frames.
+const MAX_CATCH_UP_STEPS: u64 = 120;
+/// A jump further ahead than this many seconds starts from still water this
+/// long before the time asked for (the disturbances in between are drawn,
+/// so the same seed and time give the same water): damping has taken any
+/// older wave below 1e-5 of its height, and reaching an hour costs what
+/// reaching two minutes does.
+const FAST_FORWARD_SECONDS: f64 = 120.0;
 const LINKS: &[(&str, &str)] = &[("land", "grass"), ("water", "water"), ("box", "wood_crate")];
 const WATER_MESH: usize = 1;
 /// The land: `CreateGrid(160, 160, 50, 50)` lifted by the hills' height.
@@ -44,6 +41,8 @@ pub const ENTRY: SceneEntry = SceneEntry {
     shader_source: crate::lit::chapter_9_source,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
+        GoldenState::new("srgb-correct", &["colour_space=srgb_correct"]),
+        GoldenState::new("book-box", &[BOOK_BOX[0], BOOK_BOX[1], BOOK_BOX[2], BOOK_BOX[3]]),
         GoldenState::new("grid-uv", &["grid_uv=true"]),
         GoldenState::new(
             "tiled-8-clamp",
@@ -66,41 +65,33 @@ pub struct HillsWavesScene {
     /// The land grid's uv rule, drawn when `grid_uv` is on.
     grid: GridOverlay,
     waves: Waves,
-    /// Simulated time of `waves`; rendering a time before it restarts the simulation.
-    simulated: f32,
-    /// The seed and disturbance switch `waves` was simulated with; a state
-    /// with others (a link, the panel, a reset) restarts the simulation.
-    simulated_for: (u64, bool),
+    /// Solver steps `waves` has run (its simulated time is this times dt);
+    /// rendering a time before it restarts the simulation.
+    simulated: u64,
+    /// The seed, disturbance switch and constants `waves` was simulated
+    /// with; a state with others (a link, the panel, a reset) restarts it.
+    simulated_for: (u64, bool, WaveParams),
     vertices: Vec<Vertex>,
     /// The GPU still holds water from before a restart, even if no step has run since.
     upload_pending: bool,
 }
 
-fn materials(gpu: &GpuContext) -> Result<Vec<WorldMaterial>, RenderError> {
-    let label = |name: &str| crate::gpu::label(SCENE, name);
+/// The box's index among the render items (its world matrix follows the state).
+const BOX_OBJECT: usize = 2;
+
+fn materials() -> Result<Vec<WorldMaterial>, RenderError> {
+    use texel_core::procedural;
     Ok(vec![
-        WorldMaterial::new(
-            "grass",
-            Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.01; 3], roughness: 0.125 },
-            colour_texture(gpu, &label("grass"), texel_core::procedural::grass(TEXTURE_SIZE)?)?,
-        ),
-        WorldMaterial::new(
-            "water",
-            Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.2; 3], roughness: 0.0 },
-            colour_texture(gpu, &label("water"), texel_core::procedural::water(TEXTURE_SIZE)?)?,
-        ),
-        WorldMaterial::new(
-            "wood_crate",
-            Material::default(),
-            colour_texture(gpu, &label("wood_crate"), texel_core::procedural::wood_crate(TEXTURE_SIZE)?)?,
-        ),
+        WorldMaterial::generated("grass", procedural::grass(TEXTURE_SIZE)?),
+        WorldMaterial::generated("water", procedural::water(TEXTURE_SIZE)?),
+        WorldMaterial::generated("wood_crate", procedural::wood_crate(TEXTURE_SIZE)?),
     ])
 }
 
 impl HillsWavesScene {
     pub fn new(gpu: &GpuContext) -> Result<Self, RenderError> {
         let state = HillsWavesState::default();
-        let waves = Waves::new(WaveParams::default(), state.seed);
+        let waves = Waves::new(state.waves, state.seed);
         let mut vertices = Vec::new();
         waves.write_vertices(&mut vertices);
         let params = waves.params();
@@ -112,45 +103,58 @@ impl HillsWavesScene {
             GpuMesh::new(gpu, &crate::gpu::label(SCENE, "water"), &water),
             GpuMesh::new(gpu, &crate::gpu::label(SCENE, "box"), &create_subdivided_box(8.0, 8.0, 8.0, 3)),
         ];
-        // Land first, water last, as the demo draws them.
+        // Water first, then the land and the box, as the demo pushes its
+        // render items (everything is opaque: blending is off).
         let objects = vec![
+            WorldObject { name: "water", mesh: WATER_MESH, material: 1, world_from_object: Mat4::IDENTITY },
             WorldObject { name: "land", mesh: 0, material: 0, world_from_object: Mat4::IDENTITY },
             WorldObject {
                 name: "box",
                 mesh: 2,
                 material: 2,
-                world_from_object: Mat4::from_translation(Vec3::new(3.0, 5.0, -9.0)),
+                world_from_object: Mat4::from_translation(Vec3::from(state.box_position)),
             },
-            WorldObject { name: "water", mesh: WATER_MESH, material: 1, world_from_object: Mat4::IDENTITY },
         ];
-        let world = LitWorld::new(gpu, SCENE, meshes, materials(gpu)?, objects);
+        let world = LitWorld::new(gpu, SCENE, meshes, materials()?, objects);
         let grid = GridOverlay::new(gpu, SCENE, &world, land, (LAND_M, LAND_N), Mat4::IDENTITY, ("land", "grass"));
-        let simulated_for = (state.seed, state.disturbances);
-        Ok(Self { state, world, grid, waves, simulated: 0.0, simulated_for, vertices, upload_pending: false })
+        let simulated_for = (state.seed, state.disturbances, state.waves);
+        Ok(Self { state, world, grid, waves, simulated: 0, simulated_for, vertices, upload_pending: false })
     }
 
-    /// Brings the water towards `time`: forwards in fixed frames, or from the
-    /// start when asked for an earlier time (scrubbing back) or a new seed.
-    /// `budget` caps the simulation frames run now (`None`: all of them).
-    fn simulate_to(&mut self, time: f32, budget: Option<u32>) -> bool {
-        let time = if time.is_finite() { time.clamp(0.0, MAX_SIMULATED_SECONDS) } else { 0.0 };
-        if time + 1e-6 < self.simulated || self.simulated_for != (self.state.seed, self.state.disturbances) {
-            self.restart();
+    /// Brings the water towards `time`: one solver step per dt of simulated
+    /// time, or from the start when asked for an earlier time (scrubbing
+    /// back), another seed or other constants. `budget` caps the steps run
+    /// now (`None`: all of them); a long jump ahead skips to still water
+    /// [`FAST_FORWARD_SECONDS`] before `time` first.
+    fn simulate_to(&mut self, time: f32, budget: Option<u64>) -> bool {
+        let mut params = self.state.waves;
+        params.sanitize();
+        let wanted = (self.state.seed, self.state.disturbances, params);
+        let time = if time.is_finite() { f64::from(time.max(0.0)) } else { 0.0 };
+        let dt = f64::from(params.time_step);
+        let target = ((time + 1e-6) / dt).floor() as u64;
+        if target < self.simulated || self.simulated_for != wanted {
+            self.restart(wanted);
         }
         let before = self.waves.steps();
-        let mut frames = 0;
-        while self.simulated + SIMULATION_FRAME <= time + 1e-6 && budget.is_none_or(|b| frames < b) {
-            self.waves.update(SIMULATION_FRAME, self.state.disturbances);
-            self.simulated += SIMULATION_FRAME;
-            frames += 1;
+        let fast_forward = (FAST_FORWARD_SECONDS / dt) as u64;
+        if target - self.simulated > fast_forward {
+            let skipped = target - fast_forward - self.simulated;
+            self.waves.skip(skipped, self.state.disturbances);
+            self.simulated += skipped;
         }
+        let steps = (target - self.simulated).min(budget.unwrap_or(u64::MAX));
+        for _ in 0..steps {
+            self.waves.update(params.time_step, self.state.disturbances);
+        }
+        self.simulated += steps;
         self.waves.steps() != before
     }
 
-    fn restart(&mut self) {
-        self.simulated_for = (self.state.seed, self.state.disturbances);
-        self.waves = Waves::new(*self.waves.params(), self.state.seed);
-        self.simulated = 0.0;
+    fn restart(&mut self, (seed, disturbances, params): (u64, bool, WaveParams)) {
+        self.simulated_for = (seed, disturbances, params);
+        self.waves = Waves::new(WaveParams { rows: 128, columns: 128, spatial_step: 1.0, ..params }, seed);
+        self.simulated = 0;
         self.upload_pending = true;
     }
 
@@ -162,6 +166,11 @@ impl HillsWavesScene {
 
 impl Scene for HillsWavesScene {
     crate::scene_state!(state);
+
+    fn book_notes(&self) -> Vec<&'static str> {
+        let text = texel_core::lecture::catalogue::EN.book;
+        vec![text.follows_slide, text.box_note]
+    }
 
     fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
         LINKS
@@ -196,7 +205,8 @@ impl Scene for HillsWavesScene {
         target: &RenderTarget,
         frame: FrameInfo,
     ) {
-        let budget = frame.interactive.then_some(MAX_CATCH_UP_FRAMES);
+        let budget = frame.interactive.then_some(MAX_CATCH_UP_STEPS);
+        self.world.set_world_from_object(BOX_OBJECT, Mat4::from_translation(Vec3::from(self.state.box_position)));
         // Upload only when the water changed: at time 0 (paused after a reset)
         // the same 128 x 128 vertices would otherwise be re-sent every frame.
         if self.simulate_to(frame.time, budget) || self.upload_pending {

@@ -11,11 +11,13 @@ use texel_core::mesh::MeshData;
 /// lighting uses, with the interpolated vertex normal and tangent.
 pub(super) fn texel_under(scene: &NormalMapScene, at: [f32; 2], aspect: f32, time: f32) -> Vec<(String, String)> {
     let view = &scene.state.view;
-    let Some((origin, direction)) = texel_core::pick::ray_through(view.camera.clip_from_world(aspect), at.into())
+    let Some((origin, direction)) =
+        texel_core::pick::ray_through(scene.state.viewpoint().clip_from_world(aspect), at.into())
     else {
         return Vec::new();
     };
-    let items: Vec<&WorldObject> = scene.world.objects().collect();
+    let layout = scene.state.normal_map.layout;
+    let items: Vec<&WorldObject> = scene.world.objects().filter(|item| super::layout_of(item) == layout).collect();
     let meshes: Vec<(&MeshData, Mat4)> = items
         .iter()
         .filter_map(|item| scene.cpu_meshes.get(item.mesh).map(|mesh| (mesh, item.world_from_object)))

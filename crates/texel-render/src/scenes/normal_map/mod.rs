@@ -1,80 +1,82 @@
-//! The Normal-map scene: a focused stand after the book's NormalMap demo
-//! (chapter 19): a brick wall, a tiled floor and a stone sphere whose bricks
-//! come only from the normal map, lit by the book's three directional
-//! lights with the key light able to orbit. The lecture's switches (on/off,
-//! strength, flip green, two-channel), its views, and the T, B, N vectors
-//! drawn as lines at the wall's and sphere's vertices.
+//! The Normal-map scene: the book's NormalMap demo (chapter 19) as its
+//! default layout (a bricks box, a mirror globe, the tiled grid, ten brick
+//! columns with mirror spheres, a sky sphere whose cube map the shader
+//! reflects, the first-person camera at (0, 2, -15), fixed lights), and a
+//! close-up stand (a brick wall, a tiled floor and a stone sphere whose
+//! bricks come only from the normal map) as the second. The lecture's
+//! switches (on/off, strength, flip green, two-channel), its views, and the
+//! T, B, N vectors drawn as lines.
 //!
-//! The pixel shader is `shader.wgsl` (NormalMap.hlsl), drawn by the shared
-//! [`LitWorld`] with a normal map per material; the state and the CPU
-//! version of its per-texel maths live in `texel_core::scenes::normal_map`,
-//! the wall and the TBN lines in `texel_core::geometry` and `texel_core::tbn`.
+//! The pixel shader is `shader.wgsl`, drawn by the shared [`LitWorld`] with
+//! a normal map per material; the sky is `sky.wgsl` (`sky.rs`); the items
+//! of both layouts are `layout.rs`. The state and the CPU version of the
+//! per-texel maths live in `texel_core::scenes::normal_map`.
 
 mod inspect;
+pub mod layout;
+pub mod sky;
 
 use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::gpu;
 use crate::lit::{GpuMesh, LitShader, UniformBuffer};
-use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject, colour_texture};
+use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial};
+use crate::material_texture::TextureSource;
 use crate::sampling::SampledTexture;
 use crate::scene::{FrameInfo, GoldenState, Goldens, IMAGE_FILES, Scene, SceneEntry};
 use crate::target::RenderTarget;
 use bytemuck::{Pod, Zeroable};
-use glam::{Mat4, Vec3};
-use texel_core::geometry::{create_grid, create_sphere, create_wall};
-use texel_core::lighting::Material;
+use glam::Vec3;
+use layout::{BRICKS, MATERIALS, layout_of};
 use texel_core::mesh::MeshData;
 use texel_core::mip::ColorSpace;
 use texel_core::normal_map::NormalMapError;
-use texel_core::scenes::normal_map::{NormalMapOptions, NormalMapState};
-use texel_core::tbn::{TbnVertex, tbn_lines};
+use texel_core::scenes::normal_map::{CameraMode, NormalMapLayout, NormalMapOptions, NormalMapState};
+use texel_core::tbn::TbnVertex;
 use wgpu::util::DeviceExt;
 
 const SCENE: &str = "normal-map";
-/// Colour maps and normal maps alike: the wall shows about 160 texels of
-/// each repeat at the goldens' size, and both are made at start-up (in the
+/// Colour maps and normal maps alike: a brick repeat covers about 160
+/// texels at the goldens' size, and both are made at start-up (in the
 /// browser too), where 256 keeps that to a few tens of milliseconds.
 const TEXTURE_SIZE: u32 = 256;
-/// World units one repeat of the bricks covers on every face of the wall,
-/// so bricks keep their shape on the wall's narrow sides and top.
-const WALL_UNITS_PER_REPEAT: f32 = 1.5;
-const WALL_SIZE: [f32; 3] = [6.0, 3.0, 0.5];
-const SPHERE_RADIUS: f32 = 1.0;
-const LINKS: &[(&str, &str)] = &[("wall", "bricks0"), ("floor", "tile0"), ("sphere", "stone0")];
 
-/// The material indices of the wall's colour and normal maps, the floor's and the sphere's.
-pub const MATERIALS: [&str; 3] = ["bricks0", "tile0", "stone0"];
-
-/// The wall's left end up close, where single bricks and their bevels fill
-/// the picture (the lecture's "Without / With" comparison).
-const CLOSE_UP: [&str; 4] =
-    ["camera.radius=2.2", "camera.target=[-1.8,1.6,1.75]", "camera.theta=4.4", "camera.phi=1.45"];
+/// The stand's wall's left end up close through the orbit camera, where
+/// single bricks and their bevels fill the picture (the lecture's "Without
+/// / With" comparison).
+const CLOSE_UP: [&str; 6] =
+    [STAND[0], STAND[1], "camera.radius=2.2", "camera.target=[-1.8,1.6,1.75]", "camera.theta=4.4", "camera.phi=1.45"];
+use texel_core::scenes::normal_map::STAND;
 
 pub const ENTRY: SceneEntry = SceneEntry {
     name: SCENE,
     title: "Normal mapping",
-    summary: "After the book's NormalMap demo: a brick wall, a tiled floor and a sphere, normal mapping on and off, TBN vectors",
+    summary: "The book's NormalMap demo (box, mirror globe, columns, sky cube map) and a close-up stand: normal mapping on and off, TBN vectors",
     create: |gpu| Ok(Box::new(NormalMapScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<NormalMapState>,
     shader_source,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
-        GoldenState::new("flat", &["normal_map.enabled=false"]),
+        GoldenState::new("book-flat", &["normal_map.enabled=false"]),
+        GoldenState::new("srgb-correct", &["colour_space=srgb_correct"]),
+        GoldenState::new("no-reflections", &["normal_map.reflections=false"]),
+        GoldenState::new("stand", &STAND),
+        GoldenState::new("flat", &[STAND[0], STAND[1], "normal_map.enabled=false"]),
         GoldenState::new("close-up", &CLOSE_UP),
         GoldenState::new(
             "close-up-flat",
-            &[CLOSE_UP[0], CLOSE_UP[1], CLOSE_UP[2], CLOSE_UP[3], "normal_map.enabled=false"],
+            &[CLOSE_UP[0], CLOSE_UP[1], CLOSE_UP[2], CLOSE_UP[3], CLOSE_UP[4], CLOSE_UP[5], "normal_map.enabled=false"],
         ),
-        GoldenState::new("flip-green", &["normal_map.flip_green=true"]),
-        GoldenState::new("strength-2", &["normal_map.strength=2"]),
-        GoldenState::new("two-channel", &["normal_map.two_channel=true"]),
-        GoldenState::new("light-from-right", &["normal_map.light_orbit=false", "normal_map.light_angle=270"]),
-        GoldenState::new("view-albedo", &["normal_map.view=albedo"]),
-        GoldenState::new("view-normal-map", &["normal_map.view=normal_map"]),
-        GoldenState::new("view-tangent-normal", &["normal_map.view=tangent_normal"]),
-        GoldenState::new("view-world-normal", &["normal_map.view=world_normal"]),
-        GoldenState::new("tbn", &["normal_map.show_tbn=true"]),
+        GoldenState::new("flip-green", &[STAND[0], STAND[1], "normal_map.flip_green=true"]),
+        GoldenState::new("strength-2", &[STAND[0], STAND[1], "normal_map.strength=2"]),
+        GoldenState::new("two-channel", &[STAND[0], STAND[1], "normal_map.two_channel=true"]),
+        GoldenState::new("light-from-right", &[STAND[0], STAND[1], "normal_map.light_angle=270"]),
+        GoldenState::new("view-albedo", &[STAND[0], STAND[1], "normal_map.view=albedo"]),
+        GoldenState::new("view-normal-map", &[STAND[0], STAND[1], "normal_map.view=normal_map"]),
+        GoldenState::new("view-tangent-normal", &[STAND[0], STAND[1], "normal_map.view=tangent_normal"]),
+        GoldenState::new("view-world-normal", &[STAND[0], STAND[1], "normal_map.view=world_normal"]),
+        GoldenState::new("tbn", &[STAND[0], STAND[1], "normal_map.show_tbn=true"]),
+        GoldenState::new("book-tbn", &["normal_map.show_tbn=true"]),
     ]),
 };
 
@@ -92,7 +94,7 @@ pub fn shader_source() -> String {
 pub struct NormalMapParams {
     /// Normal mapping on, flip green, two-channel, view.
     pub flags: [u32; 4],
-    /// Strength, TBN line length, unused, unused.
+    /// Strength, TBN line length, reflections on (1) / off (0), unused.
     pub values: [f32; 4],
 }
 const _: () = assert!(size_of::<NormalMapParams>() == 32);
@@ -106,7 +108,7 @@ impl NormalMapParams {
                 u32::from(options.two_channel),
                 options.view.shader_index(),
             ],
-            values: [options.strength, options.tbn_length, 0.0, 0.0],
+            values: [options.strength, options.tbn_length, f32::from(u8::from(options.reflections)), 0.0],
         }
     }
 }
@@ -172,7 +174,7 @@ fn tbn_pipeline(gpu: &GpuContext, world: &LitWorld) -> wgpu::RenderPipeline {
             module: world.module(),
             entry_point: Some("fs_tbn"),
             compilation_options: Default::default(),
-            targets: &gpu::color_target(Some(wgpu::BlendState::ALPHA_BLENDING)),
+            targets: &gpu::color_target(None),
         }),
         multiview_mask: None,
         cache: None,
@@ -182,10 +184,18 @@ fn tbn_pipeline(gpu: &GpuContext, world: &LitWorld) -> wgpu::RenderPipeline {
 pub struct NormalMapScene {
     state: NormalMapState,
     world: LitWorld,
+    /// The lit shader with its environment (the sky cube maps), kept to
+    /// build a loaded normal map's bind groups.
+    shader: LitShader,
+    sky: sky::Sky,
+    /// What the sky's cube maps are on the GPU (book, sRGB-correct).
+    sky_descriptions: [String; 2],
+    sky_is_cube: bool,
     params: UniformBuffer<NormalMapParams>,
     tbn_pipeline: wgpu::RenderPipeline,
     tbn_vertices: wgpu::Buffer,
-    tbn_vertex_count: u32,
+    /// The stand's lines, then the book layout's.
+    tbn_ranges: [std::ops::Range<u32>; 2],
     /// CPU copies for the texel readout under the cursor: the meshes (by
     /// item mesh index) and each material's level-0 normal map.
     cpu_meshes: Vec<MeshData>,
@@ -199,91 +209,94 @@ impl NormalMapScene {
         let params = UniformBuffer::new(gpu, &label("normal_map_params"), NormalMapParams::new(&state.normal_map));
         let bricks_normal = procedural_normal_map("bricks", procedural::bricks_normal_map(TEXTURE_SIZE))?;
         let tile_normal = procedural_normal_map("tile", procedural::tile_normal_map(TEXTURE_SIZE))?;
-        let normal_images = vec![bricks_normal.clone(), tile_normal.clone(), bricks_normal.clone()];
+        // The book's default_nmap.dds for the mirrors: (128, 128, 255), gloss 1.
+        let flat_normal = texel_core::RgbaImage::from_pixels(1, 1, vec![128, 128, 255, 255])?;
+        let normal_images =
+            vec![bricks_normal.clone(), tile_normal.clone(), flat_normal.clone(), bricks_normal.clone()];
         let bricks_normal = normal_map_texture(gpu, &label("bricks_nmap"), bricks_normal)?;
         let tile_normal = normal_map_texture(gpu, &label("tile_nmap"), tile_normal)?;
-        // The book's NormalMap demo's bricks0 and tile0; the sphere is the
-        // TexColumns stone0 with the bricks' normal map: its bricks are only
-        // in the normal map, so switching it off leaves plain stone.
-        let material = |name, material, colour, normal: &SampledTexture| WorldMaterial {
+        let flat_normal = normal_map_texture(gpu, &label("default_nmap"), flat_normal)?;
+        let white = texel_core::RgbaImage::from_pixels(1, 1, vec![255; 4])?;
+        let material = |name, colour, normal: &SampledTexture| WorldMaterial {
             normal_map: Some(normal.clone()),
-            ..WorldMaterial::new(name, material, colour)
+            ..WorldMaterial::generated(name, colour)
         };
+        // Indexed as layout::MATERIALS; their constants are the state's.
         let materials = vec![
-            material(
-                MATERIALS[0],
-                Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.1; 3], roughness: 0.3 },
-                colour_texture(gpu, &label("bricks"), procedural::bricks(TEXTURE_SIZE)?)?,
-                &bricks_normal,
-            ),
-            material(
-                MATERIALS[1],
-                Material { diffuse_albedo: [0.9, 0.9, 0.9, 1.0], fresnel_r0: [0.2; 3], roughness: 0.1 },
-                colour_texture(gpu, &label("tile"), procedural::tile(TEXTURE_SIZE)?)?,
-                &tile_normal,
-            ),
-            material(
-                MATERIALS[2],
-                Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.05; 3], roughness: 0.3 },
-                colour_texture(gpu, &label("stone"), procedural::stone(TEXTURE_SIZE)?)?,
-                &bricks_normal,
-            ),
+            material(MATERIALS[0], procedural::bricks(TEXTURE_SIZE)?, &bricks_normal),
+            material(MATERIALS[1], procedural::tile(TEXTURE_SIZE)?, &tile_normal),
+            // The book's white1x1.dds: the mirrors' colour is all reflection.
+            material(MATERIALS[2], white, &flat_normal),
+            material(MATERIALS[3], procedural::stone(TEXTURE_SIZE)?, &bricks_normal),
         ];
-
-        let wall = create_wall(WALL_SIZE, WALL_UNITS_PER_REPEAT);
-        let sphere = create_sphere(SPHERE_RADIUS, 20, 20);
-        // 20 x 20 (the book's 20 x 30 made square so the 8 x 8 tiling keeps tiles square).
-        let floor = create_grid(20.0, 20.0, 40, 40);
-        // The wall stands on the floor behind the sphere; its front face (-z) looks at the camera.
-        let wall_at = Mat4::from_translation(Vec3::new(0.0, 0.5 * WALL_SIZE[1], 2.0));
-        let sphere_at = Mat4::from_translation(Vec3::new(1.6, SPHERE_RADIUS, 0.0));
-        let mut tbn = tbn_lines(&wall, wall_at);
-        tbn.extend(tbn_lines(&sphere, sphere_at));
+        let layouts = layout::build();
         let tbn_vertices = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some(&label("tbn_vertices")),
-            contents: bytemuck::cast_slice(&tbn),
+            contents: bytemuck::cast_slice(&layouts.tbn),
             usage: wgpu::BufferUsages::VERTEX,
         });
-        let meshes = vec![
-            GpuMesh::new(gpu, &label("wall"), &wall),
-            GpuMesh::new(gpu, &label("floor"), &floor),
-            GpuMesh::new(gpu, &label("sphere"), &sphere),
-        ];
-        let objects = [("wall", 0, 0, wall_at), ("floor", 1, 1, Mat4::IDENTITY), ("sphere", 2, 2, sphere_at)]
-            .into_iter()
-            .map(|(name, mesh, material, world_from_object)| WorldObject { name, mesh, material, world_from_object })
-            .collect();
-        let shader = LitShader { source: shader_source(), pass_extra: Some(params.buffer.clone()), normal_maps: true };
-        let world = LitWorld::with_shader(gpu, SCENE, &shader, meshes, materials, objects);
+        let tbn_ranges = [0..layouts.stand_tbn as u32, layouts.stand_tbn as u32..layouts.tbn.len() as u32];
+        let names = ["wall", "floor", "stand_sphere", "box", "grid", "sphere", "cylinder"];
+        let meshes =
+            layouts.meshes.iter().zip(names).map(|(mesh, name)| GpuMesh::new(gpu, &label(name), mesh)).collect();
+        let cubes = sky::cubes(gpu)?;
+        let shader = LitShader {
+            source: shader_source(),
+            pass_extra: Some(params.buffer.clone()),
+            normal_maps: true,
+            environment: Some(cubes.environment.clone()),
+        };
+        let world = LitWorld::with_shader(gpu, SCENE, &shader, meshes, materials, layouts.objects);
+        let sky = sky::Sky::new(gpu, &world, &cubes.environment);
         Ok(Self {
             state,
             tbn_pipeline: tbn_pipeline(gpu, &world),
             world,
+            shader,
+            sky,
+            sky_descriptions: cubes.descriptions,
+            sky_is_cube: cubes.is_cube,
             params,
             tbn_vertices,
-            tbn_vertex_count: tbn.len() as u32,
-            cpu_meshes: vec![wall, floor, sphere],
+            tbn_ranges,
+            cpu_meshes: layouts.meshes,
             normal_images,
         })
     }
 
     /// Replaces a material's colour map (index into [`MATERIALS`]), e.g. a loaded file.
-    pub fn set_colour_map(&mut self, material: usize, texture: SampledTexture) {
+    pub fn set_colour_map(&mut self, material: usize, texture: TextureSource) {
         self.world.set_texture(material, texture);
     }
 
     /// Replaces a material's normal map (index into [`MATERIALS`]); upload it
     /// with [`normal_map_texture`] so it is UNORM with renormalised mips.
     pub fn set_normal_map(&mut self, gpu: &GpuContext, material: usize, texture: &SampledTexture) {
-        self.world.set_normal_map(gpu, material, texture);
+        self.world.set_normal_map(gpu, material, texture, &self.shader);
+    }
+
+    /// The sky's cube maps as uploaded (book, sRGB-correct), and whether
+    /// both went up as cube textures.
+    pub fn sky_cubes(&self) -> (&[String; 2], bool) {
+        (&self.sky_descriptions, self.sky_is_cube)
+    }
+
+    /// The render items of the layout in use, in drawing order.
+    pub fn drawn_items(&self) -> Vec<crate::lit_world::WorldObject> {
+        self.world.objects().filter(|item| layout_of(item) == self.state.normal_map.layout).cloned().collect()
     }
 }
 
 impl Scene for NormalMapScene {
     crate::scene_state!(state);
 
+    fn book_notes(&self) -> Vec<&'static str> {
+        let text = texel_core::lecture::catalogue::EN.book;
+        vec![text.follows_book, text.layout_note]
+    }
+
     fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
-        LINKS
+        layout::LINKS
     }
 
     fn lit_world(&self) -> Option<&LitWorld> {
@@ -291,7 +304,7 @@ impl Scene for NormalMapScene {
     }
 
     fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
-        Some(&mut self.state.normal_map)
+        Some(&mut self.state)
     }
 
     fn is_animated(&self) -> bool {
@@ -302,13 +315,33 @@ impl Scene for NormalMapScene {
         Some(IMAGE_FILES)
     }
 
-    /// A PNG, JPEG or DDS file for the brick wall: a normal map when its name
+    /// The first-person camera takes the drag: a quarter of a degree a
+    /// point, `Pitch(dy)` and `RotateY(dx)` as the book's `OnMouseMove`.
+    fn drag(&mut self, from: [f32; 2], to: [f32; 2], size: [f32; 2], _start: bool) -> bool {
+        if self.state.normal_map.camera != CameraMode::FirstPerson {
+            return false;
+        }
+        let dx = (to[0] - from[0]) * size[0];
+        let dy = (to[1] - from[1]) * size[1];
+        self.state.first_person.turn_by_pixels(dx, dy);
+        true
+    }
+
+    fn walk(&mut self, forward: f32, right: f32, seconds: f32) -> bool {
+        if self.state.normal_map.camera != CameraMode::FirstPerson {
+            return false;
+        }
+        self.state.first_person.walk(forward, right, seconds);
+        true
+    }
+
+    /// A PNG, JPEG or DDS file for the bricks: a normal map when its name
     /// says so (`*_n.png`, `*normal*`, `*_nrm*`), otherwise its colour map.
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
-        let file = crate::texture_file::decode(name, bytes)?;
-        let description = file.description.clone();
-        let label = label(&format!("opened::{name}"));
         if crate::texture_file::looks_like_normal_map(name) {
+            let file = crate::texture_file::decode(name, bytes)?;
+            let description = file.description.clone();
+            let label = label(&format!("opened::{name}"));
             let two_channel = file.two_channel;
             let base = file
                 .levels
@@ -316,19 +349,17 @@ impl Scene for NormalMapScene {
                 .next()
                 .ok_or_else(|| RenderError::FileNotAccepted(format!("{name} has no image")))?;
             let texture = normal_map_texture(gpu, &label, base.clone())?;
-            self.set_normal_map(gpu, 0, &texture);
-            if let Some(image) = self.normal_images.get_mut(0) {
+            self.set_normal_map(gpu, BRICKS, &texture);
+            if let Some(image) = self.normal_images.get_mut(BRICKS) {
                 *image = base;
             }
             self.state.normal_map.two_channel = two_channel;
             let note = if two_channel { "; two-channel (z reconstructed) switched on" } else { "" };
-            Ok(format!("{name} ({description}) is now the wall's normal map{note}"))
+            Ok(format!("{name} ({description}) is now the bricks' normal map{note}"))
         } else {
-            let (texture, upload) = file.upload_colour(gpu, &label)?;
-            self.set_colour_map(0, texture);
-            Ok(format!(
-                "{name} ({description}; {upload}) is now the wall's colour map (name a file *_n.png or *normal* to load a normal map)"
-            ))
+            let (texture, what) = crate::texture_file::open_colour_source(gpu, SCENE, name, bytes)?;
+            self.set_colour_map(BRICKS, texture);
+            Ok(format!("{what} is now the bricks' colour map (name a file *_n.png or *normal* to load a normal map)"))
         }
     }
 
@@ -348,14 +379,26 @@ impl Scene for NormalMapScene {
         let mut options = self.state.normal_map.clone();
         options.sanitize();
         self.params.set(gpu, NormalMapParams::new(&options));
+        let layout = options.layout;
+        self.world.show_only(|item| layout_of(item) == layout);
         let mut world_frame = WorldFrame::new(&self.state.view, frame.time);
+        world_frame.viewpoint = self.state.viewpoint();
         world_frame.lights[0].direction = options.key_light_direction(frame.time).to_array();
+        let halves = world_frame.halves(target);
         let mut pass = self.world.render(gpu, encoder, target, &world_frame);
-        if options.show_tbn && self.tbn_vertex_count > 0 {
+        // The book draws the sky after the opaque items.
+        for (space, [x, y, width, height]) in &halves {
+            pass.set_scissor_rect(*x, *y, *width, *height);
+            self.sky.draw(&mut pass, &self.world, *space);
+        }
+        let (width, height) = target.size();
+        pass.set_scissor_rect(0, 0, width, height);
+        let lines = self.tbn_ranges[usize::from(layout == NormalMapLayout::Book)].clone();
+        if options.show_tbn && !lines.is_empty() {
             pass.set_pipeline(&self.tbn_pipeline);
-            pass.set_bind_group(0, self.world.pass_bind_group(), &[]);
+            pass.set_bind_group(0, self.world.pass_bind_group(self.state.view.colour_space), &[]);
             pass.set_vertex_buffer(0, self.tbn_vertices.slice(..));
-            pass.draw(0..self.tbn_vertex_count, 0..1);
+            pass.draw(lines, 0..1);
         }
     }
 }

@@ -1,6 +1,7 @@
-// The book's NormalMap.hlsl (Luna, chapter 19) in WGSL, without the cube
-// map: the vertex carries TangentU, the pixel shader builds the TBN basis by
-// Gram-Schmidt and takes the normal from the normal map. Plus the lecture's
+// The book's NormalMap demo's Default.hlsl (Luna, chapter 19) in WGSL: the
+// vertex carries TangentU, the pixel shader builds the TBN basis by
+// Gram-Schmidt, takes the normal from the normal map, and reflects the
+// sky's cube map weighted by Fresnel and shininess. Plus the lecture's
 // switches (on/off, strength, flip green, two-channel) and views, and the
 // T, B, N lines. Prepended with shaders/lighting.wgsl and shaders/sampling.wgsl.
 // texel_core::normal_map_scene does the same per texel on the CPU (the
@@ -10,7 +11,7 @@
 struct NormalMapParams {
     // x: normal mapping on (1) / off (0), y: flip green, z: two-channel, w: view (VIEW_*).
     flags: vec4<u32>,
-    // x: strength, y: TBN line length (world units), zw: unused.
+    // x: strength, y: TBN line length (world units), z: cube-map reflection on (1) / off (0), w: unused.
     values: vec4<f32>,
 }
 
@@ -29,6 +30,9 @@ const VIEW_WORLD_NORMAL: u32 = 4u;
 @group(2) @binding(2) var<uniform> sampling: SamplingParams;
 // gNormalMap: a UNORM (not sRGB) texture, so the shader reads the stored values.
 @group(3) @binding(0) var normal_map: texture_2d<f32>;
+// gCubeMap, the sky, read with the book's s2 (linearWrap).
+@group(3) @binding(1) var cube_map: texture_cube<f32>;
+@group(3) @binding(2) var cube_sampler: sampler;
 
 struct VertexIn {
     @location(0) position: vec3<f32>,
@@ -119,12 +123,10 @@ fn sample_normal_map(uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec4<f32>
 
 // The render target is sRGB: writing x stores srgb_encode(x). A view that
 // shows data (a normal as colour) writes the sRGB decoding of the value so
-// that the stored byte is the value itself, the way normal maps are drawn.
+// that the stored byte is the value itself, the way normal maps are drawn,
+// in either colour space.
 fn as_stored_colour(c: vec3<f32>) -> vec3<f32> {
-    let v = saturate(c);
-    let low = v / 12.92;
-    let high = pow((v + 0.055) / 1.055, vec3<f32>(2.4));
-    return select(high, low, v <= vec3<f32>(0.04045));
+    return srgb_to_linear(c);
 }
 
 @fragment
@@ -144,10 +146,15 @@ fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
         // The book's "Uncomment to turn off normal mapping": bumpedNormalW = pin.NormalW.
         bumped_normal = unit_normal;
     }
+    let to_eye = normalize(pass_data.eye_position - pin.world_position);
+    // The reflection vector and its cube-map sample, before any branch
+    // (implicit derivatives need uniform control flow).
+    let reflected = reflect(-to_eye, bumped_normal);
+    let reflection_colour = textureSample(cube_map, cube_sampler, reflected);
 
     switch normal_params.flags.w {
         case VIEW_ALBEDO: {
-            return vec4<f32>(diffuse_albedo.rgb, 1.0);
+            return to_target(pass_data, vec4<f32>(diffuse_albedo.rgb, 1.0));
         }
         case VIEW_NORMAL_MAP: {
             return vec4<f32>(as_stored_colour(stored.rgb), 1.0);
@@ -161,14 +168,19 @@ fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
         default: {}
     }
 
-    let to_eye = normalize(pass_data.eye_position - pin.world_position);
     let ambient = pass_data.ambient_light * diffuse_albedo;
     // The book: shininess = (1 - roughness) * normalMapSample.a (the gloss
     // mask). Kept above zero: blinn_phong's pow(x, 0) is NaN at x = 0, and
     // a loaded map may have alpha 0.
     let shininess = max((1.0 - material.roughness) * stored.a, 1.0 / 256.0);
     let direct = compute_lighting(pass_data, bumped_normal, to_eye, diffuse_albedo, material.fresnel_r0, shininess);
-    return vec4<f32>(ambient.rgb + direct, diffuse_albedo.a);
+    var lit = ambient.rgb + direct;
+    if normal_params.values.z > 0.5 {
+        // The book: litColor.rgb += shininess * fresnelFactor * reflectionColor.rgb.
+        let fresnel_factor = schlick_fresnel(material.fresnel_r0, bumped_normal, reflected);
+        lit = lit + shininess * fresnel_factor * reflection_colour.rgb;
+    }
+    return to_target(pass_data, vec4<f32>(lit, diffuse_albedo.a));
 }
 
 // The T (red), B (green), N (blue) lines: each vertex of a line is a point

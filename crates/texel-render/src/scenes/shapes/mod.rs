@@ -6,12 +6,11 @@ use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::grid_overlay::GridOverlay;
 use crate::lit::GpuMesh;
-use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject, colour_texture};
+use crate::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject};
 use crate::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use crate::target::RenderTarget;
 use glam::{Mat4, Vec3};
 use texel_core::geometry::{create_cylinder, create_grid, create_sphere, create_subdivided_box};
-use texel_core::lighting::Material;
 use texel_core::scenes::shapes::ShapesState;
 
 const TEXTURE_SIZE: u32 = 256;
@@ -29,6 +28,11 @@ pub const ENTRY: SceneEntry = SceneEntry {
     shader_source: crate::lit::chapter_9_source,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
+        GoldenState::new("srgb-correct", &["colour_space=srgb_correct"]),
+        GoldenState::new(
+            "full-mip-chains",
+            &["mip_levels.bricks0=full", "mip_levels.stone0=full", "mip_levels.tile0=full"],
+        ),
         GoldenState::new(
             "floor-x2-point",
             &["texture_transforms.objects.grid.scale=[2,2]", "sampler.filter=MIN_MAG_MIP_POINT"],
@@ -46,22 +50,11 @@ pub struct ShapesScene {
 impl ShapesScene {
     pub fn new(gpu: &GpuContext) -> Result<Self, RenderError> {
         let label = |name: &str| crate::gpu::label("shapes", name);
+        // Their constants and mip levels are the state's (`materials`, `mip_levels`).
         let materials = vec![
-            WorldMaterial::new(
-                "bricks0",
-                Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.02; 3], roughness: 0.1 },
-                colour_texture(gpu, &label("bricks"), texel_core::procedural::bricks(TEXTURE_SIZE)?)?,
-            ),
-            WorldMaterial::new(
-                "stone0",
-                Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.05; 3], roughness: 0.3 },
-                colour_texture(gpu, &label("stone"), texel_core::procedural::stone(TEXTURE_SIZE)?)?,
-            ),
-            WorldMaterial::new(
-                "tile0",
-                Material { diffuse_albedo: [0.9, 0.9, 0.9, 1.0], fresnel_r0: [0.02; 3], roughness: 0.3 },
-                colour_texture(gpu, &label("tile"), texel_core::procedural::tile(TEXTURE_SIZE)?)?,
-            ),
+            WorldMaterial::generated("bricks0", texel_core::procedural::bricks(TEXTURE_SIZE)?),
+            WorldMaterial::generated("stone0", texel_core::procedural::stone(TEXTURE_SIZE)?),
+            WorldMaterial::generated("tile0", texel_core::procedural::tile(TEXTURE_SIZE)?),
         ];
         let grid = create_grid(20.0, 30.0, GRID_M, GRID_N);
         let meshes = vec![
@@ -106,6 +99,10 @@ impl ShapesScene {
 
 impl Scene for ShapesScene {
     crate::scene_state!(state);
+
+    fn book_notes(&self) -> Vec<&'static str> {
+        vec![texel_core::lecture::catalogue::EN.book.follows_book]
+    }
 
     fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
         LINKS
