@@ -37,3 +37,24 @@ fn the_readout_names_the_object_and_the_vectors_under_the_cursor() {
     assert_eq!(value(&flat, "world normal"), value(&flat, "vertex normal N"), "{flat:?}");
     let _ = scene.as_mut();
 }
+
+/// The book's first-person camera: W walks 10 units a second, a drag turns
+/// it; with the orbit camera the scene leaves both to the app's orbit.
+#[test]
+fn the_first_person_camera_walks_and_looks() {
+    let gpu = gpu();
+    let entry = registry::find("normal-map").expect("scene");
+    let mut scene = (entry.create)(&gpu).expect("create");
+    assert!(scene.camera_mut().is_none(), "no orbit camera while the first-person one is in use");
+    assert!(scene.walk(1.0, 0.0, 0.2));
+    let position = &scene.state_json()["first_person"]["position"];
+    assert_eq!(position, &serde_json::json!([0.0, 2.0, -13.0]), "2 units in a fifth of a second");
+    // A drag of 360 points to the right over a 720-point picture turns 90 degrees right.
+    assert!(scene.drag([0.25, 0.5], [0.75, 0.5], [720.0, 400.0], true));
+    let yaw = scene.state_json()["first_person"]["yaw"].as_f64().unwrap_or(0.0);
+    assert!((yaw - std::f64::consts::FRAC_PI_2).abs() < 1e-5, "yaw {yaw}");
+    texel_render::scene::apply_assignments(scene.as_mut(), &texel_core::scenes::normal_map::STAND).expect("stand");
+    assert!(!scene.walk(1.0, 0.0, 0.5), "the orbit camera does not walk");
+    assert!(!scene.drag([0.25, 0.5], [0.75, 0.5], [720.0, 400.0], true));
+    assert!(scene.camera_mut().is_some());
+}

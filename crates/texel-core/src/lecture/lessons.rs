@@ -118,26 +118,41 @@ pub static LESSONS: &[Lesson] = &[
             &["texture_transforms.objects.land.scale=[1,1]"],
         ],
     ),
-    lesson("normal-mapping-motivation", "normal-map", &["normal_map.enabled=false"], &[&["normal_map.enabled=true"]]),
+    lesson(
+        "normal-mapping-motivation",
+        "normal-map",
+        &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.enabled=false"],
+        &[&["normal_map.enabled=true"]],
+    ),
     Lesson {
         extra: LessonExtra::NormalCompression,
         ..lesson(
             "normal-maps",
             "normal-map",
-            &["normal_map.view=normal_map"],
+            &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.view=normal_map"],
             &[&["normal_map.view=lit"], &["normal_map.flip_green=true"]],
         )
     },
-    lesson("texture-space", "normal-map", &["normal_map.view=tangent_normal"], &[&["normal_map.strength=2"]]),
+    lesson(
+        "texture-space",
+        "normal-map",
+        &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.view=tangent_normal"],
+        &[&["normal_map.strength=2"]],
+    ),
     Lesson {
         extra: LessonExtra::TangentInputLayout,
-        ..lesson("vertex-tangent-space", "normal-map", &["normal_map.show_tbn=true"], &[&["normal_map.tbn_length=0.6"]])
+        ..lesson(
+            "vertex-tangent-space",
+            "normal-map",
+            &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.show_tbn=true"],
+            &[&["normal_map.tbn_length=0.6"]],
+        )
     },
     lesson(
         "tangent-to-object-space",
         "normal-map",
-        &["normal_map.view=world_normal"],
-        &[&["normal_map.view=lit"], &["normal_map.light_orbit=false", "normal_map.light_angle=270"]],
+        &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.view=world_normal"],
+        &[&["normal_map.view=lit"], &["normal_map.light_angle=270"]],
     ),
     lesson("normal-map-shader", "normal-map", &[], &[&["normal_map.two_channel=true"], &["normal_map.strength=0"]]),
 ];
