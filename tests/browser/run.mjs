@@ -198,7 +198,7 @@ async function checkSamplerScenes(config, context, baseUrl) {
 // Normal mapping on and off (the lecture's "Without / With normal mapping"),
 // with the light held still: the bricks' pixels must differ.
 async function checkNormalMapping(config, context, baseUrl) {
-  const still = 'set=normal_map.light_orbit=false';
+  const still = 'set=normal_map.layout=stand&set=normal_map.camera=orbit';
   const shots = [];
   const consoleErrors = [];
   for (const [label, link] of [['on', still], ['off', `${still}&set=normal_map.enabled=false`]]) {
@@ -252,6 +252,73 @@ function solidDds(side, [r, g, b, a]) {
 }
 
 // Drops `bytes` as a file named `name` on the app's canvas, as a user would.
+// The book's NormalMap demo: the sky cube map above the horizon, and the
+// first-person camera walking while W is held.
+async function checkBookNormalMap(config, context, baseUrl) {
+  const consoleErrors = [];
+  const { page, status } = await openApp(context, `${baseUrl}#scene=normal-map`, consoleErrors);
+  await page.waitForTimeout(500);
+  const before = PNG.sync.read(await viewportShot(page, status));
+  const [x, y, width, height] = status.viewport;
+  // A click gives the canvas the keyboard (it does not turn the camera: no drag).
+  await page.mouse.click(x + width / 2, y + height / 2);
+  await page.keyboard.down('w');
+  await page.waitForTimeout(1000);
+  await page.keyboard.up('w');
+  await page.waitForTimeout(300);
+  const walkedShot = await viewportShot(page, status);
+  fs.writeFileSync(path.join(outDir, `normal-map-book-walked-${config.name}.png`), walkedShot);
+  const walked = PNG.sync.read(walkedShot);
+  // The top tenth of the picture is sky: blue or cloud white, never the clear colour alone.
+  let sky = 0, top = 0;
+  for (let row = 0; row < Math.floor(before.height / 10); row++) {
+    for (let col = 0; col < before.width; col++) {
+      const i = 4 * (row * before.width + col);
+      const [r, g, b] = [before.data[i], before.data[i + 1], before.data[i + 2]];
+      top++;
+      if (b >= r && b > 150 && !(r === 176 && g === 196 && b === 222)) sky++;
+    }
+  }
+  let changed = 0;
+  for (let i = 0; i < before.data.length && i < walked.data.length; i += 4) {
+    if (Math.abs(before.data[i] - walked.data[i]) + Math.abs(before.data[i + 1] - walked.data[i + 1]) > 12) changed++;
+  }
+  const skyShare = sky / top, changedShare = changed / (before.width * before.height);
+  const problems = [];
+  if (skyShare < 0.8) problems.push(`only ${(skyShare * 100).toFixed(1)}% of the top of the picture is sky`);
+  if (changedShare < 0.02) problems.push(`holding W changed only ${(changedShare * 100).toFixed(1)}% of the picture`);
+  if (consoleErrors.length) problems.push(`console errors: ${consoleErrors.join(' | ')}`);
+  await page.close();
+  return { ok: problems.length === 0, summary: { config: `${config.name} normal-map book layout`, sky: +skyShare.toFixed(3), walked: +changedShare.toFixed(3) }, problems };
+}
+
+// The colour-space split view: the same crate, the left half as the book
+// (UNORM, lit on the stored bytes) darker than the right half (sRGB-correct).
+async function checkColourSpace(config, context, baseUrl) {
+  const consoleErrors = [];
+  const { page, status } = await openApp(context, `${baseUrl}#scene=crate&set=split_view=true`, consoleErrors);
+  await page.waitForTimeout(500);
+  const shot = PNG.sync.read(await viewportShot(page, status));
+  const mean = (fromCol, toCol) => {
+    let sum = 0, n = 0;
+    for (let row = 0; row < shot.height; row++) {
+      for (let col = fromCol; col < toCol; col++) {
+        const i = 4 * (row * shot.width + col);
+        const [r, g, b] = [shot.data[i], shot.data[i + 1], shot.data[i + 2]];
+        if (r > g && g > b && r - b > 30) { sum += r; n++; }
+      }
+    }
+    return n ? sum / n : 0;
+  };
+  const half = Math.floor(shot.width / 2);
+  const [book, srgb] = [mean(0, half), mean(half, shot.width)];
+  const problems = [];
+  if (!(srgb > book + 10)) problems.push(`the sRGB-correct half (${srgb.toFixed(1)}) is not brighter than the book's (${book.toFixed(1)})`);
+  if (consoleErrors.length) problems.push(`console errors: ${consoleErrors.join(' | ')}`);
+  await page.close();
+  return { ok: problems.length === 0, summary: { config: `${config.name} colour space split`, book: +book.toFixed(1), srgb: +srgb.toFixed(1) }, problems };
+}
+
 async function dropFile(page, name, bytes) {
   await page.evaluate(([name, bytes]) => {
     const transfer = new DataTransfer();
@@ -379,6 +446,8 @@ async function check(config, url, golden) {
     results.push(await checkAnimation(config, context, url.split('#')[0]));
     results.push(...(await checkSamplerScenes(config, context, url.split('#')[0])));
     results.push(await checkNormalMapping(config, context, url.split('#')[0]));
+    results.push(await checkBookNormalMap(config, context, url.split('#')[0]));
+    results.push(await checkColourSpace(config, context, url.split('#')[0]));
     results.push(await checkDdsViewer(config, context, url.split('#')[0]));
     results.push(await checkLessons(config, context, url.split('#')[0]));
     return results;

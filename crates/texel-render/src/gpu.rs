@@ -172,3 +172,43 @@ pub fn upload_rgba8_levels(
     }
     Some(texture)
 }
+
+/// What differs between the pipelines that draw into the scene target (its
+/// colour and depth formats, no blending, no multisampling): the rest of
+/// the descriptor is [`scene_pipeline`]'s.
+pub struct ScenePipeline<'a> {
+    pub label: &'a str,
+    pub layout: &'a wgpu::PipelineLayout,
+    pub module: &'a wgpu::ShaderModule,
+    pub vertex_entry: &'a str,
+    pub fragment_entry: &'a str,
+    pub vertex_buffer: wgpu::VertexBufferLayout<'a>,
+    pub primitive: wgpu::PrimitiveState,
+    pub depth_compare: wgpu::CompareFunction,
+    pub depth_write: bool,
+}
+
+/// A pipeline into the scene target with blending off (the book's default blend state).
+pub fn scene_pipeline(device: &wgpu::Device, parts: ScenePipeline<'_>) -> wgpu::RenderPipeline {
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(parts.label),
+        layout: Some(parts.layout),
+        vertex: wgpu::VertexState {
+            module: parts.module,
+            entry_point: Some(parts.vertex_entry),
+            compilation_options: Default::default(),
+            buffers: &[Some(parts.vertex_buffer)],
+        },
+        primitive: parts.primitive,
+        depth_stencil: Some(depth_state(parts.depth_compare, parts.depth_write)),
+        multisample: wgpu::MultisampleState::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: parts.module,
+            entry_point: Some(parts.fragment_entry),
+            compilation_options: Default::default(),
+            targets: &color_target(None),
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}

@@ -78,31 +78,24 @@ impl GridOverlay {
         });
         let module = gpu::shader_module(gpu, &gpu::label(scene, "grid_uv_shader"), &shader_source());
         let layout = gpu::pipeline_layout(gpu, &gpu::label(scene, "grid_uv_layout"), &[world.pass_layout()]);
-        let pipeline = gpu.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some(&gpu::label(scene, "grid_uv_pipeline")),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
+        let pipeline = gpu::scene_pipeline(
+            &gpu.device,
+            gpu::ScenePipeline {
+                label: &gpu::label(scene, "grid_uv_pipeline"),
+                layout: &layout,
                 module: &module,
-                entry_point: Some("vs_grid"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
+                vertex_entry: "vs_grid",
+                fragment_entry: "fs_grid",
+                vertex_buffer: wgpu::VertexBufferLayout {
                     array_stride: size_of::<GridVertex>() as u64,
                     step_mode: wgpu::VertexStepMode::Vertex,
                     attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x2],
-                })],
+                },
+                primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::LineList, ..Default::default() },
+                depth_compare: wgpu::CompareFunction::LessEqual,
+                depth_write: false,
             },
-            primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::LineList, ..Default::default() },
-            depth_stencil: Some(gpu::depth_state(wgpu::CompareFunction::LessEqual, false)),
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_grid"),
-                compilation_options: Default::default(),
-                targets: &gpu::color_target(None),
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        );
         Self { pipeline, lines: buffer, count: lines.len() as u32, mesh, m, n, world_from_object, object, material }
     }
 

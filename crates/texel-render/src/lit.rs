@@ -65,36 +65,29 @@ pub fn mesh_pipeline(
     module: &wgpu::ShaderModule,
     layout: &wgpu::PipelineLayout,
 ) -> wgpu::RenderPipeline {
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some(label),
-        layout: Some(layout),
-        vertex: wgpu::VertexState {
+    gpu::scene_pipeline(
+        device,
+        gpu::ScenePipeline {
+            label,
+            layout,
             module,
-            entry_point: Some("vs_main"),
-            compilation_options: Default::default(),
-            buffers: &[Some(wgpu::VertexBufferLayout {
+            vertex_entry: "vs_main",
+            fragment_entry: "fs_main",
+            vertex_buffer: wgpu::VertexBufferLayout {
                 array_stride: size_of::<Vertex>() as u64,
                 step_mode: wgpu::VertexStepMode::Vertex,
                 attributes: &VERTEX_ATTRIBUTES,
-            })],
+            },
+            primitive: wgpu::PrimitiveState {
+                // D3D12's default rasterizer state: clockwise front faces, back faces culled.
+                front_face: wgpu::FrontFace::Cw,
+                cull_mode: Some(wgpu::Face::Back),
+                ..Default::default()
+            },
+            depth_compare: wgpu::CompareFunction::Less,
+            depth_write: true,
         },
-        primitive: wgpu::PrimitiveState {
-            // D3D12's default rasterizer state: clockwise front faces, back faces culled.
-            front_face: wgpu::FrontFace::Cw,
-            cull_mode: Some(wgpu::Face::Back),
-            ..Default::default()
-        },
-        depth_stencil: Some(gpu::depth_state(wgpu::CompareFunction::Less, true)),
-        multisample: wgpu::MultisampleState::default(),
-        fragment: Some(wgpu::FragmentState {
-            module,
-            entry_point: Some("fs_main"),
-            compilation_options: Default::default(),
-            targets: &gpu::color_target(None),
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
+    )
 }
 
 impl LitPipeline {

@@ -64,6 +64,7 @@ fn material_ui(ui: &mut egui::Ui, material: &mut Material, book: &Material, text
         for channel in &mut material.fresnel_r0 {
             ui.add(egui::DragValue::new(channel).speed(0.005).range(0.0..=1.0)).labelled_by(label.id);
         }
+        ui.weak(format!("{}: {:?}", text.book_value, book.fresnel_r0));
         reset_button(ui, &mut material.fresnel_r0, book.fresnel_r0, text);
     });
     ui.horizontal_wrapped(|ui| {
@@ -82,6 +83,7 @@ pub fn ambient_ui(ui: &mut egui::Ui, ambient: &mut [f32; 4], book: [f32; 4], tex
         for channel in ambient.iter_mut().take(3) {
             ui.add(egui::DragValue::new(channel).speed(0.005).range(0.0..=2.0)).labelled_by(label.id);
         }
+        ui.weak(format!("{}: ({}, {}, {})", text.book_value, book[0], book[1], book[2]));
         reset_button(ui, ambient, book, text);
     });
 }
@@ -100,6 +102,7 @@ pub fn lens_ui(ui: &mut egui::Ui, lens: &mut Lens, book: &Lens, text: &BookText)
         ui.add(egui::DragValue::new(&mut lens.near).speed(0.01).range(0.01..=100.0)).labelled_by(near.id);
         let far = ui.label(text.far);
         ui.add(egui::DragValue::new(&mut lens.far).speed(1.0).range(2.0..=100_000.0)).labelled_by(far.id);
+        ui.weak(format!("{}: {}, {}", text.book_value, book.near, book.far));
         reset_button(ui, lens, *book, text);
     });
     lens.clamp();

@@ -158,32 +158,25 @@ fn label(what: &str) -> String {
 /// The TBN lines' pipeline: the scene module's `vs_tbn` / `fs_tbn` over [`TbnVertex`].
 fn tbn_pipeline(gpu: &GpuContext, world: &LitWorld) -> wgpu::RenderPipeline {
     let layout = gpu::pipeline_layout(gpu, &label("tbn_pipeline_layout"), &[world.pass_layout()]);
-    gpu.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some(&label("tbn_pipeline")),
-        layout: Some(&layout),
-        vertex: wgpu::VertexState {
+    gpu::scene_pipeline(
+        &gpu.device,
+        gpu::ScenePipeline {
+            label: &label("tbn_pipeline"),
+            layout: &layout,
             module: world.module(),
-            entry_point: Some("vs_tbn"),
-            compilation_options: Default::default(),
-            buffers: &[Some(wgpu::VertexBufferLayout {
+            vertex_entry: "vs_tbn",
+            fragment_entry: "fs_tbn",
+            vertex_buffer: wgpu::VertexBufferLayout {
                 array_stride: size_of::<TbnVertex>() as u64,
                 step_mode: wgpu::VertexStepMode::Vertex,
                 attributes: &TBN_ATTRIBUTES,
-            })],
+            },
+            primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::LineList, ..Default::default() },
+            // LessEqual: a line's first vertex may sit exactly at a depth already written.
+            depth_compare: wgpu::CompareFunction::LessEqual,
+            depth_write: true,
         },
-        primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::LineList, ..Default::default() },
-        // LessEqual: a line's first vertex may sit exactly at a depth already written.
-        depth_stencil: Some(gpu::depth_state(wgpu::CompareFunction::LessEqual, true)),
-        multisample: wgpu::MultisampleState::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: world.module(),
-            entry_point: Some("fs_tbn"),
-            compilation_options: Default::default(),
-            targets: &gpu::color_target(None),
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
+    )
 }
 
 pub struct NormalMapScene {

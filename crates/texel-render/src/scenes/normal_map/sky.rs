@@ -102,33 +102,26 @@ impl Sky {
         });
         let pipeline_layout = gpu::pipeline_layout(gpu, &label("sky_pipeline_layout"), &[world.pass_layout(), &layout]);
         let module = gpu::shader_module(gpu, &label("sky_shader"), &shader_source());
-        let pipeline = gpu.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some(&label("sky_pipeline")),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
+        let pipeline = gpu::scene_pipeline(
+            &gpu.device,
+            gpu::ScenePipeline {
+                label: &label("sky_pipeline"),
+                layout: &pipeline_layout,
                 module: &module,
-                entry_point: Some("vs_sky"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
+                vertex_entry: "vs_sky",
+                fragment_entry: "fs_sky",
+                vertex_buffer: wgpu::VertexBufferLayout {
                     array_stride: size_of::<Vertex>() as u64,
                     step_mode: wgpu::VertexStepMode::Vertex,
                     attributes: &POSITION,
-                })],
+                },
+                // The camera is inside the sphere: no culling.
+                primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
+                // LESS_EQUAL: the sky's depth is exactly the cleared 1.
+                depth_compare: wgpu::CompareFunction::LessEqual,
+                depth_write: true,
             },
-            // The camera is inside the sphere: no culling.
-            primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
-            // LESS_EQUAL: the sky's depth is exactly the cleared 1.
-            depth_stencil: Some(gpu::depth_state(wgpu::CompareFunction::LessEqual, true)),
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_sky"),
-                compilation_options: Default::default(),
-                targets: &gpu::color_target(None),
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        );
         let mesh = GpuMesh::new(gpu, &label("sky_sphere"), &texel_core::geometry::create_sphere(0.5, 20, 20));
         Self { pipeline, bind_groups, mesh }
     }
