@@ -225,9 +225,10 @@ impl TexelApp {
             let plan = texel_render::sampling::plan_for(&self.gpu.caps, sampler);
             let desc = *sampler;
             let texture = self.scene.texture_facts();
+            let back_buffer = self.scene.state().lit_view().map(|view| view.colour_space);
             let selected = &mut self.code_tab;
             egui::CollapsingHeader::new("Code: D3D12 and WebGPU").default_open(false).show(ui, |ui| {
-                panels::code::path_ui(ui, selected, texture.as_ref(), &desc, &plan);
+                panels::code::path_ui(ui, selected, texture.as_ref(), &desc, &plan, back_buffer);
             });
         }
         if self.scene.is_animated() {

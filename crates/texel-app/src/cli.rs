@@ -309,7 +309,8 @@ fn code(args: &CodeArgs) -> anyhow::Result<()> {
     let texture = scene.texture_facts().with_context(|| format!("the {} scene shows no texture", entry.name))?;
     let sampler = scene.sampler_mut().map(|s| *s).unwrap_or_else(texel_core::state::book_default_sampler);
     let plan = texel_render::sampling::plan_for(&gpu.caps, &sampler);
-    let steps = texel_core::lecture::code_path::code_path(&texture, &sampler, &plan);
+    let back_buffer = scene.state().lit_view().map(|view| view.colour_space);
+    let steps = texel_core::lecture::code_path::code_path(&texture, &sampler, &plan, back_buffer);
     let steps: Vec<_> = match &args.step {
         Some(id) => {
             let known = steps.iter().map(|s| s.id).collect::<Vec<_>>().join(", ");

@@ -42,8 +42,9 @@ pub fn path_ui(
     texture: Option<&TextureFacts>,
     desc: &SamplerDesc,
     plan: &SamplerPlan,
+    back_buffer: Option<texel_core::state::ColourSpace>,
 ) {
-    let steps: Vec<CodeStep> = texture.map(|t| code_path(t, desc, plan)).unwrap_or_default();
+    let steps: Vec<CodeStep> = texture.map(|t| code_path(t, desc, plan, back_buffer)).unwrap_or_default();
     ui.horizontal_wrapped(|ui| {
         ui.selectable_value(selected, 0, crate::lecture_text().code_sampler_tab);
         for (index, step) in steps.iter().enumerate() {

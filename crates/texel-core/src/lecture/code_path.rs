@@ -308,17 +308,65 @@ fn encode_name(dxgi: &str) -> &'static str {
     }
 }
 
-/// Every step, in the lecture's order.
-pub fn code_path(texture: &TextureFacts, sampler: &SamplerDesc, plan: &SamplerPlan) -> Vec<CodeStep> {
-    vec![
-        load_step(texture),
-        heap_step(texture),
-        srv_step(texture),
-        root_signature_step(sampler),
-        draw_step(texture),
-        shader_step(sampler, plan),
-        texconv_step(texture),
-    ]
+/// The back buffer a lit scene renders to in its colour space: the book's
+/// UNORM swap chain, or the same buffer viewed as `_SRGB` (a flip-model
+/// swap chain refuses `_SRGB` buffer formats, so the view carries it).
+pub fn back_buffer_step(colour_space: crate::state::ColourSpace) -> CodeStep {
+    use crate::state::ColourSpace;
+    let lines = |lines: &[&str]| lines.iter().map(|line| format!("{line}\n")).collect::<String>();
+    let (d3d12, wgpu) = match colour_space {
+        ColourSpace::Book => (
+            lines(&[
+                "// D3DApp.h: the book's swap chain and every PSO use one format, without _SRGB.",
+                "DXGI_FORMAT mBackBufferFormat = DXGI_FORMAT_R8G8B8A8_UNORM;",
+                "// D3DApp::CreateSwapChain: sd.BufferDesc.Format = mBackBufferFormat;",
+                "// BuildPSOs: opaquePsoDesc.RTVFormats[0] = mBackBufferFormat;",
+                "// The pixel shader's result is the stored byte: lighting ran on the texels' stored values.",
+            ]),
+            lines(&[
+                "// The scene target is always TextureFormat::Rgba8UnormSrgb (what the viewport, the CLI and",
+                "// the tests read). As the book, lighting.wgsl's to_target writes srgb_to_linear(result),",
+                "// whose sRGB encoding is the result itself: the byte the book's UNORM back buffer holds.",
+            ]),
+        ),
+        ColourSpace::SrgbCorrect => (
+            lines(&[
+                "// A flip-model swap chain keeps its buffers UNORM; view them as _SRGB so that the",
+                "// output merger encodes the shader's linear result.",
+                "D3D12_RENDER_TARGET_VIEW_DESC rtvDesc = {};",
+                "rtvDesc.Format = DXGI_FORMAT_R8G8B8A8_UNORM_SRGB;",
+                "rtvDesc.ViewDimension = D3D12_RTV_DIMENSION_TEXTURE2D;",
+                "CD3DX12_CPU_DESCRIPTOR_HANDLE rtvHeapHandle(mRtvHeap->GetCPUDescriptorHandleForHeapStart());",
+                "for (UINT i = 0; i < SwapChainBufferCount; i++)",
+                "{",
+                "    ThrowIfFailed(mSwapChain->GetBuffer(i, IID_PPV_ARGS(&mSwapChainBuffer[i])));",
+                "    md3dDevice->CreateRenderTargetView(mSwapChainBuffer[i].Get(), &rtvDesc, rtvHeapHandle);",
+                "    rtvHeapHandle.Offset(1, mRtvDescriptorSize);",
+                "}",
+                "// BuildPSOs: opaquePsoDesc.RTVFormats[0] = DXGI_FORMAT_R8G8B8A8_UNORM_SRGB;",
+                "// and the colour textures' SRVs use the _SRGB formats (texconv -srgb).",
+            ]),
+            lines(&[
+                "// The scene target is TextureFormat::Rgba8UnormSrgb: the hardware encodes what",
+                "// fs_main returns (to_target passes the linear result through).",
+            ]),
+        ),
+    };
+    CodeStep { id: "back-buffer", title: "The back buffer's format", d3d12, wgpu }
+}
+
+/// Every step, in the lecture's order; a lit scene adds its back buffer
+/// in its colour space.
+pub fn code_path(
+    texture: &TextureFacts,
+    sampler: &SamplerDesc,
+    plan: &SamplerPlan,
+    back_buffer: Option<crate::state::ColourSpace>,
+) -> Vec<CodeStep> {
+    let mut steps = vec![load_step(texture), heap_step(texture), srv_step(texture), root_signature_step(sampler)];
+    steps.extend(back_buffer.map(back_buffer_step));
+    steps.extend([draw_step(texture), shader_step(sampler, plan), texconv_step(texture)]);
+    steps
 }
 
 /// The steps as one text (`texel code`), each under its title.
@@ -356,7 +404,8 @@ mod tests {
     fn the_srv_names_the_files_format_and_mips() {
         let s4 = StaticSamplerPreset::all()[4].desc;
         let web = BackendSupport { clamp_to_border: false, anisotropic_filtering: true };
-        let steps = code_path(&facts(), &s4, &plan(&s4, web, PlanOptions::default()));
+        let steps = code_path(&facts(), &s4, &plan(&s4, web, PlanOptions::default()), None);
+        assert!(steps.iter().all(|s| s.id != "back-buffer"), "an unlit scene has no back-buffer step");
         let srv = steps.iter().find(|s| s.id == "srv").expect("srv step");
         assert!(srv.d3d12.contains("srvDesc.Texture2D.MipLevels = 10;"), "{}", srv.d3d12);
         assert!(srv.d3d12.contains("srvDesc.Format = DXGI_FORMAT_BC1_UNORM_SRGB;"));
@@ -372,6 +421,17 @@ mod tests {
         let load = steps.iter().find(|s| s.id == "load").expect("load");
         assert!(load.d3d12.contains("CreateDDSTextureFromFile12"));
         assert!(as_text(&steps).contains("// ===== The SRV"));
+    }
+
+    #[test]
+    fn the_back_buffer_follows_the_colour_space() {
+        use crate::state::ColourSpace;
+        let book = back_buffer_step(ColourSpace::Book);
+        assert!(book.d3d12.contains("DXGI_FORMAT mBackBufferFormat = DXGI_FORMAT_R8G8B8A8_UNORM;"));
+        assert!(!book.d3d12.contains("_SRGB;"));
+        let srgb = back_buffer_step(ColourSpace::SrgbCorrect);
+        assert!(srgb.d3d12.contains("rtvDesc.Format = DXGI_FORMAT_R8G8B8A8_UNORM_SRGB;"));
+        assert!(srgb.d3d12.contains("CreateRenderTargetView(mSwapChainBuffer[i].Get(), &rtvDesc, rtvHeapHandle);"));
     }
 
     #[test]
