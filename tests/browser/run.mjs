@@ -319,6 +319,33 @@ async function checkColourSpace(config, context, baseUrl) {
   return { ok: problems.length === 0, summary: { config: `${config.name} colour space split`, book: +book.toFixed(1), srgb: +srgb.toFixed(1) }, problems };
 }
 
+// The texel inspector from a link: the Crate's centre pixel and the moving
+// water of Hills and Waves; the CPU reference equals what the GPU sampled.
+async function checkInspector(config, context, baseUrl) {
+  const problems = [];
+  const summary = { config: `${config.name} inspector` };
+  for (const [scene, at, object, tolerance] of [['crate', '0.5,0.5', 'box', 1e-5], ['hills-waves', '0.5,0.85', 'water', 0.12]]) {
+    const consoleErrors = [];
+    const { page } = await openApp(context, `${baseUrl}#scene=${scene}&inspect=${at}`, consoleErrors);
+    try {
+      await page.waitForFunction(() => window.texelInspection !== undefined, null, { timeout: 30000 });
+    } catch {
+      problems.push(`${scene}: no inspection report arrived`);
+      await page.close();
+      continue;
+    }
+    const report = await page.evaluate(() => window.texelInspection);
+    summary[scene] = { object: report.object, difference: report.difference, taps: report.reference.report.taps.length };
+    if (report.object !== object) problems.push(`${scene}: inspected ${report.object}, expected ${object}`);
+    if (!(report.difference <= tolerance)) problems.push(`${scene}: |GPU - CPU| = ${report.difference} > ${tolerance}`);
+    if (!(report.lit_difference < 2e-3)) problems.push(`${scene}: lit colour differs by ${report.lit_difference}`);
+    if (!(report.reference.report.taps.length >= 1)) problems.push(`${scene}: the report lists no taps`);
+    if (consoleErrors.length) problems.push(`${scene}: console errors: ${consoleErrors.join(' | ')}`);
+    await page.close();
+  }
+  return { ok: problems.length === 0, summary, problems };
+}
+
 async function dropFile(page, name, bytes) {
   await page.evaluate(([name, bytes]) => {
     const transfer = new DataTransfer();
@@ -448,6 +475,7 @@ async function check(config, url, golden) {
     results.push(await checkNormalMapping(config, context, url.split('#')[0]));
     results.push(await checkBookNormalMap(config, context, url.split('#')[0]));
     results.push(await checkColourSpace(config, context, url.split('#')[0]));
+    results.push(await checkInspector(config, context, url.split('#')[0]));
     results.push(await checkDdsViewer(config, context, url.split('#')[0]));
     results.push(await checkLessons(config, context, url.split('#')[0]));
     return results;

@@ -37,6 +37,8 @@ pub struct TexelApp {
     open_path: String,
     /// The lecture track: which lesson is followed, the 1D example, the byte pattern.
     lecture: panels::lecture::LecturePanel,
+    /// The texel inspector: its switch, the pixel on its way back, its report.
+    inspector: panels::inspector::Inspector,
     /// The code panel's tab: 0 the sampler, then the D3D12 path's steps.
     code_tab: usize,
 }
@@ -103,6 +105,7 @@ impl TexelApp {
             inbox: crate::file_open::Inbox::default(),
             open_path: String::new(),
             lecture,
+            inspector: panels::inspector::Inspector::at(link.inspect_point()),
             code_tab: 0,
         })
     }
@@ -112,6 +115,7 @@ impl TexelApp {
             Ok(scene) => {
                 self.scene = scene;
                 self.entry = entry;
+                self.inspector.clear();
                 self.default_camera = default_camera(entry);
                 self.clock = AnimationClock::default();
                 self.transform_panel = TransformPanel::default();
@@ -231,6 +235,9 @@ impl TexelApp {
                 panels::code::path_ui(ui, selected, texture.as_ref(), &desc, &plan, back_buffer);
             });
         }
+        if self.scene.can_inspect() {
+            section(ui, "Texel inspector", |ui| self.inspector.ui(ui));
+        }
         if self.scene.is_animated() {
             section(ui, "Animation", |ui| self.clock.ui(ui));
         }
@@ -290,6 +297,9 @@ impl eframe::App for TexelApp {
             );
         }
         self.inbox.collect_dropped(ui.ctx());
+        if self.inspector.poll(&self.gpu, self.scene.as_ref()) {
+            ui.ctx().request_repaint();
+        }
         self.deliver_files();
         for error in self.gpu.errors.take() {
             self.show_message(format!("GPU error: {error}"));
@@ -315,7 +325,15 @@ impl eframe::App for TexelApp {
         }
         let frame_info = FrameInfo { time: self.clock.time, interactive: true };
         let shown = egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
-            self.viewport.show(ui, &self.gpu, &self.render_state, self.scene.as_mut(), frame_info, &self.default_camera)
+            self.viewport.show(
+                ui,
+                &self.gpu,
+                &self.render_state,
+                self.scene.as_mut(),
+                frame_info,
+                &self.default_camera,
+                &mut self.inspector,
+            )
         });
         self.viewport_rect = shown.response.rect;
         match shown.inner {

@@ -41,6 +41,9 @@ enum Command {
     Scenes,
     /// List the lecture's lessons in the slides' order: id, scene, title.
     Lessons,
+    /// The texel inspector for one pixel: uv, texC, derivatives, LOD, mips, taps and weights, the CPU
+    /// reference against what the GPU sampled, and the lighting (the Crate, Shapes, Hills and Waves).
+    Inspect(crate::cli_inspect::InspectArgs),
     /// Print a scene's default state as JSON (edit it and pass it to `render --state`).
     State {
         #[arg(long)]
@@ -69,36 +72,36 @@ struct CodeArgs {
 }
 
 #[derive(Debug, clap::Args)]
-struct RenderArgs {
+pub struct RenderArgs {
     #[arg(long, default_value = "crate")]
-    scene: String,
+    pub scene: String,
     #[arg(long, default_value_t = 1280)]
-    width: u32,
+    pub width: u32,
     #[arg(long, default_value_t = 720)]
-    height: u32,
+    pub height: u32,
     #[arg(long, default_value = "texel.png")]
-    out: PathBuf,
+    pub out: PathBuf,
     /// A JSON state file (as `texel state` prints; missing fields keep their defaults).
     #[arg(long)]
-    state: Option<PathBuf>,
+    pub state: Option<PathBuf>,
     /// A file for the scene to open first (the DDS viewer: a .dds file).
     #[arg(long)]
-    open: Option<PathBuf>,
+    pub open: Option<PathBuf>,
     /// Set one part of the state, e.g. `--set camera.radius=4 --set sampler.filter=MIN_MAG_MIP_POINT`.
     #[arg(long = "set", value_name = "PATH=VALUE")]
-    assignments: Vec<String>,
+    pub assignments: Vec<String>,
     /// Start from a lesson (`texel lessons` lists them): its scene and state, before any `--set`.
     #[arg(long)]
-    lesson: Option<String>,
+    pub lesson: Option<String>,
     /// Seconds into the scene's animation (0 to 86400).
     #[arg(long, default_value_t = 0.0, value_parser = parse_time)]
-    time: f32,
+    pub time: f32,
     /// Seed of the scene's random source (the waves' disturbances): same seed and time, same picture.
     #[arg(long)]
-    seed: Option<u64>,
+    pub seed: Option<u64>,
     /// Adapter to render on: part of its name or backend (`llvmpipe`, `lavapipe`, `nvidia`, `vulkan`, `gl`).
     #[arg(long)]
-    adapter: Option<String>,
+    pub adapter: Option<String>,
 }
 
 #[derive(Debug, clap::Args)]
@@ -142,6 +145,7 @@ pub fn main() -> ExitCode {
         Some(Command::Sample(args)) => crate::cli_sample::run(&args),
         Some(Command::Dds(args)) => crate::cli_dds::run(&args),
         Some(Command::Code(args)) => code(&args),
+        Some(Command::Inspect(args)) => crate::cli_inspect::run(&args),
         Some(Command::Lessons) => {
             let text = crate::lecture_text();
             for lesson in texel_core::lecture::lessons::LESSONS {
@@ -201,9 +205,14 @@ fn lesson(id: Option<&str>) -> anyhow::Result<Option<&'static texel_core::lectur
     }
 }
 
-fn render(args: &RenderArgs) -> anyhow::Result<()> {
+/// The scene a frame's arguments name (or their lesson's) and its state.
+pub(crate) fn frame_state(args: &RenderArgs) -> anyhow::Result<(&'static SceneEntry, serde_json::Value)> {
     let entry = registry::find(lesson(args.lesson.as_deref())?.map_or(args.scene.as_str(), |lesson| lesson.scene))?;
-    let state = build_state(entry, args)?;
+    Ok((entry, build_state(entry, args)?))
+}
+
+fn render(args: &RenderArgs) -> anyhow::Result<()> {
+    let (entry, state) = frame_state(args)?;
     let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
     let mut scene = (entry.create)(&gpu)?;
     if let Some(path) = &args.open {

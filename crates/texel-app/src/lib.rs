@@ -15,6 +15,8 @@ pub mod cli;
 #[cfg(not(target_arch = "wasm32"))]
 mod cli_dds;
 #[cfg(not(target_arch = "wasm32"))]
+mod cli_inspect;
+#[cfg(not(target_arch = "wasm32"))]
 mod cli_sample;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -23,7 +23,8 @@ impl SceneViewport {
     }
 
     /// Lays out the viewport in the rest of `ui`, renders `scene` and shows it.
-    /// Returns the target's size in pixels.
+    /// Returns the target's size in pixels; a click with the inspector on
+    /// (or a long press) inspects the pixel under it, after this frame's render.
     pub fn show(
         &mut self,
         ui: &mut egui::Ui,
@@ -32,9 +33,17 @@ impl SceneViewport {
         scene: &mut dyn Scene,
         frame: FrameInfo,
         default_camera: &OrbitCamera,
+        inspector: &mut crate::panels::inspector::Inspector,
     ) -> Result<(u32, u32), RenderError> {
         let rect = ui.available_rect_before_wrap();
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+        let clicked = ((inspector.on && response.clicked()) || response.long_touched())
+            .then(|| response.interact_pointer_pos())
+            .flatten();
+        let inspect_at = clicked.or_else(|| {
+            let [x, y] = inspector.wanted.take()?;
+            Some(rect.min + egui::vec2(x * rect.width(), y * rect.height()))
+        });
         let walking = walk_input(ui, &response, rect, scene);
         if !walking
             && !scene_drag(ui, &response, rect, scene)
@@ -56,6 +65,27 @@ impl SceneViewport {
         scene.render(gpu, &mut encoder, target, frame);
         target.update_display(&mut encoder, self.blit.as_ref());
         gpu.queue.submit([encoder.finish()]);
+        if let Some(at) = inspect_at.filter(|_| scene.can_inspect()) {
+            let pixel = [
+                (((at.x - rect.min.x) / rect.width()) * width as f32).clamp(0.0, width as f32 - 1.0) as u32,
+                (((at.y - rect.min.y) / rect.height()) * height as f32).clamp(0.0, height as f32 - 1.0) as u32,
+            ];
+            if let Some(pending) = scene.inspect_pixel(gpu, (width, height), pixel, frame.time) {
+                inspector.request(pending);
+                ui.ctx().request_repaint();
+            }
+        }
+        if let Some([x, y]) = inspector.pixel {
+            let at = rect.min
+                + egui::vec2(
+                    (x as f32 + 0.5) / width as f32 * rect.width(),
+                    (y as f32 + 0.5) / height as f32 * rect.height(),
+                );
+            let stroke = egui::Stroke::new(1.5, egui::Color32::from_rgb(255, 220, 0));
+            ui.painter().circle_stroke(at, 6.0, stroke);
+            ui.painter().line_segment([at - egui::vec2(10.0, 0.0), at + egui::vec2(10.0, 0.0)], stroke);
+            ui.painter().line_segment([at - egui::vec2(0.0, 10.0), at + egui::vec2(0.0, 10.0)], stroke);
+        }
         let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
         ui.painter().image(texture_id, rect, uv, egui::Color32::WHITE);
         if let Some(pointer) = response.hover_pos() {

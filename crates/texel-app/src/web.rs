@@ -175,6 +175,16 @@ pub fn report_first_frame(
     log::info!("first frame after {:.0} ms on {}", first_frame_seconds * 1000.0, caps.backend_label());
 }
 
+/// The texel inspector's latest report as `window.texelInspection` (what
+/// the browser test reads: the panel itself is drawn on the canvas).
+pub fn report_inspection(report: &texel_core::inspect::Report) {
+    let Ok(json) = serde_json::to_string(report) else { return };
+    let Ok(value) = js_sys::JSON::parse(&json) else { return };
+    if let Some(window) = web_sys::window() {
+        let _ = js_sys::Reflect::set(&window, &JsValue::from_str("texelInspection"), &value);
+    }
+}
+
 /// Opens the browser's file dialog; the chosen file's bytes go to `inbox`.
 pub fn pick_file(inbox: crate::file_open::Inbox, accept: &str) {
     let Some(document) = document() else { return };

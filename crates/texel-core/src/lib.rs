@@ -9,6 +9,7 @@ pub mod d3d12_sampler;
 pub mod dds;
 pub mod geometry;
 pub mod image;
+pub mod inspect;
 pub mod lab;
 pub mod lecture;
 pub mod lighting;

@@ -1,5 +1,5 @@
 //! The address-bar fragment that opens Texel Lab in a given place:
-//! `#scene=NAME&lesson=ID&set=PATH=VALUE&set=...`. Parsing and writing it
+//! `#scene=NAME&lesson=ID&set=PATH=VALUE&set=...&inspect=X,Y`. Parsing and writing it
 //! are plain string work (the web build reads and writes `location.hash`).
 
 /// What a link names. Unknown parts are ignored (and said in `ignored`).
@@ -9,6 +9,9 @@ pub struct Link {
     pub lesson: Option<String>,
     /// `path=value` assignments, percent-decoded.
     pub set: Vec<String>,
+    /// `inspect=0.5,0.25`: the texel inspector on, at this point of the
+    /// picture (fractions of its width and height from the top left).
+    pub inspect: Option<String>,
     /// Parts that are none of the above.
     pub ignored: Vec<String>,
 }
@@ -67,6 +70,8 @@ impl Link {
                 link.lesson = Some(percent_decode(lesson));
             } else if let Some(set) = part.strip_prefix("set=") {
                 link.set.push(percent_decode(set));
+            } else if let Some(at) = part.strip_prefix("inspect=") {
+                link.inspect = Some(percent_decode(at));
             } else {
                 link.ignored.push(percent_decode(part));
             }
@@ -84,7 +89,15 @@ impl Link {
             parts.push(format!("lesson={}", percent_encode(lesson)));
         }
         parts.extend(self.set.iter().map(|set| format!("set={}", percent_encode(set))));
+        parts.extend(self.inspect.iter().map(|at| format!("inspect={}", percent_encode(at))));
         format!("#{}", parts.join("&"))
+    }
+
+    /// The `inspect=` point as fractions in 0..1, if it is one.
+    pub fn inspect_point(&self) -> Option<[f32; 2]> {
+        let (x, y) = self.inspect.as_deref()?.split_once(',')?;
+        let (x, y) = (x.trim().parse::<f32>().ok()?, y.trim().parse::<f32>().ok()?);
+        ((0.0..=1.0).contains(&x) && (0.0..=1.0).contains(&y)).then_some([x, y])
     }
 }
 
@@ -98,9 +111,12 @@ mod tests {
             scene: Some("crate".into()),
             lesson: Some("magnification".into()),
             set: vec!["camera.radius=4".into(), "sampler.border_color=[1,0.5,0,1]".into(), "a=b&c#d".into()],
+            inspect: Some("0.5,0.25".into()),
             ignored: Vec::new(),
         };
         assert_eq!(Link::parse(&link.to_fragment()), link);
+        assert_eq!(link.inspect_point(), Some([0.5, 0.25]));
+        assert_eq!(Link::parse("#inspect=2,0").inspect_point(), None, "outside the picture");
         assert_eq!(Link::parse("#scene=normal-map&set=normal_map.enabled%3Dfalse").set, ["normal_map.enabled=false"]);
         let odd = Link::parse("#lesson=x&junk&set=%zz");
         assert_eq!(

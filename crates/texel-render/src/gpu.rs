@@ -12,6 +12,9 @@ use std::borrow::Cow;
 /// hardware encodes to sRGB on write.
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// The texel inspector's pass: integer words (exact float bit patterns),
+/// renderable on WebGL2 without extensions.
+pub const INSPECT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Uint;
 
 /// The label of a GPU object: `texel_render::<owner>::<what>`, where `owner`
 /// is the scene's registry name (`hills-waves`) or a shared part (`probe`).
@@ -186,6 +189,8 @@ pub struct ScenePipeline<'a> {
     pub primitive: wgpu::PrimitiveState,
     pub depth_compare: wgpu::CompareFunction,
     pub depth_write: bool,
+    /// [`COLOR_FORMAT`] for the scene target; the inspection pass writes `Rgba32Uint`.
+    pub color_format: wgpu::TextureFormat,
 }
 
 /// A pipeline into the scene target with blending off (the book's default blend state).
@@ -206,7 +211,11 @@ pub fn scene_pipeline(device: &wgpu::Device, parts: ScenePipeline<'_>) -> wgpu::
             module: parts.module,
             entry_point: Some(parts.fragment_entry),
             compilation_options: Default::default(),
-            targets: &color_target(None),
+            targets: &[Some(wgpu::ColorTargetState {
+                format: parts.color_format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
         }),
         multiview_mask: None,
         cache: None,

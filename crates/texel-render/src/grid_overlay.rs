@@ -94,6 +94,7 @@ impl GridOverlay {
                 primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::LineList, ..Default::default() },
                 depth_compare: wgpu::CompareFunction::LessEqual,
                 depth_write: false,
+                color_format: gpu::COLOR_FORMAT,
             },
         );
         Self { pipeline, lines: buffer, count: lines.len() as u32, mesh, m, n, world_from_object, object, material }

@@ -18,6 +18,8 @@ pub struct LitShader {
     /// Group 3 bindings 1 and 2 (with `normal_maps`): the sky's cube map
     /// (`gCubeMap`) and its sampler, which the shader reflects.
     pub environment: Option<Environment>,
+    /// The shader has `fs_inspect`, the texel inspector's pass.
+    pub inspect: bool,
 }
 
 /// A cube map the lit shader reflects: by colour space (as the book: UNORM;
@@ -31,7 +33,7 @@ pub struct Environment {
 impl LitShader {
     /// The book's Default.hlsl of chapter 9 (Crate, Shapes, Hills and Waves).
     pub fn chapter_9() -> Self {
-        Self { source: chapter_9_source(), pass_extra: None, normal_maps: false, environment: None }
+        Self { source: chapter_9_source(), pass_extra: None, normal_maps: false, environment: None, inspect: true }
     }
 }
 
@@ -50,6 +52,8 @@ pub struct LitPipeline {
     pub object_layout: wgpu::BindGroupLayout,
     pub texture_layout: wgpu::BindGroupLayout,
     pub normal_map_layout: Option<wgpu::BindGroupLayout>,
+    /// The texel inspector's pipeline (`fs_inspect`), where the shader has one.
+    pub inspect: Option<wgpu::RenderPipeline>,
 }
 
 const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
@@ -65,6 +69,18 @@ pub fn mesh_pipeline(
     module: &wgpu::ShaderModule,
     layout: &wgpu::PipelineLayout,
 ) -> wgpu::RenderPipeline {
+    mesh_pipeline_into(device, label, module, layout, ("fs_main", gpu::COLOR_FORMAT))
+}
+
+/// [`mesh_pipeline`] with another fragment entry point and target format
+/// (the inspection pass: `fs_inspect` into `Rgba32Uint`).
+pub fn mesh_pipeline_into(
+    device: &wgpu::Device,
+    label: &str,
+    module: &wgpu::ShaderModule,
+    layout: &wgpu::PipelineLayout,
+    (fragment_entry, color_format): (&str, wgpu::TextureFormat),
+) -> wgpu::RenderPipeline {
     gpu::scene_pipeline(
         device,
         gpu::ScenePipeline {
@@ -72,7 +88,7 @@ pub fn mesh_pipeline(
             layout,
             module,
             vertex_entry: "vs_main",
-            fragment_entry: "fs_main",
+            fragment_entry,
             vertex_buffer: wgpu::VertexBufferLayout {
                 array_stride: size_of::<Vertex>() as u64,
                 step_mode: wgpu::VertexStepMode::Vertex,
@@ -86,6 +102,7 @@ pub fn mesh_pipeline(
             },
             depth_compare: wgpu::CompareFunction::Less,
             depth_write: true,
+            color_format,
         },
     )
 }
@@ -111,7 +128,11 @@ impl LitPipeline {
         let layout = gpu::pipeline_layout(gpu, &label("pipeline_layout"), &layouts);
         let module = gpu::shader_module(gpu, &label("shader"), &shader.source);
         let pipeline = mesh_pipeline(&gpu.device, &label("pipeline"), &module, &layout);
-        Self { pipeline, module, pass_layout, object_layout, texture_layout, normal_map_layout }
+        let inspect = shader.inspect.then(|| {
+            let into = ("fs_inspect", gpu::INSPECT_FORMAT);
+            mesh_pipeline_into(&gpu.device, &label("inspect_pipeline"), &module, &layout, into)
+        });
+        Self { pipeline, module, pass_layout, object_layout, texture_layout, normal_map_layout, inspect }
     }
 }
 

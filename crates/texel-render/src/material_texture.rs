@@ -104,6 +104,25 @@ impl MaterialTexture {
         }
     }
 
+    /// The texture as the shader reads `variant`, for the CPU reference
+    /// sampler: levels decoded to linear for `_SRGB`, stored values for UNORM.
+    pub fn cpu_texture(&self, variant: Variant) -> Result<texel_core::d3d12_sampler::Texture2d, RenderError> {
+        let TextureSource::Image(image) = &self.source else {
+            return Err(RenderError::Readback(
+                "the inspector's CPU reference reads generated, PNG and JPEG textures; for a DDS file use `texel sample`"
+                    .to_owned(),
+            ));
+        };
+        let space = if variant.srgb { ColorSpace::Srgb } else { ColorSpace::Linear };
+        let chain = if variant.full_chain {
+            MipChain::generate(RgbaImage::clone(image), space)?
+        } else {
+            MipChain { levels: vec![RgbaImage::clone(image)] }
+        };
+        texel_core::d3d12_sampler::Texture2d::from_mip_chain(&chain, space)
+            .map_err(|e| RenderError::Readback(format!("the texture could not be read for the CPU reference: {e}")))
+    }
+
     pub fn binding(&self, variant: Variant) -> Option<&SampledBinding> {
         self.bindings.get(&self.key(variant))
     }

@@ -245,6 +245,47 @@ pub trait Scene {
     fn walk(&mut self, _forward: f32, _right: f32, _seconds: f32) -> bool {
         false
     }
+    /// Whether the texel inspector can inspect this scene's pixels.
+    fn can_inspect(&self) -> bool {
+        self.lit_world().is_some_and(LitWorld::can_inspect)
+    }
+    /// The frame the scene draws at `time` into a picture of `aspect`, as
+    /// the inspector draws it again.
+    fn inspect_frame(&self, aspect: f32, time: f32) -> Option<crate::lit_world::InspectFrame> {
+        let view = self.state().lit_view()?;
+        Some(crate::lit_world::InspectFrame {
+            view: view.clone(),
+            clip_from_world: view.camera.clip_from_world(aspect),
+            eye: view.camera.eye(),
+            lights: texel_core::lighting::three_point_rig(view.light_strengths),
+            time,
+        })
+    }
+    /// Starts inspecting `pixel` of a picture of `size` just rendered at
+    /// `time`: the words come back asynchronously. `None` where the scene
+    /// cannot be inspected.
+    fn inspect_pixel(
+        &mut self,
+        gpu: &GpuContext,
+        size: (u32, u32),
+        pixel: [u32; 2],
+        time: f32,
+    ) -> Option<crate::lit_world::PendingPixel> {
+        let frame = self.inspect_frame(size.0 as f32 / size.1.max(1) as f32, time)?;
+        self.lit_world_mut()?.inspect(gpu, size, pixel, &frame)
+    }
+    /// The report of an inspected pixel once its words are back: `Ok(None)`
+    /// where nothing was drawn.
+    fn inspection_report(
+        &self,
+        pending: &crate::lit_world::PendingPixel,
+        words: &[[u32; 4]; texel_core::inspect::INSPECT_MODES],
+    ) -> Result<Option<texel_core::inspect::Report>, RenderError> {
+        match self.lit_world() {
+            Some(world) => world.report(pending.pixel, pending.size, words, &pending.frame),
+            None => Ok(None),
+        }
+    }
     /// Rows (name, value) about what is under the cursor at `at` (0..1 across
     /// the target, top-left origin), for the texel inspector.
     fn inspect(&self, _at: [f32; 2], _aspect: f32, _time: f32) -> Vec<(String, String)> {

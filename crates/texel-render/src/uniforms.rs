@@ -37,7 +37,8 @@ pub struct PassUniform {
     pub ambient_light: [f32; 4],
     pub lights: [LightUniform; LIGHT_COUNT],
     /// x: 1 as the book (the shader's result is the stored byte), 0
-    /// sRGB-correct (the target encodes it); yzw unused.
+    /// sRGB-correct (the target encodes it); y: which words the inspection
+    /// pass writes (`texel_core::inspect`); zw unused.
     pub output: [f32; 4],
 }
 const _: () = assert!(size_of::<PassUniform>() == 256);
@@ -69,8 +70,10 @@ pub struct ObjectUniform {
     pub world_from_object: [[f32; 4]; 4],
     /// `gTexTransform`.
     pub tex_transform: [[f32; 4]; 4],
+    /// x: the render item's index, y: its material's (what the inspection pass writes).
+    pub ids: [u32; 4],
 }
-const _: () = assert!(size_of::<ObjectUniform>() == 128);
+const _: () = assert!(size_of::<ObjectUniform>() == 144);
 
 /// The book's `cbMaterial`.
 #[repr(C)]

@@ -11,6 +11,7 @@ pub mod dds_viewer;
 pub mod filtering;
 pub mod formats;
 pub mod grid_uv;
+pub mod inspector;
 pub mod lecture;
 pub mod lighting;
 pub mod magnification_1d;

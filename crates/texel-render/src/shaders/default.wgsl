@@ -21,6 +21,7 @@ struct VertexOut {
     @location(0) world_position: vec3<f32>,
     @location(1) world_normal: vec3<f32>,
     @location(2) uv: vec2<f32>,
+    @location(3) mesh_uv: vec2<f32>,
 }
 
 @vertex
@@ -35,17 +36,40 @@ fn vs_main(vin: VertexIn) -> VertexOut {
     // so column-vector WGSL applies the matrices in the opposite order).
     let tex = material.mat_transform * object.tex_transform * vec4<f32>(vin.uv, 0.0, 1.0);
     out.uv = tex.xy;
+    out.mesh_uv = vin.uv;
     return out;
 }
 
-@fragment
-fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
-    let diffuse_albedo = d3d12_sample(pin.uv) * material.diffuse_albedo;
+struct Shaded {
+    sample: vec4<f32>,
+    normal: vec3<f32>,
+    lit: vec4<f32>,
+}
+
+fn shade(pin: VertexOut) -> Shaded {
+    let sample = d3d12_sample(pin.uv);
+    let diffuse_albedo = sample * material.diffuse_albedo;
     let normal = normalize(pin.world_normal);
     let to_eye = normalize(pass_data.eye_position - pin.world_position);
     let ambient = pass_data.ambient_light * diffuse_albedo;
     let shininess = 1.0 - material.roughness;
     let direct = compute_lighting(pass_data, normal, to_eye, diffuse_albedo, material.fresnel_r0, shininess);
     // The book takes alpha from the diffuse albedo.
-    return to_target(pass_data, vec4<f32>(ambient.rgb + direct, diffuse_albedo.a));
+    return Shaded(sample, normal, vec4<f32>(ambient.rgb + direct, diffuse_albedo.a));
+}
+
+@fragment
+fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
+    return to_target(pass_data, shade(pin).lit);
+}
+
+// The texel inspector's pass: the same shading, written as words.
+@fragment
+fn fs_inspect(pin: VertexOut) -> @location(0) vec4<u32> {
+    let ddx = dpdx(pin.uv);
+    let ddy = dpdy(pin.uv);
+    let shaded = shade(pin);
+    let mode = u32(pass_data.output.y);
+    return inspect_words(mode, object.ids, pin.mesh_uv, pin.uv, ddx, ddy, shaded.sample, shaded.normal,
+                         pin.world_position, shaded.lit);
 }

@@ -175,6 +175,7 @@ fn tbn_pipeline(gpu: &GpuContext, world: &LitWorld) -> wgpu::RenderPipeline {
             // LessEqual: a line's first vertex may sit exactly at a depth already written.
             depth_compare: wgpu::CompareFunction::LessEqual,
             depth_write: true,
+            color_format: gpu::COLOR_FORMAT,
         },
     )
 }
@@ -243,6 +244,8 @@ impl NormalMapScene {
             pass_extra: Some(params.buffer.clone()),
             normal_maps: true,
             environment: Some(cubes.environment.clone()),
+            // The stand's CPU readout stands in for the inspector here (NormalMap.hlsl has no fs_inspect yet).
+            inspect: false,
         };
         let world = LitWorld::with_shader(gpu, SCENE, &shader, meshes, materials, layouts.objects);
         let sky = sky::Sky::new(gpu, &world, &cubes.environment);

@@ -120,6 +120,7 @@ impl Sky {
                 // LESS_EQUAL: the sky's depth is exactly the cleared 1.
                 depth_compare: wgpu::CompareFunction::LessEqual,
                 depth_write: true,
+                color_format: gpu::COLOR_FORMAT,
             },
         );
         let mesh = GpuMesh::new(gpu, &label("sky_sphere"), &texel_core::geometry::create_sphere(0.5, 20, 20));

@@ -9,6 +9,10 @@
 //! and each texture's mip levels. The split view draws the left half as the
 //! book and the right half sRGB-correct, with the same camera.
 
+mod inspect;
+
+pub use inspect::{InspectFrame, PendingPixel};
+
 use crate::context::GpuContext;
 use crate::gpu;
 use crate::lit::{GpuMesh, LitPipeline, LitShader, UniformBuffer, clear_color};
@@ -97,6 +101,10 @@ fn space_index(colour_space: ColourSpace) -> usize {
 pub struct LitWorld {
     scene: &'static str,
     pipeline: LitPipeline,
+    /// The scene's extra pass uniform (group 0 binding 1), for the inspection pass's bind groups.
+    pass_extra: Option<wgpu::Buffer>,
+    /// The inspection pass, made when first asked for (chapter 9 shader only).
+    inspector: Option<inspect::Inspector>,
     /// By colour space: book, sRGB-correct.
     passes: [(UniformBuffer<PassUniform>, wgpu::BindGroup); 2],
     meshes: Vec<GpuMesh>,
@@ -149,6 +157,7 @@ impl LitWorld {
                     ObjectUniform {
                         world_from_object: item.world_from_object.to_cols_array_2d(),
                         tex_transform: Mat4::IDENTITY.to_cols_array_2d(),
+                        ids: [0; 4],
                     },
                 );
                 let material = UniformBuffer::new(
@@ -168,6 +177,8 @@ impl LitWorld {
         let mut world = Self {
             scene,
             pipeline,
+            pass_extra: shader.pass_extra.clone(),
+            inspector: None,
             passes,
             meshes,
             materials: Vec::with_capacity(materials.len()),
@@ -322,7 +333,7 @@ impl LitWorld {
                 ),
             );
         }
-        for (item, gpu_object) in &mut self.objects {
+        for (index, (item, gpu_object)) in self.objects.iter_mut().enumerate() {
             let tex = view.texture_transforms.object(item.name).matrix_at(frame.time);
             let Some(slot) = self.materials.get(item.material) else { continue };
             let mat = view.texture_transforms.material(slot.name).matrix_at(frame.time);
@@ -331,6 +342,7 @@ impl LitWorld {
                 ObjectUniform {
                     world_from_object: item.world_from_object.to_cols_array_2d(),
                     tex_transform: tex.to_cols_array_2d(),
+                    ids: [index as u32, item.material as u32, 0, 0],
                 },
             );
             gpu_object.material.set(gpu, MaterialUniform::new(&view.material(slot.name), mat));
@@ -348,33 +360,45 @@ impl LitWorld {
         }
         let mut pass = target.begin_clear_pass(encoder, &gpu::label(self.scene, "pass"), clear_color());
         pass.set_pipeline(&self.pipeline.pipeline);
-        let normal_maps = self.pipeline.normal_map_layout.is_some();
         for (space, [x, y, width, height]) in &halves {
             pass.set_scissor_rect(*x, *y, *width, *height);
             pass.set_bind_group(0, &self.passes[space_index(*space)].1, &[]);
-            for (item, gpu_object) in &self.objects {
-                if !gpu_object.visible {
-                    continue;
-                }
-                let Some(slot) = self.materials.get(item.material) else { continue };
-                let variant = Variant::new(*space, view.mip_levels(slot.name));
-                let Some(textures) = slot.diffuse.binding(variant).and_then(|b| b.bind_group(&plan.native)) else {
-                    continue;
-                };
-                pass.set_bind_group(1, &gpu_object.bind_group, &[]);
-                pass.set_bind_group(2, textures, &[]);
-                if normal_maps {
-                    // A material without its normal map cannot be drawn by this shader.
-                    let Some(normal_map) = &slot.normal_map[space_index(*space)] else { continue };
-                    pass.set_bind_group(3, normal_map, &[]);
-                }
-                if let Some(mesh) = self.meshes.get(item.mesh) {
-                    mesh.draw(&mut pass);
-                }
-            }
+            self.draw_items(&mut pass, view, *space, &plan);
         }
         let (width, height) = target.size();
         pass.set_scissor_rect(0, 0, width, height);
         pass
+    }
+
+    /// Draws the visible items with groups 1 to 3 (the caller sets the
+    /// pipeline and group 0), their textures in `space`'s variant.
+    fn draw_items(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        view: &LitView,
+        space: ColourSpace,
+        plan: &texel_core::sampler_plan::SamplerPlan,
+    ) {
+        let normal_maps = self.pipeline.normal_map_layout.is_some();
+        for (item, gpu_object) in &self.objects {
+            if !gpu_object.visible {
+                continue;
+            }
+            let Some(slot) = self.materials.get(item.material) else { continue };
+            let variant = Variant::new(space, view.mip_levels(slot.name));
+            let Some(textures) = slot.diffuse.binding(variant).and_then(|b| b.bind_group(&plan.native)) else {
+                continue;
+            };
+            pass.set_bind_group(1, &gpu_object.bind_group, &[]);
+            pass.set_bind_group(2, textures, &[]);
+            if normal_maps {
+                // A material without its normal map cannot be drawn by this shader.
+                let Some(normal_map) = &slot.normal_map[space_index(space)] else { continue };
+                pass.set_bind_group(3, normal_map, &[]);
+            }
+            if let Some(mesh) = self.meshes.get(item.mesh) {
+                mesh.draw(pass);
+            }
+        }
     }
 }

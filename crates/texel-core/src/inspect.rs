@@ -1,0 +1,305 @@
+//! The texel inspector's arithmetic: what the GPU wrote for one pixel of a
+//! lit scene (its inspection pass: object, uv, texC, derivatives, the
+//! sampled value, the surface and the lit colour), fed into the CPU
+//! reference sampler and the book's lighting, as a report a student can
+//! follow number by number.
+
+use crate::d3d12_sampler::{Lod, SampleResult, SamplerDesc, Texture2d, sample};
+use crate::lighting::{DirectionalLight, Material, shininess_exponent};
+use glam::Vec3;
+use serde::Serialize;
+
+/// What the inspection pass wrote for one pixel (all floats as the GPU had them).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct PixelData {
+    /// Render item index (in the scene's drawing order) and material index.
+    pub object: u32,
+    pub material: u32,
+    /// The mesh's (u, v) at the pixel.
+    pub uv: [f32; 2],
+    /// texC = (uv, 0, 1) x gTexTransform x gMatTransform.
+    pub tex_c: [f32; 2],
+    /// d(texC)/dx and d(texC)/dy (screen pixels).
+    pub ddx: [f32; 2],
+    pub ddy: [f32; 2],
+    /// What the shader's d3d12_sample returned (linear for _SRGB textures, stored values for UNORM).
+    pub gpu_sample: [f32; 4],
+    /// World-space unit normal and position of the surface.
+    pub normal: [f32; 3],
+    pub position: [f32; 3],
+    /// The lit colour the pixel shader computed, before it went to the target.
+    pub lit: [f32; 4],
+}
+
+impl PixelData {
+    /// From the inspection pass's words: seven groups of four u32, in the
+    /// order the shader's `fs_inspect` modes write them (see `default.wgsl`).
+    pub fn from_words(words: &[[u32; 4]; INSPECT_MODES]) -> Self {
+        let f = |bits: u32| f32::from_bits(bits);
+        let [a, b, c, d, e, g, h] = words;
+        Self {
+            object: a[0],
+            material: a[1],
+            uv: [f(a[2]), f(a[3])],
+            tex_c: [f(b[0]), f(b[1])],
+            ddx: [f(b[2]), f(b[3])],
+            ddy: [f(c[0]), f(c[1])],
+            gpu_sample: d.map(f),
+            normal: [f(e[0]), f(e[1]), f(e[2])],
+            position: [f(e[3]), f(g[0]), f(g[1])],
+            lit: h.map(f),
+        }
+    }
+}
+
+/// How many groups of four words the inspection pass writes (one pass each).
+pub const INSPECT_MODES: usize = 7;
+/// A word the pass writes where nothing was drawn (the sky, the background).
+pub const NOTHING: u32 = u32::MAX;
+
+/// One light's part of the lit colour.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct LightTerm {
+    pub n_dot_l: f32,
+    /// Strength x max(N.L, 0) x albedo.
+    pub diffuse: [f32; 3],
+    /// Strength x max(N.L, 0) x the book's scaled Blinn-Phong specular.
+    pub specular: [f32; 3],
+}
+
+/// The book's lighting of one pixel (Default.hlsl with LightingUtil.hlsl).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Lighting {
+    /// DiffuseAlbedo x the sample.
+    pub albedo: [f32; 4],
+    /// gAmbientLight x albedo.
+    pub ambient: [f32; 3],
+    pub lights: Vec<LightTerm>,
+    /// ambient + every light: the pixel before it goes to the back buffer.
+    pub lit: [f32; 3],
+}
+
+/// Recomputes the lighting of the shader on the CPU, given the sample.
+pub fn lighting(
+    sample: [f32; 4],
+    material: &Material,
+    ambient_light: [f32; 4],
+    lights: &[DirectionalLight],
+    normal: Vec3,
+    position: Vec3,
+    eye: Vec3,
+) -> Lighting {
+    let albedo: [f32; 4] = std::array::from_fn(|i| sample[i] * material.diffuse_albedo[i]);
+    let a = Vec3::new(albedo[0], albedo[1], albedo[2]);
+    let n = normal.normalize_or(Vec3::Y);
+    let to_eye = (eye - position).normalize_or(Vec3::Z);
+    let m = shininess_exponent(material.roughness);
+    let r0 = Vec3::from(material.fresnel_r0);
+    let ambient = Vec3::new(ambient_light[0], ambient_light[1], ambient_light[2]) * a;
+    let mut total = ambient;
+    let terms = lights
+        .iter()
+        .map(|light| {
+            let l = -Vec3::from(light.direction);
+            let n_dot_l = l.dot(n).max(0.0);
+            let strength = Vec3::from(light.strength) * n_dot_l;
+            let half = (to_eye + l).normalize_or(n);
+            let roughness_factor = (m + 8.0) * half.dot(n).max(0.0).powf(m) / 8.0;
+            let f0 = 1.0 - half.dot(l).clamp(0.0, 1.0);
+            let fresnel = r0 + (Vec3::ONE - r0) * f0.powi(5);
+            let spec = fresnel * roughness_factor;
+            let spec = spec / (spec + Vec3::ONE);
+            let (diffuse, specular) = (a * strength, spec * strength);
+            total += diffuse + specular;
+            LightTerm { n_dot_l, diffuse: diffuse.to_array(), specular: specular.to_array() }
+        })
+        .collect();
+    Lighting { albedo, ambient: ambient.to_array(), lights: terms, lit: total.to_array() }
+}
+
+/// The inspector's report of one pixel.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Report {
+    pub pixel: [u32; 2],
+    pub object: String,
+    pub material: String,
+    pub data: PixelData,
+    /// texC and its derivatives in texels of level 0.
+    pub texels_ddx: [f32; 2],
+    pub texels_ddy: [f32; 2],
+    pub reference: SampleResult,
+    /// Largest |GPU - CPU| over the four channels.
+    pub difference: f32,
+    pub lighting: Lighting,
+    /// Largest |GPU lit - CPU lit| over rgb.
+    pub lit_difference: f32,
+}
+
+/// What the report needs besides the pixel: the names, the texture as the
+/// GPU has it (levels in the values the shader reads), the sampler, the
+/// material and the frame's lights.
+pub struct Context<'a> {
+    pub object: &'a str,
+    pub material_name: &'a str,
+    pub texture: &'a Texture2d,
+    pub sampler: &'a SamplerDesc,
+    pub material: &'a Material,
+    pub ambient_light: [f32; 4],
+    pub lights: &'a [DirectionalLight],
+    pub eye: Vec3,
+}
+
+pub fn report(
+    pixel: [u32; 2],
+    data: PixelData,
+    context: &Context<'_>,
+) -> Result<Report, crate::d3d12_sampler::SampleError> {
+    let lod = Lod::Gradients { ddx: data.ddx, ddy: data.ddy };
+    let reference = sample(context.texture, context.sampler, data.tex_c, lod, 0.0)?;
+    let difference = (0..4).map(|i| (reference.color[i] - data.gpu_sample[i]).abs()).fold(0.0, f32::max);
+    let lighting = lighting(
+        data.gpu_sample,
+        context.material,
+        context.ambient_light,
+        context.lights,
+        Vec3::from(data.normal),
+        Vec3::from(data.position),
+        context.eye,
+    );
+    let lit_difference = (0..3).map(|i| (lighting.lit[i] - data.lit[i]).abs()).fold(0.0, f32::max);
+    let base = context.texture.levels.first().map_or((1.0, 1.0), |l| (l.width as f32, l.height as f32));
+    Ok(Report {
+        pixel,
+        object: context.object.to_owned(),
+        material: context.material_name.to_owned(),
+        texels_ddx: [data.ddx[0] * base.0, data.ddx[1] * base.1],
+        texels_ddy: [data.ddy[0] * base.0, data.ddy[1] * base.1],
+        data,
+        reference,
+        difference,
+        lighting,
+        lit_difference,
+    })
+}
+
+fn v2(v: [f32; 2]) -> String {
+    format!("({:.5}, {:.5})", v[0], v[1])
+}
+
+fn v3(v: [f32; 3]) -> String {
+    format!("({:.4}, {:.4}, {:.4})", v[0], v[1], v[2])
+}
+
+fn v4(v: [f32; 4]) -> String {
+    format!("({:.4}, {:.4}, {:.4}, {:.4})", v[0], v[1], v[2], v[3])
+}
+
+impl Report {
+    /// The report as (name, value) rows, in the order the lecture follows.
+    pub fn rows(&self) -> Vec<(String, String)> {
+        let r = &self.reference.report;
+        let d = &self.data;
+        let mut rows = vec![
+            ("pixel".to_owned(), format!("({}, {})", self.pixel[0], self.pixel[1])),
+            ("object".to_owned(), format!("{} ({})", self.object, self.material)),
+            ("mesh uv".to_owned(), v2(d.uv)),
+            ("texC (after gTexTransform, gMatTransform)".to_owned(), v2(d.tex_c)),
+            ("d(texC)/dx".to_owned(), format!("{} uv = {} texels", v2(d.ddx), v2(self.texels_ddx))),
+            ("d(texC)/dy".to_owned(), format!("{} uv = {} texels", v2(d.ddy), v2(self.texels_ddy))),
+            (
+                "LOD".to_owned(),
+                format!(
+                    "{:.3} (anisotropy {:.2}, {} step{}) -> biased {:.3} -> clamped {:.3}: {}",
+                    r.computed_lod,
+                    r.anisotropy_ratio,
+                    r.anisotropic_steps,
+                    if r.anisotropic_steps == 1 { "" } else { "s" },
+                    r.biased_lod,
+                    r.clamped_lod,
+                    if r.magnified { "magnified (mag filter, level 0)" } else { "minified" }
+                ),
+            ),
+            ("filters".to_owned(), format!("texel {:?}, mip {:?}", r.texel_filter, r.mip_filter)),
+        ];
+        for level in &r.levels {
+            let [u, v] = d.tex_c;
+            let (s, t) = (u * level.width as f32 - 0.5, v * level.height as f32 - 0.5);
+            rows.push((
+                format!("level {} ({} x {})", level.level, level.width, level.height),
+                format!(
+                    "weight {:.3}; u*W - 0.5 = {} + {:.3}, v*H - 0.5 = {} + {:.3}",
+                    level.weight,
+                    s.floor(),
+                    s - s.floor(),
+                    t.floor(),
+                    t - t.floor()
+                ),
+            ));
+        }
+        rows.push(("taps".to_owned(), format!("{} texel fetches", r.taps.len())));
+        for tap in r.taps.iter().filter(|tap| tap.weight > 0.0).take(16) {
+            let texel = tap.texel.map_or("border".to_owned(), |[x, y]| format!("({x}, {y})"));
+            rows.push((
+                format!("  level {} ({}, {})", tap.level, tap.unaddressed[0], tap.unaddressed[1]),
+                format!("-> {texel} x {:.4} = {}", tap.weight, v4(tap.value)),
+            ));
+        }
+        rows.extend([
+            ("CPU reference".to_owned(), v4(self.reference.color)),
+            ("GPU sample".to_owned(), v4(d.gpu_sample)),
+            ("|GPU - CPU|".to_owned(), format!("{:.5} ({:.2}/255)", self.difference, self.difference * 255.0)),
+            ("albedo = DiffuseAlbedo x sample".to_owned(), v4(self.lighting.albedo)),
+            ("ambient = gAmbientLight x albedo".to_owned(), v3(self.lighting.ambient)),
+        ]);
+        for (i, light) in self.lighting.lights.iter().enumerate() {
+            rows.push((
+                format!("light {i}"),
+                format!("N.L {:.3}: diffuse {} + specular {}", light.n_dot_l, v3(light.diffuse), v3(light.specular)),
+            ));
+        }
+        rows.extend([
+            ("lit (CPU)".to_owned(), v3(self.lighting.lit)),
+            ("lit (GPU)".to_owned(), v3([d.lit[0], d.lit[1], d.lit[2]])),
+        ]);
+        rows
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lighting::three_point_rig;
+
+    #[test]
+    fn words_round_trip_the_floats() {
+        let bits = |v: f32| v.to_bits();
+        let words = [
+            [3, 1, bits(0.25), bits(0.75)],
+            [bits(1.5), bits(-2.0), bits(0.001), bits(0.0)],
+            [bits(0.0), bits(0.002), 0, 0],
+            [bits(0.5), bits(0.25), bits(0.125), bits(1.0)],
+            [bits(0.0), bits(1.0), bits(0.0), bits(4.0)],
+            [bits(5.0), bits(6.0), 0, 0],
+            [bits(0.3), bits(0.2), bits(0.1), bits(1.0)],
+        ];
+        let data = PixelData::from_words(&words);
+        assert_eq!((data.object, data.material, data.uv, data.tex_c), (3, 1, [0.25, 0.75], [1.5, -2.0]));
+        assert_eq!((data.position, data.gpu_sample[2]), ([4.0, 5.0, 6.0], 0.125));
+    }
+
+    #[test]
+    fn ambient_only_is_the_ambient_times_the_albedo() {
+        let material = Material { diffuse_albedo: [1.0; 4], fresnel_r0: [0.0; 3], roughness: 1.0 };
+        let lit = lighting(
+            [0.5; 4],
+            &material,
+            [0.6, 0.6, 0.6, 1.0],
+            &three_point_rig([0.0; 3]),
+            Vec3::Y,
+            Vec3::ZERO,
+            Vec3::Y * 5.0,
+        );
+        assert!((lit.lit[0] - 0.3).abs() < 1e-6, "{lit:?}");
+        assert_eq!(lit.lights.len(), 3);
+    }
+}
