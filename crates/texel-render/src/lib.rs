@@ -14,6 +14,7 @@ pub mod dds_upload;
 pub mod error;
 pub mod gpu;
 pub mod grid_overlay;
+pub mod inspect_pass;
 pub mod lit;
 pub mod lit_world;
 pub mod material_texture;

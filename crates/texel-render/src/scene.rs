@@ -282,7 +282,7 @@ pub trait Scene {
         words: &[[u32; 4]; texel_core::inspect::INSPECT_MODES],
     ) -> Result<Option<texel_core::inspect::Report>, RenderError> {
         match self.lit_world() {
-            Some(world) => world.report(pending.pixel, pending.size, words, &pending.frame),
+            Some(world) => world.report(pending, words),
             None => Ok(None),
         }
     }

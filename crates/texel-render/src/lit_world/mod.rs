@@ -11,7 +11,7 @@
 
 mod inspect;
 
-pub use inspect::{InspectFrame, PendingPixel};
+pub use crate::inspect_pass::{InspectFrame, PendingPixel};
 
 use crate::context::GpuContext;
 use crate::gpu;
