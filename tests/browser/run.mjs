@@ -319,12 +319,13 @@ async function checkColourSpace(config, context, baseUrl) {
   return { ok: problems.length === 0, summary: { config: `${config.name} colour space split`, book: +book.toFixed(1), srgb: +srgb.toFixed(1) }, problems };
 }
 
-// The texel inspector from a link: the Crate's centre pixel and the moving
-// water of Hills and Waves; the CPU reference equals what the GPU sampled.
+// The texel inspector from a link: the Crate's centre pixel, the moving
+// water of Hills and Waves and the Filtering scene's receding plane; the CPU
+// reference equals what the GPU sampled.
 async function checkInspector(config, context, baseUrl) {
   const problems = [];
   const summary = { config: `${config.name} inspector` };
-  for (const [scene, at, object, tolerance] of [['crate', '0.5,0.5', 'box', 1e-5], ['hills-waves', '0.5,0.85', 'water', 0.12]]) {
+  for (const [scene, at, object, tolerance] of [['crate', '0.5,0.5', 'box', 1e-5], ['hills-waves', '0.5,0.85', 'water', 0.12], ['filtering', '0.3,0.7', 'ground plane', 2.5 / 255]]) {
     const consoleErrors = [];
     const { page } = await openApp(context, `${baseUrl}#scene=${scene}&inspect=${at}`, consoleErrors);
     try {

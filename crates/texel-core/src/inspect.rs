@@ -130,19 +130,25 @@ pub struct Report {
     pub reference: SampleResult,
     /// Largest |GPU - CPU| over the four channels.
     pub difference: f32,
-    pub lighting: Lighting,
-    /// Largest |GPU lit - CPU lit| over rgb.
-    pub lit_difference: f32,
+    /// The book's lighting of the sample (lit scenes only).
+    pub lighting: Option<Lighting>,
+    /// Largest |GPU lit - CPU lit| over rgb (lit scenes only).
+    pub lit_difference: Option<f32>,
 }
 
 /// What the report needs besides the pixel: the names, the texture as the
-/// GPU has it (levels in the values the shader reads), the sampler, the
-/// material and the frame's lights.
+/// GPU has it (levels in the values the shader reads), the sampler, and in
+/// a lit scene the material and the frame's lights.
 pub struct Context<'a> {
     pub object: &'a str,
     pub material_name: &'a str,
     pub texture: &'a Texture2d,
     pub sampler: &'a SamplerDesc,
+    pub lighting: Option<LightingInput<'a>>,
+}
+
+/// A lit scene's material, ambient light, lights and eye.
+pub struct LightingInput<'a> {
     pub material: &'a Material,
     pub ambient_light: [f32; 4],
     pub lights: &'a [DirectionalLight],
@@ -157,16 +163,19 @@ pub fn report(
     let lod = Lod::Gradients { ddx: data.ddx, ddy: data.ddy };
     let reference = sample(context.texture, context.sampler, data.tex_c, lod, 0.0)?;
     let difference = (0..4).map(|i| (reference.color[i] - data.gpu_sample[i]).abs()).fold(0.0, f32::max);
-    let lighting = lighting(
-        data.gpu_sample,
-        context.material,
-        context.ambient_light,
-        context.lights,
-        Vec3::from(data.normal),
-        Vec3::from(data.position),
-        context.eye,
-    );
-    let lit_difference = (0..3).map(|i| (lighting.lit[i] - data.lit[i]).abs()).fold(0.0, f32::max);
+    let lighting = context.lighting.as_ref().map(|input| {
+        lighting(
+            data.gpu_sample,
+            input.material,
+            input.ambient_light,
+            input.lights,
+            Vec3::from(data.normal),
+            Vec3::from(data.position),
+            input.eye,
+        )
+    });
+    let lit_difference =
+        lighting.as_ref().map(|lit| (0..3).map(|i| (lit.lit[i] - data.lit[i]).abs()).fold(0.0, f32::max));
     let base = context.texture.levels.first().map_or((1.0, 1.0), |l| (l.width as f32, l.height as f32));
     Ok(Report {
         pixel,
@@ -248,17 +257,23 @@ impl Report {
             ("CPU reference".to_owned(), v4(self.reference.color)),
             ("GPU sample".to_owned(), v4(d.gpu_sample)),
             ("|GPU - CPU|".to_owned(), format!("{:.5} ({:.2}/255)", self.difference, self.difference * 255.0)),
-            ("albedo = DiffuseAlbedo x sample".to_owned(), v4(self.lighting.albedo)),
-            ("ambient = gAmbientLight x albedo".to_owned(), v3(self.lighting.ambient)),
         ]);
-        for (i, light) in self.lighting.lights.iter().enumerate() {
+        let Some(lighting) = &self.lighting else {
+            rows.push(("on screen (unlit)".to_owned(), v3([d.lit[0], d.lit[1], d.lit[2]])));
+            return rows;
+        };
+        rows.extend([
+            ("albedo = DiffuseAlbedo x sample".to_owned(), v4(lighting.albedo)),
+            ("ambient = gAmbientLight x albedo".to_owned(), v3(lighting.ambient)),
+        ]);
+        for (i, light) in lighting.lights.iter().enumerate() {
             rows.push((
                 format!("light {i}"),
                 format!("N.L {:.3}: diffuse {} + specular {}", light.n_dot_l, v3(light.diffuse), v3(light.specular)),
             ));
         }
         rows.extend([
-            ("lit (CPU)".to_owned(), v3(self.lighting.lit)),
+            ("lit (CPU)".to_owned(), v3(lighting.lit)),
             ("lit (GPU)".to_owned(), v3([d.lit[0], d.lit[1], d.lit[2]])),
         ]);
         rows

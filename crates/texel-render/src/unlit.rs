@@ -16,14 +16,39 @@ pub fn pipeline(
     pipeline_with(gpu, label, module, layouts, [vertex_entry, "fs_main"], depth_test)
 }
 
+/// The texel inspector's pipeline: `vertex_entry` / `fs_inspect` into the
+/// inspection pass's `Rgba32Uint` target (`crate::inspect_pass`).
+pub fn inspect_pipeline(
+    gpu: &GpuContext,
+    label: &str,
+    module: &wgpu::ShaderModule,
+    layouts: &[&wgpu::BindGroupLayout],
+    vertex_entry: &str,
+    depth_test: bool,
+) -> wgpu::RenderPipeline {
+    pipeline_into(gpu, label, module, layouts, [vertex_entry, "fs_inspect"], depth_test, gpu::INSPECT_FORMAT)
+}
+
 /// A pipeline of `module`'s `[vertex, fragment]` entry points into the scene target.
 pub fn pipeline_with(
     gpu: &GpuContext,
     label: &str,
     module: &wgpu::ShaderModule,
     layouts: &[&wgpu::BindGroupLayout],
+    entries: [&str; 2],
+    depth_test: bool,
+) -> wgpu::RenderPipeline {
+    pipeline_into(gpu, label, module, layouts, entries, depth_test, gpu::COLOR_FORMAT)
+}
+
+fn pipeline_into(
+    gpu: &GpuContext,
+    label: &str,
+    module: &wgpu::ShaderModule,
+    layouts: &[&wgpu::BindGroupLayout],
     [vertex_entry, fragment_entry]: [&str; 2],
     depth_test: bool,
+    color_format: wgpu::TextureFormat,
 ) -> wgpu::RenderPipeline {
     let layout = gpu::pipeline_layout(gpu, &format!("{label}::layout"), layouts);
     let compare = if depth_test { wgpu::CompareFunction::Less } else { wgpu::CompareFunction::Always };
@@ -44,7 +69,11 @@ pub fn pipeline_with(
             module,
             entry_point: Some(fragment_entry),
             compilation_options: Default::default(),
-            targets: &gpu::color_target(None),
+            targets: &[Some(wgpu::ColorTargetState {
+                format: color_format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
         }),
         multiview_mask: None,
         cache: None,

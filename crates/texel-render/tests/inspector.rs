@@ -48,12 +48,91 @@ fn the_cpu_reference_gives_what_the_gpu_sampled_across_each_scene() {
                     report.reference.report.clamped_lod
                 );
                 worst = worst.max(report.difference);
-                worst_lit = worst_lit.max(report.lit_difference);
-                assert!(report.lit_difference < 2e-3, "{name} ({x}, {y}): lit {:?}", report.lighting);
+                let lit_difference = report.lit_difference.expect("a lit scene");
+                worst_lit = worst_lit.max(lit_difference);
+                assert!(lit_difference < 2e-3, "{name} ({x}, {y}): lit {:?}", report.lighting);
                 assert!(!report.rows().is_empty());
             }
         }
         println!("{name}: {inspected} pixels inspected; worst |GPU - CPU| sample {worst:.5}, lit {worst_lit:.5}");
         assert!(inspected >= 20, "{name}: only {inspected} pixels showed an item");
     }
+}
+
+/// The Filtering scene's receding plane: uv, its derivatives and the LOD the
+/// inspector reports equal a closed-form computation (the camera ray through
+/// the pixel centre meets the plane y = 0, whose uv is linear in x and z).
+#[test]
+fn the_receding_plane_matches_the_closed_form() {
+    use texel_core::scenes::filtering::FilteringState;
+    let gpu = texel_render::testing::gpu("the texel inspector test");
+    let entry = registry::find("filtering").expect("scene");
+    let mut scene = (entry.create)(&gpu).expect("scene");
+    render_to_image(&gpu, scene.as_mut(), SIZE.0, SIZE.1, FrameInfo::default()).expect("render");
+    let state = FilteringState::default();
+    let clip_from_world = state.camera.clip_from_world(SIZE.0 as f32 / SIZE.1 as f32);
+    // The shader's plane: half side 200, texture copies `tiling` across it, v towards -z.
+    let (half, tiling) = (200.0f64, f64::from(state.tiling));
+    let uv_at = |px: f64, py: f64| {
+        let at = glam::Vec2::new(((px + 0.5) / f64::from(SIZE.0)) as f32, ((py + 0.5) / f64::from(SIZE.1)) as f32);
+        let (origin, direction) = texel_core::pick::ray_through(clip_from_world, at).expect("a ray");
+        let t = -f64::from(origin.y) / f64::from(direction.y);
+        let (x, z) =
+            (f64::from(origin.x) + t * f64::from(direction.x), f64::from(origin.z) + t * f64::from(direction.z));
+        [(x / half + 1.0) / 2.0 * tiling, (1.0 - z / half) / 2.0 * tiling]
+    };
+    let mut checked = 0;
+    for (x, y) in [(40, 120), (160, 100), (60, 160), (200, 150), (100, 95)] {
+        let pending = scene.inspect_pixel(&gpu, SIZE, [x, y], 0.0).expect("inspectable");
+        let words = pending.wait(&gpu).expect("read back");
+        let report = scene.inspection_report(&pending, &words).expect("a report").expect("the plane is there");
+        assert_eq!(report.object, "ground plane");
+        let (fx, fy) = (f64::from(x), f64::from(y));
+        let uv = uv_at(fx, fy);
+        let (right, below) = (uv_at(fx + 1.0, fy), uv_at(fx, fy + 1.0));
+        let ddx = [right[0] - uv[0], right[1] - uv[1]];
+        let ddy = [below[0] - uv[0], below[1] - uv[1]];
+        // In texels of the 256 x 256 level 0. uv reaches 12,800 texels with the
+        // plane tiled 100 times, where one f32 step is 0.001 texel: the GPU's
+        // interpolated uv, and its differences, are that coarse.
+        let close = |gpu: f32, exact: f64| (f64::from(gpu) - exact).abs() * 256.0 <= 4e-3;
+        for i in 0..2 {
+            assert!(close(report.data.tex_c[i], uv[i]), "({x}, {y}) uv {:?} vs {uv:?}", report.data.tex_c);
+            assert!(close(report.data.ddx[i], ddx[i]), "({x}, {y}) ddx {:?} vs {ddx:?}", report.data.ddx);
+            assert!(close(report.data.ddy[i], ddy[i]), "({x}, {y}) ddy {:?} vs {ddy:?}", report.data.ddy);
+        }
+        // LOD = log2(max |d/dx|, |d/dy|) in texels of the 256 x 256 level 0 (trilinear: isotropic).
+        let texels = |d: [f64; 2]| (d[0] * 256.0).hypot(d[1] * 256.0);
+        let lod = texels(ddx).max(texels(ddy)).log2();
+        let reported = f64::from(report.reference.report.computed_lod);
+        assert!((reported - lod).abs() < 1e-2, "({x}, {y}) LOD {reported} vs {lod}");
+        assert!(report.difference <= 2.5 / 255.0, "({x}, {y}) |GPU - CPU| {}", report.difference);
+        checked += 1;
+    }
+    assert_eq!(checked, 5);
+}
+
+#[test]
+fn the_filtering_scene_matches_across_the_picture() {
+    let gpu = texel_render::testing::gpu("the texel inspector test");
+    let mut scene = (registry::find("filtering").expect("scene").create)(&gpu).expect("scene");
+    render_to_image(&gpu, scene.as_mut(), SIZE.0, SIZE.1, FrameInfo::default()).expect("render");
+    let (mut inspected, mut worst) = (0, 0.0f32);
+    for y in (5..SIZE.1).step_by(13) {
+        for x in (3..SIZE.0).step_by(19) {
+            let pending = scene.inspect_pixel(&gpu, SIZE, [x, y], 0.0).expect("inspectable");
+            let words = pending.wait(&gpu).expect("read back");
+            let Some(report) = scene.inspection_report(&pending, &words).expect("a report") else { continue };
+            assert!(
+                report.difference <= tolerance(&report),
+                "({x}, {y}) on the {}: {}",
+                report.object,
+                report.difference
+            );
+            worst = worst.max(report.difference);
+            inspected += 1;
+        }
+    }
+    println!("filtering: {inspected} pixels inspected; worst |GPU - CPU| {worst:.5}");
+    assert!(inspected >= 50);
 }

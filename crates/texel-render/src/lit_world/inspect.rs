@@ -128,10 +128,12 @@ impl LitWorld {
             material_name: slot.name,
             texture: &texture,
             sampler: &view.sampler,
-            material: &material,
-            ambient_light: view.ambient_light,
-            lights: &frame.lights,
-            eye: frame.eye,
+            lighting: Some(texel_core::inspect::LightingInput {
+                material: &material,
+                ambient_light: view.ambient_light,
+                lights: &frame.lights,
+                eye: frame.eye,
+            }),
         };
         texel_core::inspect::report(pixel, data, &context)
             .map(Some)

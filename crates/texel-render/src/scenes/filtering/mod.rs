@@ -4,6 +4,8 @@
 //! close-up of a small 8 x 8 texture magnified in the corner. The coloured-mip
 //! texture and the LOD heat map show which mip level each pixel reads.
 
+mod inspect;
+
 use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::gpu;
@@ -76,6 +78,13 @@ const _: () = assert!(size_of::<FrameUniform>() == 112);
 
 pub struct FilteringScene {
     state: FilteringState,
+    /// CPU copies of the textures, for the inspector's reference sampler.
+    checker_chain: MipChain,
+    coloured_chain: MipChain,
+    magnification_chain: MipChain,
+    module: wgpu::ShaderModule,
+    frame_layout: wgpu::BindGroupLayout,
+    inspector: Option<inspect::Inspector>,
     /// What the plane's binding holds; `None` forces a rebind.
     shown_texture: Option<FilteringTexture>,
     checker: SampledTexture,
@@ -96,9 +105,12 @@ impl FilteringScene {
         let label = |what: &str| gpu::label(SCENE, what);
         let upload =
             |what: &str, chain: &MipChain| crate::texture::upload_mip_chain(gpu, &label(what), chain, ColorSpace::Srgb);
-        let checker = upload("checker", &checker_chain(PLANE_TEXTURE_SIZE)?)?;
-        let coloured = upload("coloured_mips", &coloured_mips(PLANE_TEXTURE_SIZE)?)?;
-        let small = upload("magnification", &MipChain::generate(magnification_texture()?, ColorSpace::Srgb)?)?;
+        let checker_chain = checker_chain(PLANE_TEXTURE_SIZE)?;
+        let coloured_chain = coloured_mips(PLANE_TEXTURE_SIZE)?;
+        let magnification_chain = MipChain::generate(magnification_texture()?, ColorSpace::Srgb)?;
+        let checker = upload("checker", &checker_chain)?;
+        let coloured = upload("coloured_mips", &coloured_chain)?;
+        let small = upload("magnification", &magnification_chain)?;
         let frame_layout = gpu::bind_group_layout(gpu, SCENE, "frame_layout", &[gpu::uniform_entry(0)]);
         let texture_layout = gpu::bind_group_layout(gpu, SCENE, "texture_layout", &crate::sampling::layout_entries(0));
         let module = gpu::shader_module(gpu, &label("shader"), &shader_source());
@@ -116,6 +128,12 @@ impl FilteringScene {
         let close_up = SampledBinding::new(gpu, &label("close_up_texture"), small);
         Ok(Self {
             state: FilteringState::default(),
+            checker_chain,
+            coloured_chain,
+            magnification_chain,
+            module,
+            frame_layout,
+            inspector: None,
             shown_texture: Some(FilteringTexture::Checker),
             checker,
             coloured,
@@ -129,6 +147,26 @@ impl FilteringScene {
             plane,
             close_up,
         })
+    }
+}
+
+impl FilteringScene {
+    /// The frame uniform for a picture of `size`: the camera, the plane, the
+    /// close-up's corner rectangle, the heat map switch.
+    fn frame_uniform(&self, (width, height): (u32, u32)) -> FrameUniform {
+        let (w, h) = (width as f32, height as f32);
+        let side = w.min(h) * CLOSE_UP_SHARE;
+        let margin = w.min(h) * CLOSE_UP_MARGIN;
+        let (x0, y0) = (w - margin - side, h - margin - side);
+        let to_clip = |px: f32, py: f32| [px / w * 2.0 - 1.0, 1.0 - py / h * 2.0];
+        let [cx0, cy0] = to_clip(x0, y0);
+        let [cx1, cy1] = to_clip(x0 + side, y0 + side);
+        FrameUniform {
+            clip_from_world: self.state.camera.clip_from_world(w / h.max(1.0)).to_cols_array_2d(),
+            plane: [PLANE_HALF_SIDE, self.state.tiling.max(0.0), 0.0, 0.0],
+            rect: [cx0, cy0, cx1, cy1],
+            options: [u32::from(self.state.lod_heat_map), 0, 0, 0],
+        }
     }
 }
 
@@ -146,6 +184,28 @@ impl Scene for FilteringScene {
 
     fn accepted_files(&self) -> Option<&'static str> {
         Some(IMAGE_FILES)
+    }
+
+    fn can_inspect(&self) -> bool {
+        true
+    }
+
+    fn inspect_pixel(
+        &mut self,
+        gpu: &GpuContext,
+        size: (u32, u32),
+        pixel: [u32; 2],
+        _time: f32,
+    ) -> Option<crate::inspect_pass::PendingPixel> {
+        self.start_inspection(gpu, size, pixel)
+    }
+
+    fn inspection_report(
+        &self,
+        pending: &crate::inspect_pass::PendingPixel,
+        words: &[[u32; 4]; texel_core::inspect::INSPECT_MODES],
+    ) -> Result<Option<texel_core::inspect::Report>, RenderError> {
+        self.report(pending, words)
     }
 
     /// A PNG, JPEG or DDS file on the ground plane.
@@ -174,20 +234,7 @@ impl Scene for FilteringScene {
             self.plane.set_texture(texture);
             self.shown_texture = Some(self.state.texture);
         }
-        let (width, height) = target.size();
-        let (w, h) = (width as f32, height as f32);
-        let side = w.min(h) * CLOSE_UP_SHARE;
-        let margin = w.min(h) * CLOSE_UP_MARGIN;
-        let (x0, y0) = (w - margin - side, h - margin - side);
-        let to_clip = |px: f32, py: f32| [px / w * 2.0 - 1.0, 1.0 - py / h * 2.0];
-        let [cx0, cy0] = to_clip(x0, y0);
-        let [cx1, cy1] = to_clip(x0 + side, y0 + side);
-        let uniform = FrameUniform {
-            clip_from_world: self.state.camera.clip_from_world(target.aspect()).to_cols_array_2d(),
-            plane: [PLANE_HALF_SIDE, self.state.tiling.max(0.0), 0.0, 0.0],
-            rect: [cx0, cy0, cx1, cy1],
-            options: [u32::from(self.state.lod_heat_map), 0, 0, 0],
-        };
+        let uniform = self.frame_uniform(target.size());
         gpu.queue.write_buffer(&self.frame, 0, bytemuck::bytes_of(&uniform));
         let plan = plan_for(&gpu.caps, &self.state.sampler);
         self.plane.prepare(gpu, &mut self.samplers, &self.texture_layout, &plan);

@@ -14,13 +14,16 @@ struct Frame {
     plane: vec4<f32>,
     // The close-up quad in clip space: x0, y0 (top-left), x1, y1.
     rect: vec4<f32>,
-    // x: LOD heat map on (1) or off (0).
+    // x: LOD heat map on (1) or off (0); y: the inspection pass's words (mode).
     options: vec4<u32>,
 }
 
 struct VertexOut {
     @builtin(position) clip_position: vec4<f32>,
     @location(0) uv: vec2<f32>,
+    // 0 the ground plane, 1 the close-up (the inspector's object).
+    @location(1) @interpolate(flat) object: u32,
+    @location(2) world: vec3<f32>,
 }
 
 fn corner(index: u32) -> vec2<f32> {
@@ -40,6 +43,8 @@ fn vs_plane(@builtin(vertex_index) index: u32) -> VertexOut {
     var out: VertexOut;
     out.clip_position = frame.clip_from_world * vec4<f32>(world, 1.0);
     out.uv = c * frame.plane.y;
+    out.object = 0u;
+    out.world = world;
     return out;
 }
 
@@ -49,6 +54,8 @@ fn vs_close_up(@builtin(vertex_index) index: u32) -> VertexOut {
     var out: VertexOut;
     out.clip_position = vec4<f32>(mix(frame.rect.xy, frame.rect.zw, c), 0.0, 1.0);
     out.uv = c;
+    out.object = 1u;
+    out.world = vec3<f32>(c, 0.0);
     return out;
 }
 
@@ -73,13 +80,27 @@ fn heat(l: f32) -> vec3<f32> {
     return mix(level_colour(i32(whole)), level_colour(i32(whole) + 1), l - whole);
 }
 
-@fragment
-fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
-    let color = d3d12_sample(pin.uv);
+fn shown(pin: VertexOut, color: vec4<f32>) -> vec4<f32> {
     if frame.options.x == 1u {
         let l = d3d12_lod(dpdx(pin.uv), dpdy(pin.uv));
         let luminance = dot(color.rgb, vec3<f32>(0.2126, 0.7152, 0.0722));
         return vec4<f32>(heat(l) * (0.35 + 0.65 * luminance), 1.0);
     }
     return vec4<f32>(color.rgb, 1.0);
+}
+
+@fragment
+fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
+    return shown(pin, d3d12_sample(pin.uv));
+}
+
+// The texel inspector's pass (texel_render::inspect_pass).
+@fragment
+fn fs_inspect(pin: VertexOut) -> @location(0) vec4<u32> {
+    let ddx = dpdx(pin.uv);
+    let ddy = dpdy(pin.uv);
+    let color = d3d12_sample(pin.uv);
+    let normal = select(vec3<f32>(0.0, 0.0, -1.0), vec3<f32>(0.0, 1.0, 0.0), pin.object == 0u);
+    return inspect_words(frame.options.y, vec4<u32>(pin.object, pin.object, 0u, 0u), pin.uv, pin.uv, ddx, ddy,
+                         color, normal, pin.world, shown(pin, color));
 }
