@@ -136,3 +136,46 @@ fn the_filtering_scene_matches_across_the_picture() {
     println!("filtering: {inspected} pixels inspected; worst |GPU - CPU| {worst:.5}");
     assert!(inspected >= 50);
 }
+
+/// Address modes, five up: a pixel left of and above the [0, 1] square in
+/// each quad lists taps whose addressed texels are what that quad's mode
+/// gives for the unaddressed ones, and the GPU sampled what the CPU did.
+#[test]
+fn address_modes_outside_the_unit_square() {
+    use texel_core::d3d12_sampler::AddressMode;
+    use texel_core::scenes::address_modes::FIVE_UP;
+    let gpu = texel_render::testing::gpu("the texel inspector test");
+    let mut scene = (registry::find("address-modes").expect("scene").create)(&gpu).expect("scene");
+    texel_render::scene::apply_assignments(scene.as_mut(), &["layout=five_up", "sampler.filter=MIN_MAG_MIP_LINEAR"])
+        .expect("state");
+    let size = (1000, 300);
+    render_to_image(&gpu, scene.as_mut(), size.0, size.1, FrameInfo::default()).expect("render");
+    let mut quads_seen = Vec::new();
+    // Scan for the first pixel of each quad where both u and v are below 0 (the quads span -1..2).
+    for y in (60..size.1 / 2).step_by(12) {
+        for x in (0..size.0).step_by(9) {
+            let pending = scene.inspect_pixel(&gpu, size, [x, y], 0.0).expect("inspectable");
+            let words = pending.wait(&gpu).expect("read back");
+            let Some(report) = scene.inspection_report(&pending, &words).expect("a report") else { continue };
+            let quad = report.data.object as usize;
+            if quads_seen.contains(&quad) || report.data.tex_c[0] > -0.3 || report.data.tex_c[1] > -0.3 {
+                continue;
+            }
+            let mode: AddressMode = FIVE_UP[quad];
+            for tap in &report.reference.report.taps {
+                let side = 64u32 >> tap.level;
+                let addressed = [mode.resolve(tap.unaddressed[0], side), mode.resolve(tap.unaddressed[1], side)];
+                let expected = match addressed {
+                    [Some(u), Some(v)] => Some([u, v]),
+                    _ => None,
+                };
+                assert_eq!(tap.texel, expected, "{mode:?}: tap {:?}", tap.unaddressed);
+            }
+            assert!(report.difference <= 2.5 / 255.0, "{mode:?}: |GPU - CPU| {}", report.difference);
+            quads_seen.push(quad);
+        }
+    }
+    quads_seen.sort_unstable();
+
+    assert_eq!(quads_seen, [0, 1, 2, 3, 4], "each quad once");
+}

@@ -3,6 +3,8 @@
 //! the texture and its eight neighbours show what WRAP, MIRROR, CLAMP,
 //! BORDER and MIRROR_ONCE do outside [0, 1]; or all five side by side.
 
+mod inspect;
+
 use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::gpu;
@@ -80,6 +82,12 @@ struct Panel {
 pub struct AddressModesScene {
     state: AddressModesState,
     pipeline: wgpu::RenderPipeline,
+    module: wgpu::ShaderModule,
+    panel_layout: wgpu::BindGroupLayout,
+    /// The letter texture on the CPU, for the inspector's reference sampler
+    /// (`None` once a file the user opened is on the quads).
+    cpu_chain: Option<MipChain>,
+    inspector: Option<inspect::Inspector>,
     texture_layout: wgpu::BindGroupLayout,
     samplers: SamplerCache,
     /// One per quad of the five-up view; the single view uses the first.
@@ -129,10 +137,35 @@ impl AddressModesScene {
         Ok(Self {
             state: AddressModesState::default(),
             pipeline,
+            module,
+            panel_layout,
+            cpu_chain: Some(chain),
+            inspector: None,
             texture_layout,
             samplers: SamplerCache::default(),
             panels,
         })
+    }
+
+    /// Each quad's uniform for a picture of `size`: its rectangle in clip
+    /// space, the uv range, the outline switch.
+    fn panel_uniforms(&self, (width, height): (u32, u32)) -> Vec<PanelUniform> {
+        let (w, h) = (width as f32, height as f32);
+        let [u0, v0] = self.state.uv_min;
+        let [u1, v1] = self.state.uv_max;
+        layout(&self.state, width, height)
+            .iter()
+            .map(|[x, y, side]| {
+                let to_clip = |px: f32, py: f32| [px / w * 2.0 - 1.0, 1.0 - py / h * 2.0];
+                let [x0, y0] = to_clip(*x, *y);
+                let [x1, y1] = to_clip(x + side, y + side);
+                PanelUniform {
+                    rect: [x0, y0, x1, y1],
+                    uv_range: [u0, v0, u1, v1],
+                    options: [u32::from(self.state.outline_unit_square), 0, 0, 0],
+                }
+            })
+            .collect()
     }
 
     /// The sampler each quad uses: the state's, or with both axes set to the
@@ -177,12 +210,35 @@ impl Scene for AddressModesScene {
         Some(IMAGE_FILES)
     }
 
+    fn can_inspect(&self) -> bool {
+        true
+    }
+
+    fn inspect_pixel(
+        &mut self,
+        gpu: &GpuContext,
+        size: (u32, u32),
+        pixel: [u32; 2],
+        _time: f32,
+    ) -> Option<crate::inspect_pass::PendingPixel> {
+        self.start_inspection(gpu, size, pixel)
+    }
+
+    fn inspection_report(
+        &self,
+        pending: &crate::inspect_pass::PendingPixel,
+        words: &[[u32; 4]; texel_core::inspect::INSPECT_MODES],
+    ) -> Result<Option<texel_core::inspect::Report>, RenderError> {
+        self.report(pending, words)
+    }
+
     /// A PNG, JPEG or DDS file replaces the letter texture on every quad.
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
         let (texture, what) = crate::texture_file::open_colour(gpu, SCENE, name, bytes)?;
         for panel in &mut self.panels {
             panel.texture.set_texture(texture.clone());
         }
+        self.cpu_chain = None;
         Ok(format!("{what} is now the quads' texture"))
     }
 
@@ -193,22 +249,10 @@ impl Scene for AddressModesScene {
         target: &RenderTarget,
         _frame: FrameInfo,
     ) {
-        let (width, height) = target.size();
-        let rects = layout(&self.state, width, height);
+        let uniforms = self.panel_uniforms(target.size());
         let samplers = self.panel_samplers();
-        let (w, h) = (width as f32, height as f32);
-        let [u0, v0] = self.state.uv_min;
-        let [u1, v1] = self.state.uv_max;
-        for ((panel, [x, y, side]), desc) in self.panels.iter_mut().zip(&rects).zip(&samplers) {
-            let to_clip = |px: f32, py: f32| [px / w * 2.0 - 1.0, 1.0 - py / h * 2.0];
-            let [x0, y0] = to_clip(*x, *y);
-            let [x1, y1] = to_clip(x + side, y + side);
-            let uniform = PanelUniform {
-                rect: [x0, y0, x1, y1],
-                uv_range: [u0, v0, u1, v1],
-                options: [u32::from(self.state.outline_unit_square), 0, 0, 0],
-            };
-            gpu.queue.write_buffer(&panel.uniform, 0, bytemuck::bytes_of(&uniform));
+        for ((panel, uniform), desc) in self.panels.iter_mut().zip(&uniforms).zip(&samplers) {
+            gpu.queue.write_buffer(&panel.uniform, 0, bytemuck::bytes_of(uniform));
             panel.texture.prepare(gpu, &mut self.samplers, &self.texture_layout, &plan_for(&gpu.caps, desc));
         }
         let plans: Vec<_> = samplers.iter().map(|desc| plan_for(&gpu.caps, desc).native).collect();

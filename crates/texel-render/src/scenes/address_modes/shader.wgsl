@@ -12,7 +12,8 @@ struct Panel {
     rect: vec4<f32>,
     // Texture coordinates at the top-left (xy) and bottom-right (zw) corners.
     uv_range: vec4<f32>,
-    // x: outline the [0, 1] square (1) or not (0).
+    // x: outline the [0, 1] square (1) or not (0); y: the inspection pass's
+    // words (mode); z: the quad's index (the inspector's object).
     options: vec4<u32>,
 }
 
@@ -39,9 +40,7 @@ fn vs_main(@builtin(vertex_index) index: u32) -> VertexOut {
 const OUTLINE_HALF_WIDTH: f32 = 1.0;
 const OUTLINE_COLOR: vec3<f32> = vec3<f32>(1.0, 0.85, 0.0);
 
-@fragment
-fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
-    let color = d3d12_sample(pin.uv);
+fn shown(pin: VertexOut, color: vec4<f32>) -> vec4<f32> {
     if panel.options.x == 1u {
         // Distance to the lines u, v = 0 and 1, in pixels, inside the square's span.
         let pixels = fwidth(pin.uv);
@@ -52,4 +51,20 @@ fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
         }
     }
     return vec4<f32>(color.rgb, 1.0);
+}
+
+@fragment
+fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
+    return shown(pin, d3d12_sample(pin.uv));
+}
+
+// The texel inspector's pass (texel_render::inspect_pass).
+@fragment
+fn fs_inspect(pin: VertexOut) -> @location(0) vec4<u32> {
+    let ddx = dpdx(pin.uv);
+    let ddy = dpdy(pin.uv);
+    let color = d3d12_sample(pin.uv);
+    let quad = panel.options.z;
+    return inspect_words(panel.options.y, vec4<u32>(quad, quad, 0u, 0u), pin.uv, pin.uv, ddx, ddy, color,
+                         vec3<f32>(0.0, 0.0, -1.0), vec3<f32>(pin.uv, 0.0), shown(pin, color));
 }
