@@ -42,7 +42,7 @@ enum Command {
     /// List the lecture's lessons in the slides' order: id, scene, title.
     Lessons,
     /// The texel inspector for one pixel: uv, texC, derivatives, LOD, mips, taps and weights, the CPU
-    /// reference against what the GPU sampled, and the lighting (the Crate, Shapes, Hills and Waves).
+    /// reference against what the GPU sampled, and in the lit scenes the lighting.
     Inspect(crate::cli_inspect::InspectArgs),
     /// Print a scene's default state as JSON (edit it and pass it to `render --state`).
     State {

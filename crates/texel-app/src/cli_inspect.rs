@@ -41,7 +41,7 @@ pub fn run(args: &InspectArgs) -> anyhow::Result<()> {
     }
     scene.set_state_json(state).context("the state does not fit this scene")?;
     if !scene.can_inspect() {
-        bail!("the {} scene has no texel inspector yet (the Crate, Shapes and Hills and Waves have)", entry.name);
+        bail!("the {} scene has no texel inspector (it shows no sampled texture)", entry.name);
     }
     render_to_image(&gpu, scene.as_mut(), size.0, size.1, FrameInfo { time: frame.time, interactive: false })?;
     let pending = scene.inspect_pixel(&gpu, size, pixel, frame.time).context("the scene could not be inspected")?;

@@ -20,6 +20,9 @@ pub struct LitShader {
     pub environment: Option<Environment>,
     /// The shader has `fs_inspect`, the texel inspector's pass.
     pub inspect: bool,
+    /// Its lighting is chapter 9's Default.hlsl, which the inspector
+    /// recomputes on the CPU (NormalMap.hlsl's bumped, reflected lighting it does not).
+    pub book_lighting: bool,
 }
 
 /// A cube map the lit shader reflects: by colour space (as the book: UNORM;
@@ -33,7 +36,14 @@ pub struct Environment {
 impl LitShader {
     /// The book's Default.hlsl of chapter 9 (Crate, Shapes, Hills and Waves).
     pub fn chapter_9() -> Self {
-        Self { source: chapter_9_source(), pass_extra: None, normal_maps: false, environment: None, inspect: true }
+        Self {
+            source: chapter_9_source(),
+            pass_extra: None,
+            normal_maps: false,
+            environment: None,
+            inspect: true,
+            book_lighting: true,
+        }
     }
 }
 

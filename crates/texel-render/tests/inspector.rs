@@ -9,15 +9,26 @@ use texel_render::scene::{FrameInfo, render_to_image};
 
 const SIZE: (u32, u32) = (320, 180);
 
-/// What the sampler tolerances allow for this report: point sampling is
-/// exact; linear within 2/255 (8-bit weights); anisotropic footprints are
-/// the vendor's own (docs/ARCHITECTURE.md, sampler semantics).
+/// What the sampler tolerances allow for this report: point sampling picks
+/// the same texel, its value within 1/255 (the GPU's own sRGB decoding table:
+/// lavapipe's is 0.24/255 off the exact curve at some bytes), except within the 8 bits of sub-texel precision D3D asks of the
+/// hardware from a texel edge, where the neighbour is as right; linear
+/// within 2/255 (8-bit weights); anisotropic footprints are the vendor's own
+/// (docs/ARCHITECTURE.md, sampler semantics).
 fn tolerance(report: &texel_core::inspect::Report) -> f32 {
     let r = &report.reference.report;
+    let [u, v] = report.data.tex_c;
+    let on_an_edge = r.levels.iter().any(|level| {
+        let edge = |c: f32, n: u32| {
+            let t = c * n as f32;
+            (t - t.round()).abs() < 1.0 / 256.0
+        };
+        edge(u, level.width) || edge(v, level.height)
+    });
     if r.anisotropic_steps > 1 {
         0.12
     } else if r.texel_filter == FilterMode::Point && r.mip_filter == FilterMode::Point {
-        1e-5
+        if on_an_edge { 1.0 } else { 1.0 / 255.0 }
     } else {
         2.5 / 255.0
     }
@@ -26,7 +37,7 @@ fn tolerance(report: &texel_core::inspect::Report) -> f32 {
 #[test]
 fn the_cpu_reference_gives_what_the_gpu_sampled_across_each_scene() {
     let gpu = texel_render::testing::gpu("the texel inspector test");
-    for name in ["crate", "shapes", "hills-waves"] {
+    for name in ["crate", "shapes", "hills-waves", "normal-map"] {
         let entry = registry::find(name).expect("scene");
         let mut scene = (entry.create)(&gpu).expect("scene");
         let time = entry.goldens.time;
@@ -48,7 +59,9 @@ fn the_cpu_reference_gives_what_the_gpu_sampled_across_each_scene() {
                     report.reference.report.clamped_lod
                 );
                 worst = worst.max(report.difference);
-                let lit_difference = report.lit_difference.expect("a lit scene");
+                // NormalMap.hlsl's bumped, reflected lighting is not recomputed on the CPU.
+                let lit_difference = report.lit_difference.unwrap_or(0.0);
+                assert_eq!(report.lighting.is_some(), name != "normal-map", "{name}");
                 worst_lit = worst_lit.max(lit_difference);
                 assert!(lit_difference < 2e-3, "{name} ({x}, {y}): lit {:?}", report.lighting);
                 assert!(!report.rows().is_empty());
@@ -113,28 +126,33 @@ fn the_receding_plane_matches_the_closed_form() {
 }
 
 #[test]
-fn the_filtering_scene_matches_across_the_picture() {
+fn the_sampler_lab_scenes_match_across_the_picture() {
     let gpu = texel_render::testing::gpu("the texel inspector test");
-    let mut scene = (registry::find("filtering").expect("scene").create)(&gpu).expect("scene");
-    render_to_image(&gpu, scene.as_mut(), SIZE.0, SIZE.1, FrameInfo::default()).expect("render");
-    let (mut inspected, mut worst) = (0, 0.0f32);
-    for y in (5..SIZE.1).step_by(13) {
-        for x in (3..SIZE.0).step_by(19) {
-            let pending = scene.inspect_pixel(&gpu, SIZE, [x, y], 0.0).expect("inspectable");
-            let words = pending.wait(&gpu).expect("read back");
-            let Some(report) = scene.inspection_report(&pending, &words).expect("a report") else { continue };
-            assert!(
-                report.difference <= tolerance(&report),
-                "({x}, {y}) on the {}: {}",
-                report.object,
-                report.difference
-            );
-            worst = worst.max(report.difference);
-            inspected += 1;
+    for name in ["filtering", "address-modes", "texture-coordinates"] {
+        let mut scene = (registry::find(name).expect("scene").create)(&gpu).expect("scene");
+        render_to_image(&gpu, scene.as_mut(), SIZE.0, SIZE.1, FrameInfo::default()).expect("render");
+        assert!(scene.can_inspect(), "{name}");
+        let (mut inspected, mut worst) = (0, 0.0f32);
+        for y in (5..SIZE.1).step_by(13) {
+            for x in (3..SIZE.0).step_by(19) {
+                let pending = scene.inspect_pixel(&gpu, SIZE, [x, y], 0.0).expect("inspectable");
+                let words = pending.wait(&gpu).expect("read back");
+                let Some(report) = scene.inspection_report(&pending, &words).expect("a report") else { continue };
+                assert!(
+                    report.difference <= tolerance(&report),
+                    "{name} ({x}, {y}) on the {}: GPU {:?} vs CPU {:?}",
+                    report.object,
+                    report.data.gpu_sample,
+                    report.reference.color
+                );
+                assert!(report.lighting.is_none(), "{name} is unlit");
+                worst = worst.max(report.difference);
+                inspected += 1;
+            }
         }
+        println!("{name}: {inspected} pixels inspected; worst |GPU - CPU| {worst:.5}");
+        assert!(inspected >= 20, "{name}: only {inspected} pixels showed a textured item");
     }
-    println!("filtering: {inspected} pixels inspected; worst |GPU - CPU| {worst:.5}");
-    assert!(inspected >= 50);
 }
 
 /// Address modes, five up: a pixel left of and above the [0, 1] square in

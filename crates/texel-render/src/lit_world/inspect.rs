@@ -128,7 +128,7 @@ impl LitWorld {
             material_name: slot.name,
             texture: &texture,
             sampler: &view.sampler,
-            lighting: Some(texel_core::inspect::LightingInput {
+            lighting: self.book_lighting.then_some(texel_core::inspect::LightingInput {
                 material: &material,
                 ambient_light: view.ambient_light,
                 lights: &frame.lights,

@@ -103,8 +103,10 @@ pub struct LitWorld {
     pipeline: LitPipeline,
     /// The scene's extra pass uniform (group 0 binding 1), for the inspection pass's bind groups.
     pass_extra: Option<wgpu::Buffer>,
-    /// The inspection pass, made when first asked for (chapter 9 shader only).
+    /// The inspection pass, made when first asked for.
     inspector: Option<inspect::Inspector>,
+    /// The inspector recomputes the lighting (chapter 9's shader).
+    book_lighting: bool,
     /// By colour space: book, sRGB-correct.
     passes: [(UniformBuffer<PassUniform>, wgpu::BindGroup); 2],
     meshes: Vec<GpuMesh>,
@@ -179,6 +181,7 @@ impl LitWorld {
             pipeline,
             pass_extra: shader.pass_extra.clone(),
             inspector: None,
+            book_lighting: shader.book_lighting,
             passes,
             meshes,
             materials: Vec::with_capacity(materials.len()),

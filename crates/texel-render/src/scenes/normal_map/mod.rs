@@ -244,8 +244,8 @@ impl NormalMapScene {
             pass_extra: Some(params.buffer.clone()),
             normal_maps: true,
             environment: Some(cubes.environment.clone()),
-            // The stand's CPU readout stands in for the inspector here (NormalMap.hlsl has no fs_inspect yet).
-            inspect: false,
+            inspect: true,
+            book_lighting: false,
         };
         let world = LitWorld::with_shader(gpu, SCENE, &shader, meshes, materials, layouts.objects);
         let sky = sky::Sky::new(gpu, &world, &cubes.environment);
@@ -362,6 +362,27 @@ impl Scene for NormalMapScene {
             self.set_colour_map(BRICKS, texture);
             Ok(format!("{what} is now the bricks' colour map (name a file *_n.png or *normal* to load a normal map)"))
         }
+    }
+
+    fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
+        Some(&mut self.world)
+    }
+
+    /// The frame as drawn: the camera in use and the key light where it is at `time`.
+    fn inspect_frame(&self, aspect: f32, time: f32) -> Option<crate::lit_world::InspectFrame> {
+        let view = &self.state.view;
+        let mut lights = texel_core::lighting::three_point_rig(view.light_strengths);
+        let mut options = self.state.normal_map.clone();
+        options.sanitize();
+        lights[0].direction = options.key_light_direction(time).to_array();
+        let viewpoint = self.state.viewpoint();
+        Some(crate::lit_world::InspectFrame {
+            view: view.clone(),
+            clip_from_world: viewpoint.clip_from_world(aspect),
+            eye: viewpoint.eye(),
+            lights,
+            time,
+        })
     }
 
     fn inspect(&self, at: [f32; 2], aspect: f32, time: f32) -> Vec<(String, String)> {

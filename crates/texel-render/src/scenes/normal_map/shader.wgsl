@@ -47,6 +47,7 @@ struct VertexOut {
     @location(1) world_normal: vec3<f32>,
     @location(2) world_tangent: vec3<f32>,
     @location(3) uv: vec2<f32>,
+    @location(4) mesh_uv: vec2<f32>,
 }
 
 @vertex
@@ -63,6 +64,7 @@ fn vs_main(vin: VertexIn) -> VertexOut {
     // so column-vector WGSL applies the matrices in the opposite order).
     let tex = material.mat_transform * object.tex_transform * vec4<f32>(vin.uv, 0.0, 1.0);
     out.uv = tex.xy;
+    out.mesh_uv = vin.uv;
     return out;
 }
 
@@ -129,13 +131,23 @@ fn as_stored_colour(c: vec3<f32>) -> vec3<f32> {
     return srgb_to_linear(c);
 }
 
-@fragment
-fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
+struct NormalShaded {
+    sample: vec4<f32>,
+    diffuse_albedo: vec4<f32>,
+    stored: vec4<f32>,
+    normal_t: vec3<f32>,
+    bumped_normal: vec3<f32>,
+    // The lit view's colour, before it goes to the target.
+    lit: vec4<f32>,
+}
+
+fn shade(pin: VertexOut) -> NormalShaded {
     let uv = pin.uv;
     // Derivatives before any branch: both samples need them in uniform control flow.
     let ddx = dpdx(uv);
     let ddy = dpdy(uv);
-    let diffuse_albedo = d3d12_sample(uv) * material.diffuse_albedo;
+    let sample = d3d12_sample(uv);
+    let diffuse_albedo = sample * material.diffuse_albedo;
     let stored = stored_normal_sample(sample_normal_map(uv, ddx, ddy));
 
     // Interpolation leaves the normal shorter than 1.
@@ -152,22 +164,6 @@ fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
     let reflected = reflect(-to_eye, bumped_normal);
     let reflection_colour = textureSample(cube_map, cube_sampler, reflected);
 
-    switch normal_params.flags.w {
-        case VIEW_ALBEDO: {
-            return to_target(pass_data, vec4<f32>(diffuse_albedo.rgb, 1.0));
-        }
-        case VIEW_NORMAL_MAP: {
-            return vec4<f32>(as_stored_colour(stored.rgb), 1.0);
-        }
-        case VIEW_TANGENT_NORMAL: {
-            return vec4<f32>(as_stored_colour(normal_t * 0.5 + 0.5), 1.0);
-        }
-        case VIEW_WORLD_NORMAL: {
-            return vec4<f32>(as_stored_colour(bumped_normal * 0.5 + 0.5), 1.0);
-        }
-        default: {}
-    }
-
     let ambient = pass_data.ambient_light * diffuse_albedo;
     // The book: shininess = (1 - roughness) * normalMapSample.a (the gloss
     // mask). Kept above zero: blinn_phong's pow(x, 0) is NaN at x = 0, and
@@ -180,7 +176,39 @@ fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
         let fresnel_factor = schlick_fresnel(material.fresnel_r0, bumped_normal, reflected);
         lit = lit + shininess * fresnel_factor * reflection_colour.rgb;
     }
-    return to_target(pass_data, vec4<f32>(lit, diffuse_albedo.a));
+    return NormalShaded(sample, diffuse_albedo, stored, normal_t, bumped_normal, vec4<f32>(lit, diffuse_albedo.a));
+}
+
+@fragment
+fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
+    let shaded = shade(pin);
+    switch normal_params.flags.w {
+        case VIEW_ALBEDO: {
+            return to_target(pass_data, vec4<f32>(shaded.diffuse_albedo.rgb, 1.0));
+        }
+        case VIEW_NORMAL_MAP: {
+            return vec4<f32>(as_stored_colour(shaded.stored.rgb), 1.0);
+        }
+        case VIEW_TANGENT_NORMAL: {
+            return vec4<f32>(as_stored_colour(shaded.normal_t * 0.5 + 0.5), 1.0);
+        }
+        case VIEW_WORLD_NORMAL: {
+            return vec4<f32>(as_stored_colour(shaded.bumped_normal * 0.5 + 0.5), 1.0);
+        }
+        default: {}
+    }
+    return to_target(pass_data, shaded.lit);
+}
+
+// The texel inspector's pass (texel_render::inspect_pass): the diffuse
+// map's sample, the bumped normal and the lit colour.
+@fragment
+fn fs_inspect(pin: VertexOut) -> @location(0) vec4<u32> {
+    let ddx = dpdx(pin.uv);
+    let ddy = dpdy(pin.uv);
+    let shaded = shade(pin);
+    return inspect_words(u32(pass_data.output.y), object.ids, pin.mesh_uv, pin.uv, ddx, ddy, shaded.sample,
+                         shaded.bumped_normal, pin.world_position, shaded.lit);
 }
 
 // The T (red), B (green), N (blue) lines: each vertex of a line is a point

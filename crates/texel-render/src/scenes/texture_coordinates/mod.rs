@@ -4,6 +4,8 @@
 //! (perspective-correct as the GPU does it, or affine), and the texel it
 //! lands in. The arithmetic is `texel_core::scenes::texture_coordinates`.
 
+mod inspect;
+
 use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::gpu;
@@ -51,8 +53,9 @@ struct FrameUniform {
     uvs: [[f32; 4]; 3],
     point: [f32; 4],
     options: [u32; 4],
+    zoom: [[f32; 4]; 4],
 }
-const _: () = assert!(size_of::<FrameUniform>() == 128);
+const _: () = assert!(size_of::<FrameUniform>() == 192);
 
 pub struct TextureCoordinatesScene {
     state: TextureCoordinatesState,
@@ -67,6 +70,11 @@ pub struct TextureCoordinatesScene {
     cpu_texture: Texture2d,
     /// The handle being dragged (0-2 a vertex, 3 the point).
     dragging: Option<usize>,
+    /// A file the user opened is on the triangle (the CPU texture is the built-in one).
+    opened: bool,
+    module: wgpu::ShaderModule,
+    frame_layout: wgpu::BindGroupLayout,
+    inspector: Option<inspect::Inspector>,
 }
 
 impl TextureCoordinatesScene {
@@ -98,6 +106,10 @@ impl TextureCoordinatesScene {
             texture: SampledBinding::new(gpu, &label("texture"), sampled),
             cpu_texture,
             dragging: None,
+            opened: false,
+            module,
+            frame_layout,
+            inspector: None,
         })
     }
 }
@@ -116,6 +128,19 @@ fn marker_pipeline(
         ["vs_markers", "fs_markers"],
         false,
     )
+}
+
+impl TextureCoordinatesScene {
+    fn frame_uniform(&self, (width, height): (u32, u32)) -> FrameUniform {
+        let s = &self.state;
+        FrameUniform {
+            positions: s.vertices.map(|v| [v.position[0], v.position[1], v.depth.max(1e-3), 0.0]),
+            uvs: s.vertices.map(|v| [v.uv[0], v.uv[1], 0.0, 0.0]),
+            point: [s.point[0], s.point[1], width as f32, height as f32],
+            options: [u32::from(s.perspective), u32::from(s.show_axes), 0, 0],
+            zoom: glam::Mat4::IDENTITY.to_cols_array_2d(),
+        }
+    }
 }
 
 fn fmt3(v: [f32; 3]) -> String {
@@ -141,7 +166,30 @@ impl Scene for TextureCoordinatesScene {
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
         let (texture, what) = crate::texture_file::open_colour(gpu, SCENE, name, bytes)?;
         self.texture.set_texture(texture);
+        self.opened = true;
         Ok(format!("{what} is now on the triangle"))
+    }
+
+    fn can_inspect(&self) -> bool {
+        true
+    }
+
+    fn inspect_pixel(
+        &mut self,
+        gpu: &GpuContext,
+        size: (u32, u32),
+        pixel: [u32; 2],
+        _time: f32,
+    ) -> Option<crate::inspect_pass::PendingPixel> {
+        self.start_inspection(gpu, size, pixel)
+    }
+
+    fn inspection_report(
+        &self,
+        pending: &crate::inspect_pass::PendingPixel,
+        words: &[[u32; 4]; texel_core::inspect::INSPECT_MODES],
+    ) -> Result<Option<texel_core::inspect::Report>, RenderError> {
+        self.report(pending, words)
     }
 
     fn drag(&mut self, from: [f32; 2], to: [f32; 2], size: [f32; 2], start: bool) -> bool {
@@ -200,12 +248,7 @@ impl Scene for TextureCoordinatesScene {
     ) {
         let (width, height) = target.size();
         let s = &self.state;
-        let uniform = FrameUniform {
-            positions: s.vertices.map(|v| [v.position[0], v.position[1], v.depth.max(1e-3), 0.0]),
-            uvs: s.vertices.map(|v| [v.uv[0], v.uv[1], 0.0, 0.0]),
-            point: [s.point[0], s.point[1], width as f32, height as f32],
-            options: [u32::from(s.perspective), u32::from(s.show_axes), 0, 0],
-        };
+        let uniform = self.frame_uniform((width, height));
         gpu.queue.write_buffer(&self.frame, 0, bytemuck::bytes_of(&uniform));
         let plan = plan_for(&gpu.caps, &s.sampler);
         self.texture.prepare(gpu, &mut self.samplers, &self.texture_layout, &plan);

@@ -16,8 +16,11 @@ struct Frame {
     uvs: array<vec4<f32>, 3>,
     // xy: the probe point in 0..1; z: target width, w: target height.
     point: vec4<f32>,
-    // x: perspective-correct (1) or affine (0); y: draw the u and v axes.
+    // x: perspective-correct (1) or affine (0); y: draw the u and v axes;
+    // z: the inspection pass's words (mode).
     options: vec4<u32>,
+    // After the clip position: the identity, or the inspection pass's zoom onto one pixel.
+    zoom: mat4x4<f32>,
 }
 
 struct VertexOut {
@@ -35,7 +38,7 @@ fn vs_main(@builtin(vertex_index) index: u32) -> VertexOut {
     let ndc = vec2<f32>(p.x * 2.0 - 1.0, 1.0 - p.y * 2.0);
     let w = p.z;
     var out: VertexOut;
-    out.clip_position = vec4<f32>(ndc * w, 0.5 * w, w);
+    out.clip_position = frame.zoom * vec4<f32>(ndc * w, 0.5 * w, w);
     out.uv = frame.uvs[index].xy;
     out.uv_w = frame.uvs[index].xy * w;
     out.w = w;
@@ -44,13 +47,31 @@ fn vs_main(@builtin(vertex_index) index: u32) -> VertexOut {
 
 const AXIS_HALF_WIDTH: f32 = 1.5;
 
+fn interpolated_uv(pin: VertexOut) -> vec2<f32> {
+    if frame.options.x == 0u {
+        return pin.uv_w / pin.w;
+    }
+    return pin.uv;
+}
+
 @fragment
 fn fs_main(pin: VertexOut) -> @location(0) vec4<f32> {
-    var uv = pin.uv;
-    if frame.options.x == 0u {
-        uv = pin.uv_w / pin.w;
-    }
+    let uv = interpolated_uv(pin);
+    return shown(uv, d3d12_sample(uv));
+}
+
+// The texel inspector's pass (texel_render::inspect_pass).
+@fragment
+fn fs_inspect(pin: VertexOut) -> @location(0) vec4<u32> {
+    let uv = interpolated_uv(pin);
+    let ddx = dpdx(uv);
+    let ddy = dpdy(uv);
     let color = d3d12_sample(uv);
+    return inspect_words(frame.options.z, vec4<u32>(0u), uv, uv, ddx, ddy, color, vec3<f32>(0.0, 0.0, -1.0),
+                         vec3<f32>(pin.clip_position.xy, pin.w), shown(uv, color));
+}
+
+fn shown(uv: vec2<f32>, color: vec4<f32>) -> vec4<f32> {
     if frame.options.y == 1u {
         // The u axis along v = 0 (red) and the v axis along u = 0 (green), over [0, 1].
         let pixels = max(fwidth(uv), vec2<f32>(1e-6));
