@@ -105,7 +105,9 @@ impl TexelApp {
             inbox: crate::file_open::Inbox::default(),
             open_path: String::new(),
             lecture,
-            inspector: panels::inspector::Inspector::at(link.inspect_point()),
+            inspector: panels::inspector::Inspector::at(
+                link.inspect_point().or(lesson.and_then(|(_, lesson)| lesson.inspect)),
+            ),
             code_tab: 0,
         })
     }
@@ -154,6 +156,8 @@ impl TexelApp {
         if let Err(err) = texel_render::scene::apply_assignments(self.scene.as_mut(), lesson.set) {
             self.show_message(format!("the lesson's state: {err}"));
         }
+        // A lesson on filtering or addressing opens with the inspector on its pixel.
+        self.inspector = panels::inspector::Inspector::at(lesson.inspect);
     }
 
     fn lesson_action(&mut self, action: panels::lecture::LessonAction) {

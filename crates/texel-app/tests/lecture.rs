@@ -158,3 +158,43 @@ fn hovering_the_grid_names_the_vertex_and_its_uv() {
         value("texC after transforms").trim_matches(['(', ')']).split(", ").filter_map(|n| n.parse().ok()).collect();
     assert!((tex_c[0] - 8.0 * numbers[0]).abs() < 1e-3 && (tex_c[1] - 8.0 * numbers[1]).abs() < 1e-3, "{rows:?}");
 }
+
+/// The lessons on filtering and addressing open with the texel inspector on
+/// a pixel: at the common window shapes that pixel shows a textured item, and
+/// the report says what the lesson is about (minified, magnified, a tap
+/// outside the texture).
+#[test]
+fn lessons_open_the_inspector_on_a_pixel_that_shows_their_point() {
+    let gpu = texel_render::testing::gpu("the lesson test");
+    let with_inspector: Vec<_> = LESSONS.iter().filter(|lesson| lesson.inspect.is_some()).collect();
+    let ids: Vec<_> = with_inspector.iter().map(|lesson| lesson.id).collect();
+    assert_eq!(ids, ["magnification", "minification", "anisotropic-filtering", "address-modes"]);
+    for lesson in with_inspector {
+        let [fx, fy] = lesson.inspect.unwrap_or_default();
+        for size in [(1280u32, 720u32), (960, 720), (800, 900)] {
+            let entry = registry::find(lesson.scene).expect("scene");
+            let mut scene = (entry.create)(&gpu).expect("the scene starts");
+            apply_assignments(scene.as_mut(), lesson.set).expect("the lesson's state");
+            let frame = texel_render::FrameInfo::default();
+            texel_render::scene::render_to_image(&gpu, scene.as_mut(), size.0, size.1, frame).expect("render");
+            let pixel = [(fx * size.0 as f32) as u32, (fy * size.1 as f32) as u32];
+            let pending = scene.inspect_pixel(&gpu, size, pixel, 0.0).expect("the lesson's scene is inspectable");
+            let words = pending.wait(&gpu).expect("read back");
+            let report = scene
+                .inspection_report(&pending, &words)
+                .expect("a report")
+                .unwrap_or_else(|| panic!("lesson {} at {size:?}: pixel {pixel:?} shows nothing", lesson.id));
+            let r = &report.reference.report;
+            match lesson.id {
+                "magnification" => assert!(r.magnified, "{}: {report:?}", lesson.id),
+                "minification" => assert!(r.clamped_lod > 1.0, "{} at {size:?}: LOD {}", lesson.id, r.clamped_lod),
+                "anisotropic-filtering" => assert!(r.anisotropic_steps > 1, "{}: {}", lesson.id, r.anisotropic_steps),
+                _ => assert!(
+                    r.taps.iter().any(|tap| tap.unaddressed[0] < 0 || tap.unaddressed[1] < 0),
+                    "{}: no tap outside the texture",
+                    lesson.id
+                ),
+            }
+        }
+    }
+}

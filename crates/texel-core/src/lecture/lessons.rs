@@ -27,6 +27,9 @@ pub struct Lesson {
     pub set: &'static [&'static str],
     pub extra: LessonExtra,
     pub tries: &'static [&'static [&'static str]],
+    /// The texel inspector on, at this point of the picture (fractions of
+    /// its width and height from the top left).
+    pub inspect: Option<[f32; 2]>,
 }
 
 const fn lesson(
@@ -35,7 +38,7 @@ const fn lesson(
     set: &'static [&'static str],
     tries: &'static [&'static [&'static str]],
 ) -> Lesson {
-    Lesson { id, scene, set, extra: LessonExtra::None, tries }
+    Lesson { id, scene, set, extra: LessonExtra::None, tries, inspect: None }
 }
 
 /// The lecture "Direct3D Foundations 9: Texturing", slide by slide.
@@ -55,6 +58,8 @@ pub static LESSONS: &[Lesson] = &[
     lesson("binding-to-the-pipeline", "crate", &[], &[&["texture_transforms.objects.box.scale=[2,2]"]]),
     Lesson {
         extra: LessonExtra::Magnification1d,
+        // A pixel of the magnified close-up in the corner.
+        inspect: Some([0.9, 0.85]),
         ..lesson(
             "magnification",
             "filtering",
@@ -62,28 +67,39 @@ pub static LESSONS: &[Lesson] = &[
             &[&["sampler.filter=MIN_MAG_MIP_POINT"], &["sampler.filter=MIN_MAG_MIP_POINT", "lod_heat_map=true"]],
         )
     },
-    lesson(
-        "minification",
-        "filtering",
-        &["texture=coloured_mips", "sampler.filter=MIN_MAG_MIP_LINEAR"],
-        &[&["sampler.filter=MIN_MAG_LINEAR_MIP_POINT"], &["texture=checker", "sampler.max_lod=0"]],
-    ),
-    lesson(
-        "anisotropic-filtering",
-        "filtering",
-        &["sampler.filter=ANISOTROPIC", "sampler.max_anisotropy=16"],
-        &[&["sampler.filter=MIN_MAG_MIP_LINEAR"], &["texture=coloured_mips"]],
-    ),
-    lesson(
-        "address-modes",
-        "address-modes",
-        &[],
-        &[
-            &["sampler.address_u=mirror"],
-            &["sampler.address_u=border", "sampler.address_v=border"],
-            &["layout=five_up"],
-        ],
-    ),
+    // The receding plane far off, where the texture is minified several levels.
+    Lesson {
+        inspect: Some([0.4, 0.47]),
+        ..lesson(
+            "minification",
+            "filtering",
+            &["texture=coloured_mips", "sampler.filter=MIN_MAG_MIP_LINEAR"],
+            &[&["sampler.filter=MIN_MAG_LINEAR_MIP_POINT"], &["texture=checker", "sampler.max_lod=0"]],
+        )
+    },
+    Lesson {
+        inspect: Some([0.4, 0.47]),
+        ..lesson(
+            "anisotropic-filtering",
+            "filtering",
+            &["sampler.filter=ANISOTROPIC", "sampler.max_anisotropy=16"],
+            &[&["sampler.filter=MIN_MAG_MIP_LINEAR"], &["texture=coloured_mips"]],
+        )
+    },
+    // A pixel left of and above the [0, 1] square: its taps show the address mode at work.
+    Lesson {
+        inspect: Some([0.35, 0.3]),
+        ..lesson(
+            "address-modes",
+            "address-modes",
+            &[],
+            &[
+                &["sampler.address_u=mirror"],
+                &["sampler.address_u=border", "sampler.address_v=border"],
+                &["layout=five_up"],
+            ],
+        )
+    },
     lesson(
         "static-samplers",
         "crate",
