@@ -325,9 +325,19 @@ async function checkColourSpace(config, context, baseUrl) {
 async function checkInspector(config, context, baseUrl) {
   const problems = [];
   const summary = { config: `${config.name} inspector` };
-  for (const [scene, at, object, tolerance] of [['crate', '0.5,0.5', 'box', 1e-5], ['hills-waves', '0.5,0.85', 'water', 0.12], ['filtering', '0.3,0.7', 'ground plane', 2.5 / 255]]) {
+  for (const [scene, at, object, tolerance] of [['crate', '0.5,0.5', 'box', 1e-5], ['hills-waves', '0.5,0.85', 'water', 0.12], ['filtering', 'click', 'ground plane', 2.5 / 255]]) {
     const consoleErrors = [];
-    const { page } = await openApp(context, `${baseUrl}#scene=${scene}&inspect=${at}`, consoleErrors);
+    const link = at === 'click' ? `${baseUrl}#scene=${scene}` : `${baseUrl}#scene=${scene}&inspect=${at}`;
+    const { page, status } = await openApp(context, link, consoleErrors);
+    if (at === 'click') {
+      // As a student does it: I over the picture switches the inspector on, then a click.
+      const [x, y, width, height] = status.viewport;
+      await page.mouse.move(x + 0.3 * width, y + 0.7 * height);
+      await page.waitForTimeout(200);
+      await page.keyboard.press('i');
+      await page.waitForTimeout(200);
+      await page.mouse.click(x + 0.3 * width, y + 0.7 * height);
+    }
     try {
       await page.waitForFunction(() => window.texelInspection !== undefined, null, { timeout: 30000 });
     } catch {

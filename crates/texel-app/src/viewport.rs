@@ -37,6 +37,11 @@ impl SceneViewport {
     ) -> Result<(u32, u32), RenderError> {
         let rect = ui.available_rect_before_wrap();
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+        // I over the picture switches the inspector (keys count only while no text field has them).
+        let typing = ui.ctx().memory(|m| m.focused().is_some());
+        if response.hovered() && !typing && ui.input(|i| i.key_pressed(egui::Key::I)) {
+            inspector.on = !inspector.on;
+        }
         let clicked = ((inspector.on && response.clicked()) || response.long_touched())
             .then(|| response.interact_pointer_pos())
             .flatten();

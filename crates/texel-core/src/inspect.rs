@@ -117,6 +117,60 @@ pub fn lighting(
     Lighting { albedo, ambient: ambient.to_array(), lights: terms, lit: total.to_array() }
 }
 
+/// Texels around the sample on the finest level it read, addressed as the
+/// sampler addresses its taps: what the magnifier draws, with texel
+/// boundaries and the taps marked.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Magnifier {
+    pub level: u32,
+    /// Texel coordinate (before addressing) of the top-left texel shown.
+    pub origin: [i64; 2],
+    pub side: u32,
+    /// Row by row, `side` x `side` linear RGBA values (the border colour where a texel is outside a BORDER axis).
+    pub texels: Vec<[f32; 4]>,
+    /// The sample position in texels of that level (u*W, v*H).
+    pub at: [f32; 2],
+    /// Which of the shown texels the sample tapped on that level, by (column, row), with their weights.
+    pub taps: Vec<([u32; 2], f32)>,
+}
+
+/// Texels a side the magnifier shows.
+pub const MAGNIFIER_SIDE: u32 = 8;
+
+fn magnifier(texture: &Texture2d, sampler: &SamplerDesc, tex_c: [f32; 2], result: &SampleResult) -> Option<Magnifier> {
+    let level_index = result.report.levels.iter().map(|l| l.level).min()?;
+    let level = texture.levels.get(level_index as usize)?;
+    let at = [tex_c[0] * level.width as f32, tex_c[1] * level.height as f32];
+    let side = MAGNIFIER_SIDE;
+    let half = i64::from(side / 2);
+    let origin = [at[0].floor() as i64 - half + 1, at[1].floor() as i64 - half + 1];
+    let mut texels = Vec::with_capacity((side * side) as usize);
+    for row in 0..i64::from(side) {
+        for column in 0..i64::from(side) {
+            let x = sampler.address_u.resolve(origin[0] + column, level.width);
+            let y = sampler.address_v.resolve(origin[1] + row, level.height);
+            let value = match (x, y) {
+                (Some(x), Some(y)) => level.texels.get((y * level.width + x) as usize).copied(),
+                _ => None,
+            };
+            texels.push(value.unwrap_or(sampler.border_color));
+        }
+    }
+    let taps = result
+        .report
+        .taps
+        .iter()
+        .filter(|tap| tap.level == level_index && tap.weight > 0.0)
+        .filter_map(|tap| {
+            let column = tap.unaddressed[0] - origin[0];
+            let row = tap.unaddressed[1] - origin[1];
+            ((0..i64::from(side)).contains(&column) && (0..i64::from(side)).contains(&row))
+                .then_some(([column as u32, row as u32], tap.weight))
+        })
+        .collect();
+    Some(Magnifier { level: level_index, origin, side, texels, at, taps })
+}
+
 /// The inspector's report of one pixel.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Report {
@@ -130,6 +184,9 @@ pub struct Report {
     pub reference: SampleResult,
     /// Largest |GPU - CPU| over the four channels.
     pub difference: f32,
+    /// The texture's bytes are `_SRGB` (decoded to linear when sampled) rather than UNORM.
+    pub srgb: bool,
+    pub magnifier: Option<Magnifier>,
     /// The book's lighting of the sample (lit scenes only).
     pub lighting: Option<Lighting>,
     /// Largest |GPU lit - CPU lit| over rgb (lit scenes only).
@@ -143,6 +200,8 @@ pub struct Context<'a> {
     pub object: &'a str,
     pub material_name: &'a str,
     pub texture: &'a Texture2d,
+    /// Its bytes are `_SRGB` (the levels hold them decoded), else UNORM.
+    pub srgb: bool,
     pub sampler: &'a SamplerDesc,
     pub lighting: Option<LightingInput<'a>>,
 }
@@ -184,6 +243,8 @@ pub fn report(
         texels_ddx: [data.ddx[0] * base.0, data.ddx[1] * base.1],
         texels_ddy: [data.ddy[0] * base.0, data.ddy[1] * base.1],
         data,
+        srgb: context.srgb,
+        magnifier: magnifier(context.texture, context.sampler, data.tex_c, &reference),
         reference,
         difference,
         lighting,
@@ -204,6 +265,14 @@ fn v4(v: [f32; 4]) -> String {
 }
 
 impl Report {
+    /// The bytes a tap's value was decoded from (the levels hold exact decodings of bytes).
+    pub fn stored_bytes(&self, value: [f32; 4]) -> [u8; 4] {
+        let unorm = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
+        std::array::from_fn(|i| {
+            if self.srgb && i < 3 { crate::image::srgb::linear_to_byte(value[i]) } else { unorm(value[i]) }
+        })
+    }
+
     /// The report as (name, value) rows, in the order the lecture follows.
     pub fn rows(&self) -> Vec<(String, String)> {
         let r = &self.reference.report;
@@ -248,9 +317,15 @@ impl Report {
         rows.push(("taps".to_owned(), format!("{} texel fetches", r.taps.len())));
         for tap in r.taps.iter().filter(|tap| tap.weight > 0.0).take(16) {
             let texel = tap.texel.map_or("border".to_owned(), |[x, y]| format!("({x}, {y})"));
+            let stored = tap.texel.map_or(String::new(), |_| format!("stored {:?} ", self.stored_bytes(tap.value)));
             rows.push((
                 format!("  level {} ({}, {})", tap.level, tap.unaddressed[0], tap.unaddressed[1]),
-                format!("-> {texel} x {:.4} = {}", tap.weight, v4(tap.value)),
+                format!(
+                    "-> {texel}: {stored}{} {} x weight {:.4}",
+                    if self.srgb { "decoded" } else { "read as" },
+                    v4(tap.value),
+                    tap.weight
+                ),
             ));
         }
         rows.extend([

@@ -197,3 +197,31 @@ fn address_modes_outside_the_unit_square() {
 
     assert_eq!(quads_seen, [0, 1, 2, 3, 4], "each quad once");
 }
+
+/// A tap's stored bytes are the texture's bytes at the addressed texel, and
+/// the magnifier shows the texels around the sample with its tap marked.
+#[test]
+fn taps_show_the_stored_bytes_and_the_magnifier_marks_them() {
+    let gpu = texel_render::testing::gpu("the texel inspector test");
+    let mut scene = (registry::find("crate").expect("scene").create)(&gpu).expect("scene");
+    render_to_image(&gpu, scene.as_mut(), SIZE.0, SIZE.1, FrameInfo::default()).expect("render");
+    let pending = scene.inspect_pixel(&gpu, SIZE, [160, 90], 0.0).expect("inspectable");
+    let words = pending.wait(&gpu).expect("read back");
+    let report = scene.inspection_report(&pending, &words).expect("a report").expect("the box");
+    assert!(!report.srgb, "as the book the crate is R8G8B8A8_UNORM");
+    let tap = report.reference.report.taps.first().expect("a tap");
+    let [x, y] = tap.texel.expect("inside the texture");
+    // The crate's texture as the book's UNORM upload has it: its chain filtered on the bytes.
+    let wood = texel_core::procedural::wood_crate(512).expect("texture");
+    let chain = texel_core::mip::MipChain::generate(wood, texel_core::mip::ColorSpace::Linear).expect("chain");
+    let level = &chain.levels[tap.level as usize];
+    assert_eq!(report.stored_bytes(tap.value), level.get(x, y), "texel ({x}, {y}) of level {}", tap.level);
+    let magnifier = report.magnifier.as_ref().expect("a magnifier");
+    assert_eq!(magnifier.texels.len(), (magnifier.side * magnifier.side) as usize);
+    assert_eq!(magnifier.taps.len(), 1, "point sampling taps one texel");
+    let ([column, row], weight) = magnifier.taps[0];
+    assert_eq!(weight, 1.0);
+    let shown = magnifier.texels[(row * magnifier.side + column) as usize];
+    assert_eq!(shown, tap.value, "the marked texel is the tapped one");
+    assert!(report.rows().iter().any(|(_, value)| value.contains("stored [")));
+}

@@ -127,6 +127,7 @@ impl LitWorld {
             object: item.name,
             material_name: slot.name,
             texture: &texture,
+            srgb: space.is_srgb(),
             sampler: &view.sampler,
             lighting: self.book_lighting.then_some(texel_core::inspect::LightingInput {
                 material: &material,

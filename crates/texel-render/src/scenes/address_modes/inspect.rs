@@ -131,6 +131,7 @@ impl AddressModesScene {
             object: &name,
             material_name: "letter texture",
             texture: &texture,
+            srgb: true,
             sampler,
             lighting: None,
         };

@@ -131,6 +131,7 @@ impl FilteringScene {
             object,
             material_name: material,
             texture: &texture,
+            srgb: true,
             sampler: &self.state.sampler,
             lighting: None,
         };

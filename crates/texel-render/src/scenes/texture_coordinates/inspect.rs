@@ -93,6 +93,7 @@ impl TextureCoordinatesScene {
             object: "triangle",
             material_name: "letter texture",
             texture: &self.cpu_texture,
+            srgb: true,
             sampler: &self.state.sampler,
             lighting: None,
         };
