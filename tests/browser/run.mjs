@@ -332,10 +332,11 @@ async function checkInspector(config, context, baseUrl) {
     if (at === 'click') {
       // As a student does it: I over the picture switches the inspector on, then a click.
       const [x, y, width, height] = status.viewport;
-      await page.mouse.move(x + 0.3 * width, y + 0.7 * height);
-      await page.waitForTimeout(200);
+      // The first click gives the canvas the keyboard (with the inspector off it inspects nothing).
+      await page.mouse.click(x + 0.3 * width, y + 0.7 * height);
+      await page.waitForTimeout(400);
       await page.keyboard.press('i');
-      await page.waitForTimeout(200);
+      await page.waitForTimeout(400);
       await page.mouse.click(x + 0.3 * width, y + 0.7 * height);
     }
     try {
