@@ -325,7 +325,7 @@ async function checkColourSpace(config, context, baseUrl) {
 async function checkInspector(config, context, baseUrl) {
   const problems = [];
   const summary = { config: `${config.name} inspector` };
-  for (const [scene, at, object, tolerance] of [['crate', '0.5,0.5', 'box', 1e-5], ['hills-waves', '0.5,0.85', 'water', 0.12], ['filtering', 'click', 'ground plane', 2.5 / 255]]) {
+  for (const [scene, at, object, tolerance] of [['crate', '0.5,0.5', 'box', 1e-5], ['hills-waves', '0.8,0.85', 'water', 0.12], ['filtering', 'click', 'ground plane', 2.5 / 255]]) {
     const consoleErrors = [];
     const link = at === 'click' ? `${baseUrl}#scene=${scene}` : `${baseUrl}#scene=${scene}&inspect=${at}`;
     const { page, status } = await openApp(context, link, consoleErrors);

@@ -331,8 +331,7 @@ impl eframe::App for TexelApp {
         let shown = egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
             self.viewport.show(
                 ui,
-                &self.gpu,
-                &self.render_state,
+                (&self.gpu, &self.render_state),
                 self.scene.as_mut(),
                 frame_info,
                 &self.default_camera,

@@ -118,6 +118,11 @@ struct BenchArgs {
     frames: u32,
     #[arg(long)]
     adapter: Option<String>,
+    /// Also measure each scene with the texel inspector reading a pixel back
+    /// every frame (its worst case: the app inspects only on a click), beside
+    /// the same scene without, in the same run.
+    #[arg(long)]
+    inspect: bool,
 }
 
 /// Latest `--time`: a day. The water reaches any time in the cost of two
@@ -260,42 +265,83 @@ fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     println!("bench: {} x {} on {} ({})", args.width, args.height, gpu.caps.adapter_name, gpu.caps.backend_label());
     for entry in entries {
         let mut scene = (entry.create)(&gpu)?;
-        let mut times = Vec::with_capacity(args.frames as usize);
-        let mut cpu_times = Vec::with_capacity(args.frames as usize);
-        let warm_up = (args.frames / 10).max(1);
-        for frame in 0..warm_up + args.frames {
-            let started = std::time::Instant::now();
-            let mut encoder = gpu
-                .device
-                .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("texel_app::bench::encoder") });
-            scene.render(&gpu, &mut encoder, &target, FrameInfo { time: frame as f32 / 60.0, interactive: false });
-            let command_buffer = encoder.finish();
-            let cpu = started.elapsed().as_secs_f64() * 1000.0;
-            gpu.queue.submit([command_buffer]);
-            gpu.device
-                .poll(wgpu::PollType::Wait { submission_index: None, timeout: None })
-                .map_err(|e| anyhow::anyhow!("waiting for the GPU: {e}"))?;
-            if frame >= warm_up {
-                times.push(started.elapsed().as_secs_f64() * 1000.0);
-                cpu_times.push(cpu);
-            }
+        let baseline = bench_scene(&gpu, &target, scene.as_mut(), args, false)?;
+        print_bench(entry.name, "", &baseline);
+        if args.inspect && scene.can_inspect() {
+            let inspected = bench_scene(&gpu, &target, scene.as_mut(), args, true)?;
+            print_bench(entry.name, " +inspect", &inspected);
+            println!(
+                "bench: {:<14} inspecting every frame costs {:+.1} % of the mean frame",
+                entry.name,
+                (inspected.mean / baseline.mean - 1.0) * 100.0
+            );
         }
-        times.sort_by(f64::total_cmp);
-        let mean = times.iter().sum::<f64>() / times.len() as f64;
-        let percentile = |p: f64| times[((times.len() - 1) as f64 * p) as usize];
-        let cpu_mean = cpu_times.iter().sum::<f64>() / cpu_times.len() as f64;
-        println!(
-            "bench: {:<14} frame mean {mean:.3} ms, median {:.3} ms, p95 {:.3} ms, max {:.3} ms ({:.0} FPS at the mean); \
-             CPU (update + encode) mean {cpu_mean:.3} ms; {} frames",
-            entry.name,
-            percentile(0.5),
-            percentile(0.95),
-            percentile(1.0),
-            1000.0 / mean,
-            times.len()
-        );
     }
     Ok(())
+}
+
+struct BenchResult {
+    /// Sorted frame times, ms.
+    times: Vec<f64>,
+    mean: f64,
+    cpu_mean: f64,
+}
+
+/// Frames of `scene` into `target`, each submitted and waited for; with
+/// `inspect`, the centre pixel is also inspected and read back every frame.
+fn bench_scene(
+    gpu: &GpuContext,
+    target: &texel_render::RenderTarget,
+    scene: &mut dyn texel_render::Scene,
+    args: &BenchArgs,
+    inspect: bool,
+) -> anyhow::Result<BenchResult> {
+    let mut times = Vec::with_capacity(args.frames as usize);
+    let mut cpu_times = Vec::with_capacity(args.frames as usize);
+    let warm_up = (args.frames / 10).max(1);
+    let size = target.size();
+    for frame in 0..warm_up + args.frames {
+        let started = std::time::Instant::now();
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("texel_app::bench::encoder") });
+        let time = frame as f32 / 60.0;
+        scene.render(gpu, &mut encoder, target, FrameInfo { time, interactive: false });
+        let command_buffer = encoder.finish();
+        let cpu = started.elapsed().as_secs_f64() * 1000.0;
+        gpu.queue.submit([command_buffer]);
+        if inspect && let Some(pending) = scene.inspect_pixel(gpu, size, [size.0 / 2, size.1 / 2], time) {
+            pending.wait(gpu)?;
+        }
+        gpu.device
+            .poll(wgpu::PollType::Wait { submission_index: None, timeout: None })
+            .map_err(|e| anyhow::anyhow!("waiting for the GPU: {e}"))?;
+        if frame >= warm_up {
+            times.push(started.elapsed().as_secs_f64() * 1000.0);
+            cpu_times.push(cpu);
+        }
+    }
+    times.sort_by(f64::total_cmp);
+    let mean = times.iter().sum::<f64>() / times.len() as f64;
+    let cpu_mean = cpu_times.iter().sum::<f64>() / cpu_times.len() as f64;
+    Ok(BenchResult { times, mean, cpu_mean })
+}
+
+fn print_bench(name: &str, what: &str, result: &BenchResult) {
+    let times = &result.times;
+    let percentile = |p: f64| times[((times.len() - 1) as f64 * p) as usize];
+    println!(
+        "bench: {:<14} frame mean {:.3} ms, median {:.3} ms, p95 {:.3} ms, max {:.3} ms ({:.0} FPS at the mean); \
+         CPU (update + encode) mean {:.3} ms; {} frames",
+        format!("{name}{what}"),
+        result.mean,
+        percentile(0.5),
+        percentile(0.95),
+        percentile(1.0),
+        1000.0 / result.mean,
+        result.cpu_mean,
+        times.len()
+    );
 }
 
 /// `texel code`: the code path for the scene's texture, as the code panel shows it.

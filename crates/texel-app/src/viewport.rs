@@ -28,8 +28,7 @@ impl SceneViewport {
     pub fn show(
         &mut self,
         ui: &mut egui::Ui,
-        gpu: &GpuContext,
-        render_state: &egui_wgpu::RenderState,
+        (gpu, render_state): (&GpuContext, &egui_wgpu::RenderState),
         scene: &mut dyn Scene,
         frame: FrameInfo,
         default_camera: &OrbitCamera,
