@@ -208,3 +208,81 @@ mod tests {
         assert!((right.x - 0.5).abs() < 1e-4, "{right}");
     }
 }
+
+/// One copy of a scene's uniform per group of words (each pass writes its
+/// own mode), with its bind group in `layout`.
+pub fn mode_uniforms<T: bytemuck::Pod>(
+    gpu: &GpuContext,
+    owner: &str,
+    what: &str,
+    layout: &wgpu::BindGroupLayout,
+    initial: &T,
+) -> Vec<(wgpu::Buffer, wgpu::BindGroup)> {
+    use wgpu::util::DeviceExt;
+    (0..INSPECT_MODES)
+        .map(|mode| {
+            let label = gpu::label(owner, &format!("inspect::{what}_{mode}"));
+            let buffer = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(&label),
+                contents: bytemuck::bytes_of(initial),
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            });
+            let bind_group = gpu::buffers_bind_group(gpu, &format!("{label}_bind_group"), layout, &[&buffer]);
+            (buffer, bind_group)
+        })
+        .collect()
+}
+
+/// The words as a pixel's data, `None` where nothing was drawn.
+pub fn pixel_data(words: &[[u32; 4]; INSPECT_MODES]) -> Option<texel_core::inspect::PixelData> {
+    (words[0][0] != NOTHING).then(|| texel_core::inspect::PixelData::from_words(words))
+}
+
+/// The report of a pixel with `context`, the reference's refusal said as a readback error.
+pub fn report(
+    pending: &PendingPixel,
+    data: texel_core::inspect::PixelData,
+    context: &texel_core::inspect::Context<'_>,
+) -> Result<Option<texel_core::inspect::Report>, RenderError> {
+    texel_core::inspect::report(pending.pixel, data, context)
+        .map(Some)
+        .map_err(|e| RenderError::Readback(format!("the CPU reference could not sample: {e}")))
+}
+
+/// Why a pixel showing a file the user opened has no CPU reference here.
+pub fn opened_file_has_no_cpu_copy() -> RenderError {
+    RenderError::Readback(
+        "the inspector's CPU reference reads the scene's own textures; for an opened file use `texel sample`"
+            .to_owned(),
+    )
+}
+
+/// `can_inspect`, `inspect_pixel` and `inspection_report` of a scene whose
+/// `start_inspection(gpu, size, pixel)` and `report(pending, words)` do the
+/// work: `crate::inspectable!();` inside the `impl Scene`.
+#[macro_export]
+macro_rules! inspectable {
+    () => {
+        fn can_inspect(&self) -> bool {
+            true
+        }
+
+        fn inspect_pixel(
+            &mut self,
+            gpu: &$crate::context::GpuContext,
+            size: (u32, u32),
+            pixel: [u32; 2],
+            _time: f32,
+        ) -> Option<$crate::inspect_pass::PendingPixel> {
+            self.start_inspection(gpu, size, pixel)
+        }
+
+        fn inspection_report(
+            &self,
+            pending: &$crate::inspect_pass::PendingPixel,
+            words: &[[u32; 4]; texel_core::inspect::INSPECT_MODES],
+        ) -> Result<Option<texel_core::inspect::Report>, $crate::error::RenderError> {
+            self.report(pending, words)
+        }
+    };
+}

@@ -12,9 +12,8 @@ use crate::sampling::plan_for;
 use crate::unlit;
 use glam::Vec4;
 use texel_core::d3d12_sampler::Texture2d;
-use texel_core::inspect::{INSPECT_MODES, NOTHING, PixelData, Report};
+use texel_core::inspect::{INSPECT_MODES, Report};
 use texel_core::mip::ColorSpace;
-use wgpu::util::DeviceExt;
 
 pub(super) struct Inspector {
     pipeline: wgpu::RenderPipeline,
@@ -31,23 +30,8 @@ impl Inspector {
             unlit::inspect_pipeline(gpu, &label("inspect::pipeline"), &scene.module, &layouts, "vs_main", false);
         let panels = (0..scene.panels.len())
             .map(|quad| {
-                (0..INSPECT_MODES)
-                    .map(|mode| {
-                        let what = format!("inspect::panel{quad}_{mode}");
-                        let buffer = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                            label: Some(&label(&what)),
-                            contents: bytemuck::bytes_of(&PanelUniform::default()),
-                            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                        });
-                        let bind_group = gpu::buffers_bind_group(
-                            gpu,
-                            &label(&format!("{what}_bind_group")),
-                            &scene.panel_layout,
-                            &[&buffer],
-                        );
-                        (buffer, bind_group)
-                    })
-                    .collect()
+                let what = format!("panel{quad}");
+                crate::inspect_pass::mode_uniforms(gpu, SCENE, &what, &scene.panel_layout, &PanelUniform::default())
             })
             .collect();
         Self { pipeline, panels, target: InspectTarget::new(gpu, SCENE) }
@@ -105,16 +89,8 @@ impl AddressModesScene {
         pending: &PendingPixel,
         words: &[[u32; 4]; INSPECT_MODES],
     ) -> Result<Option<Report>, RenderError> {
-        if words[0][0] == NOTHING {
-            return Ok(None);
-        }
-        let data = PixelData::from_words(words);
-        let chain = self.cpu_chain.as_ref().ok_or_else(|| {
-            RenderError::Readback(
-                "the inspector's CPU reference reads the scene's own texture; for an opened file use `texel sample`"
-                    .to_owned(),
-            )
-        })?;
+        let Some(data) = crate::inspect_pass::pixel_data(words) else { return Ok(None) };
+        let chain = self.cpu_chain.as_ref().ok_or_else(crate::inspect_pass::opened_file_has_no_cpu_copy)?;
         let texture = Texture2d::from_mip_chain(chain, ColorSpace::Srgb)
             .map_err(|e| RenderError::Readback(format!("the texture could not be read for the CPU reference: {e}")))?;
         let samplers = self.panel_samplers();
@@ -135,8 +111,6 @@ impl AddressModesScene {
             sampler,
             lighting: None,
         };
-        texel_core::inspect::report(pending.pixel, data, &context)
-            .map(Some)
-            .map_err(|e| RenderError::Readback(format!("the CPU reference could not sample: {e}")))
+        crate::inspect_pass::report(pending, data, &context)
     }
 }

@@ -210,27 +210,7 @@ impl Scene for AddressModesScene {
         Some(IMAGE_FILES)
     }
 
-    fn can_inspect(&self) -> bool {
-        true
-    }
-
-    fn inspect_pixel(
-        &mut self,
-        gpu: &GpuContext,
-        size: (u32, u32),
-        pixel: [u32; 2],
-        _time: f32,
-    ) -> Option<crate::inspect_pass::PendingPixel> {
-        self.start_inspection(gpu, size, pixel)
-    }
-
-    fn inspection_report(
-        &self,
-        pending: &crate::inspect_pass::PendingPixel,
-        words: &[[u32; 4]; texel_core::inspect::INSPECT_MODES],
-    ) -> Result<Option<texel_core::inspect::Report>, RenderError> {
-        self.report(pending, words)
-    }
+    crate::inspectable!();
 
     /// A PNG, JPEG or DDS file replaces the letter texture on every quad.
     fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {

@@ -12,10 +12,9 @@ use crate::sampling::plan_for;
 use crate::unlit;
 use glam::Vec4;
 use texel_core::d3d12_sampler::Texture2d;
-use texel_core::inspect::{INSPECT_MODES, NOTHING, PixelData, Report};
+use texel_core::inspect::{INSPECT_MODES, Report};
 use texel_core::mip::ColorSpace;
 use texel_core::scenes::filtering::FilteringTexture;
-use wgpu::util::DeviceExt;
 
 pub(super) struct Inspector {
     plane: wgpu::RenderPipeline,
@@ -31,22 +30,8 @@ impl Inspector {
         let plane = unlit::inspect_pipeline(gpu, &label("inspect::plane"), &scene.module, &layouts, "vs_plane", true);
         let close_up =
             unlit::inspect_pipeline(gpu, &label("inspect::close_up"), &scene.module, &layouts, "vs_close_up", false);
-        let frames = (0..INSPECT_MODES)
-            .map(|mode| {
-                let buffer = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some(&label(&format!("inspect::frame_{mode}"))),
-                    contents: bytemuck::bytes_of(&FrameUniform::default()),
-                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                });
-                let bind_group = gpu::buffers_bind_group(
-                    gpu,
-                    &label(&format!("inspect::frame_{mode}_bind_group")),
-                    &scene.frame_layout,
-                    &[&buffer],
-                );
-                (buffer, bind_group)
-            })
-            .collect();
+        let frames =
+            crate::inspect_pass::mode_uniforms(gpu, SCENE, "frame", &scene.frame_layout, &FrameUniform::default());
         Self { plane, close_up, frames, target: InspectTarget::new(gpu, SCENE) }
     }
 }
@@ -103,12 +88,7 @@ impl FilteringScene {
             match self.state.texture {
                 FilteringTexture::Checker => &self.checker_chain,
                 FilteringTexture::ColouredMips => &self.coloured_chain,
-                FilteringTexture::Opened => {
-                    return Err(RenderError::Readback(
-                        "the inspector's CPU reference reads the scene's own textures; for an opened file use `texel sample`"
-                            .to_owned(),
-                    ));
-                }
+                FilteringTexture::Opened => return Err(crate::inspect_pass::opened_file_has_no_cpu_copy()),
             }
         };
         Texture2d::from_mip_chain(chain, ColorSpace::Srgb)
@@ -120,10 +100,7 @@ impl FilteringScene {
         pending: &PendingPixel,
         words: &[[u32; 4]; INSPECT_MODES],
     ) -> Result<Option<Report>, RenderError> {
-        if words[0][0] == NOTHING {
-            return Ok(None);
-        }
-        let data = PixelData::from_words(words);
+        let Some(data) = crate::inspect_pass::pixel_data(words) else { return Ok(None) };
         let texture = self.cpu_texture(data.object)?;
         let (object, material) =
             if data.object == 1 { ("close-up", "magnification") } else { ("ground plane", "plane") };
@@ -135,8 +112,6 @@ impl FilteringScene {
             sampler: &self.state.sampler,
             lighting: None,
         };
-        texel_core::inspect::report(pending.pixel, data, &context)
-            .map(Some)
-            .map_err(|e| RenderError::Readback(format!("the CPU reference could not sample: {e}")))
+        crate::inspect_pass::report(pending, data, &context)
     }
 }

@@ -10,8 +10,7 @@ use crate::gpu;
 use crate::inspect_pass::{InspectTarget, PendingPixel, zoom_onto};
 use crate::sampling::plan_for;
 use crate::unlit;
-use texel_core::inspect::{INSPECT_MODES, NOTHING, PixelData, Report};
-use wgpu::util::DeviceExt;
+use texel_core::inspect::{INSPECT_MODES, Report};
 
 pub(super) struct Inspector {
     pipeline: wgpu::RenderPipeline,
@@ -25,23 +24,8 @@ impl Inspector {
         let layouts = [&scene.frame_layout, &scene.texture_layout];
         let pipeline =
             unlit::inspect_pipeline(gpu, &label("inspect::pipeline"), &scene.module, &layouts, "vs_main", false);
-        let frames = (0..INSPECT_MODES)
-            .map(|mode| {
-                let what = format!("inspect::frame_{mode}");
-                let buffer = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some(&label(&what)),
-                    contents: bytemuck::bytes_of(&FrameUniform::default()),
-                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                });
-                let bind_group = gpu::buffers_bind_group(
-                    gpu,
-                    &label(&format!("{what}_bind_group")),
-                    &scene.frame_layout,
-                    &[&buffer],
-                );
-                (buffer, bind_group)
-            })
-            .collect();
+        let frames =
+            crate::inspect_pass::mode_uniforms(gpu, SCENE, "frame", &scene.frame_layout, &FrameUniform::default());
         Self { pipeline, frames, target: InspectTarget::new(gpu, SCENE) }
     }
 }
@@ -79,16 +63,10 @@ impl TextureCoordinatesScene {
         pending: &PendingPixel,
         words: &[[u32; 4]; INSPECT_MODES],
     ) -> Result<Option<Report>, RenderError> {
-        if words[0][0] == NOTHING {
-            return Ok(None);
-        }
+        let Some(data) = crate::inspect_pass::pixel_data(words) else { return Ok(None) };
         if self.opened {
-            return Err(RenderError::Readback(
-                "the inspector's CPU reference reads the scene's own texture; for an opened file use `texel sample`"
-                    .to_owned(),
-            ));
+            return Err(crate::inspect_pass::opened_file_has_no_cpu_copy());
         }
-        let data = PixelData::from_words(words);
         let context = texel_core::inspect::Context {
             object: "triangle",
             material_name: "letter texture",
@@ -97,8 +75,6 @@ impl TextureCoordinatesScene {
             sampler: &self.state.sampler,
             lighting: None,
         };
-        texel_core::inspect::report(pending.pixel, data, &context)
-            .map(Some)
-            .map_err(|e| RenderError::Readback(format!("the CPU reference could not sample: {e}")))
+        crate::inspect_pass::report(pending, data, &context)
     }
 }

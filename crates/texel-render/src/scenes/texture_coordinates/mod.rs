@@ -170,27 +170,7 @@ impl Scene for TextureCoordinatesScene {
         Ok(format!("{what} is now on the triangle"))
     }
 
-    fn can_inspect(&self) -> bool {
-        true
-    }
-
-    fn inspect_pixel(
-        &mut self,
-        gpu: &GpuContext,
-        size: (u32, u32),
-        pixel: [u32; 2],
-        _time: f32,
-    ) -> Option<crate::inspect_pass::PendingPixel> {
-        self.start_inspection(gpu, size, pixel)
-    }
-
-    fn inspection_report(
-        &self,
-        pending: &crate::inspect_pass::PendingPixel,
-        words: &[[u32; 4]; texel_core::inspect::INSPECT_MODES],
-    ) -> Result<Option<texel_core::inspect::Report>, RenderError> {
-        self.report(pending, words)
-    }
+    crate::inspectable!();
 
     fn drag(&mut self, from: [f32; 2], to: [f32; 2], size: [f32; 2], start: bool) -> bool {
         if start {
