@@ -14,6 +14,19 @@ use texel_core::mip::{ColorSpace, MipChain};
 use texel_core::sampler_plan::SamplerPlan;
 use texel_core::state::{ColourSpace, MipLevels};
 
+/// The levels `variant` of an image has, and the colour space they are
+/// filtered (and uploaded, and decoded) in: what the GPU gets and what the
+/// inspector's CPU reference reads are made by this one function.
+fn chain(image: &RgbaImage, variant: Variant) -> Result<(MipChain, ColorSpace), RenderError> {
+    let space = if variant.srgb { ColorSpace::Srgb } else { ColorSpace::Linear };
+    let chain = if variant.full_chain {
+        MipChain::generate(image.clone(), space)?
+    } else {
+        MipChain { levels: vec![image.clone()] }
+    };
+    Ok((chain, space))
+}
+
 /// Where a material's diffuse texture comes from.
 #[derive(Clone)]
 pub enum TextureSource {
@@ -92,12 +105,7 @@ impl MaterialTexture {
         match &self.source {
             TextureSource::Stored(texture) => Ok(texture.clone()),
             TextureSource::Image(image) => {
-                let space = if key.srgb { ColorSpace::Srgb } else { ColorSpace::Linear };
-                let chain = if key.full_chain {
-                    MipChain::generate(RgbaImage::clone(image), space)?
-                } else {
-                    MipChain { levels: vec![RgbaImage::clone(image)] }
-                };
+                let (chain, space) = chain(image, key)?;
                 let label = format!("{}::{}", self.label, if key.srgb { "srgb" } else { "unorm" });
                 crate::texture::upload_mip_chain(gpu, &label, &chain, space)
             }
@@ -113,12 +121,7 @@ impl MaterialTexture {
                     .to_owned(),
             ));
         };
-        let space = if variant.srgb { ColorSpace::Srgb } else { ColorSpace::Linear };
-        let chain = if variant.full_chain {
-            MipChain::generate(RgbaImage::clone(image), space)?
-        } else {
-            MipChain { levels: vec![RgbaImage::clone(image)] }
-        };
+        let (chain, space) = chain(image, variant)?;
         texel_core::d3d12_sampler::Texture2d::from_mip_chain(&chain, space)
             .map_err(|e| RenderError::Readback(format!("the texture could not be read for the CPU reference: {e}")))
     }

@@ -12,7 +12,7 @@ use crate::material_texture::Variant;
 use crate::sampling::plan_for;
 use crate::uniforms::PassUniform;
 use glam::{Mat4, Vec3};
-use texel_core::inspect::{INSPECT_MODES, NOTHING, PixelData, Report};
+use texel_core::inspect::{INSPECT_MODES, Report};
 
 pub(super) struct Inspector {
     passes: Vec<(UniformBuffer<PassUniform>, wgpu::BindGroup)>,
@@ -62,13 +62,7 @@ impl LitWorld {
     ) -> Option<PendingPixel> {
         let pipeline = self.pipeline.inspect.clone()?;
         let view = &frame.view;
-        let space = if view.split_view && pixel[0] < size.0 / 2 {
-            texel_core::state::ColourSpace::Book
-        } else if view.split_view {
-            texel_core::state::ColourSpace::SrgbCorrect
-        } else {
-            view.colour_space
-        };
+        let space = super::colour_space_at(view, pixel[0], size.0);
         let clip_from_world = zoom_onto(pixel, size) * frame.clip_from_world;
         self.inspector(gpu);
         let inspector = self.inspector.as_mut()?;
@@ -98,12 +92,8 @@ impl LitWorld {
         pending: &PendingPixel,
         words: &[[u32; 4]; INSPECT_MODES],
     ) -> Result<Option<Report>, RenderError> {
-        let (pixel, size) = (pending.pixel, pending.size);
         let frame = pending.frame.as_ref().ok_or_else(|| RenderError::Readback("the pixel has no frame".to_owned()))?;
-        if words[0][0] == NOTHING {
-            return Ok(None);
-        }
-        let data = PixelData::from_words(words);
+        let Some(data) = crate::inspect_pass::pixel_data(words) else { return Ok(None) };
         let (item, _) = self.objects.get(data.object as usize).ok_or_else(|| {
             RenderError::Readback(format!("the pass named item {}, which does not exist", data.object))
         })?;
@@ -112,15 +102,7 @@ impl LitWorld {
             .get(item.material)
             .ok_or_else(|| RenderError::Readback(format!("item {} has no material", item.name)))?;
         let view = &frame.view;
-        let space = if view.split_view {
-            if pixel[0] < size.0 / 2 {
-                texel_core::state::ColourSpace::Book
-            } else {
-                texel_core::state::ColourSpace::SrgbCorrect
-            }
-        } else {
-            view.colour_space
-        };
+        let space = super::colour_space_at(view, pending.pixel[0], pending.size.0);
         let texture = slot.diffuse.cpu_texture(Variant::new(space, view.mip_levels(slot.name)))?;
         let material = view.material(slot.name);
         let context = texel_core::inspect::Context {
@@ -136,8 +118,6 @@ impl LitWorld {
                 eye: frame.eye,
             }),
         };
-        texel_core::inspect::report(pixel, data, &context)
-            .map(Some)
-            .map_err(|e| RenderError::Readback(format!("the CPU reference could not sample: {e}")))
+        crate::inspect_pass::report(pending, data, &context)
     }
 }

@@ -85,12 +85,27 @@ impl<'a> WorldFrame<'a> {
     /// the left half as the book and the right half sRGB-correct.
     pub fn halves(&self, target: &RenderTarget) -> Vec<(ColourSpace, [u32; 4])> {
         let (width, height) = target.size();
-        if self.view.split_view && width >= 2 {
+        if split(self.view, width) {
             let left = width / 2;
             vec![(ColourSpace::Book, [0, 0, left, height]), (ColourSpace::SrgbCorrect, [left, 0, width - left, height])]
         } else {
             vec![(self.view.colour_space, [0, 0, width, height])]
         }
+    }
+}
+
+/// Whether a picture `width` pixels wide is drawn split (it needs a column a side).
+fn split(view: &LitView, width: u32) -> bool {
+    view.split_view && width >= 2
+}
+
+/// The colour space drawn at column `x` of a picture `width` pixels wide:
+/// the halves [`WorldFrame::halves`] draws.
+pub fn colour_space_at(view: &LitView, x: u32, width: u32) -> ColourSpace {
+    match (split(view, width), x < width / 2) {
+        (true, true) => ColourSpace::Book,
+        (true, false) => ColourSpace::SrgbCorrect,
+        (false, _) => view.colour_space,
     }
 }
 

@@ -276,6 +276,21 @@ impl NormalMapScene {
         self.world.set_normal_map(gpu, material, texture, &self.shader);
     }
 
+    /// The options in range: the app edits them directly, so the scene draws
+    /// with sane values without rewriting what the panel shows.
+    fn sane_options(&self) -> NormalMapOptions {
+        let mut options = self.state.normal_map.clone();
+        options.sanitize();
+        options
+    }
+
+    /// The book's three lights with the key light where it is at `time`.
+    fn lights(&self, options: &NormalMapOptions, time: f32) -> [texel_core::lighting::DirectionalLight; 3] {
+        let mut lights = texel_core::lighting::three_point_rig(self.state.view.light_strengths);
+        lights[0].direction = options.key_light_direction(time).to_array();
+        lights
+    }
+
     /// The sky's cube maps as uploaded (book, sRGB-correct), and whether
     /// both went up as cube textures.
     pub fn sky_cubes(&self) -> (&[String; 2], bool) {
@@ -370,17 +385,12 @@ impl Scene for NormalMapScene {
 
     /// The frame as drawn: the camera in use and the key light where it is at `time`.
     fn inspect_frame(&self, aspect: f32, time: f32) -> Option<crate::lit_world::InspectFrame> {
-        let view = &self.state.view;
-        let mut lights = texel_core::lighting::three_point_rig(view.light_strengths);
-        let mut options = self.state.normal_map.clone();
-        options.sanitize();
-        lights[0].direction = options.key_light_direction(time).to_array();
         let viewpoint = self.state.viewpoint();
         Some(crate::lit_world::InspectFrame {
-            view: view.clone(),
+            view: self.state.view.clone(),
             clip_from_world: viewpoint.clip_from_world(aspect),
             eye: viewpoint.eye(),
-            lights,
+            lights: self.lights(&self.sane_options(), time),
             time,
         })
     }
@@ -396,16 +406,13 @@ impl Scene for NormalMapScene {
         target: &RenderTarget,
         frame: FrameInfo,
     ) {
-        // The app edits the options directly; draw with sane values without
-        // rewriting what the panel shows.
-        let mut options = self.state.normal_map.clone();
-        options.sanitize();
+        let options = self.sane_options();
         self.params.set(gpu, NormalMapParams::new(&options));
         let layout = options.layout;
         self.world.show_only(|item| layout_of(item) == layout);
         let mut world_frame = WorldFrame::new(&self.state.view, frame.time);
         world_frame.viewpoint = self.state.viewpoint();
-        world_frame.lights[0].direction = options.key_light_direction(frame.time).to_array();
+        world_frame.lights = self.lights(&options, frame.time);
         let halves = world_frame.halves(target);
         let mut pass = self.world.render(gpu, encoder, target, &world_frame);
         // The book draws the sky after the opaque items.
