@@ -122,6 +122,24 @@ impl OrbitCamera {
         self.zoom_by((0.005 * (dx - dy)).exp());
     }
 
+    /// Moves the target (and the eye with it) in the picture's plane: a
+    /// two-finger drag on a phone, a middle-button drag with a mouse. `dx`,
+    /// `dy` are points, `height` the picture's height in points, so the
+    /// scene follows the fingers at the target's distance.
+    pub fn pan_by_points(&mut self, dx: f32, dy: f32, height: f32) {
+        if !(dx.is_finite() && dy.is_finite() && height > 0.0) {
+            return;
+        }
+        let forward = (Vec3::from(self.target) - self.eye()).normalize_or_zero();
+        let right = Vec3::Y.cross(forward).normalize_or_zero();
+        let up = forward.cross(right);
+        let units_per_point = 2.0 * self.radius * (0.5 * self.lens.fov_y).tan() / height;
+        let target = Vec3::from(self.target) + units_per_point * (-dx * right + dy * up);
+        if target.is_finite() && target.length() < MAX_RADIUS {
+            self.target = target.into();
+        }
+    }
+
     /// Zoom by a factor (> 1 moves away). Multiplicative so the wheel feels
     /// the same at radius 1 and at radius 100.
     pub fn zoom_by(&mut self, factor: f32) {
@@ -288,6 +306,24 @@ mod tests {
         camera.zoom_by(1.0e9);
         assert_eq!(camera.radius, MAX_RADIUS);
         assert!(camera.view_from_world().is_finite());
+    }
+
+    #[test]
+    fn a_pan_moves_the_target_with_the_fingers() {
+        let mut camera = OrbitCamera::default();
+        let eye_before = camera.eye();
+        camera.pan_by_points(100.0, 0.0, 500.0);
+        let moved = Vec3::from(camera.target);
+        assert!(moved.length() > 0.1, "{moved}");
+        assert!(moved.y.abs() < 1e-5, "a sideways drag stays level");
+        assert!((camera.eye() - eye_before - moved).length() < 1e-5, "the eye moves with the target");
+        // Dragging right moves the scene right: the target moves to the camera's left.
+        let forward = (Vec3::ZERO - eye_before).normalize();
+        assert!(Vec3::Y.cross(forward).dot(moved) < 0.0);
+        camera.pan_by_points(0.0, 100.0, 500.0);
+        assert!(camera.target[1] > 0.0, "dragging down moves the target up");
+        camera.pan_by_points(f32::NAN, 0.0, 500.0);
+        assert!(Vec3::from(camera.target).is_finite());
     }
 
     #[test]

@@ -60,6 +60,15 @@ pub fn percent_encode(text: &str) -> String {
 }
 
 impl Link {
+    /// Names nothing (the page was opened without a fragment).
+    pub fn is_empty(&self) -> bool {
+        self.scene.is_none()
+            && self.lesson.is_none()
+            && self.set.is_empty()
+            && self.inspect.is_none()
+            && self.ignored.is_empty()
+    }
+
     /// Reads a fragment, with or without its `#`.
     pub fn parse(fragment: &str) -> Self {
         let mut link = Link::default();

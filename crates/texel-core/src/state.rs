@@ -169,6 +169,82 @@ fn describe_fields(node: &Value) -> String {
     }
 }
 
+/// The `path=value` assignments that turn `base` into `current` (what a
+/// link carries: only what differs from the scene's defaults). Objects are
+/// compared field by field; an array or value that differs is written whole;
+/// a field `base` lacks is written with its parent object. Applying the
+/// result to `base` with [`assign`] gives `current` back.
+pub fn diff_assignments(base: &Value, current: &Value) -> Vec<String> {
+    let mut out = Vec::new();
+    diff_into(base, current, "", &mut out);
+    out
+}
+
+fn diff_into(base: &Value, current: &Value, path: &str, out: &mut Vec<String>) {
+    if base == current {
+        return;
+    }
+    match (base, current) {
+        // The same f32 written from an f64 (a typed state) and from text (a lesson's assignment).
+        (Value::Number(a), Value::Number(b)) if a.as_f64().map(|x| x as f32) == b.as_f64().map(|x| x as f32) => {}
+        (Value::Object(base_map), Value::Object(current_map))
+            if !path.is_empty() || current_map.keys().all(|key| base_map.contains_key(key)) =>
+        {
+            if current_map.keys().any(|key| !base_map.contains_key(key)) {
+                out.push(format!("{path}={}", assigned_value(current)));
+                return;
+            }
+            for (key, value) in current_map {
+                let child = if path.is_empty() { key.clone() } else { format!("{path}.{key}") };
+                diff_into(&base_map[key], value, &child, out);
+            }
+        }
+        _ if path.is_empty() => {}
+        _ => out.push(format!("{path}={}", assigned_value(current))),
+    }
+}
+
+/// A value as [`set_path`] reads it back: a string bare where it would not
+/// read as JSON (`sampler.filter=MIN_MAG_MIP_POINT`), everything else as JSON.
+fn assigned_value(value: &Value) -> String {
+    match value {
+        Value::String(text) if serde_json::from_str::<Value>(text).is_err() && text.trim() == text => text.clone(),
+        other => compact_json(other),
+    }
+}
+
+/// JSON with numbers that are exact `f32`s written as the shortest `f32`
+/// (0.3, not 0.30000001192092896), so links stay readable and read back the same.
+pub fn compact_json(value: &Value) -> String {
+    match value {
+        Value::Number(number) => match number.as_f64() {
+            Some(x) if !number.is_i64() && !number.is_u64() && f64::from(x as f32) == x => {
+                let short = x as f32;
+                if short != 0.0 && !(1e-5..1e7).contains(&short.abs()) {
+                    format!("{short:e}")
+                } else {
+                    format!("{short}")
+                }
+            }
+            _ => number.to_string(),
+        },
+        Value::String(text) => serde_json::to_string(text).unwrap_or_default(),
+        Value::Array(items) => format!("[{}]", items.iter().map(compact_json).collect::<Vec<_>>().join(",")),
+        Value::Object(map) => format!(
+            "{{{}}}",
+            map.iter()
+                .map(|(key, value)| format!(
+                    "{}:{}",
+                    serde_json::to_string(key).unwrap_or_default(),
+                    compact_json(value)
+                ))
+                .collect::<Vec<_>>()
+                .join(",")
+        ),
+        other => other.to_string(),
+    }
+}
+
 /// Overlays `patch` on `base`, object by object (arrays and values replace).
 pub fn merge(base: &mut Value, patch: Value) {
     match (base, patch) {
@@ -247,6 +323,36 @@ mod tests {
         let err = apply_assignments(&base, &["camera=3".into()]).expect_err("a group");
         assert!(matches!(err, StateError::BadValue { .. }), "{err}");
         assert!(matches!(apply_assignments(&base, &["radius".into()]), Err(StateError::NotAnAssignment(_))));
+    }
+
+    #[test]
+    fn a_diff_applied_to_its_base_gives_the_state_back() {
+        let base = serde_json::to_value(CrateState::default()).expect("JSON");
+        let changed = apply_assignments(
+            &CrateState::default(),
+            &[
+                "camera.radius=4.5".into(),
+                "sampler.filter=min_mag_mip_point".into(),
+                "light_strengths=[0.3,0.2,0.1]".into(),
+            ],
+        )
+        .expect("valid");
+        let current = serde_json::to_value(&changed).expect("JSON");
+        let diff = diff_assignments(&base, &current);
+        assert!(diff.contains(&"camera.radius=4.5".to_owned()), "{diff:?}");
+        assert!(diff.contains(&"light_strengths=[0.3,0.2,0.1]".to_owned()), "{diff:?}");
+        let mut back = base.clone();
+        for assignment in &diff {
+            assign(&mut back, assignment).expect("the diff's assignments apply");
+        }
+        let typed: CrateState = serde_json::from_value(back).expect("the state reads back");
+        assert_eq!(serde_json::to_value(typed).expect("JSON"), current);
+        assert!(diff_assignments(&base, &base).is_empty());
+        assert_eq!(compact_json(&serde_json::json!(f32::MAX)), "3.4028235e38");
+        assert_eq!(
+            compact_json(&serde_json::json!({"a": 0.3f32, "b": "x y", "c": [1, 2.5]})),
+            r#"{"a":0.3,"b":"x y","c":[1,2.5]}"#
+        );
     }
 
     #[test]

@@ -1,6 +1,9 @@
 //! The words of the "as the book / improved" switches: the colour space,
 //! the mip levels, the Crate's sampler, the Waves constants, the NormalMap
-//! demo's layout and camera. Part of the [`super::catalogue::Catalogue`].
+//! demo's layout and camera. Part of the [`super::catalogue::Catalogue`]:
+//! English here, Korean in [`super::book_text_ko`].
+
+pub use super::book_text_ko::KO;
 
 #[derive(Debug)]
 pub struct BookText {

@@ -1,8 +1,11 @@
 //! Every user-visible string of the lecture track, one catalogue per
-//! language (English here; a Korean catalogue is the same struct filled in).
+//! language: English here, Korean in [`super::catalogue_ko`] (the same
+//! struct filled in; [`super::language::Language::catalogue`] picks one).
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
 use super::formats::ChannelType;
+
+pub use super::catalogue_ko::KO;
 
 /// A lesson's words: its title, a few sentences, the slide's formula or
 /// numbers, and for each "try this" step what to do and what to look for.
@@ -13,6 +16,20 @@ pub struct LessonText {
     pub explanation: &'static str,
     pub formula: &'static str,
     pub tries: &'static [&'static str],
+}
+
+/// What each [`ChannelType`] means, a sentence each (the format table's
+/// last column): [`Catalogue::channel_type`] reads them.
+#[derive(Debug)]
+pub struct ChannelTypeText {
+    pub float: &'static str,
+    pub unorm: &'static str,
+    pub snorm: &'static str,
+    pub uint: &'static str,
+    pub sint: &'static str,
+    pub typeless: &'static str,
+    pub unorm_srgb: &'static str,
+    pub block_compressed: &'static str,
 }
 
 /// The words of the lecture panel, the 1D example and the format table.
@@ -80,6 +97,8 @@ pub struct Catalogue {
     pub grid_rule: &'static str,
     pub waves_seed: &'static str,
     pub waves_disturbances: &'static str,
+    /// What each channel type means (see [`Catalogue::channel_type`]).
+    pub channel_types: ChannelTypeText,
     /// The "as the book / improved" switches.
     pub book: &'static super::book_text::BookText,
     pub lessons: &'static [LessonText],
@@ -93,21 +112,16 @@ impl Catalogue {
 
     /// What a channel type means, in a sentence.
     pub fn channel_type(&self, channel_type: ChannelType) -> &'static str {
+        let text = &self.channel_types;
         match channel_type {
-            ChannelType::Float => "FLOAT: IEEE floating-point numbers, any range (HDR colour, positions).",
-            ChannelType::Unorm => "UNORM: unsigned integers mapped to 0..1 (x / max): 8-bit 255 reads as 1.0.",
-            ChannelType::Snorm => "SNORM: signed integers mapped to -1..1 (max(x / 127, -1) for 8 bits): normals.",
-            ChannelType::Uint => "UINT: unsigned integers, read as integers (no filtering): ids, counts.",
-            ChannelType::Sint => "SINT: signed integers, read as integers (no filtering).",
-            ChannelType::Typeless => {
-                "TYPELESS: only the bit layout is fixed; each view (SRV, RTV) picks UNORM, UINT, _SRGB, ..."
-            }
-            ChannelType::UnormSrgb => {
-                "_SRGB: UNORM whose RGB are sRGB-encoded; the sampler decodes them to linear (alpha stays linear)."
-            }
-            ChannelType::BlockCompressed => {
-                "BC: 4 x 4 texel blocks of 64 or 128 bits; the GPU decodes them when sampling."
-            }
+            ChannelType::Float => text.float,
+            ChannelType::Unorm => text.unorm,
+            ChannelType::Snorm => text.snorm,
+            ChannelType::Uint => text.uint,
+            ChannelType::Sint => text.sint,
+            ChannelType::Typeless => text.typeless,
+            ChannelType::UnormSrgb => text.unorm_srgb,
+            ChannelType::BlockCompressed => text.block_compressed,
         }
     }
 }
@@ -175,6 +189,16 @@ pub static EN: Catalogue = Catalogue {
     grid_rule: "CreateGrid gives vertex (i, j) of an m x n grid u = j / (n - 1) and v = i / (m - 1): u runs across the columns, v down the rows, 0 to 1 over the whole grid. Hover a vertex for its i, j and (u, v), and for texC after the texture transforms (the tiling is gTexTransform).",
     waves_seed: "Seed of the random waves",
     waves_disturbances: "A random disturbance every 0.25 s (as the demo)",
+    channel_types: ChannelTypeText {
+        float: "FLOAT: IEEE floating-point numbers, any range (HDR colour, positions).",
+        unorm: "UNORM: unsigned integers mapped to 0..1 (x / max): 8-bit 255 reads as 1.0.",
+        snorm: "SNORM: signed integers mapped to -1..1 (max(x / 127, -1) for 8 bits): normals.",
+        uint: "UINT: unsigned integers, read as integers (no filtering): ids, counts.",
+        sint: "SINT: signed integers, read as integers (no filtering).",
+        typeless: "TYPELESS: only the bit layout is fixed; each view (SRV, RTV) picks UNORM, UINT, _SRGB, ...",
+        unorm_srgb: "_SRGB: UNORM whose RGB are sRGB-encoded; the sampler decodes them to linear (alpha stays linear).",
+        block_compressed: "BC: 4 x 4 texel blocks of 64 or 128 bits; the GPU decodes them when sampling.",
+    },
     book: &super::book_text::EN,
     lessons: &[
         LessonText {
@@ -367,7 +391,7 @@ mod tests {
 
     #[test]
     fn every_lesson_has_its_words_in_every_catalogue() {
-        for catalogue in [&EN] {
+        for catalogue in [&EN, &KO] {
             assert_eq!(catalogue.lessons.len(), LESSONS.len(), "{}", catalogue.language);
             for lesson in LESSONS {
                 let text = catalogue.lesson(lesson.id).unwrap_or_else(|| panic!("{} has no text", lesson.id));

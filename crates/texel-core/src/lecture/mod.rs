@@ -3,9 +3,12 @@
 //! and the catalogue of their words.
 
 pub mod book_text;
+pub mod book_text_ko;
 pub mod catalogue;
+pub mod catalogue_ko;
 pub mod code_path;
 pub mod formats;
+pub mod language;
 pub mod lessons;
 pub mod magnification;
 pub mod transform_code;

@@ -1,0 +1,47 @@
+//! The Korean words of the "as the book / improved" switches (the
+//! [`BookText`] of [`super::catalogue::KO`]). "The book" is 교재 (Frank
+//! Luna's book); D3D12, HLSL and the book's identifiers stay as they are.
+
+use super::book_text::BookText;
+
+pub static KO: BookText = BookText {
+    colour_space_title: "색 공간",
+    colour_book: "교재대로 (UNORM)",
+    colour_srgb: "sRGB를 올바르게 처리 (_SRGB)",
+    split_view: "분할 화면: 왼쪽은 교재대로, 오른쪽은 sRGB를 올바르게 처리",
+    colour_why: "텍스처의 바이트는 감마 인코딩된 채로 저장되므로, 그 값으로 바로 조명을 계산하면 빛의 양이 아니라 지각적인 값을 곱하게 됩니다. 그 결과 조명된 색이 너무 어둡게 나오고 음영이 너무 빨리 어두워집니다. 텍스처와 후면 버퍼에 _SRGB 포맷을 쓰면 하드웨어가 필터링과 조명 전에 각 텍셀을 선형 값으로 디코딩하고, 결과를 기록할 때 다시 인코딩합니다. 그래서 현대 엔진은 추가 비용 없이 선형 공간에서 조명을 계산합니다.",
+    colour_book_note: "교재는 텍스처와 후면 버퍼를 R8G8B8A8_UNORM으로 만듭니다. 셰이더는 저장된 바이트 값으로 그대로 조명을 계산하고, 화면은 그 결과를 그대로 보여 줍니다 (0.6의 빛을 받는 0.5 텍셀은 0.30).",
+    mips_title: "밉 레벨",
+    mips_full: "전체 밉 체인",
+    mips_one: "레벨 하나 (교재의 파일처럼)",
+    mips_why: "교재의 bricks, stone, tile DDS 파일에는 밉 레벨이 하나뿐입니다. 그래서 멀리 있는 타일 바닥은 픽셀보다 훨씬 작은 텍셀로 레벨 0을 샘플링하게 되어 반짝거립니다. 전체 밉 체인이 있으면 샘플러가 텍셀 크기가 픽셀 크기와 맞는 레벨을 고를 수 있습니다.",
+    materials_title: "재질",
+    book_value: "교재 값",
+    reset: "초기화",
+    ambient: "주변광 (gAmbientLight)",
+    lens_title: "렌즈 (SetLens)",
+    fov: "수직 시야각",
+    near: "가까운 평면",
+    far: "먼 평면",
+    crate_sampler_note: "Crate 데모의 셰이더는 샘플러에 gsamLinear라는 이름을 붙였지만 그 레지스터는 s0이고, GetStaticSamplers는 s0에 pointWrap을 둡니다. 따라서 교재의 상자는 점 필터링됩니다. HLSL에서 이름은 아무것도 바인딩하지 않으며, 바인딩을 결정하는 것은 레지스터입니다.",
+    follows_book: "교재의 데모를 따릅니다.",
+    follows_slide: "교재와 다른 부분은 강의 슬라이드를 따릅니다.",
+    waves_title: "파도 (Waves 클래스)",
+    waves_speed: "속도",
+    waves_damping: "감쇠",
+    waves_dt: "시간 간격 dt",
+    waves_interval: "교란 주기 (초)",
+    waves_magnitude: "교란 높이",
+    waves_note: "시뮬레이션 시간으로 dt마다 솔버를 한 단계씩 진행합니다. 교재의 Update는 한 단계를 진행한 뒤 타이머를 0으로 되돌리므로, 60 FPS에서는 두 프레임마다 한 번(1/30초) 진행되어 10 % 느리게 돌아갑니다.",
+    box_slide: "슬라이드의 상자: (3, 5, -9), 텍스처 2 x 3",
+    box_book: "교재 코드의 상자: (3, 2, -9), wirefence 재질",
+    box_note: "슬라이드는 상자를 y 5로 올리고 텍스처를 2 x 3으로 타일링합니다. 교재의 TexWaves 코드는 상자를 (3, 2, -9)에 두고 텍스처 변환으로 단위 행렬을 씁니다.",
+    layout_title: "배치",
+    layout_book: "교재의 NormalMap 데모",
+    layout_stand: "근접 관찰용 배치 (벽, 바닥, 구)",
+    layout_note: "교재의 데모 구성입니다: 벽돌 상자, 거울 구, 타일을 입힌 격자, 거울 구를 얹은 벽돌 기둥 열 개, 셰이더가 큐브 맵을 반사하는 하늘 구, 그리고 (0, 2, -15)에 있는 1인칭 카메라.",
+    camera_first_person: "1인칭 카메라 (교재의 카메라)",
+    camera_orbit: "궤도 카메라",
+    first_person_help: "W/A/S/D로 초당 10단위씩 걷고, 드래그해서 둘러봅니다 (픽셀당 0.25°). 터치 화면에서는 그림의 왼쪽 4분의 1이 조이스틱입니다.",
+    reflections: "큐브 맵 반사 (교재의 프레넬 가중 gCubeMap)",
+};
