@@ -74,9 +74,10 @@ impl Capabilities {
 
 /// The optional features Texel Lab asks for, where the adapter has them.
 pub fn wanted_features(adapter: &wgpu::Adapter) -> wgpu::Features {
-    let mut wanted = wgpu::Features::TEXTURE_COMPRESSION_BC;
+    // Timestamps on WebGPU too, where the browser grants `timestamp-query` (the overlay's GPU time).
+    let mut wanted = wgpu::Features::TEXTURE_COMPRESSION_BC | wgpu::Features::TIMESTAMP_QUERY;
     if !cfg!(target_arch = "wasm32") {
-        wanted |= wgpu::Features::ADDRESS_MODE_CLAMP_TO_BORDER | wgpu::Features::TIMESTAMP_QUERY;
+        wanted |= wgpu::Features::ADDRESS_MODE_CLAMP_TO_BORDER;
     }
     adapter.features() & wanted
 }
@@ -103,13 +104,30 @@ pub fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'sta
 
 /// Errors the device reported outside any error scope. wgpu's default
 /// handler panics; ours logs and keeps them for the UI and the tests.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Default)]
 pub struct ErrorLog {
     messages: Arc<Mutex<Vec<String>>>,
     lost: Arc<Mutex<Option<String>>>,
+    /// Called when the device is lost (the app asks for a frame so it notices at once).
+    wake: Arc<Mutex<Option<LostHook>>>,
+}
+
+type LostHook = Box<dyn Fn() + Send + Sync>;
+
+impl std::fmt::Debug for ErrorLog {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ErrorLog").field("messages", &self.messages).field("lost", &self.lost).finish_non_exhaustive()
+    }
 }
 
 impl ErrorLog {
+    /// `wake` runs when the device is lost: a UI that draws only on input learns of it at once.
+    pub fn on_lost(&self, wake: impl Fn() + Send + Sync + 'static) {
+        if let Ok(mut slot) = self.wake.lock() {
+            *slot = Some(Box::new(wake));
+        }
+    }
+
     pub fn take(&self) -> Vec<String> {
         self.messages.lock().map(|mut m| std::mem::take(&mut *m)).unwrap_or_default()
     }
@@ -137,10 +155,16 @@ pub fn install_error_handlers(device: &wgpu::Device) -> ErrorLog {
         sink.push(error.to_string());
     }));
     let lost = log.lost.clone();
+    let wake = log.wake.clone();
     device.set_device_lost_callback(move |reason, message| {
-        log::error!("GPU device lost ({reason:?}): {message}");
+        log::warn!("GPU device lost ({reason:?}): {message}");
         if let Ok(mut slot) = lost.lock() {
             *slot = Some(format!("{reason:?}: {message}"));
+        }
+        if let Ok(hook) = wake.lock()
+            && let Some(hook) = hook.as_ref()
+        {
+            hook();
         }
     });
     log

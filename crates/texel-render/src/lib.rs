@@ -13,6 +13,7 @@ pub mod context;
 pub mod dds_upload;
 pub mod error;
 pub mod gpu;
+pub mod gpu_timer;
 pub mod grid_overlay;
 pub mod inspect_pass;
 pub mod lit;
@@ -21,6 +22,7 @@ pub mod material_texture;
 /// Native only: the tests and `texel sample` read samples back.
 #[cfg(not(target_arch = "wasm32"))]
 pub mod probe;
+pub mod readback;
 pub mod registry;
 pub mod sampling;
 pub mod scene;

@@ -11,6 +11,7 @@ use crate::lit_world::LitWorld;
 use crate::target::RenderTarget;
 use texel_core::camera::OrbitCamera;
 use texel_core::d3d12_sampler::SamplerDesc;
+use texel_core::lecture::book_text::BookText;
 use texel_core::scenes::AnyState;
 use texel_core::state::{LitView, TextureTransforms};
 
@@ -231,12 +232,14 @@ pub trait Scene {
         false
     }
     /// What the panel says of the scene's fidelity: which source it follows
-    /// (the book's demo, or the slide where it differs) and what is easy to miss.
-    fn book_notes(&self) -> Vec<&'static str> {
+    /// (the book's demo, or the slide where it differs) and what is easy to
+    /// miss, in the words of `text` (the UI language's [`BookText`]).
+    fn book_notes(&self, _text: &'static BookText) -> Vec<&'static str> {
         Vec::new()
     }
-    /// A note the sampler panel shows (the Crate's gsamLinear is pointWrap).
-    fn sampler_note(&self) -> Option<&'static str> {
+    /// A note the sampler panel shows (the Crate's gsamLinear is pointWrap),
+    /// in the words of `text`.
+    fn sampler_note(&self, _text: &'static BookText) -> Option<&'static str> {
         None
     }
     /// Keys held (W/S forward and back, A/D left and right, -1..1) for
@@ -292,9 +295,10 @@ pub trait Scene {
         Vec::new()
     }
     /// Texts to draw over a picture of `width` x `height` pixels. A lit
-    /// scene in the split view names its two halves.
+    /// scene in the split view names its two halves (in English: the
+    /// caller passes no language here yet).
     fn labels(&self, _width: u32, _height: u32) -> Vec<Label> {
-        split_view_labels(self.state().lit_view())
+        split_view_labels(self.state().lit_view(), texel_core::lecture::catalogue::EN.book)
     }
     /// Whether the picture changes with time (the app then redraws every
     /// frame). Lit scenes animate when a texture transform does.
@@ -303,12 +307,12 @@ pub trait Scene {
     }
 }
 
-/// "As the book | sRGB-correct" over the halves of a lit scene's split view.
-pub fn split_view_labels(view: Option<&LitView>) -> Vec<Label> {
+/// "As the book | sRGB-correct" over the halves of a lit scene's split
+/// view, in the words of `text`.
+pub fn split_view_labels(view: Option<&LitView>, text: &BookText) -> Vec<Label> {
     if !view.is_some_and(|view| view.split_view) {
         return Vec::new();
     }
-    let text = texel_core::lecture::catalogue::EN.book;
     vec![
         Label { at: [0.25, 0.04], text: text.colour_book.to_owned() },
         Label { at: [0.75, 0.04], text: text.colour_srgb.to_owned() },

@@ -83,6 +83,41 @@ pub fn open_colour_source(
     ))
 }
 
+/// A PNG or JPEG file's size from its header, without decoding it (`None`
+/// for a DDS file or bytes that are not an image).
+pub fn image_size(bytes: &[u8]) -> Option<(u32, u32)> {
+    if bytes.starts_with(b"DDS ") {
+        return None;
+    }
+    image::ImageReader::new(std::io::Cursor::new(bytes)).with_guessed_format().ok()?.into_dimensions().ok()
+}
+
+/// The image scaled down (keeping its aspect) so neither side exceeds
+/// `max_side`, as a PNG file: what the app opens when the user accepts its
+/// offer for an image larger than the device allows.
+pub fn fit_within(name: &str, bytes: Vec<u8>, max_side: u32) -> Result<(String, Vec<u8>), RenderError> {
+    let file = decode(name, bytes)?;
+    let base =
+        file.levels.into_iter().next().ok_or_else(|| RenderError::FileNotAccepted(format!("{name} has no image")))?;
+    let scale = f64::from(max_side.max(1)) / f64::from(base.width.max(base.height));
+    let width = ((f64::from(base.width) * scale).floor() as u32).clamp(1, max_side);
+    let height = ((f64::from(base.height) * scale).floor() as u32).clamp(1, max_side);
+    let source = image::RgbaImage::from_raw(base.width, base.height, base.pixels)
+        .ok_or_else(|| RenderError::FileNotAccepted(format!("{name} has the wrong number of bytes")))?;
+    let scaled = image::imageops::resize(&source, width, height, image::imageops::FilterType::Triangle);
+    let mut png = Vec::new();
+    image::ImageEncoder::write_image(
+        image::codecs::png::PngEncoder::new(&mut png),
+        scaled.as_raw(),
+        width,
+        height,
+        image::ExtendedColorType::Rgba8,
+    )
+    .map_err(|e| RenderError::FileNotAccepted(format!("{name} could not be scaled: {e}")))?;
+    let stem = name.rsplit_once('.').map_or(name, |(stem, _)| stem);
+    Ok((format!("{stem}-{width}x{height}.png"), png))
+}
+
 pub fn decode(name: &str, bytes: Vec<u8>) -> Result<TextureFile, RenderError> {
     if bytes.starts_with(b"DDS ") {
         let file = DdsFile::parse_owned(bytes, &DdsLimits::default())?;
@@ -178,5 +213,27 @@ mod tests {
         let err = decode("notes.txt", b"hello".to_vec()).err().map(|e| e.to_string()).unwrap_or_default();
         assert!(err.contains("notes.txt"), "{err}");
         assert!(decode("empty.dds", b"DDS ".to_vec()).is_err());
+    }
+
+    #[test]
+    fn an_image_too_large_is_scaled_to_fit() {
+        let mut png = Vec::new();
+        let wide = image::RgbaImage::from_pixel(300, 120, image::Rgba([200, 100, 50, 255]));
+        image::ImageEncoder::write_image(
+            image::codecs::png::PngEncoder::new(&mut png),
+            wide.as_raw(),
+            300,
+            120,
+            image::ExtendedColorType::Rgba8,
+        )
+        .expect("encode");
+        assert_eq!(image_size(&png), Some((300, 120)));
+        assert_eq!(image_size(b"DDS rest"), None);
+        let (name, scaled) = fit_within("wide.png", png, 100).expect("scaled");
+        assert_eq!(name, "wide-100x40.png");
+        let file = decode(&name, scaled).expect("a PNG again");
+        let level = &file.levels[0];
+        assert_eq!((level.width, level.height), (100, 40));
+        assert_eq!(level.get(50, 20), [200, 100, 50, 255], "a plain colour stays itself");
     }
 }

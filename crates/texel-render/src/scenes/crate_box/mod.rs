@@ -8,6 +8,7 @@ use crate::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use crate::target::RenderTarget;
 use glam::Mat4;
 use texel_core::geometry::create_subdivided_box;
+use texel_core::lecture::book_text::BookText;
 use texel_core::scenes::crate_box::CrateState;
 
 /// 512 texels a side: enough that point sampling shows single texels up
@@ -78,12 +79,12 @@ impl CrateScene {
 impl Scene for CrateScene {
     crate::scene_state!(state);
 
-    fn book_notes(&self) -> Vec<&'static str> {
-        vec![texel_core::lecture::catalogue::EN.book.follows_book]
+    fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {
+        vec![text.follows_book]
     }
 
-    fn sampler_note(&self) -> Option<&'static str> {
-        Some(texel_core::lecture::catalogue::EN.book.crate_sampler_note)
+    fn sampler_note(&self, text: &'static BookText) -> Option<&'static str> {
+        Some(text.crate_sampler_note)
     }
 
     fn transform_links(&self) -> &'static [(&'static str, &'static str)] {

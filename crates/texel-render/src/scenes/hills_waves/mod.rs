@@ -10,6 +10,7 @@ use crate::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use crate::target::RenderTarget;
 use glam::{Mat4, Vec3};
 use texel_core::geometry::{create_grid, create_hills, create_subdivided_box};
+use texel_core::lecture::book_text::BookText;
 use texel_core::mesh::Vertex;
 use texel_core::scenes::hills_waves::{BOOK_BOX, HillsWavesState};
 use texel_core::waves::{WaveParams, Waves};
@@ -167,8 +168,7 @@ impl HillsWavesScene {
 impl Scene for HillsWavesScene {
     crate::scene_state!(state);
 
-    fn book_notes(&self) -> Vec<&'static str> {
-        let text = texel_core::lecture::catalogue::EN.book;
+    fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {
         vec![text.follows_slide, text.box_note]
     }
 

@@ -28,6 +28,7 @@ use crate::target::RenderTarget;
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 use layout::{BRICKS, MATERIALS, layout_of};
+use texel_core::lecture::book_text::BookText;
 use texel_core::mesh::MeshData;
 use texel_core::mip::ColorSpace;
 use texel_core::normal_map::NormalMapError;
@@ -306,8 +307,7 @@ impl NormalMapScene {
 impl Scene for NormalMapScene {
     crate::scene_state!(state);
 
-    fn book_notes(&self) -> Vec<&'static str> {
-        let text = texel_core::lecture::catalogue::EN.book;
+    fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {
         vec![text.follows_book, text.layout_note]
     }
 

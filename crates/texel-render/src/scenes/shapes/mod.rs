@@ -11,6 +11,7 @@ use crate::scene::{FlipLimits, FrameInfo, GoldenState, Goldens, Scene, SceneEntr
 use crate::target::RenderTarget;
 use glam::{Mat4, Vec3};
 use texel_core::geometry::{create_cylinder, create_grid, create_sphere, create_subdivided_box};
+use texel_core::lecture::book_text::BookText;
 use texel_core::scenes::shapes::ShapesState;
 
 const TEXTURE_SIZE: u32 = 256;
@@ -107,8 +108,8 @@ impl ShapesScene {
 impl Scene for ShapesScene {
     crate::scene_state!(state);
 
-    fn book_notes(&self) -> Vec<&'static str> {
-        vec![texel_core::lecture::catalogue::EN.book.follows_book]
+    fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {
+        vec![text.follows_book]
     }
 
     fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
