@@ -2,6 +2,14 @@
 //! them out of the wasm (they would add ~0.7 MB to every first visit) and
 //! fetches the same files from `assets/fonts/` instead; `cargo xtask assets`
 //! copies them there from egui's font crate.
+//!
+//! Korean needs one more font, "Texel Hangul": a Hangul subset of
+//! NanumGothic (SIL OFL 1.1), renamed as the OFL requires of a modified font
+//! (`cargo xtask korean-font` makes it, with its licence
+//! `assets/fonts/TexelHangul-OFL.txt`). It is the last fallback of both
+//! families, so Latin still comes from Ubuntu-Light and Hack. The web build
+//! fetches it only when Korean is shown (an English visit never does);
+//! natively it is built in.
 
 use egui::{FontData, FontDefinitions, FontFamily};
 use std::sync::Arc;
@@ -10,8 +18,27 @@ use std::sync::Arc;
 pub const WEB_FONTS: [(&str, &str); 3] =
     [("Ubuntu-Light", "Ubuntu-Light.ttf"), ("Hack", "Hack-Regular.ttf"), ("egui-icons", "egui-icons.ttf")];
 
+/// The Korean font: the name egui knows it by and its file in `assets/fonts/`.
+/// Not in `WEB_FONTS`: it is fetched only when Korean is shown.
+pub const KOREAN_FONT: (&str, &str) = ("TexelHangul", "TexelHangul.ttf");
+
+/// The three syllables of "한국어" (2.9 KB, `cargo xtask korean-font` cuts
+/// them from the Hangul subset), built in so an English page's language
+/// picker can offer Korean without fetching the Hangul font.
+pub const LANGUAGE_NAME_FONT: (&str, &[u8]) =
+    ("TexelHangul-Name", include_bytes!("../../../assets/fonts/TexelHangul-Name.ttf"));
+
+fn add_language_names(definitions: &mut FontDefinitions) {
+    let name = LANGUAGE_NAME_FONT.0.to_owned();
+    definitions.font_data.insert(name.clone(), Arc::new(FontData::from_static(LANGUAGE_NAME_FONT.1)));
+    for family in [FontFamily::Proportional, FontFamily::Monospace] {
+        definitions.families.entry(family).or_default().push(name.clone());
+    }
+}
+
 /// egui's default font setup, built from fetched bytes (same order as
-/// `FontDefinitions::default()` with the `default_fonts` feature).
+/// `FontDefinitions::default()` with the `default_fonts` feature), and the
+/// language picker's "한국어".
 pub fn definitions_from(fonts: Vec<(String, Vec<u8>)>) -> FontDefinitions {
     let mut definitions = FontDefinitions::empty();
     for (name, bytes) in fonts {
@@ -24,5 +51,59 @@ pub fn definitions_from(fonts: Vec<(String, Vec<u8>)>) -> FontDefinitions {
     let monospace = present(&["Hack", "Ubuntu-Light", "egui-icons"]);
     definitions.families.insert(FontFamily::Proportional, proportional);
     definitions.families.insert(FontFamily::Monospace, monospace);
+    add_language_names(&mut definitions);
     definitions
+}
+
+/// Adds the Korean font as the last fallback of the proportional and the
+/// monospace family (after the Latin and icon fonts, which keep drawing
+/// everything they have). Adding it twice changes nothing.
+pub fn with_korean(definitions: &mut FontDefinitions, bytes: Vec<u8>) {
+    add_korean(definitions, FontData::from_owned(bytes));
+}
+
+fn add_korean(definitions: &mut FontDefinitions, data: FontData) {
+    let name = KOREAN_FONT.0.to_owned();
+    definitions.font_data.insert(name.clone(), Arc::new(data));
+    for family in [FontFamily::Proportional, FontFamily::Monospace] {
+        let fonts = definitions.families.entry(family).or_default();
+        fonts.retain(|n| *n != name);
+        fonts.push(name.clone());
+    }
+}
+
+/// The Korean font's bytes (`assets/fonts/TexelHangul.ttf`), built into the
+/// native app (about 0.75 MB; the web build fetches the same file instead).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn native_korean_bytes() -> &'static [u8] {
+    include_bytes!("../../../assets/fonts/TexelHangul.ttf")
+}
+
+/// The native app's fonts: egui's built-in ones, plus Korean when asked.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn native_definitions(korean: bool) -> FontDefinitions {
+    let mut definitions = FontDefinitions::default();
+    add_language_names(&mut definitions);
+    if korean {
+        add_korean(&mut definitions, FontData::from_static(native_korean_bytes()));
+    }
+    definitions
+}
+
+/// The fonts `language` needs: Korean adds the Hangul font (fetched on the
+/// web the first time, built in natively); English needs nothing more.
+pub fn ensure_language(ctx: &egui::Context, language: crate::i18n::Language) {
+    if language != crate::i18n::Language::Ko {
+        return;
+    }
+    #[cfg(target_arch = "wasm32")]
+    crate::web::ensure_korean_font(ctx);
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let id = egui::Id::unique("texel_app::fonts::korean");
+        if !ctx.data(|data| data.get_temp::<bool>(id).unwrap_or(false)) {
+            ctx.set_fonts(native_definitions(true));
+            ctx.data_mut(|data| data.insert_temp(id, true));
+        }
+    }
 }

@@ -6,10 +6,14 @@
 //! - `bless`: rewrite the golden images (look at each before committing).
 //! - `size`: the release wasm's size, raw, gzip and brotli.
 //! - `bench`: the frame benchmark (`texel bench`, release build), 1080p.
-//! - `assets`: regenerate `assets/`: the UI fonts the web build fetches, and
-//!   `assets/textures/*.dds`, the lecture's textures made by our own code.
+//! - `assets`: regenerate `assets/`: the UI fonts the web build fetches, the
+//!   Korean font subset, and `assets/textures/*.dds`, the lecture's
+//!   textures made by our own code.
+//! - `korean-font`: only `assets/fonts/TexelHangul.ttf` (after the
+//!   Korean catalogues change).
 
 mod install;
+mod korean_font;
 mod size;
 mod tasks;
 mod textures;
@@ -25,6 +29,7 @@ fn main() -> std::process::ExitCode {
         Some("size") => size::report().map(|_| ()),
         Some("bench") => tasks::bench(&args[1..]),
         Some("assets") => tasks::assets(),
+        Some("korean-font") => korean_font::korean_font(),
         other => usage(other),
     };
     match result {
@@ -37,7 +42,7 @@ fn main() -> std::process::ExitCode {
 }
 
 fn usage(task: Option<&str>) -> anyhow::Result<()> {
-    eprintln!("usage: cargo xtask serve | test | bless | size | bench | assets");
+    eprintln!("usage: cargo xtask serve | test | bless | size | bench | assets | korean-font");
     match task {
         Some(task) => bail!("unknown task `{task}`"),
         None => bail!("no task given"),

@@ -136,7 +136,8 @@ const FONT_FILES: [&str; 7] = [
 
 fn assets_present() -> anyhow::Result<()> {
     let fonts = root().join("assets/fonts");
-    if let Some(missing) = FONT_FILES.iter().find(|f| !fonts.join(f).exists()) {
+    let korean = [crate::korean_font::FONT_FILE, crate::korean_font::LICENCE_FILE, crate::korean_font::NAME_FONT_FILE];
+    if let Some(missing) = FONT_FILES.iter().chain(&korean).find(|f| !fonts.join(f).exists()) {
         bail!("assets/fonts/{missing} is missing; run `cargo xtask assets`");
     }
     Ok(())
@@ -164,6 +165,7 @@ pub fn assets() -> anyhow::Result<()> {
         std::fs::copy(source.join(file), target.join(file)).with_context(|| format!("copying {file}"))?;
         println!("xtask: assets/fonts/{file}");
     }
+    crate::korean_font::korean_font()?;
     crate::textures::write_all(&root().join("assets/textures"))
 }
 
