@@ -46,7 +46,10 @@ impl Inbox {
                 let inbox = self.clone();
                 let name = file.path().display().to_string();
                 wasm_bindgen_futures::spawn_local(async move {
-                    let result = file.bytes_async().await.map_err(|e| format!("{name} could not be read: {e}"));
+                    let result = file
+                        .bytes_async()
+                        .await
+                        .map_err(|e| crate::i18n::fill(crate::i18n::ui().file_read_failed, &[&name, &e]));
                     inbox.push(result.map(|bytes| (name, bytes)));
                 });
             }
@@ -60,7 +63,10 @@ pub fn read_path(path: &std::path::Path) -> Result<(String, Vec<u8>), String> {
     let name = path.file_name().map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned());
     let size = std::fs::metadata(path).map_err(|e| format!("{}: {e}", path.display()))?.len();
     if size > MAX_FILE_BYTES {
-        return Err(format!("{name} is {} MB; files above {} MB are not opened", size >> 20, MAX_FILE_BYTES >> 20));
+        return Err(crate::i18n::fill(
+            crate::i18n::ui().file_too_large,
+            &[&name, &(size >> 20), &(MAX_FILE_BYTES >> 20)],
+        ));
     }
     std::fs::read(path).map(|bytes| (name, bytes)).map_err(|e| format!("{}: {e}", path.display()))
 }
@@ -87,21 +93,22 @@ pub struct FileOpener<'a> {
 impl FileOpener<'_> {
     /// The open button (web) or path field (native) for `accept` (".dds", ".png,.jpg,...").
     pub fn ui(&mut self, ui: &mut egui::Ui, accept: &str) {
+        let text = crate::i18n::ui();
         #[cfg(target_arch = "wasm32")]
-        if ui.button(format!("Open a {} file…", accept.replace(',', " / "))).clicked() {
+        if ui.button(crate::i18n::fill(text.file_open_type, &[&accept.replace(',', " / ")])).clicked() {
             crate::web::pick_file(self.inbox.clone(), accept);
         }
         #[cfg(not(target_arch = "wasm32"))]
         {
             let _ = accept;
             ui.horizontal(|ui| {
-                ui.add(egui::TextEdit::singleline(self.path).hint_text("path/to/file").desired_width(180.0));
-                if ui.button("Open").clicked() {
+                ui.add(egui::TextEdit::singleline(self.path).hint_text(text.file_path_hint).desired_width(180.0));
+                if ui.button(text.file_open).clicked() {
                     self.inbox.push(read_path(std::path::Path::new(self.path.trim())));
                 }
             });
         }
-        ui.weak("Or drop a file on the window.");
+        ui.weak(text.file_drop_hint);
     }
 
     /// Opens one of the DDS viewer's sample files (`texel_core::dds::samples`):
@@ -114,7 +121,7 @@ impl FileOpener<'_> {
         self.inbox.push(
             texel_core::dds::samples::generate(name)
                 .map(|bytes| (name.to_owned(), bytes))
-                .map_err(|err| format!("{name} could not be made: {err}")),
+                .map_err(|err| crate::i18n::fill(crate::i18n::ui().file_sample_failed, &[&name, &err])),
         );
     }
 }

@@ -10,27 +10,32 @@ const UV_RANGE: std::ops::RangeInclusive<f32> = -4.0..=5.0;
 pub const PANEL: super::OptionsPanel = super::OptionsPanel {
     show: |ui, options, _files| {
         let Some(state) = options.downcast_mut::<AddressModesState>() else { return false };
-        super::section(ui, "Address modes", |ui| self::ui(ui, state));
+        super::section(ui, crate::i18n::ui().section_address_modes, |ui| self::ui(ui, state));
         true
     },
     opens_files: false,
 };
 
 pub fn ui(ui: &mut egui::Ui, state: &mut AddressModesState) {
+    let text = crate::i18n::ui();
     ui.horizontal(|ui| {
-        ui.radio_value(&mut state.layout, AddressLayout::Single, "One quad (sampler's AddressU/V)");
-        ui.radio_value(&mut state.layout, AddressLayout::FiveUp, "All five side by side");
+        ui.radio_value(&mut state.layout, AddressLayout::Single, text.address_single);
+        ui.radio_value(&mut state.layout, AddressLayout::FiveUp, text.address_five_up);
     });
     for (axis, index) in [("u", 0), ("v", 1)] {
         ui.horizontal(|ui| {
-            ui.add(egui::Slider::new(&mut state.uv_min[index], UV_RANGE).text(format!("{axis} from")).step_by(0.25));
-            ui.add(egui::Slider::new(&mut state.uv_max[index], UV_RANGE).text("to").step_by(0.25));
+            ui.add(
+                egui::Slider::new(&mut state.uv_min[index], UV_RANGE)
+                    .text(crate::i18n::fill(text.address_from, &[&axis]))
+                    .step_by(0.25),
+            );
+            ui.add(egui::Slider::new(&mut state.uv_max[index], UV_RANGE).text(text.address_to).step_by(0.25));
         });
     }
-    if ui.button("Book's range: -1 to 2").clicked() {
+    if ui.button(text.address_books_range).clicked() {
         state.uv_min = [-1.0, -1.0];
         state.uv_max = [2.0, 2.0];
     }
-    ui.checkbox(&mut state.outline_unit_square, "Outline the [0, 1] square (the texture itself)");
-    ui.weak("Outside [0, 1] the address mode decides which texel a coordinate reads.");
+    ui.checkbox(&mut state.outline_unit_square, text.address_outline);
+    ui.weak(text.address_note);
 }

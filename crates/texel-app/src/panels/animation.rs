@@ -31,21 +31,22 @@ impl AnimationClock {
     }
 
     pub fn ui(&mut self, ui: &mut egui::Ui) {
+        let text = crate::i18n::ui();
         ui.horizontal(|ui| {
-            let label = if self.playing { "⏸ Pause" } else { "▶ Play" };
+            let label = if self.playing { text.animation_pause } else { text.animation_play };
             if ui.button(label).clicked() {
                 self.playing = !self.playing;
             }
-            if ui.button("Step").on_hover_text("Pause and advance one wave step (0.03 s)").clicked() {
+            if ui.button(text.animation_step).on_hover_text(text.animation_step_hover).clicked() {
                 self.playing = false;
                 self.time += STEP_SECONDS;
             }
-            if ui.button("⏮ Reset time").clicked() {
+            if ui.button(text.animation_reset).clicked() {
                 self.time = 0.0;
             }
         });
-        ui.add(egui::Slider::new(&mut self.time, 0.0..=SCRUB_SECONDS).text("time").suffix(" s"));
-        ui.add(egui::Slider::new(&mut self.speed, 0.0..=4.0).text("speed"));
+        ui.add(egui::Slider::new(&mut self.time, 0.0..=SCRUB_SECONDS).text(text.animation_time).suffix(" s"));
+        ui.add(egui::Slider::new(&mut self.speed, 0.0..=4.0).text(text.animation_speed));
     }
 }
 

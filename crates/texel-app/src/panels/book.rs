@@ -47,7 +47,10 @@ pub fn materials_ui(ui: &mut egui::Ui, view: &mut LitView, book: &LitView, text:
                 reset_button(ui, &mut mips, book_mips, text);
             });
         });
-        view.mip_levels.insert(name, mips);
+        // Only a change is written: a link carries what differs from the book.
+        if mips != view.mip_levels(&name) {
+            view.mip_levels.insert(name, mips);
+        }
     }
     ui.weak(text.mips_why);
 }
@@ -73,7 +76,8 @@ fn material_ui(ui: &mut egui::Ui, material: &mut Material, book: &Material, text
         ui.weak(format!("{}: {}", text.book_value, book.roughness));
         reset_button(ui, &mut material.roughness, book.roughness, text);
     });
-    ui.weak(format!("shininess exponent (1 - roughness) × 256 = {:.1}", shininess_exponent(material.roughness)));
+    let exponent = format!("{:.1}", shininess_exponent(material.roughness));
+    ui.weak(crate::i18n::fill(crate::i18n::ui().book_shininess, &[&exponent]));
 }
 
 /// gAmbientLight, beside the book's.

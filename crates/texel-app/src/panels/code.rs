@@ -10,7 +10,8 @@ use texel_core::sampler_plan::SamplerPlan;
 fn listing(ui: &mut egui::Ui, title: &str, text: &str) {
     ui.horizontal(|ui| {
         ui.strong(title);
-        if ui.small_button("Copy").on_hover_text(format!("Copy the {title} to the clipboard")).clicked() {
+        let words = crate::i18n::ui();
+        if ui.small_button(words.copy).on_hover_text(crate::i18n::fill(words.copy_hover, &[&title])).clicked() {
             ui.ctx().copy_text(text.to_owned());
         }
     });
@@ -19,15 +20,16 @@ fn listing(ui: &mut egui::Ui, title: &str, text: &str) {
 }
 
 pub fn ui(ui: &mut egui::Ui, desc: &SamplerDesc, plan: &SamplerPlan) {
+    let text = crate::i18n::ui();
     let code = sampler_code(desc, plan);
     listing(ui, "D3D12 C++", &code.d3d12_cpp);
     listing(ui, "HLSL", &code.hlsl);
     listing(ui, "wgpu (Rust)", &code.wgpu_rust);
     listing(ui, "WGSL", &code.wgsl);
     if code.notes.is_empty() {
-        ui.weak("Nothing emulated: the WebGPU sampler matches the D3D12 one.");
+        ui.weak(text.code_nothing_emulated);
     } else {
-        ui.label("What the web emulates:");
+        ui.label(text.code_web_emulates);
         for note in &code.notes {
             ui.label(format!("• {note}"));
         }
@@ -52,16 +54,18 @@ pub fn path_ui(
         }
     });
     if let Some(texture) = texture {
-        ui.weak(format!(
-            "{}: {} ({}), {} x {}, {} mips, SRV heap slot {} of {}.",
-            crate::lecture_text().code_live_values,
-            texture.name,
-            texture.dxgi_format,
-            texture.width,
-            texture.height,
-            texture.mip_levels,
-            texture.heap_index,
-            texture.heap_size
+        ui.weak(crate::i18n::fill(
+            crate::i18n::ui().code_texture_facts,
+            &[
+                &crate::lecture_text().code_live_values,
+                &texture.name,
+                &texture.dxgi_format,
+                &texture.width,
+                &texture.height,
+                &texture.mip_levels,
+                &texture.heap_index,
+                &texture.heap_size,
+            ],
         ));
     }
     match selected.checked_sub(1).and_then(|index| steps.get(index)) {

@@ -20,7 +20,8 @@ fn bytes(n: u64) -> String {
 pub const PANEL: super::OptionsPanel = super::OptionsPanel {
     show: |ui, options, files| {
         let Some(facet) = options.downcast_mut::<DdsViewerFacet>() else { return false };
-        super::section(ui, "File", |ui| {
+        let text = crate::i18n::ui();
+        super::section(ui, text.section_dds_file, |ui| {
             files.ui(ui, ".dds");
             ui.horizontal_wrapped(|ui| {
                 ui.label(crate::lecture_text().sample_files);
@@ -32,13 +33,14 @@ pub const PANEL: super::OptionsPanel = super::OptionsPanel {
             });
             header_ui(ui, facet);
         });
-        super::section(ui, "View", |ui| view_ui(ui, facet));
+        super::section(ui, text.section_dds_view, |ui| view_ui(ui, facet));
         true
     },
     opens_files: true,
 };
 
 pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet) {
+    let text = crate::i18n::ui();
     let info = &facet.info;
     ui.strong(&facet.name);
     if let Some(error) = &facet.error {
@@ -50,37 +52,38 @@ pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet) {
             ui.monospace(value);
             ui.end_row();
         };
-        row("DXGI format", format!("DXGI_FORMAT_{}", info.format));
-        row("Legacy FourCC", info.legacy_fourcc.clone().unwrap_or_else(|| "- (DX10 header)".to_owned()));
-        row("Header", info.header.to_owned());
-        row("Size", format!("{} x {} x {}", info.width, info.height, info.depth));
-        row("Mip levels", info.mip_levels.to_string());
-        row("Array size", info.array_size.to_string());
-        row("Dimension", format!("{}{}", info.dimension, if info.is_cube { " (cube map: 6 faces)" } else { "" }));
-        row("Total bytes", bytes(info.total_bytes));
-        row("vs RGBA8", format!("{:.2} : 1", info.compression_ratio));
-        row("Decoded as", info.decodes_to.to_owned());
-        row("GPU upload", facet.upload.to_owned());
+        row(text.dds_dxgi_format, format!("DXGI_FORMAT_{}", info.format));
+        row(text.dds_legacy_fourcc, info.legacy_fourcc.clone().unwrap_or_else(|| text.dds_no_fourcc.to_owned()));
+        row(text.dds_header, info.header.to_owned());
+        row(text.dds_size, format!("{} x {} x {}", info.width, info.height, info.depth));
+        row(text.dds_mip_levels, info.mip_levels.to_string());
+        row(text.dds_array_size, info.array_size.to_string());
+        row(text.dds_dimension, format!("{}{}", info.dimension, if info.is_cube { text.dds_cube_suffix } else { "" }));
+        row(text.dds_total_bytes, bytes(info.total_bytes));
+        row(text.dds_vs_rgba8, format!("{:.2} : 1", info.compression_ratio));
+        row(text.dds_decoded_as, info.decodes_to.to_owned());
+        row(text.dds_gpu_upload, facet.upload.to_owned());
     });
     super::formats::file_format_ui(ui, crate::lecture_text(), &info.format.to_string());
-    egui::CollapsingHeader::new("Bytes per level").default_open(false).show(ui, |ui| {
+    egui::CollapsingHeader::new(text.dds_bytes_per_level).default_open(false).show(ui, |ui| {
         for (level, size) in info.bytes_per_level.iter().enumerate() {
-            ui.monospace(format!("mip {level}: {}", bytes(*size)));
+            ui.monospace(crate::i18n::fill(text.dds_mip_bytes, &[&level, &bytes(*size)]));
         }
     });
 }
 
 pub fn view_ui(ui: &mut egui::Ui, facet: &mut DdsViewerFacet) {
+    let text = crate::i18n::ui();
     let info = &facet.info;
     let state = &mut facet.state;
-    ui.label(format!("Showing {}", facet.showing));
+    ui.label(crate::i18n::fill(text.dds_showing, &[&facet.showing]));
     let last_mip = info.mip_levels.saturating_sub(1);
-    ui.add_enabled(last_mip > 0, egui::Slider::new(&mut state.mip, 0..=last_mip).text("mip level"));
+    ui.add_enabled(last_mip > 0, egui::Slider::new(&mut state.mip, 0..=last_mip).text(text.dds_mip_level));
     if info.array_size > 1 {
-        ui.add(egui::Slider::new(&mut state.layer, 0..=info.array_size - 1).text("array layer"));
+        ui.add(egui::Slider::new(&mut state.layer, 0..=info.array_size - 1).text(text.dds_array_layer));
     }
     if info.is_cube {
-        ui.checkbox(&mut state.cube_cross, "All faces as a cross");
+        ui.checkbox(&mut state.cube_cross, text.dds_cube_cross);
         if !state.cube_cross {
             ui.horizontal(|ui| {
                 for (index, name) in CUBE_FACE_NAMES.iter().enumerate().take(info.faces as usize) {
@@ -91,31 +94,31 @@ pub fn view_ui(ui: &mut egui::Ui, facet: &mut DdsViewerFacet) {
     }
     if info.is_volume {
         let depth = (info.depth >> state.mip).max(1);
-        ui.add(egui::Slider::new(&mut state.slice, 0..=depth - 1).text("depth slice"));
+        ui.add(egui::Slider::new(&mut state.slice, 0..=depth - 1).text(text.dds_depth_slice));
     }
     ui.horizontal_wrapped(|ui| {
-        ui.label("Zoom");
+        ui.label(text.dds_zoom);
         for step in ZOOM_STEPS {
-            let label = if step == 0.0 { "fit".to_owned() } else { format!("{step}x") };
+            let label = if step == 0.0 { text.dds_zoom_fit.to_owned() } else { format!("{step}x") };
             if ui.selectable_label(state.zoom == step, label).clicked() {
                 state.zoom = step;
             }
         }
     });
     if state.zoom > 0.0 {
-        ui.add(egui::Slider::new(&mut state.zoom, 1.0..=MAX_ZOOM).logarithmic(true).text("pixels per texel"));
-        ui.add(egui::Slider::new(&mut state.centre[0], 0.0..=1.0).text("centre u"));
-        ui.add(egui::Slider::new(&mut state.centre[1], 0.0..=1.0).text("centre v"));
+        ui.add(egui::Slider::new(&mut state.zoom, 1.0..=MAX_ZOOM).logarithmic(true).text(text.dds_pixels_per_texel));
+        ui.add(egui::Slider::new(&mut state.centre[0], 0.0..=1.0).text(text.dds_centre_u));
+        ui.add(egui::Slider::new(&mut state.centre[1], 0.0..=1.0).text(text.dds_centre_v));
     }
     ui.horizontal(|ui| {
-        ui.label("Channels");
+        ui.label(text.dds_channels);
         for (index, name) in ["R", "G", "B", "A"].iter().enumerate() {
             ui.toggle_value(&mut state.channels[index], *name);
         }
     });
     if info.is_float {
-        ui.add(egui::Slider::new(&mut state.exposure, -10.0..=10.0).text("exposure (stops)"));
+        ui.add(egui::Slider::new(&mut state.exposure, -10.0..=10.0).text(text.dds_exposure));
     }
-    ui.checkbox(&mut state.texel_grid, "Texel grid (from 6 pixels per texel)");
-    ui.weak("Point sampled: every screen pixel shows exactly one stored texel.");
+    ui.checkbox(&mut state.texel_grid, text.dds_texel_grid);
+    ui.weak(text.dds_point_sampled);
 }

@@ -7,27 +7,24 @@ use texel_core::scenes::filtering::{FilteringState, FilteringTexture};
 pub const PANEL: super::OptionsPanel = super::OptionsPanel {
     show: |ui, options, _files| {
         let Some(state) = options.downcast_mut::<FilteringState>() else { return false };
-        super::section(ui, "Filtering", |ui| self::ui(ui, state));
+        super::section(ui, crate::i18n::ui().section_filtering, |ui| self::ui(ui, state));
         true
     },
     opens_files: false,
 };
 
 pub fn ui(ui: &mut egui::Ui, state: &mut FilteringState) {
+    let text = crate::i18n::ui();
     ui.horizontal(|ui| {
-        ui.label("Plane texture");
-        ui.radio_value(&mut state.texture, FilteringTexture::Checker, "Checkerboard");
-        ui.radio_value(&mut state.texture, FilteringTexture::ColouredMips, "Coloured mips");
-        ui.radio_value(&mut state.texture, FilteringTexture::Opened, "Your file");
+        ui.label(text.filtering_plane_texture);
+        ui.radio_value(&mut state.texture, FilteringTexture::Checker, text.filtering_checker);
+        ui.radio_value(&mut state.texture, FilteringTexture::ColouredMips, text.filtering_coloured_mips);
+        ui.radio_value(&mut state.texture, FilteringTexture::Opened, text.filtering_your_file);
     });
     if state.texture == FilteringTexture::ColouredMips {
-        ui.weak(
-            "Level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan, 5 blue, 6 purple: the colour says which level is read.",
-        );
+        ui.weak(text.filtering_mip_colours);
     }
-    ui.checkbox(&mut state.lod_heat_map, "LOD heat map").on_hover_text(
-        "Colour by the LOD after MipLODBias, MinLOD and MaxLOD: white magnified, then the level colours",
-    );
-    ui.checkbox(&mut state.close_up, "Magnification close-up (8 x 8 texels)");
-    ui.add(egui::Slider::new(&mut state.tiling, 1.0..=400.0).logarithmic(true).text("copies across the plane"));
+    ui.checkbox(&mut state.lod_heat_map, text.filtering_heat_map).on_hover_text(text.filtering_heat_map_hover);
+    ui.checkbox(&mut state.close_up, text.filtering_close_up);
+    ui.add(egui::Slider::new(&mut state.tiling, 1.0..=400.0).logarithmic(true).text(text.filtering_tiling));
 }

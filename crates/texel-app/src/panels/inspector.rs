@@ -17,12 +17,19 @@ pub struct Inspector {
     pub pixel: Option<[u32; 2]>,
     /// A point (fractions of the picture) to inspect once it is drawn: a link's `inspect=`.
     pub wanted: Option<[f32; 2]>,
+    /// The inspected point, in fractions of the picture (what a link carries).
+    pub point: Option<[f32; 2]>,
 }
 
 impl Inspector {
     /// Off, or on and waiting to inspect `point` (fractions of the picture) once it is drawn.
     pub fn at(point: Option<[f32; 2]>) -> Self {
         Self { on: point.is_some(), wanted: point, ..Self::default() }
+    }
+
+    /// The inspected point (or the one waiting to be), while the inspector is on.
+    pub fn point(&self) -> Option<[f32; 2]> {
+        self.on.then_some(self.wanted.or(self.point)).flatten()
     }
 
     /// A new pixel to wait for (the previous one, if still on its way, is dropped).
@@ -34,6 +41,7 @@ impl Inspector {
     /// Forget everything (another scene).
     pub fn clear(&mut self) {
         self.wanted = None;
+        self.point = None;
         self.pending = None;
         self.shown = None;
         self.pixel = None;
@@ -47,7 +55,7 @@ impl Inspector {
         let [x, y] = pending.pixel;
         let shown = match words.and_then(|words| scene.inspection_report(pending, &words)) {
             Ok(Some(report)) => Ok(report),
-            Ok(None) => Err(format!("pixel ({x}, {y}) shows no textured item")),
+            Ok(None) => Err(crate::i18n::fill(crate::i18n::ui().inspector_no_item, &[&x, &y])),
             Err(err) => Err(err.to_string()),
         };
         self.pending = None;
@@ -66,13 +74,14 @@ impl Inspector {
     }
 
     pub fn ui(&mut self, ui: &mut egui::Ui) {
-        ui.checkbox(&mut self.on, "Inspect: click a pixel (I switches it; or long-press)");
+        let text = crate::i18n::ui();
+        ui.checkbox(&mut self.on, text.inspector_switch);
         if self.pending.is_some() {
-            ui.weak("Reading the pixel back from the GPU…");
+            ui.weak(text.inspector_reading);
         }
         match &self.shown {
             None => {
-                ui.weak("How the GPU got the pixel's colour: uv, texC, derivatives, LOD, mips, taps and weights, the CPU reference beside the GPU's sample, then the lighting.");
+                ui.weak(text.inspector_intro);
             }
             Some(Err(message)) => {
                 ui.label(message);
@@ -131,14 +140,10 @@ fn magnifier_ui(ui: &mut egui::Ui, magnifier: &Magnifier) {
             (magnifier.at[1] - magnifier.origin[1] as f32) * cell,
         );
     painter.circle_filled(sample, 3.5, egui::Color32::from_rgb(255, 60, 60));
-    ui.weak(format!(
-        "Level {}: texels ({}, {}) to ({}, {}) before addressing; yellow: the taps and their weights; red: the sample at ({:.2}, {:.2}) texels.",
-        magnifier.level,
-        magnifier.origin[0],
-        magnifier.origin[1],
-        magnifier.origin[0] + i64::from(magnifier.side) - 1,
-        magnifier.origin[1] + i64::from(magnifier.side) - 1,
-        magnifier.at[0],
-        magnifier.at[1]
+    let last = magnifier.origin.map(|o| o + i64::from(magnifier.side) - 1);
+    let at = magnifier.at.map(|a| format!("{a:.2}"));
+    ui.weak(crate::i18n::fill(
+        crate::i18n::ui().inspector_magnifier,
+        &[&magnifier.level, &magnifier.origin[0], &magnifier.origin[1], &last[0], &last[1], &at[0], &at[1]],
     ));
 }

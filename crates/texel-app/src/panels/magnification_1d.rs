@@ -33,13 +33,14 @@ pub fn ui(ui: &mut egui::Ui, text: &Catalogue, strip: &mut Strip) {
         Ok(example) => {
             use super::value_row;
             value_row(ui, text.strip_scaled, format!("{} × {} = {:.4}", example.size, example.u, example.scaled));
-            value_row(ui, text.strip_nearest, format!("texel {}", example.point.texel));
+            let texel = |index: &dyn std::fmt::Display| crate::i18n::fill(crate::i18n::ui().texel_index, &[index]);
+            value_row(ui, text.strip_nearest, texel(&example.point.texel));
             value_row(ui, text.strip_centred, format!("{:.4}", example.centred));
             let [a, b] = example.linear;
             value_row(
                 ui,
                 text.strip_linear,
-                format!("texel {} × {:.4} + texel {} × {:.4}", a.texel, a.weight, b.texel, b.weight),
+                format!("{} × {:.4} + {} × {:.4}", texel(&a.texel), a.weight, texel(&b.texel), b.weight),
             );
         }
         Err(err) => {

@@ -10,12 +10,13 @@ use texel_core::scenes::normal_map::{
 
 /// The view's name in the panel, as the lecture says it.
 pub fn view_label(view: NormalMapView) -> &'static str {
+    let text = crate::i18n::ui();
     match view {
-        NormalMapView::Lit => "Lit",
-        NormalMapView::Albedo => "Albedo only",
-        NormalMapView::NormalMap => "Normal map (stored rgb)",
-        NormalMapView::TangentNormal => "Tangent-space normal",
-        NormalMapView::WorldNormal => "World-space normal",
+        NormalMapView::Lit => text.normal_view_lit,
+        NormalMapView::Albedo => text.normal_view_albedo,
+        NormalMapView::NormalMap => text.normal_view_normal_map,
+        NormalMapView::TangentNormal => text.normal_view_tangent,
+        NormalMapView::WorldNormal => text.normal_view_world,
     }
 }
 
@@ -25,8 +26,11 @@ pub const PANEL: super::OptionsPanel = super::OptionsPanel {
         let Some(state) = options.downcast_mut::<NormalMapState>() else { return false };
         let text = crate::lecture_text().book;
         super::section(ui, text.layout_title, |ui| layout_ui(ui, state, text));
-        super::section(ui, "Normal mapping", |ui| self::ui(ui, &mut state.normal_map));
-        egui::CollapsingHeader::new("Code: HLSL and WGSL").default_open(false).show(ui, super::normal_map_code::ui);
+        let words = crate::i18n::ui();
+        super::section(ui, words.section_normal_mapping, |ui| self::ui(ui, &mut state.normal_map));
+        egui::CollapsingHeader::new(words.section_normal_map_code)
+            .default_open(false)
+            .show(ui, super::normal_map_code::ui);
         true
     },
     opens_files: false,
@@ -51,13 +55,14 @@ pub fn layout_ui(ui: &mut egui::Ui, state: &mut NormalMapState, text: &texel_cor
         ui.weak(text.first_person_help);
         let camera = &mut state.first_person;
         let [x, y, z] = camera.position;
-        super::value_row(ui, "position", format!("({x:.2}, {y:.2}, {z:.2})"));
+        let words = crate::i18n::ui();
+        super::value_row(ui, words.normal_camera_position, format!("({x:.2}, {y:.2}, {z:.2})"));
         super::value_row(
             ui,
-            "yaw, pitch",
+            words.normal_camera_yaw_pitch,
             format!("{:.1}°, {:.1}°", camera.yaw.to_degrees(), camera.pitch.to_degrees()),
         );
-        if ui.button("Reset camera: (0, 2, -15)").clicked() {
+        if ui.button(words.normal_camera_reset).clicked() {
             *camera = FirstPersonCamera { lens: camera.lens, ..FirstPersonCamera::default() };
         }
         super::book::lens_ui(ui, &mut camera.lens, &FirstPersonCamera::default().lens, text);
@@ -66,39 +71,39 @@ pub fn layout_ui(ui: &mut egui::Ui, state: &mut NormalMapState, text: &texel_cor
 }
 
 pub fn ui(ui: &mut egui::Ui, options: &mut NormalMapOptions) {
+    let text = crate::i18n::ui();
     ui.horizontal(|ui| {
-        ui.radio_value(&mut options.enabled, false, "Without normal mapping");
-        ui.radio_value(&mut options.enabled, true, "With normal mapping");
+        ui.radio_value(&mut options.enabled, false, text.normal_without);
+        ui.radio_value(&mut options.enabled, true, text.normal_with);
     });
     if !options.enabled {
-        ui.weak("Lit with the interpolated vertex normal: bumpedNormalW = pin.NormalW.");
+        ui.weak(text.normal_without_note);
     }
-    ui.add(egui::Slider::new(&mut options.strength, STRENGTH_RANGE).text("strength"))
-        .on_hover_text("Scales the tangent-space x and y before renormalising: 0 is flat, 2 twice as steep");
-    ui.checkbox(&mut options.flip_green, "Flip green (OpenGL-convention map)");
-    ui.checkbox(&mut options.two_channel, "Two-channel map (BC5 / RG): z = √(1 − x² − y²)")
-        .on_hover_text("Reads r and g only, as a BC5 texture stores them; no alpha, so no gloss mask");
-    ui.weak(
-        "Decode n = 2c − 1. Red is +x = T (+u, right), green is +y = B = N × T (+v, down the image: the DirectX \
-         convention), blue is +z = N. An OpenGL map stores green up; flip green reads it as y = −y.",
-    );
+    ui.add(egui::Slider::new(&mut options.strength, STRENGTH_RANGE).text(text.normal_strength))
+        .on_hover_text(text.normal_strength_hover);
+    ui.checkbox(&mut options.flip_green, text.normal_flip_green);
+    ui.checkbox(&mut options.two_channel, text.normal_two_channel).on_hover_text(text.normal_two_channel_hover);
+    ui.weak(text.normal_convention);
     ui.separator();
-    ui.label("View");
+    ui.label(text.normal_view_title);
     for view in NormalMapView::ALL {
         ui.radio_value(&mut options.view, view, view_label(view));
     }
     if matches!(options.view, NormalMapView::NormalMap | NormalMapView::TangentNormal | NormalMapView::WorldNormal) {
-        ui.weak("Vectors are drawn as colour n × 0.5 + 0.5: flat (0, 0, 1) is the familiar lavender (128, 128, 255).");
+        ui.weak(text.normal_view_colours);
     }
     ui.horizontal(|ui| {
-        ui.checkbox(&mut options.show_tbn, "Show T, B, N");
-        ui.add_enabled(options.show_tbn, egui::Slider::new(&mut options.tbn_length, TBN_LENGTH_RANGE).text("length"));
+        ui.checkbox(&mut options.show_tbn, text.normal_show_tbn);
+        ui.add_enabled(
+            options.show_tbn,
+            egui::Slider::new(&mut options.tbn_length, TBN_LENGTH_RANGE).text(text.normal_tbn_length),
+        );
     });
     if options.show_tbn {
-        ui.weak("At the wall's and sphere's vertices: T red, B green, N blue. T = normalize(T0 − (T0·N)N), B = N × T.");
+        ui.weak(text.normal_tbn_note);
     }
     ui.separator();
-    ui.checkbox(&mut options.light_orbit, "Key light orbits");
-    let angle_text = if options.light_orbit { "key light angle at time 0" } else { "key light angle" };
+    ui.checkbox(&mut options.light_orbit, text.normal_light_orbits);
+    let angle_text = if options.light_orbit { text.normal_light_angle_at_zero } else { text.normal_light_angle };
     ui.add(egui::Slider::new(&mut options.light_angle, 0.0..=360.0).suffix("°").text(angle_text));
 }

@@ -67,20 +67,19 @@ pub fn excerpt(source: &str, names: &[&str]) -> String {
 }
 
 pub fn ui(ui: &mut egui::Ui) {
+    let words = crate::i18n::ui();
     let wgsl = excerpt(SHADER, &["VertexIn", "decode_tangent_normal", "normal_sample_to_world_space"]);
-    for (title, text) in
-        [("HLSL (the lecture's NormalMap.hlsl)", LECTURE_HLSL), ("WGSL (what runs here)", wgsl.as_str())]
-    {
+    for (title, text) in [(words.normal_code_hlsl, LECTURE_HLSL), (words.normal_code_wgsl, wgsl.as_str())] {
         ui.horizontal(|ui| {
             ui.strong(title);
-            if ui.small_button("Copy").clicked() {
+            if ui.small_button(words.copy).clicked() {
                 ui.ctx().copy_text(text.to_owned());
             }
         });
         let mut shown = text;
         ui.add(egui::TextEdit::multiline(&mut shown).code_editor().desired_rows(4).desired_width(f32::INFINITY));
     }
-    ui.weak("WGSL matrices are column-major: mat3x3(T, B, N) * normal_t is HLSL's mul(normalT, float3x3(T, B, N)).");
+    ui.weak(words.normal_code_column_major);
 }
 
 #[cfg(test)]

@@ -15,17 +15,21 @@ const LOD_SLIDER_MAX: f32 = 15.0;
 /// `D3D12_FLOAT32_MAX`, the book's (and CD3DX12's) MaxLOD.
 const FLOAT32_MAX: f32 = f32::MAX;
 
-/// The three border colours D3D12 static samplers can have, plus any float4.
-const BORDER_PRESETS: [(&str, [f32; 4]); 3] = [
-    ("transparent black", [0.0, 0.0, 0.0, 0.0]),
-    ("opaque black", [0.0, 0.0, 0.0, 1.0]),
-    ("opaque white", [1.0, 1.0, 1.0, 1.0]),
-];
+/// The three border colours D3D12 static samplers can have (besides any float4), named in the UI's language.
+fn border_presets() -> [(&'static str, [f32; 4]); 3] {
+    let text = crate::i18n::ui();
+    [
+        (text.sampler_border_transparent_black, [0.0, 0.0, 0.0, 0.0]),
+        (text.sampler_border_opaque_black, [0.0, 0.0, 0.0, 1.0]),
+        (text.sampler_border_opaque_white, [1.0, 1.0, 1.0, 1.0]),
+    ]
+}
 
 fn mode_label(mode: FilterMode) -> &'static str {
+    let text = crate::i18n::ui();
     match mode {
-        FilterMode::Point => "point",
-        FilterMode::Linear => "linear",
+        FilterMode::Point => text.sampler_point,
+        FilterMode::Linear => text.sampler_linear,
     }
 }
 
@@ -40,9 +44,10 @@ pub fn ui(ui: &mut egui::Ui, desc: &mut SamplerDesc, support: BackendSupport) {
 }
 
 fn presets_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
+    let text = crate::i18n::ui();
     let current = StaticSamplerPreset::matching(desc);
     ui.horizontal_wrapped(|ui| {
-        ui.label("Static sampler");
+        ui.label(text.sampler_static);
         for preset in StaticSamplerPreset::all() {
             let selected = current.is_some_and(|c| c.register == preset.register);
             if ui.selectable_label(selected, preset.label()).clicked() {
@@ -51,11 +56,12 @@ fn presets_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
         }
     });
     if current.is_none() {
-        ui.weak("Custom D3D12_SAMPLER_DESC (none of the book's s0-s5).");
+        ui.weak(text.sampler_custom);
     }
 }
 
 fn filter_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
+    let text = crate::i18n::ui();
     ui.horizontal(|ui| {
         egui::ComboBox::new("sampler_filter", "Filter").selected_text(desc.filter.short_name()).width(260.0).show_ui(
             ui,
@@ -67,9 +73,9 @@ fn filter_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
                     let response = if usable {
                         response
                     } else {
-                        response.on_disabled_hover_text(format!(
-                            "Not applicable to colour sampling on WebGPU: {}",
-                            filter.webgpu_colour_support().explanation()
+                        response.on_disabled_hover_text(crate::i18n::fill(
+                            text.sampler_not_on_webgpu,
+                            &[&filter.webgpu_colour_support().explanation()],
                         ))
                     };
                     if response.clicked() {
@@ -83,15 +89,19 @@ fn filter_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
     ui.add_enabled_ui(!anisotropic, |ui| {
         ui.horizontal(|ui| {
             let (mut min, mut mag, mut mip) = (desc.filter.min(), desc.filter.mag(), desc.filter.mip());
-            for (name, mode) in [("min", &mut min), ("mag", &mut mag), ("mip", &mut mip)] {
-                egui::ComboBox::new(("sampler_stage", name), name)
-                    .selected_text(mode_label(*mode))
-                    .width(60.0)
-                    .show_ui(ui, |ui| {
+            for (id, name, mode) in [
+                ("min", text.sampler_min, &mut min),
+                ("mag", text.sampler_mag, &mut mag),
+                ("mip", text.sampler_mip, &mut mip),
+            ] {
+                egui::ComboBox::new(("sampler_stage", id), name).selected_text(mode_label(*mode)).width(60.0).show_ui(
+                    ui,
+                    |ui| {
                         for option in [FilterMode::Point, FilterMode::Linear] {
                             ui.selectable_value(mode, option, mode_label(option));
                         }
-                    });
+                    },
+                );
             }
             if !anisotropic {
                 desc.filter = Filter::from_modes(min, mag, mip, FilterReduction::Standard);
@@ -99,11 +109,7 @@ fn filter_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
         });
     });
     let mut wants_anisotropic = anisotropic;
-    if ui
-        .checkbox(&mut wants_anisotropic, "ANISOTROPIC")
-        .on_hover_text("D3D12_FILTER_ANISOTROPIC: min, mag and mip all linear, plus up to MaxAnisotropy taps")
-        .changed()
-    {
+    if ui.checkbox(&mut wants_anisotropic, "ANISOTROPIC").on_hover_text(text.sampler_anisotropic_hover).changed() {
         desc.filter = if wants_anisotropic { Filter::Anisotropic } else { Filter::MinMagMipLinear };
     }
 }
@@ -138,14 +144,14 @@ fn address_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
         if egui::color_picker::color_edit_button_rgba(ui, &mut rgba, egui::color_picker::Alpha::OnlyBlend).changed() {
             desc.border_color = rgba.to_array();
         }
-        for (name, value) in BORDER_PRESETS {
+        for (name, value) in border_presets() {
             if ui.selectable_label(desc.border_color == value, name).clicked() {
                 desc.border_color = value;
             }
         }
     });
     if !border_used {
-        ui.weak("The border colour is used only where an address mode is BORDER.");
+        ui.weak(crate::i18n::ui().sampler_border_unused);
     }
 }
 
@@ -162,7 +168,7 @@ fn lod_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
         ui.add(egui::Slider::new(&mut desc.max_lod, 0.0..=LOD_SLIDER_MAX).text("MaxLOD").step_by(0.05));
     }
     if desc.min_lod > desc.max_lod {
-        ui.colored_label(ui.visuals().warn_fg_color, "MinLOD > MaxLOD: D3D12 then always samples at MinLOD.");
+        ui.colored_label(ui.visuals().warn_fg_color, crate::i18n::ui().sampler_min_above_max);
     }
 }
 
@@ -171,10 +177,7 @@ fn anisotropy_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc, support: BackendSupp
     match desc.anisotropy_use() {
         Ok(AnisotropyUse::Off) => {}
         Ok(AnisotropyUse::Active { .. }) if !support.anisotropic_filtering => {
-            ui.colored_label(
-                ui.visuals().warn_fg_color,
-                "This device has no anisotropic filtering: it samples trilinearly.",
-            );
+            ui.colored_label(ui.visuals().warn_fg_color, crate::i18n::ui().sampler_no_anisotropy);
         }
         Ok(rule) => {
             ui.weak(rule.explanation());
@@ -187,11 +190,12 @@ fn anisotropy_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc, support: BackendSupp
 
 fn backend_notes_ui(ui: &mut egui::Ui, desc: &SamplerDesc, support: BackendSupport) {
     let plan = sampler_plan::plan(desc, support, PlanOptions::default());
+    let text = crate::i18n::ui();
     if plan.emulations.is_empty() {
-        ui.weak("A plain WebGPU sampler does all of this.");
+        ui.weak(text.sampler_plain_webgpu);
         return;
     }
-    ui.label("Emulated in the shader (WebGPU lacks it):");
+    ui.label(text.sampler_emulated);
     for emulation in &plan.emulations {
         ui.label(format!("• {}: {}", emulation.feature, emulation.instead));
     }

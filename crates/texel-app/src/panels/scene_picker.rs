@@ -7,7 +7,9 @@ pub fn ui(ui: &mut egui::Ui, current: &str) -> Option<&'static SceneEntry> {
     let mut picked = None;
     for entry in SCENES {
         let selected = entry.name == current;
-        let response = ui.selectable_label(selected, entry.title).on_hover_text(entry.summary);
+        let (title, summary) = crate::i18n::scene_words(entry);
+        let response = ui.selectable_label(selected, title).on_hover_text(summary);
+        super::layout::mark(ui, &format!("scene:{}", entry.name), &response);
         if response.clicked() && !selected {
             picked = Some(entry);
         }

@@ -9,6 +9,8 @@ pub struct FrameStats {
     /// Smoothed interval between frames, in ms (meaningful while redrawing continuously).
     pub interval_ms: f64,
     pub target_size: (u32, u32),
+    /// The scene's GPU time from timestamp queries, a few frames late (none without them).
+    pub gpu_ms: Option<f64>,
 }
 
 impl FrameStats {
@@ -24,10 +26,11 @@ impl FrameStats {
 }
 
 pub fn ui(ui: &mut egui::Ui, caps: &Capabilities, stats: &FrameStats, message: Option<&str>) {
-    ui.horizontal(|ui| {
+    // Wraps on a narrow screen (a phone) instead of running off its edge.
+    ui.horizontal_wrapped(|ui| {
         ui.label(format!("{} · {}", caps.backend_label(), caps.adapter_label()));
         ui.separator();
-        ui.label(format!("frame {:.1} ms CPU", stats.cpu_ms));
+        ui.label(crate::i18n::fill(crate::i18n::ui().status_frame, &[&format!("{:.1}", stats.cpu_ms)]));
         if stats.interval_ms > 0.0 {
             ui.label(format!("({:.0} FPS)", 1000.0 / stats.interval_ms));
         }

@@ -19,21 +19,19 @@ impl TransformPanel {
         if links.is_empty() {
             return;
         }
+        let text = crate::i18n::ui();
         self.selected = self.selected.min(links.len() - 1);
         if links.len() > 1 {
             ui.horizontal_wrapped(|ui| {
-                ui.label("Object");
+                ui.label(text.transform_object);
                 for (index, (object, _)) in links.iter().enumerate() {
                     ui.selectable_value(&mut self.selected, index, *object);
                 }
             });
         }
         let (object, material) = links[self.selected];
-        ui.weak(
-            "The lecture tiles with the per-object gTexTransform and scrolls the water with the per-material \
-             gMatTransform: texC = (uv, 0, 1) × gTexTransform × gMatTransform.",
-        );
-        egui::CollapsingHeader::new(format!("gTexTransform of {object} (per object)")).default_open(true).show(
+        ui.weak(text.transform_note);
+        egui::CollapsingHeader::new(crate::i18n::fill(text.transform_tex_header, &[&object])).default_open(true).show(
             ui,
             |ui| {
                 let transform = transforms.objects.entry(object.to_owned()).or_default();
@@ -41,14 +39,13 @@ impl TransformPanel {
                 code_ui(ui, TransformKind::Object, object, transform);
             },
         );
-        egui::CollapsingHeader::new(format!("gMatTransform of {material} (per material)")).default_open(true).show(
-            ui,
-            |ui| {
+        egui::CollapsingHeader::new(crate::i18n::fill(text.transform_mat_header, &[&material]))
+            .default_open(true)
+            .show(ui, |ui| {
                 let transform = transforms.materials.entry(material.to_owned()).or_default();
                 transform_ui(ui, transform, time, material);
                 code_ui(ui, TransformKind::Material, material, transform);
-            },
-        );
+            });
     }
 }
 
@@ -62,25 +59,26 @@ fn pair(ui: &mut egui::Ui, label: &str, value: &mut [f32; 2], speed: f64) {
 
 /// One transform's editor and matrix.
 pub fn transform_ui(ui: &mut egui::Ui, transform: &mut TextureTransform, time: f32, id: &str) {
+    let text = crate::i18n::ui();
     ui.horizontal(|ui| {
-        ui.label("Scale");
+        ui.label(text.transform_scale);
         ui.add(egui::DragValue::new(&mut transform.scale[0]).speed(0.05).range(0.01..=64.0).prefix("u "));
         ui.add(egui::DragValue::new(&mut transform.scale[1]).speed(0.05).range(0.01..=64.0).prefix("v "));
     });
-    pair(ui, "Translation", &mut transform.translation, 0.01);
+    pair(ui, text.transform_translation, &mut transform.translation, 0.01);
     ui.horizontal(|ui| {
-        ui.label("Rotation");
+        ui.label(text.transform_rotation);
         ui.add(egui::DragValue::new(&mut transform.rotation_degrees).speed(1.0).suffix("°"));
-        ui.radio_value(&mut transform.pivot, Pivot::Origin, "about (0, 0)");
-        ui.radio_value(&mut transform.pivot, Pivot::Center, "about the centre");
+        ui.radio_value(&mut transform.pivot, Pivot::Origin, text.transform_about_origin);
+        ui.radio_value(&mut transform.pivot, Pivot::Center, text.transform_about_centre);
     });
-    pair(ui, "Scroll / s", &mut transform.translation_per_second, 0.005);
+    pair(ui, text.transform_scroll, &mut transform.translation_per_second, 0.005);
     ui.horizontal(|ui| {
-        ui.label("Spin / s");
+        ui.label(text.transform_spin);
         ui.add(egui::DragValue::new(&mut transform.rotation_degrees_per_second).speed(1.0).suffix("°"));
-        ui.checkbox(&mut transform.wrap_translation, "wrap translation below 1");
+        ui.checkbox(&mut transform.wrap_translation, text.transform_wrap);
     });
-    ui.label("As the shader receives it (HLSL rows, translation in row 3):");
+    ui.label(text.transform_matrix_caption);
     matrix_ui(ui, &transform.hlsl_rows_at(time), id);
 }
 
@@ -102,7 +100,7 @@ fn code_ui(ui: &mut egui::Ui, kind: TransformKind, name: &str, transform: &Textu
         .default_open(false)
         .show(ui, |ui| {
             for text in [cpp(kind, name, transform), VERTEX_SHADER.to_owned()] {
-                if ui.small_button("Copy").clicked() {
+                if ui.small_button(crate::i18n::ui().copy).clicked() {
                     ui.ctx().copy_text(text.clone());
                 }
                 let mut shown = text.as_str();

@@ -62,9 +62,14 @@ pub fn ui(ui: &mut egui::Ui, state: &mut TextureCoordinatesState) {
     value_row(
         ui,
         text.texcoord_texel,
-        format!(
-            "({:.2}, {:.2}) -> texel ({}, {})",
-            probe.texel_coordinate[0], probe.texel_coordinate[1], probe.texel[0], probe.texel[1]
+        crate::i18n::fill(
+            crate::i18n::ui().texel_at,
+            &[
+                &format!("{:.2}", probe.texel_coordinate[0]),
+                &format!("{:.2}", probe.texel_coordinate[1]),
+                &probe.texel[0],
+                &probe.texel[1],
+            ],
         ),
     );
     for (name, colour) in [(text.texcoord_nearest, probe.nearest), (text.texcoord_bilinear, probe.bilinear)] {
