@@ -11,6 +11,7 @@
 // `browser: N passed, M failed` last.
 
 import { chromium } from 'playwright-core';
+import * as product from './product.mjs';
 import { PNG } from 'pngjs';
 import fs from 'node:fs';
 import http from 'node:http';
@@ -114,7 +115,7 @@ async function openApp(context, url, consoleErrors) {
   });
   page.on('pageerror', (error) => consoleErrors.push(`uncaught: ${error.message}`));
   await page.goto(url);
-  await page.waitForFunction(() => window.texelStatus !== undefined || !document.getElementById('texel-failure').hidden,
+  await page.waitForFunction(() => window.texelStatus?.firstFrameMs !== undefined || !document.getElementById('texel-failure').hidden,
     null, { timeout: FIRST_FRAME_TIMEOUT_MS });
   const status = await page.evaluate(() => window.texelStatus ?? { failure: document.getElementById('texel-failure').textContent });
   if (status.failure) throw new Error(`the page shows its failure message: ${status.failure}`);
@@ -448,14 +449,33 @@ async function checkFailureMessage(config, context, url) {
   return [{ ok: problems.length === 0, summary: { config: config.name, message: text.slice(0, 120) }, problems }];
 }
 
-async function check(config, url, golden) {
+// A fresh Chromium of `config` with its own profile (local storage
+// included); `options` are Playwright's (locale, viewport, touch, ...).
+async function launch(config, options) {
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'texel-chromium-'));
   const context = await chromium.launchPersistentContext(userDataDir, {
     executablePath: '/usr/bin/chromium',
     headless: true,
     args: [...COMMON_FLAGS, ...config.flags],
     viewport: { width: 1280, height: 720 },
+    ...options,
   });
+  const close = context.close.bind(context);
+  context.close = async () => {
+    await close();
+    try {
+      fs.rmSync(userDataDir, { recursive: true, force: true, maxRetries: 5, retryDelay: 200 });
+    } catch (error) {
+      console.log(`(could not remove ${userDataDir}: ${error.message})`);
+    }
+  };
+  return context;
+}
+
+const TOOLS = { launch, openApp, viewportShot, share, outDir };
+
+async function check(config, url, golden) {
+  const context = await launch(config, {});
   const consoleErrors = [];
   try {
     if (config.expectFailure) return await checkFailureMessage(config, context, url);
@@ -482,6 +502,12 @@ async function check(config, url, golden) {
     };
     await page.close();
     const results = [{ ok: problems.length === 0, summary, problems }];
+    // TEXEL_BROWSER_ONLY=checkPhone,checkLanguages runs only those product checks (while working on them).
+    const only = process.env.TEXEL_BROWSER_ONLY?.split(',');
+    if (only) {
+      for (const name of only) results.push(await product[name](config, TOOLS, url.split('#')[0]));
+      return results;
+    }
     results.push(await checkAnimation(config, context, url.split('#')[0]));
     results.push(...(await checkSamplerScenes(config, context, url.split('#')[0])));
     results.push(await checkNormalMapping(config, context, url.split('#')[0]));
@@ -490,10 +516,18 @@ async function check(config, url, golden) {
     results.push(await checkInspector(config, context, url.split('#')[0]));
     results.push(await checkDdsViewer(config, context, url.split('#')[0]));
     results.push(await checkLessons(config, context, url.split('#')[0]));
+    const base = url.split('#')[0];
+    for (const productCheck of [product.checkLanguages, product.checkPersistenceAndLinks, product.checkDesktopLayouts,
+      product.checkPhone, product.checkScreenshot, product.checkDeviceLoss, product.checkContentSecurity]) {
+      try {
+        results.push(await productCheck(config, TOOLS, base));
+      } catch (error) {
+        results.push({ ok: false, summary: { config: `${config.name} ${productCheck.name}` }, problems: [error.message] });
+      }
+    }
     return results;
   } finally {
     await context.close();
-    fs.rmSync(userDataDir, { recursive: true, force: true });
   }
 }
 

@@ -1,8 +1,15 @@
-//! The app shell: scene picker and settings on the left, the viewport in
-//! the middle, the status line at the bottom.
+//! The app shell: scene picker and settings on the left (a sheet over the
+//! picture on a phone), the viewport in the middle, the status line at the
+//! bottom. Where the app is (links, history, what a reload keeps) is
+//! `navigation`; saving the picture is `capture`.
+
+mod capture;
+mod files;
+mod navigation;
+mod settings;
 
 use crate::clock::now_seconds;
-use crate::panels::{self, animation::AnimationClock, section, status::FrameStats, texture::TransformPanel};
+use crate::panels::{self, animation::AnimationClock, status::FrameStats, texture::TransformPanel};
 use crate::viewport::SceneViewport;
 use texel_core::camera::OrbitCamera;
 use texel_core::lecture::lessons::LESSONS;
@@ -41,6 +48,28 @@ pub struct TexelApp {
     inspector: panels::inspector::Inspector,
     /// The code panel's tab: 0 the sampler, then the D3D12 path's steps.
     code_tab: usize,
+    /// The fragment the address bar shows (`#scene=...&lesson=...`), as last written or followed.
+    shown_address: String,
+    /// The language the user picked (none: the browser's or the system's).
+    chosen_language: Option<crate::i18n::Language>,
+    /// The link the "Copy link" button made, shown for copying by hand.
+    copied_link: Option<String>,
+    /// A screenshot on its way back from the GPU.
+    capture: Option<capture::PendingCapture>,
+    /// The screenshot size: the viewport's, or 1920 x 1080.
+    capture_full_hd: bool,
+    /// The frame overlay (FPS, CPU and GPU ms, backend, adapter, size).
+    overlay: bool,
+    /// Phones: the settings sheet is open over the picture.
+    sheet_open: bool,
+    /// GPU errors already shown (each is shown and logged once, not per frame).
+    errors_seen: std::collections::HashSet<String>,
+    /// The device is lost and a restart has been asked for.
+    restarting: bool,
+    /// This app started after a device loss.
+    recovered: bool,
+    /// An image larger than the device allows, waiting for the user's answer to "scale it down?".
+    oversized: Option<files::Oversized>,
 }
 
 impl TexelApp {
@@ -49,8 +78,7 @@ impl TexelApp {
     /// then the link's `set=` assignments apply. An unknown scene or lesson
     /// falls back to the first scene with a message.
     pub fn new(cc: &eframe::CreationContext<'_>, link: &Link) -> Result<Self, String> {
-        let render_state =
-            cc.wgpu_render_state.clone().ok_or("eframe started without its wgpu renderer, which Texel Lab needs")?;
+        let render_state = cc.wgpu_render_state.clone().ok_or(crate::i18n::ui().msg_no_wgpu_renderer)?;
         let gpu =
             GpuContext::from_parts(&render_state.adapter, render_state.device.clone(), render_state.queue.clone());
         log::info!(
@@ -59,35 +87,19 @@ impl TexelApp {
             gpu.caps.backend_label(),
             gpu.caps.features
         );
-        let mut message = None;
-        let lesson = link.lesson.as_deref().and_then(|id| {
-            let found = texel_core::lecture::lessons::find(id);
-            if found.is_none() {
-                message = Some(format!("the link names no lesson `{id}`"));
-            }
-            found
-        });
-        let initial_scene = lesson.map(|(_, lesson)| lesson.scene).or(link.scene.as_deref());
-        let entry = match initial_scene.map(registry::find) {
-            Some(Ok(entry)) => entry,
-            Some(Err(err)) => {
-                message = Some(err.to_string());
-                &registry::SCENES[0]
-            }
-            None => &registry::SCENES[0],
-        };
-        let mut scene =
-            (entry.create)(&gpu).map_err(|err| format!("the {} scene could not start: {err}", entry.title))?;
-        let lesson_set = lesson.filter(|(_, l)| l.scene == entry.name).map_or(&[][..], |(_, l)| l.set);
-        for set in [lesson_set, &link.set.iter().map(String::as_str).collect::<Vec<_>>()] {
-            if let Err(err) = texel_render::scene::apply_assignments(scene.as_mut(), set) {
-                message = Some(format!("the link's state: {err}"));
-            }
-        }
-        let mut lecture = panels::lecture::LecturePanel::new();
-        lecture.current = lesson.map(|(index, _)| index);
+        let ctx = cc.egui_ctx.clone();
+        gpu.errors.on_lost(move || ctx.request_repaint());
+        let stored = cc.storage.and_then(|storage| storage.get_string(crate::session::STORAGE_KEY));
+        let (link, saved, dropped) = navigation::starting_point(link, stored);
+        let chosen_language =
+            saved.as_ref().and_then(|saved| saved.language.as_deref()).and_then(crate::i18n::Language::from_tag);
+        crate::i18n::set_language(chosen_language.unwrap_or_else(crate::i18n::preferred_language));
+        let resolved = navigation::resolve(&link);
+        let entry = resolved.entry;
+        let scene = (entry.create)(&gpu)
+            .map_err(|err| crate::i18n::fill(crate::i18n::ui().msg_scene_start_failed, &[&entry.title, &err]))?;
         let viewport = SceneViewport::new(&gpu);
-        Ok(Self {
+        let mut app = Self {
             default_camera: default_camera(entry),
             gpu,
             render_state,
@@ -98,18 +110,42 @@ impl TexelApp {
             clock: AnimationClock::default(),
             transform_panel: TransformPanel::default(),
             last_frame_at: None,
-            message,
+            message: dropped,
             frames_shown: 0,
             first_frame_at: None,
             viewport_rect: egui::Rect::NOTHING,
             inbox: crate::file_open::Inbox::default(),
             open_path: String::new(),
-            lecture,
-            inspector: panels::inspector::Inspector::at(
-                link.inspect_point().or(lesson.and_then(|(_, lesson)| lesson.inspect)),
-            ),
+            lecture: panels::lecture::LecturePanel::new(),
+            inspector: panels::inspector::Inspector::default(),
             code_tab: 0,
-        })
+            shown_address: String::new(),
+            chosen_language,
+            copied_link: None,
+            capture: None,
+            capture_full_hd: false,
+            overlay: false,
+            sheet_open: false,
+            errors_seen: Default::default(),
+            restarting: false,
+            recovered: crate::recovery::take_recovered(),
+            oversized: None,
+        };
+        if app.recovered {
+            app.message = Some(crate::i18n::ui().device_recovered.to_owned());
+        }
+        app.apply_link(&link, &resolved);
+        if let Some(saved) = saved {
+            match app.scene.set_state_json(saved.state) {
+                Ok(()) => app.clock.time = saved.time,
+                Err(err) => {
+                    app.scene.reset();
+                    app.show_message(crate::i18n::fill(crate::i18n::ui().msg_saved_dropped, &[&err]));
+                }
+            }
+        }
+        app.update_link();
+        Ok(app)
     }
 
     fn switch_to(&mut self, entry: &'static SceneEntry) {
@@ -123,21 +159,10 @@ impl TexelApp {
                 self.transform_panel = TransformPanel::default();
                 self.update_link();
             }
-            Err(err) => self.show_message(format!("the {} scene could not start: {err}", entry.title)),
+            Err(err) => {
+                self.show_message(crate::i18n::fill(crate::i18n::ui().msg_scene_start_failed, &[&entry.title, &err]))
+            }
         }
-    }
-
-    /// The address bar's link: the scene, and the lesson while one is followed.
-    fn update_link(&self) {
-        let link = Link {
-            scene: Some(self.entry.name.to_owned()),
-            lesson: self.lecture.current.map(|index| LESSONS[index].id.to_owned()),
-            ..Link::default()
-        };
-        #[cfg(target_arch = "wasm32")]
-        crate::web::set_link(&link);
-        #[cfg(not(target_arch = "wasm32"))]
-        let _ = link;
     }
 
     /// Opens lesson `index`: its scene in the book's state changed by the lesson's assignments.
@@ -154,7 +179,7 @@ impl TexelApp {
             Err(err) => return self.show_message(err.to_string()),
         }
         if let Err(err) = texel_render::scene::apply_assignments(self.scene.as_mut(), lesson.set) {
-            self.show_message(format!("the lesson's state: {err}"));
+            self.show_message(crate::i18n::fill(crate::i18n::ui().msg_lesson_state, &[&err]));
         }
         // A lesson on filtering or addressing opens with the inspector on its pixel.
         self.inspector = panels::inspector::Inspector::at(lesson.inspect);
@@ -171,20 +196,8 @@ impl TexelApp {
                 }
                 let set = lesson.tries.get(step).copied().unwrap_or(&[]);
                 if let Err(err) = texel_render::scene::apply_assignments(self.scene.as_mut(), set) {
-                    self.show_message(format!("the lesson's step: {err}"));
+                    self.show_message(crate::i18n::fill(crate::i18n::ui().msg_lesson_step, &[&err]));
                 }
-            }
-        }
-    }
-
-    /// Hands opened files to the scene; a refusal is a message, never a crash.
-    fn deliver_files(&mut self) {
-        for file in self.inbox.take() {
-            let result =
-                file.and_then(|(name, bytes)| self.scene.open_file(&self.gpu, &name, bytes).map_err(|e| e.to_string()));
-            match result {
-                Ok(done) => self.message = Some(done),
-                Err(err) => self.show_message(err),
             }
         }
     }
@@ -192,90 +205,6 @@ impl TexelApp {
     fn show_message(&mut self, message: String) {
         log::warn!("{message}");
         self.message = Some(message.chars().take(MAX_MESSAGE_CHARS).collect());
-    }
-
-    fn settings_ui(&mut self, ui: &mut egui::Ui) {
-        ui.heading("Texel Lab");
-        ui.weak("Direct3D Foundations 9: Texturing");
-        ui.separator();
-        let text = crate::lecture_text();
-        let mut action = None;
-        section(ui, text.lecture, |ui| action = self.lecture.ui(ui, text));
-        if let Some(action) = action {
-            self.lesson_action(action);
-        }
-        section(ui, "Scene", |ui| {
-            if let Some(entry) = panels::scene_picker::ui(ui, self.entry.name) {
-                self.switch_to(entry);
-            }
-        });
-        let mut files = crate::file_open::FileOpener { inbox: &self.inbox, path: &mut self.open_path };
-        let shown = self
-            .scene
-            .options_mut()
-            .and_then(|options| panels::OPTION_PANELS.iter().find(|panel| (panel.show)(ui, &mut *options, &mut files)));
-        let panel_opens_files = shown.is_some_and(|panel| panel.opens_files);
-        let support = texel_render::sampling::backend_support(&self.gpu.caps);
-        let book_text = text.book;
-        let notes = self.scene.book_notes();
-        let book = panels::book::book_view(&(self.entry.default_state)());
-        if let Some(view) = self.scene.lit_view_mut() {
-            section(ui, book_text.colour_space_title, |ui| panels::book::colour_ui(ui, view, &notes, book_text));
-        }
-        let sampler_note = self.scene.sampler_note();
-        if let Some(sampler) = self.scene.sampler_mut() {
-            section(ui, "Sampler", |ui| {
-                if let Some(note) = sampler_note {
-                    ui.label(note);
-                }
-                panels::sampler::ui(ui, sampler, support);
-            });
-            let plan = texel_render::sampling::plan_for(&self.gpu.caps, sampler);
-            let desc = *sampler;
-            let texture = self.scene.texture_facts();
-            let back_buffer = self.scene.state().lit_view().map(|view| view.colour_space);
-            let selected = &mut self.code_tab;
-            egui::CollapsingHeader::new("Code: D3D12 and WebGPU").default_open(false).show(ui, |ui| {
-                panels::code::path_ui(ui, selected, texture.as_ref(), &desc, &plan, back_buffer);
-            });
-        }
-        if self.scene.can_inspect() {
-            section(ui, "Texel inspector", |ui| self.inspector.ui(ui));
-        }
-        if self.scene.is_animated() {
-            section(ui, "Animation", |ui| self.clock.ui(ui));
-        }
-        let time = self.clock.time;
-        if let Some(facet) = self.scene.texture_transforms_mut() {
-            section(ui, "Texture transform", |ui| self.transform_panel.ui(ui, facet, time));
-        }
-        if let Some(camera) = self.scene.camera_mut() {
-            let default = self.default_camera;
-            section(ui, "Camera", |ui| {
-                panels::camera::ui(ui, camera, &default);
-                panels::book::lens_ui(ui, &mut camera.lens, &default.lens, book_text);
-            });
-        }
-        if let Some(view) = self.scene.lit_view_mut() {
-            section(ui, "Lights", |ui| {
-                panels::lighting::lights_ui(ui, &mut view.light_strengths);
-                panels::book::ambient_ui(ui, &mut view.ambient_light, book.ambient_light, book_text);
-            });
-        }
-        if let Some(accept) = self.scene.accepted_files().filter(|_| !panel_opens_files) {
-            section(ui, "Your texture", |ui| {
-                ui.weak("A PNG, JPEG or DDS file replaces the scene's first texture (the normal-map scene: *_n.png or *normal* files are normal maps).");
-                crate::file_open::FileOpener { inbox: &self.inbox, path: &mut self.open_path }.ui(ui, accept);
-            });
-        }
-        if let Some(view) = self.scene.lit_view_mut().filter(|view| !view.materials.is_empty()) {
-            section(ui, book_text.materials_title, |ui| panels::book::materials_ui(ui, view, &book, book_text));
-        }
-        ui.separator();
-        if ui.button("Reset to the book's values").clicked() {
-            self.scene.reset();
-            self.clock = AnimationClock::default();
-        }
     }
 }
 
@@ -288,7 +217,16 @@ fn default_camera(entry: &SceneEntry) -> OrbitCamera {
 }
 
 impl eframe::App for TexelApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        storage.set_string(crate::session::STORAGE_KEY, self.saved().to_text());
+    }
+
+    /// A setting changed just before a reload or a crash is still there.
+    fn auto_save_interval(&self) -> std::time::Duration {
+        std::time::Duration::from_secs(2)
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let frame_start = now_seconds();
         if self.frames_shown == 1 {
             // The first frame has been presented by the time the second starts.
@@ -298,31 +236,71 @@ impl eframe::App for TexelApp {
                 self.first_frame_at.unwrap_or(frame_start),
                 self.viewport_rect,
                 self.lecture.current.map(|index| LESSONS[index].id),
+                self.recovered,
             );
         }
+        if self.check_device(ui.ctx(), frame) {
+            return;
+        }
+        #[cfg(target_arch = "wasm32")]
+        self.follow_address_bar();
         self.inbox.collect_dropped(ui.ctx());
         if self.inspector.poll(&self.gpu, self.scene.as_ref()) {
             ui.ctx().request_repaint();
         }
+        self.poll_capture(ui.ctx());
         self.deliver_files();
+        self.oversized_ui(ui.ctx());
         for error in self.gpu.errors.take() {
-            self.show_message(format!("GPU error: {error}"));
-        }
-        if let Some(lost) = self.gpu.errors.device_lost() {
-            self.message = Some(format!("The GPU device was lost ({lost}). Reload the page to start again."));
+            if self.errors_seen.insert(error.clone()) {
+                self.show_message(crate::i18n::fill(crate::i18n::ui().gpu_error, &[&error]));
+            }
         }
 
         egui::Panel::bottom("texel_app::status").show(ui, |ui| {
             panels::status::ui(ui, &self.gpu.caps, &self.stats, self.message.as_deref());
         });
-        // The viewport keeps at least half the window: long panel content wraps instead of widening it.
-        let max_panel = (ui.available_width() * 0.5).max(280.0);
-        egui::Panel::left("texel_app::settings").resizable(true).default_size(300.0).max_size(max_panel).show(
-            ui,
-            |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.settings_ui(ui));
-            },
-        );
+        let phone = panels::layout::is_phone(ui.available_width());
+        let mut settings_rect = None;
+        if phone {
+            egui::Panel::top("texel_app::sheet_bar").show(ui, |ui| {
+                panels::layout::touch_style(ui);
+                ui.horizontal(|ui| {
+                    let text = crate::i18n::ui();
+                    let label = if self.sheet_open { text.hide_settings } else { text.show_settings };
+                    let toggle = ui.button(label);
+                    panels::layout::mark(ui, "sheet", &toggle);
+                    if toggle.clicked() {
+                        self.sheet_open = !self.sheet_open;
+                    }
+                    ui.strong(crate::i18n::scene_words(self.entry).0);
+                });
+            });
+            if self.sheet_open {
+                let height = ui.available_height() * 0.55;
+                let sheet =
+                    egui::Panel::bottom("texel_app::sheet").resizable(true).default_size(height).show(ui, |ui| {
+                        panels::layout::touch_style(ui);
+                        // Anything wider than the phone scrolls inside the sheet instead of widening it.
+                        egui::ScrollArea::both().auto_shrink([false, true]).show(ui, |ui| {
+                            ui.set_max_width(ui.available_width());
+                            self.settings_ui(ui);
+                        });
+                    });
+                settings_rect = Some(sheet.response.rect);
+            }
+        } else {
+            // The viewport keeps at least half the window: long panel content wraps instead of widening it.
+            let max_panel = (ui.available_width() * 0.5).max(280.0);
+            let panel = egui::Panel::left("texel_app::settings")
+                .resizable(true)
+                .default_size(300.0)
+                .max_size(max_panel)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| self.settings_ui(ui));
+                });
+            settings_rect = Some(panel.response.rect);
+        }
         let interval = self.last_frame_at.map_or(0.0, |last| frame_start - last);
         if self.scene.is_animated() {
             self.clock.advance(interval as f32);
@@ -343,6 +321,16 @@ impl eframe::App for TexelApp {
             Ok(size) => self.stats.target_size = size,
             Err(err) => self.show_message(err.to_string()),
         }
+        self.stats.gpu_ms = self.viewport.gpu_ms(&self.gpu);
+        if self.overlay {
+            panels::overlay::show(
+                ui.ctx(),
+                self.viewport_rect,
+                &self.gpu.caps,
+                &self.stats,
+                self.viewport.has_gpu_timer(),
+            );
+        }
 
         let frame_end = now_seconds();
         self.stats.record((frame_end - frame_start) * 1000.0, interval * 1000.0);
@@ -351,8 +339,43 @@ impl eframe::App for TexelApp {
         if self.frames_shown == 1 {
             self.first_frame_at = Some(frame_end);
         }
-        if self.frames_shown == 1 || (self.scene.is_animated() && self.clock.playing) {
+        #[cfg(target_arch = "wasm32")]
+        {
+            let interacted = ui.input(|i| !i.events.is_empty());
+            let link = (interacted || self.frames_shown % 30 == 1).then(|| self.current_link().to_fragment());
+            crate::web::report_layout(ui.ctx(), self.viewport_rect, settings_rect, (phone, self.sheet_open), link);
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        let _ = settings_rect;
+        if self.frames_shown == 1 || (self.scene.is_animated() && self.clock.playing) || self.overlay {
             ui.ctx().request_repaint();
         }
+    }
+}
+
+impl TexelApp {
+    /// A lost device: save what there is, ask for a new device (the page's
+    /// runner or the desktop loop starts the app again) and draw nothing more.
+    fn check_device(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) -> bool {
+        #[cfg(target_arch = "wasm32")]
+        let lost = self.gpu.errors.device_lost().or_else(crate::web::context_lost);
+        #[cfg(not(target_arch = "wasm32"))]
+        let lost = self.gpu.errors.device_lost();
+        let Some(lost) = lost else { return false };
+        if !self.restarting {
+            self.restarting = true;
+            log::warn!("the GPU device was lost ({lost}); starting a new one");
+            if let Some(storage) = frame.storage_mut() {
+                eframe::App::save(self, storage);
+                storage.flush();
+            }
+            crate::recovery::request_restart();
+            #[cfg(target_arch = "wasm32")]
+            crate::web::restart();
+            #[cfg(not(target_arch = "wasm32"))]
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+        let _ = ctx;
+        true
     }
 }

@@ -71,7 +71,7 @@ struct CodeArgs {
     adapter: Option<String>,
 }
 
-#[derive(Debug, clap::Args)]
+#[derive(Clone, Debug, clap::Args)]
 pub struct RenderArgs {
     #[arg(long, default_value = "crate")]
     pub scene: String,
@@ -96,6 +96,10 @@ pub struct RenderArgs {
     /// Seconds into the scene's animation (0 to 86400).
     #[arg(long, default_value_t = 0.0, value_parser = parse_time)]
     pub time: f32,
+    /// A link from the site's "Copy link" button (the whole address or its
+    /// `#scene=...&set=...` part): its scene, lesson and settings, before any `--set`.
+    #[arg(long)]
+    pub link: Option<String>,
     /// Seed of the scene's random source (the waves' disturbances): same seed and time, same picture.
     #[arg(long)]
     pub seed: Option<u64>,
@@ -210,10 +214,36 @@ fn lesson(id: Option<&str>) -> anyhow::Result<Option<&'static texel_core::lectur
     }
 }
 
-/// The scene a frame's arguments name (or their lesson's) and its state.
+/// The scene a frame's arguments name (or their lesson's, or their link's) and its state.
 pub(crate) fn frame_state(args: &RenderArgs) -> anyhow::Result<(&'static SceneEntry, serde_json::Value)> {
+    let linked;
+    let args = match &args.link {
+        Some(address) => {
+            linked = with_link(args, address)?;
+            &linked
+        }
+        None => args,
+    };
     let entry = registry::find(lesson(args.lesson.as_deref())?.map_or(args.scene.as_str(), |lesson| lesson.scene))?;
     Ok((entry, build_state(entry, args)?))
+}
+
+/// `args` with a link's scene, lesson and settings (its `set=` before the `--set`s).
+fn with_link(args: &RenderArgs, address: &str) -> anyhow::Result<RenderArgs> {
+    let fragment = address.split_once('#').map_or(address, |(_, fragment)| fragment);
+    let link = Link::parse(fragment);
+    if !link.ignored.is_empty() {
+        bail!("the link's parts `{}` are not Texel Lab's", link.ignored.join("&"));
+    }
+    let mut linked = RenderArgs { link: None, ..args.clone() };
+    if let Some(scene) = link.scene {
+        linked.scene = scene;
+    }
+    if link.lesson.is_some() {
+        linked.lesson = link.lesson;
+    }
+    linked.assignments = link.set.into_iter().chain(args.assignments.iter().cloned()).collect();
+    Ok(linked)
 }
 
 fn render(args: &RenderArgs) -> anyhow::Result<()> {
@@ -381,15 +411,37 @@ fn code(args: &CodeArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The desktop app. After a lost GPU device the app saves and closes its
+/// window, and this loop opens a new one (a new device and egui renderer)
+/// on the saved state.
 fn run_app(link: Link) -> anyhow::Result<()> {
-    let options = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default().with_title("Texel Lab").with_inner_size([1280.0, 800.0]),
-        renderer: eframe::Renderer::Wgpu,
-        wgpu_options: crate::setup::wgpu_configuration(),
-        ..Default::default()
-    };
-    eframe::run_native("Texel Lab", options, Box::new(move |cc| Ok(Box::new(crate::TexelApp::new(cc, &link)?))))
-        .map_err(|err| anyhow::anyhow!("the desktop app could not start: {err}"))
+    let mut link = link;
+    loop {
+        let options = eframe::NativeOptions {
+            viewport: egui::ViewportBuilder::default().with_title("Texel Lab").with_inner_size([1280.0, 800.0]),
+            renderer: eframe::Renderer::Wgpu,
+            wgpu_options: crate::setup::wgpu_configuration(),
+            ..Default::default()
+        };
+        let opened = link.clone();
+        eframe::run_native(
+            "Texel Lab",
+            options,
+            Box::new(move |cc| {
+                cc.egui_ctx.set_fonts(crate::fonts::native_definitions(false));
+                let app = crate::TexelApp::new(cc, &opened)?;
+                crate::fonts::ensure_language(&cc.egui_ctx, crate::i18n::language());
+                Ok(Box::new(app))
+            }),
+        )
+        .map_err(|err| anyhow::anyhow!("the desktop app could not start: {err}"))?;
+        if !crate::recovery::take_restart() {
+            return Ok(());
+        }
+        crate::recovery::mark_recovered();
+        // The saved state, not the command line's link, is where the app was.
+        link = Link::default();
+    }
 }
 
 #[cfg(test)]

@@ -6,7 +6,10 @@ pub mod app;
 pub mod clock;
 pub mod file_open;
 pub mod fonts;
+pub mod i18n;
 pub mod panels;
+pub mod recovery;
+pub mod session;
 pub mod setup;
 pub mod viewport;
 
@@ -23,8 +26,16 @@ pub mod web;
 
 pub use app::TexelApp;
 
-/// The lecture track's words in the UI's language (English until the
-/// Korean catalogue lands).
+/// The lecture track's words in the UI's language.
 pub fn lecture_text() -> &'static texel_core::lecture::catalogue::Catalogue {
-    &texel_core::lecture::catalogue::EN
+    i18n::lecture()
+}
+
+/// The address that opens `fragment` (`#scene=...`): on the web the page's
+/// own address with it; natively the fragment, which `texel render --link` takes.
+pub fn web_address(fragment: &str) -> String {
+    #[cfg(target_arch = "wasm32")]
+    return web::page_address(fragment);
+    #[cfg(not(target_arch = "wasm32"))]
+    fragment.to_owned()
 }

@@ -14,12 +14,24 @@ pub struct SceneViewport {
     texture_id: Option<egui::TextureId>,
     /// Only on devices that cannot view the sRGB target as Unorm (WebGL2).
     blit: Option<DisplayBlit>,
+    /// The scene's GPU time, where the device has timestamp queries.
+    timer: Option<texel_render::gpu_timer::GpuTimer>,
 }
 
 impl SceneViewport {
     pub fn new(gpu: &GpuContext) -> Self {
         let blit = (!gpu.caps.view_formats).then(|| DisplayBlit::new(gpu));
-        Self { target: None, texture_id: None, blit }
+        let timer = texel_render::gpu_timer::GpuTimer::new(gpu, "texel_app::viewport");
+        Self { target: None, texture_id: None, blit, timer }
+    }
+
+    /// The scene's latest GPU time in ms (a few frames late).
+    pub fn gpu_ms(&mut self, gpu: &GpuContext) -> Option<f64> {
+        self.timer.as_mut()?.poll(gpu)
+    }
+
+    pub fn has_gpu_timer(&self) -> bool {
+        self.timer.is_some()
     }
 
     /// Lays out the viewport in the rest of `ui`, renders `scene` and shows it.
@@ -66,9 +78,16 @@ impl SceneViewport {
         let mut encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("texel_app::viewport::encoder") });
+        let span = self.timer.as_mut().and_then(|timer| timer.begin(&mut encoder));
         scene.render(gpu, &mut encoder, target, frame);
+        if let (Some(timer), Some(span)) = (self.timer.as_mut(), span.as_ref()) {
+            timer.end(&mut encoder, span);
+        }
         target.update_display(&mut encoder, self.blit.as_ref());
         gpu.queue.submit([encoder.finish()]);
+        if let (Some(timer), Some(span)) = (self.timer.as_mut(), span) {
+            timer.submitted(span);
+        }
         if let Some(at) = inspect_at.filter(|_| scene.can_inspect()) {
             let pixel = [
                 (((at.x - rect.min.x) / rect.width()) * width as f32).clamp(0.0, width as f32 - 1.0) as u32,
@@ -76,6 +95,8 @@ impl SceneViewport {
             ];
             if let Some(pending) = scene.inspect_pixel(gpu, (width, height), pixel, frame.time) {
                 inspector.request(pending);
+                inspector.point =
+                    Some([(pixel[0] as f32 + 0.5) / width as f32, (pixel[1] as f32 + 0.5) / height as f32]);
                 ui.ctx().request_repaint();
             }
         }
@@ -205,7 +226,7 @@ fn scene_drag(ui: &egui::Ui, response: &egui::Response, rect: egui::Rect, scene:
 }
 
 /// Left-drag (or one finger) rotates, right-drag / wheel / pinch zooms,
-/// double-click resets: the book's controls plus touch.
+/// double-click resets: the book's controls; a middle-drag or two fingers pan.
 fn orbit_input(ui: &egui::Ui, response: &egui::Response, camera: &mut OrbitCamera, default_camera: &OrbitCamera) {
     if response.double_clicked() {
         *camera = *default_camera;
@@ -218,6 +239,13 @@ fn orbit_input(ui: &egui::Ui, response: &egui::Response, camera: &mut OrbitCamer
     }
     if response.dragged_by(egui::PointerButton::Secondary) {
         camera.zoom_by_drag(delta.x, delta.y);
+    }
+    let height = response.rect.height();
+    if response.dragged_by(egui::PointerButton::Middle) {
+        camera.pan_by_points(delta.x, delta.y, height);
+    }
+    if let Some(touch) = multi_touch.filter(|_| response.hovered() || response.dragged()) {
+        camera.pan_by_points(touch.translation_delta.x, touch.translation_delta.y, height);
     }
     if response.hovered() || response.dragged() {
         if zoom_delta != 1.0 {

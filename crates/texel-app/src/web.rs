@@ -19,6 +19,17 @@ fn document() -> Option<web_sys::Document> {
     web_sys::window()?.document()
 }
 
+thread_local! {
+    /// The UI fonts, fetched once (a restart after a device loss reuses them).
+    static FONTS: std::cell::RefCell<Option<Vec<(String, Vec<u8>)>>> = const { std::cell::RefCell::new(None) };
+    /// The Hangul font, once Korean has been shown.
+    static KOREAN_FONT: std::cell::RefCell<Option<Vec<u8>>> = const { std::cell::RefCell::new(None) };
+    /// The running app's egui context (woken when the WebGL context is lost).
+    static CONTEXT: std::cell::RefCell<Option<egui::Context>> = const { std::cell::RefCell::new(None) };
+    /// The running app's runner (destroyed and started again after a device loss).
+    static RUNNER: std::cell::RefCell<Option<eframe::WebRunner>> = const { std::cell::RefCell::new(None) };
+}
+
 pub fn start() {
     // Logs go to the browser console: info and above (the adapter, the
     // first-frame time), so a student can see what the app runs on.
@@ -30,35 +41,151 @@ pub fn start() {
     });
 }
 
+/// The language the page opens in: the one saved last time, else the
+/// browser's (`navigator.languages`).
+fn starting_language() -> crate::i18n::Language {
+    let saved = web_sys::window()
+        .and_then(|w| w.local_storage().ok().flatten())
+        .and_then(|storage| storage.get_item(crate::session::STORAGE_KEY).ok().flatten())
+        .and_then(|text| crate::session::Saved::from_text(&text).ok())
+        .and_then(|saved| saved.language)
+        .and_then(|code| crate::i18n::Language::from_tag(&code));
+    saved.unwrap_or_else(|| crate::i18n::Language::from_preferences(&preferred_languages()))
+}
+
+/// `navigator.languages`, most preferred first.
+pub fn preferred_languages() -> Vec<String> {
+    web_sys::window()
+        .map(|w| w.navigator().languages().iter().filter_map(|tag| tag.as_string()).collect())
+        .unwrap_or_default()
+}
+
 async fn run() -> Result<(), String> {
     let canvas = document()
         .and_then(|d| d.get_element_by_id(CANVAS_ID))
         .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
         .ok_or("the page has no canvas for Texel Lab")?;
-    let fonts = fetch_fonts().await?;
+    let language = starting_language();
+    crate::i18n::set_language(language);
+    let fonts = match FONTS.with(|fonts| fonts.borrow().clone()) {
+        Some(fonts) => fonts,
+        None => {
+            // Korean's font is fetched beside the others, only when Korean is shown.
+            let korean = (language == crate::i18n::Language::Ko).then(start_korean_font_fetch).flatten();
+            let fonts = fetch_fonts().await?;
+            if let Some(korean) = korean {
+                match korean.await {
+                    Ok(bytes) => KOREAN_FONT.with(|font| *font.borrow_mut() = Some(bytes)),
+                    Err(err) => log::warn!("{err}"),
+                }
+            }
+            FONTS.with(|cell| *cell.borrow_mut() = Some(fonts.clone()));
+            fonts
+        }
+    };
     let link = link_from_address();
     let options = eframe::WebOptions { wgpu_options: crate::setup::wgpu_configuration(), ..Default::default() };
-    eframe::WebRunner::new()
+    let runner = eframe::WebRunner::new();
+    runner
         .start(
             canvas,
             options,
             Box::new(move |cc| {
-                cc.egui_ctx.set_fonts(crate::fonts::definitions_from(fonts));
+                let mut definitions = crate::fonts::definitions_from(fonts);
+                if let Some(korean) = KOREAN_FONT.with(|font| font.borrow().clone()) {
+                    crate::fonts::with_korean(&mut definitions, korean);
+                }
+                cc.egui_ctx.set_fonts(definitions);
+                CONTEXT.with(|ctx| *ctx.borrow_mut() = Some(cc.egui_ctx.clone()));
                 Ok(Box::new(crate::TexelApp::new(cc, &link)?))
             }),
         )
         .await
-        .map_err(|err| {
-            format!(
-                "Texel Lab needs WebGPU or WebGL2, and neither could start in this browser ({}). \
-                 Try a current Chrome, Edge, Firefox or Safari, with hardware acceleration on.",
-                js_error(err)
-            )
-        })?;
+        .map_err(|err| crate::i18n::fill(crate::i18n::ui().no_webgpu_or_webgl2, &[&js_error(err)]))?;
+    RUNNER.with(|cell| *cell.borrow_mut() = Some(runner));
+    watch_for_context_loss();
     if let Some(loading) = document().and_then(|d| d.get_element_by_id(LOADING_ID)) {
         loading.remove();
     }
     Ok(())
+}
+
+thread_local! {
+    /// The canvas lost its WebGL context (`webglcontextlost`).
+    static CONTEXT_LOST: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// A lost WebGL context is an event on the canvas, not a wgpu device loss.
+fn watch_for_context_loss() {
+    CONTEXT_LOST.with(|lost| lost.set(false));
+    let Some(canvas) = document().and_then(|d| d.get_element_by_id(CANVAS_ID)) else { return };
+    let on_lost = wasm_bindgen::closure::Closure::<dyn FnMut(web_sys::Event)>::new(|event: web_sys::Event| {
+        event.prevent_default();
+        CONTEXT_LOST.with(|lost| lost.set(true));
+        // Wake the app: the runner draws on input and on request only.
+        CONTEXT.with(|ctx| {
+            if let Some(ctx) = ctx.borrow().as_ref() {
+                ctx.request_repaint();
+            }
+        });
+    });
+    let _ = canvas.add_event_listener_with_callback("webglcontextlost", on_lost.as_ref().unchecked_ref());
+    on_lost.forget();
+}
+
+/// Why the canvas's context is gone, if it is.
+pub fn context_lost() -> Option<String> {
+    CONTEXT_LOST.with(std::cell::Cell::get).then(|| "the WebGL context was lost".to_owned())
+}
+
+/// After a device loss: the runner goes, a fresh canvas takes the old
+/// one's place (a lost WebGL context stays lost on its canvas), and a new
+/// runner starts a new device, egui renderer and app on the saved state.
+pub fn restart() {
+    wasm_bindgen_futures::spawn_local(async {
+        if let Some(runner) = RUNNER.with(|cell| cell.borrow_mut().take()) {
+            runner.destroy();
+        }
+        if let Some(old) = document().and_then(|d| d.get_element_by_id(CANVAS_ID))
+            && let Ok(fresh) = old.clone_node()
+        {
+            let _ = old.replace_with_with_node_1(&fresh);
+        }
+        crate::recovery::mark_recovered();
+        if let Err(message) = run().await {
+            show_failure(&message);
+        }
+    });
+}
+
+/// Starts fetching the Hangul font (`None` once it is here).
+fn start_korean_font_fetch() -> Option<impl Future<Output = Result<Vec<u8>, String>>> {
+    if KOREAN_FONT.with(|font| font.borrow().is_some()) {
+        return None;
+    }
+    let window = web_sys::window()?;
+    let url = format!("{FONT_URL}{}", crate::fonts::KOREAN_FONT.1);
+    let promise = window.fetch_with_str(&url);
+    Some(async move { fetch_bytes(promise, &url).await.map_err(|e| format!("the Korean font could not load: {e}")) })
+}
+
+/// Korean is shown: fetch its font if it is not here yet, then give egui the fonts with it.
+pub fn ensure_korean_font(ctx: &egui::Context) {
+    let Some(fetch) = start_korean_font_fetch() else { return };
+    let ctx = ctx.clone();
+    wasm_bindgen_futures::spawn_local(async move {
+        match fetch.await {
+            Ok(bytes) => {
+                KOREAN_FONT.with(|font| *font.borrow_mut() = Some(bytes.clone()));
+                let mut definitions =
+                    crate::fonts::definitions_from(FONTS.with(|fonts| fonts.borrow().clone()).unwrap_or_default());
+                crate::fonts::with_korean(&mut definitions, bytes);
+                ctx.set_fonts(definitions);
+                ctx.request_repaint();
+            }
+            Err(err) => log::warn!("{err}"),
+        }
+    });
 }
 
 async fn fetch_bytes(promise: js_sys::Promise, url: &str) -> Result<Vec<u8>, String> {
@@ -98,7 +225,8 @@ async fn fetch_fonts() -> Result<Vec<(String, Vec<u8>)>, String> {
         .collect();
     let mut fonts = Vec::new();
     for (name, promise, url) in pending {
-        let bytes = fetch_bytes(promise, &url).await.map_err(|e| format!("the UI font could not load: {e}"))?;
+        let bytes =
+            fetch_bytes(promise, &url).await.map_err(|e| crate::i18n::fill(crate::i18n::ui().font_failed, &[&e]))?;
         fonts.push(((*name).to_owned(), bytes));
     }
     Ok(fonts)
@@ -110,13 +238,59 @@ fn link_from_address() -> texel_core::link::Link {
     texel_core::link::Link::parse(&hash)
 }
 
-/// Keeps the address bar's link on what is shown (scene and lesson).
-pub fn set_link(link: &texel_core::link::Link) {
-    if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
+/// The address bar shows `link` (scene and lesson): a new history entry, so
+/// the back button returns to what was shown before; the first one replaces
+/// the page's own entry.
+pub fn push_address(link: &texel_core::link::Link) {
+    let fragment = link.to_fragment();
+    if let Some(window) = web_sys::window()
+        && let Ok(history) = window.history()
+    {
+        let hash = window.location().hash().unwrap_or_default();
         // Failing to update the link changes nothing on screen.
-        let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&link.to_fragment()));
+        if hash.is_empty() || hash == "#" {
+            let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&fragment));
+        } else if hash != fragment {
+            let _ = history.push_state_with_url(&JsValue::NULL, "", Some(&fragment));
+        }
     }
     report_lesson(link.lesson.as_deref());
+}
+
+/// The page's fragment now (the back and forward buttons change it).
+pub fn location_hash() -> String {
+    web_sys::window().and_then(|w| w.location().hash().ok()).unwrap_or_default()
+}
+
+/// The page's address with `fragment` in place of its own.
+pub fn page_address(fragment: &str) -> String {
+    let href = web_sys::window().and_then(|w| w.location().href().ok()).unwrap_or_default();
+    let page = href.split_once('#').map_or(href.as_str(), |(page, _)| page);
+    format!("{page}{fragment}")
+}
+
+/// Saves `bytes` as a download called `name`.
+pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
+    let parts = js_sys::Array::new();
+    parts.push(&js_sys::Uint8Array::from(bytes));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type(mime);
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(js_error)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js_error)?;
+    let document = document().ok_or("no document")?;
+    let anchor: web_sys::HtmlAnchorElement =
+        document.create_element("a").map_err(js_error)?.dyn_into().map_err(|_| "no anchor element")?;
+    anchor.set_href(&url);
+    anchor.set_download(name);
+    anchor.click();
+    // The download has started by the next task; then the blob can go.
+    let revoke = wasm_bindgen::closure::Closure::once_into_js(move || {
+        let _ = web_sys::Url::revoke_object_url(&url);
+    });
+    if let Some(window) = web_sys::window() {
+        let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 10_000);
+    }
+    Ok(())
 }
 
 /// `window.texelStatus.lesson` and `.lessons` for the browser tests.
@@ -155,6 +329,7 @@ pub fn report_first_frame(
     first_frame_seconds: f64,
     viewport: egui::Rect,
     lesson: Option<&str>,
+    recovered: bool,
 ) {
     let status = js_sys::Object::new();
     let set = |key: &str, value: JsValue| {
@@ -168,11 +343,67 @@ pub fn report_first_frame(
         rect.push(&JsValue::from_f64(f64::from(value)));
     }
     set("viewport", rect.into());
+    set("language", JsValue::from_str(crate::i18n::language().code()));
+    set("recovered", JsValue::from_bool(recovered));
+    set("timestamps", JsValue::from_bool(caps.timestamp_query));
     if let Some(window) = web_sys::window() {
         let _ = js_sys::Reflect::set(&window, &JsValue::from_str("texelStatus"), &status);
     }
     report_lesson(lesson);
     log::info!("first frame after {:.0} ms on {}", first_frame_seconds * 1000.0, caps.backend_label());
+}
+
+/// `window.texelLayout = { viewport, settings, screen, phone, sheetOpen, language, controls }`
+/// and `window.texelLink` (the link to what is on screen, now and then)
+/// for the browser tests: where the picture and the panels are (points), and
+/// the smallest control's height. Written when it changes.
+pub fn report_layout(
+    ctx: &egui::Context,
+    viewport: egui::Rect,
+    settings: Option<egui::Rect>,
+    (phone, sheet_open): (bool, bool),
+    link: Option<String>,
+) {
+    thread_local! {
+        static LAST: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
+    }
+    let rect = |r: egui::Rect| [r.min.x, r.min.y, r.width(), r.height()];
+    let controls: serde_json::Map<String, serde_json::Value> = crate::panels::layout::take_controls(ctx)
+        .0
+        .into_iter()
+        .filter(|(_, r)| r.is_positive())
+        .map(|(name, r)| (name, serde_json::json!(rect(r))))
+        .collect();
+    let json = serde_json::json!({
+        "viewport": rect(viewport),
+        "settings": settings.map(rect),
+        "screen": rect(ctx.content_rect()),
+        "phone": phone,
+        "sheetOpen": sheet_open,
+        "language": crate::i18n::language().code(),
+        "controls": controls,
+    })
+    .to_string();
+    if let (Some(link), Some(window)) = (link, web_sys::window()) {
+        let _ = js_sys::Reflect::set(&window, &JsValue::from_str("texelLink"), &JsValue::from_str(&link));
+    }
+    let changed = LAST.with(|last| {
+        let changed = *last.borrow() != json;
+        if changed {
+            *last.borrow_mut() = json.clone();
+        }
+        changed
+    });
+    if changed && let (Some(window), Ok(value)) = (web_sys::window(), js_sys::JSON::parse(&json)) {
+        let _ = js_sys::Reflect::set(&window, &JsValue::from_str("texelLayout"), &value);
+    }
+}
+
+/// `window.texelCopiedLink`: the address the "Copy link" button just copied.
+pub fn report_copied_link(address: &str) {
+    if let Some(window) = web_sys::window() {
+        let _ = js_sys::Reflect::set(&window, &JsValue::from_str("texelCopiedLink"), &JsValue::from_str(address));
+    }
 }
 
 /// The texel inspector's latest report as `window.texelInspection` (what

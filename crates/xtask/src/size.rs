@@ -11,6 +11,10 @@ pub struct SiteSize {
     pub wasm_brotli: usize,
     /// wasm + js + html, gzip: the first-visit download budget (2.5 MB).
     pub app_gzip: usize,
+    /// The UI fonts every visit fetches before its first frame, gzip.
+    pub fonts_gzip: usize,
+    /// The Hangul font a Korean visit fetches too, gzip.
+    pub korean_font_gzip: usize,
 }
 
 fn gzip(bytes: &[u8]) -> anyhow::Result<usize> {
@@ -33,7 +37,16 @@ pub fn build_release_site() -> anyhow::Result<()> {
 
 pub fn measure() -> anyhow::Result<SiteSize> {
     let dist = install::root().join("dist");
-    let mut size = SiteSize { wasm_raw: 0, wasm_gzip: 0, wasm_brotli: 0, app_gzip: 0 };
+    let mut size =
+        SiteSize { wasm_raw: 0, wasm_gzip: 0, wasm_brotli: 0, app_gzip: 0, fonts_gzip: 0, korean_font_gzip: 0 };
+    // The same files as `texel_app::fonts::WEB_FONTS` and `KOREAN_FONT`.
+    for (file, korean) in
+        [("Ubuntu-Light.ttf", false), ("Hack-Regular.ttf", false), ("egui-icons.ttf", false), ("TexelHangul.ttf", true)]
+    {
+        let path = dist.join("assets/fonts").join(file);
+        let zipped = gzip(&std::fs::read(&path).with_context(|| format!("reading {}", path.display()))?)?;
+        if korean { size.korean_font_gzip += zipped } else { size.fonts_gzip += zipped }
+    }
     for entry in std::fs::read_dir(&dist).with_context(|| format!("reading {}", dist.display()))? {
         let path = entry?.path();
         let extension = path.extension().and_then(|e| e.to_str()).unwrap_or("");
@@ -60,6 +73,13 @@ pub fn print(size: &SiteSize) {
         mb(size.wasm_gzip),
         mb(size.wasm_brotli),
         mb(size.app_gzip)
+    );
+    println!(
+        "size: fonts before the first frame {:.2} MB gzip; first visit with fonts: English {:.2} MB, Korean {:.2} MB gzip (the Hangul font {:.2} MB)",
+        mb(size.fonts_gzip),
+        mb(size.app_gzip + size.fonts_gzip),
+        mb(size.app_gzip + size.fonts_gzip + size.korean_font_gzip),
+        mb(size.korean_font_gzip)
     );
 }
 

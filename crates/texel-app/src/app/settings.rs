@@ -1,0 +1,141 @@
+//! The side panel (or the phone's sheet): the site's own controls, the
+//! lecture, the scene picker and each facet's section of the open scene.
+
+use super::TexelApp;
+use crate::panels::{self, animation::AnimationClock, section};
+
+impl TexelApp {
+    pub(super) fn settings_ui(&mut self, ui: &mut egui::Ui) {
+        let words = crate::i18n::ui();
+        ui.heading("Texel Lab");
+        ui.weak(words.app_subtitle);
+        self.site_ui(ui);
+        ui.separator();
+        let text = crate::lecture_text();
+        let mut action = None;
+        section(ui, text.lecture, |ui| action = self.lecture.ui(ui, text));
+        if let Some(action) = action {
+            self.lesson_action(action);
+        }
+        section(ui, words.section_scene, |ui| {
+            if let Some(entry) = panels::scene_picker::ui(ui, self.entry.name) {
+                self.switch_to(entry);
+            }
+        });
+        let mut files = crate::file_open::FileOpener { inbox: &self.inbox, path: &mut self.open_path };
+        let shown = self
+            .scene
+            .options_mut()
+            .and_then(|options| panels::OPTION_PANELS.iter().find(|panel| (panel.show)(ui, &mut *options, &mut files)));
+        let panel_opens_files = shown.is_some_and(|panel| panel.opens_files);
+        let support = texel_render::sampling::backend_support(&self.gpu.caps);
+        let book_text = text.book;
+        let notes = self.scene.book_notes(crate::lecture_text().book);
+        let book = panels::book::book_view(&(self.entry.default_state)());
+        if let Some(view) = self.scene.lit_view_mut() {
+            section(ui, book_text.colour_space_title, |ui| panels::book::colour_ui(ui, view, &notes, book_text));
+        }
+        let sampler_note = self.scene.sampler_note(crate::lecture_text().book);
+        if let Some(sampler) = self.scene.sampler_mut() {
+            section(ui, words.section_sampler, |ui| {
+                if let Some(note) = sampler_note {
+                    ui.label(note);
+                }
+                panels::sampler::ui(ui, sampler, support);
+            });
+            let plan = texel_render::sampling::plan_for(&self.gpu.caps, sampler);
+            let desc = *sampler;
+            let texture = self.scene.texture_facts();
+            let back_buffer = self.scene.state().lit_view().map(|view| view.colour_space);
+            let selected = &mut self.code_tab;
+            egui::CollapsingHeader::new(words.section_code).default_open(false).show(ui, |ui| {
+                panels::code::path_ui(ui, selected, texture.as_ref(), &desc, &plan, back_buffer);
+            });
+        }
+        if self.scene.can_inspect() {
+            section(ui, words.section_inspector, |ui| self.inspector.ui(ui));
+        }
+        if self.scene.is_animated() {
+            section(ui, words.section_animation, |ui| self.clock.ui(ui));
+        }
+        let time = self.clock.time;
+        if let Some(facet) = self.scene.texture_transforms_mut() {
+            section(ui, words.section_texture_transform, |ui| self.transform_panel.ui(ui, facet, time));
+        }
+        if let Some(camera) = self.scene.camera_mut() {
+            let default = self.default_camera;
+            section(ui, words.section_camera, |ui| {
+                panels::camera::ui(ui, camera, &default);
+                panels::book::lens_ui(ui, &mut camera.lens, &default.lens, book_text);
+            });
+        }
+        if let Some(view) = self.scene.lit_view_mut() {
+            section(ui, words.section_lights, |ui| {
+                panels::lighting::lights_ui(ui, &mut view.light_strengths);
+                panels::book::ambient_ui(ui, &mut view.ambient_light, book.ambient_light, book_text);
+            });
+        }
+        if let Some(accept) = self.scene.accepted_files().filter(|_| !panel_opens_files) {
+            section(ui, words.section_your_texture, |ui| {
+                ui.weak(words.your_texture_hint);
+                crate::file_open::FileOpener { inbox: &self.inbox, path: &mut self.open_path }.ui(ui, accept);
+            });
+        }
+        if let Some(view) = self.scene.lit_view_mut().filter(|view| !view.materials.is_empty()) {
+            section(ui, book_text.materials_title, |ui| panels::book::materials_ui(ui, view, &book, book_text));
+        }
+        ui.separator();
+        ui.horizontal_wrapped(|ui| {
+            if ui.button(words.reset_to_book).clicked() {
+                self.scene.reset();
+                self.clock = AnimationClock::default();
+            }
+            if ui.button(words.reset_everything).on_hover_text(words.reset_everything_hint).clicked() {
+                self.reset_everything(ui.ctx());
+            }
+        });
+    }
+
+    /// The site's own controls: language, link, screenshot, overlay, reset everything.
+    fn site_ui(&mut self, ui: &mut egui::Ui) {
+        let text = crate::i18n::ui();
+        ui.horizontal_wrapped(|ui| {
+            ui.label(text.language);
+            for language in crate::i18n::Language::ALL {
+                let selected = crate::i18n::language() == language;
+                if ui.selectable_label(selected, language.native_name()).clicked() && !selected {
+                    self.set_language(ui.ctx(), language);
+                }
+            }
+        });
+        ui.horizontal_wrapped(|ui| {
+            let copy = ui.button(text.copy_link).on_hover_text(text.copy_link_hint);
+            panels::layout::mark(ui, "copyLink", &copy);
+            if copy.clicked() {
+                let link = self.current_link().to_fragment();
+                let address = crate::web_address(&link);
+                ui.ctx().copy_text(address.clone());
+                #[cfg(target_arch = "wasm32")]
+                crate::web::report_copied_link(&address);
+                self.copied_link = Some(address);
+            }
+            let save = ui.button(text.screenshot).on_hover_text(text.screenshot_hint);
+            panels::layout::mark(ui, "screenshot", &save);
+            if save.clicked() {
+                self.start_capture();
+            }
+            ui.checkbox(&mut self.capture_full_hd, "1920 × 1080");
+        });
+        if let Some(link) = &mut self.copied_link {
+            ui.add(egui::TextEdit::singleline(link).desired_width(f32::INFINITY));
+        }
+        ui.checkbox(&mut self.overlay, text.overlay);
+    }
+
+    /// Switches the UI's words (and, on the web, fetches the Hangul font first time).
+    fn set_language(&mut self, ctx: &egui::Context, language: crate::i18n::Language) {
+        self.chosen_language = Some(language);
+        crate::i18n::set_language(language);
+        crate::fonts::ensure_language(ctx, language);
+    }
+}

@@ -1,0 +1,142 @@
+//! What survives a reload and what a link carries. The saved form is JSON
+//! in eframe's storage (local storage on the web, a file natively); a link
+//! is the `#scene=...&lesson=...&set=path=value` fragment with only what
+//! differs from where the scene or lesson starts.
+
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use texel_core::lecture::lessons::{LESSONS, Lesson};
+use texel_core::link::Link;
+use texel_core::state::{assign, diff_assignments};
+use texel_render::{SceneEntry, registry};
+
+/// The key of the saved form in eframe's storage.
+pub const STORAGE_KEY: &str = "texel-lab";
+/// Bumped when the saved form changes in a way older forms cannot be read as.
+pub const SAVED_VERSION: u32 = 1;
+/// Longest saved form read back (a scene's state is a few KB).
+const MAX_SAVED_BYTES: usize = 1 << 20;
+
+/// Everything a reload keeps besides egui's own memory (panel sizes, open sections).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Saved {
+    pub version: u32,
+    pub scene: String,
+    pub lesson: Option<String>,
+    /// `en` or `ko`: the language the user chose (none: the browser's).
+    pub language: Option<String>,
+    /// The scene's whole state, as `texel state` prints it.
+    pub state: Value,
+    /// The animation clock.
+    #[serde(default)]
+    pub time: f32,
+    /// The address the page showed when this was saved: a reload opens the
+    /// same address and gets the saved state, another link wins.
+    #[serde(default)]
+    pub address: String,
+}
+
+/// Why a saved form was not used.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SavedError {
+    TooLarge(usize),
+    Unreadable(String),
+    OlderVersion(u32),
+    UnknownScene(String),
+}
+
+impl std::fmt::Display for SavedError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::TooLarge(bytes) => write!(f, "{bytes} bytes"),
+            Self::Unreadable(reason) => write!(f, "{reason}"),
+            Self::OlderVersion(version) => write!(f, "version {version}"),
+            Self::UnknownScene(scene) => write!(f, "scene `{scene}`"),
+        }
+    }
+}
+
+impl Saved {
+    pub fn to_text(&self) -> String {
+        serde_json::to_string(self).unwrap_or_default()
+    }
+
+    /// The saved form, if it is one this version reads; the scene must exist
+    /// (its state is checked when the scene takes it).
+    pub fn from_text(text: &str) -> Result<Self, SavedError> {
+        if text.len() > MAX_SAVED_BYTES {
+            return Err(SavedError::TooLarge(text.len()));
+        }
+        let value: Value = serde_json::from_str(text).map_err(|err| SavedError::Unreadable(err.to_string()))?;
+        let version = value.get("version").and_then(Value::as_u64).unwrap_or(0) as u32;
+        if version != SAVED_VERSION {
+            return Err(SavedError::OlderVersion(version));
+        }
+        let saved: Saved = serde_json::from_value(value).map_err(|err| SavedError::Unreadable(err.to_string()))?;
+        if registry::find(&saved.scene).is_err() {
+            return Err(SavedError::UnknownScene(saved.scene));
+        }
+        Ok(saved)
+    }
+}
+
+/// Where a scene starts: its defaults, then the lesson's assignments when the lesson is on that scene.
+pub fn starting_state(entry: &SceneEntry, lesson: Option<&Lesson>) -> Value {
+    let mut state = (entry.default_state)();
+    for assignment in lesson.filter(|lesson| lesson.scene == entry.name).map_or(&[][..], |lesson| lesson.set) {
+        // The lesson table's own assignments are checked by its tests.
+        let _ = assign(&mut state, assignment);
+    }
+    state
+}
+
+/// The link to what is on screen: the scene, the lesson, each setting that
+/// differs from where they start, and the inspected point.
+pub fn link_to(entry: &SceneEntry, lesson: Option<usize>, state: &Value, inspect: Option<[f32; 2]>) -> Link {
+    let lesson = lesson.and_then(|index| LESSONS.get(index));
+    Link {
+        scene: Some(entry.name.to_owned()),
+        lesson: lesson.map(|lesson| lesson.id.to_owned()),
+        set: diff_assignments(&starting_state(entry, lesson), state),
+        inspect: inspect.map(|[x, y]| format!("{x:.4},{y:.4}")),
+        ignored: Vec::new(),
+    }
+}
+
+/// The scene and lesson a link's address names, for the history (back and forward step through these).
+pub fn address_of(link: &Link) -> Link {
+    Link { scene: link.scene.clone(), lesson: link.lesson.clone(), ..Link::default() }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn saved(scene: &str) -> Saved {
+        Saved {
+            version: SAVED_VERSION,
+            scene: scene.to_owned(),
+            lesson: None,
+            language: Some("ko".into()),
+            state: serde_json::json!({}),
+            time: 1.5,
+            address: "#scene=crate".into(),
+        }
+    }
+
+    #[test]
+    fn saved_forms_round_trip_and_bad_ones_are_refused() {
+        let form = saved("crate");
+        assert_eq!(Saved::from_text(&form.to_text()), Ok(form));
+        assert!(matches!(Saved::from_text("{not json"), Err(SavedError::Unreadable(_))));
+        assert!(matches!(Saved::from_text(r#"{"version":0,"scene":"crate"}"#), Err(SavedError::OlderVersion(0))));
+        assert!(matches!(Saved::from_text(&saved("teapot").to_text()), Err(SavedError::UnknownScene(_))));
+        let huge = format!("\"{}\"", "x".repeat(MAX_SAVED_BYTES + 1));
+        assert!(matches!(Saved::from_text(&huge), Err(SavedError::TooLarge(_))));
+        let wrong_type = SAVED_VERSION.to_string();
+        assert!(matches!(
+            Saved::from_text(&format!(r#"{{"version":{wrong_type},"scene":3}}"#)),
+            Err(SavedError::Unreadable(_))
+        ));
+    }
+}
