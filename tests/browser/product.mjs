@@ -72,6 +72,18 @@ export async function checkLanguages(config, tools, baseUrl) {
       if (language === 'en' && korean.length) problems.push('an English visit fetched the Korean font');
       if (language === 'en' && fonts.length !== 3) problems.push(`an English visit fetched ${fonts.length} fonts (3 expected)`);
       if (language === 'ko' && korean.length !== 1) problems.push(`a Korean visit fetched the Korean font ${korean.length} times`);
+      if (language === 'en') {
+        // The picker switches to Korean (fetching the Hangul font then), and a reload keeps it.
+        await press(page, 'language:ko');
+        await waitForLayout(page, () => window.texelLayout?.language === 'ko').catch(() => problems.push('the picker did not switch to Korean'));
+        await page.waitForTimeout(2600);
+        if (!fonts.some((f) => /TexelHangul/.test(f.name))) problems.push('switching to Korean did not fetch the Hangul font');
+        await page.reload();
+        await page.waitForFunction(() => window.texelStatus?.firstFrameMs !== undefined, null, { timeout: 120_000 });
+        const reloaded = await page.evaluate(() => window.texelStatus.language);
+        summary.chosenThenReloaded = reloaded;
+        if (reloaded !== 'ko') problems.push(`after choosing Korean and reloading the app speaks ${reloaded}`);
+      }
       if (consoleErrors.length) problems.push(`${locale}: console errors: ${consoleErrors.join(' | ')}`);
       await page.close();
     } finally {

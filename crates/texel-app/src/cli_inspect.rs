@@ -52,7 +52,8 @@ pub fn run(args: &InspectArgs) -> anyhow::Result<()> {
         (None, false) => println!("pixel ({}, {}) shows no textured item (the background)", pixel[0], pixel[1]),
         (Some(report), true) => println!("{}", serde_json::to_string_pretty(&report)?),
         (Some(report), false) => {
-            for (name, value) in report.rows() {
+            // The CLI speaks English, whatever the language of the app.
+            for (name, value) in report.rows_in(texel_core::lecture::catalogue::EN.inspect) {
                 println!("{name}: {value}");
             }
         }

@@ -126,7 +126,7 @@ impl SceneViewport {
                 ui.painter().galley(corner, galley, egui::Color32::WHITE);
             }
         }
-        for label in scene.labels(width, height) {
+        for label in scene.overlay_labels(width, height, crate::lecture_text().book) {
             let at = rect.min + egui::vec2(label.at[0] * rect.width(), label.at[1] * rect.height());
             ui.painter().text(
                 at,

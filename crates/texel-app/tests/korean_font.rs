@@ -20,10 +20,13 @@ const KS_X_1001_HANGUL: &str = include_str!("data/ks_x_1001_hangul.txt");
 
 /// The Korean catalogue sources the subset is made from (the list in
 /// `crates/xtask/src/korean_font.rs`), relative to the workspace.
-const CATALOGUE_SOURCES: [&str; 3] = [
+const CATALOGUE_SOURCES: [&str; 6] = [
     "crates/texel-app/src/i18n/ko.rs",
     "crates/texel-core/src/lecture/catalogue_ko.rs",
     "crates/texel-core/src/lecture/book_text_ko.rs",
+    "crates/texel-core/src/lecture/sampler_text_ko.rs",
+    "crates/texel-core/src/lecture/inspect_text_ko.rs",
+    "crates/texel-core/src/lecture/dds_text_ko.rs",
 ];
 
 /// A font file of `assets/fonts/`, by name.
@@ -104,7 +107,7 @@ fn assert_drawn(what: &str, text: &str, fonts: &[Font]) {
 }
 
 /// Everything the Korean catalogues say, as one string (the lecture
-/// catalogue's `{:?}` includes its book texts).
+/// catalogue's `{:?}` includes its book, sampler, inspector and DDS texts).
 fn korean_strings() -> String {
     format!("{:?}{:?}", texel_app::i18n::ko::KO, texel_core::lecture::catalogue::KO)
 }

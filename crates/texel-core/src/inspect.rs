@@ -4,7 +4,9 @@
 //! reference sampler and the book's lighting, as a report a student can
 //! follow number by number.
 
-use crate::d3d12_sampler::{Lod, SampleResult, SamplerDesc, Texture2d, sample};
+use crate::d3d12_sampler::{FilterMode, Lod, SampleResult, SamplerDesc, Texture2d, sample};
+use crate::lecture::inspect_text::InspectText;
+use crate::lecture::template::fill;
 use crate::lighting::{DirectionalLight, Material, shininess_exponent};
 use glam::Vec3;
 use serde::Serialize;
@@ -273,83 +275,108 @@ impl Report {
         })
     }
 
-    /// The report as (name, value) rows, in the order the lecture follows.
+    /// The report as (name, value) rows, in the order the lecture follows,
+    /// in English: what `texel inspect` prints ([`Report::rows_in`] with
+    /// the English [`InspectText`]).
     pub fn rows(&self) -> Vec<(String, String)> {
+        self.rows_in(&crate::lecture::inspect_text::EN)
+    }
+
+    /// The report as (name, value) rows, in the order the lecture follows,
+    /// in the words of `text` (the UI language's [`InspectText`]). Only the
+    /// words change with the language: the object and material names, the
+    /// HLSL names and the numbers stay, and the JSON report has no words.
+    pub fn rows_in(&self, text: &InspectText) -> Vec<(String, String)> {
         let r = &self.reference.report;
         let d = &self.data;
+        let filter = |mode: FilterMode| match mode {
+            FilterMode::Point => text.point,
+            FilterMode::Linear => text.linear,
+        };
+        let steps =
+            fill(if r.anisotropic_steps == 1 { text.step_one } else { text.step_many }, &[&r.anisotropic_steps]);
         let mut rows = vec![
-            ("pixel".to_owned(), format!("({}, {})", self.pixel[0], self.pixel[1])),
-            ("object".to_owned(), format!("{} ({})", self.object, self.material)),
-            ("mesh uv".to_owned(), v2(d.uv)),
-            ("texC (after gTexTransform, gMatTransform)".to_owned(), v2(d.tex_c)),
-            ("d(texC)/dx".to_owned(), format!("{} uv = {} texels", v2(d.ddx), v2(self.texels_ddx))),
-            ("d(texC)/dy".to_owned(), format!("{} uv = {} texels", v2(d.ddy), v2(self.texels_ddy))),
+            (text.row_pixel.to_owned(), format!("({}, {})", self.pixel[0], self.pixel[1])),
+            (text.row_object.to_owned(), format!("{} ({})", self.object, self.material)),
+            (text.row_mesh_uv.to_owned(), v2(d.uv)),
+            (text.row_tex_c.to_owned(), v2(d.tex_c)),
+            ("d(texC)/dx".to_owned(), fill(text.derivative, &[&v2(d.ddx), &v2(self.texels_ddx)])),
+            ("d(texC)/dy".to_owned(), fill(text.derivative, &[&v2(d.ddy), &v2(self.texels_ddy)])),
             (
                 "LOD".to_owned(),
-                format!(
-                    "{:.3} (anisotropy {:.2}, {} step{}) -> biased {:.3} -> clamped {:.3}: {}",
-                    r.computed_lod,
-                    r.anisotropy_ratio,
-                    r.anisotropic_steps,
-                    if r.anisotropic_steps == 1 { "" } else { "s" },
-                    r.biased_lod,
-                    r.clamped_lod,
-                    if r.magnified { "magnified (mag filter, level 0)" } else { "minified" }
+                fill(
+                    text.lod,
+                    &[
+                        &format!("{:.3}", r.computed_lod),
+                        &format!("{:.2}", r.anisotropy_ratio),
+                        &steps,
+                        &format!("{:.3}", r.biased_lod),
+                        &format!("{:.3}", r.clamped_lod),
+                        &if r.magnified { text.magnified } else { text.minified },
+                    ],
                 ),
             ),
-            ("filters".to_owned(), format!("texel {:?}, mip {:?}", r.texel_filter, r.mip_filter)),
+            (text.row_filters.to_owned(), fill(text.filters, &[&filter(r.texel_filter), &filter(r.mip_filter)])),
         ];
         for level in &r.levels {
             let [u, v] = d.tex_c;
             let (s, t) = (u * level.width as f32 - 0.5, v * level.height as f32 - 0.5);
             rows.push((
-                format!("level {} ({} x {})", level.level, level.width, level.height),
-                format!(
-                    "weight {:.3}; u*W - 0.5 = {} + {:.3}, v*H - 0.5 = {} + {:.3}",
-                    level.weight,
-                    s.floor(),
-                    s - s.floor(),
-                    t.floor(),
-                    t - t.floor()
+                fill(text.row_level, &[&level.level, &level.width, &level.height]),
+                fill(
+                    text.level,
+                    &[
+                        &format!("{:.3}", level.weight),
+                        &s.floor(),
+                        &format!("{:.3}", s - s.floor()),
+                        &t.floor(),
+                        &format!("{:.3}", t - t.floor()),
+                    ],
                 ),
             ));
         }
-        rows.push(("taps".to_owned(), format!("{} texel fetches", r.taps.len())));
+        rows.push((text.row_taps.to_owned(), fill(text.taps, &[&r.taps.len()])));
         for tap in r.taps.iter().filter(|tap| tap.weight > 0.0).take(16) {
-            let texel = tap.texel.map_or("border".to_owned(), |[x, y]| format!("({x}, {y})"));
-            let stored = tap.texel.map_or(String::new(), |_| format!("stored {:?} ", self.stored_bytes(tap.value)));
+            let texel = tap.texel.map_or(text.border.to_owned(), |[x, y]| format!("({x}, {y})"));
+            let stored = tap
+                .texel
+                .map_or(String::new(), |_| fill(text.stored, &[&format!("{:?}", self.stored_bytes(tap.value))]));
             rows.push((
-                format!("  level {} ({}, {})", tap.level, tap.unaddressed[0], tap.unaddressed[1]),
-                format!(
-                    "-> {texel}: {stored}{} {} x weight {:.4}",
-                    if self.srgb { "decoded" } else { "read as" },
-                    v4(tap.value),
-                    tap.weight
+                fill(text.row_tap, &[&tap.level, &tap.unaddressed[0], &tap.unaddressed[1]]),
+                fill(
+                    text.tap,
+                    &[
+                        &texel,
+                        &stored,
+                        &if self.srgb { text.decoded } else { text.read_as },
+                        &v4(tap.value),
+                        &format!("{:.4}", tap.weight),
+                    ],
                 ),
             ));
         }
         rows.extend([
-            ("CPU reference".to_owned(), v4(self.reference.color)),
-            ("GPU sample".to_owned(), v4(d.gpu_sample)),
+            (text.row_cpu_reference.to_owned(), v4(self.reference.color)),
+            (text.row_gpu_sample.to_owned(), v4(d.gpu_sample)),
             ("|GPU - CPU|".to_owned(), format!("{:.5} ({:.2}/255)", self.difference, self.difference * 255.0)),
         ]);
         let Some(lighting) = &self.lighting else {
-            rows.push(("on screen (unlit)".to_owned(), v3([d.lit[0], d.lit[1], d.lit[2]])));
+            rows.push((text.row_unlit.to_owned(), v3([d.lit[0], d.lit[1], d.lit[2]])));
             return rows;
         };
         rows.extend([
-            ("albedo = DiffuseAlbedo x sample".to_owned(), v4(lighting.albedo)),
-            ("ambient = gAmbientLight x albedo".to_owned(), v3(lighting.ambient)),
+            (text.row_albedo.to_owned(), v4(lighting.albedo)),
+            (text.row_ambient.to_owned(), v3(lighting.ambient)),
         ]);
         for (i, light) in lighting.lights.iter().enumerate() {
             rows.push((
-                format!("light {i}"),
-                format!("N.L {:.3}: diffuse {} + specular {}", light.n_dot_l, v3(light.diffuse), v3(light.specular)),
+                fill(text.row_light, &[&i]),
+                fill(text.light, &[&format!("{:.3}", light.n_dot_l), &v3(light.diffuse), &v3(light.specular)]),
             ));
         }
         rows.extend([
-            ("lit (CPU)".to_owned(), v3(lighting.lit)),
-            ("lit (GPU)".to_owned(), v3([d.lit[0], d.lit[1], d.lit[2]])),
+            (text.row_lit_cpu.to_owned(), v3(lighting.lit)),
+            (text.row_lit_gpu.to_owned(), v3([d.lit[0], d.lit[1], d.lit[2]])),
         ]);
         rows
     }
@@ -375,6 +402,57 @@ mod tests {
         let data = PixelData::from_words(&words);
         assert_eq!((data.object, data.material, data.uv, data.tex_c), (3, 1, [0.25, 0.75], [1.5, -2.0]));
         assert_eq!((data.position, data.gpu_sample[2]), ([4.0, 5.0, 6.0], 0.125));
+    }
+
+    #[test]
+    fn rows_are_worded_in_the_words_given() {
+        use crate::lecture::inspect_text::{EN, KO};
+        let bytes: Vec<u8> = (0..16u8).flat_map(|i| [i * 16, 255 - i * 16, 128, 255]).collect();
+        let texture = Texture2d::from_srgb_rgba8(4, 4, &bytes).expect("texture");
+        let sampler = crate::d3d12_sampler::StaticSamplerPreset::all()[2].desc;
+        let data = PixelData { tex_c: [0.3, 0.6], ddx: [0.1, 0.0], ddy: [0.0, 0.1], ..PixelData::default() };
+        let context = Context {
+            object: "quad",
+            material_name: "tiles",
+            texture: &texture,
+            srgb: true,
+            sampler: &sampler,
+            lighting: None,
+        };
+        let report = report([12, 34], data, &context).expect("a report");
+        let en = report.rows();
+        assert_eq!(en, report.rows_in(&EN), "rows() is the English");
+        let ko = report.rows_in(&KO);
+        assert_eq!(en.len(), ko.len());
+        let value = |rows: &[(String, String)], name: &str| {
+            rows.iter()
+                .find(|(n, _)| n == name)
+                .map(|(_, v)| v.clone())
+                .unwrap_or_else(|| panic!("no {name}: {rows:?}"))
+        };
+        assert_eq!(value(&en, "object"), "quad (tiles)");
+        assert_eq!(value(&ko, "물체"), "quad (tiles)", "object and material names are identifiers");
+        assert_eq!(value(&en, "d(texC)/dx"), "(0.10000, 0.00000) uv = (0.40000, 0.00000) texels");
+        assert_eq!(value(&ko, "d(texC)/dx"), "(0.10000, 0.00000) uv = (0.40000, 0.00000) 텍셀");
+        assert_eq!(value(&en, "filters"), "texel Linear, mip Linear");
+        assert_eq!(value(&ko, "필터"), "텍셀 선형, 밉 선형");
+        let lod = value(&en, "LOD");
+        assert!(
+            lod.contains(" step") && lod.contains(") -> biased ") && lod.ends_with(": magnified (mag filter, level 0)")
+        );
+        assert!(value(&ko, "LOD").ends_with(": 확대 (확대 필터, 밉 수준 0)"));
+        assert!(
+            en.iter()
+                .any(|(n, v)| n.starts_with("  level 0 (") && v.contains(": stored [") && v.contains("] decoded ("))
+        );
+        assert!(
+            ko.iter().any(|(n, v)| n.starts_with("  밉 수준 0 (")
+                && v.contains(": 저장값 [")
+                && v.contains("], 디코딩 값 ("))
+        );
+        assert_eq!(value(&en, "CPU reference"), value(&ko, "CPU 기준값"));
+        assert_eq!(value(&en, "|GPU - CPU|"), value(&ko, "|GPU - CPU|"));
+        assert_eq!(en.last().map(|(n, _)| n.as_str()), Some("on screen (unlit)"));
     }
 
     #[test]

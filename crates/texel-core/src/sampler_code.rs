@@ -2,17 +2,18 @@
 //! a student would write, and the wgpu Rust and WGSL that actually run here.
 
 use crate::d3d12_sampler::{AddressMode, FilterMode, MAX_MAX_ANISOTROPY, SamplerDesc, StaticSamplerPreset};
+use crate::lecture::sampler_text::SamplerText;
 use crate::sampler_plan::{NativeAddress, NativeBorder, SamplePath, SamplerPlan};
 use std::fmt::Write as _;
 
-/// The four listings and the notes on what the web emulates.
+/// The four listings (code: their comments stay English, as the book's do;
+/// the notes on what the web emulates are [`code_notes`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SamplerCode {
     pub d3d12_cpp: String,
     pub hlsl: String,
     pub wgpu_rust: String,
     pub wgsl: String,
-    pub notes: Vec<String>,
 }
 
 /// `1.0f`, `-0.5f`, `D3D12_FLOAT32_MAX`.
@@ -206,21 +207,28 @@ fn wgsl(desc: &SamplerDesc, plan: &SamplerPlan) -> String {
 
 pub fn sampler_code(desc: &SamplerDesc, plan: &SamplerPlan) -> SamplerCode {
     let preset = StaticSamplerPreset::matching(desc);
-    let mut notes: Vec<String> = plan.emulations.iter().map(|e| format!("{}: {}", e.feature, e.instead)).collect();
-    notes.extend(plan.notes.iter().cloned());
     SamplerCode {
         d3d12_cpp: d3d12_cpp(desc, preset),
         hlsl: hlsl(preset),
         wgpu_rust: wgpu_rust(plan),
         wgsl: wgsl(desc, plan),
-        notes,
     }
+}
+
+/// The code panel's notes on what the web emulates (each emulation as
+/// "feature: what runs instead", then the plan's notes), in the words of
+/// `text` (the UI language's [`SamplerText`]; the CLI passes the English one).
+/// Empty when the WebGPU sampler matches the D3D12 one.
+pub fn code_notes(plan: &SamplerPlan, text: &SamplerText) -> Vec<String> {
+    let emulations = plan.emulations.iter().map(|emulation| emulation.text(text));
+    emulations.chain(plan.notes.iter().map(|note| note.text(text))).collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::d3d12_sampler::Filter;
+    use crate::lecture::sampler_text::{EN, KO};
     use crate::sampler_plan::{BackendSupport, PlanOptions, plan};
 
     const WEB: BackendSupport = BackendSupport { clamp_to_border: false, anisotropic_filtering: true };
@@ -234,7 +242,7 @@ mod tests {
         assert!(code.hlsl.contains("SamplerState gsamAnisotropicWrap : register(s4);"), "{}", code.hlsl);
         assert!(code.wgpu_rust.contains("anisotropy_clamp: 8,"), "{}", code.wgpu_rust);
         assert!(code.wgsl.contains("textureSample(diffuse_map, diffuse_sampler, pin.uv)"), "{}", code.wgsl);
-        assert!(code.notes.is_empty());
+        assert!(code_notes(&plan(&s4, WEB, PlanOptions::default()), &EN).is_empty());
         let s0 = StaticSamplerPreset::all()[0].desc;
         let code = sampler_code(&s0, &plan(&s0, WEB, PlanOptions::default()));
         assert!(code.d3d12_cpp.contains("D3D12_TEXTURE_ADDRESS_MODE_WRAP); // addressW"), "{}", code.d3d12_cpp);
@@ -249,14 +257,19 @@ mod tests {
             mip_lod_bias: 0.5,
             ..SamplerDesc::default()
         };
-        let code = sampler_code(&desc, &plan(&desc, WEB, PlanOptions::default()));
+        let plan = plan(&desc, WEB, PlanOptions::default());
+        let code = sampler_code(&desc, &plan);
         assert!(code.d3d12_cpp.contains("samplerDesc.Filter = D3D12_FILTER_MIN_LINEAR_MAG_MIP_POINT;"));
         assert!(code.d3d12_cpp.contains("samplerDesc.BorderColor[2] = 0.75f;"));
         assert!(code.d3d12_cpp.contains("samplerDesc.MaxLOD = D3D12_FLOAT32_MAX;"));
         assert!(code.hlsl.contains("gsamCustom : register(s0)"));
         assert!(code.wgsl.contains("manual path"));
-        assert!(code.notes.iter().any(|n| n.starts_with("AddressU = BORDER")));
-        assert!(code.notes.iter().any(|n| n.starts_with("MipLODBias")));
+        let notes = code_notes(&plan, &EN);
+        assert!(notes.iter().any(|n| n.starts_with("AddressU = BORDER")));
+        assert!(notes.iter().any(|n| n.starts_with("MipLODBias = 0.5: WebGPU samplers have no LOD bias")));
+        let korean = code_notes(&plan, &KO);
+        assert_eq!(korean.len(), notes.len());
+        assert!(korean.iter().any(|n| n.starts_with("MipLODBias = 0.5: WebGPU 샘플러에는 LOD 바이어스가 없으므로")));
     }
 
     #[test]

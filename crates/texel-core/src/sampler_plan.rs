@@ -18,7 +18,9 @@
 //!   place of out-of-range taps. A native ClampToBorder sampler is used only
 //!   when a test asks for it as a cross-check.
 
-use crate::d3d12_sampler::{AddressMode, AnisotropyUse, FilterMode, FilterReduction, SamplerDesc};
+use crate::d3d12_sampler::{AddressMode, AnisotropyUse, FilterMode, FilterReduction, SamplerDesc, WebGpuColourSupport};
+use crate::lecture::sampler_text::SamplerText;
+use crate::lecture::template::fill;
 use serde::Serialize;
 
 /// The LOD range wgpu samplers get at most: more levels than any texture has
@@ -114,13 +116,77 @@ pub struct BackendSupport {
 /// One thing the web cannot express directly, and what is done instead.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Emulation {
-    /// The D3D12 feature, e.g. `AddressU = BORDER`.
+    /// The D3D12 feature, e.g. `AddressU = BORDER` (identifiers and numbers only).
     pub feature: String,
-    /// What runs instead.
-    pub instead: String,
+    /// What runs instead (worded by [`Instead::text`]).
+    pub instead: Instead,
 }
 
-/// The plan for one sampler description on one backend.
+impl Emulation {
+    /// "feature: what runs instead", in the words of `text`.
+    pub fn text(&self, text: &SamplerText) -> String {
+        format!("{}: {}", self.feature, self.instead.text(text))
+    }
+}
+
+/// What runs instead of a D3D12 feature WebGPU lacks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Instead {
+    /// A MINIMUM_/MAXIMUM_/COMPARISON_ filter sampled as the standard one, and why WebGPU cannot do it.
+    StandardFilter(WebGpuColourSupport),
+    /// MIRROR_ONCE: |coordinate| through a CLAMP sampler.
+    MirrorOnceFolded,
+    /// BORDER: the shader's manual path.
+    ManualBorder,
+    /// MipLODBias: passed by the shader.
+    ShaderBias,
+    /// MinLOD > MaxLOD: both clamps get MinLOD.
+    BothClampsMinLod,
+}
+
+impl Instead {
+    /// In the words of `text` (the UI language's [`SamplerText`]; the CLI passes the English one).
+    pub fn text(self, text: &SamplerText) -> String {
+        match self {
+            Self::StandardFilter(support) => fill(text.instead_standard_filter, &[&support.explanation(text)]),
+            Self::MirrorOnceFolded => text.instead_mirror_once.to_owned(),
+            Self::ManualBorder => text.instead_manual_border.to_owned(),
+            Self::ShaderBias => text.instead_bias.to_owned(),
+            Self::BothClampsMinLod => text.instead_inverted_lod.to_owned(),
+        }
+    }
+}
+
+/// A fact worth telling the student that changes nothing in the picture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlanNote {
+    /// BORDER through wgpu's ClampToBorder (a test's cross-check), on `axis` (AddressU or AddressV).
+    NativeBorder { axis: &'static str },
+    /// MaxAnisotropy with a filter that ignores it (the rule, as [`AnisotropyUse::explanation`] words it).
+    AnisotropyIgnored(AnisotropyUse),
+    /// ANISOTROPIC on a device without anisotropic filtering: trilinear.
+    NoAnisotropicFiltering,
+    /// A MaxAnisotropy outside 1-16.
+    MaxAnisotropyOutOfRange(u32),
+}
+
+impl PlanNote {
+    /// In the words of `text`.
+    pub fn text(self, text: &SamplerText) -> String {
+        match self {
+            Self::NativeBorder { axis } => fill(text.note_native_border, &[&axis]),
+            Self::AnisotropyIgnored(rule) => rule.explanation(text),
+            Self::NoAnisotropicFiltering => text.note_no_anisotropic_filtering.to_owned(),
+            Self::MaxAnisotropyOutOfRange(value) => fill(text.note_max_anisotropy_range, &[&value]),
+        }
+    }
+}
+
+/// The plan for one sampler description on one backend. It holds no words:
+/// the panels word its emulations and notes in the UI's language
+/// ([`Emulation::text`], [`PlanNote::text`]).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SamplerPlan {
     pub native: NativeSampler,
@@ -128,7 +194,7 @@ pub struct SamplerPlan {
     pub emulations: Vec<Emulation>,
     /// Facts worth telling the student that change nothing in the picture
     /// (for example a MaxAnisotropy the filter ignores).
-    pub notes: Vec<String>,
+    pub notes: Vec<PlanNote>,
     pub uniform: SamplingUniformData,
 }
 
@@ -183,10 +249,7 @@ pub fn plan(desc: &SamplerDesc, support: BackendSupport, options: PlanOptions) -
     if filter.reduction() != FilterReduction::Standard {
         emulations.push(Emulation {
             feature: format!("Filter = {}", filter.d3d12_name()),
-            instead: format!(
-                "sampled as the standard filter with the same stages: {}",
-                filter.webgpu_colour_support().explanation()
-            ),
+            instead: Instead::StandardFilter(filter.webgpu_colour_support()),
         });
     }
 
@@ -206,29 +269,19 @@ pub fn plan(desc: &SamplerDesc, support: BackendSupport, options: PlanOptions) -
     };
     for (axis, mode) in [("AddressU", desc.address_u), ("AddressV", desc.address_v)] {
         match mode {
-            AddressMode::MirrorOnce => emulations.push(Emulation {
-                feature: format!("{axis} = MIRROR_ONCE"),
-                instead: "the shader samples |coordinate| through a CLAMP sampler (mirror once about 0, then clamp), \
-                          flipping the derivative's sign where the coordinate is negative"
-                    .to_owned(),
-            }),
+            AddressMode::MirrorOnce => emulations
+                .push(Emulation { feature: format!("{axis} = MIRROR_ONCE"), instead: Instead::MirrorOnceFolded }),
             AddressMode::Border if path == SamplePath::Manual => emulations.push(Emulation {
                 feature: format!("{axis} = BORDER, BorderColor {:?}", desc.border_color),
-                instead: "the shader filters by hand: LOD from the uv derivatives, every tap read with textureLoad, \
-                          taps outside the texture take the border colour (linear space) and are weighted like texels"
-                    .to_owned(),
+                instead: Instead::ManualBorder,
             }),
-            AddressMode::Border => notes.push(format!("{axis} = BORDER uses the native ClampToBorder (cross-check)")),
+            AddressMode::Border => notes.push(PlanNote::NativeBorder { axis }),
             _ => {}
         }
     }
     if desc.mip_lod_bias != 0.0 {
-        emulations.push(Emulation {
-            feature: format!("MipLODBias = {}", desc.mip_lod_bias),
-            instead:
-                "WebGPU samplers have no LOD bias: the shader adds it (textureSampleBias, or to SampleLevel's LOD)"
-                    .to_owned(),
-        });
+        emulations
+            .push(Emulation { feature: format!("MipLODBias = {}", desc.mip_lod_bias), instead: Instead::ShaderBias });
     }
 
     // D3D12: L = max(min(L, MaxLOD), MinLOD). A negative MinLOD acts like 0
@@ -237,9 +290,7 @@ pub fn plan(desc: &SamplerDesc, support: BackendSupport, options: PlanOptions) -
     let lod_max = if desc.min_lod > desc.max_lod {
         emulations.push(Emulation {
             feature: format!("MinLOD {} > MaxLOD {}", desc.min_lod, desc.max_lod),
-            instead:
-                "WebGPU refuses lodMinClamp > lodMaxClamp; D3D12 then always uses MinLOD, so both clamps get MinLOD"
-                    .to_owned(),
+            instead: Instead::BothClampsMinLod,
         });
         lod_min
     } else {
@@ -251,20 +302,17 @@ pub fn plan(desc: &SamplerDesc, support: BackendSupport, options: PlanOptions) -
     match anisotropy {
         AnisotropyUse::IgnoredByFilter { .. } if !filter.is_anisotropic() && desc.max_anisotropy > 1 => {
             if desc.max_anisotropy != crate::d3d12_sampler::MAX_MAX_ANISOTROPY {
-                notes.push(anisotropy.explanation());
+                notes.push(PlanNote::AnisotropyIgnored(anisotropy));
             }
         }
         AnisotropyUse::Active { .. } if !support.anisotropic_filtering => {
             anisotropy_clamp = 1;
-            notes.push("this device has no anisotropic filtering: ANISOTROPIC samples trilinearly here".to_owned());
+            notes.push(PlanNote::NoAnisotropicFiltering);
         }
         _ => {}
     }
     if desc.max_anisotropy > crate::d3d12_sampler::MAX_MAX_ANISOTROPY || desc.max_anisotropy == 0 {
-        notes.push(format!(
-            "MaxAnisotropy {} is outside 1-16; D3D12 would refuse it with ANISOTROPIC",
-            desc.max_anisotropy
-        ));
+        notes.push(PlanNote::MaxAnisotropyOutOfRange(desc.max_anisotropy));
     }
 
     let native = if path == SamplePath::Manual {
@@ -371,6 +419,52 @@ mod tests {
         let no_aniso = BackendSupport { anisotropic_filtering: false, ..WEB };
         let aniso = SamplerDesc { filter: Filter::Anisotropic, max_anisotropy: 8, ..SamplerDesc::default() };
         assert_eq!(plan(&aniso, no_aniso, PlanOptions::default()).native.anisotropy_clamp, 1);
+    }
+
+    #[test]
+    fn emulations_and_notes_are_worded_in_the_words_given() {
+        use crate::lecture::sampler_text::{EN, KO};
+        let desc = SamplerDesc {
+            filter: Filter::MinimumMinMagMipLinear,
+            address_u: AddressMode::MirrorOnce,
+            address_v: AddressMode::Border,
+            mip_lod_bias: 1.5,
+            min_lod: 3.0,
+            max_lod: 1.0,
+            ..SamplerDesc::default()
+        };
+        let p = plan(&desc, WEB, PlanOptions::default());
+        let en: Vec<String> = p.emulations.iter().map(|e| e.text(&EN)).collect();
+        assert_eq!(
+            en[0],
+            "Filter = D3D12_FILTER_MINIMUM_MIN_MAG_MIP_LINEAR: sampled as the standard filter with the same stages: \
+             MINIMUM_/MAXIMUM_ filters return the min/max of the taps (D3D12 tiled-resource reduction); WebGPU has \
+             no reduction samplers, so they do not apply to colour sampling there"
+        );
+        assert!(en[1].starts_with("AddressU = MIRROR_ONCE: the shader samples |coordinate| through a CLAMP sampler"));
+        assert!(en[2].starts_with("AddressV = BORDER, BorderColor [0.0, 0.0, 0.0, 0.0]: the shader filters by hand"));
+        assert!(en[3].starts_with("MipLODBias = 1.5: WebGPU samplers have no LOD bias"));
+        assert!(en[4].starts_with("MinLOD 3 > MaxLOD 1: WebGPU refuses lodMinClamp > lodMaxClamp"));
+        for emulation in &p.emulations {
+            let ko = emulation.text(&KO);
+            assert!(ko.starts_with(&format!("{}: ", emulation.feature)), "the identifiers stay: {ko}");
+            assert!(ko.chars().any(|c| ('\u{AC00}'..='\u{D7A3}').contains(&c)), "{ko}");
+        }
+        let ignored = SamplerDesc { max_anisotropy: 4, ..SamplerDesc::default() };
+        let notes = plan(&ignored, WEB, PlanOptions::default()).notes;
+        assert!(notes[0].text(&EN).starts_with("MaxAnisotropy 4 has no effect"));
+        assert!(notes[0].text(&KO).contains("아무 효과가 없습니다"));
+        let none = BackendSupport { anisotropic_filtering: false, ..WEB };
+        let aniso = SamplerDesc { filter: Filter::Anisotropic, max_anisotropy: 0, ..SamplerDesc::default() };
+        let notes: Vec<String> = plan(&aniso, none, PlanOptions::default()).notes.iter().map(|n| n.text(&EN)).collect();
+        assert_eq!(notes, ["MaxAnisotropy 0 is outside 1-16; D3D12 would refuse it with ANISOTROPIC"]);
+        let aniso = SamplerDesc { max_anisotropy: 8, ..aniso };
+        let notes = plan(&aniso, none, PlanOptions::default()).notes;
+        assert_eq!(notes, [PlanNote::NoAnisotropicFiltering]);
+        let border = SamplerDesc { address_u: AddressMode::Border, border_color: [1.0; 4], ..SamplerDesc::default() };
+        let check = plan(&border, NATIVE, PlanOptions { native_border: true });
+        assert_eq!(check.notes[0].text(&EN), "AddressU = BORDER uses the native ClampToBorder (cross-check)");
+        assert!(check.notes[0].text(&KO).starts_with("AddressU = BORDER: "));
     }
 
     #[test]

@@ -294,11 +294,21 @@ pub trait Scene {
     fn inspect(&self, _at: [f32; 2], _aspect: f32, _time: f32) -> Vec<(String, String)> {
         Vec::new()
     }
-    /// Texts to draw over a picture of `width` x `height` pixels. A lit
-    /// scene in the split view names its two halves (in English: the
-    /// caller passes no language here yet).
+    /// The scene's own texts over a picture of `width` x `height` pixels
+    /// (the texture-coordinate scene's vertices, the address modes' names):
+    /// numbers and identifiers only, the same in every language. None by
+    /// default; [`Scene::overlay_labels`] is everything drawn.
     fn labels(&self, _width: u32, _height: u32) -> Vec<Label> {
-        split_view_labels(self.state().lit_view(), texel_core::lecture::catalogue::EN.book)
+        Vec::new()
+    }
+    /// Everything to draw over a picture of `width` x `height` pixels: a
+    /// lit scene in the split view names its two halves in the words of
+    /// `text` (the UI language's [`BookText`]), then the scene's own
+    /// [`Scene::labels`].
+    fn overlay_labels(&self, width: u32, height: u32, text: &'static BookText) -> Vec<Label> {
+        let mut labels = split_view_labels(self.state().lit_view(), text);
+        labels.extend(self.labels(width, height));
+        labels
     }
     /// Whether the picture changes with time (the app then redraws every
     /// frame). Lit scenes animate when a texture transform does.

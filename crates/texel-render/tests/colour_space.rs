@@ -103,8 +103,13 @@ fn the_split_view_is_the_book_on_the_left_and_srgb_correct_on_the_right() {
         assert_eq!(split_image.get(SIZE.0 / 2 - 4, y), book.get(SIZE.0 / 2 - 4, y), "left of the middle is the book's");
         assert_eq!(split_image.get(SIZE.0 / 2 + 4, y), srgb_correct.get(SIZE.0 / 2 + 4, y), "right is sRGB-correct");
     }
-    let labels = split.labels(SIZE.0, SIZE.1);
-    assert_eq!(labels.len(), 2, "the halves are named");
+    let labels = split.overlay_labels(SIZE.0, SIZE.1, texel_core::lecture::catalogue::EN.book);
+    let words: Vec<&str> = labels.iter().map(|label| label.text.as_str()).collect();
+    assert_eq!(words, ["As the book (UNORM)", "sRGB-correct (_SRGB)"], "the halves are named");
+    let korean = split.overlay_labels(SIZE.0, SIZE.1, texel_core::lecture::catalogue::KO.book);
+    let words: Vec<&str> = korean.iter().map(|label| label.text.as_str()).collect();
+    assert_eq!(words, ["교재대로 (UNORM)", "sRGB를 올바르게 처리 (_SRGB)"], "in the words passed");
+    assert!(split.labels(SIZE.0, SIZE.1).is_empty(), "the crate has no labels of its own");
 }
 
 #[test]

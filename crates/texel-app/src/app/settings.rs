@@ -103,7 +103,9 @@ impl TexelApp {
             ui.label(text.language);
             for language in crate::i18n::Language::ALL {
                 let selected = crate::i18n::language() == language;
-                if ui.selectable_label(selected, language.native_name()).clicked() && !selected {
+                let button = ui.selectable_label(selected, language.native_name());
+                panels::layout::mark(ui, &format!("language:{}", language.code()), &button);
+                if button.clicked() && !selected {
                     self.set_language(ui.ctx(), language);
                 }
             }

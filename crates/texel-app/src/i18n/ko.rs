@@ -72,7 +72,7 @@ pub static KO: UiText = UiText {
     dds_no_fourcc: "- (DX10 헤더)",
     dds_header: "헤더",
     dds_size: "크기",
-    dds_mip_levels: "밉 레벨 수",
+    dds_mip_levels: "밉 수준 수",
     dds_array_size: "배열 크기",
     dds_dimension: "차원",
     dds_cube_suffix: " (큐브 맵: 면 6개)",
@@ -83,7 +83,7 @@ pub static KO: UiText = UiText {
     dds_bytes_per_level: "레벨별 바이트",
     dds_mip_bytes: "밉 {0}: {1}",
     dds_showing: "표시 중: {0}",
-    dds_mip_level: "밉 레벨",
+    dds_mip_level: "밉 수준",
     dds_array_layer: "배열 레이어",
     dds_cube_cross: "모든 면을 십자형으로 펼치기",
     dds_depth_slice: "깊이 슬라이스",
@@ -95,7 +95,7 @@ pub static KO: UiText = UiText {
     dds_channels: "채널",
     dds_exposure: "노출(스톱)",
     dds_texel_grid: "텍셀 격자(텍셀당 6픽셀 이상에서)",
-    dds_point_sampled: "포인트 샘플링: 화면의 각 픽셀은 저장된 텍셀 하나를 그대로 보여 줍니다.",
+    dds_point_sampled: "점 샘플링: 화면의 각 픽셀은 저장된 텍셀 하나를 그대로 보여 줍니다.",
 
     // The Filtering scene's panel (`panels/filtering.rs`).
     section_filtering: "필터링",
@@ -161,7 +161,7 @@ pub static KO: UiText = UiText {
     // MipLODBias, ...) stay as they are.
     sampler_static: "정적 샘플러",
     sampler_custom: "사용자 지정 D3D12_SAMPLER_DESC (책의 s0-s5 중 어느 것도 아님).",
-    sampler_point: "포인트",
+    sampler_point: "점",
     sampler_linear: "선형",
     sampler_min: "축소",
     sampler_mag: "확대",

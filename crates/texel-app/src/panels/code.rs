@@ -4,7 +4,7 @@
 
 use texel_core::d3d12_sampler::SamplerDesc;
 use texel_core::lecture::code_path::{CodeStep, TextureFacts, code_path};
-use texel_core::sampler_code::sampler_code;
+use texel_core::sampler_code::{code_notes, sampler_code};
 use texel_core::sampler_plan::SamplerPlan;
 
 fn listing(ui: &mut egui::Ui, title: &str, text: &str) {
@@ -26,11 +26,12 @@ pub fn ui(ui: &mut egui::Ui, desc: &SamplerDesc, plan: &SamplerPlan) {
     listing(ui, "HLSL", &code.hlsl);
     listing(ui, "wgpu (Rust)", &code.wgpu_rust);
     listing(ui, "WGSL", &code.wgsl);
-    if code.notes.is_empty() {
+    let notes = code_notes(plan, crate::lecture_text().sampler);
+    if notes.is_empty() {
         ui.weak(text.code_nothing_emulated);
     } else {
         ui.label(text.code_web_emulates);
-        for note in &code.notes {
+        for note in &notes {
             ui.label(format!("• {note}"));
         }
     }

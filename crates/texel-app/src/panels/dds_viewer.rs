@@ -1,9 +1,11 @@
 //! The DDS viewer's panel: the header table of the open file, which surface
 //! to show (mip, layer, face, slice) and how (zoom, channels, exposure, grid).
+//! The scene's descriptions (the sample files, what the picture shows, the
+//! upload) are worded here in the UI language's `DdsText`.
 
 use texel_core::dds::CUBE_FACE_NAMES;
 use texel_core::scenes::dds_viewer::MAX_ZOOM;
-use texel_render::scenes::dds_viewer::DdsViewerFacet;
+use texel_render::scenes::dds_viewer::{DdsViewerFacet, DdsViewerOptions};
 
 /// Zoom steps offered as buttons (pixels per texel); 0 is "fit".
 const ZOOM_STEPS: [f32; 7] = [0.0, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0];
@@ -19,19 +21,30 @@ fn bytes(n: u64) -> String {
 /// The file section (open a file, the header table) and the view section.
 pub const PANEL: super::OptionsPanel = super::OptionsPanel {
     show: |ui, options, files| {
-        let Some(facet) = options.downcast_mut::<DdsViewerFacet>() else { return false };
+        let words = crate::lecture_text().dds;
+        // The scene hands its options (with the facts worded here); a test may hand a bare facet.
+        let (facet, name, upload) = if let Some(options) = options.downcast_mut::<DdsViewerOptions>() {
+            let (name, upload) = (options.name_in(words), options.upload.text(words));
+            (&mut options.facet, name, upload)
+        } else if let Some(facet) = options.downcast_mut::<DdsViewerFacet>() {
+            let (name, upload) = (facet.name.clone(), facet.upload.clone());
+            (facet, name, upload)
+        } else {
+            return false;
+        };
         let text = crate::i18n::ui();
         super::section(ui, text.section_dds_file, |ui| {
             files.ui(ui, ".dds");
             ui.horizontal_wrapped(|ui| {
                 ui.label(crate::lecture_text().sample_files);
                 for (name, what) in texel_core::dds::samples::SAMPLES {
+                    let what = texel_core::dds::samples::description(name, words).unwrap_or(what);
                     if ui.small_button(name).on_hover_text(what).clicked() {
                         files.open_sample(name);
                     }
                 }
             });
-            header_ui(ui, facet);
+            header_ui(ui, facet, &name, &upload);
         });
         super::section(ui, text.section_dds_view, |ui| view_ui(ui, facet));
         true
@@ -39,10 +52,13 @@ pub const PANEL: super::OptionsPanel = super::OptionsPanel {
     opens_files: true,
 };
 
-pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet) {
+/// The file's `name` and header table, with `upload` (how this device
+/// uploads it) in the UI's language.
+pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet, name: &str, upload: &str) {
     let text = crate::i18n::ui();
+    let words = crate::lecture_text().dds;
     let info = &facet.info;
-    ui.strong(&facet.name);
+    ui.strong(name);
     if let Some(error) = &facet.error {
         ui.colored_label(ui.visuals().error_fg_color, error);
     }
@@ -54,15 +70,17 @@ pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet) {
         };
         row(text.dds_dxgi_format, format!("DXGI_FORMAT_{}", info.format));
         row(text.dds_legacy_fourcc, info.legacy_fourcc.clone().unwrap_or_else(|| text.dds_no_fourcc.to_owned()));
-        row(text.dds_header, info.header.to_owned());
+        let header = if info.header == "legacy" { words.header_legacy } else { info.header };
+        row(text.dds_header, header.to_owned());
         row(text.dds_size, format!("{} x {} x {}", info.width, info.height, info.depth));
         row(text.dds_mip_levels, info.mip_levels.to_string());
         row(text.dds_array_size, info.array_size.to_string());
-        row(text.dds_dimension, format!("{}{}", info.dimension, if info.is_cube { text.dds_cube_suffix } else { "" }));
+        let dimension = if info.dimension == "cube" { words.dimension_cube } else { info.dimension };
+        row(text.dds_dimension, format!("{dimension}{}", if info.is_cube { text.dds_cube_suffix } else { "" }));
         row(text.dds_total_bytes, bytes(info.total_bytes));
         row(text.dds_vs_rgba8, format!("{:.2} : 1", info.compression_ratio));
         row(text.dds_decoded_as, info.decodes_to.to_owned());
-        row(text.dds_gpu_upload, facet.upload.to_owned());
+        row(text.dds_gpu_upload, upload.to_owned());
     });
     super::formats::file_format_ui(ui, crate::lecture_text(), &info.format.to_string());
     egui::CollapsingHeader::new(text.dds_bytes_per_level).default_open(false).show(ui, |ui| {
@@ -74,9 +92,10 @@ pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet) {
 
 pub fn view_ui(ui: &mut egui::Ui, facet: &mut DdsViewerFacet) {
     let text = crate::i18n::ui();
+    let showing = facet.showing_in(crate::lecture_text().dds);
     let info = &facet.info;
     let state = &mut facet.state;
-    ui.label(crate::i18n::fill(text.dds_showing, &[&facet.showing]));
+    ui.label(crate::i18n::fill(text.dds_showing, &[&showing]));
     let last_mip = info.mip_levels.saturating_sub(1);
     ui.add_enabled(last_mip > 0, egui::Slider::new(&mut state.mip, 0..=last_mip).text(text.dds_mip_level));
     if info.array_size > 1 {

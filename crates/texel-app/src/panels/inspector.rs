@@ -90,7 +90,7 @@ impl Inspector {
                 if let Some(magnifier) = &report.magnifier {
                     magnifier_ui(ui, magnifier);
                 }
-                for (name, value) in report.rows() {
+                for (name, value) in report.rows_in(crate::lecture_text().inspect) {
                     super::value_row(ui, &name, value);
                 }
             }

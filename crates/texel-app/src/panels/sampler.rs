@@ -1,6 +1,7 @@
 //! The sampler panel every textured scene shares: the book's six static
 //! samplers as presets and every `D3D12_SAMPLER_DESC` field, with what this
-//! backend emulates spelled out.
+//! backend emulates spelled out (texel-core's explanations, in the words of
+//! the UI language's `SamplerText`).
 
 use texel_core::d3d12_sampler::{
     AddressMode, AnisotropyUse, Filter, FilterMode, FilterReduction, MAX_MAX_ANISOTROPY, SamplerDesc,
@@ -75,7 +76,7 @@ fn filter_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
                     } else {
                         response.on_disabled_hover_text(crate::i18n::fill(
                             text.sampler_not_on_webgpu,
-                            &[&filter.webgpu_colour_support().explanation()],
+                            &[&filter.webgpu_colour_support().explanation(crate::lecture_text().sampler)],
                         ))
                     };
                     if response.clicked() {
@@ -180,10 +181,10 @@ fn anisotropy_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc, support: BackendSupp
             ui.colored_label(ui.visuals().warn_fg_color, crate::i18n::ui().sampler_no_anisotropy);
         }
         Ok(rule) => {
-            ui.weak(rule.explanation());
+            ui.weak(rule.explanation(crate::lecture_text().sampler));
         }
         Err(err) => {
-            ui.colored_label(ui.visuals().error_fg_color, err.to_string());
+            ui.colored_label(ui.visuals().error_fg_color, err.describe(crate::lecture_text().sampler));
         }
     }
 }
@@ -197,6 +198,6 @@ fn backend_notes_ui(ui: &mut egui::Ui, desc: &SamplerDesc, support: BackendSuppo
     }
     ui.label(text.sampler_emulated);
     for emulation in &plan.emulations {
-        ui.label(format!("• {}: {}", emulation.feature, emulation.instead));
+        ui.label(format!("• {}", emulation.text(crate::lecture_text().sampler)));
     }
 }

@@ -5,6 +5,8 @@
 use serde::{Deserialize, Serialize};
 
 use super::{AddressMode, Filter, FilterMode};
+use crate::lecture::sampler_text::SamplerText;
+use crate::lecture::template::fill;
 
 /// The largest `MaxAnisotropy` D3D12 accepts (`D3D12_MAX_MAXANISOTROPY`).
 pub const MAX_MAX_ANISOTROPY: u32 = 16;
@@ -136,37 +138,54 @@ impl AnisotropyUse {
         }
     }
 
-    pub fn explanation(self) -> String {
+    /// The rule spelled out, in the words of `text` (the UI language's
+    /// [`SamplerText`]; the CLI passes the English one).
+    pub fn explanation(self, text: &SamplerText) -> String {
         match self {
-            Self::Off => "anisotropic filtering is off (the filter is not ANISOTROPIC)".to_owned(),
-            Self::Active { max_anisotropy } => format!(
-                "ANISOTROPIC takes up to {max_anisotropy} taps along the footprint's long axis; on WebGPU this is \
-                 anisotropyClamp {max_anisotropy} with min, mag and mip all linear, which WebGPU requires"
-            ),
+            Self::Off => text.anisotropy_off.to_owned(),
+            Self::Active { max_anisotropy } => fill(text.anisotropy_active, &[&max_anisotropy]),
             Self::IgnoredByFilter { max_anisotropy, all_stages_linear } => {
                 let webgpu = if all_stages_linear {
-                    "WebGPU would accept a clamp with this all-linear filter, but D3D12 only applies \
-                     MaxAnisotropy with ANISOTROPIC, so the WebGPU sampler gets anisotropyClamp 1"
+                    text.anisotropy_ignored_all_linear
                 } else {
-                    "WebGPU additionally refuses anisotropyClamp > 1 unless min, mag and mip are all linear"
+                    text.anisotropy_ignored_not_linear
                 };
-                format!(
-                    "MaxAnisotropy {max_anisotropy} has no effect: D3D12 uses it only with ANISOTROPIC filters; {webgpu}"
-                )
+                fill(text.anisotropy_ignored, &[&max_anisotropy, &webgpu])
             }
         }
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+/// A sampler description D3D12 (or the reference sampler) cannot work with.
+/// Its `Display` is the English [`SamplerDescError::describe`].
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SamplerDescError {
-    #[error("MaxAnisotropy {0} is outside 1-16, the range D3D12 accepts for ANISOTROPIC filters")]
+    /// MaxAnisotropy outside 1-16 with an ANISOTROPIC filter.
     MaxAnisotropyOutOfRange(u32),
-    #[error("{field} is NaN; D3D12 needs a number (infinities are allowed for MinLOD/MaxLOD)")]
+    /// A NaN in MipLODBias, MinLOD or MaxLOD (the field's D3D12 name).
     NotANumber { field: &'static str },
-    #[error("MipLODBias {0} is not finite")]
+    /// An infinite MipLODBias.
     InfiniteBias(f32),
 }
+
+impl SamplerDescError {
+    /// What is wrong, in the words of `text`.
+    pub fn describe(&self, text: &SamplerText) -> String {
+        match *self {
+            Self::MaxAnisotropyOutOfRange(value) => fill(text.error_max_anisotropy, &[&value]),
+            Self::NotANumber { field } => fill(text.error_not_a_number, &[&field]),
+            Self::InfiniteBias(bias) => fill(text.error_infinite_bias, &[&bias]),
+        }
+    }
+}
+
+impl std::fmt::Display for SamplerDescError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.describe(&crate::lecture::sampler_text::EN))
+    }
+}
+
+impl std::error::Error for SamplerDescError {}
 
 impl SamplerDesc {
     /// The anisotropy rule for this description. Errors only where the value
@@ -233,6 +252,15 @@ mod tests {
         assert_eq!(sampler.anisotropy_use(), Err(SamplerDescError::MaxAnisotropyOutOfRange(0)));
         sampler.max_anisotropy = 17;
         assert_eq!(sampler.anisotropy_use(), Err(SamplerDescError::MaxAnisotropyOutOfRange(17)));
+        assert_eq!(
+            SamplerDescError::MaxAnisotropyOutOfRange(17).to_string(),
+            "MaxAnisotropy 17 is outside 1-16, the range D3D12 accepts for ANISOTROPIC filters"
+        );
+        assert!(
+            SamplerDescError::MaxAnisotropyOutOfRange(17)
+                .describe(&crate::lecture::sampler_text::KO)
+                .starts_with("MaxAnisotropy 17: ")
+        );
         assert!(matches!(
             sample(&coloured_mips(4), &sampler, [0.5, 0.5], Lod::Explicit(0.0), 0.0),
             Err(SampleError::Sampler(SamplerDescError::MaxAnisotropyOutOfRange(17)))
@@ -245,7 +273,20 @@ mod tests {
         let point = SamplerDesc { max_anisotropy: 4, ..desc(Filter::MinMagLinearMipPoint, AddressMode::Wrap) };
         let refused = point.anisotropy_use().unwrap();
         assert_eq!(refused, AnisotropyUse::IgnoredByFilter { max_anisotropy: 4, all_stages_linear: false });
-        assert!(refused.explanation().contains("all linear"));
+        let (en, ko) = (&crate::lecture::sampler_text::EN, &crate::lecture::sampler_text::KO);
+        assert!(refused.explanation(en).contains("all linear"));
+        assert!(refused.explanation(ko).starts_with("MaxAnisotropy 4: "), "{}", refused.explanation(ko));
+        assert_eq!(
+            ignored.explanation(en),
+            "MaxAnisotropy 4 has no effect: D3D12 uses it only with ANISOTROPIC filters; WebGPU would accept a \
+             clamp with this all-linear filter, but D3D12 only applies MaxAnisotropy with ANISOTROPIC, so the \
+             WebGPU sampler gets anisotropyClamp 1"
+        );
+        assert_eq!(
+            AnisotropyUse::Active { max_anisotropy: 8 }.explanation(ko).matches("anisotropyClamp 8").count()
+                + AnisotropyUse::Active { max_anisotropy: 8 }.explanation(ko).matches("최대 8개").count(),
+            2
+        );
         let off = SamplerDesc { max_anisotropy: 1, ..point };
         assert_eq!(off.anisotropy_use(), Ok(AnisotropyUse::Off));
         // A non-anisotropic filter does not care about an out-of-range value.

@@ -1,10 +1,12 @@
 //! What WebGPU can and cannot express of a D3D12 filter when sampling a
 //! colour texture. The model reports it, never changes it silently; the
-//! sampler plan (`crate::sampler_plan`) quotes these explanations.
+//! sampler plan (`crate::sampler_plan`) quotes these explanations, whose
+//! words are the catalogue's [`SamplerText`].
 
 use serde::{Deserialize, Serialize};
 
 use super::{Filter, FilterReduction};
+use crate::lecture::sampler_text::SamplerText;
 
 /// Whether a filter can be used to sample a colour texture on WebGPU.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -19,17 +21,13 @@ pub enum WebGpuColourSupport {
 }
 
 impl WebGpuColourSupport {
-    pub fn explanation(self) -> &'static str {
+    /// Why (not), in the words of `text` (the UI language's
+    /// [`SamplerText`]; the CLI passes the English one).
+    pub fn explanation(self, text: &SamplerText) -> &'static str {
         match self {
-            Self::Supported => "a WebGPU filtering sampler expresses this filter",
-            Self::ComparisonIsDepthOnly => {
-                "COMPARISON_ filters compare each tap with a reference value (SampleCmp); WebGPU \
-                 only offers that for depth textures through a comparison sampler, not for colour sampling"
-            }
-            Self::NoMinMaxReduction => {
-                "MINIMUM_/MAXIMUM_ filters return the min/max of the taps (D3D12 tiled-resource \
-                 reduction); WebGPU has no reduction samplers, so they do not apply to colour sampling there"
-            }
+            Self::Supported => text.webgpu_supported,
+            Self::ComparisonIsDepthOnly => text.webgpu_comparison_depth_only,
+            Self::NoMinMaxReduction => text.webgpu_no_min_max,
         }
     }
 }
@@ -65,6 +63,9 @@ mod tests {
             WebGpuColourSupport::ComparisonIsDepthOnly
         );
         assert_eq!(Filter::MinimumAnisotropic.webgpu_colour_support(), WebGpuColourSupport::NoMinMaxReduction);
-        assert!(WebGpuColourSupport::ComparisonIsDepthOnly.explanation().contains("depth"));
+        let en = &crate::lecture::sampler_text::EN;
+        assert!(WebGpuColourSupport::ComparisonIsDepthOnly.explanation(en).contains("depth"));
+        let ko = &crate::lecture::sampler_text::KO;
+        assert!(WebGpuColourSupport::ComparisonIsDepthOnly.explanation(ko).contains("깊이 텍스처"));
     }
 }

@@ -6,14 +6,28 @@
 
 use super::{DdsError, EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind, encode_dds, write_volume_dds};
 use crate::image::RgbaImage;
+use crate::lecture::dds_text::DdsText;
 
-/// (file name, what it is), in the order the viewer offers them.
+/// (file name, what it is in English), in the order the viewer offers
+/// them; [`description`] says what each is in the UI's language.
 pub const SAMPLES: [(&str, &str); 4] = [
     ("sample_cube.dds", "cube map, six labelled faces, BC1 sRGB, mips"),
     ("sample_array.dds", "texture array of 4 numbered layers, BC1 sRGB, mips"),
     ("sample_volume.dds", "volume texture, 64 x 64 x 8 numbered slices, RGBA8 sRGB"),
     ("sample_bricks_bc7.dds", "bricks, BC7 sRGB, mips"),
 ];
+
+/// What sample `name` is, in the words of `text` (the UI language's
+/// [`DdsText`]); `None` for a name that is not one of [`SAMPLES`].
+pub fn description(name: &str, text: &DdsText) -> Option<&'static str> {
+    match name {
+        "sample_cube.dds" => Some(text.sample_cube),
+        "sample_array.dds" => Some(text.sample_array),
+        "sample_volume.dds" => Some(text.sample_volume),
+        "sample_bricks_bc7.dds" => Some(text.sample_bricks_bc7),
+        _ => None,
+    }
+}
 
 /// 5 x 7 glyphs, one row per byte (bit 4 is the left column).
 fn glyph(c: char) -> [u8; 7] {
@@ -129,6 +143,17 @@ pub fn generate(name: &str) -> Result<Vec<u8>, DdsError> {
 mod tests {
     use super::*;
     use crate::dds::{DdsFile, DdsLimits};
+
+    #[test]
+    fn every_sample_is_described_in_either_language() {
+        use crate::lecture::dds_text::{EN, KO};
+        for (name, what) in SAMPLES {
+            assert_eq!(description(name, &EN), Some(what), "the English words are the list's");
+            let korean = description(name, &KO).unwrap_or_default();
+            assert!(korean.chars().any(|c| ('\u{AC00}'..='\u{D7A3}').contains(&c)), "{name}: {korean}");
+        }
+        assert_eq!(description("nope.dds", &EN), None);
+    }
 
     #[test]
     fn every_kind_reads_back() {

@@ -101,6 +101,12 @@ pub struct Catalogue {
     pub channel_types: ChannelTypeText,
     /// The "as the book / improved" switches.
     pub book: &'static super::book_text::BookText,
+    /// The sampler and code panels' explanations (the anisotropy rule, WebGPU's support, the emulations).
+    pub sampler: &'static super::sampler_text::SamplerText,
+    /// The texel inspector's report.
+    pub inspect: &'static super::inspect_text::InspectText,
+    /// The DDS viewer's descriptions.
+    pub dds: &'static super::dds_text::DdsText,
     pub lessons: &'static [LessonText],
 }
 
@@ -200,6 +206,9 @@ pub static EN: Catalogue = Catalogue {
         block_compressed: "BC: 4 x 4 texel blocks of 64 or 128 bits; the GPU decodes them when sampling.",
     },
     book: &super::book_text::EN,
+    sampler: &super::sampler_text::EN,
+    inspect: &super::inspect_text::EN,
+    dds: &super::dds_text::EN,
     lessons: &[
         LessonText {
             id: "textures-and-formats",

@@ -79,15 +79,18 @@ pub static KO: Catalogue = Catalogue {
         block_compressed: "BC: 64비트 또는 128비트로 된 4 x 4 텍셀 블록입니다. GPU가 샘플링할 때 디코딩합니다.",
     },
     book: &super::book_text_ko::KO,
+    sampler: &super::sampler_text_ko::KO,
+    inspect: &super::inspect_text_ko::KO,
+    dds: &super::dds_text_ko::KO,
     lessons: &[
         LessonText {
             id: "textures-and-formats",
             title: "텍스처와 포맷",
-            explanation: "텍스처는 텍셀로 이루어진 GPU 리소스이며, DXGI 포맷으로 저장됩니다. 포맷은 각 채널의 비트 수와 셰이더가 그 값을 읽는 방식을 정합니다. 버퍼와 달리 텍스처는 밉 레벨과 배열 슬라이스를 가질 수 있고, 샘플러로 필터링할 수 있습니다. 포맷은 비트에 대한 약속입니다: 같은 네 바이트라도 UNORM, SNORM, UINT, _SRGB 중 무엇으로 읽느냐에 따라 다른 수가 됩니다.",
+            explanation: "텍스처는 텍셀로 이루어진 GPU 리소스이며, DXGI 포맷으로 저장됩니다. 포맷은 각 채널의 비트 수와 셰이더가 그 값을 읽는 방식을 정합니다. 버퍼와 달리 텍스처는 밉 수준과 배열 슬라이스를 가질 수 있고, 샘플러로 필터링할 수 있습니다. 포맷은 비트에 대한 약속입니다: 같은 네 바이트라도 UNORM, SNORM, UINT, _SRGB 중 무엇으로 읽느냐에 따라 다른 수가 됩니다.",
             formula: "UNORM x / 255    SNORM max(x / 127, −1)    _SRGB: UNORM 다음에 sRGB 곡선",
             tries: &[
                 "빨강 채널만 표시해 보세요: 채널 하나는 회색으로 그려집니다.",
-                "밉 레벨 4를 골라 보세요: 256 × 256 텍스처의 16 × 16 레벨입니다.",
+                "밉 수준 4를 골라 보세요: 256 × 256 텍스처의 16 × 16 레벨입니다.",
             ],
         },
         LessonText {
@@ -104,7 +107,7 @@ pub static KO: Catalogue = Catalogue {
         LessonText {
             id: "creating-and-loading",
             title: "텍스처 생성과 로딩 (DDS, texconv)",
-            explanation: "Direct3D 프로그램은 보통 DDS 파일에서 텍스처를 읽어 옵니다. DDS 파일은 텍셀을 이미 GPU 포맷으로 저장하며, 모든 밉 레벨과 배열 슬라이스, 큐브 면을 함께 담습니다. texconv는 PNG를 DDS로 변환하고(포맷, 밉맵, sRGB 여부를 고릅니다), CreateDDSTextureFromFile12는 그 파일로부터 리소스와 업로드 힙을 만듭니다. 여기서 직접 만든 DDS 파일을 열거나, 생성된 예제를 살펴보세요.",
+            explanation: "Direct3D 프로그램은 보통 DDS 파일에서 텍스처를 읽어 옵니다. DDS 파일은 텍셀을 이미 GPU 포맷으로 저장하며, 모든 밉 수준과 배열 슬라이스, 큐브 면을 함께 담습니다. texconv는 PNG를 DDS로 변환하고(포맷, 밉맵, sRGB 여부를 고릅니다), CreateDDSTextureFromFile12는 그 파일로부터 리소스와 업로드 힙을 만듭니다. 여기서 직접 만든 DDS 파일을 열거나, 생성된 예제를 살펴보세요.",
             formula: "texconv -f BC1_UNORM_SRGB -m 0 wood_crate.png   (-m 0: 전체 밉 체인)",
             tries: &[
                 "밉 3을 가까이서 보세요: 레벨마다 크기가 절반으로 줄어 1 × 1까지 내려갑니다.",
@@ -114,7 +117,7 @@ pub static KO: Catalogue = Catalogue {
         LessonText {
             id: "srv-descriptor-heap",
             title: "SRV와 서술자 힙",
-            explanation: "셰이더는 리소스를 직접 보지 않고 뷰를 통해 봅니다. 셰이더 리소스 뷰(SRV)는 어떤 포맷으로, 어떤 밉 레벨을, 어떤 종류의 텍스처로 읽을지 정합니다. 뷰는 셰이더가 볼 수 있는 서술자 힙에 들어 있으며, CreateShaderResourceView가 힙의 한 슬롯에 뷰를 기록합니다. 코드 패널에는 화면의 텍스처에 대한 D3D12 C++ 코드와 실제로 실행되는 wgpu 코드가 나란히 표시됩니다.",
+            explanation: "셰이더는 리소스를 직접 보지 않고 뷰를 통해 봅니다. 셰이더 리소스 뷰(SRV)는 어떤 포맷으로, 어떤 밉 수준을, 어떤 종류의 텍스처로 읽을지 정합니다. 뷰는 셰이더가 볼 수 있는 서술자 힙에 들어 있으며, CreateShaderResourceView가 힙의 한 슬롯에 뷰를 기록합니다. 코드 패널에는 화면의 텍스처에 대한 D3D12 C++ 코드와 실제로 실행되는 wgpu 코드가 나란히 표시됩니다.",
             formula: "D3D12_SHADER_RESOURCE_VIEW_DESC { Format, ViewDimension, Texture2D.MipLevels, ... }",
             tries: &[
                 "교재의 상자는 s0, 즉 pointWrap으로 샘플링합니다. 선형 필터링으로 바꿔 보세요: 뷰는 그대로이고 샘플러만 바뀝니다.",
@@ -134,13 +137,13 @@ pub static KO: Catalogue = Catalogue {
             formula: "256 × 0.126484375 = 32.38  ->  최근접: 텍셀 32;  선형: 31.88 -> 텍셀 31, 32를 0.12, 0.88로",
             tries: &[
                 "점 필터링으로 바꿔 보세요: 확대 화면에 사각형 텍셀이 보입니다.",
-                "점 필터링에 LOD 히트맵을 켜 보세요: 흰색 픽셀은 확대된 곳(LOD 0 이하)이고, 색이 있는 픽셀은 그 색의 밉 레벨을 읽습니다.",
+                "점 필터링에 LOD 히트맵을 켜 보세요: 흰색 픽셀은 확대된 곳(LOD 0 이하)이고, 색이 있는 픽셀은 그 색의 밉 수준을 읽습니다.",
             ],
         },
         LessonText {
             id: "minification",
             title: "축소와 밉맵",
-            explanation: "멀리 있는 곳에서는 한 픽셀이 많은 텍셀을 덮으므로, 그중 한 개나 네 개만 읽으면 텍스처가 반짝거리고 앨리어싱이 생깁니다. 밉맵은 텍스처를 절반, 4분의 1, ... 크기로 미리 필터링해 둔 것입니다. 샘플러는 (u, v)의 화면 공간 미분으로부터 텍셀이 대략 픽셀 크기가 되는 레벨을 고릅니다. 여기서는 밉 레벨마다 색이 달라서 각 픽셀이 어느 레벨을 읽는지 볼 수 있습니다.",
+            explanation: "멀리 있는 곳에서는 한 픽셀이 많은 텍셀을 덮으므로, 그중 한 개나 네 개만 읽으면 텍스처가 반짝거리고 앨리어싱이 생깁니다. 밉맵은 텍스처를 절반, 4분의 1, ... 크기로 미리 필터링해 둔 것입니다. 샘플러는 (u, v)의 화면 공간 미분으로부터 텍셀이 대략 픽셀 크기가 되는 레벨을 고릅니다. 여기서는 밉 수준마다 색이 달라서 각 픽셀이 어느 레벨을 읽는지 볼 수 있습니다.",
             formula: "LOD = log2(max(|∂(u,v)/∂x|, |∂(u,v)/∂y|) 텍셀 단위);  MIP_POINT: 레벨 round(LOD);  MIP_LINEAR: 두 레벨 혼합",
             tries: &[
                 "MIP_POINT를 써 보세요: 레벨이 바뀌는 곳에서 색이 뚜렷한 띠 모양으로 바뀝니다.",
@@ -150,11 +153,11 @@ pub static KO: Catalogue = Catalogue {
         LessonText {
             id: "anisotropic-filtering",
             title: "비등방성 필터링",
-            explanation: "비스듬히 보이는 평면은 화면의 한 방향으로 다른 방향보다 훨씬 더 많이 압축됩니다. 삼선형 필터링은 더 큰 풋프린트에 맞춰 밉 레벨을 고르므로 다른 방향이 흐려집니다. 비등방성 필터링은 긴 축을 따라 여러 번 샘플링하고 더 선명한 레벨을 씁니다. MaxAnisotropy는 그 샘플 수의 상한입니다.",
+            explanation: "비스듬히 보이는 평면은 화면의 한 방향으로 다른 방향보다 훨씬 더 많이 압축됩니다. 삼선형 필터링은 더 큰 풋프린트에 맞춰 밉 수준을 고르므로 다른 방향이 흐려집니다. 비등방성 필터링은 긴 축을 따라 여러 번 샘플링하고 더 선명한 레벨을 씁니다. MaxAnisotropy는 그 샘플 수의 상한입니다.",
             formula: "ratio = min(major / minor, MaxAnisotropy);  LOD는 짧은 축에서",
             tries: &[
                 "삼선형 필터링으로 바꿔 보세요: 먼 곳의 체커보드가 회색이 됩니다.",
-                "밉 레벨을 색으로 표시해 보세요: 비등방성 필터링은 먼 곳에서도 더 선명한(낮은) 레벨을 읽습니다.",
+                "밉 수준을 색으로 표시해 보세요: 비등방성 필터링은 먼 곳에서도 더 선명한(낮은) 레벨을 읽습니다.",
             ],
         },
         LessonText {
@@ -270,7 +273,10 @@ pub static KO: Catalogue = Catalogue {
 mod tests {
     use super::super::book_text::{self, BookText};
     use super::super::catalogue::{self, Catalogue, ChannelTypeText};
+    use super::super::dds_text::{self, DdsText};
+    use super::super::inspect_text::{self, InspectText};
     use super::super::language::Language;
+    use super::super::sampler_text::{self, SamplerText};
     use super::*;
 
     /// The `&str` fields of a struct, by an exhaustive destructuring (no
@@ -295,7 +301,8 @@ mod tests {
         Id,
     }
 
-    /// Every string of a catalogue, its book text and its lessons, as (field, kind, text).
+    /// Every string of a catalogue, its book, sampler, inspector and DDS texts and its lessons, as
+    /// (field, kind, text).
     fn all_strings(catalogue: &'static Catalogue) -> Vec<(String, Kind, &'static str)> {
         let mut all: Vec<(String, Kind, &'static str)> = Vec::new();
         let top = strings!(catalogue, Catalogue {
@@ -309,7 +316,7 @@ mod tests {
             compression_normal, compression_stored, compression_decoded, compression_error, compression_typo,
             layout_title, code_sampler_tab, code_live_values, code_d3d12, code_wgpu, transform_code,
             sample_files, grid_title, grid_show, grid_rule, waves_seed, waves_disturbances,
-        } skip { channel_types, book, lessons });
+        } skip { channel_types, book, sampler, inspect, dds, lessons });
         all.extend(top.into_iter().map(|(field, text)| (field.to_owned(), Kind::Prose, text)));
         let channel_types = strings!(&catalogue.channel_types, ChannelTypeText {
             float, unorm, snorm, uint, sint, typeless, unorm_srgb, block_compressed,
@@ -327,6 +334,31 @@ mod tests {
             reflections,
         } skip {});
         all.extend(book.into_iter().map(|(field, text)| (format!("book.{field}"), Kind::Prose, text)));
+        let sampler: &'static SamplerText = catalogue.sampler;
+        let sampler = strings!(sampler, SamplerText {
+            webgpu_supported, webgpu_comparison_depth_only, webgpu_no_min_max, anisotropy_off, anisotropy_active,
+            anisotropy_ignored, anisotropy_ignored_all_linear, anisotropy_ignored_not_linear, error_max_anisotropy,
+            error_not_a_number, error_infinite_bias, instead_standard_filter, instead_mirror_once,
+            instead_manual_border, instead_bias, instead_inverted_lod, note_native_border,
+            note_no_anisotropic_filtering, note_max_anisotropy_range,
+        } skip {});
+        all.extend(sampler.into_iter().map(|(field, text)| (format!("sampler.{field}"), Kind::Prose, text)));
+        let inspect: &'static InspectText = catalogue.inspect;
+        let inspect = strings!(inspect, InspectText {
+            row_pixel, row_object, row_mesh_uv, row_tex_c, derivative, lod, step_one, step_many, magnified,
+            minified, row_filters, filters, point, linear, row_level, level, row_taps, taps, row_tap, tap, border,
+            stored, decoded, read_as, row_cpu_reference, row_gpu_sample, row_unlit, row_albedo, row_ambient,
+            row_light, light, row_lit_cpu, row_lit_gpu,
+        } skip {});
+        all.extend(inspect.into_iter().map(|(field, text)| (format!("inspect.{field}"), Kind::Prose, text)));
+        let dds: &'static DdsText = catalogue.dds;
+        let dds = strings!(dds, DdsText {
+            sample_cube, sample_array, sample_volume, sample_bricks_bc7, generated_sample, showing_mip,
+            showing_slice, showing_layer, showing_face, showing_all_faces, dimension_cube, header_legacy,
+            upload_native, upload_cpu, not_uploadable, reason_forced, reason_no_bc, reason_not_block_aligned,
+            reason_no_bc_volumes, reason_no_bgra_on_gl, reason_float32_not_filterable, reason_no_native_format,
+        } skip {});
+        all.extend(dds.into_iter().map(|(field, text)| (format!("dds.{field}"), Kind::Prose, text)));
         for lesson in catalogue.lessons {
             let LessonText { id, title, explanation, formula, tries } = lesson;
             all.push((format!("{id}.id"), Kind::Id, *id));
@@ -366,6 +398,12 @@ mod tests {
         assert!(std::ptr::eq(Language::Ko.catalogue(), &catalogue::KO));
         assert!(std::ptr::eq(catalogue::KO.book, &book_text::KO));
         assert!(std::ptr::eq(Language::En.catalogue().book, &book_text::EN));
+        assert!(std::ptr::eq(catalogue::KO.sampler, &sampler_text::KO));
+        assert!(std::ptr::eq(catalogue::KO.inspect, &inspect_text::KO));
+        assert!(std::ptr::eq(catalogue::KO.dds, &dds_text::KO));
+        assert!(std::ptr::eq(Language::En.catalogue().sampler, &sampler_text::EN));
+        assert!(std::ptr::eq(Language::En.catalogue().inspect, &inspect_text::EN));
+        assert!(std::ptr::eq(Language::En.catalogue().dds, &dds_text::EN));
         assert_eq!(KO.language, "한국어");
     }
 
@@ -393,6 +431,25 @@ mod tests {
                 Kind::Prose | Kind::Formula => {}
             }
         }
+    }
+
+    /// The `{n}` of a template, sorted (other braces are not placeholders).
+    fn placeholder_indices(text: &str) -> Vec<usize> {
+        let mut found: Vec<usize> = text
+            .split('{')
+            .skip(1)
+            .filter_map(|after| after.split_once('}').and_then(|(digits, _)| digits.parse().ok()))
+            .collect();
+        found.sort_unstable();
+        found
+    }
+
+    #[test]
+    fn ko_templates_take_the_same_values_as_en() {
+        for (field, _, en, ko) in pairs() {
+            assert_eq!(placeholder_indices(ko), placeholder_indices(en), "{field}: EN {en:?}, KO {ko:?}");
+        }
+        assert_eq!(placeholder_indices("{1} x {0}, {0}; {x} { Format }"), [0, 0, 1]);
     }
 
     #[test]
