@@ -29,7 +29,7 @@ enum Command {
     /// Render one frame of a scene to a PNG file, without a window.
     Render(RenderArgs),
     /// Frame benchmark: render a scene offscreen many times and report frame times.
-    Bench(BenchArgs),
+    Bench(crate::cli_bench::BenchArgs),
     /// One sample from the CPU reference sampler (and with --gpu from the GPU), with the taps it used.
     Sample(crate::cli_sample::SampleArgs),
     /// DDS files: `dds info FILE`, `dds decode FILE --mip N --out level.png`, `dds encode IN.png --format bc7 --out OUT.dds`.
@@ -108,26 +108,6 @@ pub struct RenderArgs {
     pub adapter: Option<String>,
 }
 
-#[derive(Debug, clap::Args)]
-struct BenchArgs {
-    /// Scenes to measure (default: all).
-    #[arg(long)]
-    scene: Vec<String>,
-    #[arg(long, default_value_t = 1920)]
-    width: u32,
-    #[arg(long, default_value_t = 1080)]
-    height: u32,
-    /// Frames measured per scene, after a warm-up of a tenth as many.
-    #[arg(long, default_value_t = 300)]
-    frames: u32,
-    #[arg(long)]
-    adapter: Option<String>,
-    /// Also measure each scene with the texel inspector reading a pixel back
-    /// every frame (its worst case: the app inspects only on a click), beside
-    /// the same scene without, in the same run.
-    #[arg(long)]
-    inspect: bool,
-}
 
 /// Latest `--time`: a day. The water reaches any time in the cost of two
 /// simulated minutes (older waves have died away), and an f32 still
@@ -150,7 +130,7 @@ pub fn main() -> ExitCode {
         None => run_app(Link::default()),
         Some(Command::App { scene, lesson }) => run_app(Link { scene, lesson, ..Link::default() }),
         Some(Command::Render(args)) => render(&args),
-        Some(Command::Bench(args)) => bench(&args),
+        Some(Command::Bench(args)) => crate::cli_bench::bench(&args),
         Some(Command::Sample(args)) => crate::cli_sample::run(&args),
         Some(Command::Dds(args)) => crate::cli_dds::run(&args),
         Some(Command::Code(args)) => code(&args),
@@ -279,99 +259,6 @@ fn render(args: &RenderArgs) -> anyhow::Result<()> {
         gpu.caps.backend_label()
     );
     Ok(())
-}
-
-/// Each frame is updated, encoded, submitted and waited for, so the frame
-/// time is what one frame costs end to end (CPU + GPU); the CPU time is the
-/// scene's update and encoding alone (the wave simulation included).
-fn bench(args: &BenchArgs) -> anyhow::Result<()> {
-    let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
-    let entries: Vec<&SceneEntry> = if args.scene.is_empty() {
-        registry::SCENES.iter().collect()
-    } else {
-        args.scene.iter().map(|name| registry::find(name)).collect::<Result<_, _>>()?
-    };
-    let target = texel_render::RenderTarget::new(&gpu, args.width, args.height, None)?;
-    println!("bench: {} x {} on {} ({})", args.width, args.height, gpu.caps.adapter_name, gpu.caps.backend_label());
-    for entry in entries {
-        let mut scene = (entry.create)(&gpu)?;
-        let baseline = bench_scene(&gpu, &target, scene.as_mut(), args, false)?;
-        print_bench(entry.name, "", &baseline);
-        if args.inspect && scene.can_inspect() {
-            let inspected = bench_scene(&gpu, &target, scene.as_mut(), args, true)?;
-            print_bench(entry.name, " +inspect", &inspected);
-            println!(
-                "bench: {:<14} inspecting every frame costs {:+.1} % of the mean frame",
-                entry.name,
-                (inspected.mean / baseline.mean - 1.0) * 100.0
-            );
-        }
-    }
-    Ok(())
-}
-
-struct BenchResult {
-    /// Sorted frame times, ms.
-    times: Vec<f64>,
-    mean: f64,
-    cpu_mean: f64,
-}
-
-/// Frames of `scene` into `target`, each submitted and waited for; with
-/// `inspect`, the centre pixel is also inspected and read back every frame.
-fn bench_scene(
-    gpu: &GpuContext,
-    target: &texel_render::RenderTarget,
-    scene: &mut dyn texel_render::Scene,
-    args: &BenchArgs,
-    inspect: bool,
-) -> anyhow::Result<BenchResult> {
-    let mut times = Vec::with_capacity(args.frames as usize);
-    let mut cpu_times = Vec::with_capacity(args.frames as usize);
-    let warm_up = (args.frames / 10).max(1);
-    let size = target.size();
-    for frame in 0..warm_up + args.frames {
-        let started = std::time::Instant::now();
-        let mut encoder = gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("texel_app::bench::encoder") });
-        let time = frame as f32 / 60.0;
-        scene.render(gpu, &mut encoder, target, FrameInfo { time, interactive: false });
-        let command_buffer = encoder.finish();
-        let cpu = started.elapsed().as_secs_f64() * 1000.0;
-        gpu.queue.submit([command_buffer]);
-        if inspect && let Some(pending) = scene.inspect_pixel(gpu, size, [size.0 / 2, size.1 / 2], time) {
-            pending.wait(gpu)?;
-        }
-        gpu.device
-            .poll(wgpu::PollType::Wait { submission_index: None, timeout: None })
-            .map_err(|e| anyhow::anyhow!("waiting for the GPU: {e}"))?;
-        if frame >= warm_up {
-            times.push(started.elapsed().as_secs_f64() * 1000.0);
-            cpu_times.push(cpu);
-        }
-    }
-    times.sort_by(f64::total_cmp);
-    let mean = times.iter().sum::<f64>() / times.len() as f64;
-    let cpu_mean = cpu_times.iter().sum::<f64>() / cpu_times.len() as f64;
-    Ok(BenchResult { times, mean, cpu_mean })
-}
-
-fn print_bench(name: &str, what: &str, result: &BenchResult) {
-    let times = &result.times;
-    let percentile = |p: f64| times[((times.len() - 1) as f64 * p) as usize];
-    println!(
-        "bench: {:<14} frame mean {:.3} ms, median {:.3} ms, p95 {:.3} ms, max {:.3} ms ({:.0} FPS at the mean); \
-         CPU (update + encode) mean {:.3} ms; {} frames",
-        format!("{name}{what}"),
-        result.mean,
-        percentile(0.5),
-        percentile(0.95),
-        percentile(1.0),
-        1000.0 / result.mean,
-        result.cpu_mean,
-        times.len()
-    );
 }
 
 /// `texel code`: the code path for the scene's texture, as the code panel shows it.

@@ -16,6 +16,8 @@ pub mod viewport;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 #[cfg(not(target_arch = "wasm32"))]
+mod cli_bench;
+#[cfg(not(target_arch = "wasm32"))]
 mod cli_dds;
 #[cfg(not(target_arch = "wasm32"))]
 mod cli_inspect;

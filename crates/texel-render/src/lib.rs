@@ -9,6 +9,7 @@
 //! target, gpu, shaders, textures and samplers -> the shared scene parts
 //! (`lit`, `lit_world`, `unlit`) -> `scenes/*` -> `registry`.
 
+pub mod baseline;
 pub mod context;
 pub mod dds_upload;
 pub mod error;

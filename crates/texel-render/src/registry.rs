@@ -32,6 +32,7 @@ pub fn find(name: &str) -> Result<&'static SceneEntry, RenderError> {
 pub fn all_shaders() -> Vec<(&'static str, Cow<'static, str>)> {
     let mut shaders = vec![
         ("display_blit", Cow::Borrowed(crate::shaders::DISPLAY_BLIT)),
+        ("baseline", Cow::Borrowed(crate::baseline::SHADER)),
         ("grid_overlay", Cow::Owned(crate::grid_overlay::shader_source())),
         ("normal-map-sky", Cow::Owned(scenes::normal_map::sky::shader_source())),
     ];

@@ -1,17 +1,19 @@
 //! `cargo xtask <task>`: the project's set-up and checks, installing what
 //! is missing (and only that) on a fresh Debian machine.
 //!
-//! - `serve`: the site on http://127.0.0.1:8080 (Trunk, live reload).
+//! - `serve`: the site on http://127.0.0.1:8080 (Trunk).
 //! - `test`: every native test on lavapipe, the release site, the browser tests.
 //! - `bless`: rewrite the golden images (look at each before committing).
 //! - `size`: the release wasm's size, raw, gzip and brotli.
-//! - `bench`: the frame benchmark (`texel bench`, release build), 1080p.
+//! - `bench`: every benchmark beside its baseline, written to BENCHMARKS.md
+//!   (`--nvidia FILE` adds a `texel bench --json` run from another GPU).
 //! - `assets`: regenerate `assets/`: the UI fonts the web build fetches, the
 //!   Korean font subset, and `assets/textures/*.dds`, the lecture's
 //!   textures made by our own code.
 //! - `korean-font`: only `assets/fonts/TexelHangul.ttf` (after the
 //!   Korean catalogues change).
 
+mod bench;
 mod install;
 mod korean_font;
 mod size;

@@ -103,13 +103,9 @@ pub fn test() -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The frame benchmark in a release build; extra arguments go to `texel bench`
-/// (`--adapter nvidia`, `--width 3840 --height 2160`, `--scene crate`).
+/// `cargo xtask bench`: every benchmark, written to BENCHMARKS.md (see `bench.rs`).
 pub fn bench(extra: &[String]) -> anyhow::Result<()> {
-    run(Command::new("cargo")
-        .args(["run", "--release", "-p", "texel-app", "--bin", "texel", "--", "bench"])
-        .args(extra)
-        .current_dir(root()))
+    crate::bench::run_all(extra)
 }
 
 pub fn bless() -> anyhow::Result<()> {
@@ -118,8 +114,15 @@ pub fn bless() -> anyhow::Result<()> {
         .args(["test", "-p", "texel-render", "--test", "golden", "--", "--nocapture"])
         .env("TEXEL_BLESS", "1")
         .current_dir(root()))?;
+    // The Korean panel's golden (egui_kittest on the same GPU).
+    run(Command::new("cargo")
+        .args(["test", "-p", "texel-app", "--test", "korean_ui", "--", "--nocapture"])
+        .env("TEXEL_BLESS", "1")
+        .current_dir(root()))?;
     println!("xtask: goldens rewritten; look at each changed one before committing:");
-    run(Command::new("git").args(["status", "--short", "tests/golden"]).current_dir(root()))
+    run(Command::new("git")
+        .args(["status", "--short", "tests/golden", "crates/texel-app/tests/goldens"])
+        .current_dir(root()))
 }
 
 /// The UI fonts egui ships with, which the web build fetches from

@@ -1,0 +1,31 @@
+//! `texel bench --json`: a header (adapter, timestamps), the baseline quad,
+//! then each scene with its CPU and GPU time and the ratios to the baseline
+//! measured in the same run (what `cargo xtask bench` writes to BENCHMARKS.md).
+
+use std::process::Command;
+
+#[test]
+fn the_bench_reports_each_scene_beside_the_baseline_quad() {
+    let output = Command::new(env!("CARGO_BIN_EXE_texel"))
+        .args(["bench", "--json", "--frames", "3", "--width", "96", "--height", "64", "--scene", "crate"])
+        .args(["--adapter", &texel_render::testing::adapter_name()])
+        .output()
+        .expect("texel runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let lines: Vec<serde_json::Value> = String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .map(|line| serde_json::from_str(line).expect("one JSON object a line"))
+        .collect();
+    assert_eq!(lines.len(), 3, "{lines:?}");
+    let timestamps = lines[0]["timestamps"].as_bool().expect("the header says whether timestamps exist");
+    assert_eq!((lines[0]["width"].as_u64(), lines[0]["height"].as_u64()), (Some(96), Some(64)));
+    assert_eq!(lines[1]["scene"], "baseline-quad");
+    let crate_line = &lines[2];
+    assert_eq!(crate_line["scene"], "crate");
+    assert_eq!(crate_line["timings"]["frames"], 3);
+    assert!(crate_line["timings"]["cpu_ms"].as_f64().is_some_and(|ms| ms > 0.0));
+    assert!(crate_line["cpu_ratio"].as_f64().is_some_and(|ratio| ratio > 0.0));
+    // GPU time exactly where the adapter has timestamp queries.
+    assert_eq!(crate_line["timings"]["gpu_ms"].as_f64().is_some(), timestamps);
+    assert_eq!(crate_line["gpu_ratio"].as_f64().is_some(), timestamps);
+}

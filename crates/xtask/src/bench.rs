@@ -1,0 +1,153 @@
+//! `cargo xtask bench`: runs the benchmarks, each beside its baseline in the
+//! same run, and writes BENCHMARKS.md with the date, machine, adapter and
+//! commit, each figure, its baseline, the ratio and the budget.
+//!
+//! - The native frame benchmark (`texel bench --json`, release build, 1080p
+//!   on lavapipe): every scene's GPU time (timestamp queries) and CPU time
+//!   (update + encode) beside the baseline quad's. `--nvidia FILE` adds a
+//!   run captured on another machine (the device machine's NVIDIA GPU).
+//! - The CPU benchmarks (criterion, `cargo bench -p texel-core`).
+//! - The site's size: the first visit in each language, fonts included.
+
+use crate::install::{root, run};
+use anyhow::Context;
+use serde_json::Value;
+use std::fmt::Write as _;
+use std::process::Command;
+
+/// Budgets from the project's goals (issue "speed and size").
+const FIRST_VISIT_BUDGET_MB: f64 = 2.5;
+const CPU_FRAME_BUDGET_MS: f64 = 1.0;
+const GPU_RATIO_BUDGET: f64 = 2.0;
+
+fn output(command: &mut Command) -> anyhow::Result<String> {
+    let shown = format!("{command:?}");
+    println!("xtask: running {shown}");
+    let out = command.output().with_context(|| format!("could not start {shown}"))?;
+    if !out.status.success() {
+        anyhow::bail!("{shown} failed: {}", String::from_utf8_lossy(&out.stderr));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+fn first_line(command: &mut Command) -> String {
+    command.output().ok().map(|o| String::from_utf8_lossy(&o.stdout).lines().next().unwrap_or("").trim().to_owned()).unwrap_or_default()
+}
+
+/// `texel bench --json` lines: the header, then one object per scene.
+fn parse_frame_bench(text: &str) -> (Value, Vec<Value>) {
+    let mut lines = text.lines().filter_map(|line| serde_json::from_str::<Value>(line).ok());
+    let header = lines.next().unwrap_or(Value::Null);
+    (header, lines.collect())
+}
+
+fn ms(value: &Value) -> String {
+    value.as_f64().map_or_else(|| "n/a".to_owned(), |v| format!("{v:.3}"))
+}
+
+fn frame_table(out: &mut String, title: &str, header: &Value, scenes: &[Value]) {
+    let _ = writeln!(
+        out,
+        "### {title}\n\n{} ({}), {} x {}, {}; medians per frame. Baseline: one full-screen textured quad (1024² mip-mapped texture, trilinear) on the same target in the same run.\n",
+        header["adapter"].as_str().unwrap_or("?"),
+        header["backend"].as_str().unwrap_or("?"),
+        header["width"],
+        header["height"],
+        if header["timestamps"].as_bool() == Some(true) { "GPU time from timestamp queries" } else { "no timestamp queries on this adapter: GPU time not available" },
+    );
+    let _ = writeln!(out, "| scene | GPU ms | baseline GPU ms | GPU ratio (budget ≤ {GPU_RATIO_BUDGET}x) | CPU ms (update + encode; budget ≤ {CPU_FRAME_BUDGET_MS} ms) | baseline CPU ms | frame ms (submit + wait) |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|");
+    for scene in scenes.iter().filter(|s| s["scene"] != "baseline-quad") {
+        let t = &scene["timings"];
+        let b = &scene["baseline"];
+        let gpu_ratio = scene["gpu_ratio"].as_f64();
+        let gpu_mark = match gpu_ratio {
+            Some(r) if r <= GPU_RATIO_BUDGET => format!("{r:.2}x"),
+            Some(r) => format!("**{r:.2}x** (over)"),
+            None => "n/a".to_owned(),
+        };
+        let cpu = t["cpu_ms"].as_f64().unwrap_or(f64::NAN);
+        let cpu_mark = if cpu <= CPU_FRAME_BUDGET_MS { format!("{cpu:.3}") } else { format!("**{cpu:.3}** (over)") };
+        let name = format!("{}{}", scene["scene"].as_str().unwrap_or("?"), scene["what"].as_str().filter(|w| !w.is_empty()).map(|w| format!(" {w}")).unwrap_or_default());
+        let _ = writeln!(out, "| {name} | {} | {} | {gpu_mark} | {cpu_mark} | {} | {} |", ms(&t["gpu_ms"]), ms(&b["gpu_ms"]), ms(&b["cpu_ms"]), ms(&t["frame_ms"]));
+    }
+    out.push('\n');
+}
+
+/// Criterion's results (`target/criterion/<group>/<bench>/new/estimates.json`): median per iteration.
+fn criterion_table(out: &mut String) {
+    let base = root().join("target/criterion");
+    let mut rows = Vec::new();
+    let mut stack = vec![base.clone()];
+    while let Some(dir) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&dir) else { continue };
+        for entry in entries.flatten() {
+            let path = entry.path();
+            if path.is_dir() && path.file_name().is_some_and(|n| n != "report" && n != "base" && n != "change") {
+                stack.push(path);
+            } else if path.ends_with("new/estimates.json") {
+                let Ok(text) = std::fs::read_to_string(&path) else { continue };
+                let Ok(json) = serde_json::from_str::<Value>(&text) else { continue };
+                let name = path.parent().and_then(|p| p.parent()).and_then(|p| p.strip_prefix(&base).ok()).map(|p| p.display().to_string()).unwrap_or_default();
+                let median_ns = json["median"]["point_estimate"].as_f64().unwrap_or(f64::NAN);
+                let benchmark = path.parent().and_then(|p| p.parent()).map(|p| p.join("new/benchmark.json"));
+                let throughput = benchmark.and_then(|b| std::fs::read_to_string(b).ok()).and_then(|t| serde_json::from_str::<Value>(&t).ok()).map(|b| b["throughput"].clone()).unwrap_or(Value::Null);
+                rows.push((name, median_ns, throughput));
+            }
+        }
+    }
+    rows.sort_by(|a, b| a.0.cmp(&b.0));
+    let _ = writeln!(out, "### CPU (criterion, `cargo bench -p texel-core`)\n\n| benchmark | median | throughput |\n|---|---|---|");
+    for (name, ns, throughput) in rows {
+        let time = if ns >= 1e6 { format!("{:.3} ms", ns / 1e6) } else if ns >= 1e3 { format!("{:.3} µs", ns / 1e3) } else { format!("{ns:.1} ns") };
+        let rate = throughput.get("Elements").and_then(Value::as_f64).map(|n| format!("{:.1} M/s", n / ns * 1e3)).or_else(|| throughput.get("Bytes").and_then(Value::as_f64).map(|n| format!("{:.1} MB/s", n / ns * 1e3))).unwrap_or_default();
+        let _ = writeln!(out, "| {name} | {time} | {rate} |");
+    }
+    out.push('\n');
+}
+
+pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
+    let mut nvidia = None;
+    let mut pass_on = Vec::new();
+    let mut args = extra.iter();
+    while let Some(arg) = args.next() {
+        if arg == "--nvidia" {
+            let path = args.next().context("--nvidia needs a file of `texel bench --json` lines")?;
+            nvidia = Some(std::fs::read_to_string(path).with_context(|| format!("reading {path}"))?);
+        } else {
+            pass_on.push(arg.clone());
+        }
+    }
+    crate::install::debian_packages(&["mesa-vulkan-drivers", "libvulkan1"])?;
+    let frame = output(Command::new("cargo").args(["run", "--release", "-p", "texel-app", "--bin", "texel", "--", "bench", "--json", "--adapter", "llvmpipe"]).args(&pass_on).current_dir(root()))?;
+    run(Command::new("cargo").args(["bench", "-p", "texel-core"]).current_dir(root()))?;
+    crate::size::build_release_site()?;
+    let size = crate::size::measure()?;
+
+    let mut out = String::new();
+    let date = first_line(Command::new("date").arg("-u").arg("+%Y-%m-%d %H:%M UTC"));
+    let commit = first_line(Command::new("git").args(["rev-parse", "--short", "HEAD"]).current_dir(root()));
+    let cpu = first_line(Command::new("sh").args(["-c", "grep -m1 'model name' /proc/cpuinfo | cut -d: -f2"]));
+    let cores = first_line(&mut Command::new("nproc"));
+    let _ = writeln!(out, "# Benchmarks\n\nWritten by `cargo xtask bench` on {date}, commit {commit}, on {cpu} ({cores} cores). Every figure is beside its baseline from the same run; the budgets are the project's goals.\n");
+    let _ = writeln!(out, "## Size (release site, `web` profile)\n\n| figure | value | budget |\n|---|---|---|");
+    let mb = |b: usize| b as f64 / 1e6;
+    let english = mb(size.app_gzip + size.fonts_gzip);
+    let korean = english + mb(size.korean_font_gzip);
+    let mark = |v: f64| if v <= FIRST_VISIT_BUDGET_MB { format!("{v:.2} MB") } else { format!("**{v:.2} MB** (over)") };
+    let _ = writeln!(out, "| wasm | {:.2} MB raw, {:.2} MB gzip, {:.2} MB brotli | |", mb(size.wasm_raw), mb(size.wasm_gzip), mb(size.wasm_brotli));
+    let _ = writeln!(out, "| app (wasm + js + html), gzip | {:.2} MB | |", mb(size.app_gzip));
+    let _ = writeln!(out, "| first visit in English (app + fonts fetched before the first frame), gzip | {} | ≤ {FIRST_VISIT_BUDGET_MB} MB |", mark(english));
+    let _ = writeln!(out, "| first visit in Korean (+ the Hangul font), gzip | {} | ≤ {FIRST_VISIT_BUDGET_MB} MB |\n", mark(korean));
+    let _ = writeln!(out, "## Frames (native)\n");
+    let (header, scenes) = parse_frame_bench(&frame);
+    frame_table(&mut out, "lavapipe", &header, &scenes);
+    if let Some(text) = nvidia {
+        let (header, scenes) = parse_frame_bench(&text);
+        frame_table(&mut out, "NVIDIA (the device machine, `texel bench --json --adapter nvidia`)", &header, &scenes);
+    }
+    criterion_table(&mut out);
+    std::fs::write(root().join("BENCHMARKS.md"), &out)?;
+    println!("{out}\nxtask: wrote BENCHMARKS.md");
+    Ok(())
+}
