@@ -6,8 +6,14 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 pub const TRUNK_VERSION: &str = "0.21.14";
-/// npm's binaryen: Debian's binaryen 108 emits a module browsers reject.
-pub const BINARYEN_VERSION: &str = "132";
+/// Binaryen's wasm-opt, a native build: Debian's binaryen 108 (bookworm) emits
+/// a module browsers reject, and npm's binaryen is compiled to JavaScript
+/// and spends about 8 minutes on the app. Debian trixie's 120 is native
+/// (see `wasm_opt`). Trunk.toml pins the same version.
+pub const BINARYEN_VERSION: &str = "120";
+/// The Debian release whose binaryen is used, and the packages it runs with.
+const BINARYEN_SUITE: &str = "trixie";
+const BINARYEN_PACKAGES: [&str; 4] = ["binaryen", "libc6", "libstdc++6", "libgcc-s1"];
 
 pub fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap_or_else(|_| PathBuf::from("."))
@@ -75,11 +81,82 @@ pub fn wasm_bindgen() -> anyhow::Result<()> {
     run(Command::new("cargo").args(["install", "wasm-bindgen-cli", "--version", &version]))
 }
 
+/// `~/.cargo/bin`, where `cargo install` puts Trunk and wasm-bindgen, and
+/// where the wasm-opt wrapper goes.
+fn cargo_home() -> anyhow::Result<PathBuf> {
+    if let Some(home) = std::env::var_os("CARGO_HOME") {
+        return Ok(PathBuf::from(home));
+    }
+    let home = std::env::var_os("HOME").context("HOME is not set")?;
+    Ok(Path::new(&home).join(".cargo"))
+}
+
+/// wasm-opt from Debian trixie's binaryen package, with trixie's C and C++
+/// runtimes beside it (it needs glibc 2.38; bookworm has 2.36), unpacked
+/// into `~/.cargo/binaryen-<version>/` and started through trixie's own
+/// dynamic loader by a two-line script at `~/.cargo/bin/wasm-opt`, where
+/// Trunk finds it. Nothing is installed into the system. Only on x86_64.
 pub fn wasm_opt() -> anyhow::Result<()> {
-    if version_of("wasm-opt", "--version").is_some_and(|v| v.contains(&format!("version {BINARYEN_VERSION}"))) {
+    if version_of("wasm-opt", "--version").is_some_and(|v| v.trim() == format!("wasm-opt version {BINARYEN_VERSION}")) {
         return Ok(());
     }
-    run(Command::new("npm").args(["install", "--global", &format!("binaryen@{BINARYEN_VERSION}")]))
+    if std::env::consts::ARCH != "x86_64" {
+        bail!("install binaryen {BINARYEN_VERSION} (wasm-opt) yourself on {}: this task unpacks Debian's amd64 build", std::env::consts::ARCH);
+    }
+    let cargo = cargo_home()?;
+    let tree = cargo.join(format!("binaryen-{BINARYEN_VERSION}"));
+    let lists = tree.join("apt/lists");
+    std::fs::create_dir_all(lists.join("partial"))?;
+    // Its own package cache too: the system's apt never sees trixie.
+    let cache = tree.join("apt/cache");
+    std::fs::create_dir_all(cache.join("archives/partial"))?;
+    let sources = tree.join("apt/sources.list");
+    std::fs::write(&sources, format!("deb http://deb.debian.org/debian {BINARYEN_SUITE} main\n"))?;
+    let apt_options = [
+        format!("-oDir::Etc::SourceList={}", sources.display()),
+        "-oDir::Etc::SourceParts=-".to_owned(),
+        format!("-oDir::State::Lists={}", lists.display()),
+        format!("-oDir::Cache={}", cache.display()),
+        "-oAPT::Sandbox::User=root".to_owned(),
+    ];
+    println!("xtask: fetching binaryen {BINARYEN_VERSION} from Debian {BINARYEN_SUITE} into {}", tree.display());
+    run(Command::new("apt-get").args(&apt_options).arg("update"))?;
+    let debs = tree.join("debs");
+    if debs.exists() {
+        std::fs::remove_dir_all(&debs)?;
+    }
+    std::fs::create_dir_all(&debs)?;
+    run(Command::new("apt-get").args(&apt_options).arg("download").args(BINARYEN_PACKAGES).current_dir(&debs))?;
+    let root_dir = tree.join("root");
+    for deb in std::fs::read_dir(&debs)?.filter_map(|e| e.ok().map(|e| e.path())) {
+        run(Command::new("dpkg-deb").arg("-x").arg(&deb).arg(&root_dir))?;
+    }
+    let binary = root_dir.join("usr/bin/wasm-opt");
+    let libs = root_dir.join("usr/lib/x86_64-linux-gnu");
+    if !binary.exists() || !libs.join("ld-linux-x86-64.so.2").exists() {
+        bail!("the unpacked packages lack usr/bin/wasm-opt or the loader (in {})", root_dir.display());
+    }
+    let bin = cargo.join("bin");
+    std::fs::create_dir_all(&bin)?;
+    let wrapper = bin.join("wasm-opt");
+    std::fs::write(
+        &wrapper,
+        format!(
+            "#!/bin/sh\n# binaryen {BINARYEN_VERSION} from Debian {BINARYEN_SUITE}, with its own C runtime (cargo xtask installed it).\n\
+             exec '{libs}/ld-linux-x86-64.so.2' --library-path '{libs}' '{binary}' \"$@\"\n",
+            libs = libs.display(),
+            binary = binary.display()
+        ),
+    )?;
+    run(Command::new("chmod").arg("+x").arg(&wrapper))?;
+    match version_of("wasm-opt", "--version") {
+        Some(v) if v.trim() == format!("wasm-opt version {BINARYEN_VERSION}") => Ok(()),
+        found => bail!(
+            "{} works, but `wasm-opt` on PATH is {found:?}: put {} first on PATH (or remove the other wasm-opt)",
+            wrapper.display(),
+            bin.display()
+        ),
+    }
 }
 
 /// Everything `trunk build` / `trunk serve` need.
