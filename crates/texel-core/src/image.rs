@@ -75,19 +75,84 @@ pub mod srgb {
         if linear <= 0.003_130_8 { linear * 12.92 } else { 1.055 * linear.powf(1.0 / 2.4) - 0.055 }
     }
 
+    /// `to_linear(byte / 255)`, from a table made once (mip chains and
+    /// decoders call it per channel; `powf` per call cost 8x the linear path).
     pub fn byte_to_linear(byte: u8) -> f32 {
-        to_linear(f32::from(byte) / 255.0)
+        static TABLE: std::sync::OnceLock<[f32; 256]> = std::sync::OnceLock::new();
+        TABLE.get_or_init(|| std::array::from_fn(|i| to_linear(i as f32 / 255.0)))[usize::from(byte)]
     }
 
-    pub fn linear_to_byte(linear: f32) -> u8 {
+    /// The formula `linear_to_byte` gives, one `powf` per call.
+    fn linear_to_byte_exact(linear: f32) -> u8 {
         // Round to nearest, as the D3D float -> UNORM conversion rules ask.
         (from_linear(linear) * 255.0 + 0.5) as u8
+    }
+
+    /// For each byte k in 1..=255, the smallest f32 that encodes to k or
+    /// more: found once by bisection over the f32 bit patterns of [0, 1]
+    /// (ordered like the integers), so a lookup gives exactly the formula's
+    /// byte for every input.
+    fn thresholds() -> &'static [f32; 255] {
+        static TABLE: std::sync::OnceLock<[f32; 255]> = std::sync::OnceLock::new();
+        TABLE.get_or_init(|| {
+            std::array::from_fn(|i| {
+                let wanted = i as u8 + 1;
+                let (mut low, mut high) = (0u32, 1.0f32.to_bits());
+                // linear_to_byte_exact(0) = 0 < wanted <= 255 = linear_to_byte_exact(1).
+                while high - low > 1 {
+                    let middle = low + (high - low) / 2;
+                    if linear_to_byte_exact(f32::from_bits(middle)) >= wanted { high = middle } else { low = middle }
+                }
+                f32::from_bits(high)
+            })
+        })
+    }
+
+    /// The sRGB-encoded byte of a linear value (clamped to [0, 1]; NaN gives 0).
+    pub fn linear_to_byte(linear: f32) -> u8 {
+        if linear.is_nan() {
+            return 0;
+        }
+        thresholds().partition_point(|&threshold| threshold <= linear) as u8
+    }
+
+    #[cfg(test)]
+    pub(super) fn linear_to_byte_formula(linear: f32) -> u8 {
+        linear_to_byte_exact(linear)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The table lookups give exactly the formulas' results: around every
+    /// threshold, over a sweep of [0, 1]'s bit patterns, and outside it.
+    #[test]
+    fn srgb_tables_match_the_formulas() {
+        for byte in 0..=255u8 {
+            assert_eq!(srgb::byte_to_linear(byte).to_bits(), srgb::to_linear(f32::from(byte) / 255.0).to_bits());
+        }
+        let check = |x: f32| assert_eq!(srgb::linear_to_byte(x), srgb::linear_to_byte_formula(x), "at {x:e}");
+        let one = 1.0f32.to_bits();
+        for bits in (0..=one).step_by(997) {
+            check(f32::from_bits(bits));
+        }
+        // Around every switch from one byte to the next (found by the formula itself).
+        let mut previous = 0;
+        for bits in (0..=one).step_by(1 << 12) {
+            let byte = srgb::linear_to_byte_formula(f32::from_bits(bits));
+            if byte != previous {
+                for near in bits.saturating_sub(1 << 12)..=bits {
+                    check(f32::from_bits(near));
+                }
+                previous = byte;
+            }
+        }
+        for x in [-1.0, -0.0, 0.0, 1.0, 1.5, f32::INFINITY, f32::NEG_INFINITY, f32::MIN_POSITIVE, f32::NAN] {
+            check(x);
+        }
+    }
 
     #[test]
     fn srgb_round_trips_every_byte() {
