@@ -70,6 +70,11 @@ export async function checkLanguages(config, tools, baseUrl) {
       summary[language] = { firstFrameMs: Math.round(status.firstFrameMs), fonts: fonts.map((f) => `${f.name} ${f.bytes}`) };
       if (status.language !== language) problems.push(`${locale}: the app speaks ${status.language}`);
       if (language === 'en' && korean.length) problems.push('an English visit fetched the Korean font');
+      // Hack (monospace) comes after the first frame, off its path; then all three are there.
+      const hack = await page.waitForFunction(() => window.texelFonts?.includes('Hack'), null, { timeout: 20_000 }).then(() => true, () => false);
+      if (!hack) problems.push('the monospace font (Hack) was never installed');
+      const installed = await page.evaluate(() => (window.texelStartup ?? []).find((m) => /monospace font/.test(m.phase))?.ms);
+      if (hack && !(installed > status.firstFrameMs)) problems.push(`the monospace font was installed at ${installed} ms, not after the first frame (${status.firstFrameMs} ms)`);
       if (language === 'en' && fonts.length !== 3) problems.push(`an English visit fetched ${fonts.length} fonts (3 expected)`);
       if (language === 'ko' && korean.length !== 1) problems.push(`a Korean visit fetched the Korean font ${korean.length} times`);
       if (language === 'en') {

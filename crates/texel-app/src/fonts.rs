@@ -1,7 +1,9 @@
 //! UI fonts. Natively egui's built-in fonts are used. The web build leaves
 //! them out of the wasm (they would add ~0.7 MB to every first visit) and
-//! fetches the same files from `assets/fonts/` instead; `cargo xtask assets`
-//! copies them there from egui's font crate.
+//! fetches the same fonts from `assets/fonts/` instead; `cargo xtask assets`
+//! copies them there from egui's font crate and drops Ubuntu-Light's and
+//! Hack's hinting programs (half their size; egui hints automatically
+//! without them; `crates/xtask/ui_fonts_unhinted.py`).
 //!
 //! Korean needs one more font, "Texel Hangul": a Hangul subset of
 //! NanumGothic (SIL OFL 1.1), renamed as the OFL requires of a modified font
@@ -14,9 +16,14 @@
 use egui::{FontData, FontDefinitions, FontFamily};
 use std::sync::Arc;
 
-/// Font files the web build fetches, with the name egui knows them by.
-pub const WEB_FONTS: [(&str, &str); 3] =
-    [("Ubuntu-Light", "Ubuntu-Light.ttf"), ("Hack", "Hack-Regular.ttf"), ("egui-icons", "egui-icons.ttf")];
+/// Font files the web build fetches before its first frame, with the name
+/// egui knows them by.
+pub const WEB_FONTS: [(&str, &str); 2] = [("Ubuntu-Light", "Ubuntu-Light.ttf"), ("egui-icons", "egui-icons.ttf")];
+
+/// The monospace font, fetched on the web once the first frame is on its way
+/// (code is never the first thing a page shows; until it arrives monospace
+/// text is drawn in Ubuntu-Light).
+pub const MONOSPACE_FONT: (&str, &str) = ("Hack", "Hack-Regular.ttf");
 
 /// The Korean font: the name egui knows it by and its file in `assets/fonts/`.
 /// Not in `WEB_FONTS`: it is fetched only when Korean is shown.
@@ -105,5 +112,30 @@ pub fn ensure_language(ctx: &egui::Context, language: crate::i18n::Language) {
             ctx.set_fonts(native_definitions(true));
             ctx.data_mut(|data| data.insert_temp(id, true));
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn family(definitions: &FontDefinitions, family: FontFamily) -> Vec<String> {
+        definitions.families.get(&family).cloned().unwrap_or_default()
+    }
+
+    /// The first frame's fonts: monospace text falls back to Ubuntu-Light
+    /// until Hack arrives, then Hack comes first; the proportional family
+    /// never includes Hack.
+    #[test]
+    fn monospace_waits_for_hack() {
+        let bytes = |name: &str| (name.to_owned(), vec![0u8; 4]);
+        let first = definitions_from(WEB_FONTS.iter().map(|(name, _)| bytes(name)).collect());
+        assert_eq!(family(&first, FontFamily::Monospace), ["Ubuntu-Light", "egui-icons", LANGUAGE_NAME_FONT.0]);
+        let mut all: Vec<_> = WEB_FONTS.iter().map(|(name, _)| bytes(name)).collect();
+        all.push(bytes(MONOSPACE_FONT.0));
+        let later = definitions_from(all);
+        assert_eq!(family(&later, FontFamily::Monospace), ["Hack", "Ubuntu-Light", "egui-icons", LANGUAGE_NAME_FONT.0]);
+        assert_eq!(family(&later, FontFamily::Proportional), family(&first, FontFamily::Proportional));
+        assert!(!WEB_FONTS.iter().any(|(name, _)| *name == MONOSPACE_FONT.0), "Hack is not on the first frame's path");
     }
 }

@@ -87,7 +87,7 @@ fn source() -> anyhow::Result<Source> {
     })
 }
 
-fn font_tools() -> anyhow::Result<()> {
+pub fn font_tools() -> anyhow::Result<()> {
     let present = |module: &str| {
         Command::new("python3").args(["-c", &format!("import {module}")]).output().is_ok_and(|o| o.status.success())
     };

@@ -126,7 +126,8 @@ pub fn bless() -> anyhow::Result<()> {
 }
 
 /// The UI fonts egui ships with, which the web build fetches from
-/// `assets/fonts/` instead of embedding (see texel-app's fonts.rs).
+/// `assets/fonts/` instead of embedding (see texel-app's fonts.rs), the two
+/// text fonts without their hinting (`crates/xtask/ui_fonts_unhinted.py`).
 const FONT_FILES: [&str; 7] = [
     "Ubuntu-Light.ttf",
     "UFL.txt",
@@ -168,6 +169,9 @@ pub fn assets() -> anyhow::Result<()> {
         std::fs::copy(source.join(file), target.join(file)).with_context(|| format!("copying {file}"))?;
         println!("xtask: assets/fonts/{file}");
     }
+    // Ubuntu-Light and Hack without their hinting programs (half their size; see the script).
+    crate::korean_font::font_tools()?;
+    run(Command::new("python3").arg(root().join("crates/xtask/ui_fonts_unhinted.py")).arg(&target))?;
     crate::korean_font::korean_font()?;
     crate::textures::write_all(&root().join("assets/textures"))
 }
