@@ -10,12 +10,10 @@
 // console error. Prints one line per check and
 // `browser: N passed, M failed` last.
 
-import { chromium } from 'playwright-core';
+import { CONFIGS, launch, serve } from './chromium.mjs';
 import * as product from './product.mjs';
 import { PNG } from 'pngjs';
 import fs from 'node:fs';
-import http from 'node:http';
-import os from 'node:os';
 import path from 'node:path';
 
 const [distDir, goldenPath] = process.argv.slice(2);
@@ -26,61 +24,8 @@ if (!distDir || !goldenPath) {
 const outDir = path.resolve('target/browser');
 fs.mkdirSync(outDir, { recursive: true });
 
-// Chromium as root in a sandbox-less container, with none of its background
-// network traffic (this machine's network is closed).
-const COMMON_FLAGS = [
-  '--headless', '--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
-  '--disable-component-update', '--disable-sync',
-];
-
-const CONFIGS = [
-  {
-    name: 'WebGPU',
-    // --enable-unsafe-webgpu alone gives navigator.gpu a SwiftShader adapter, but
-    // the headless compositor then cannot import WebGPU's shared images and the
-    // canvas stays empty (with shared-image errors in the log). Running Vulkan
-    // itself on SwiftShader, with ANGLE on SwiftShader too, lets the canvas
-    // present frames; --disable-gpu must be left out or WebGPU is gone.
-    flags: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'],
-    backend: 'WebGPU',
-  },
-  {
-    name: 'WebGL2',
-    // Without --enable-unsafe-webgpu navigator.gpu exists but yields no
-    // adapter: the app must detect that and fall back to WebGL2 (SwiftShader).
-    flags: ['--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
-    backend: 'WebGL2',
-  },
-  {
-    name: 'no-GPU',
-    // WebGL off and WebGPU without an adapter: the page must say so plainly.
-    flags: ['--disable-3d-apis'],
-    expectFailure: /needs WebGPU or WebGL2/,
-  },
-];
-
 const FIRST_FRAME_TIMEOUT_MS = 180_000;
 const CLEAR_COLOR = [176, 196, 222]; // LightSteelBlue, the clear colour of every scene
-
-const CONTENT_TYPES = {
-  '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.ttf': 'font/ttf',
-  '.svg': 'image/svg+xml', '.png': 'image/png', '.dds': 'application/octet-stream', '.txt': 'text/plain',
-};
-
-function serve(root) {
-  const server = http.createServer((req, res) => {
-    const url = new URL(req.url, 'http://127.0.0.1');
-    const relative = decodeURIComponent(url.pathname).replace(/^\/+/, '') || 'index.html';
-    const file = path.resolve(root, relative);
-    if (!file.startsWith(path.resolve(root)) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
-      res.writeHead(404).end('not found');
-      return;
-    }
-    res.writeHead(200, { 'content-type': CONTENT_TYPES[path.extname(file)] ?? 'application/octet-stream' });
-    fs.createReadStream(file).pipe(res);
-  });
-  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
-}
 
 // Loose picture statistics: share of background pixels, share of wood-brown
 // pixels and their mean colour. Both the screenshot and the golden show the
@@ -447,29 +392,6 @@ async function checkFailureMessage(config, context, url) {
   fs.writeFileSync(path.join(outDir, `${config.name}.png`), await page.screenshot());
   const problems = config.expectFailure.test(text) ? [] : [`the failure message reads: ${text}`];
   return [{ ok: problems.length === 0, summary: { config: config.name, message: text.slice(0, 120) }, problems }];
-}
-
-// A fresh Chromium of `config` with its own profile (local storage
-// included); `options` are Playwright's (locale, viewport, touch, ...).
-async function launch(config, options) {
-  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'texel-chromium-'));
-  const context = await chromium.launchPersistentContext(userDataDir, {
-    executablePath: '/usr/bin/chromium',
-    headless: true,
-    args: [...COMMON_FLAGS, ...config.flags],
-    viewport: { width: 1280, height: 720 },
-    ...options,
-  });
-  const close = context.close.bind(context);
-  context.close = async () => {
-    await close();
-    try {
-      fs.rmSync(userDataDir, { recursive: true, force: true, maxRetries: 5, retryDelay: 200 });
-    } catch (error) {
-      console.log(`(could not remove ${userDataDir}: ${error.message})`);
-    }
-  };
-  return context;
 }
 
 const TOOLS = { launch, openApp, viewportShot, share, outDir };

@@ -60,6 +60,8 @@ pub struct TexelApp {
     capture_full_hd: bool,
     /// The frame overlay (FPS, CPU and GPU ms, backend, adapter, size).
     overlay: bool,
+    /// CPU ms spent in `ui` since the start (the browser benchmark's per-frame mean).
+    cpu_ms_total: f64,
     /// Phones: the settings sheet is open over the picture.
     sheet_open: bool,
     /// GPU errors already shown (each is shown and logged once, not per frame).
@@ -99,6 +101,11 @@ impl TexelApp {
         let scene = (entry.create)(&gpu)
             .map_err(|err| crate::i18n::fill(crate::i18n::ui().msg_scene_start_failed, &[&entry.title, &err]))?;
         let viewport = SceneViewport::new(&gpu);
+        // The browser benchmark (tests/browser/bench.mjs) reads the overlay's numbers, redrawn every frame.
+        #[cfg(target_arch = "wasm32")]
+        let overlay = crate::web::benchmarking();
+        #[cfg(not(target_arch = "wasm32"))]
+        let overlay = false;
         let mut app = Self {
             default_camera: default_camera(entry),
             gpu,
@@ -124,7 +131,8 @@ impl TexelApp {
             copied_link: None,
             capture: None,
             capture_full_hd: false,
-            overlay: false,
+            overlay,
+            cpu_ms_total: 0.0,
             sheet_open: false,
             errors_seen: Default::default(),
             restarting: false,
@@ -334,6 +342,7 @@ impl eframe::App for TexelApp {
 
         let frame_end = now_seconds();
         self.stats.record((frame_end - frame_start) * 1000.0, interval * 1000.0);
+        self.cpu_ms_total += (frame_end - frame_start) * 1000.0;
         self.last_frame_at = Some(frame_start);
         self.frames_shown += 1;
         if self.frames_shown == 1 {
@@ -344,6 +353,7 @@ impl eframe::App for TexelApp {
             let interacted = ui.input(|i| !i.events.is_empty());
             let link = (interacted || self.frames_shown % 30 == 1).then(|| self.current_link().to_fragment());
             crate::web::report_layout(ui.ctx(), self.viewport_rect, settings_rect, (phone, self.sheet_open), link);
+            crate::web::report_bench(self.frames_shown, self.cpu_ms_total);
         }
         #[cfg(not(target_arch = "wasm32"))]
         let _ = settings_rect;

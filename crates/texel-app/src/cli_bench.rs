@@ -32,6 +32,11 @@ pub struct BenchArgs {
     /// One JSON object per line (the adapter, then each scene) instead of text.
     #[arg(long)]
     json: bool,
+    /// Instead of the scenes: open this DDS file as the viewer does (read it,
+    /// validate it, upload it natively where the device has its format, else
+    /// decode on the CPU), waiting for the GPU each time; the median of 10.
+    #[arg(long, value_name = "DDS")]
+    open: Option<std::path::PathBuf>,
 }
 
 /// Medians over the measured frames, in ms.
@@ -132,6 +137,9 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     } else {
         args.scene.iter().map(|name| registry::find(name)).collect::<Result<_, _>>()?
     };
+    if let Some(path) = &args.open {
+        return open_file(&gpu, path, args.json);
+    }
     let target = RenderTarget::new(&gpu, args.width, args.height, None)?;
     let mut timer = GpuTimer::new(&gpu, "texel_app::bench");
     let quad = texel_render::baseline::BaselineQuad::new(&gpu)?;
@@ -175,6 +183,46 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     let errors = gpu.errors.take();
     if !errors.is_empty() {
         anyhow::bail!("the GPU reported errors while benchmarking: {}", errors.join("; "));
+    }
+    Ok(())
+}
+
+/// `texel bench --open FILE`: read + validate + upload (or decode), median of 10.
+fn open_file(gpu: &GpuContext, path: &std::path::Path, json: bool) -> anyhow::Result<()> {
+    const RUNS: usize = 10;
+    let limits = texel_core::dds::DdsLimits::default();
+    let mut times = Vec::with_capacity(RUNS);
+    let mut upload_path = String::new();
+    let mut size = (0, 0, 0);
+    for _ in 0..RUNS {
+        let start = std::time::Instant::now();
+        let bytes = std::fs::read(path).map_err(|err| anyhow::anyhow!("{}: {err}", path.display()))?;
+        let file = texel_core::dds::DdsFile::parse_owned(bytes, &limits)?;
+        let uploaded = texel_render::dds_upload::upload_dds(gpu, "texel_app::bench::open", &file)?;
+        gpu.queue.submit([]);
+        let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+        times.push(start.elapsed().as_secs_f64() * 1000.0);
+        upload_path = uploaded.path.describe(file.format_name());
+        size = (file.width(), file.height(), file.mip_levels());
+    }
+    let median_ms = median(&mut times);
+    let (width, height, mips) = size;
+    if json {
+        let line = serde_json::json!({
+            "open": path.display().to_string(), "width": width, "height": height, "mips": mips,
+            "path": upload_path, "median_ms": median_ms, "runs": RUNS,
+            "adapter": gpu.caps.adapter_label(), "backend": gpu.caps.backend_label(),
+        });
+        println!("{line}");
+    } else {
+        println!(
+            "bench: opening {} ({width} x {height}, {mips} levels) takes {median_ms:.1} ms (median of {RUNS}): {upload_path}",
+            path.display()
+        );
+    }
+    let errors = gpu.errors.take();
+    if !errors.is_empty() {
+        anyhow::bail!("the GPU reported errors while opening the file: {}", errors.join("; "));
     }
     Ok(())
 }

@@ -30,10 +30,33 @@ thread_local! {
     static RUNNER: std::cell::RefCell<Option<eframe::WebRunner>> = const { std::cell::RefCell::new(None) };
 }
 
+/// A start-up milestone: logged as `start-up: <phase> at <ms> ms` (since
+/// navigation began) and kept in `window.texelStartup` ([{phase, ms}]), so
+/// the browser benchmark can say where the time to the first frame goes.
+pub fn startup_mark(phase: &str) {
+    let ms = crate::clock::now_seconds() * 1000.0;
+    log::info!("start-up: {phase} at {ms:.0} ms");
+    let Some(window) = web_sys::window() else { return };
+    let key = JsValue::from_str("texelStartup");
+    let marks = js_sys::Reflect::get(&window, &key)
+        .ok()
+        .and_then(|value| value.dyn_into::<js_sys::Array>().ok())
+        .unwrap_or_else(|| {
+            let created = js_sys::Array::new();
+            let _ = js_sys::Reflect::set(&window, &key, &created);
+            created
+        });
+    let mark = js_sys::Object::new();
+    let _ = js_sys::Reflect::set(&mark, &JsValue::from_str("phase"), &JsValue::from_str(phase));
+    let _ = js_sys::Reflect::set(&mark, &JsValue::from_str("ms"), &JsValue::from_f64(ms));
+    marks.push(&mark);
+}
+
 pub fn start() {
     // Logs go to the browser console: info and above (the adapter, the
     // first-frame time), so a student can see what the app runs on.
     eframe::WebLogger::init(log::LevelFilter::Info).ok();
+    startup_mark("wasm running (download, compile, instantiate)");
     wasm_bindgen_futures::spawn_local(async {
         if let Err(message) = run().await {
             show_failure(&message);
@@ -67,22 +90,20 @@ async fn run() -> Result<(), String> {
         .ok_or("the page has no canvas for Texel Lab")?;
     let language = starting_language();
     crate::i18n::set_language(language);
-    let fonts = match FONTS.with(|fonts| fonts.borrow().clone()) {
-        Some(fonts) => fonts,
-        None => {
-            // Korean's font is fetched beside the others, only when Korean is shown.
-            let korean = (language == crate::i18n::Language::Ko).then(start_korean_font_fetch).flatten();
-            let fonts = fetch_fonts().await?;
-            if let Some(korean) = korean {
-                match korean.await {
-                    Ok(bytes) => KOREAN_FONT.with(|font| *font.borrow_mut() = Some(bytes)),
-                    Err(err) => log::warn!("{err}"),
-                }
+    // A restart after a device loss reuses the fonts fetched the first time.
+    if FONTS.with(|fonts| fonts.borrow().is_none()) {
+        // Korean's font is fetched beside the others, only when Korean is shown.
+        let korean = (language == crate::i18n::Language::Ko).then(start_korean_font_fetch).flatten();
+        let fonts = fetch_fonts().await?;
+        startup_mark("UI fonts fetched");
+        if let Some(korean) = korean {
+            match korean.await {
+                Ok(bytes) => KOREAN_FONT.with(|font| *font.borrow_mut() = Some(bytes)),
+                Err(err) => log::warn!("{err}"),
             }
-            FONTS.with(|cell| *cell.borrow_mut() = Some(fonts.clone()));
-            fonts
         }
-    };
+        FONTS.with(|cell| *cell.borrow_mut() = Some(fonts));
+    }
     let link = link_from_address();
     let options = eframe::WebOptions { wgpu_options: crate::setup::wgpu_configuration(), ..Default::default() };
     let runner = eframe::WebRunner::new();
@@ -91,18 +112,18 @@ async fn run() -> Result<(), String> {
             canvas,
             options,
             Box::new(move |cc| {
-                let mut definitions = crate::fonts::definitions_from(fonts);
-                if let Some(korean) = KOREAN_FONT.with(|font| font.borrow().clone()) {
-                    crate::fonts::with_korean(&mut definitions, korean);
-                }
-                cc.egui_ctx.set_fonts(definitions);
+                startup_mark("GPU device and surface ready (eframe)");
+                cc.egui_ctx.set_fonts(current_definitions());
                 CONTEXT.with(|ctx| *ctx.borrow_mut() = Some(cc.egui_ctx.clone()));
-                Ok(Box::new(crate::TexelApp::new(cc, &link)?))
+                let app = crate::TexelApp::new(cc, &link)?;
+                startup_mark("app created (saved state, first scene, its textures and pipelines)");
+                Ok(Box::new(app))
             }),
         )
         .await
         .map_err(|err| crate::i18n::fill(crate::i18n::ui().no_webgpu_or_webgl2, &[&js_error(err)]))?;
     RUNNER.with(|cell| *cell.borrow_mut() = Some(runner));
+    fetch_monospace_font();
     watch_for_context_loss();
     if let Some(loading) = document().and_then(|d| d.get_element_by_id(LOADING_ID)) {
         loading.remove();
@@ -176,14 +197,58 @@ pub fn ensure_korean_font(ctx: &egui::Context) {
     wasm_bindgen_futures::spawn_local(async move {
         match fetch.await {
             Ok(bytes) => {
-                KOREAN_FONT.with(|font| *font.borrow_mut() = Some(bytes.clone()));
-                let mut definitions =
-                    crate::fonts::definitions_from(FONTS.with(|fonts| fonts.borrow().clone()).unwrap_or_default());
-                crate::fonts::with_korean(&mut definitions, bytes);
-                ctx.set_fonts(definitions);
-                ctx.request_repaint();
+                KOREAN_FONT.with(|font| *font.borrow_mut() = Some(bytes));
+                install_fonts(&ctx);
             }
             Err(err) => log::warn!("{err}"),
+        }
+    });
+}
+
+/// The fonts fetched so far (and the Hangul font, once Korean has been
+/// shown) as egui's font definitions; `window.texelFonts` lists them.
+fn current_definitions() -> egui::FontDefinitions {
+    let mut definitions = crate::fonts::definitions_from(FONTS.with(|fonts| fonts.borrow().clone()).unwrap_or_default());
+    if let Some(korean) = KOREAN_FONT.with(|font| font.borrow().clone()) {
+        crate::fonts::with_korean(&mut definitions, korean);
+    }
+    let names = js_sys::Array::new();
+    for name in definitions.font_data.keys() {
+        names.push(&JsValue::from_str(name));
+    }
+    if let Some(window) = web_sys::window() {
+        let _ = js_sys::Reflect::set(&window, &JsValue::from_str("texelFonts"), &names);
+    }
+    definitions
+}
+
+fn install_fonts(ctx: &egui::Context) {
+    ctx.set_fonts(current_definitions());
+    ctx.request_repaint();
+}
+
+/// Fetches the monospace font after the start (off the first frame's path)
+/// and installs it beside the others.
+fn fetch_monospace_font() {
+    let Some(window) = web_sys::window() else { return };
+    if FONTS.with(|fonts| fonts.borrow().as_ref().is_some_and(|f| f.iter().any(|(n, _)| n == crate::fonts::MONOSPACE_FONT.0))) {
+        return;
+    }
+    let url = format!("{FONT_URL}{}", crate::fonts::MONOSPACE_FONT.1);
+    let promise = window.fetch_with_str(&url);
+    wasm_bindgen_futures::spawn_local(async move {
+        match fetch_bytes(promise, &url).await {
+            Ok(bytes) => {
+                FONTS.with(|fonts| {
+                    fonts.borrow_mut().get_or_insert_with(Vec::new).push((crate::fonts::MONOSPACE_FONT.0.to_owned(), bytes))
+                });
+                if let Some(ctx) = CONTEXT.with(|ctx| ctx.borrow().clone()) {
+                    install_fonts(&ctx);
+                }
+                startup_mark("monospace font fetched and installed");
+            }
+            // Monospace text stays in the proportional font: worth a note, not a stop.
+            Err(err) => log::warn!("{}", crate::i18n::fill(crate::i18n::ui().font_failed, &[&err])),
         }
     });
 }
@@ -351,6 +416,7 @@ pub fn report_first_frame(
     }
     report_lesson(lesson);
     log::info!("first frame after {:.0} ms on {}", first_frame_seconds * 1000.0, caps.backend_label());
+    startup_mark("second frame started (the first has been presented)");
 }
 
 /// `window.texelLayout = { viewport, settings, screen, phone, sheetOpen, language, controls }`
@@ -397,6 +463,24 @@ pub fn report_layout(
     if changed && let (Some(window), Ok(value)) = (web_sys::window(), js_sys::JSON::parse(&json)) {
         let _ = js_sys::Reflect::set(&window, &JsValue::from_str("texelLayout"), &value);
     }
+}
+
+/// The browser benchmark (tests/browser/bench.mjs) is running: it made `window.texelBench`.
+pub fn benchmarking() -> bool {
+    web_sys::window().is_some_and(|w| js_sys::Reflect::has(&w, &JsValue::from_str("texelBench")).unwrap_or(false))
+}
+
+/// While benchmarking, `window.texelBench.frames` and `.cpuMsTotal` (ms spent
+/// in `ui`, update + encode + egui layout), exactly as the bare shell
+/// (crates/bare-shell) reports them.
+pub fn report_bench(frames: u64, cpu_ms_total: f64) {
+    let Some(window) = web_sys::window() else { return };
+    let Ok(bench) = js_sys::Reflect::get(&window, &JsValue::from_str("texelBench")) else { return };
+    if !bench.is_object() {
+        return;
+    }
+    let _ = js_sys::Reflect::set(&bench, &JsValue::from_str("frames"), &JsValue::from_f64(frames as f64));
+    let _ = js_sys::Reflect::set(&bench, &JsValue::from_str("cpuMsTotal"), &JsValue::from_f64(cpu_ms_total));
 }
 
 /// `window.texelCopiedLink`: the address the "Copy link" button just copied.

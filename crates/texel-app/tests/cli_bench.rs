@@ -29,3 +29,51 @@ fn the_bench_reports_each_scene_beside_the_baseline_quad() {
     assert_eq!(crate_line["timings"]["gpu_ms"].as_f64().is_some(), timestamps);
     assert_eq!(crate_line["gpu_ratio"].as_f64().is_some(), timestamps);
 }
+
+/// `texel bench --open FILE --json`: one line with the file's size, the
+/// upload path the device takes (native BC where it has the format) and
+/// the median time of opening it.
+#[test]
+fn the_bench_times_opening_a_dds_file() {
+    use texel_core::dds::{EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind, encode_dds};
+    let image = texel_core::procedural::wood_crate(64).expect("texture");
+    let options = EncodeOptions {
+        format: EncodeFormat::Bc7,
+        srgb: true,
+        mips: true,
+        header: HeaderKind::Dx10,
+        cube: false,
+        quality: EncodeQuality::Fast,
+    };
+    let bytes = encode_dds(&[image], &options).expect("encodes");
+    let path = std::env::temp_dir().join(format!("texel-bench-open-{}.dds", std::process::id()));
+    std::fs::write(&path, bytes).expect("writes");
+    let output = Command::new(env!("CARGO_BIN_EXE_texel"))
+        .args(["bench", "--json", "--open"])
+        .arg(&path)
+        .args(["--adapter", &texel_render::testing::adapter_name()])
+        .output()
+        .expect("texel runs");
+    let _ = std::fs::remove_file(&path);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let line: serde_json::Value = serde_json::from_slice(&output.stdout).expect("one JSON object");
+    assert_eq!((line["width"].as_u64(), line["height"].as_u64(), line["mips"].as_u64()), (Some(64), Some(64), Some(7)));
+    assert_eq!(line["runs"], 10);
+    assert!(line["median_ms"].as_f64().is_some_and(|ms| ms > 0.0), "{line}");
+    let upload = line["path"].as_str().expect("the upload path");
+    assert!(upload.starts_with("BC7_UNORM_SRGB ") && (upload.contains("natively") || upload.contains("decoded")), "{upload}");
+
+    // A file that is not DDS: a clear error, no panic.
+    let bad = std::env::temp_dir().join(format!("texel-bench-open-bad-{}.dds", std::process::id()));
+    std::fs::write(&bad, b"not a DDS file").expect("writes");
+    let output = Command::new(env!("CARGO_BIN_EXE_texel"))
+        .args(["bench", "--open"])
+        .arg(&bad)
+        .args(["--adapter", &texel_render::testing::adapter_name()])
+        .output()
+        .expect("texel runs");
+    let _ = std::fs::remove_file(&bad);
+    assert!(!output.status.success());
+    let message = String::from_utf8_lossy(&output.stderr);
+    assert!(message.contains("error") && !message.contains("panicked"), "{message}");
+}

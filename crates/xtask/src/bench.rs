@@ -7,7 +7,10 @@
 //!   (update + encode) beside the baseline quad's. `--nvidia FILE` adds a
 //!   run captured on another machine (the device machine's NVIDIA GPU).
 //! - The CPU benchmarks (criterion, `cargo bench -p texel-core`).
-//! - The site's size: the first visit in each language, fonts included.
+//! - The site's size: the first visit in each language, fonts included,
+//!   beside the bare eframe + wgpu page's.
+//! - The browser benchmark (`bench_browser.rs`): first frame, FPS and CPU
+//!   per frame of every scene beside the bare page, on WebGPU and WebGL2.
 
 use crate::install::{root, run};
 use anyhow::Context;
@@ -19,6 +22,11 @@ use std::process::Command;
 const FIRST_VISIT_BUDGET_MB: f64 = 2.5;
 const CPU_FRAME_BUDGET_MS: f64 = 1.0;
 const GPU_RATIO_BUDGET: f64 = 2.0;
+/// Frames per scene on lavapipe: a software rasteriser (Shapes takes ~0.4 s a
+/// frame at 1080p), whose memory grows by ~2.6 MB a frame inside Mesa 22.3's
+/// LLVM code whatever the target size (valgrind massif: no growth in wgpu's
+/// or our allocations), so 300 frames of every scene would need ~17 GB.
+const LAVAPIPE_FRAMES: &str = "60";
 
 fn output(command: &mut Command) -> anyhow::Result<String> {
     let shown = format!("{command:?}");
@@ -34,11 +42,53 @@ fn first_line(command: &mut Command) -> String {
     command.output().ok().map(|o| String::from_utf8_lossy(&o.stdout).lines().next().unwrap_or("").trim().to_owned()).unwrap_or_default()
 }
 
-/// `texel bench --json` lines: the header, then one object per scene.
+/// `texel bench --json` lines: the header, then one object per scene (and
+/// `texel bench --open` lines, which have an "open" key, left out here).
 fn parse_frame_bench(text: &str) -> (Value, Vec<Value>) {
     let mut lines = text.lines().filter_map(|line| serde_json::from_str::<Value>(line).ok());
     let header = lines.next().unwrap_or(Value::Null);
-    (header, lines.collect())
+    (header, lines.filter(|line| line.get("scene").is_some()).collect())
+}
+
+/// The `texel bench --open` line of a run, if it has one.
+fn parse_open(text: &str) -> Option<Value> {
+    text.lines().filter_map(|line| serde_json::from_str::<Value>(line).ok()).find(|line| line.get("open").is_some())
+}
+
+/// Opening a 4096² BC7 file with its 13 levels, budget 50 ms where BC is native.
+const OPEN_BUDGET_MS: f64 = 50.0;
+
+/// The file `texel bench --open` measures: the Crate rendered at 4096²,
+/// encoded by `texel dds encode` to BC7 sRGB with mips (made once, in target/).
+fn bc7_4096_file(texel: &std::path::Path) -> anyhow::Result<std::path::PathBuf> {
+    let dir = root().join("target/bench");
+    let dds = dir.join("crate-4096-bc7.dds");
+    if dds.exists() {
+        return Ok(dds);
+    }
+    std::fs::create_dir_all(&dir)?;
+    let png = dir.join("crate-4096.png");
+    run(Command::new(texel).args(["render", "--scene", "crate", "--width", "4096", "--height", "4096", "--adapter", "llvmpipe", "--out"]).arg(&png))?;
+    run(Command::new(texel).args(["dds", "encode"]).arg(&png).args(["--format", "bc7", "--srgb", "--mips", "--quality", "fast", "--out"]).arg(&dds))?;
+    Ok(dds)
+}
+
+fn open_row(out: &mut String, where_: &str, open: &Value) {
+    let ms = open["median_ms"].as_f64().unwrap_or(f64::NAN);
+    let path = open["path"].as_str().unwrap_or("?");
+    let native = path.to_lowercase().contains("native");
+    let mark = if !native {
+        format!("{ms:.1} ms (BC not native here: the budget does not apply)")
+    } else if ms <= OPEN_BUDGET_MS {
+        format!("{ms:.1} ms")
+    } else {
+        format!("**{ms:.1} ms** (over)")
+    };
+    let _ = writeln!(
+        out,
+        "| {where_}: {} x {}, {} levels | {mark} | {path} | ≤ {OPEN_BUDGET_MS} ms where BC is native |",
+        open["width"], open["height"], open["mips"]
+    );
 }
 
 fn ms(value: &Value) -> String {
@@ -112,18 +162,27 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     let mut args = extra.iter();
     while let Some(arg) = args.next() {
         if arg == "--nvidia" {
-            let path = args.next().context("--nvidia needs a file of `texel bench --json` lines")?;
-            nvidia = Some(std::fs::read_to_string(path).with_context(|| format!("reading {path}"))?);
+            // Read at the end: the run on the other machine may finish while this one goes on.
+            nvidia = Some(args.next().context("--nvidia needs a file of `texel bench --json` lines")?.clone());
         } else {
             pass_on.push(arg.clone());
         }
     }
     crate::install::debian_packages(&["mesa-vulkan-drivers", "libvulkan1"])?;
-    let frame = output(Command::new("cargo").args(["run", "--release", "-p", "texel-app", "--bin", "texel", "--", "bench", "--json", "--adapter", "llvmpipe"]).args(&pass_on).current_dir(root()))?;
+    let frame = output(Command::new("cargo").args(["run", "--release", "-p", "texel-app", "--bin", "texel", "--", "bench", "--json", "--adapter", "llvmpipe", "--frames", LAVAPIPE_FRAMES]).args(&pass_on).current_dir(root()))?;
+    let texel = root().join("target/release/texel");
+    let bc7 = bc7_4096_file(&texel)?;
+    let open = output(Command::new(&texel).args(["bench", "--json", "--adapter", "llvmpipe", "--open"]).arg(&bc7))?;
     run(Command::new("cargo").args(["bench", "-p", "texel-core"]).current_dir(root()))?;
     crate::size::build_release_site()?;
     let size = crate::size::measure()?;
+    let browser = crate::bench_browser::run_bench()?;
+    let bare_gzip = crate::bench_browser::bare_size_gzip()?;
 
+    let nvidia = match nvidia {
+        Some(path) => Some(std::fs::read_to_string(&path).with_context(|| format!("reading {path}"))?),
+        None => None,
+    };
     let mut out = String::new();
     let date = first_line(Command::new("date").arg("-u").arg("+%Y-%m-%d %H:%M UTC"));
     let commit = first_line(Command::new("git").args(["rev-parse", "--short", "HEAD"]).current_dir(root()));
@@ -137,16 +196,38 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     let mark = |v: f64| if v <= FIRST_VISIT_BUDGET_MB { format!("{v:.2} MB") } else { format!("**{v:.2} MB** (over)") };
     let _ = writeln!(out, "| wasm | {:.2} MB raw, {:.2} MB gzip, {:.2} MB brotli | |", mb(size.wasm_raw), mb(size.wasm_gzip), mb(size.wasm_brotli));
     let _ = writeln!(out, "| app (wasm + js + html), gzip | {:.2} MB | |", mb(size.app_gzip));
+    let _ = writeln!(out, "| baseline: the bare eframe + wgpu page (wasm + js + html, fonts built in), gzip | {:.2} MB | |", mb(bare_gzip));
+    let _ = writeln!(out, "| UI fonts fetched before the first frame (Ubuntu-Light, egui-icons), gzip | {:.2} MB | |", mb(size.fonts_gzip));
+    let _ = writeln!(out, "| the monospace font (Hack), fetched after the first frame, gzip | {:.2} MB | |", mb(size.later_fonts_gzip));
     let _ = writeln!(out, "| first visit in English (app + fonts fetched before the first frame), gzip | {} | ≤ {FIRST_VISIT_BUDGET_MB} MB |", mark(english));
     let _ = writeln!(out, "| first visit in Korean (+ the Hangul font), gzip | {} | ≤ {FIRST_VISIT_BUDGET_MB} MB |\n", mark(korean));
     let _ = writeln!(out, "## Frames (native)\n");
     let (header, scenes) = parse_frame_bench(&frame);
     frame_table(&mut out, "lavapipe", &header, &scenes);
-    if let Some(text) = nvidia {
-        let (header, scenes) = parse_frame_bench(&text);
+    if let Some(text) = &nvidia {
+        let (header, scenes) = parse_frame_bench(text);
         frame_table(&mut out, "NVIDIA (the device machine, `texel bench --json --adapter nvidia`)", &header, &scenes);
     }
+    let _ = writeln!(
+        out,
+        "### Opening a large DDS file (`texel bench --open`: read + validate + upload, or decode where BC is not native; GPU waited for; median of 10)\n\n| where | time | path | budget |\n|---|---|---|---|"
+    );
+    if let Some(open) = parse_open(&open) {
+        open_row(&mut out, "lavapipe", &open);
+    }
+    if let Some(open) = nvidia.as_deref().and_then(parse_open) {
+        open_row(&mut out, "NVIDIA", &open);
+    }
+    out.push('\n');
+    crate::bench_browser::tables(&mut out, &browser);
     criterion_table(&mut out);
+    // Why a budget is missed, with the measurement that shows it: written by
+    // hand (profiling is not a table), kept beside the code, appended here.
+    let causes = root().join("docs/benchmark-causes.md");
+    match std::fs::read_to_string(&causes) {
+        Ok(text) => out.push_str(&text),
+        Err(err) => anyhow::bail!("{}: {err} (the misses' causes belong there)", causes.display()),
+    }
     std::fs::write(root().join("BENCHMARKS.md"), &out)?;
     println!("{out}\nxtask: wrote BENCHMARKS.md");
     Ok(())

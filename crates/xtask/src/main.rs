@@ -14,6 +14,7 @@
 //!   Korean catalogues change).
 
 mod bench;
+mod bench_browser;
 mod install;
 mod korean_font;
 mod size;

@@ -13,6 +13,8 @@ pub struct SiteSize {
     pub app_gzip: usize,
     /// The UI fonts every visit fetches before its first frame, gzip.
     pub fonts_gzip: usize,
+    /// The monospace font, fetched after the first frame, gzip.
+    pub later_fonts_gzip: usize,
     /// The Hangul font a Korean visit fetches too, gzip.
     pub korean_font_gzip: usize,
 }
@@ -38,23 +40,20 @@ pub fn build_release_site() -> anyhow::Result<()> {
 pub fn measure() -> anyhow::Result<SiteSize> {
     let dist = install::root().join("dist");
     let mut size =
-        SiteSize { wasm_raw: 0, wasm_gzip: 0, wasm_brotli: 0, app_gzip: 0, fonts_gzip: 0, korean_font_gzip: 0 };
-    // The same files as `texel_app::fonts::WEB_FONTS` and `KOREAN_FONT`.
-    for (file, korean) in
-        [("Ubuntu-Light.ttf", false), ("Hack-Regular.ttf", false), ("egui-icons.ttf", false), ("TexelHangul.ttf", true)]
+        SiteSize { wasm_raw: 0, wasm_gzip: 0, wasm_brotli: 0, app_gzip: 0, fonts_gzip: 0, later_fonts_gzip: 0, korean_font_gzip: 0 };
+    // The same files as `texel_app::fonts::WEB_FONTS`, `MONOSPACE_FONT` and `KOREAN_FONT`.
+    for (file, when) in
+        [("Ubuntu-Light.ttf", 0), ("egui-icons.ttf", 0), ("Hack-Regular.ttf", 1), ("TexelHangul.ttf", 2)]
     {
         let path = dist.join("assets/fonts").join(file);
         let zipped = gzip(&std::fs::read(&path).with_context(|| format!("reading {}", path.display()))?)?;
-        if korean { size.korean_font_gzip += zipped } else { size.fonts_gzip += zipped }
-    }
-    for entry in std::fs::read_dir(&dist).with_context(|| format!("reading {}", dist.display()))? {
-        let path = entry?.path();
-        let extension = path.extension().and_then(|e| e.to_str()).unwrap_or("");
-        if !matches!(extension, "wasm" | "js" | "html") {
-            continue;
+        match when {
+            0 => size.fonts_gzip += zipped,
+            1 => size.later_fonts_gzip += zipped,
+            _ => size.korean_font_gzip += zipped,
         }
-        let bytes = std::fs::read(&path)?;
-        let zipped = gzip(&bytes)?;
+    }
+    for (extension, bytes, zipped) in app_files(&dist)? {
         size.app_gzip += zipped;
         if extension == "wasm" {
             size.wasm_raw += bytes.len();
@@ -63,6 +62,28 @@ pub fn measure() -> anyhow::Result<SiteSize> {
         }
     }
     Ok(size)
+}
+
+/// The files a first visit downloads from a built site's folder (wasm, js,
+/// html): extension, bytes and gzip size of each.
+fn app_files(dist: &std::path::Path) -> anyhow::Result<Vec<(String, Vec<u8>, usize)>> {
+    let mut files = Vec::new();
+    for entry in std::fs::read_dir(dist).with_context(|| format!("reading {}", dist.display()))? {
+        let path = entry?.path();
+        let extension = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_owned();
+        if !matches!(extension.as_str(), "wasm" | "js" | "html") {
+            continue;
+        }
+        let bytes = std::fs::read(&path)?;
+        let zipped = gzip(&bytes)?;
+        files.push((extension, bytes, zipped));
+    }
+    Ok(files)
+}
+
+/// wasm + js + html of a built site, gzip.
+pub fn app_gzip(dist: &std::path::Path) -> anyhow::Result<usize> {
+    Ok(app_files(dist)?.iter().map(|(_, _, zipped)| zipped).sum())
 }
 
 pub fn print(size: &SiteSize) {
@@ -75,8 +96,9 @@ pub fn print(size: &SiteSize) {
         mb(size.app_gzip)
     );
     println!(
-        "size: fonts before the first frame {:.2} MB gzip; first visit with fonts: English {:.2} MB, Korean {:.2} MB gzip (the Hangul font {:.2} MB)",
+        "size: fonts before the first frame {:.2} MB gzip (the monospace font after it: {:.2} MB); first visit with fonts: English {:.2} MB, Korean {:.2} MB gzip (the Hangul font {:.2} MB)",
         mb(size.fonts_gzip),
+        mb(size.later_fonts_gzip),
         mb(size.app_gzip + size.fonts_gzip),
         mb(size.app_gzip + size.fonts_gzip + size.korean_font_gzip),
         mb(size.korean_font_gzip)

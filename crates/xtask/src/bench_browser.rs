@@ -1,0 +1,127 @@
+//! The browser half of `cargo xtask bench`: builds the bare eframe + wgpu
+//! page (`crates/bare-shell`, `web/bare/index.html`) with the same profile
+//! as the site, runs `tests/browser/bench.mjs` on both, and writes the
+//! tables: time to first frame, frames per second and CPU ms per frame for
+//! every scene beside the bare page's, with the ratios and the budgets.
+
+use crate::install::{self, root, run};
+use serde_json::Value;
+use std::fmt::Write as _;
+use std::process::Command;
+
+/// First frame within 1.2x of the bare shell on each backend (the scene a first visit opens).
+pub const FIRST_FRAME_RATIO_BUDGET: f64 = 1.2;
+/// The app's CPU per frame within 1.3x of the bare shell's.
+pub const CPU_RATIO_BUDGET: f64 = 1.3;
+/// Where the bare page is built (inside target/: never committed).
+const BARE_DIST: &str = "target/dist-bare";
+const REPORT: &str = "target/browser-bench.json";
+
+/// Builds the bare page and runs the benchmark against it and `dist/` (the
+/// release site, built before). Returns the benchmark's report.
+pub fn run_bench() -> anyhow::Result<Value> {
+    install::web_tools()?;
+    run(Command::new("trunk")
+        // The page first: `--release` and `--offline` would take it for their value.
+        .args(["build", "web/bare/index.html", "--release", "--dist", BARE_DIST, "--offline"])
+        .current_dir(root()))?;
+    install::debian_packages(&["chromium"])?;
+    install::browser_test_packages()?;
+    run(Command::new("node").args(["tests/browser/bench.mjs", "dist", BARE_DIST, REPORT]).current_dir(root()))?;
+    let text = std::fs::read_to_string(root().join(REPORT))?;
+    Ok(serde_json::from_str(&text)?)
+}
+
+/// The bare page's size, gzip, for the size table (wasm + js + html).
+pub fn bare_size_gzip() -> anyhow::Result<usize> {
+    crate::size::app_gzip(&root().join(BARE_DIST))
+}
+
+fn ratio(value: Option<f64>, baseline: Option<f64>) -> Option<f64> {
+    match (value, baseline) {
+        (Some(v), Some(b)) if b > 0.0 => Some(v / b),
+        _ => None,
+    }
+}
+
+fn marked(ratio: Option<f64>, budget: Option<f64>) -> String {
+    match (ratio, budget) {
+        (Some(r), Some(b)) if r > b => format!("**{r:.2}x** (over {b}x)"),
+        (Some(r), _) => format!("{r:.2}x"),
+        (None, _) => "n/a".to_owned(),
+    }
+}
+
+fn number(value: Option<f64>, digits: usize) -> String {
+    value.map_or_else(|| "n/a".to_owned(), |v| format!("{v:.digits$}"))
+}
+
+/// The tables, one per backend.
+pub fn tables(out: &mut String, report: &Value) {
+    let _ = writeln!(
+        out,
+        "## Browser (headless Chromium, SwiftShader)\n\n\
+         Baseline: the bare eframe + wgpu page (`crates/bare-shell`: one side panel and egui's default window, fonts built in), \
+         built with the same `web` profile and wasm-opt in the same run. First frame: the end of the first frame's UI code \
+         (`performance.now()`, from navigation start), written the same way by both pages, each run in a fresh profile \
+         (a first visit), median of the runs shown. FPS and CPU ms per frame (time in the app's `ui`: update + encode + egui \
+         layout) over 5 s with every frame redrawn (Texel Lab's overlay on). SwiftShader renders on the same 2 CPU cores, \
+         so FPS is the machine's, not a GPU's; the ratios are the figures.\n"
+    );
+    for config in report["configs"].as_array().into_iter().flatten() {
+        let bare = &config["bare"];
+        let again = &config["bareAgain"];
+        let bare_first = bare["firstFrameMs"].as_f64();
+        let bare_cpu = bare["cpuMs"].as_f64();
+        let _ = writeln!(
+            out,
+            "### {} ({})\n\nBare shell: first frame {} ms (runs {}; again after the scenes: {} ms), {} FPS, {} ms CPU per frame.\n",
+            config["name"].as_str().unwrap_or("?"),
+            config["adapter"].as_str().unwrap_or("?"),
+            number(bare_first, 0),
+            bare["firstFrameRunsMs"],
+            number(again["firstFrameMs"].as_f64(), 0),
+            number(bare["fps"].as_f64(), 1),
+            number(bare_cpu, 3),
+        );
+        let _ = writeln!(
+            out,
+            "| scene | first frame ms (runs) | ratio to bare (budget ≤ {FIRST_FRAME_RATIO_BUDGET}x for the first visit's scene) | FPS | CPU ms per frame | CPU ratio to bare (budget ≤ {CPU_RATIO_BUDGET}x) |\n|---|---|---|---|---|---|"
+        );
+        // The first is the scene a first visit opens (the Crate).
+        for (index, figures) in config["scenes"].as_array().into_iter().flatten().enumerate() {
+            let scene = figures["scene"].as_str().unwrap_or("?");
+            let first = figures["firstFrameMs"].as_f64();
+            let cpu = figures["cpuMs"].as_f64();
+            let first_budget = (index == 0).then_some(FIRST_FRAME_RATIO_BUDGET);
+            let _ = writeln!(
+                out,
+                "| {scene} | {} ({}) | {} | {} | {} | {} |",
+                number(first, 0),
+                figures["firstFrameRunsMs"],
+                marked(ratio(first, bare_first), first_budget),
+                number(figures["fps"].as_f64(), 1),
+                number(cpu, 3),
+                marked(ratio(cpu, bare_cpu), Some(CPU_RATIO_BUDGET)),
+            );
+        }
+        let first_scene = &config["scenes"][0];
+        for (name, figures) in [("bare shell", bare), (first_scene["scene"].as_str().unwrap_or("?"), first_scene)] {
+            let _ = writeln!(out, "Where {name}'s first frame went (its median run, ms since navigation):\n");
+            let mut marks: Vec<(f64, &str)> = figures["startup"]
+                .as_array()
+                .into_iter()
+                .flatten()
+                .map(|mark| (mark["ms"].as_f64().unwrap_or(f64::NAN), mark["phase"].as_str().unwrap_or("?")))
+                .collect();
+            if let Some(first) = figures["firstFrameMs"].as_f64() {
+                marks.push((first, "the first frame's UI code done (the median first-frame figure)"));
+            }
+            marks.sort_by(|a, b| a.0.total_cmp(&b.0));
+            for (ms, phase) in marks {
+                let _ = writeln!(out, "- {ms:.0} ms: {phase}");
+            }
+            out.push('\n');
+        }
+    }
+}

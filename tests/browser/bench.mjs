@@ -1,0 +1,119 @@
+// The browser benchmark (cargo xtask bench runs it):
+//
+//   node tests/browser/bench.mjs SITE_DIST BARE_DIST OUT_JSON
+//
+// In headless Chromium, on WebGPU and on WebGL2 (the same flags as the
+// browser tests), for the bare eframe + wgpu page (crates/bare-shell, built
+// with the same profile in the same run) and for every Texel Lab scene:
+//
+// - time to first frame: `window.texelStatus.firstFrameMs`, which both pages
+//   write the same way (the end of the first frame's UI code, in
+//   performance.now() milliseconds since navigation began), each run in a
+//   fresh profile (an empty cache: a first visit); the median of the runs;
+// - frames per second over 5 s and the mean CPU ms per frame spent in the
+//   app's own `ui` (update + encode + egui layout), from the counters both
+//   pages keep in `window.texelBench` (made before the page starts, which
+//   also turns Texel Lab's frame overlay on, so every frame is redrawn).
+//
+// Writes OUT_JSON: { chromium, configs: [{ name, backend, adapter, bare, bareAgain, scenes: [{ scene, ...figures }] }] }.
+
+import { CONFIGS, launch, serve } from './chromium.mjs';
+import fs from 'node:fs';
+
+const [siteDir, bareDir, outJson] = process.argv.slice(2);
+if (!siteDir || !bareDir || !outJson) {
+  console.error('usage: node bench.mjs SITE_DIST BARE_DIST OUT_JSON');
+  process.exit(2);
+}
+
+const SCENES = ['crate', 'shapes', 'hills-waves', 'normal-map', 'texture-coordinates', 'address-modes', 'filtering', 'dds-viewer'];
+// First-frame runs: more for the two pages the budget compares, fewer for the other scenes.
+const RUNS = Number(process.env.TEXEL_BENCH_RUNS ?? 5);
+const SCENE_RUNS = Number(process.env.TEXEL_BENCH_SCENE_RUNS ?? 3);
+const STEADY_MS = 5000;
+const TIMEOUT_MS = 180_000;
+
+const median = (values) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  const middle = sorted.length >> 1;
+  return sorted.length % 2 ? sorted[middle] : (sorted[middle - 1] + sorted[middle]) / 2;
+};
+
+// One fresh visit: the first-frame time, and (when `steady`) 5 s of frames.
+async function visit(config, url, steady) {
+  const context = await launch(config, {});
+  try {
+    const page = await context.newPage();
+    const errors = [];
+    page.on('console', (message) => { if (message.type() === 'error') errors.push(message.text()); });
+    page.on('pageerror', (error) => errors.push(`uncaught: ${error.message}`));
+    await page.addInitScript(() => { window.texelBench = {}; });
+    await page.goto(url);
+    await page.waitForFunction(() => window.texelStatus?.firstFrameMs !== undefined, null, { timeout: TIMEOUT_MS });
+    const status = await page.evaluate(() => window.texelStatus);
+    // Where the time went: the start-up milestones both pages mark (ms since navigation).
+    const startup = await page.evaluate(() => (window.texelStartup ?? []).map(({ phase, ms }) => ({ phase, ms: Math.round(ms) })));
+    const result = { firstFrameMs: status.firstFrameMs, backend: status.backend, adapter: status.adapter, startup, errors };
+    if (steady) {
+      // Let start-up settle (the first frames compile pipelines), then count.
+      await page.waitForTimeout(1000);
+      const read = () => page.evaluate(() => ({ t: performance.now(), ...window.texelBench }));
+      const before = await read();
+      await page.waitForTimeout(STEADY_MS);
+      const after = await read();
+      const frames = after.frames - before.frames;
+      result.fps = (frames * 1000) / (after.t - before.t);
+      result.cpuMs = frames > 0 ? (after.cpuMsTotal - before.cpuMsTotal) / frames : null;
+    }
+    return result;
+  } finally {
+    await context.close();
+  }
+}
+
+async function measure(config, url, runs) {
+  const visits = [];
+  for (let run = 0; run < runs; run++) visits.push(await visit(config, url, run === 0));
+  const first = visits[0];
+  return {
+    firstFrameMs: median(visits.map((v) => v.firstFrameMs)),
+    firstFrameRunsMs: visits.map((v) => Math.round(v.firstFrameMs)),
+    fps: first.fps,
+    // The milestones of the run whose first frame was the median one (or nearest).
+    startup: visits.reduce((best, v) => (Math.abs(v.firstFrameMs - median(visits.map((w) => w.firstFrameMs))) < Math.abs(best.firstFrameMs - median(visits.map((w) => w.firstFrameMs))) ? v : best)).startup,
+    cpuMs: first.cpuMs,
+    backend: first.backend,
+    adapter: first.adapter,
+    errors: [...new Set(visits.flatMap((v) => v.errors))],
+  };
+}
+
+const site = await serve(siteDir);
+const bare = await serve(bareDir);
+const siteUrl = `http://127.0.0.1:${site.address().port}/index.html`;
+const bareUrl = `http://127.0.0.1:${bare.address().port}/index.html`;
+const report = { configs: [] };
+for (const config of CONFIGS.filter((c) => !c.expectFailure)) {
+  const entry = { name: config.name, scenes: [] };
+  // The baseline first, then the scenes, then the baseline again: drift on a busy machine shows.
+  entry.bare = await measure(config, bareUrl, RUNS);
+  console.log(`bench ${config.name} bare shell: ${JSON.stringify(entry.bare)}`);
+  for (const scene of SCENES) {
+    const runs = scene === SCENES[0] ? RUNS : SCENE_RUNS;
+    const figures = { scene, ...(await measure(config, `${siteUrl}#scene=${scene}`, runs)) };
+    entry.scenes.push(figures);
+    console.log(`bench ${config.name}: ${JSON.stringify(figures)}`);
+  }
+  entry.bareAgain = await measure(config, bareUrl, RUNS);
+  console.log(`bench ${config.name} bare shell again: ${JSON.stringify(entry.bareAgain)}`);
+  entry.backend = entry.scenes[0].backend;
+  entry.adapter = entry.scenes[0].adapter;
+  if (entry.backend !== config.backend || entry.bare.backend !== undefined && entry.bare.backend !== config.backend) {
+    console.log(`bench ${config.name}: ran on ${entry.backend} (expected ${config.backend})`);
+  }
+  report.configs.push(entry);
+}
+site.close();
+bare.close();
+fs.writeFileSync(outJson, JSON.stringify(report, null, 1));
+console.log(`bench: wrote ${outJson}`);
