@@ -75,12 +75,14 @@ async function measure(config, url, runs) {
   const visits = [];
   for (let run = 0; run < runs; run++) visits.push(await visit(config, url, run === 0));
   const first = visits[0];
+  const middle = median(visits.map((v) => v.firstFrameMs));
+  // The milestones of the run whose first frame was the median one (or nearest).
+  const typical = visits.reduce((best, v) => (Math.abs(v.firstFrameMs - middle) < Math.abs(best.firstFrameMs - middle) ? v : best));
   return {
-    firstFrameMs: median(visits.map((v) => v.firstFrameMs)),
+    firstFrameMs: middle,
     firstFrameRunsMs: visits.map((v) => Math.round(v.firstFrameMs)),
     fps: first.fps,
-    // The milestones of the run whose first frame was the median one (or nearest).
-    startup: visits.reduce((best, v) => (Math.abs(v.firstFrameMs - median(visits.map((w) => w.firstFrameMs))) < Math.abs(best.firstFrameMs - median(visits.map((w) => w.firstFrameMs))) ? v : best)).startup,
+    startup: typical.startup,
     cpuMs: first.cpuMs,
     backend: first.backend,
     adapter: first.adapter,

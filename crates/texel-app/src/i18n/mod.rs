@@ -82,35 +82,9 @@ pub fn text_of(language: Language) -> &'static UiText {
     }
 }
 
-/// `template` with each `{n}` replaced by `args[n]` (formatted with
-/// `Display`). A placeholder without an argument, and any other brace,
-/// stays as it is.
-pub fn fill(template: &str, args: &[&dyn std::fmt::Display]) -> String {
-    use std::fmt::Write;
-    let mut out = String::with_capacity(template.len() + 16 * args.len());
-    let mut rest = template;
-    while let Some(open) = rest.find('{') {
-        out.push_str(&rest[..open]);
-        let after = &rest[open + 1..];
-        let digits = after.bytes().take_while(u8::is_ascii_digit).count();
-        let arg = (digits > 0 && after[digits..].starts_with('}'))
-            .then(|| after[..digits].parse::<usize>().ok())
-            .flatten()
-            .and_then(|index| args.get(index));
-        match arg {
-            Some(arg) => {
-                let _ = write!(out, "{arg}");
-                rest = &after[digits + 1..];
-            }
-            None => {
-                out.push('{');
-                rest = after;
-            }
-        }
-    }
-    out.push_str(rest);
-    out
-}
+/// `template` with each `{n}` replaced by `args[n]`: the core's one
+/// implementation, shared with the lecture catalogues.
+pub use texel_core::lecture::template::fill;
 
 /// The placeholders `{n}` of a template, in order of appearance.
 pub fn placeholders(template: &str) -> Vec<usize> {
