@@ -20,7 +20,11 @@ impl eframe::App for Shell {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let start = now_ms();
         if self.frames == 1 {
-            report("texelStatus", &[("firstFrameMs", self.first_frame_ms.unwrap_or(start))], &[("backend", self.backend)]);
+            report(
+                "texelStatus",
+                &[("firstFrameMs", self.first_frame_ms.unwrap_or(start))],
+                &[("backend", self.backend)],
+            );
         }
         egui::Panel::left("bare_shell::side").default_size(300.0).show(ui, |ui| {
             ui.heading("Bare shell");
@@ -81,11 +85,14 @@ fn startup_mark(phase: &str) {
     use wasm_bindgen::{JsCast, JsValue};
     let Some(window) = web_sys::window() else { return };
     let key = JsValue::from_str("texelStartup");
-    let marks = js_sys::Reflect::get(&window, &key).ok().and_then(|v| v.dyn_into::<js_sys::Array>().ok()).unwrap_or_else(|| {
-        let created = js_sys::Array::new();
-        let _ = js_sys::Reflect::set(&window, &key, &created);
-        created
-    });
+    let marks = js_sys::Reflect::get(&window, &key)
+        .ok()
+        .and_then(|v| v.dyn_into::<js_sys::Array>().ok())
+        .unwrap_or_else(|| {
+            let created = js_sys::Array::new();
+            let _ = js_sys::Reflect::set(&window, &key, &created);
+            created
+        });
     let mark = js_sys::Object::new();
     let _ = js_sys::Reflect::set(&mark, &JsValue::from_str("phase"), &JsValue::from_str(phase));
     let _ = js_sys::Reflect::set(&mark, &JsValue::from_str("ms"), &JsValue::from_f64(now_ms()));

@@ -108,7 +108,6 @@ pub struct RenderArgs {
     pub adapter: Option<String>,
 }
 
-
 /// Latest `--time`: a day. The water reaches any time in the cost of two
 /// simulated minutes (older waves have died away), and an f32 still
 /// resolves a day to 8 ms.

@@ -92,7 +92,9 @@ fn measure(
         let span = timer.as_mut().and_then(|timer| timer.begin(&mut encoder));
         let time = frame as f32 / 60.0;
         match &mut work {
-            Work::Scene { scene, .. } => scene.render(gpu, &mut encoder, target, FrameInfo { time, interactive: false }),
+            Work::Scene { scene, .. } => {
+                scene.render(gpu, &mut encoder, target, FrameInfo { time, interactive: false })
+            }
             Work::Baseline(quad) => quad.render(&mut encoder, target),
         }
         if let (Some(timer), Some(span)) = (timer.as_mut(), span.as_ref()) {
@@ -143,7 +145,11 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     let target = RenderTarget::new(&gpu, args.width, args.height, None)?;
     let mut timer = GpuTimer::new(&gpu, "texel_app::bench");
     let quad = texel_render::baseline::BaselineQuad::new(&gpu)?;
-    let timestamps = if timer.is_some() { "GPU time from timestamp queries" } else { "no timestamp queries: GPU time not available" };
+    let timestamps = if timer.is_some() {
+        "GPU time from timestamp queries"
+    } else {
+        "no timestamp queries: GPU time not available"
+    };
     if args.json {
         let header = serde_json::json!({
             "adapter": gpu.caps.adapter_label(), "backend": gpu.caps.backend_label(),
@@ -165,7 +171,8 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     report(args, "baseline-quad", "", baseline, baseline);
     for entry in entries {
         let mut scene = (entry.create)(&gpu)?;
-        let plain = measure(&gpu, &target, &mut timer, Work::Scene { scene: scene.as_mut(), inspect: false }, args.frames)?;
+        let plain =
+            measure(&gpu, &target, &mut timer, Work::Scene { scene: scene.as_mut(), inspect: false }, args.frames)?;
         report(args, entry.name, "", plain, baseline);
         if args.inspect && scene.can_inspect() {
             let inspected =

@@ -61,7 +61,10 @@ fn the_bench_times_opening_a_dds_file() {
     assert_eq!(line["runs"], 10);
     assert!(line["median_ms"].as_f64().is_some_and(|ms| ms > 0.0), "{line}");
     let upload = line["path"].as_str().expect("the upload path");
-    assert!(upload.starts_with("BC7_UNORM_SRGB ") && (upload.contains("natively") || upload.contains("decoded")), "{upload}");
+    assert!(
+        upload.starts_with("BC7_UNORM_SRGB ") && (upload.contains("natively") || upload.contains("decoded")),
+        "{upload}"
+    );
 
     // A file that is not DDS: a clear error, no panic.
     let bad = std::env::temp_dir().join(format!("texel-bench-open-bad-{}.dds", std::process::id()));

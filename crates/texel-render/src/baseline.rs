@@ -47,7 +47,8 @@ impl BaselineQuad {
             ],
         });
         let module = gpu::shader_module(gpu, "texel_render::baseline::shader", SHADER);
-        let pipeline = crate::unlit::pipeline(gpu, "texel_render::baseline::pipeline", &module, &[&layout], "vs_main", false);
+        let pipeline =
+            crate::unlit::pipeline(gpu, "texel_render::baseline::pipeline", &module, &[&layout], "vs_main", false);
         Ok(Self { pipeline, bind_group })
     }
 

@@ -39,7 +39,11 @@ fn output(command: &mut Command) -> anyhow::Result<String> {
 }
 
 fn first_line(command: &mut Command) -> String {
-    command.output().ok().map(|o| String::from_utf8_lossy(&o.stdout).lines().next().unwrap_or("").trim().to_owned()).unwrap_or_default()
+    command
+        .output()
+        .ok()
+        .map(|o| String::from_utf8_lossy(&o.stdout).lines().next().unwrap_or("").trim().to_owned())
+        .unwrap_or_default()
 }
 
 /// `texel bench --json` lines: the header, then one object per scene (and
@@ -68,8 +72,14 @@ fn bc7_4096_file(texel: &std::path::Path) -> anyhow::Result<std::path::PathBuf> 
     }
     std::fs::create_dir_all(&dir)?;
     let png = dir.join("crate-4096.png");
-    run(Command::new(texel).args(["render", "--scene", "crate", "--width", "4096", "--height", "4096", "--adapter", "llvmpipe", "--out"]).arg(&png))?;
-    run(Command::new(texel).args(["dds", "encode"]).arg(&png).args(["--format", "bc7", "--srgb", "--mips", "--quality", "fast", "--out"]).arg(&dds))?;
+    run(Command::new(texel)
+        .args(["render", "--scene", "crate", "--width", "4096", "--height", "4096", "--adapter", "llvmpipe", "--out"])
+        .arg(&png))?;
+    run(Command::new(texel)
+        .args(["dds", "encode"])
+        .arg(&png)
+        .args(["--format", "bc7", "--srgb", "--mips", "--quality", "fast", "--out"])
+        .arg(&dds))?;
     Ok(dds)
 }
 
@@ -103,9 +113,16 @@ fn frame_table(out: &mut String, title: &str, header: &Value, scenes: &[Value]) 
         header["backend"].as_str().unwrap_or("?"),
         header["width"],
         header["height"],
-        if header["timestamps"].as_bool() == Some(true) { "GPU time from timestamp queries" } else { "no timestamp queries on this adapter: GPU time not available" },
+        if header["timestamps"].as_bool() == Some(true) {
+            "GPU time from timestamp queries"
+        } else {
+            "no timestamp queries on this adapter: GPU time not available"
+        },
     );
-    let _ = writeln!(out, "| scene | GPU ms | baseline GPU ms | GPU ratio (budget ≤ {GPU_RATIO_BUDGET}x) | CPU ms (update + encode; budget ≤ {CPU_FRAME_BUDGET_MS} ms) | baseline CPU ms | frame ms (submit + wait) |");
+    let _ = writeln!(
+        out,
+        "| scene | GPU ms | baseline GPU ms | GPU ratio (budget ≤ {GPU_RATIO_BUDGET}x) | CPU ms (update + encode; budget ≤ {CPU_FRAME_BUDGET_MS} ms) | baseline CPU ms | frame ms (submit + wait) |"
+    );
     let _ = writeln!(out, "|---|---|---|---|---|---|---|");
     for scene in scenes.iter().filter(|s| s["scene"] != "baseline-quad") {
         let t = &scene["timings"];
@@ -118,8 +135,19 @@ fn frame_table(out: &mut String, title: &str, header: &Value, scenes: &[Value]) 
         };
         let cpu = t["cpu_ms"].as_f64().unwrap_or(f64::NAN);
         let cpu_mark = if cpu <= CPU_FRAME_BUDGET_MS { format!("{cpu:.3}") } else { format!("**{cpu:.3}** (over)") };
-        let name = format!("{}{}", scene["scene"].as_str().unwrap_or("?"), scene["what"].as_str().filter(|w| !w.is_empty()).map(|w| format!(" {w}")).unwrap_or_default());
-        let _ = writeln!(out, "| {name} | {} | {} | {gpu_mark} | {cpu_mark} | {} | {} |", ms(&t["gpu_ms"]), ms(&b["gpu_ms"]), ms(&b["cpu_ms"]), ms(&t["frame_ms"]));
+        let name = format!(
+            "{}{}",
+            scene["scene"].as_str().unwrap_or("?"),
+            scene["what"].as_str().filter(|w| !w.is_empty()).map(|w| format!(" {w}")).unwrap_or_default()
+        );
+        let _ = writeln!(
+            out,
+            "| {name} | {} | {} | {gpu_mark} | {cpu_mark} | {} | {} |",
+            ms(&t["gpu_ms"]),
+            ms(&b["gpu_ms"]),
+            ms(&b["cpu_ms"]),
+            ms(&t["frame_ms"])
+        );
     }
     out.push('\n');
 }
@@ -138,19 +166,42 @@ fn criterion_table(out: &mut String) {
             } else if path.ends_with("new/estimates.json") {
                 let Ok(text) = std::fs::read_to_string(&path) else { continue };
                 let Ok(json) = serde_json::from_str::<Value>(&text) else { continue };
-                let name = path.parent().and_then(|p| p.parent()).and_then(|p| p.strip_prefix(&base).ok()).map(|p| p.display().to_string()).unwrap_or_default();
+                let name = path
+                    .parent()
+                    .and_then(|p| p.parent())
+                    .and_then(|p| p.strip_prefix(&base).ok())
+                    .map(|p| p.display().to_string())
+                    .unwrap_or_default();
                 let median_ns = json["median"]["point_estimate"].as_f64().unwrap_or(f64::NAN);
                 let benchmark = path.parent().and_then(|p| p.parent()).map(|p| p.join("new/benchmark.json"));
-                let throughput = benchmark.and_then(|b| std::fs::read_to_string(b).ok()).and_then(|t| serde_json::from_str::<Value>(&t).ok()).map(|b| b["throughput"].clone()).unwrap_or(Value::Null);
+                let throughput = benchmark
+                    .and_then(|b| std::fs::read_to_string(b).ok())
+                    .and_then(|t| serde_json::from_str::<Value>(&t).ok())
+                    .map(|b| b["throughput"].clone())
+                    .unwrap_or(Value::Null);
                 rows.push((name, median_ns, throughput));
             }
         }
     }
     rows.sort_by(|a, b| a.0.cmp(&b.0));
-    let _ = writeln!(out, "### CPU (criterion, `cargo bench -p texel-core`)\n\n| benchmark | median | throughput |\n|---|---|---|");
+    let _ = writeln!(
+        out,
+        "### CPU (criterion, `cargo bench -p texel-core`)\n\n| benchmark | median | throughput |\n|---|---|---|"
+    );
     for (name, ns, throughput) in rows {
-        let time = if ns >= 1e6 { format!("{:.3} ms", ns / 1e6) } else if ns >= 1e3 { format!("{:.3} µs", ns / 1e3) } else { format!("{ns:.1} ns") };
-        let rate = throughput.get("Elements").and_then(Value::as_f64).map(|n| format!("{:.1} M/s", n / ns * 1e3)).or_else(|| throughput.get("Bytes").and_then(Value::as_f64).map(|n| format!("{:.1} MB/s", n / ns * 1e3))).unwrap_or_default();
+        let time = if ns >= 1e6 {
+            format!("{:.3} ms", ns / 1e6)
+        } else if ns >= 1e3 {
+            format!("{:.3} µs", ns / 1e3)
+        } else {
+            format!("{ns:.1} ns")
+        };
+        let rate = throughput
+            .get("Elements")
+            .and_then(Value::as_f64)
+            .map(|n| format!("{:.1} M/s", n / ns * 1e3))
+            .or_else(|| throughput.get("Bytes").and_then(Value::as_f64).map(|n| format!("{:.1} MB/s", n / ns * 1e3)))
+            .unwrap_or_default();
         let _ = writeln!(out, "| {name} | {time} | {rate} |");
     }
     out.push('\n');
@@ -169,7 +220,26 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
         }
     }
     crate::install::debian_packages(&["mesa-vulkan-drivers", "libvulkan1"])?;
-    let frame = output(Command::new("cargo").args(["run", "--release", "-p", "texel-app", "--bin", "texel", "--", "bench", "--json", "--adapter", "llvmpipe", "--frames", LAVAPIPE_FRAMES]).args(&pass_on).current_dir(root()))?;
+    let frame = output(
+        Command::new("cargo")
+            .args([
+                "run",
+                "--release",
+                "-p",
+                "texel-app",
+                "--bin",
+                "texel",
+                "--",
+                "bench",
+                "--json",
+                "--adapter",
+                "llvmpipe",
+                "--frames",
+                LAVAPIPE_FRAMES,
+            ])
+            .args(&pass_on)
+            .current_dir(root()),
+    )?;
     let texel = root().join("target/release/texel");
     let bc7 = bc7_4096_file(&texel)?;
     let open = output(Command::new(&texel).args(["bench", "--json", "--adapter", "llvmpipe", "--open"]).arg(&bc7))?;
@@ -188,19 +258,48 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     let commit = first_line(Command::new("git").args(["rev-parse", "--short", "HEAD"]).current_dir(root()));
     let cpu = first_line(Command::new("sh").args(["-c", "grep -m1 'model name' /proc/cpuinfo | cut -d: -f2"]));
     let cores = first_line(&mut Command::new("nproc"));
-    let _ = writeln!(out, "# Benchmarks\n\nWritten by `cargo xtask bench` on {date}, commit {commit}, on {cpu} ({cores} cores). Every figure is beside its baseline from the same run; the budgets are the project's goals.\n");
+    let _ = writeln!(
+        out,
+        "# Benchmarks\n\nWritten by `cargo xtask bench` on {date}, commit {commit}, on {cpu} ({cores} cores). Every figure is beside its baseline from the same run; the budgets are the project's goals.\n"
+    );
     let _ = writeln!(out, "## Size (release site, `web` profile)\n\n| figure | value | budget |\n|---|---|---|");
     let mb = |b: usize| b as f64 / 1e6;
     let english = mb(size.app_gzip + size.fonts_gzip);
     let korean = english + mb(size.korean_font_gzip);
     let mark = |v: f64| if v <= FIRST_VISIT_BUDGET_MB { format!("{v:.2} MB") } else { format!("**{v:.2} MB** (over)") };
-    let _ = writeln!(out, "| wasm | {:.2} MB raw, {:.2} MB gzip, {:.2} MB brotli | |", mb(size.wasm_raw), mb(size.wasm_gzip), mb(size.wasm_brotli));
+    let _ = writeln!(
+        out,
+        "| wasm | {:.2} MB raw, {:.2} MB gzip, {:.2} MB brotli | |",
+        mb(size.wasm_raw),
+        mb(size.wasm_gzip),
+        mb(size.wasm_brotli)
+    );
     let _ = writeln!(out, "| app (wasm + js + html), gzip | {:.2} MB | |", mb(size.app_gzip));
-    let _ = writeln!(out, "| baseline: the bare eframe + wgpu page (wasm + js + html, fonts built in), gzip | {:.2} MB | |", mb(bare_gzip));
-    let _ = writeln!(out, "| UI fonts fetched before the first frame (Ubuntu-Light, egui-icons), gzip | {:.2} MB | |", mb(size.fonts_gzip));
-    let _ = writeln!(out, "| the monospace font (Hack), fetched after the first frame, gzip | {:.2} MB | |", mb(size.later_fonts_gzip));
-    let _ = writeln!(out, "| first visit in English (app + fonts fetched before the first frame), gzip | {} | ≤ {FIRST_VISIT_BUDGET_MB} MB |", mark(english));
-    let _ = writeln!(out, "| first visit in Korean (+ the Hangul font), gzip | {} | ≤ {FIRST_VISIT_BUDGET_MB} MB |\n", mark(korean));
+    let _ = writeln!(
+        out,
+        "| baseline: the bare eframe + wgpu page (wasm + js + html, fonts built in), gzip | {:.2} MB | |",
+        mb(bare_gzip)
+    );
+    let _ = writeln!(
+        out,
+        "| UI fonts fetched before the first frame (Ubuntu-Light, egui-icons), gzip | {:.2} MB | |",
+        mb(size.fonts_gzip)
+    );
+    let _ = writeln!(
+        out,
+        "| the monospace font (Hack), fetched after the first frame, gzip | {:.2} MB | |",
+        mb(size.later_fonts_gzip)
+    );
+    let _ = writeln!(
+        out,
+        "| first visit in English (app + fonts fetched before the first frame), gzip | {} | ≤ {FIRST_VISIT_BUDGET_MB} MB |",
+        mark(english)
+    );
+    let _ = writeln!(
+        out,
+        "| first visit in Korean (+ the Hangul font), gzip | {} | ≤ {FIRST_VISIT_BUDGET_MB} MB |\n",
+        mark(korean)
+    );
     let _ = writeln!(out, "## Frames (native)\n");
     let (header, scenes) = parse_frame_bench(&frame);
     frame_table(&mut out, "lavapipe", &header, &scenes);

@@ -101,7 +101,10 @@ pub fn wasm_opt() -> anyhow::Result<()> {
         return Ok(());
     }
     if std::env::consts::ARCH != "x86_64" {
-        bail!("install binaryen {BINARYEN_VERSION} (wasm-opt) yourself on {}: this task unpacks Debian's amd64 build", std::env::consts::ARCH);
+        bail!(
+            "install binaryen {BINARYEN_VERSION} (wasm-opt) yourself on {}: this task unpacks Debian's amd64 build",
+            std::env::consts::ARCH
+        );
     }
     let cargo = cargo_home()?;
     let tree = cargo.join(format!("binaryen-{BINARYEN_VERSION}"));

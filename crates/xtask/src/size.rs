@@ -39,8 +39,15 @@ pub fn build_release_site() -> anyhow::Result<()> {
 
 pub fn measure() -> anyhow::Result<SiteSize> {
     let dist = install::root().join("dist");
-    let mut size =
-        SiteSize { wasm_raw: 0, wasm_gzip: 0, wasm_brotli: 0, app_gzip: 0, fonts_gzip: 0, later_fonts_gzip: 0, korean_font_gzip: 0 };
+    let mut size = SiteSize {
+        wasm_raw: 0,
+        wasm_gzip: 0,
+        wasm_brotli: 0,
+        app_gzip: 0,
+        fonts_gzip: 0,
+        later_fonts_gzip: 0,
+        korean_font_gzip: 0,
+    };
     // The same files as `texel_app::fonts::WEB_FONTS`, `MONOSPACE_FONT` and `KOREAN_FONT`.
     for (file, when) in
         [("Ubuntu-Light.ttf", 0), ("egui-icons.ttf", 0), ("Hack-Regular.ttf", 1), ("TexelHangul.ttf", 2)]
