@@ -243,7 +243,11 @@ export async function checkPhone(config, tools, baseUrl) {
     await page.waitForTimeout(1500);
     await touch(cdp, 'touchEnd', []);
     await page.waitForFunction(() => window.texelInspection !== undefined, null, { timeout: 30_000 })
-      .catch(() => problems.push('a long press did not inspect'));
+      .catch(async () => {
+        const message = await page.evaluate(() => window.texelInspectionMessage ?? 'no report and no message');
+        problems.push(`a long press did not inspect (${message})`);
+        fs.writeFileSync(path.join(tools.outDir, `phone-long-press-${config.name}.png`), await page.screenshot());
+      });
     // The sheet opens over the bottom of the picture; nothing overlaps; controls are finger-sized.
     const sheet = now.controls.sheet;
     if (!sheet) problems.push('no settings button');

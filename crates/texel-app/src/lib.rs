@@ -7,6 +7,7 @@ pub mod clock;
 pub mod file_open;
 pub mod fonts;
 pub mod i18n;
+pub mod long_press;
 pub mod panels;
 pub mod recovery;
 pub mod session;

@@ -16,13 +16,14 @@ pub struct SceneViewport {
     blit: Option<DisplayBlit>,
     /// The scene's GPU time, where the device has timestamp queries.
     timer: Option<texel_render::gpu_timer::GpuTimer>,
+    long_press: crate::long_press::LongPress,
 }
 
 impl SceneViewport {
     pub fn new(gpu: &GpuContext) -> Self {
         let blit = (!gpu.caps.view_formats).then(|| DisplayBlit::new(gpu));
         let timer = texel_render::gpu_timer::GpuTimer::new(gpu, "texel_app::viewport");
-        Self { target: None, texture_id: None, blit, timer }
+        Self { target: None, texture_id: None, blit, timer, long_press: Default::default() }
     }
 
     /// The scene's latest GPU time in ms (a few frames late).
@@ -53,9 +54,10 @@ impl SceneViewport {
         if response.hovered() && !typing && ui.input(|i| i.key_pressed(egui::Key::I)) {
             inspector.on = !inspector.on;
         }
-        let clicked = ((inspector.on && response.clicked()) || response.long_touched())
-            .then(|| response.interact_pointer_pos())
-            .flatten();
+        let held = self.long_press.observe(ui, &response);
+        let clicked = held.fire_at.or_else(|| {
+            (inspector.on && response.clicked() && !held.fired).then(|| response.interact_pointer_pos()).flatten()
+        });
         let inspect_at = clicked.or_else(|| {
             let [x, y] = inspector.wanted.take()?;
             Some(rect.min + egui::vec2(x * rect.width(), y * rect.height()))

@@ -208,7 +208,8 @@ pub fn ensure_korean_font(ctx: &egui::Context) {
 /// The fonts fetched so far (and the Hangul font, once Korean has been
 /// shown) as egui's font definitions; `window.texelFonts` lists them.
 fn current_definitions() -> egui::FontDefinitions {
-    let mut definitions = crate::fonts::definitions_from(FONTS.with(|fonts| fonts.borrow().clone()).unwrap_or_default());
+    let mut definitions =
+        crate::fonts::definitions_from(FONTS.with(|fonts| fonts.borrow().clone()).unwrap_or_default());
     if let Some(korean) = KOREAN_FONT.with(|font| font.borrow().clone()) {
         crate::fonts::with_korean(&mut definitions, korean);
     }
@@ -231,7 +232,9 @@ fn install_fonts(ctx: &egui::Context) {
 /// and installs it beside the others.
 fn fetch_monospace_font() {
     let Some(window) = web_sys::window() else { return };
-    if FONTS.with(|fonts| fonts.borrow().as_ref().is_some_and(|f| f.iter().any(|(n, _)| n == crate::fonts::MONOSPACE_FONT.0))) {
+    if FONTS.with(|fonts| {
+        fonts.borrow().as_ref().is_some_and(|f| f.iter().any(|(n, _)| n == crate::fonts::MONOSPACE_FONT.0))
+    }) {
         return;
     }
     let url = format!("{FONT_URL}{}", crate::fonts::MONOSPACE_FONT.1);
@@ -240,7 +243,10 @@ fn fetch_monospace_font() {
         match fetch_bytes(promise, &url).await {
             Ok(bytes) => {
                 FONTS.with(|fonts| {
-                    fonts.borrow_mut().get_or_insert_with(Vec::new).push((crate::fonts::MONOSPACE_FONT.0.to_owned(), bytes))
+                    fonts
+                        .borrow_mut()
+                        .get_or_insert_with(Vec::new)
+                        .push((crate::fonts::MONOSPACE_FONT.0.to_owned(), bytes))
                 });
                 if let Some(ctx) = CONTEXT.with(|ctx| ctx.borrow().clone()) {
                     install_fonts(&ctx);
@@ -497,6 +503,14 @@ pub fn report_inspection(report: &texel_core::inspect::Report) {
     let Ok(value) = js_sys::JSON::parse(&json) else { return };
     if let Some(window) = web_sys::window() {
         let _ = js_sys::Reflect::set(&window, &JsValue::from_str("texelInspection"), &value);
+    }
+}
+
+/// Why the latest inspection gave no report, as `window.texelInspectionMessage`.
+pub fn report_inspection_message(message: &str) {
+    if let Some(window) = web_sys::window() {
+        let _ =
+            js_sys::Reflect::set(&window, &JsValue::from_str("texelInspectionMessage"), &JsValue::from_str(message));
     }
 }
 

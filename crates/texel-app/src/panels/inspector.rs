@@ -66,8 +66,9 @@ impl Inspector {
     /// Shows a report (or why there is none) in the panel.
     pub fn show(&mut self, shown: Result<Report, String>) {
         #[cfg(target_arch = "wasm32")]
-        if let Ok(report) = &shown {
-            crate::web::report_inspection(report);
+        match &shown {
+            Ok(report) => crate::web::report_inspection(report),
+            Err(message) => crate::web::report_inspection_message(message),
         }
         self.pixel = shown.as_ref().ok().map(|report| report.pixel).or(self.pixel);
         self.shown = Some(shown.map(Box::new));
