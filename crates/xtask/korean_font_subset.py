@@ -13,6 +13,11 @@ What the subset keeps:
   - every non-ASCII character of the Korean catalogue sources given with
     --catalogue (a missing source is skipped, with a note).
 
+With --ui-output it also writes "TexelHangul-UI.ttf": the same font cut to
+BASE and the catalogues' characters (no other syllables), which is all the
+Korean UI shows: the web build fetches it before a Korean first frame and the
+full subset after it (for text a user brings: file names, paths).
+
 egui maps characters to glyphs one by one (no shaping), so precomposed
 syllables are all the Korean text needs; the default layout features are
 kept and hinting is dropped (egui does not hint).
@@ -144,6 +149,10 @@ def main():
     parser.add_argument("--output", required=True, help="the subset to write (TexelHangul.ttf)")
     parser.add_argument("--ks-list", required=True, help="where to write the 2,350 KS X 1001 syllables (one line)")
     parser.add_argument("--catalogue", action="append", default=[], help="a Korean catalogue source (repeatable)")
+    parser.add_argument(
+        "--ui-output",
+        help="also write the first frame's subset (TexelHangul-UI.ttf): BASE and the catalogues' characters only",
+    )
     args = parser.parse_args()
 
     syllables = ks_x_1001_hangul()
@@ -151,16 +160,16 @@ def main():
     with open(args.ks_list, "w", encoding="utf-8", newline="\n") as out:
         out.write(syllables + "\n")
 
-    wanted = set(BASE) | set(syllables) | catalogue_characters(args.catalogue)
+    catalogues = catalogue_characters(args.catalogue)
+    wanted = set(BASE) | set(syllables) | catalogues
     # Controls have no glyph to keep (a catalogue's newlines and tabs).
     wanted = {c for c in wanted if ord(c) >= 0x20 and not 0x7F <= ord(c) <= 0x9F}
     text = "".join(sorted(wanted))
 
-    from fontTools import subset
     from fontTools.ttLib import TTFont
 
     cmap = TTFont(args.font).getBestCmap()
-    absent = [c for c in text if ord(c) not in cmap]
+    absent = [c for c in text if ord(c) not in cmap and ord(c) not in ALIASES]
     if absent:
         # Fine for a sign egui's other fonts draw (they come first); the test checks the whole chain.
         print(f"korean_font_subset: not in the font, left to the other fonts: {''.join(absent)}", flush=True)
@@ -170,6 +179,39 @@ def main():
         shown = " ".join(f"{c} U+{ord(c):04X}" for c in lacking)
         sys.exit(f"korean_font_subset: the font lacks Hangul the Korean UI needs: {shown}")
 
+    write_subset(args.font, text, args.output)
+    if args.ui_output:
+        # What the Korean UI itself shows (ASCII included, so it draws the
+        # Latin too until Ubuntu-Light arrives); the syllables only user text
+        # needs come with the full subset after the first frame.
+        # The loose jamo are for typed text, not the UI (a catalogue that uses one keeps it).
+        jamo = set(ranges((0x3131, 0x318E)))
+        ui = {c for c in (set(BASE) - jamo) | catalogues if ord(c) >= 0x20 and not 0x7F <= ord(c) <= 0x9F}
+        write_subset(args.font, "".join(sorted(ui)), args.ui_output)
+
+
+# Signs NanumGothic lacks, drawn with a glyph it has (U+2212 MINUS SIGN as
+# its en dash, which has a minus's length and height): so a Korean first
+# frame, which has only this font until Ubuntu-Light arrives, draws the
+# catalogues' formulas (1 − x², −1..1) without a box.
+ALIASES = {0x2212: 0x2013}
+
+
+def add_aliases(font):
+    """Maps each missing sign of ALIASES to its stand-in's glyph, in every Unicode cmap."""
+    for table in font["cmap"].tables:
+        if not table.isUnicode():
+            continue
+        for sign, stand_in in ALIASES.items():
+            if sign not in table.cmap and stand_in in table.cmap:
+                table.cmap[sign] = table.cmap[stand_in]
+
+
+def write_subset(source, text, output):
+    """Writes the renamed, unhinted subset of `source` with the characters of `text`."""
+    from fontTools import subset
+    from fontTools.ttLib import TTFont
+
     options = subset.Options()
     options.hinting = False
     options.desubroutinize = True
@@ -178,19 +220,20 @@ def main():
     options.notdef_outline = True
     # The same bytes every run: no modification time in `head`.
     options.recalc_timestamp = False
-    font = subset.load_font(args.font, options)
+    font = subset.load_font(source, options)
     subsetter = subset.Subsetter(options)
     subsetter.populate(text=text)
     subsetter.subset(font)
+    add_aliases(font)
     rename(font)
-    subset.save_font(font, args.output, options)
+    subset.save_font(font, output, options)
     font.close()
 
-    font = TTFont(args.output)
+    font = TTFont(output)
     kept = font.getBestCmap()
     print(
-        f"korean_font_subset: {args.output}: {len(kept)} characters, {font['maxp'].numGlyphs} glyphs, "
-        f"{os.path.getsize(args.output)} bytes",
+        f"korean_font_subset: {output}: {len(kept)} characters, {font['maxp'].numGlyphs} glyphs, "
+        f"{os.path.getsize(output)} bytes",
         flush=True,
     )
 

@@ -76,7 +76,16 @@ export async function checkLanguages(config, tools, baseUrl) {
       const installed = await page.evaluate(() => (window.texelStartup ?? []).find((m) => /monospace font/.test(m.phase))?.ms);
       if (hack && !(installed > status.firstFrameMs)) problems.push(`the monospace font was installed at ${installed} ms, not after the first frame (${status.firstFrameMs} ms)`);
       if (language === 'en' && fonts.length !== 3) problems.push(`an English visit fetched ${fonts.length} fonts (3 expected)`);
-      if (language === 'ko' && korean.length !== 1) problems.push(`a Korean visit fetched the Korean font ${korean.length} times`);
+      if (language === 'ko') {
+        // The UI cut before the first frame; Ubuntu-Light and the full subset after it, each once.
+        const files = korean.map((f) => f.name).sort().join(' ');
+        if (files !== 'TexelHangul-UI.ttf TexelHangul.ttf') problems.push(`a Korean visit fetched ${files || 'no Hangul font'}`);
+        const marks = await page.evaluate(() => window.texelStartup ?? []);
+        for (const file of ['Ubuntu-Light.ttf', 'TexelHangul.ttf']) {
+          const at = marks.find((m) => m.phase.includes(`${file} fetched`))?.ms;
+          if (!(at > status.firstFrameMs)) problems.push(`a Korean visit installed ${file} at ${at} ms, not after the first frame (${status.firstFrameMs} ms)`);
+        }
+      }
       if (language === 'en') {
         // The picker switches to Korean (fetching the Hangul font then), and a reload keeps it.
         await press(page, 'language:ko');
@@ -238,9 +247,18 @@ export async function checkPhone(config, tools, baseUrl) {
     const afterPinch = await link();
     summary.pinch = (afterPinch.match(/camera\.radius=[^&]*/) ?? ['none'])[0];
     if (!/camera\.radius=/.test(afterPinch)) problems.push(`a pinch did not zoom (link: ${afterPinch})`);
-    // A long press inspects (the inspector's report arrives).
+    // A long press inspects (the inspector's report arrives). A finger held on glass keeps
+    // sending touchmove events at the same point, as here every 250 ms; it is held until the
+    // inspector answers (as a user waits for the marker), 8 s at most, then lifted.
+    const pressed = Date.now();
     await touch(cdp, 'touchStart', [centre]);
-    await page.waitForTimeout(1500);
+    let answered = false;
+    while (!answered && Date.now() - pressed < 8000) {
+      await page.waitForTimeout(250);
+      await touch(cdp, 'touchMove', [centre]);
+      answered = await page.evaluate(() => window.texelInspection !== undefined);
+    }
+    summary.longPressMs = answered ? Date.now() - pressed : null;
     await touch(cdp, 'touchEnd', []);
     await page.waitForFunction(() => window.texelInspection !== undefined, null, { timeout: 30_000 })
       .catch(async () => {

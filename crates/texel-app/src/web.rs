@@ -20,10 +20,10 @@ fn document() -> Option<web_sys::Document> {
 }
 
 thread_local! {
-    /// The UI fonts, fetched once (a restart after a device loss reuses them).
+    /// The UI fonts fetched so far, each once (a restart after a device loss reuses them).
     static FONTS: std::cell::RefCell<Option<Vec<(String, Vec<u8>)>>> = const { std::cell::RefCell::new(None) };
-    /// The Hangul font, once Korean has been shown.
-    static KOREAN_FONT: std::cell::RefCell<Option<Vec<u8>>> = const { std::cell::RefCell::new(None) };
+    /// Fonts on their way (asked for after the start), so none is fetched twice.
+    static FONTS_COMING: std::cell::RefCell<Vec<&'static str>> = const { std::cell::RefCell::new(Vec::new()) };
     /// The running app's egui context (woken when the WebGL context is lost).
     static CONTEXT: std::cell::RefCell<Option<egui::Context>> = const { std::cell::RefCell::new(None) };
     /// The running app's runner (destroyed and started again after a device loss).
@@ -91,17 +91,12 @@ async fn run() -> Result<(), String> {
     let language = starting_language();
     crate::i18n::set_language(language);
     // A restart after a device loss reuses the fonts fetched the first time.
+    let korean = language == crate::i18n::Language::Ko;
     if FONTS.with(|fonts| fonts.borrow().is_none()) {
-        // Korean's font is fetched beside the others, only when Korean is shown.
-        let korean = (language == crate::i18n::Language::Ko).then(start_korean_font_fetch).flatten();
-        let fonts = fetch_fonts().await?;
+        // Korean's first frame has the Hangul UI cut (its Latin too) instead of Ubuntu-Light.
+        let first: &[(&str, &str)] = if korean { &crate::fonts::KOREAN_FIRST_FONTS } else { &crate::fonts::WEB_FONTS };
+        let fonts = fetch_fonts(first).await?;
         startup_mark("UI fonts fetched");
-        if let Some(korean) = korean {
-            match korean.await {
-                Ok(bytes) => KOREAN_FONT.with(|font| *font.borrow_mut() = Some(bytes)),
-                Err(err) => log::warn!("{err}"),
-            }
-        }
         FONTS.with(|cell| *cell.borrow_mut() = Some(fonts));
     }
     let link = link_from_address();
@@ -123,7 +118,12 @@ async fn run() -> Result<(), String> {
         .await
         .map_err(|err| crate::i18n::fill(crate::i18n::ui().no_webgpu_or_webgl2, &[&js_error(err)]))?;
     RUNNER.with(|cell| *cell.borrow_mut() = Some(runner));
-    fetch_monospace_font();
+    // Off the first frame's path: what the first frame could do without.
+    fetch_later(crate::fonts::LATIN_FONT);
+    fetch_later(crate::fonts::MONOSPACE_FONT);
+    if korean {
+        fetch_later(crate::fonts::KOREAN_FONT);
+    }
     watch_for_context_loss();
     if let Some(loading) = document().and_then(|d| d.get_element_by_id(LOADING_ID)) {
         loading.remove();
@@ -179,40 +179,20 @@ pub fn restart() {
     });
 }
 
-/// Starts fetching the Hangul font (`None` once it is here).
-fn start_korean_font_fetch() -> Option<impl Future<Output = Result<Vec<u8>, String>>> {
-    if KOREAN_FONT.with(|font| font.borrow().is_some()) {
-        return None;
-    }
-    let window = web_sys::window()?;
-    let url = format!("{FONT_URL}{}", crate::fonts::KOREAN_FONT.1);
-    let promise = window.fetch_with_str(&url);
-    Some(async move { fetch_bytes(promise, &url).await.map_err(|e| format!("the Korean font could not load: {e}")) })
+/// Korean is shown: fetch its fonts that are not here yet (the UI cut
+/// first, it is small), each installed as it arrives.
+pub fn ensure_korean_font(_ctx: &egui::Context) {
+    fetch_later(crate::fonts::KOREAN_UI_FONT);
+    fetch_later(crate::fonts::KOREAN_FONT);
 }
 
-/// Korean is shown: fetch its font if it is not here yet, then give egui the fonts with it.
-pub fn ensure_korean_font(ctx: &egui::Context) {
-    let Some(fetch) = start_korean_font_fetch() else { return };
-    let ctx = ctx.clone();
-    wasm_bindgen_futures::spawn_local(async move {
-        match fetch.await {
-            Ok(bytes) => {
-                KOREAN_FONT.with(|font| *font.borrow_mut() = Some(bytes));
-                install_fonts(&ctx);
-            }
-            Err(err) => log::warn!("{err}"),
-        }
-    });
+fn has_font(name: &str) -> bool {
+    FONTS.with(|fonts| fonts.borrow().as_ref().is_some_and(|f| f.iter().any(|(n, _)| n == name)))
 }
 
-/// The fonts fetched so far (and the Hangul font, once Korean has been
-/// shown) as egui's font definitions; `window.texelFonts` lists them.
+/// The fonts fetched so far as egui's font definitions; `window.texelFonts` lists them.
 fn current_definitions() -> egui::FontDefinitions {
-    let mut definitions =
-        crate::fonts::definitions_from(FONTS.with(|fonts| fonts.borrow().clone()).unwrap_or_default());
-    if let Some(korean) = KOREAN_FONT.with(|font| font.borrow().clone()) {
-        crate::fonts::with_korean(&mut definitions, korean);
-    }
+    let definitions = crate::fonts::definitions_from(FONTS.with(|fonts| fonts.borrow().clone()).unwrap_or_default());
     let names = js_sys::Array::new();
     for name in definitions.font_data.keys() {
         names.push(&JsValue::from_str(name));
@@ -228,32 +208,29 @@ fn install_fonts(ctx: &egui::Context) {
     ctx.request_repaint();
 }
 
-/// Fetches the monospace font after the start (off the first frame's path)
-/// and installs it beside the others.
-fn fetch_monospace_font() {
+/// Fetches one font after the start (unless it is here or on its way) and
+/// installs it beside the others; marks "<file> fetched and installed".
+fn fetch_later((name, file): (&'static str, &'static str)) {
     let Some(window) = web_sys::window() else { return };
-    if FONTS.with(|fonts| {
-        fonts.borrow().as_ref().is_some_and(|f| f.iter().any(|(n, _)| n == crate::fonts::MONOSPACE_FONT.0))
-    }) {
+    if has_font(name) || FONTS_COMING.with(|coming| coming.borrow().contains(&name)) {
         return;
     }
-    let url = format!("{FONT_URL}{}", crate::fonts::MONOSPACE_FONT.1);
+    FONTS_COMING.with(|coming| coming.borrow_mut().push(name));
+    let url = format!("{FONT_URL}{file}");
     let promise = window.fetch_with_str(&url);
     wasm_bindgen_futures::spawn_local(async move {
-        match fetch_bytes(promise, &url).await {
+        let result = fetch_bytes(promise, &url).await;
+        FONTS_COMING.with(|coming| coming.borrow_mut().retain(|n| *n != name));
+        match result {
             Ok(bytes) => {
-                FONTS.with(|fonts| {
-                    fonts
-                        .borrow_mut()
-                        .get_or_insert_with(Vec::new)
-                        .push((crate::fonts::MONOSPACE_FONT.0.to_owned(), bytes))
-                });
+                FONTS.with(|fonts| fonts.borrow_mut().get_or_insert_with(Vec::new).push((name.to_owned(), bytes)));
                 if let Some(ctx) = CONTEXT.with(|ctx| ctx.borrow().clone()) {
                     install_fonts(&ctx);
                 }
-                startup_mark("monospace font fetched and installed");
+                let what = if name == crate::fonts::MONOSPACE_FONT.0 { "monospace font" } else { "font" };
+                startup_mark(&format!("{what} {file} fetched and installed"));
             }
-            // Monospace text stays in the proportional font: worth a note, not a stop.
+            // The text stays in the fonts that are here: worth a note, not a stop.
             Err(err) => log::warn!("{}", crate::i18n::fill(crate::i18n::ui().font_failed, &[&err])),
         }
     });
@@ -285,9 +262,9 @@ pub fn fetch_sample(inbox: crate::file_open::Inbox, name: &str) {
 }
 
 /// Starts every font download at once, then collects them.
-async fn fetch_fonts() -> Result<Vec<(String, Vec<u8>)>, String> {
+async fn fetch_fonts(first: &[(&str, &str)]) -> Result<Vec<(String, Vec<u8>)>, String> {
     let window = web_sys::window().ok_or("no browser window")?;
-    let pending: Vec<_> = crate::fonts::WEB_FONTS
+    let pending: Vec<_> = first
         .iter()
         .map(|(name, file)| {
             let url = format!("{FONT_URL}{file}");
@@ -478,15 +455,23 @@ pub fn benchmarking() -> bool {
 
 /// While benchmarking, `window.texelBench.frames` and `.cpuMsTotal` (ms spent
 /// in `ui`, update + encode + egui layout), exactly as the bare shell
-/// (crates/bare-shell) reports them.
-pub fn report_bench(frames: u64, cpu_ms_total: f64) {
+/// (crates/bare-shell) reports them, and `.cpuMsParts` (`panels`, `viewport`).
+pub fn report_bench(frames: u64, cpu: &crate::panels::status::CpuTotals) {
     let Some(window) = web_sys::window() else { return };
     let Ok(bench) = js_sys::Reflect::get(&window, &JsValue::from_str("texelBench")) else { return };
     if !bench.is_object() {
         return;
     }
-    let _ = js_sys::Reflect::set(&bench, &JsValue::from_str("frames"), &JsValue::from_f64(frames as f64));
-    let _ = js_sys::Reflect::set(&bench, &JsValue::from_str("cpuMsTotal"), &JsValue::from_f64(cpu_ms_total));
+    let set = |object: &JsValue, key: &str, value: f64| {
+        let _ = js_sys::Reflect::set(object, &JsValue::from_str(key), &JsValue::from_f64(value));
+    };
+    set(&bench, "frames", frames as f64);
+    set(&bench, "cpuMsTotal", cpu.all);
+    // Where it went (the bare shell has no such parts).
+    let parts: JsValue = js_sys::Object::new().into();
+    set(&parts, "panels", cpu.panels);
+    set(&parts, "viewport", cpu.viewport);
+    let _ = js_sys::Reflect::set(&bench, &JsValue::from_str("cpuMsParts"), &parts);
 }
 
 /// `window.texelCopiedLink`: the address the "Copy link" button just copied.

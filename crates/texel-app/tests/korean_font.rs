@@ -2,7 +2,9 @@
 //! made from NanumGothic by `cargo xtask korean-font`) draws every Hangul
 //! syllable of KS X 1001 and every character of the Korean catalogues, is
 //! renamed as the OFL requires, and texel-app's font setup puts it last in
-//! both families. The English text is drawn by the web build's fonts alone
+//! both families. Its UI cut (`TexelHangul-UI.ttf`, what a Korean first
+//! frame has before Ubuntu-Light arrives) draws every Korean string on its
+//! own, Latin included. The English text is drawn by the web build's fonts alone
 //! (no Korean font: an English visit never fetches it). When a check fails
 //! it names the missing characters: re-run `cargo xtask korean-font` after
 //! a Korean catalogue changes.
@@ -156,6 +158,31 @@ fn the_korean_catalogues_have_glyphs() {
     assert_drawn("the Korean catalogues", &korean_strings(), &proportional_chain());
 }
 
+/// A Korean first frame on the web: the UI cut, egui-icons and the built-in
+/// "한국어" only (Ubuntu-Light and the full subset come after it).
+fn korean_first_frame_chain() -> Vec<Font> {
+    let mut chain: Vec<Font> = fonts::KOREAN_FIRST_FONTS.iter().map(|(_, file)| font(file)).collect();
+    chain.push(font("TexelHangul-Name.ttf"));
+    chain
+}
+
+#[test]
+fn a_korean_first_frame_draws_every_korean_string_before_ubuntu_arrives() {
+    let chain = korean_first_frame_chain();
+    assert_eq!(chain[1].file, fonts::KOREAN_UI_FONT.1);
+    assert_drawn("the Korean catalogues, first frame", &korean_strings(), &chain);
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
+    for source in CATALOGUE_SOURCES {
+        let Ok(text) = std::fs::read_to_string(format!("{root}{source}")) else { continue };
+        assert_drawn(source, &text, &chain);
+    }
+    // It is a cut, not the whole subset: the syllables no catalogue uses are left to the full one.
+    let ks: String = ks_x_1001_hangul().into_iter().collect();
+    let left = missing(&ks, &chain);
+    assert!(left.len() > 1500, "the UI cut has {} of the 2,350 syllables", 2350 - left.len());
+    assert!(missing(&ks, &proportional_chain()).is_empty());
+}
+
 /// An English visit has Ubuntu-Light and egui-icons only (Hack is the
 /// monospace family's first font, not a fallback of the proportional one).
 #[test]
@@ -171,9 +198,19 @@ fn the_english_catalogues_have_glyphs_without_the_korean_font() {
 /// copyright, trademark, description and licence records may name the
 /// original.
 #[test]
-fn the_subset_is_renamed() {
-    let korean = korean();
-    let font = FontRef::new(&korean.bytes).expect("checked in font()");
+fn the_subsets_are_renamed() {
+    for subset in [korean(), font(fonts::KOREAN_UI_FONT.1), font("TexelHangul-Name.ttf")] {
+        assert_renamed(&subset);
+    }
+    assert_eq!(fonts::KOREAN_FONT, ("TexelHangul", "TexelHangul.ttf"));
+    let path = format!("{FONT_DIR}TexelHangul-OFL.txt");
+    let licence = std::fs::read_to_string(&path).unwrap_or_else(|err| panic!("{path}: {err}"));
+    assert!(licence.contains("Modified Version") && licence.contains("SIL OPEN FONT LICENSE"), "{path}");
+    assert!(licence.contains(fonts::KOREAN_UI_FONT.1), "the licence names the UI cut too");
+}
+
+fn assert_renamed(subset: &Font) {
+    let font = FontRef::new(&subset.bytes).expect("checked in font()");
     let strings =
         |id: u16| -> Vec<String> { font.localized_strings(StringId::new(id)).map(|s| s.to_string()).collect() };
     for (id, expected) in
@@ -191,11 +228,7 @@ fn the_subset_is_renamed() {
         .flat_map(|id| strings(id).into_iter().map(move |s| (id, s)))
         .filter(|(_, s)| s.to_lowercase().contains("nanum") || s.contains("나눔"))
         .collect();
-    assert!(left.is_empty(), "Reserved Font Names left in the name table: {left:?}");
-    assert_eq!(fonts::KOREAN_FONT, ("TexelHangul", "TexelHangul.ttf"));
-    let path = format!("{FONT_DIR}TexelHangul-OFL.txt");
-    let licence = std::fs::read_to_string(&path).unwrap_or_else(|err| panic!("{path}: {err}"));
-    assert!(licence.contains("Modified Version") && licence.contains("SIL OPEN FONT LICENSE"), "{path}");
+    assert!(left.is_empty(), "{}: Reserved Font Names left in the name table: {left:?}", subset.file);
 }
 
 /// Every character of the Korean catalogue sources, comments included
@@ -225,15 +258,16 @@ fn the_korean_font_is_the_last_fallback_of_both_families() {
         expected.push(name.clone());
         assert_eq!(with_ko.families[&family], expected, "{family:?}: egui's fonts, then Korean");
     }
-    // The web build's way (fetched bytes), and adding it again, change nothing.
-    let before = with_ko.families.clone();
-    fonts::with_korean(&mut with_ko, korean().bytes);
-    assert_eq!(with_ko.families, before);
-    let mut web = fonts::definitions_from(vec![("Hack".to_owned(), font("Hack-Regular.ttf").bytes)]);
-    fonts::with_korean(&mut web, korean().bytes);
+    // The web build's way (fetched bytes): once Ubuntu-Light is here, the Hangul fonts come last.
+    let fetched = |file: &'static str| font(file).bytes;
+    let web = fonts::definitions_from(vec![
+        ("Ubuntu-Light".to_owned(), fetched("Ubuntu-Light.ttf")),
+        ("Hack".to_owned(), fetched("Hack-Regular.ttf")),
+        (name.clone(), korean().bytes),
+    ]);
     let names = fonts::LANGUAGE_NAME_FONT.0.to_owned();
-    assert_eq!(web.families[&FontFamily::Monospace], vec!["Hack".to_owned(), names.clone(), name.clone()]);
-    assert_eq!(web.families[&FontFamily::Proportional], vec![names, name]);
+    assert_eq!(web.families[&FontFamily::Monospace], ["Hack", "Ubuntu-Light", &names, &name]);
+    assert_eq!(web.families[&FontFamily::Proportional], ["Ubuntu-Light", &names, &name]);
 }
 
 #[test]

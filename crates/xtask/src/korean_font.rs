@@ -13,6 +13,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 pub const FONT_FILE: &str = "TexelHangul.ttf";
+/// The same font cut to what the Korean UI shows (the web's first frame in Korean).
+pub const UI_FONT_FILE: &str = "TexelHangul-UI.ttf";
 pub const LICENCE_FILE: &str = "TexelHangul-OFL.txt";
 
 /// Where Debian's package puts the font and its licence.
@@ -143,12 +145,14 @@ fn make(source: &Source) -> anyhow::Result<()> {
         .arg("--output")
         .arg(fonts.join(FONT_FILE))
         .arg("--ks-list")
-        .arg(root.join(KS_LIST));
+        .arg(root.join(KS_LIST))
+        .arg("--ui-output")
+        .arg(fonts.join(UI_FONT_FILE));
     for catalogue in CATALOGUES {
         subset.arg("--catalogue").arg(root.join(catalogue));
     }
     run(subset.current_dir(&root))?;
-    println!("xtask: assets/fonts/{FONT_FILE}");
+    println!("xtask: assets/fonts/{FONT_FILE}, assets/fonts/{UI_FONT_FILE}");
     // The language picker's "한국어", built into the wasm so an English page
     // can offer Korean without fetching the Hangul font.
     run(Command::new("python3")
@@ -164,12 +168,13 @@ fn make(source: &Source) -> anyhow::Result<()> {
         .with_context(|| format!("reading {}", source.copyright.display()))?;
     let ofl = ofl_from_copyright(&copyright).context("the fonts-nanum copyright file has no OFL-1.1 licence text")?;
     let licence = format!(
-        "{FONT_FILE} (font family \"Texel Hangul\", PostScript name\n\
-         TexelHangul-Regular) is a Modified Version, in the sense of the licence\n\
-         below, of NanumGothic.ttf from Debian's fonts-nanum {}: a subset with\n\
-         only the characters Texel Lab's Korean UI shows, hinting removed, made by\n\
+        "{FONT_FILE}, {UI_FONT_FILE} and {NAME_FONT_FILE} (font family \"Texel Hangul\",\n\
+         PostScript name TexelHangul-Regular) are Modified Versions, in the sense of\n\
+         the licence below, of NanumGothic.ttf from Debian's fonts-nanum {}: subsets\n\
+         with only the characters Texel Lab's Korean UI shows (the first also the\n\
+         2,350 KS X 1001 syllables), hinting removed, made by\n\
          crates/xtask/korean_font_subset.py. As section 3 of the licence requires,\n\
-         it is renamed: none of the Reserved Font Names below is used for it.\n\
+         they are renamed: none of the Reserved Font Names below is used for them.\n\
          Like the original it is under the SIL Open Font License 1.1:\n\n{ofl}",
         source.version
     );

@@ -11,12 +11,33 @@ pub struct SiteSize {
     pub wasm_brotli: usize,
     /// wasm + js + html, gzip: the first-visit download budget (2.5 MB).
     pub app_gzip: usize,
-    /// The UI fonts every visit fetches before its first frame, gzip.
+    /// The fonts an English visit fetches before its first frame, gzip.
     pub fonts_gzip: usize,
+    /// The fonts a Korean visit fetches before its first frame, gzip.
+    pub korean_fonts_gzip: usize,
     /// The monospace font, fetched after the first frame, gzip.
     pub later_fonts_gzip: usize,
-    /// The Hangul font a Korean visit fetches too, gzip.
+    /// The full Hangul subset, fetched after a Korean first frame, gzip.
     pub korean_font_gzip: usize,
+}
+
+/// The font files and when each visit fetches them: the same files and
+/// order as `texel_app::fonts` (`WEB_FONTS`, `KOREAN_FIRST_FONTS`,
+/// `MONOSPACE_FONT`, `KOREAN_FONT`; texel-app's font tests check those).
+const FONTS: [(&str, When, When); 5] = [
+    ("Ubuntu-Light.ttf", When::First, When::Later),
+    ("egui-icons.ttf", When::First, When::First),
+    ("Hack-Regular.ttf", When::Later, When::Later),
+    ("TexelHangul-UI.ttf", When::Never, When::First),
+    ("TexelHangul.ttf", When::Never, When::Later),
+];
+
+/// When an English (first) or a Korean (second) visit fetches a font.
+#[derive(Clone, Copy, PartialEq)]
+enum When {
+    First,
+    Later,
+    Never,
 }
 
 fn gzip(bytes: &[u8]) -> anyhow::Result<usize> {
@@ -45,19 +66,24 @@ pub fn measure() -> anyhow::Result<SiteSize> {
         wasm_brotli: 0,
         app_gzip: 0,
         fonts_gzip: 0,
+        korean_fonts_gzip: 0,
         later_fonts_gzip: 0,
         korean_font_gzip: 0,
     };
-    // The same files as `texel_app::fonts::WEB_FONTS`, `MONOSPACE_FONT` and `KOREAN_FONT`.
-    for (file, when) in
-        [("Ubuntu-Light.ttf", 0), ("egui-icons.ttf", 0), ("Hack-Regular.ttf", 1), ("TexelHangul.ttf", 2)]
-    {
+    for (file, english, korean) in FONTS {
         let path = dist.join("assets/fonts").join(file);
         let zipped = gzip(&std::fs::read(&path).with_context(|| format!("reading {}", path.display()))?)?;
-        match when {
-            0 => size.fonts_gzip += zipped,
-            1 => size.later_fonts_gzip += zipped,
-            _ => size.korean_font_gzip += zipped,
+        if english == When::First {
+            size.fonts_gzip += zipped;
+        }
+        if korean == When::First {
+            size.korean_fonts_gzip += zipped;
+        }
+        if english == When::Later {
+            size.later_fonts_gzip += zipped;
+        }
+        if english == When::Never && korean == When::Later {
+            size.korean_font_gzip += zipped;
         }
     }
     for (extension, bytes, zipped) in app_files(&dist)? {
@@ -103,12 +129,13 @@ pub fn print(size: &SiteSize) {
         mb(size.app_gzip)
     );
     println!(
-        "size: fonts before the first frame {:.2} MB gzip (the monospace font after it: {:.2} MB); first visit with fonts: English {:.2} MB, Korean {:.2} MB gzip (the Hangul font {:.2} MB)",
+        "size: fonts before the first frame: English {:.2} MB, Korean {:.2} MB gzip (after it: Hack {:.2} MB, the full Hangul subset {:.2} MB); first visit with fonts: English {:.2} MB, Korean {:.2} MB gzip",
         mb(size.fonts_gzip),
+        mb(size.korean_fonts_gzip),
         mb(size.later_fonts_gzip),
+        mb(size.korean_font_gzip),
         mb(size.app_gzip + size.fonts_gzip),
-        mb(size.app_gzip + size.fonts_gzip + size.korean_font_gzip),
-        mb(size.korean_font_gzip)
+        mb(size.app_gzip + size.korean_fonts_gzip),
     );
 }
 
