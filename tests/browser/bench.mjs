@@ -13,7 +13,8 @@
 // - frames per second over 5 s and the mean CPU ms per frame spent in the
 //   app's own `ui` (update + encode + egui layout), from the counters both
 //   pages keep in `window.texelBench` (made before the page starts, which
-//   also turns Texel Lab's frame overlay on, so every frame is redrawn).
+//   also turns Texel Lab's frame overlay on, so every frame is redrawn),
+//   with Texel Lab's split of it (panels, viewport, the rest).
 //
 // Writes OUT_JSON: { chromium, configs: [{ name, backend, adapter, bare, bareAgain, scenes: [{ scene, ...figures }] }] }.
 
@@ -64,6 +65,12 @@ async function visit(config, url, steady) {
       const frames = after.frames - before.frames;
       result.fps = (frames * 1000) / (after.t - before.t);
       result.cpuMs = frames > 0 ? (after.cpuMsTotal - before.cpuMsTotal) / frames : null;
+      // Texel Lab's breakdown: the panels, the viewport (scene encode + submit), the rest.
+      if (frames > 0 && after.cpuMsParts && before.cpuMsParts) {
+        const part = (key) => (after.cpuMsParts[key] - before.cpuMsParts[key]) / frames;
+        result.cpuParts = { panels: part('panels'), viewport: part('viewport') };
+        result.cpuParts.rest = result.cpuMs - result.cpuParts.panels - result.cpuParts.viewport;
+      }
     }
     return result;
   } finally {
@@ -84,6 +91,7 @@ async function measure(config, url, runs) {
     fps: first.fps,
     startup: typical.startup,
     cpuMs: first.cpuMs,
+    cpuParts: first.cpuParts,
     backend: first.backend,
     adapter: first.adapter,
     errors: [...new Set(visits.flatMap((v) => v.errors))],

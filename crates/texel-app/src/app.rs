@@ -60,8 +60,8 @@ pub struct TexelApp {
     capture_full_hd: bool,
     /// The frame overlay (FPS, CPU and GPU ms, backend, adapter, size).
     overlay: bool,
-    /// CPU ms spent in `ui` since the start (the browser benchmark's per-frame mean).
-    cpu_ms_total: f64,
+    /// CPU ms spent in `ui` since the start, and where (the browser benchmark's).
+    cpu_totals: panels::status::CpuTotals,
     /// Phones: the settings sheet is open over the picture.
     sheet_open: bool,
     /// GPU errors already shown (each is shown and logged once, not per frame).
@@ -132,7 +132,7 @@ impl TexelApp {
             capture: None,
             capture_full_hd: false,
             overlay,
-            cpu_ms_total: 0.0,
+            cpu_totals: Default::default(),
             sheet_open: false,
             errors_seen: Default::default(),
             restarting: false,
@@ -314,6 +314,7 @@ impl eframe::App for TexelApp {
             self.clock.advance(interval as f32);
         }
         let frame_info = FrameInfo { time: self.clock.time, interactive: true };
+        let viewport_start = now_seconds();
         let shown = egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
             self.viewport.show(
                 ui,
@@ -324,6 +325,7 @@ impl eframe::App for TexelApp {
                 &mut self.inspector,
             )
         });
+        let viewport_end = now_seconds();
         self.viewport_rect = shown.response.rect;
         match shown.inner {
             Ok(size) => self.stats.target_size = size,
@@ -342,7 +344,7 @@ impl eframe::App for TexelApp {
 
         let frame_end = now_seconds();
         self.stats.record((frame_end - frame_start) * 1000.0, interval * 1000.0);
-        self.cpu_ms_total += (frame_end - frame_start) * 1000.0;
+        self.cpu_totals.add(frame_start, viewport_start, viewport_end, frame_end);
         self.last_frame_at = Some(frame_start);
         self.frames_shown += 1;
         if self.frames_shown == 1 {
@@ -353,7 +355,7 @@ impl eframe::App for TexelApp {
             let interacted = ui.input(|i| !i.events.is_empty());
             let link = (interacted || self.frames_shown % 30 == 1).then(|| self.current_link().to_fragment());
             crate::web::report_layout(ui.ctx(), self.viewport_rect, settings_rect, (phone, self.sheet_open), link);
-            crate::web::report_bench(self.frames_shown, self.cpu_ms_total);
+            crate::web::report_bench(self.frames_shown, &self.cpu_totals);
         }
         #[cfg(not(target_arch = "wasm32"))]
         let _ = settings_rect;

@@ -6,7 +6,8 @@
 //!   on lavapipe): every scene's GPU time (timestamp queries) and CPU time
 //!   (update + encode) beside the baseline quad's. `--nvidia FILE` adds a
 //!   run captured on another machine (the device machine's NVIDIA GPU).
-//! - The CPU benchmarks (criterion, `cargo bench -p texel-core`).
+//! - The CPU benchmarks (criterion, `cargo bench -p texel-core`), built with
+//!   `release` and with the site's `web` profile side by side.
 //! - The site's size: the first visit in each language, fonts included,
 //!   beside the bare eframe + wgpu page's.
 //! - The browser benchmark (`bench_browser.rs`): first frame, FPS and CPU
@@ -108,7 +109,9 @@ fn ms(value: &Value) -> String {
 fn frame_table(out: &mut String, title: &str, header: &Value, scenes: &[Value]) {
     let _ = writeln!(
         out,
-        "### {title}\n\n{} ({}), {} x {}, {}; medians per frame. Baseline: one full-screen textured quad (1024² mip-mapped texture, trilinear) on the same target in the same run.\n",
+        "### {title}\n\n{} ({}), {} x {}, {}; medians per frame. Baseline: one full-screen textured quad (1024² mip-mapped texture, trilinear) on the same target in the same run. \
+         Per pass: every scene draws its frame in one render pass (`RenderTarget::begin_clear_pass`; the display copy \
+         WebGL2 needs and the inspector's pass are not part of a frame here), so a scene's GPU time is its pass's.\n",
         header["adapter"].as_str().unwrap_or("?"),
         header["backend"].as_str().unwrap_or("?"),
         header["width"],
@@ -179,30 +182,46 @@ fn criterion_table(out: &mut String) {
                     .and_then(|t| serde_json::from_str::<Value>(&t).ok())
                     .map(|b| b["throughput"].clone())
                     .unwrap_or(Value::Null);
-                rows.push((name, median_ns, throughput));
+                // The same benchmark built with the site's `web` profile (saved as that baseline).
+                let web_ns = path
+                    .parent()
+                    .and_then(|p| p.parent())
+                    .and_then(|p| std::fs::read_to_string(p.join("web/estimates.json")).ok())
+                    .and_then(|t| serde_json::from_str::<Value>(&t).ok())
+                    .and_then(|json| json["median"]["point_estimate"].as_f64());
+                rows.push((name, median_ns, throughput, web_ns));
             }
         }
     }
     rows.sort_by(|a, b| a.0.cmp(&b.0));
     let _ = writeln!(
         out,
-        "### CPU (criterion, `cargo bench -p texel-core`)\n\n| benchmark | median | throughput |\n|---|---|---|"
+        "### CPU (criterion, `cargo bench -p texel-core`)\n\n\
+         Each benchmark built twice in this run: with `release` (opt-level 3, thin LTO: the CLI, `texel bench`, \
+         the reference sampler, DDS decode) and with the site's `web` profile (opt-level z, fat LTO, one codegen unit; \
+         criterion baseline `web`). The ratio is web / release: how much slower the size profile is natively.\n\n\
+         | benchmark | median (release) | throughput (release) | median (web profile) | web / release |\n|---|---|---|---|---|"
     );
-    for (name, ns, throughput) in rows {
-        let time = if ns >= 1e6 {
+    let time = |ns: f64| {
+        if ns >= 1e6 {
             format!("{:.3} ms", ns / 1e6)
         } else if ns >= 1e3 {
             format!("{:.3} µs", ns / 1e3)
         } else {
             format!("{ns:.1} ns")
-        };
+        }
+    };
+    for (name, ns, throughput, web_ns) in rows {
+        let web = web_ns.map_or_else(|| "n/a".to_owned(), time);
+        let ratio = web_ns.map_or_else(|| "n/a".to_owned(), |w| format!("{:.2}x", w / ns));
+        let time = time(ns);
         let rate = throughput
             .get("Elements")
             .and_then(Value::as_f64)
             .map(|n| format!("{:.1} M/s", n / ns * 1e3))
             .or_else(|| throughput.get("Bytes").and_then(Value::as_f64).map(|n| format!("{:.1} MB/s", n / ns * 1e3)))
             .unwrap_or_default();
-        let _ = writeln!(out, "| {name} | {time} | {rate} |");
+        let _ = writeln!(out, "| {name} | {time} | {rate} | {web} | {ratio} |");
     }
     out.push('\n');
 }
@@ -243,6 +262,10 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     let texel = root().join("target/release/texel");
     let bc7 = bc7_4096_file(&texel)?;
     let open = output(Command::new(&texel).args(["bench", "--json", "--adapter", "llvmpipe", "--open"]).arg(&bc7))?;
+    // The size profile first (saved as criterion's `web` baseline), then release (criterion's `new`).
+    run(Command::new("cargo")
+        .args(["bench", "-p", "texel-core", "--profile", "web", "--", "--save-baseline", "web"])
+        .current_dir(root()))?;
     run(Command::new("cargo").args(["bench", "-p", "texel-core"]).current_dir(root()))?;
     crate::size::build_release_site()?;
     let size = crate::size::measure()?;
@@ -265,7 +288,7 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     let _ = writeln!(out, "## Size (release site, `web` profile)\n\n| figure | value | budget |\n|---|---|---|");
     let mb = |b: usize| b as f64 / 1e6;
     let english = mb(size.app_gzip + size.fonts_gzip);
-    let korean = english + mb(size.korean_font_gzip);
+    let korean = mb(size.app_gzip + size.korean_fonts_gzip);
     let mark = |v: f64| if v <= FIRST_VISIT_BUDGET_MB { format!("{v:.2} MB") } else { format!("**{v:.2} MB** (over)") };
     let _ = writeln!(
         out,
@@ -287,8 +310,14 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     );
     let _ = writeln!(
         out,
-        "| the monospace font (Hack), fetched after the first frame, gzip | {:.2} MB | |",
-        mb(size.later_fonts_gzip)
+        "| a Korean visit's fonts before the first frame (egui-icons, the Hangul UI cut `TexelHangul-UI`, which draws the Latin too until Ubuntu-Light arrives), gzip | {:.2} MB | |",
+        mb(size.korean_fonts_gzip)
+    );
+    let _ = writeln!(
+        out,
+        "| fetched after the first frame: the monospace font (Hack); in Korean also Ubuntu-Light and the full Hangul subset (KS X 1001, for text a user brings), gzip | {:.2} MB; Korean + {:.2} MB | |",
+        mb(size.later_fonts_gzip),
+        mb(size.korean_font_gzip)
     );
     let _ = writeln!(
         out,
@@ -297,7 +326,7 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     );
     let _ = writeln!(
         out,
-        "| first visit in Korean (+ the Hangul font), gzip | {} | ≤ {FIRST_VISIT_BUDGET_MB} MB |\n",
+        "| first visit in Korean (app + fonts fetched before the first frame), gzip | {} | ≤ {FIRST_VISIT_BUDGET_MB} MB |\n",
         mark(korean)
     );
     let _ = writeln!(out, "## Frames (native)\n");

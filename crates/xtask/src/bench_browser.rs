@@ -105,6 +105,24 @@ pub fn tables(out: &mut String, report: &Value) {
                 marked(ratio(cpu, bare_cpu), Some(CPU_RATIO_BUDGET)),
             );
         }
+        let _ = writeln!(
+            out,
+            "\nWhere each scene's CPU per frame goes (ms): the panels (status line, side panel and what they poll), \
+             the viewport (the scene's update, encode and submit, and its picture), the rest (the overlay).\n\n\
+             | scene | panels | viewport | rest |\n|---|---|---|---|"
+        );
+        for figures in config["scenes"].as_array().into_iter().flatten() {
+            let parts = &figures["cpuParts"];
+            let _ = writeln!(
+                out,
+                "| {} | {} | {} | {} |",
+                figures["scene"].as_str().unwrap_or("?"),
+                number(parts["panels"].as_f64(), 2),
+                number(parts["viewport"].as_f64(), 2),
+                number(parts["rest"].as_f64(), 2),
+            );
+        }
+        out.push('\n');
         let first_scene = &config["scenes"][0];
         for (name, figures) in [("bare shell", bare), (first_scene["scene"].as_str().unwrap_or("?"), first_scene)] {
             let _ = writeln!(out, "Where {name}'s first frame went (its median run, ms since navigation):\n");

@@ -13,6 +13,28 @@ pub struct FrameStats {
     pub gpu_ms: Option<f64>,
 }
 
+/// CPU ms spent in `ui` since the start, and where (the browser benchmark's
+/// per-frame means and their breakdown).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CpuTotals {
+    /// The whole of `ui`.
+    pub all: f64,
+    /// From the frame's start to the viewport: the status line, the side
+    /// panel (or the phone's sheet) and what they poll.
+    pub panels: f64,
+    /// The viewport: the scene's update, encode and submit, and its picture.
+    pub viewport: f64,
+}
+
+impl CpuTotals {
+    /// Adds one frame, from its start, the viewport's start and end, and its end (seconds).
+    pub fn add(&mut self, start: f64, viewport_start: f64, viewport_end: f64, end: f64) {
+        self.all += (end - start) * 1000.0;
+        self.panels += (viewport_start - start) * 1000.0;
+        self.viewport += (viewport_end - viewport_start) * 1000.0;
+    }
+}
+
 impl FrameStats {
     /// Exponential smoothing over roughly the last 20 frames.
     pub fn record(&mut self, cpu_ms: f64, interval_ms: f64) {
@@ -41,4 +63,19 @@ pub fn ui(ui: &mut egui::Ui, caps: &Capabilities, stats: &FrameStats, message: O
             ui.colored_label(ui.visuals().error_fg_color, message);
         }
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::CpuTotals;
+
+    #[test]
+    fn cpu_totals_add_each_part_in_ms() {
+        let mut totals = CpuTotals::default();
+        totals.add(1.0, 1.002, 1.005, 1.006);
+        totals.add(2.0, 2.001, 2.002, 2.002);
+        assert!((totals.all - 8.0).abs() < 1e-9);
+        assert!((totals.panels - 3.0).abs() < 1e-9);
+        assert!((totals.viewport - 4.0).abs() < 1e-9);
+    }
 }
