@@ -264,7 +264,9 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     let open = output(Command::new(&texel).args(["bench", "--json", "--adapter", "llvmpipe", "--open"]).arg(&bc7))?;
     // The size profile first (saved as criterion's `web` baseline), then release (criterion's `new`).
     run(Command::new("cargo")
-        .args(["bench", "-p", "texel-core", "--profile", "web", "--", "--save-baseline", "web"])
+        // Only the criterion targets: the lib's test harness knows no `--save-baseline`.
+        .args(["bench", "-p", "texel-core", "--profile", "web", "--bench", "cpu", "--bench", "waves"])
+        .args(["--", "--save-baseline", "web"])
         .current_dir(root()))?;
     run(Command::new("cargo").args(["bench", "-p", "texel-core"]).current_dir(root()))?;
     crate::size::build_release_site()?;
