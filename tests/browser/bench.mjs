@@ -14,7 +14,9 @@
 //   app's own `ui` (update + encode + egui layout), from the counters both
 //   pages keep in `window.texelBench` (made before the page starts, which
 //   also turns Texel Lab's frame overlay on, so every frame is redrawn),
-//   with Texel Lab's split of it (panels, viewport, the rest).
+//   with Texel Lab's split of it (panels, viewport, the rest, and the side
+//   panel's sections); for some scenes again in a 640 x 360 window, where
+//   the side panel is the same and the picture has a sixth of the pixels.
 //
 // Writes OUT_JSON: { chromium, configs: [{ name, backend, adapter, bare, bareAgain, scenes: [{ scene, ...figures }] }] }.
 
@@ -32,6 +34,9 @@ const SCENES = ['crate', 'shapes', 'hills-waves', 'normal-map', 'texture-coordin
 const RUNS = Number(process.env.TEXEL_BENCH_RUNS ?? 5);
 const SCENE_RUNS = Number(process.env.TEXEL_BENCH_SCENE_RUNS ?? 3);
 const STEADY_MS = 5000;
+// Scenes measured again in a small window (the side panel the same, the picture smaller).
+const SMALL_WINDOW_SCENES = ['crate', 'shapes', 'hills-waves', 'normal-map', 'filtering'];
+const SMALL_WINDOW = { width: 640, height: 360 };
 const TIMEOUT_MS = 180_000;
 
 const median = (values) => {
@@ -41,8 +46,8 @@ const median = (values) => {
 };
 
 // One fresh visit: the first-frame time, and (when `steady`) 5 s of frames.
-async function visit(config, url, steady) {
-  const context = await launch(config, {});
+async function visit(config, url, steady, options = {}) {
+  const context = await launch(config, options);
   try {
     const page = await context.newPage();
     const errors = [];
@@ -70,6 +75,12 @@ async function visit(config, url, steady) {
         const part = (key) => (after.cpuMsParts[key] - before.cpuMsParts[key]) / frames;
         result.cpuParts = { panels: part('panels'), viewport: part('viewport') };
         result.cpuParts.rest = result.cpuMs - result.cpuParts.panels - result.cpuParts.viewport;
+        // The side panel's sections (app/settings.rs laps), per frame.
+        const sections = {};
+        for (const [id, ms] of Object.entries(after.cpuMsParts.sections ?? {})) {
+          sections[id] = (ms - (before.cpuMsParts.sections?.[id] ?? 0)) / frames;
+        }
+        result.cpuParts.sections = sections;
       }
     }
     return result;
@@ -111,6 +122,12 @@ for (const config of CONFIGS.filter((c) => !c.expectFailure)) {
   for (const scene of SCENES) {
     const runs = scene === SCENES[0] ? RUNS : SCENE_RUNS;
     const figures = { scene, ...(await measure(config, `${siteUrl}#scene=${scene}`, runs)) };
+    if (SMALL_WINDOW_SCENES.includes(scene)) {
+      // The same widgets with a sixth of the picture's pixels: what SwiftShader's
+      // rasterising (on the same two cores) adds to the page's CPU figures.
+      const small = await visit(config, `${siteUrl}#scene=${scene}`, true, { viewport: SMALL_WINDOW });
+      figures.smallWindow = { width: SMALL_WINDOW.width, height: SMALL_WINDOW.height, fps: small.fps, cpuMs: small.cpuMs, cpuParts: small.cpuParts };
+    }
     entry.scenes.push(figures);
     console.log(`bench ${config.name}: ${JSON.stringify(figures)}`);
   }

@@ -423,6 +423,7 @@ async function check(config, url, golden) {
       background: +seen.background.toFixed(3), wood: +seen.wood.toFixed(3), screenshot: shotPath,
     };
     await page.close();
+    checkSeconds.push({ config: config.name, name: 'first visit (the Crate)', seconds: (Date.now() - started) / 1000 });
     const results = [{ ok: problems.length === 0, summary, problems }];
     // TEXEL_BROWSER_ONLY=checkPhone,checkLanguages runs only those product checks (while working on them).
     const only = process.env.TEXEL_BROWSER_ONLY?.split(',');
@@ -430,19 +431,25 @@ async function check(config, url, golden) {
       for (const name of only) results.push(await product[name](config, TOOLS, url.split('#')[0]));
       return results;
     }
-    results.push(await checkAnimation(config, context, url.split('#')[0]));
-    results.push(...(await checkSamplerScenes(config, context, url.split('#')[0])));
-    results.push(await checkNormalMapping(config, context, url.split('#')[0]));
-    results.push(await checkBookNormalMap(config, context, url.split('#')[0]));
-    results.push(await checkColourSpace(config, context, url.split('#')[0]));
-    results.push(await checkInspector(config, context, url.split('#')[0]));
-    results.push(await checkDdsViewer(config, context, url.split('#')[0]));
-    results.push(await checkLessons(config, context, url.split('#')[0]));
     const base = url.split('#')[0];
+    // Each check's wall time, printed at the end (where the browser tests' minutes go).
+    const timed = async (name, run) => {
+      const started = Date.now();
+      try {
+        return await run();
+      } finally {
+        checkSeconds.push({ config: config.name, name, seconds: (Date.now() - started) / 1000 });
+      }
+    };
+    for (const [name, run] of [['animation', checkAnimation], ['sampler scenes', checkSamplerScenes],
+      ['normal mapping', checkNormalMapping], ['book normal map', checkBookNormalMap], ['colour space', checkColourSpace],
+      ['inspector', checkInspector], ['dds viewer', checkDdsViewer], ['lessons', checkLessons]]) {
+      results.push(...[await timed(name, () => run(config, context, base))].flat());
+    }
     for (const productCheck of [product.checkLanguages, product.checkPersistenceAndLinks, product.checkDesktopLayouts,
       product.checkPhone, product.checkScreenshot, product.checkDeviceLoss, product.checkContentSecurity]) {
       try {
-        results.push(await productCheck(config, TOOLS, base));
+        results.push(await timed(productCheck.name, () => productCheck(config, TOOLS, base)));
       } catch (error) {
         results.push({ ok: false, summary: { config: `${config.name} ${productCheck.name}` }, problems: [error.message] });
       }
@@ -453,6 +460,7 @@ async function check(config, url, golden) {
   }
 }
 
+const checkSeconds = [];
 const golden = stats(PNG.sync.read(fs.readFileSync(goldenPath)));
 const server = await serve(distDir);
 const url = `http://127.0.0.1:${server.address().port}/index.html#scene=crate`;
@@ -470,5 +478,8 @@ for (const config of CONFIGS) {
   }
 }
 server.close();
+for (const { config, name, seconds } of checkSeconds.sort((a, b) => b.seconds - a.seconds)) {
+  console.log(`time ${config} ${name}: ${seconds.toFixed(1)} s`);
+}
 console.log(`browser: ${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);

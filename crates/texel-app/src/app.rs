@@ -60,6 +60,8 @@ pub struct TexelApp {
     capture_full_hd: bool,
     /// The frame overlay (FPS, CPU and GPU ms, backend, adapter, size).
     overlay: bool,
+    /// The open scene's book values (its default lighting and materials), for the panels' "book:" notes.
+    book_values: panels::book::BookValues,
     /// CPU ms spent in `ui` since the start, and where (the browser benchmark's).
     cpu_totals: panels::status::CpuTotals,
     /// Phones: the settings sheet is open over the picture.
@@ -81,6 +83,19 @@ impl TexelApp {
     /// falls back to the first scene with a message.
     pub fn new(cc: &eframe::CreationContext<'_>, link: &Link) -> Result<Self, String> {
         let render_state = cc.wgpu_render_state.clone().ok_or(crate::i18n::ui().msg_no_wgpu_renderer)?;
+        let stored = cc.storage.and_then(|storage| storage.get_string(crate::session::STORAGE_KEY));
+        Self::with_render_state(render_state, &cc.egui_ctx, stored, link)
+    }
+
+    /// [`TexelApp::new`] from its parts: egui's wgpu renderer and device, the
+    /// context, the stored session (if any) and where to open (also what
+    /// `texel bench --ui` builds the app from, without a window).
+    pub fn with_render_state(
+        render_state: egui_wgpu::RenderState,
+        egui_ctx: &egui::Context,
+        stored: Option<String>,
+        link: &Link,
+    ) -> Result<Self, String> {
         let gpu =
             GpuContext::from_parts(&render_state.adapter, render_state.device.clone(), render_state.queue.clone());
         log::info!(
@@ -89,9 +104,8 @@ impl TexelApp {
             gpu.caps.backend_label(),
             gpu.caps.features
         );
-        let ctx = cc.egui_ctx.clone();
+        let ctx = egui_ctx.clone();
         gpu.errors.on_lost(move || ctx.request_repaint());
-        let stored = cc.storage.and_then(|storage| storage.get_string(crate::session::STORAGE_KEY));
         let (link, saved, dropped) = navigation::starting_point(link, stored);
         let chosen_language =
             saved.as_ref().and_then(|saved| saved.language.as_deref()).and_then(crate::i18n::Language::from_tag);
@@ -132,6 +146,7 @@ impl TexelApp {
             capture: None,
             capture_full_hd: false,
             overlay,
+            book_values: Default::default(),
             cpu_totals: Default::default(),
             sheet_open: false,
             errors_seen: Default::default(),
@@ -235,6 +250,18 @@ impl eframe::App for TexelApp {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.frame_ui(ui, frame.storage_mut());
+    }
+}
+
+impl TexelApp {
+    /// CPU ms spent in [`TexelApp::frame_ui`] since the start, and where.
+    pub fn cpu_totals(&self) -> &panels::status::CpuTotals {
+        &self.cpu_totals
+    }
+
+    /// One frame of the app: `storage` is where a lost device's last state is saved.
+    pub fn frame_ui(&mut self, ui: &mut egui::Ui, storage: Option<&mut (dyn eframe::Storage + 'static)>) {
         let frame_start = now_seconds();
         if self.frames_shown == 1 {
             // The first frame has been presented by the time the second starts.
@@ -247,7 +274,7 @@ impl eframe::App for TexelApp {
                 self.recovered,
             );
         }
-        if self.check_device(ui.ctx(), frame) {
+        if self.check_device(ui.ctx(), storage) {
             return;
         }
         #[cfg(target_arch = "wasm32")]
@@ -368,7 +395,7 @@ impl eframe::App for TexelApp {
 impl TexelApp {
     /// A lost device: save what there is, ask for a new device (the page's
     /// runner or the desktop loop starts the app again) and draw nothing more.
-    fn check_device(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) -> bool {
+    fn check_device(&mut self, ctx: &egui::Context, storage: Option<&mut (dyn eframe::Storage + 'static)>) -> bool {
         #[cfg(target_arch = "wasm32")]
         let lost = self.gpu.errors.device_lost().or_else(crate::web::context_lost);
         #[cfg(not(target_arch = "wasm32"))]
@@ -377,7 +404,7 @@ impl TexelApp {
         if !self.restarting {
             self.restarting = true;
             log::warn!("the GPU device was lost ({lost}); starting a new one");
-            if let Some(storage) = frame.storage_mut() {
+            if let Some(storage) = storage {
                 eframe::App::save(self, storage);
                 storage.flush();
             }

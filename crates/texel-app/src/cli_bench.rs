@@ -14,29 +14,34 @@ use texel_render::{FrameInfo, GpuContext, RenderTarget, SceneEntry, registry};
 pub struct BenchArgs {
     /// Scenes to measure (default: all).
     #[arg(long)]
-    scene: Vec<String>,
+    pub(crate) scene: Vec<String>,
     #[arg(long, default_value_t = 1920)]
-    width: u32,
+    pub(crate) width: u32,
     #[arg(long, default_value_t = 1080)]
-    height: u32,
+    pub(crate) height: u32,
     /// Frames measured per scene, after a warm-up of a tenth as many.
     #[arg(long, default_value_t = 300)]
-    frames: u32,
+    pub(crate) frames: u32,
     #[arg(long)]
-    adapter: Option<String>,
+    pub(crate) adapter: Option<String>,
     /// Also measure each scene with the texel inspector reading a pixel back
     /// every frame (its worst case: the app inspects only on a click), beside
     /// the same scene without, in the same run.
     #[arg(long)]
-    inspect: bool,
+    pub(crate) inspect: bool,
+    /// Instead of the scenes' render passes: the whole app's frame (its
+    /// `ui`: the side panel, the viewport's update, encode and picture) in a
+    /// window of --width x --height points, beside the bare shell's UI.
+    #[arg(long)]
+    pub(crate) ui: bool,
     /// One JSON object per line (the adapter, then each scene) instead of text.
     #[arg(long)]
-    json: bool,
+    pub(crate) json: bool,
     /// Instead of the scenes: open this DDS file as the viewer does (read it,
     /// validate it, upload it natively where the device has its format, else
     /// decode on the CPU), waiting for the GPU each time; the median of 10.
     #[arg(long, value_name = "DDS")]
-    open: Option<std::path::PathBuf>,
+    pub(crate) open: Option<std::path::PathBuf>,
 }
 
 /// Medians over the measured frames, in ms.
@@ -133,12 +138,15 @@ fn measure(
 }
 
 pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
-    let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
     let entries: Vec<&SceneEntry> = if args.scene.is_empty() {
         registry::SCENES.iter().collect()
     } else {
         args.scene.iter().map(|name| registry::find(name)).collect::<Result<_, _>>()?
     };
+    if args.ui {
+        return crate::cli_bench_ui::bench_ui(args, &entries);
+    }
+    let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
     if let Some(path) = &args.open {
         return open_file(&gpu, path, args.json);
     }

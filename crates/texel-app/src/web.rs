@@ -455,7 +455,7 @@ pub fn benchmarking() -> bool {
 
 /// While benchmarking, `window.texelBench.frames` and `.cpuMsTotal` (ms spent
 /// in `ui`, update + encode + egui layout), exactly as the bare shell
-/// (crates/bare-shell) reports them, and `.cpuMsParts` (`panels`, `viewport`).
+/// (crates/bare-shell) reports them, and `.cpuMsParts` (`panels`, `viewport`, and the panel's `sections`).
 pub fn report_bench(frames: u64, cpu: &crate::panels::status::CpuTotals) {
     let Some(window) = web_sys::window() else { return };
     let Ok(bench) = js_sys::Reflect::get(&window, &JsValue::from_str("texelBench")) else { return };
@@ -471,6 +471,12 @@ pub fn report_bench(frames: u64, cpu: &crate::panels::status::CpuTotals) {
     let parts: JsValue = js_sys::Object::new().into();
     set(&parts, "panels", cpu.panels);
     set(&parts, "viewport", cpu.viewport);
+    // The side panel's sections (`panels` is these plus the status line and the polls).
+    let sections: JsValue = js_sys::Object::new().into();
+    for (id, ms) in &cpu.sections {
+        set(&sections, id, *ms);
+    }
+    let _ = js_sys::Reflect::set(&parts, &JsValue::from_str("sections"), &sections);
     let _ = js_sys::Reflect::set(&bench, &JsValue::from_str("cpuMsParts"), &parts);
 }
 

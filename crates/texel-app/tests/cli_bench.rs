@@ -80,3 +80,43 @@ fn the_bench_times_opening_a_dds_file() {
     let message = String::from_utf8_lossy(&output.stderr);
     assert!(message.contains("error") && !message.contains("panicked"), "{message}");
 }
+
+/// `texel bench --ui --json`: the bare shell's UI, then each scene's whole
+/// app frame (side panel, viewport, egui layout) with its sections and
+/// widget count, and the ratio to the bare shell measured in the same run.
+#[test]
+fn the_ui_bench_times_the_whole_app_frame_beside_the_bare_shell() {
+    let output = Command::new(env!("CARGO_BIN_EXE_texel"))
+        .args(["bench", "--ui", "--json", "--frames", "3", "--width", "800", "--height", "500"])
+        .args(["--scene", "shapes", "--scene", "dds-viewer"])
+        .args(["--adapter", &texel_render::testing::adapter_name()])
+        .output()
+        .expect("texel runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let lines: Vec<serde_json::Value> = String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .map(|line| serde_json::from_str(line).expect("one JSON object a line"))
+        .collect();
+    assert_eq!(lines.len(), 3, "{lines:?}");
+    assert_eq!((lines[0]["width"].as_u64(), lines[0]["height"].as_u64()), (Some(800), Some(500)));
+    let bare = &lines[1]["baseline"];
+    assert!(bare["ui_ms"].as_f64().is_some_and(|ms| ms > 0.0), "{bare}");
+    let bare_widgets = bare["widgets"].as_u64().expect("the bare shell's widgets");
+    for (line, scene, section) in [(&lines[1], "shapes", "materials"), (&lines[2], "dds-viewer", "options")] {
+        assert_eq!(line["ui_scene"], scene);
+        let timings = &line["timings"];
+        assert_eq!(timings["frames"], 3);
+        let (all, panels, viewport) =
+            (timings["ui_ms"].as_f64(), timings["panels_ms"].as_f64(), timings["viewport_ms"].as_f64());
+        let (all, panels, viewport) = (all.expect("ui"), panels.expect("panels"), viewport.expect("viewport"));
+        assert!(panels > 0.0 && viewport > 0.0 && panels + viewport <= all * 1.0001, "{timings}");
+        // The side panel's sections, each named once (ids from app/settings.rs).
+        let ids: Vec<&str> =
+            timings["sections"].as_array().expect("sections").iter().filter_map(|pair| pair[0].as_str()).collect();
+        for id in ["site", "lecture", "scene", section, "reset"] {
+            assert_eq!(ids.iter().filter(|seen| **seen == id).count(), 1, "{scene}: {ids:?}");
+        }
+        assert!(timings["widgets"].as_u64().is_some_and(|n| n > bare_widgets * 3), "{scene}: {timings}");
+        assert!(line["ui_ratio"].as_f64().is_some_and(|ratio| ratio > 1.0), "{line}");
+    }
+}

@@ -193,6 +193,14 @@ impl GpuContext {
     /// backend (`llvmpipe`, `lavapipe`, `nvidia`, `vulkan`, `gl`); `None` takes
     /// the system's preferred adapter.
     pub async fn headless(filter: Option<&str>) -> Result<Self, RenderError> {
+        Ok(Self::headless_with_adapter(filter).await?.2)
+    }
+
+    /// [`GpuContext::headless`], with the instance and adapter it came from
+    /// (what egui's renderer is built on, for `texel bench --ui`).
+    pub async fn headless_with_adapter(
+        filter: Option<&str>,
+    ) -> Result<(wgpu::Instance, wgpu::Adapter, Self), RenderError> {
         // Vulkan / Metal / D3D12 first; GL only when asked for or when nothing
         // else exists (probing EGL prints warnings on machines without a display).
         let wants_gl = filter.is_some_and(|f| f.eq_ignore_ascii_case("gl"));
@@ -221,7 +229,7 @@ impl GpuContext {
         };
         let adapter = match filter {
             Some(wanted) => adapters.into_iter().find(|a| adapter_matches(&a.get_info(), wanted)),
-            None => match instance {
+            None => match &instance {
                 Some(instance) => instance.request_adapter(&wgpu::RequestAdapterOptions::default()).await.ok(),
                 None => None,
             },
@@ -231,7 +239,12 @@ impl GpuContext {
             available,
         })?;
         let (device, queue) = adapter.request_device(&device_descriptor(&adapter)).await?;
-        Ok(Self::from_parts(&adapter, device, queue))
+        let gpu = Self::from_parts(&adapter, device, queue);
+        let instance = instance.ok_or_else(|| RenderError::NoAdapter {
+            filter: filter.map(|f| format!(" matching `{f}`")).unwrap_or_default(),
+            available: "none".to_owned(),
+        })?;
+        Ok((instance, adapter, gpu))
     }
 }
 

@@ -6,6 +6,8 @@
 //!   on lavapipe): every scene's GPU time (timestamp queries) and CPU time
 //!   (update + encode) beside the baseline quad's. `--nvidia FILE` adds a
 //!   run captured on another machine (the device machine's NVIDIA GPU).
+//! - The whole app's frame natively (`texel bench --ui --json`: side panel,
+//!   viewport, egui layout) beside the bare shell's UI (`bench_ui.rs`).
 //! - The CPU benchmarks (criterion, `cargo bench -p texel-core`), built with
 //!   `release` and with the site's `web` profile side by side.
 //! - The site's size: the first visit in each language, fonts included,
@@ -262,6 +264,15 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     let texel = root().join("target/release/texel");
     let bc7 = bc7_4096_file(&texel)?;
     let open = output(Command::new(&texel).args(["bench", "--json", "--adapter", "llvmpipe", "--open"]).arg(&bc7))?;
+    // The whole app's frame (side panel, viewport, egui layout) beside the bare shell's UI.
+    let ui =
+        output(Command::new(&texel).args(["bench", "--ui", "--json", "--adapter", "llvmpipe", "--frames"]).args([
+            LAVAPIPE_FRAMES,
+            "--width",
+            "1280",
+            "--height",
+            "800",
+        ]))?;
     // The size profile first (saved as criterion's `web` baseline), then release (criterion's `new`).
     run(Command::new("cargo")
         // Only the criterion targets: the lib's test harness knows no `--save-baseline`.
@@ -349,6 +360,13 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
         open_row(&mut out, "NVIDIA", &open);
     }
     out.push('\n');
+    let _ = writeln!(out, "## The app's frame (native, `texel bench --ui`)\n");
+    let (header, scenes) = crate::bench_ui::parse(&ui);
+    crate::bench_ui::table(&mut out, "lavapipe's machine", &header, &scenes, CPU_FRAME_BUDGET_MS);
+    if let Some(text) = &nvidia {
+        let (header, scenes) = crate::bench_ui::parse(text);
+        crate::bench_ui::table(&mut out, "the device machine (NVIDIA)", &header, &scenes, CPU_FRAME_BUDGET_MS);
+    }
     crate::bench_browser::tables(&mut out, &browser);
     criterion_table(&mut out);
     // Why a budget is missed, with the measurement that shows it: written by

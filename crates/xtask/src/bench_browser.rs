@@ -109,19 +109,21 @@ pub fn tables(out: &mut String, report: &Value) {
             out,
             "\nWhere each scene's CPU per frame goes (ms): the panels (status line, side panel and what they poll), \
              the viewport (the scene's update, encode and submit, and its picture), the rest (the overlay).\n\n\
-             | scene | panels | viewport | rest |\n|---|---|---|---|"
+             | scene | panels | viewport | rest | the panel's slowest sections |\n|---|---|---|---|---|"
         );
         for figures in config["scenes"].as_array().into_iter().flatten() {
             let parts = &figures["cpuParts"];
             let _ = writeln!(
                 out,
-                "| {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} |",
                 figures["scene"].as_str().unwrap_or("?"),
                 number(parts["panels"].as_f64(), 2),
                 number(parts["viewport"].as_f64(), 2),
                 number(parts["rest"].as_f64(), 2),
+                slowest_sections(&parts["sections"]),
             );
         }
+        small_window_table(out, config);
         out.push('\n');
         let first_scene = &config["scenes"][0];
         for (name, figures) in [("bare shell", bare), (first_scene["scene"].as_str().unwrap_or("?"), first_scene)] {
@@ -141,5 +143,51 @@ pub fn tables(out: &mut String, report: &Value) {
             }
             out.push('\n');
         }
+    }
+}
+
+/// The side panel's three slowest sections, "id ms, ...".
+fn slowest_sections(sections: &Value) -> String {
+    let mut all: Vec<(&str, f64)> =
+        sections.as_object().into_iter().flatten().filter_map(|(id, ms)| Some((id.as_str(), ms.as_f64()?))).collect();
+    all.sort_by(|a, b| b.1.total_cmp(&a.1));
+    let shown: Vec<String> = all.iter().take(3).map(|(id, ms)| format!("{id} {ms:.2}")).collect();
+    if shown.is_empty() { "n/a".to_owned() } else { shown.join(", ") }
+}
+
+/// The scenes measured again in a small window: the same panel, a smaller picture.
+fn small_window_table(out: &mut String, config: &Value) {
+    let scenes: Vec<&Value> = config["scenes"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .filter(|figures| figures["smallWindow"].is_object())
+        .collect();
+    let Some(first) = scenes.first() else { return };
+    let small = &first["smallWindow"];
+    let _ = writeln!(
+        out,
+        "\nThe same scenes in a {} x {} window (the side panel is the same, the picture has about a sixth of the pixels), \
+         beside the 1280 x 720 figures: the panels' CPU ms per frame follow SwiftShader's rasterising on the same cores.\n\n\
+         | scene | FPS 1280 x 720 / small | panels ms 1280 x 720 / small | viewport ms 1280 x 720 / small |\n|---|---|---|---|",
+        small["width"], small["height"]
+    );
+    for figures in scenes {
+        let small = &figures["smallWindow"];
+        let pair = |key: &str, part: Option<&str>, digits: usize| {
+            let read = |value: &Value| match part {
+                Some(part) => value["cpuParts"][part].as_f64(),
+                None => value[key].as_f64(),
+            };
+            format!("{} / {}", number(read(figures), digits), number(read(small), digits))
+        };
+        let _ = writeln!(
+            out,
+            "| {} | {} | {} | {} |",
+            figures["scene"].as_str().unwrap_or("?"),
+            pair("fps", None, 1),
+            pair("", Some("panels"), 2),
+            pair("", Some("viewport"), 2),
+        );
     }
 }

@@ -15,6 +15,7 @@
 
 mod bench;
 mod bench_browser;
+mod bench_ui;
 mod install;
 mod korean_font;
 mod size;

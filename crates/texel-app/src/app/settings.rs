@@ -2,39 +2,47 @@
 //! lecture, the scene picker and each facet's section of the open scene.
 
 use super::TexelApp;
+use crate::clock::now_seconds;
 use crate::panels::{self, animation::AnimationClock, section};
 
 impl TexelApp {
     pub(super) fn settings_ui(&mut self, ui: &mut egui::Ui) {
         let words = crate::i18n::ui();
+        self.cpu_totals.start_laps(now_seconds());
         ui.heading("Texel Lab");
         ui.weak(words.app_subtitle);
         self.site_ui(ui);
         ui.separator();
+        self.lap("site");
         let text = crate::lecture_text();
         let mut action = None;
         section(ui, text.lecture, |ui| action = self.lecture.ui(ui, text));
         if let Some(action) = action {
             self.lesson_action(action);
         }
+        self.lap("lecture");
         section(ui, words.section_scene, |ui| {
             if let Some(entry) = panels::scene_picker::ui(ui, self.entry.name) {
                 self.switch_to(entry);
             }
         });
+        self.lap("scene");
         let mut files = crate::file_open::FileOpener { inbox: &self.inbox, path: &mut self.open_path };
         let shown = self
             .scene
             .options_mut()
             .and_then(|options| panels::OPTION_PANELS.iter().find(|panel| (panel.show)(ui, &mut *options, &mut files)));
         let panel_opens_files = shown.is_some_and(|panel| panel.opens_files);
+        self.lap("options");
         let support = texel_render::sampling::backend_support(&self.gpu.caps);
         let book_text = text.book;
         let notes = self.scene.book_notes(crate::lecture_text().book);
-        let book = panels::book::book_view(&(self.entry.default_state)());
+        let book = self.book_values.of(self.entry).clone();
+        self.lap("book defaults");
         if let Some(view) = self.scene.lit_view_mut() {
             section(ui, book_text.colour_space_title, |ui| panels::book::colour_ui(ui, view, &notes, book_text));
         }
+        self.lap("colour space");
         let sampler_note = self.scene.sampler_note(crate::lecture_text().book);
         if let Some(sampler) = self.scene.sampler_mut() {
             section(ui, words.section_sampler, |ui| {
@@ -43,6 +51,7 @@ impl TexelApp {
                 }
                 panels::sampler::ui(ui, sampler, support);
             });
+            self.cpu_totals.lap("sampler", now_seconds());
             let plan = texel_render::sampling::plan_for(&self.gpu.caps, sampler);
             let desc = *sampler;
             let texture = self.scene.texture_facts();
@@ -51,16 +60,20 @@ impl TexelApp {
             egui::CollapsingHeader::new(words.section_code).default_open(false).show(ui, |ui| {
                 panels::code::path_ui(ui, selected, texture.as_ref(), &desc, &plan, back_buffer);
             });
+            self.lap("code path");
         }
         if self.scene.can_inspect() {
             section(ui, words.section_inspector, |ui| self.inspector.ui(ui));
+            self.lap("inspector");
         }
         if self.scene.is_animated() {
             section(ui, words.section_animation, |ui| self.clock.ui(ui));
+            self.lap("animation");
         }
         let time = self.clock.time;
         if let Some(facet) = self.scene.texture_transforms_mut() {
             section(ui, words.section_texture_transform, |ui| self.transform_panel.ui(ui, facet, time));
+            self.lap("texture transform");
         }
         if let Some(camera) = self.scene.camera_mut() {
             let default = self.default_camera;
@@ -68,21 +81,25 @@ impl TexelApp {
                 panels::camera::ui(ui, camera, &default);
                 panels::book::lens_ui(ui, &mut camera.lens, &default.lens, book_text);
             });
+            self.lap("camera");
         }
         if let Some(view) = self.scene.lit_view_mut() {
             section(ui, words.section_lights, |ui| {
                 panels::lighting::lights_ui(ui, &mut view.light_strengths);
                 panels::book::ambient_ui(ui, &mut view.ambient_light, book.ambient_light, book_text);
             });
+            self.lap("lights");
         }
         if let Some(accept) = self.scene.accepted_files().filter(|_| !panel_opens_files) {
             section(ui, words.section_your_texture, |ui| {
                 ui.weak(words.your_texture_hint);
                 crate::file_open::FileOpener { inbox: &self.inbox, path: &mut self.open_path }.ui(ui, accept);
             });
+            self.lap("your texture");
         }
         if let Some(view) = self.scene.lit_view_mut().filter(|view| !view.materials.is_empty()) {
             section(ui, book_text.materials_title, |ui| panels::book::materials_ui(ui, view, &book, book_text));
+            self.lap("materials");
         }
         ui.separator();
         ui.horizontal_wrapped(|ui| {
@@ -94,6 +111,12 @@ impl TexelApp {
                 self.reset_everything(ui.ctx());
             }
         });
+        self.lap("reset");
+    }
+
+    /// The section `id` of the side panel ends now (the benchmark's breakdown of `panels`).
+    fn lap(&mut self, id: &'static str) {
+        self.cpu_totals.lap(id, now_seconds());
     }
 
     /// The site's own controls: language, link, screenshot, overlay, reset everything.

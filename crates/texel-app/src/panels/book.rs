@@ -116,3 +116,34 @@ pub fn lens_ui(ui: &mut egui::Ui, lens: &mut Lens, book: &Lens, text: &BookText)
 pub fn book_view(default_state: &serde_json::Value) -> LitView {
     serde_json::from_value(default_state.clone()).unwrap_or_default()
 }
+
+/// [`book_view`] of the open scene, made when the scene changes, not every
+/// frame (the JSON round trip cost 0.09-0.15 ms a frame natively, `texel bench --ui`).
+#[derive(Debug, Default)]
+pub struct BookValues {
+    scene: &'static str,
+    view: LitView,
+}
+
+impl BookValues {
+    pub fn of(&mut self, entry: &texel_render::SceneEntry) -> &LitView {
+        if self.scene != entry.name {
+            self.view = book_view(&(entry.default_state)());
+            self.scene = entry.name;
+        }
+        &self.view
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn book_values_follow_the_open_scene() {
+        let mut values = super::BookValues::default();
+        for name in ["shapes", "crate", "shapes"] {
+            let entry = texel_render::registry::find(name).expect("a scene");
+            let expected = super::book_view(&(entry.default_state)());
+            assert_eq!(values.of(entry), &expected, "{name}");
+        }
+    }
+}

@@ -15,7 +15,7 @@ pub struct FrameStats {
 
 /// CPU ms spent in `ui` since the start, and where (the browser benchmark's
 /// per-frame means and their breakdown).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct CpuTotals {
     /// The whole of `ui`.
     pub all: f64,
@@ -24,9 +24,29 @@ pub struct CpuTotals {
     pub panels: f64,
     /// The viewport: the scene's update, encode and submit, and its picture.
     pub viewport: f64,
+    /// The side panel's sections, by a stable id (`lecture`, `sampler`,
+    /// ...), in the order first drawn: where `panels` goes.
+    pub sections: Vec<(&'static str, f64)>,
+    /// When the section being drawn began (seconds), for [`CpuTotals::lap`].
+    lap_from: f64,
 }
 
 impl CpuTotals {
+    /// The side panel starts at `now` (seconds).
+    pub fn start_laps(&mut self, now: f64) {
+        self.lap_from = now;
+    }
+
+    /// The section `id` ends at `now` (seconds): its time since the last lap is added to it.
+    pub fn lap(&mut self, id: &'static str, now: f64) {
+        let ms = (now - self.lap_from) * 1000.0;
+        self.lap_from = now;
+        match self.sections.iter_mut().find(|(seen, _)| *seen == id) {
+            Some((_, total)) => *total += ms,
+            None => self.sections.push((id, ms)),
+        }
+    }
+
     /// Adds one frame, from its start, the viewport's start and end, and its end (seconds).
     pub fn add(&mut self, start: f64, viewport_start: f64, viewport_end: f64, end: f64) {
         self.all += (end - start) * 1000.0;
@@ -77,5 +97,19 @@ mod tests {
         assert!((totals.all - 8.0).abs() < 1e-9);
         assert!((totals.panels - 3.0).abs() < 1e-9);
         assert!((totals.viewport - 4.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn laps_add_up_per_section_in_the_order_first_drawn() {
+        let mut totals = CpuTotals::default();
+        for frame in [1.0, 2.0] {
+            totals.start_laps(frame);
+            totals.lap("lecture", frame + 0.001);
+            totals.lap("sampler", frame + 0.004);
+        }
+        let ids: Vec<_> = totals.sections.iter().map(|(id, _)| *id).collect();
+        assert_eq!(ids, ["lecture", "sampler"]);
+        assert!((totals.sections[0].1 - 2.0).abs() < 1e-9);
+        assert!((totals.sections[1].1 - 6.0).abs() < 1e-9);
     }
 }
