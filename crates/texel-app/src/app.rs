@@ -376,6 +376,12 @@ impl TexelApp {
         self.frames_shown += 1;
         if self.frames_shown == 1 {
             self.first_frame_at = Some(frame_end);
+            // Where the first frame's own time went (the browser benchmark lists the marks).
+            #[cfg(target_arch = "wasm32")]
+            crate::web::startup_mark(&format!(
+                "first frame: panels {:.0} ms, viewport {:.0} ms (the scene's first encode and submit, its pipelines' first use)",
+                self.cpu_totals.panels, self.cpu_totals.viewport
+            ));
         }
         #[cfg(target_arch = "wasm32")]
         {

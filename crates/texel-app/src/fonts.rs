@@ -127,8 +127,12 @@ pub fn ensure_language(ctx: &egui::Context, language: crate::i18n::Language) {
     if language != crate::i18n::Language::Ko {
         return;
     }
+    // On the web the fonts are installed on the context the fetch finds when it is done.
     #[cfg(target_arch = "wasm32")]
-    crate::web::ensure_korean_font(ctx);
+    {
+        let _ = ctx;
+        crate::web::ensure_korean_font();
+    }
     #[cfg(not(target_arch = "wasm32"))]
     {
         let id = egui::Id::unique("texel_app::fonts::korean");

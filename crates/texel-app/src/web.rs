@@ -181,7 +181,7 @@ pub fn restart() {
 
 /// Korean is shown: fetch its fonts that are not here yet (the UI cut
 /// first, it is small), each installed as it arrives.
-pub fn ensure_korean_font(_ctx: &egui::Context) {
+pub fn ensure_korean_font() {
     fetch_later(crate::fonts::KOREAN_UI_FONT);
     fetch_later(crate::fonts::KOREAN_FONT);
 }

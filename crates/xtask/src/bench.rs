@@ -204,7 +204,7 @@ fn criterion_table(out: &mut String) {
          criterion baseline `web`). The ratio is web / release: how much slower the size profile is natively.\n\n\
          | benchmark | median (release) | throughput (release) | median (web profile) | web / release |\n|---|---|---|---|---|"
     );
-    let time = |ns: f64| {
+    let format_time = |ns: f64| {
         if ns >= 1e6 {
             format!("{:.3} ms", ns / 1e6)
         } else if ns >= 1e3 {
@@ -214,16 +214,16 @@ fn criterion_table(out: &mut String) {
         }
     };
     for (name, ns, throughput, web_ns) in rows {
-        let web = web_ns.map_or_else(|| "n/a".to_owned(), time);
+        let web = web_ns.map_or_else(|| "n/a".to_owned(), format_time);
         let ratio = web_ns.map_or_else(|| "n/a".to_owned(), |w| format!("{:.2}x", w / ns));
-        let time = time(ns);
+        let median = format_time(ns);
         let rate = throughput
             .get("Elements")
             .and_then(Value::as_f64)
             .map(|n| format!("{:.1} M/s", n / ns * 1e3))
             .or_else(|| throughput.get("Bytes").and_then(Value::as_f64).map(|n| format!("{:.1} MB/s", n / ns * 1e3)))
             .unwrap_or_default();
-        let _ = writeln!(out, "| {name} | {time} | {rate} | {web} | {ratio} |");
+        let _ = writeln!(out, "| {name} | {median} | {rate} | {web} | {ratio} |");
     }
     out.push('\n');
 }
