@@ -379,8 +379,10 @@ impl TexelApp {
             // Where the first frame's own time went (the browser benchmark lists the marks).
             #[cfg(target_arch = "wasm32")]
             crate::web::startup_mark(&format!(
-                "first frame: panels {:.0} ms, viewport {:.0} ms (the scene's first encode and submit, its pipelines' first use)",
-                self.cpu_totals.panels, self.cpu_totals.viewport
+                "first frame: panels {:.0} ms (slowest sections: {}), viewport {:.0} ms (the scene's first encode and submit, its pipelines' first use)",
+                self.cpu_totals.panels,
+                self.cpu_totals.slowest_sections(3),
+                self.cpu_totals.viewport
             ));
         }
         #[cfg(target_arch = "wasm32")]

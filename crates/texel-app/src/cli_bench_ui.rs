@@ -24,6 +24,12 @@ struct UiTimings {
     tessellate_ms: f64,
     /// The side panel's sections, slowest first (means per frame).
     sections: Vec<(&'static str, f64)>,
+    /// The first frame's `ui` (fonts rasterised, every text laid out for the first time).
+    first_frame_ms: f64,
+    /// The first frame's panels (the side panel's first layout).
+    first_frame_panels_ms: f64,
+    /// The first frame's slowest sections.
+    first_frame_sections: String,
     /// Widgets egui laid out in the last frame (labels, buttons, sliders, ...).
     widgets: usize,
     /// Shapes (text runs, rectangles, lines) the last frame painted.
@@ -75,7 +81,7 @@ fn measure_bare_shell(args: &BenchArgs) -> UiTimings {
     let ctx = egui::Context::default();
     let (mut ui_times, mut tessellate) = (Vec::new(), Vec::new());
     let warm_up = (args.frames / 10).max(1);
-    let mut shapes = 0;
+    let (mut shapes, mut first_frame_ms) = (0, 0.0);
     for frame in 0..warm_up + args.frames {
         let mut ui_ms = 0.0;
         let mut output = ctx.run_ui(input(args, frame), |ui| {
@@ -88,6 +94,9 @@ fn measure_bare_shell(args: &BenchArgs) -> UiTimings {
         output.textures_delta.clear();
         let start = Instant::now();
         let _ = ctx.tessellate(output.shapes, output.pixels_per_point);
+        if frame == 0 {
+            first_frame_ms = ui_ms;
+        }
         if frame >= warm_up {
             ui_times.push(ui_ms);
             tessellate.push(start.elapsed().as_secs_f64() * 1000.0);
@@ -96,6 +105,7 @@ fn measure_bare_shell(args: &BenchArgs) -> UiTimings {
     UiTimings {
         ui_ms: median(&mut ui_times),
         tessellate_ms: median(&mut tessellate),
+        first_frame_ms,
         widgets: widget_count(&ctx),
         shapes,
         frames: ui_times.len(),
@@ -117,6 +127,7 @@ fn measure_app(
     let warm_up = (args.frames / 10).max(1);
     let mut sections_before = Vec::new();
     let mut shapes = 0;
+    let mut first_frame = (0.0, 0.0, String::new());
     for frame in 0..warm_up + args.frames {
         let before = app.cpu_totals().clone();
         let mut output = ctx.run_ui(input(args, frame), |ui| app.frame_ui(ui, None));
@@ -130,6 +141,9 @@ fn measure_app(
             .poll(wgpu::PollType::Wait { submission_index: None, timeout: None })
             .map_err(|e| anyhow::anyhow!("waiting for the GPU: {e}"))?;
         let after = app.cpu_totals();
+        if frame == 0 {
+            first_frame = (after.all, after.panels, after.slowest_sections(3));
+        }
         if frame + 1 == warm_up {
             sections_before = after.sections.clone();
         }
@@ -161,6 +175,9 @@ fn measure_app(
         viewport_ms: median(&mut viewport),
         tessellate_ms: median(&mut tessellate),
         sections,
+        first_frame_ms: first_frame.0,
+        first_frame_panels_ms: first_frame.1,
+        first_frame_sections: first_frame.2,
         widgets: widget_count(&ctx),
         shapes,
         frames: all.len(),
@@ -201,8 +218,13 @@ pub fn bench_ui(args: &BenchArgs, entries: &[&SceneEntry]) -> anyhow::Result<()>
     let baseline = measure_bare_shell(args);
     if !args.json {
         println!(
-            "bench --ui: {:<14} ui {:.3} ms; {} widgets, {} shapes; tessellation {:.3} ms",
-            "bare shell", baseline.ui_ms, baseline.widgets, baseline.shapes, baseline.tessellate_ms
+            "bench --ui: {:<14} ui {:.3} ms (first frame {:.1} ms); {} widgets, {} shapes; tessellation {:.3} ms",
+            "bare shell",
+            baseline.ui_ms,
+            baseline.first_frame_ms,
+            baseline.widgets,
+            baseline.shapes,
+            baseline.tessellate_ms
         );
     }
     for entry in entries {
@@ -215,7 +237,7 @@ pub fn bench_ui(args: &BenchArgs, entries: &[&SceneEntry]) -> anyhow::Result<()>
         }
         let slowest: Vec<String> = timings.sections.iter().take(3).map(|(id, ms)| format!("{id} {ms:.3}")).collect();
         println!(
-            "bench --ui: {:<14} ui {:.3} ms ({ui_ratio:.1}x the bare shell): panels {:.3}, viewport {:.3}; slowest sections (ms): {}; {} widgets, {} shapes; tessellation {:.3} ms",
+            "bench --ui: {:<14} ui {:.3} ms ({ui_ratio:.1}x the bare shell): panels {:.3}, viewport {:.3}; slowest sections (ms): {}; {} widgets, {} shapes; tessellation {:.3} ms; first frame {:.1} ms (panels {:.1} ms: {})",
             entry.name,
             timings.ui_ms,
             timings.panels_ms,
@@ -223,7 +245,10 @@ pub fn bench_ui(args: &BenchArgs, entries: &[&SceneEntry]) -> anyhow::Result<()>
             slowest.join(", "),
             timings.widgets,
             timings.shapes,
-            timings.tessellate_ms
+            timings.tessellate_ms,
+            timings.first_frame_ms,
+            timings.first_frame_panels_ms,
+            timings.first_frame_sections
         );
     }
     Ok(())

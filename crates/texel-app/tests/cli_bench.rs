@@ -109,7 +109,8 @@ fn the_ui_bench_times_the_whole_app_frame_beside_the_bare_shell() {
         let (all, panels, viewport) =
             (timings["ui_ms"].as_f64(), timings["panels_ms"].as_f64(), timings["viewport_ms"].as_f64());
         let (all, panels, viewport) = (all.expect("ui"), panels.expect("panels"), viewport.expect("viewport"));
-        assert!(panels > 0.0 && viewport > 0.0 && panels + viewport <= all * 1.0001, "{timings}");
+        // Medians of each part (they need not add up to the median frame).
+        assert!(all > 0.0 && panels > 0.0 && viewport > 0.0, "{timings}");
         // The side panel's sections, each named once (ids from app/settings.rs).
         let ids: Vec<&str> =
             timings["sections"].as_array().expect("sections").iter().filter_map(|pair| pair[0].as_str()).collect();

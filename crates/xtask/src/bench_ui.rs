@@ -38,7 +38,7 @@ pub fn table(out: &mut String, title: &str, header: &Value, scenes: &[Value], bu
     );
     let _ = writeln!(
         out,
-        "| scene | app frame ms (≤ {budget_ms} ms) | ratio to the bare shell | panels | viewport | the panel's slowest sections (ms) | widgets | µs per widget (panels) | tessellation ms |\n|---|---|---|---|---|---|---|---|---|"
+        "| scene | app frame ms (≤ {budget_ms} ms) | ratio to the bare shell | panels | viewport | the panel's slowest sections (ms) | widgets | µs per widget (panels) | tessellation ms | first frame ms (its panels) |\n|---|---|---|---|---|---|---|---|---|---|"
     );
     let bare_per_widget = bare["ui_ms"].as_f64().zip(bare["widgets"].as_f64()).map(|(ms, n)| ms * 1000.0 / n.max(1.0));
     for scene in scenes {
@@ -58,7 +58,7 @@ pub fn table(out: &mut String, title: &str, header: &Value, scenes: &[Value], bu
             .map(|(ms, n)| format!("{:.1}", ms * 1000.0 / n.max(1.0)));
         let _ = writeln!(
             out,
-            "| {} | {frame_mark} | {:.1}x | {} | {} | {} | {} | {} | {} |",
+            "| {} | {frame_mark} | {:.1}x | {} | {} | {} | {} | {} | {} | {} ({}) |",
             scene["ui_scene"].as_str().unwrap_or("?"),
             scene["ui_ratio"].as_f64().unwrap_or(f64::NAN),
             ms(&t["panels_ms"]),
@@ -67,10 +67,16 @@ pub fn table(out: &mut String, title: &str, header: &Value, scenes: &[Value], bu
             t["widgets"],
             per_widget.unwrap_or_else(|| "n/a".to_owned()),
             ms(&t["tessellate_ms"]),
+            ms(&t["first_frame_ms"]),
+            ms(&t["first_frame_panels_ms"]),
         );
     }
     if let Some(per_widget) = bare_per_widget {
-        let _ = writeln!(out, "\nThe bare shell: {per_widget:.1} µs per widget.");
+        let _ = writeln!(
+            out,
+            "\nThe bare shell: {per_widget:.1} µs per widget; its first frame {} ms.",
+            ms(&bare["first_frame_ms"])
+        );
     }
     out.push('\n');
 }

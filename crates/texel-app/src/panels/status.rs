@@ -37,6 +37,13 @@ impl CpuTotals {
         self.lap_from = now;
     }
 
+    /// The `n` sections that took the longest so far, "id N ms, ...".
+    pub fn slowest_sections(&self, n: usize) -> String {
+        let mut sections = self.sections.clone();
+        sections.sort_by(|a, b| b.1.total_cmp(&a.1));
+        sections.iter().take(n).map(|(id, ms)| format!("{id} {ms:.0} ms")).collect::<Vec<_>>().join(", ")
+    }
+
     /// The section `id` ends at `now` (seconds): its time since the last lap is added to it.
     pub fn lap(&mut self, id: &'static str, now: f64) {
         let ms = (now - self.lap_from) * 1000.0;
@@ -111,5 +118,6 @@ mod tests {
         assert_eq!(ids, ["lecture", "sampler"]);
         assert!((totals.sections[0].1 - 2.0).abs() < 1e-9);
         assert!((totals.sections[1].1 - 6.0).abs() < 1e-9);
+        assert_eq!(totals.slowest_sections(1), "sampler 6 ms");
     }
 }
