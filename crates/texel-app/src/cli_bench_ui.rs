@@ -8,7 +8,7 @@
 //! egui's tessellation beside it.
 
 use crate::TexelApp;
-use crate::cli_bench::BenchArgs;
+use crate::cli_bench::{BenchArgs, median};
 use serde::Serialize;
 use std::time::Instant;
 use texel_render::{GpuContext, SceneEntry};
@@ -49,11 +49,6 @@ struct UiReport<'a> {
     baseline: UiTimings,
     /// scene / bare shell, for `ui_ms`.
     ui_ratio: f64,
-}
-
-fn median(values: &mut [f64]) -> f64 {
-    values.sort_by(f64::total_cmp);
-    values.get(values.len() / 2).copied().unwrap_or(0.0)
 }
 
 fn input(args: &BenchArgs, frame: u32) -> egui::RawInput {

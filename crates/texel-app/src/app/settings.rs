@@ -37,7 +37,8 @@ impl TexelApp {
         let support = texel_render::sampling::backend_support(&self.gpu.caps);
         let book_text = text.book;
         let notes = self.scene.book_notes(crate::lecture_text().book);
-        let book = self.book_values.of(self.entry).clone();
+        // Borrowed where it is used, not copied each frame (the materials' section below).
+        let book_ambient = self.book_values.of(self.entry).ambient_light;
         self.lap("book defaults");
         if let Some(view) = self.scene.lit_view_mut() {
             section(ui, book_text.colour_space_title, |ui| panels::book::colour_ui(ui, view, &notes, book_text));
@@ -86,7 +87,7 @@ impl TexelApp {
         if let Some(view) = self.scene.lit_view_mut() {
             section(ui, words.section_lights, |ui| {
                 panels::lighting::lights_ui(ui, &mut view.light_strengths);
-                panels::book::ambient_ui(ui, &mut view.ambient_light, book.ambient_light, book_text);
+                panels::book::ambient_ui(ui, &mut view.ambient_light, book_ambient, book_text);
             });
             self.lap("lights");
         }
@@ -98,7 +99,8 @@ impl TexelApp {
             self.lap("your texture");
         }
         if let Some(view) = self.scene.lit_view_mut().filter(|view| !view.materials.is_empty()) {
-            section(ui, book_text.materials_title, |ui| panels::book::materials_ui(ui, view, &book, book_text));
+            let book = self.book_values.of(self.entry);
+            section(ui, book_text.materials_title, |ui| panels::book::materials_ui(ui, view, book, book_text));
             self.lap("materials");
         }
         ui.separator();
