@@ -194,6 +194,8 @@ pub fn run(args: &SampleArgs) -> anyhow::Result<()> {
         border_color: floats::<4>(&args.border, "--border")?,
         min_lod: args.min_lod,
         max_lod: args.max_lod,
+        // The reference sampler refuses COMPARISON_ filters (colour sampling only).
+        comparison_func: texel_core::d3d12_sampler::ComparisonFunc::default(),
     };
     desc.validate()?;
     let uv = floats::<2>(&args.uv, "--uv")?;

@@ -1,18 +1,18 @@
-//! The sampler description (`D3D12_SAMPLER_DESC` without `ComparisonFunc`),
-//! the book's static samplers s0-s5, the anisotropy rule, validation and the
-//! MinLOD/MaxLOD clamp.
+//! The sampler description (`D3D12_SAMPLER_DESC`), the book's static
+//! samplers s0-s5, when two descriptions sample alike, the anisotropy rule,
+//! validation and the MinLOD/MaxLOD clamp.
 
 use serde::{Deserialize, Serialize};
 
-use super::{AddressMode, Filter, FilterMode};
+use super::{AddressMode, ComparisonFunc, Filter, FilterMode, FilterReduction};
 use crate::lecture::sampler_text::SamplerText;
 use crate::lecture::template::fill;
 
 /// The largest `MaxAnisotropy` D3D12 accepts (`D3D12_MAX_MAXANISOTROPY`).
 pub const MAX_MAX_ANISOTROPY: u32 = 16;
 
-/// `D3D12_SAMPLER_DESC` without `ComparisonFunc` (colour sampling only).
-/// `address_w` is kept for fidelity; 2D sampling ignores it.
+/// `D3D12_SAMPLER_DESC`. `address_w` is kept for fidelity; 2D sampling
+/// ignores it. `comparison_func` is used only by `COMPARISON_` filters.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct SamplerDesc {
@@ -27,11 +27,13 @@ pub struct SamplerDesc {
     pub border_color: [f32; 4],
     pub min_lod: f32,
     pub max_lod: f32,
+    /// `ComparisonFunc`: what `SampleCmp` compares with (COMPARISON_ filters only).
+    pub comparison_func: ComparisonFunc,
 }
 
 impl Default for SamplerDesc {
     /// `CD3DX12_STATIC_SAMPLER_DESC`'s defaults (wrap, bias 0, MaxAnisotropy 16,
-    /// MinLOD 0, MaxLOD `D3D12_FLOAT32_MAX`), except that the filter is
+    /// MinLOD 0, MaxLOD `D3D12_FLOAT32_MAX`, ComparisonFunc LESS_EQUAL), except that the filter is
     /// `MIN_MAG_MIP_LINEAR` and the border transparent black, which any float4
     /// border can express.
     fn default() -> Self {
@@ -45,6 +47,7 @@ impl Default for SamplerDesc {
             border_color: [0.0; 4],
             min_lod: 0.0,
             max_lod: f32::MAX,
+            comparison_func: ComparisonFunc::LessEqual,
         }
     }
 }
@@ -98,10 +101,10 @@ impl StaticSamplerPreset {
         ]
     }
 
-    /// The preset this description is exactly equal to, so the code panel can
-    /// show `CD3DX12_STATIC_SAMPLER_DESC` instead of a filled-in struct.
+    /// The preset D3D12 samples exactly as `desc` ([`SamplerDesc::samples_like`]),
+    /// so the code panel can name the book's static sampler.
     pub fn matching(desc: &SamplerDesc) -> Option<StaticSamplerPreset> {
-        Self::all().into_iter().find(|preset| preset.desc == *desc)
+        Self::all().into_iter().find(|preset| preset.desc.samples_like(desc))
     }
 
     /// `s0 pointWrap`.
@@ -188,6 +191,27 @@ impl std::fmt::Display for SamplerDescError {
 impl std::error::Error for SamplerDescError {}
 
 impl SamplerDesc {
+    /// Whether some axis is BORDER, so that BorderColor matters.
+    pub fn border_used(&self) -> bool {
+        [self.address_u, self.address_v, self.address_w].contains(&AddressMode::Border)
+    }
+
+    /// Whether D3D12 samples with `other` exactly as with `self`: every field
+    /// compared except those D3D12 ignores here (MaxAnisotropy unless the
+    /// filter is anisotropic, BorderColor unless an axis is BORDER,
+    /// ComparisonFunc unless the filter is a COMPARISON_ one).
+    pub fn samples_like(&self, other: &SamplerDesc) -> bool {
+        let same_bits = |a: f32, b: f32| a.to_bits() == b.to_bits() || a == b;
+        self.filter == other.filter
+            && [self.address_u, self.address_v, self.address_w] == [other.address_u, other.address_v, other.address_w]
+            && same_bits(self.mip_lod_bias, other.mip_lod_bias)
+            && same_bits(self.min_lod, other.min_lod)
+            && same_bits(self.max_lod, other.max_lod)
+            && (!self.filter.is_anisotropic() || self.max_anisotropy == other.max_anisotropy)
+            && (!self.border_used() || self.border_color.iter().zip(other.border_color).all(|(a, b)| same_bits(*a, b)))
+            && (self.filter.reduction() != FilterReduction::Comparison || self.comparison_func == other.comparison_func)
+    }
+
     /// The anisotropy rule for this description. Errors only where the value
     /// matters (an anisotropic filter with MaxAnisotropy outside 1-16).
     pub fn anisotropy_use(&self) -> Result<AnisotropyUse, SamplerDescError> {
@@ -320,7 +344,29 @@ mod tests {
             assert!(preset.desc.validate().is_ok());
         }
         assert_eq!(presets[4].label(), "s4 anisotropicWrap");
-        assert_eq!(StaticSamplerPreset::matching(&SamplerDesc::default()), None);
+        // The default's transparent black border is unused (no axis is BORDER): it samples as s2.
+        assert_eq!(StaticSamplerPreset::matching(&SamplerDesc::default()).map(|p| p.register), Some(2));
+    }
+
+    #[test]
+    fn presets_match_whatever_d3d12_ignores() {
+        let [_, _, linear_wrap, _, anisotropic_wrap, _] = StaticSamplerPreset::all();
+        // The book's s4 with ANISOTROPIC unticked keeps MaxAnisotropy 8: D3D12 samples it as s2.
+        let unticked = SamplerDesc { filter: Filter::MinMagMipLinear, ..anisotropic_wrap.desc };
+        assert_eq!(StaticSamplerPreset::matching(&unticked).map(|p| p.register), Some(2));
+        // BorderColor without a BORDER axis, ComparisonFunc without a COMPARISON_ filter: ignored.
+        let other_border = SamplerDesc { border_color: [0.2, 0.4, 0.6, 1.0], ..linear_wrap.desc };
+        assert_eq!(StaticSamplerPreset::matching(&other_border).map(|p| p.register), Some(2));
+        let other_func = SamplerDesc { comparison_func: ComparisonFunc::Always, ..linear_wrap.desc };
+        assert_eq!(StaticSamplerPreset::matching(&other_func).map(|p| p.register), Some(2));
+        // What D3D12 does use still counts.
+        let fewer_taps = SamplerDesc { max_anisotropy: 4, ..anisotropic_wrap.desc };
+        assert_eq!(StaticSamplerPreset::matching(&fewer_taps), None);
+        let biased = SamplerDesc { mip_lod_bias: 1.0, ..linear_wrap.desc };
+        assert_eq!(StaticSamplerPreset::matching(&biased), None);
+        let bordered = SamplerDesc { address_w: AddressMode::Border, ..linear_wrap.desc };
+        assert_eq!(StaticSamplerPreset::matching(&bordered), None);
+        assert!(bordered.border_used() && !linear_wrap.desc.border_used());
     }
 
     #[test]

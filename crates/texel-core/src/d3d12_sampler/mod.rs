@@ -11,13 +11,18 @@
 //! The pieces, each in its own file and all re-exported here:
 //! - `filter`: `FilterMode`, `FilterReduction` and the 36 `D3D12_FILTER`s.
 //! - `address`: `D3D12_TEXTURE_ADDRESS_MODE` and per-tap addressing.
-//! - `desc`: `SamplerDesc`, the static samplers s0-s5, the anisotropy rule,
-//!   validation and `clamp_lod`.
+//! - `comparison`: `D3D12_COMPARISON_FUNC` for the `COMPARISON_` filters.
+//! - `desc`: `SamplerDesc`, the static samplers s0-s5, when two descriptions
+//!   sample alike, the anisotropy rule, validation and `clamp_lod`.
+//! - `binding`: where a D3D12 program puts the sampler (the book's six, a
+//!   seventh static sampler, or a sampler heap) and the values D3D12 accepts.
 //! - `webgpu`: which filters WebGPU can express for colour sampling, and why not.
 //! - `texture`: the CPU texture model (`Level`, `Texture2d`) and RGBA8 decoding.
 //! - `reference`: the reference sampler (`sample`) and its report.
 
 mod address;
+mod binding;
+mod comparison;
 mod desc;
 mod filter;
 mod reference;
@@ -27,6 +32,8 @@ mod texture;
 mod webgpu;
 
 pub use address::AddressMode;
+pub use binding::{FIRST_FREE_SAMPLER_REGISTER, MIP_LOD_BIAS_RANGE, OutOfRange, SamplerBinding, StaticBorderColor};
+pub use comparison::ComparisonFunc;
 pub use desc::{
     AnisotropyUse, BOOK_ANISOTROPIC_MAX_ANISOTROPY, MAX_MAX_ANISOTROPY, OPAQUE_WHITE, SamplerDesc, SamplerDescError,
     StaticSamplerPreset, clamp_lod,
