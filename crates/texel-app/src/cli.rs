@@ -36,7 +36,7 @@ enum Command {
     Dds(crate::cli_dds::DdsArgs),
     /// Print the lecture's D3D12 code path (C++, HLSL, texconv) for a scene's texture and sampler,
     /// with the wgpu / WGSL that runs here; `--open FILE` for your own texture.
-    Code(CodeArgs),
+    Code(crate::cli_code::CodeArgs),
     /// List the scenes.
     Scenes,
     /// List the lecture's lessons in the slides' order: id, scene, title.
@@ -49,26 +49,6 @@ enum Command {
         #[arg(long)]
         scene: String,
     },
-}
-
-#[derive(Debug, clap::Args)]
-struct CodeArgs {
-    #[arg(long, default_value = "crate")]
-    scene: String,
-    /// A file for the scene to open first (a PNG, JPEG or DDS texture).
-    #[arg(long)]
-    open: Option<PathBuf>,
-    #[arg(long = "set", value_name = "PATH=VALUE")]
-    assignments: Vec<String>,
-    /// Start from a lesson (its scene and state).
-    #[arg(long)]
-    lesson: Option<String>,
-    /// Only this step: load, heap, srv, root-signature, draw, shader, texconv.
-    #[arg(long)]
-    step: Option<String>,
-    /// GPU adapter by part of its name or backend.
-    #[arg(long)]
-    adapter: Option<String>,
 }
 
 #[derive(Clone, Debug, clap::Args)]
@@ -132,7 +112,7 @@ pub fn main() -> ExitCode {
         Some(Command::Bench(args)) => crate::cli_bench::bench(&args),
         Some(Command::Sample(args)) => crate::cli_sample::run(&args),
         Some(Command::Dds(args)) => crate::cli_dds::run(&args),
-        Some(Command::Code(args)) => code(&args),
+        Some(Command::Code(args)) => crate::cli_code::code(&args),
         Some(Command::Inspect(args)) => crate::cli_inspect::run(&args),
         Some(Command::Lessons) => {
             let text = crate::lecture_text();
@@ -257,43 +237,6 @@ fn render(args: &RenderArgs) -> anyhow::Result<()> {
         gpu.caps.adapter_name,
         gpu.caps.backend_label()
     );
-    Ok(())
-}
-
-/// `texel code`: the code path for the scene's texture, as the code panel shows it.
-fn code(args: &CodeArgs) -> anyhow::Result<()> {
-    let lesson = lesson(args.lesson.as_deref())?;
-    let entry = registry::find(lesson.map_or(args.scene.as_str(), |lesson| lesson.scene))?;
-    let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
-    let mut scene = (entry.create)(&gpu)?;
-    if let Some(path) = &args.open {
-        let (name, bytes) = crate::file_open::read_path(path).map_err(anyhow::Error::msg)?;
-        eprintln!("{}", scene.open_file(&gpu, &name, bytes)?);
-    }
-    let sets: Vec<&str> = lesson
-        .map_or(&[][..], |lesson| lesson.set)
-        .iter()
-        .copied()
-        .chain(args.assignments.iter().map(String::as_str))
-        .collect();
-    texel_render::scene::apply_assignments(scene.as_mut(), &sets)?;
-    let texture = scene.texture_facts().with_context(|| format!("the {} scene shows no texture", entry.name))?;
-    let sampler = scene.sampler_mut().map(|s| *s).unwrap_or_else(texel_core::state::book_default_sampler);
-    let plan = texel_render::sampling::plan_for(&gpu.caps, &sampler);
-    let back_buffer = scene.state().lit_view().map(|view| view.colour_space);
-    let steps = texel_core::lecture::code_path::code_path(&texture, &sampler, &plan, back_buffer);
-    let steps: Vec<_> = match &args.step {
-        Some(id) => {
-            let known = steps.iter().map(|s| s.id).collect::<Vec<_>>().join(", ");
-            let step = steps.into_iter().filter(|s| s.id == id).collect::<Vec<_>>();
-            if step.is_empty() {
-                bail!("no step is called `{id}`; steps are: {known}");
-            }
-            step
-        }
-        None => steps,
-    };
-    print!("{}", texel_core::lecture::code_path::as_text(&steps));
     Ok(())
 }
 

@@ -21,6 +21,8 @@ mod cli_bench;
 #[cfg(not(target_arch = "wasm32"))]
 mod cli_bench_ui;
 #[cfg(not(target_arch = "wasm32"))]
+mod cli_code;
+#[cfg(not(target_arch = "wasm32"))]
 mod cli_dds;
 #[cfg(not(target_arch = "wasm32"))]
 mod cli_inspect;

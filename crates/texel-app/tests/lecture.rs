@@ -93,7 +93,7 @@ fn texel_code_fills_the_srv_with_the_opened_files_values() {
     assert_eq!(text.matches("<- the sampler on screen").count(), 1, "{text}");
     let only = Command::new(env!("CARGO_BIN_EXE_texel")).args(["code", "--step", "nope"]).output().expect("runs");
     assert!(!only.status.success());
-    assert!(String::from_utf8_lossy(&only.stderr).contains("steps are: load, heap, srv"));
+    assert!(String::from_utf8_lossy(&only.stderr).contains("steps are: sampler, load, srv, root-signature"));
     let _ = std::fs::remove_dir_all(&dir);
 }
 

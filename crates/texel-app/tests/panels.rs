@@ -34,7 +34,8 @@ fn sampler_panel_says_what_the_web_emulates() {
     harness.state_mut().address_u = AddressMode::Border;
     harness.state_mut().mip_lod_bias = 1.0;
     harness.run();
-    harness.get_by_label("Custom D3D12_SAMPLER_DESC (none of the book's s0-s5).");
+    // s4 with a BORDER axis: its opaque white border is a static border colour, so a seventh static sampler holds it.
+    harness.get_by_label_contains("a seventh static sampler at s6 (border D3D12_STATIC_BORDER_COLOR_OPAQUE_WHITE)");
     harness.get_by_label_contains("AddressU = BORDER");
     harness.get_by_label_contains("MipLODBias = 1");
 }
@@ -87,7 +88,12 @@ fn transform_panel_edits_the_selected_objects_and_its_materials_transforms() {
     let mut panel = panels::texture::TransformPanel::default();
     let mut harness = Harness::new_ui_state(
         move |ui, transforms: &mut texel_core::state::TextureTransforms| {
-            panel.ui(ui, texel_render::scene::TransformsFacet { transforms, links: LINKS }, 0.0)
+            panel.ui(
+                ui,
+                texel_render::scene::TransformsFacet { transforms, links: LINKS },
+                0.0,
+                texel_core::lecture::code_path::Demo::TexWaves,
+            )
         },
         state,
     );
@@ -139,12 +145,14 @@ fn code_panel_shows_the_static_sampler_and_the_emulation_notes() {
     let mut harness = Harness::new_ui(move |ui| panels::code::ui(ui, &s4, &plan_s4));
     harness.run();
     harness.get_by_label("Nothing emulated: the WebGPU sampler matches the D3D12 one.");
-    let border = SamplerDesc { address_u: AddressMode::Border, ..s4 };
+    harness.get_by_label_contains("s4 anisotropicWrap: one of the book's six static samplers");
+    let border = SamplerDesc { address_u: AddressMode::Border, border_color: [0.2, 0.4, 0.6, 1.0], ..s4 };
     let plan_border = plan(&border, WEB, PlanOptions::default());
     let mut harness = Harness::new_ui(move |ui| panels::code::ui(ui, &border, &plan_border));
     harness.run();
     harness.get_by_label("What the web emulates:");
     harness.get_by_label_contains("AddressU = BORDER");
+    harness.get_by_label_contains("only a sampler heap holds it");
 }
 
 #[test]

@@ -1,7 +1,8 @@
 //! The code panel's text: for a sampler description, the D3D12 C++ and HLSL
 //! a student would write, and the wgpu Rust and WGSL that actually run here.
 
-use crate::d3d12_sampler::{AddressMode, FilterMode, MAX_MAX_ANISOTROPY, SamplerDesc, StaticSamplerPreset};
+use crate::d3d12_sampler::{AddressMode, FilterMode, SamplerDesc};
+use crate::lecture::code_path::{CodeFacts, Demo, Listing, SrvDimension, sampler};
 use crate::lecture::sampler_text::SamplerText;
 use crate::sampler_plan::{NativeAddress, NativeBorder, SamplePath, SamplerPlan};
 use std::fmt::Write as _;
@@ -10,105 +11,14 @@ use std::fmt::Write as _;
 /// the notes on what the web emulates are [`code_notes`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SamplerCode {
-    pub d3d12_cpp: String,
-    pub hlsl: String,
+    pub d3d12_cpp: Listing,
+    pub hlsl: Listing,
     pub wgpu_rust: String,
     pub wgsl: String,
 }
 
-/// `1.0f`, `-0.5f`, `D3D12_FLOAT32_MAX`.
-fn cpp_float(value: f32) -> String {
-    if value >= f32::MAX {
-        "D3D12_FLOAT32_MAX".to_owned()
-    } else if value <= -f32::MAX {
-        "-D3D12_FLOAT32_MAX".to_owned()
-    } else {
-        format!("{value:?}f")
-    }
-}
-
 fn rust_float(value: f32) -> String {
     format!("{value:?}")
-}
-
-/// The book's sampler variable names: `gsamPointWrap` for s0 ... `gsamAnisotropicClamp`.
-fn hlsl_name(preset: Option<StaticSamplerPreset>) -> (String, u32) {
-    match preset {
-        Some(p) => {
-            let mut chars = p.name.chars();
-            let capitalised =
-                chars.next().map(|c| c.to_ascii_uppercase().to_string() + chars.as_str()).unwrap_or_default();
-            (format!("gsam{capitalised}"), p.register)
-        }
-        None => ("gsamCustom".to_owned(), 0),
-    }
-}
-
-fn d3d12_cpp(desc: &SamplerDesc, preset: Option<StaticSamplerPreset>) -> String {
-    if let Some(preset) = preset {
-        let mut text = format!(
-            "// One of the book's six static samplers (GetStaticSamplers):\nconst CD3DX12_STATIC_SAMPLER_DESC {}(\n    {}, // shaderRegister\n    {}, // filter\n    {}, // addressU\n    {}, // addressV\n    {}",
-            preset.name,
-            preset.register,
-            desc.filter.d3d12_name(),
-            desc.address_u.d3d12_name(),
-            desc.address_v.d3d12_name(),
-            desc.address_w.d3d12_name(),
-        );
-        if desc.max_anisotropy == MAX_MAX_ANISOTROPY {
-            text.push_str("); // addressW\n");
-        } else {
-            let _ = write!(
-                text,
-                ", // addressW\n    {}, // mipLODBias\n    {}); // maxAnisotropy\n",
-                cpp_float(desc.mip_lod_bias),
-                desc.max_anisotropy
-            );
-        }
-        text.push_str("// ... passed in the root signature's static sampler array.\n");
-        return text;
-    }
-    let c = desc.border_color;
-    format!(
-        "D3D12_SAMPLER_DESC samplerDesc = {{}};\n\
-         samplerDesc.Filter = {};\n\
-         samplerDesc.AddressU = {};\n\
-         samplerDesc.AddressV = {};\n\
-         samplerDesc.AddressW = {};\n\
-         samplerDesc.MipLODBias = {};\n\
-         samplerDesc.MaxAnisotropy = {};\n\
-         samplerDesc.ComparisonFunc = D3D12_COMPARISON_FUNC_ALWAYS;\n\
-         samplerDesc.BorderColor[0] = {};\n\
-         samplerDesc.BorderColor[1] = {};\n\
-         samplerDesc.BorderColor[2] = {};\n\
-         samplerDesc.BorderColor[3] = {};\n\
-         samplerDesc.MinLOD = {};\n\
-         samplerDesc.MaxLOD = {};\n\
-         // A sampler heap (D3D12_DESCRIPTOR_HEAP_TYPE_SAMPLER, shader visible) holds it:\n\
-         md3dDevice->CreateSampler(&samplerDesc, mSamplerHeap->GetCPUDescriptorHandleForHeapStart());\n",
-        desc.filter.d3d12_name(),
-        desc.address_u.d3d12_name(),
-        desc.address_v.d3d12_name(),
-        desc.address_w.d3d12_name(),
-        cpp_float(desc.mip_lod_bias),
-        desc.max_anisotropy,
-        cpp_float(c[0]),
-        cpp_float(c[1]),
-        cpp_float(c[2]),
-        cpp_float(c[3]),
-        cpp_float(desc.min_lod),
-        cpp_float(desc.max_lod),
-    )
-}
-
-fn hlsl(preset: Option<StaticSamplerPreset>) -> String {
-    let (name, register) = hlsl_name(preset);
-    format!(
-        "Texture2D    gDiffuseMap : register(t0);\n\
-         SamplerState {name} : register(s{register});\n\n\
-         // In the pixel shader:\n\
-         float4 diffuseAlbedo = gDiffuseMap.Sample({name}, pin.TexC) * gDiffuseAlbedo;\n"
-    )
 }
 
 fn wgpu_address(mode: NativeAddress) -> &'static str {
@@ -173,7 +83,8 @@ fn wgpu_rust(plan: &SamplerPlan) -> String {
     text
 }
 
-fn wgsl(desc: &SamplerDesc, plan: &SamplerPlan) -> String {
+/// The WGSL that samples the diffuse map here.
+pub fn wgsl(desc: &SamplerDesc, plan: &SamplerPlan) -> String {
     let declarations = "@group(2) @binding(0) var diffuse_map: texture_2d<f32>;\n\
                         @group(2) @binding(1) var diffuse_sampler: sampler;\n\
                         @group(2) @binding(2) var<uniform> sampling: SamplingParams; // see sampling.wgsl\n\n";
@@ -205,11 +116,15 @@ fn wgsl(desc: &SamplerDesc, plan: &SamplerPlan) -> String {
     format!("{declarations}// In fs_main:\n{call}")
 }
 
-pub fn sampler_code(desc: &SamplerDesc, plan: &SamplerPlan) -> SamplerCode {
-    let preset = StaticSamplerPreset::matching(desc);
+/// The sampler tab: the sampler where a D3D12 program puts it, for the
+/// demo and texture of `facts` (the Crate's 2D texture without them).
+pub fn sampler_code(desc: &SamplerDesc, plan: &SamplerPlan, facts: Option<&CodeFacts>) -> SamplerCode {
+    let demo = facts.map_or(Demo::Crate, |f| f.demo);
+    let (dimension, layer) =
+        facts.map_or((SrvDimension::Texture2D, 0), |f| (f.texture.dimension, f.texture.shown_layer));
     SamplerCode {
-        d3d12_cpp: d3d12_cpp(desc, preset),
-        hlsl: hlsl(preset),
+        d3d12_cpp: sampler::cpp_listing(demo, desc),
+        hlsl: sampler::hlsl_listing(demo, dimension, layer, desc),
         wgpu_rust: wgpu_rust(plan),
         wgsl: wgsl(desc, plan),
     }
@@ -227,7 +142,7 @@ pub fn code_notes(plan: &SamplerPlan, text: &SamplerText) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::d3d12_sampler::Filter;
+    use crate::d3d12_sampler::{Filter, StaticSamplerPreset};
     use crate::lecture::sampler_text::{EN, KO};
     use crate::sampler_plan::{BackendSupport, PlanOptions, plan};
 
@@ -236,20 +151,23 @@ mod tests {
     #[test]
     fn a_static_sampler_is_shown_as_the_books_helper() {
         let s4 = StaticSamplerPreset::all()[4].desc;
-        let code = sampler_code(&s4, &plan(&s4, WEB, PlanOptions::default()));
-        assert!(code.d3d12_cpp.contains("CD3DX12_STATIC_SAMPLER_DESC anisotropicWrap("), "{}", code.d3d12_cpp);
-        assert!(code.d3d12_cpp.contains("    8); // maxAnisotropy"), "{}", code.d3d12_cpp);
-        assert!(code.hlsl.contains("SamplerState gsamAnisotropicWrap : register(s4);"), "{}", code.hlsl);
+        let code = sampler_code(&s4, &plan(&s4, WEB, PlanOptions::default()), None);
+        let cpp = code.d3d12_cpp.text();
+        assert!(cpp.contains("const CD3DX12_STATIC_SAMPLER_DESC anisotropicWrap("), "{cpp}");
+        assert!(cpp.contains("    8); // maxAnisotropy"), "{cpp}");
+        let hlsl = code.hlsl.text();
+        assert!(hlsl.contains("SamplerState gsamAnisotropicWrap : register(s4);"), "{hlsl}");
+        assert_eq!(hlsl.matches("gDiffuseMap : register(t0)").count(), 1, "{hlsl}");
         assert!(code.wgpu_rust.contains("anisotropy_clamp: 8,"), "{}", code.wgpu_rust);
         assert!(code.wgsl.contains("textureSample(diffuse_map, diffuse_sampler, pin.uv)"), "{}", code.wgsl);
         assert!(code_notes(&plan(&s4, WEB, PlanOptions::default()), &EN).is_empty());
         let s0 = StaticSamplerPreset::all()[0].desc;
-        let code = sampler_code(&s0, &plan(&s0, WEB, PlanOptions::default()));
-        assert!(code.d3d12_cpp.contains("D3D12_TEXTURE_ADDRESS_MODE_WRAP); // addressW"), "{}", code.d3d12_cpp);
+        let code = sampler_code(&s0, &plan(&s0, WEB, PlanOptions::default()), None);
+        assert!(code.d3d12_cpp.text().contains("D3D12_TEXTURE_ADDRESS_MODE_WRAP); // addressW"));
     }
 
     #[test]
-    fn a_custom_sampler_fills_the_whole_desc_and_says_what_is_emulated() {
+    fn a_heap_sampler_fills_the_whole_desc_and_says_what_is_emulated() {
         let desc = SamplerDesc {
             filter: Filter::MinLinearMagMipPoint,
             address_u: AddressMode::Border,
@@ -258,11 +176,13 @@ mod tests {
             ..SamplerDesc::default()
         };
         let plan = plan(&desc, WEB, PlanOptions::default());
-        let code = sampler_code(&desc, &plan);
-        assert!(code.d3d12_cpp.contains("samplerDesc.Filter = D3D12_FILTER_MIN_LINEAR_MAG_MIP_POINT;"));
-        assert!(code.d3d12_cpp.contains("samplerDesc.BorderColor[2] = 0.75f;"));
-        assert!(code.d3d12_cpp.contains("samplerDesc.MaxLOD = D3D12_FLOAT32_MAX;"));
-        assert!(code.hlsl.contains("gsamCustom : register(s0)"));
+        let code = sampler_code(&desc, &plan, None);
+        let cpp = code.d3d12_cpp.text();
+        assert!(cpp.contains("samplerDesc.Filter = D3D12_FILTER_MIN_LINEAR_MAG_MIP_POINT;"));
+        assert!(cpp.contains("samplerDesc.BorderColor[2] = 0.75f;"));
+        assert!(cpp.contains("samplerDesc.MaxLOD = D3D12_FLOAT32_MAX;"));
+        assert!(cpp.contains("CreateSampler(&samplerDesc, mSamplerHeap->GetCPUDescriptorHandleForHeapStart())"));
+        assert!(code.hlsl.text().contains("gsamCustom : register(s6)"), "{}", code.hlsl.text());
         assert!(code.wgsl.contains("manual path"));
         let notes = code_notes(&plan, &EN);
         assert!(notes.iter().any(|n| n.starts_with("AddressU = BORDER")));
@@ -275,8 +195,12 @@ mod tests {
     #[test]
     fn bias_and_mirror_once_show_the_calls_that_run() {
         let bias = SamplerDesc { mip_lod_bias: -1.0, ..SamplerDesc::default() };
-        assert!(sampler_code(&bias, &plan(&bias, WEB, PlanOptions::default())).wgsl.contains("textureSampleBias"));
+        assert!(
+            sampler_code(&bias, &plan(&bias, WEB, PlanOptions::default()), None).wgsl.contains("textureSampleBias")
+        );
         let once = SamplerDesc { address_v: AddressMode::MirrorOnce, ..SamplerDesc::default() };
-        assert!(sampler_code(&once, &plan(&once, WEB, PlanOptions::default())).wgsl.contains("textureSampleGrad"));
+        assert!(
+            sampler_code(&once, &plan(&once, WEB, PlanOptions::default()), None).wgsl.contains("textureSampleGrad")
+        );
     }
 }

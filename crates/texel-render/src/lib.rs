@@ -10,6 +10,7 @@
 //! (`lit`, `lit_world`, `unlit`) -> `scenes/*` -> `registry`.
 
 pub mod baseline;
+pub mod code;
 pub mod context;
 pub mod dds_upload;
 pub mod error;

@@ -12,7 +12,7 @@ pub struct LitShader {
     pub source: String,
     /// Group 0 binding 1: a scene uniform per frame (the normal-map switches).
     pub pass_extra: Option<wgpu::Buffer>,
-    /// Group 3: each material's normal map (NormalMap.hlsl's `gNormalMap`),
+    /// Group 3: each material's normal map (the NormalMap demo's Default.hlsl reads `gTextureMaps[normalMapIndex]`),
     /// sampled with group 2's sampler.
     pub normal_maps: bool,
     /// Group 3 bindings 1 and 2 (with `normal_maps`): the sky's cube map
@@ -21,7 +21,7 @@ pub struct LitShader {
     /// The shader has `fs_inspect`, the texel inspector's pass.
     pub inspect: bool,
     /// Its lighting is chapter 9's Default.hlsl, which the inspector
-    /// recomputes on the CPU (NormalMap.hlsl's bumped, reflected lighting it does not).
+    /// recomputes on the CPU (the NormalMap demo's bumped, reflected lighting it does not).
     pub book_lighting: bool,
 }
 

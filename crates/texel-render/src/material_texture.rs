@@ -159,6 +159,8 @@ impl MaterialTexture {
                     },
                     heap_index,
                     heap_size,
+                    dimension: texel_core::lecture::code_path::SrvDimension::Texture2D,
+                    shown_layer: 0,
                 }
             }
         }

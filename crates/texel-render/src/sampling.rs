@@ -157,6 +157,8 @@ impl SampledTexture {
             mip_levels: self.info.mip_levels,
             heap_index,
             heap_size,
+            dimension: texel_core::lecture::code_path::SrvDimension::Texture2D,
+            shown_layer: 0,
         }
     }
 }

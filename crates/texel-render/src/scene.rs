@@ -12,6 +12,7 @@ use crate::target::RenderTarget;
 use texel_core::camera::OrbitCamera;
 use texel_core::d3d12_sampler::SamplerDesc;
 use texel_core::lecture::book_text::BookText;
+use texel_core::lecture::code_path::{CodeFacts, Demo};
 use texel_core::scenes::AnyState;
 use texel_core::state::{LitView, TextureTransforms};
 
@@ -98,6 +99,9 @@ pub struct SceneEntry {
     /// The complete WGSL the scene compiles (its pipelines use the same
     /// function, so the naga test checks exactly what runs).
     pub shader_source: fn() -> String,
+    /// The book's demo whose project the scene's D3D12 code goes into (the
+    /// Crate for the scenes that are not demos of the book).
+    pub demo: Demo,
     pub goldens: Goldens,
 }
 
@@ -132,6 +136,18 @@ pub struct FrameInfo {
     /// is far behind `time` catches up over several frames instead of
     /// freezing the UI. Off (CLI, tests), every frame is exactly `time`.
     pub interactive: bool,
+}
+
+/// A lit scene's code facts in `demo`: its first material's texture, its materials in heap order.
+pub fn lit_code_facts<S: Scene + ?Sized>(scene: &S, demo: Demo) -> Option<CodeFacts> {
+    let view = scene.state().lit_view()?;
+    let world = scene.lit_world()?;
+    Some(CodeFacts {
+        demo,
+        texture: world.texture_facts(0, view)?,
+        materials: world.material_names(),
+        normal_map: None,
+    })
 }
 
 /// The files a scene opens: a file dialog's `accept` list.
@@ -200,11 +216,11 @@ pub trait Scene {
     fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
         None
     }
-    /// The texture on screen (a lit scene's first material's), for the
-    /// lecture's D3D12 code path with live values.
-    fn texture_facts(&self) -> Option<texel_core::lecture::code_path::TextureFacts> {
-        let view = self.state().lit_view()?;
-        self.lit_world().and_then(|world| world.texture_facts(0, view))
+    /// What the lecture's D3D12 code path shows with live values: the
+    /// book's demo the code goes into and the texture on screen (a lit
+    /// scene's is [`lit_code_facts`]).
+    fn code_facts(&self) -> Option<CodeFacts> {
+        None
     }
     /// Which files [`Scene::open_file`] takes, as a file dialog's `accept`
     /// list (".dds" or [`IMAGE_FILES`]); `None` when it takes none. Lit

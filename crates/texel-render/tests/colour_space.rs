@@ -116,10 +116,10 @@ fn the_split_view_is_the_book_on_the_left_and_srgb_correct_on_the_right() {
 fn mip_levels_follow_the_switch_and_the_code_path_says_so() {
     let gpu = gpu();
     let mut scene = (registry::find("shapes").expect("shapes").create)(&gpu).expect("scene");
-    let facts = scene.texture_facts().expect("a texture");
+    let facts = scene.code_facts().expect("a texture").texture;
     assert_eq!((facts.mip_levels, facts.dxgi_format.as_str()), (1, "R8G8B8A8_UNORM"), "bricks0 as the book's file");
     apply_assignments(scene.as_mut(), &["mip_levels.bricks0=full", "colour_space=srgb_correct"]).expect("state");
-    let facts = scene.texture_facts().expect("a texture");
+    let facts = scene.code_facts().expect("a texture").texture;
     assert_eq!((facts.mip_levels, facts.dxgi_format.as_str()), (9, "R8G8B8A8_UNORM_SRGB"));
 }
 

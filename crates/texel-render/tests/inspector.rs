@@ -59,7 +59,7 @@ fn the_cpu_reference_gives_what_the_gpu_sampled_across_each_scene() {
                     report.reference.report.clamped_lod
                 );
                 worst = worst.max(report.difference);
-                // NormalMap.hlsl's bumped, reflected lighting is not recomputed on the CPU.
+                // the NormalMap demo's bumped, reflected lighting is not recomputed on the CPU.
                 let lit_difference = report.lit_difference.unwrap_or(0.0);
                 assert_eq!(report.lighting.is_some(), name != "normal-map", "{name}");
                 worst_lit = worst_lit.max(lit_difference);

@@ -7,8 +7,11 @@ use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
 use std::time::Instant;
 
-/// What a fresh machine needs for the native rendering tests and the browser tests.
-const TEST_DEBIAN_PACKAGES: [&str; 3] = ["mesa-vulkan-drivers", "libvulkan1", "chromium"];
+/// What a fresh machine needs for the native rendering tests, the D3D12 code
+/// checks (g++ against Microsoft's DirectX-Headers, glslang's HLSL front end;
+/// `crates/texel-app/tests/d3d12_code.rs`) and the browser tests.
+const TEST_DEBIAN_PACKAGES: [&str; 6] =
+    ["mesa-vulkan-drivers", "libvulkan1", "g++", "directx-headers-dev", "glslang-tools", "chromium"];
 
 pub fn serve() -> anyhow::Result<()> {
     install::web_tools()?;

@@ -55,11 +55,12 @@ impl TexelApp {
             self.cpu_totals.lap("sampler", now_seconds());
             let plan = texel_render::sampling::plan_for(&self.gpu.caps, sampler);
             let desc = *sampler;
-            let texture = self.scene.texture_facts();
-            let back_buffer = self.scene.state().lit_view().map(|view| view.colour_space);
             let selected = &mut self.code_tab;
+            let (scene, caps) = (&mut self.scene, &self.gpu.caps);
+            // Made only while the section is open: it is text for the eye, not per-frame state.
             egui::CollapsingHeader::new(words.section_code).default_open(false).show(ui, |ui| {
-                panels::code::path_ui(ui, selected, texture.as_ref(), &desc, &plan, back_buffer);
+                let code = texel_render::code::scene_code(scene.as_mut(), caps, crate::lecture_text().code);
+                panels::code::path_ui(ui, selected, code.as_ref(), &desc, &plan);
             });
             self.lap("code path");
         }
@@ -73,7 +74,8 @@ impl TexelApp {
         }
         let time = self.clock.time;
         if let Some(facet) = self.scene.texture_transforms_mut() {
-            section(ui, words.section_texture_transform, |ui| self.transform_panel.ui(ui, facet, time));
+            let demo = self.entry.demo;
+            section(ui, words.section_texture_transform, |ui| self.transform_panel.ui(ui, facet, time, demo));
             self.lap("texture transform");
         }
         if let Some(camera) = self.scene.camera_mut() {

@@ -153,14 +153,13 @@ pub static EN: UiText = UiText {
     normal_light_orbits: "Key light orbits",
     normal_light_angle: "key light angle",
     normal_light_angle_at_zero: "key light angle at time 0",
-    normal_code_hlsl: "HLSL (the lecture's NormalMap.hlsl)",
+    normal_code_hlsl: "HLSL (the NormalMap demo's Default.hlsl)",
     normal_code_wgsl: "WGSL (what runs here)",
     normal_code_column_major: "WGSL matrices are column-major: mat3x3(T, B, N) * normal_t is HLSL's mul(normalT, float3x3(T, B, N)).",
 
     // The sampler panel (`panels/sampler.rs`). `D3D12_SAMPLER_DESC` field names (Filter, AddressU, BorderColor,
     // MipLODBias, ...) stay as they are.
     sampler_static: "Static sampler",
-    sampler_custom: "Custom D3D12_SAMPLER_DESC (none of the book's s0-s5).",
     sampler_point: "point",
     sampler_linear: "linear",
     sampler_min: "min",

@@ -153,14 +153,13 @@ pub static KO: UiText = UiText {
     normal_light_orbits: "주 조명 공전",
     normal_light_angle: "주 조명 각도",
     normal_light_angle_at_zero: "시간 0에서의 주 조명 각도",
-    normal_code_hlsl: "HLSL (강의의 NormalMap.hlsl)",
+    normal_code_hlsl: "HLSL (NormalMap 예제의 Default.hlsl)",
     normal_code_wgsl: "WGSL (여기서 실행되는 코드)",
     normal_code_column_major: "WGSL 행렬은 열 우선입니다: mat3x3(T, B, N) * normal_t는 HLSL의 mul(normalT, float3x3(T, B, N))과 같습니다.",
 
     // The sampler panel (`panels/sampler.rs`). `D3D12_SAMPLER_DESC` field names (Filter, AddressU, BorderColor,
     // MipLODBias, ...) stay as they are.
     sampler_static: "정적 샘플러",
-    sampler_custom: "사용자 지정 D3D12_SAMPLER_DESC (책의 s0-s5 중 어느 것도 아님).",
     sampler_point: "점",
     sampler_linear: "선형",
     sampler_min: "축소",

@@ -182,7 +182,6 @@ pub struct UiText {
     /// The sampler panel (`panels/sampler.rs`). `D3D12_SAMPLER_DESC` field names (Filter, AddressU, BorderColor,
     /// MipLODBias, ...) stay as they are.
     pub sampler_static: &'static str,
-    pub sampler_custom: &'static str,
     pub sampler_point: &'static str,
     pub sampler_linear: &'static str,
     pub sampler_min: &'static str,

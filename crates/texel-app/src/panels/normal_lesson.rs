@@ -5,17 +5,6 @@
 use glam::Vec3;
 use texel_core::lecture::catalogue::Catalogue;
 
-/// The C++ input layout of the book's normal-mapped vertex (Pos, Normal, TexC, TangentU).
-const INPUT_LAYOUT: &str = "struct Vertex { XMFLOAT3 Pos; XMFLOAT3 Normal; XMFLOAT2 TexC; XMFLOAT3 TangentU; };\n\n\
-mInputLayout =\n{\n\
-\x20   { \"POSITION\", 0, DXGI_FORMAT_R32G32B32_FLOAT, 0, 0, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 },\n\
-\x20   { \"NORMAL\", 0, DXGI_FORMAT_R32G32B32_FLOAT, 0, 12, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 },\n\
-\x20   { \"TEXCOORD\", 0, DXGI_FORMAT_R32G32_FLOAT, 0, 24, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 },\n\
-\x20   { \"TANGENT\", 0, DXGI_FORMAT_R32G32B32_FLOAT, 0, 32, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 },\n\
-};\n\n\
-// NormalMap.hlsl\n\
-struct VertexIn { float3 PosL : POSITION; float3 NormalL : NORMAL; float2 TexC : TEXCOORD; float3 TangentL : TANGENT; };\n";
-
 /// What runs here: texel_core::mesh::Vertex and its wgpu layout (texel_render::lit).
 const WGPU_LAYOUT: &str = "// texel_core::mesh::Vertex { position, normal, tangent, uv } (44 bytes)\n\
 wgpu::VertexBufferLayout {\n\
@@ -32,7 +21,8 @@ fn code(ui: &mut egui::Ui, text: &str) {
 
 pub fn input_layout_ui(ui: &mut egui::Ui, text: &Catalogue) {
     ui.strong(text.layout_title);
-    code(ui, INPUT_LAYOUT);
+    let (cpp, hlsl) = texel_core::lecture::code_path::normal_map::input_layout();
+    code(ui, &format!("{}\n{}", cpp.text(), hlsl.text()));
     code(ui, WGPU_LAYOUT);
 }
 

@@ -30,7 +30,7 @@ pub const PANEL: super::OptionsPanel = super::OptionsPanel {
         super::section(ui, words.section_normal_mapping, |ui| self::ui(ui, &mut state.normal_map));
         egui::CollapsingHeader::new(words.section_normal_map_code)
             .default_open(false)
-            .show(ui, super::normal_map_code::ui);
+            .show(ui, |ui| super::normal_map_code::ui(ui, &state.normal_map));
         true
     },
     opens_files: false,

@@ -1,43 +1,26 @@
-//! The normal-map code panel: the lecture's HLSL (NormalMap.hlsl: VertexIn
-//! with TangentU, NormalSampleToWorldSpace) beside the WGSL that runs here,
-//! cut from the scene's own shader so the two cannot drift apart.
+//! The normal-map code panel: the lecture's HLSL (the NormalMap demo's
+//! Default.hlsl: VertexIn with TangentU, NormalSampleToWorldSpace, the pixel
+//! shader's lines, for the options on screen; texel-core writes it and the
+//! test suite compiles it) beside the WGSL that runs here, cut from the
+//! scene's own shader so the two cannot drift apart.
 
+use texel_core::lecture::code_path::NormalMapShader;
+use texel_core::lecture::code_path::normal_map::lecture_listing;
+use texel_core::scenes::normal_map::NormalMapOptions;
 use texel_render::scenes::normal_map::SHADER;
 
-/// The book's NormalMap.hlsl, the parts the lecture's slides show.
-pub const LECTURE_HLSL: &str = "struct VertexIn
-{
-    float3 PosL     : POSITION;
-    float3 NormalL  : NORMAL;
-    float2 TexC     : TEXCOORD;
-    float3 TangentU : TANGENT;
-};
-
-// Transforms a normal map sample to world space.
-float3 NormalSampleToWorldSpace(float3 normalMapSample, float3 unitNormalW, float3 tangentW)
-{
-    // Uncompress each component from [0,1] to [-1,1].
-    float3 normalT = 2.0f*normalMapSample - 1.0f;
-
-    // Build orthonormal basis.
-    float3 N = unitNormalW;
-    float3 T = normalize(tangentW - dot(tangentW, N)*N);
-    float3 B = cross(N, T);
-
-    float3x3 TBN = float3x3(T, B, N);
-
-    // Transform from tangent space to world space.
-    float3 bumpedNormalW = mul(normalT, TBN);
-
-    return bumpedNormalW;
+/// The shader's options as the code path takes them.
+pub fn shader_options(options: &NormalMapOptions) -> NormalMapShader {
+    let mut options = options.clone();
+    options.sanitize();
+    NormalMapShader {
+        enabled: options.enabled,
+        strength: options.strength,
+        flip_green: options.flip_green,
+        two_channel: options.two_channel,
+        reflections: options.reflections,
+    }
 }
-
-// In the pixel shader:
-float4 normalMapSample = gNormalMap.Sample(gsamAnisotropicWrap, pin.TexC);
-float3 bumpedNormalW = NormalSampleToWorldSpace(normalMapSample.rgb, pin.NormalW, pin.TangentW);
-// Alpha of the normal map is the gloss mask.
-const float shininess = (1.0f - roughness) * normalMapSample.a;
-";
 
 /// The WGSL functions (and structs) named `names`, cut from `source`: each
 /// from its `fn name(` or `struct name {` line to the closing brace at column 0.
@@ -66,10 +49,11 @@ pub fn excerpt(source: &str, names: &[&str]) -> String {
     out
 }
 
-pub fn ui(ui: &mut egui::Ui) {
+pub fn ui(ui: &mut egui::Ui, options: &NormalMapOptions) {
     let words = crate::i18n::ui();
+    let hlsl = lecture_listing(&shader_options(options)).text();
     let wgsl = excerpt(SHADER, &["VertexIn", "decode_tangent_normal", "normal_sample_to_world_space"]);
-    for (title, text) in [(words.normal_code_hlsl, LECTURE_HLSL), (words.normal_code_wgsl, wgsl.as_str())] {
+    for (title, text) in [(words.normal_code_hlsl, hlsl.as_str()), (words.normal_code_wgsl, wgsl.as_str())] {
         ui.horizontal(|ui| {
             ui.strong(title);
             if ui.small_button(words.copy).clicked() {

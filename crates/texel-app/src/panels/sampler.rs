@@ -57,7 +57,8 @@ fn presets_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
         }
     });
     if current.is_none() {
-        ui.weak(text.sampler_custom);
+        // Where such a sampler goes: a seventh static sampler, or a sampler heap, and why.
+        ui.weak(texel_core::lecture::code_path::sampler::binding_note(desc, crate::lecture_text().code));
     }
 }
 
@@ -109,6 +110,16 @@ fn filter_ui(ui: &mut egui::Ui, desc: &mut SamplerDesc) {
             }
         });
     });
+    if desc.filter.reduction() == FilterReduction::Comparison {
+        // Only a link or `--set` gives a COMPARISON_ filter (WebGPU compares depth textures only): its function.
+        egui::ComboBox::new("sampler_comparison_func", "ComparisonFunc")
+            .selected_text(desc.comparison_func.short_name())
+            .show_ui(ui, |ui| {
+                for func in texel_core::d3d12_sampler::ComparisonFunc::ALL {
+                    ui.selectable_value(&mut desc.comparison_func, func, func.short_name());
+                }
+            });
+    }
     let mut wants_anisotropic = anisotropic;
     if ui.checkbox(&mut wants_anisotropic, "ANISOTROPIC").on_hover_text(text.sampler_anisotropic_hover).changed() {
         desc.filter = if wants_anisotropic { Filter::Anisotropic } else { Filter::MinMagMipLinear };

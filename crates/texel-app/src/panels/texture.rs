@@ -3,7 +3,8 @@
 //! scale, translation and rotation with optional animation, and the 4x4
 //! matrices as the HLSL shader receives them.
 
-use texel_core::lecture::transform_code::{TransformKind, VERTEX_SHADER, cpp};
+use texel_core::lecture::code_path::Demo;
+use texel_core::lecture::transform_code::{TransformKind, cpp, vertex_shader};
 use texel_core::texture_transform::{Pivot, TextureTransform};
 use texel_render::scene::TransformsFacet;
 
@@ -14,7 +15,8 @@ pub struct TransformPanel {
 }
 
 impl TransformPanel {
-    pub fn ui(&mut self, ui: &mut egui::Ui, facet: TransformsFacet<'_>, time: f32) {
+    /// `demo`: the book's project the code goes into.
+    pub fn ui(&mut self, ui: &mut egui::Ui, facet: TransformsFacet<'_>, time: f32, demo: Demo) {
         let TransformsFacet { transforms, links } = facet;
         if links.is_empty() {
             return;
@@ -36,7 +38,7 @@ impl TransformPanel {
             |ui| {
                 let transform = transforms.objects.entry(object.to_owned()).or_default();
                 transform_ui(ui, transform, time, object);
-                code_ui(ui, TransformKind::Object, object, transform);
+                code_ui(ui, TransformKind::Object, object, transform, demo);
             },
         );
         egui::CollapsingHeader::new(crate::i18n::fill(text.transform_mat_header, &[&material]))
@@ -44,7 +46,7 @@ impl TransformPanel {
             .show(ui, |ui| {
                 let transform = transforms.materials.entry(material.to_owned()).or_default();
                 transform_ui(ui, transform, time, material);
-                code_ui(ui, TransformKind::Material, material, transform);
+                code_ui(ui, TransformKind::Material, material, transform, demo);
             });
     }
 }
@@ -94,12 +96,12 @@ pub fn matrix_ui(ui: &mut egui::Ui, rows: &[[f32; 4]; 4], id: &str) {
 }
 
 /// The C++ that builds this transform and the HLSL that applies it, with the current values.
-fn code_ui(ui: &mut egui::Ui, kind: TransformKind, name: &str, transform: &TextureTransform) {
+fn code_ui(ui: &mut egui::Ui, kind: TransformKind, name: &str, transform: &TextureTransform, demo: Demo) {
     egui::CollapsingHeader::new(crate::lecture_text().transform_code)
         .id_salt(("transform_code", name))
         .default_open(false)
         .show(ui, |ui| {
-            for text in [cpp(kind, name, transform), VERTEX_SHADER.to_owned()] {
+            for text in [cpp(kind, name, transform, demo).text(), vertex_shader(demo).text()] {
                 if ui.small_button(crate::i18n::ui().copy).clicked() {
                     ui.ctx().copy_text(text.clone());
                 }

@@ -103,6 +103,8 @@ pub struct Catalogue {
     pub book: &'static super::book_text::BookText,
     /// The sampler and code panels' explanations (the anisotropy rule, WebGPU's support, the emulations).
     pub sampler: &'static super::sampler_text::SamplerText,
+    /// The code path's step titles and the words beside the code.
+    pub code: &'static super::code_text::CodeText,
     /// The texel inspector's report.
     pub inspect: &'static super::inspect_text::InspectText,
     /// The DDS viewer's descriptions.
@@ -207,6 +209,7 @@ pub static EN: Catalogue = Catalogue {
     },
     book: &super::book_text::EN,
     sampler: &super::sampler_text::EN,
+    code: &super::code_text::EN,
     inspect: &super::inspect_text::EN,
     dds: &super::dds_text::EN,
     lessons: &[

@@ -80,6 +80,7 @@ pub static KO: Catalogue = Catalogue {
     },
     book: &super::book_text_ko::KO,
     sampler: &super::sampler_text_ko::KO,
+    code: &super::code_text_ko::KO,
     inspect: &super::inspect_text_ko::KO,
     dds: &super::dds_text_ko::KO,
     lessons: &[
@@ -273,6 +274,7 @@ pub static KO: Catalogue = Catalogue {
 mod tests {
     use super::super::book_text::{self, BookText};
     use super::super::catalogue::{self, Catalogue, ChannelTypeText};
+    use super::super::code_text::CodeText;
     use super::super::dds_text::{self, DdsText};
     use super::super::inspect_text::{self, InspectText};
     use super::super::language::Language;
@@ -316,7 +318,7 @@ mod tests {
             compression_normal, compression_stored, compression_decoded, compression_error, compression_typo,
             layout_title, code_sampler_tab, code_live_values, code_d3d12, code_wgpu, transform_code,
             sample_files, grid_title, grid_show, grid_rule, waves_seed, waves_disturbances,
-        } skip { channel_types, book, sampler, inspect, dds, lessons });
+        } skip { channel_types, book, sampler, code, inspect, dds, lessons });
         all.extend(top.into_iter().map(|(field, text)| (field.to_owned(), Kind::Prose, text)));
         let channel_types = strings!(&catalogue.channel_types, ChannelTypeText {
             float, unorm, snorm, uint, sint, typeless, unorm_srgb, block_compressed,
@@ -343,6 +345,12 @@ mod tests {
             note_no_anisotropic_filtering, note_max_anisotropy_range,
         } skip {});
         all.extend(sampler.into_iter().map(|(field, text)| (format!("sampler.{field}"), Kind::Prose, text)));
+        let code: &'static CodeText = catalogue.code;
+        let code = strings!(code, CodeText {
+            load, srv, materials, root_signature, back_buffer, draw, shader, texconv, binding_book, binding_seventh,
+            binding_heap, out_of_range,
+        } skip {});
+        all.extend(code.into_iter().map(|(field, text)| (format!("code.{field}"), Kind::Prose, text)));
         let inspect: &'static InspectText = catalogue.inspect;
         let inspect = strings!(inspect, InspectText {
             row_pixel, row_object, row_mesh_uv, row_tex_c, derivative, lod, step_one, step_many, magnified,

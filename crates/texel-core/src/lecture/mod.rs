@@ -8,6 +8,8 @@ pub mod book_text_ko;
 pub mod catalogue;
 pub mod catalogue_ko;
 pub mod code_path;
+pub mod code_text;
+pub mod code_text_ko;
 pub mod dds_text;
 pub mod dds_text_ko;
 pub mod formats;

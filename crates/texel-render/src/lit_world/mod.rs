@@ -1,7 +1,7 @@
 //! A lit, textured world: the book's demos are lists of render items (mesh,
 //! world matrix, material with a texture) drawn with one shader. Scenes
 //! describe their items; this draws them, with the chapter 9 Default.hlsl
-//! or a scene's own lit shader (the normal-map scene's NormalMap.hlsl, whose
+//! or a scene's own lit shader (the normal-map scene's, after the NormalMap demo's Default.hlsl, whose
 //! materials also carry a normal map and see the sky's cube map).
 //!
 //! Each frame follows the state's [`LitView`]: its materials, ambient light,
@@ -264,6 +264,11 @@ impl LitWorld {
         if let Some((item, _)) = self.objects.get_mut(index) {
             item.world_from_object = world_from_object;
         }
+    }
+
+    /// The materials' names in SRV heap order.
+    pub fn material_names(&self) -> Vec<String> {
+        self.materials.iter().map(|m| m.name.to_owned()).collect()
     }
 
     pub fn material_name(&self, index: usize) -> Option<&'static str> {

@@ -38,6 +38,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(AddressModesScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<AddressModesState>,
     shader_source,
+    demo: texel_core::lecture::code_path::Demo::Crate,
     goldens: Goldens::new(&[
         GoldenState::new("wrap", &[]),
         GoldenState::new("mirror", &["sampler.address_u=mirror", "sampler.address_v=mirror"]),
@@ -188,8 +189,9 @@ impl Scene for AddressModesScene {
         Some(&mut self.state)
     }
 
-    fn texture_facts(&self) -> Option<texel_core::lecture::code_path::TextureFacts> {
-        self.panels.first().map(|panel| panel.texture.texture().facts(0, 1))
+    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
+        (self.panels.first().map(|panel| panel.texture.texture().facts(0, 1)))
+            .map(texel_core::lecture::code_path::CodeFacts::crate_demo)
     }
 
     fn labels(&self, width: u32, height: u32) -> Vec<Label> {

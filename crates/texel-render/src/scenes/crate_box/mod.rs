@@ -32,6 +32,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(CrateScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<CrateState>,
     shader_source: crate::lit::chapter_9_source,
+    demo: texel_core::lecture::code_path::Demo::Crate,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
         GoldenState::new("srgb-correct", &["colour_space=srgb_correct"]),
@@ -89,6 +90,10 @@ impl Scene for CrateScene {
 
     fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
         LINKS
+    }
+
+    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
+        crate::scene::lit_code_facts(self, ENTRY.demo)
     }
 
     fn lit_world(&self) -> Option<&LitWorld> {

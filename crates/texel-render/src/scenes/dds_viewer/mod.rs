@@ -33,6 +33,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(DdsViewerScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<DdsViewState>,
     shader_source,
+    demo: texel_core::lecture::code_path::Demo::Crate,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
         GoldenState::new("mip-3-zoom-8-grid", &["mip=3", "zoom=8"]),
@@ -322,10 +323,25 @@ impl Scene for DdsViewerScene {
     }
 
     /// The open file, as the book would load it (the viewer itself shows a CPU decode).
-    fn texture_facts(&self) -> Option<texel_core::lecture::code_path::TextureFacts> {
+    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
+        use texel_core::lecture::code_path::{CodeFacts, SrvDimension, TextureFacts};
         let facet = &self.options.facet;
         let info = &facet.info;
-        Some(texel_core::lecture::code_path::TextureFacts {
+        let state = &facet.state;
+        let (dimension, shown_layer) = if info.is_volume {
+            (SrvDimension::Texture3D { depth: info.depth }, state.slice)
+        } else if info.is_cube && info.array_size > 1 {
+            (SrvDimension::TextureCubeArray { cubes: info.array_size }, state.layer)
+        } else if info.is_cube {
+            (SrvDimension::TextureCube, 0)
+        } else if info.array_size > 1 {
+            (SrvDimension::Texture2DArray { array_size: info.array_size }, state.layer)
+        } else if info.dimension == "1D" {
+            (SrvDimension::Texture1D, 0)
+        } else {
+            (SrvDimension::Texture2D, 0)
+        };
+        Some(CodeFacts::crate_demo(TextureFacts {
             name: facet.name.split(' ').next().unwrap_or("texture").to_owned(),
             dxgi_format: info.format.to_string(),
             wgpu_format: format!("{:?}", facet.gpu_format),
@@ -334,7 +350,9 @@ impl Scene for DdsViewerScene {
             mip_levels: info.mip_levels,
             heap_index: 0,
             heap_size: 1,
-        })
+            dimension,
+            shown_layer,
+        }))
     }
 
     fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {

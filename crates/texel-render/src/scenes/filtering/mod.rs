@@ -43,6 +43,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(FilteringScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<FilteringState>,
     shader_source,
+    demo: texel_core::lecture::code_path::Demo::Crate,
     goldens: Goldens::new(&[
         GoldenState::new("trilinear", &[]),
         GoldenState::new("point", &["sampler.filter=MIN_MAG_MIP_POINT"]),
@@ -178,8 +179,8 @@ impl Scene for FilteringScene {
     }
 
     /// The ground plane's texture (the close-up's is the second SRV).
-    fn texture_facts(&self) -> Option<texel_core::lecture::code_path::TextureFacts> {
-        Some(self.plane.texture().facts(0, 2))
+    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
+        (Some(self.plane.texture().facts(0, 2))).map(texel_core::lecture::code_path::CodeFacts::crate_demo)
     }
 
     fn accepted_files(&self) -> Option<&'static str> {

@@ -40,6 +40,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(HillsWavesScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<HillsWavesState>,
     shader_source: crate::lit::chapter_9_source,
+    demo: texel_core::lecture::code_path::Demo::TexWaves,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
         GoldenState::new("srgb-correct", &["colour_space=srgb_correct"]),
@@ -190,6 +191,11 @@ impl Scene for HillsWavesScene {
         }
         self.grid.inspect(&self.state.view, at, aspect, time)
     }
+    /// The book's TexWaves demo's code.
+    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
+        crate::scene::lit_code_facts(self, ENTRY.demo)
+    }
+
     fn lit_world(&self) -> Option<&LitWorld> {
         Some(&self.world)
     }

@@ -61,6 +61,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(NormalMapScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<NormalMapState>,
     shader_source,
+    demo: texel_core::lecture::code_path::Demo::NormalMap,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
         GoldenState::new("book-flat", &["normal_map.enabled=false"]),
@@ -86,7 +87,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     ]),
 };
 
-/// The scene's own shader (NormalMap.hlsl), without the shared code.
+/// The scene's own shader (the NormalMap demo's Default.hlsl), without the shared code.
 pub const SHADER: &str = include_str!("shader.wgsl");
 
 /// The complete WGSL the scene compiles: the shared lighting and sampling code, then [`SHADER`].
@@ -191,6 +192,10 @@ pub struct NormalMapScene {
     /// What the sky's cube maps are on the GPU (book, sRGB-correct).
     sky_descriptions: [String; 2],
     sky_is_cube: bool,
+    /// The sky's cube maps and each material's normal map (by material
+    /// index) as the code path describes them.
+    sky_facts: [texel_core::lecture::code_path::TextureFacts; 2],
+    normal_facts: Vec<texel_core::lecture::code_path::TextureFacts>,
     params: UniformBuffer<NormalMapParams>,
     tbn_pipeline: wgpu::RenderPipeline,
     tbn_vertices: wgpu::Buffer,
@@ -216,6 +221,7 @@ impl NormalMapScene {
         let bricks_normal = normal_map_texture(gpu, &label("bricks_nmap"), bricks_normal)?;
         let tile_normal = normal_map_texture(gpu, &label("tile_nmap"), tile_normal)?;
         let flat_normal = normal_map_texture(gpu, &label("default_nmap"), flat_normal)?;
+        let normal_facts = [&bricks_normal, &tile_normal, &flat_normal, &bricks_normal].map(|t| t.facts(0, 1)).to_vec();
         let white = texel_core::RgbaImage::from_pixels(1, 1, vec![255; 4])?;
         let material = |name, colour, normal: &SampledTexture| WorldMaterial {
             normal_map: Some(normal.clone()),
@@ -258,6 +264,8 @@ impl NormalMapScene {
             sky,
             sky_descriptions: cubes.descriptions,
             sky_is_cube: cubes.is_cube,
+            sky_facts: cubes.facts,
+            normal_facts,
             params,
             tbn_vertices,
             tbn_ranges,
@@ -275,6 +283,64 @@ impl NormalMapScene {
     /// with [`normal_map_texture`] so it is UNORM with renormalised mips.
     pub fn set_normal_map(&mut self, gpu: &GpuContext, material: usize, texture: &SampledTexture) {
         self.world.set_normal_map(gpu, material, texture, &self.shader);
+        if let Some(facts) = self.normal_facts.get_mut(material) {
+            *facts = texture.facts(0, 1);
+        }
+    }
+
+    /// The book's NormalMap layout of what is drawn: the 2D maps of the
+    /// layout's materials (each texture once, diffuse then normal), the sky after them.
+    fn normal_map_code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
+        use texel_core::lecture::code_path::{
+            CodeFacts, Demo, NormalMapFacts, NormalMapMaterial, NormalMapShader, TextureFacts,
+        };
+        let view = &self.state.view;
+        let options = self.sane_options();
+        let used: &[usize] = match options.layout {
+            NormalMapLayout::Book => &[0, 1, 2],
+            NormalMapLayout::Stand => &[0, 1, 3],
+        };
+        let mut textures: Vec<TextureFacts> = Vec::new();
+        let mut slot = |facts: TextureFacts| -> u32 {
+            let at = textures.iter().position(|t| t.name == facts.name).unwrap_or_else(|| {
+                textures.push(facts);
+                textures.len() - 1
+            });
+            at as u32
+        };
+        let mut materials = Vec::new();
+        // The generated maps under file names like the book's (bricks2.dds, white1x1.dds, ...); an opened file keeps its own.
+        const BOOK_NAMES: [&str; 4] = ["bricks", "tile", "white1x1", "stone"];
+        for &index in used {
+            let mut diffuse = self.world.texture_facts(index, view)?;
+            if diffuse.name == MATERIALS[index] {
+                diffuse.name = BOOK_NAMES[index].to_owned();
+            }
+            let diffuse = slot(diffuse);
+            let normal = slot(self.normal_facts.get(index)?.clone());
+            materials.push(NormalMapMaterial { name: MATERIALS[index].to_owned(), diffuse, normal });
+        }
+        let heap_size = textures.len() as u32 + 1;
+        for (index, texture) in textures.iter_mut().enumerate() {
+            (texture.heap_index, texture.heap_size) = (index as u32, heap_size);
+        }
+        let mut sky = self.sky_facts[usize::from(view.colour_space.is_srgb())].clone();
+        (sky.heap_index, sky.heap_size) = (heap_size - 1, heap_size);
+        let shown = materials.first()?;
+        let texture = textures.get(shown.diffuse as usize)?.clone();
+        let shader = NormalMapShader {
+            enabled: options.enabled,
+            strength: options.strength,
+            flip_green: options.flip_green,
+            two_channel: options.two_channel,
+            reflections: options.reflections,
+        };
+        Some(CodeFacts {
+            demo: Demo::NormalMap,
+            texture,
+            materials: materials.iter().map(|m| m.name.clone()).collect(),
+            normal_map: Some(NormalMapFacts { textures, sky, materials, shown: 0, shader }),
+        })
     }
 
     /// The options in range: the app edits them directly, so the scene draws
@@ -317,6 +383,10 @@ impl Scene for NormalMapScene {
 
     fn lit_world(&self) -> Option<&LitWorld> {
         Some(&self.world)
+    }
+
+    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
+        self.normal_map_code_facts()
     }
 
     fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {

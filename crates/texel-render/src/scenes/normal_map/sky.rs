@@ -31,6 +31,8 @@ pub struct SkyCubes {
     /// "R8G8B8A8_UNORM cube 256 x 256, 9 mips" and so on, by colour space.
     pub descriptions: [String; 2],
     pub is_cube: bool,
+    /// The cube maps as the code path describes them, by colour space.
+    pub facts: [texel_core::lecture::code_path::TextureFacts; 2],
 }
 
 /// Writes the sky as DDS cube maps and uploads them as the DDS viewer does.
@@ -38,6 +40,7 @@ pub fn cubes(gpu: &GpuContext) -> Result<SkyCubes, RenderError> {
     let mut views = Vec::new();
     let mut descriptions = Vec::new();
     let mut is_cube = true;
+    let mut facts = Vec::new();
     for space in ColourSpace::ALL {
         let bytes = texel_core::sky::cube_dds(CUBE_SIZE, space.is_srgb())?;
         let file = DdsFile::parse_owned(bytes, &DdsLimits::default())?;
@@ -53,6 +56,18 @@ pub fn cubes(gpu: &GpuContext) -> Result<SkyCubes, RenderError> {
             file.height(),
             file.mip_levels()
         ));
+        facts.push(texel_core::lecture::code_path::TextureFacts {
+            name: "sky_cube".to_owned(),
+            dxgi_format: file.format_name().to_owned(),
+            wgpu_format: format!("{:?}", uploaded.texture.format()),
+            width: file.width(),
+            height: file.height(),
+            mip_levels: file.mip_levels(),
+            heap_index: 0,
+            heap_size: 1,
+            dimension: texel_core::lecture::code_path::SrvDimension::TextureCube,
+            shown_layer: 0,
+        });
         views.push(uploaded.view());
     }
     let sampler = gpu.device.create_sampler(&wgpu::SamplerDescriptor {
@@ -69,10 +84,13 @@ pub fn cubes(gpu: &GpuContext) -> Result<SkyCubes, RenderError> {
         views.try_into().map_err(|_| RenderError::FileNotAccepted("the sky has two cube maps".to_owned()))?;
     let [book_text, srgb_text]: [String; 2] =
         descriptions.try_into().map_err(|_| RenderError::FileNotAccepted("the sky has two cube maps".to_owned()))?;
+    let facts: [texel_core::lecture::code_path::TextureFacts; 2] =
+        facts.try_into().map_err(|_| RenderError::FileNotAccepted("the sky has two cube maps".to_owned()))?;
     Ok(SkyCubes {
         environment: Environment { cubes: [book, srgb], sampler },
         descriptions: [book_text, srgb_text],
         is_cube,
+        facts,
     })
 }
 

@@ -34,6 +34,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(ShapesScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<ShapesState>,
     shader_source: crate::lit::chapter_9_source,
+    demo: texel_core::lecture::code_path::Demo::TexColumns,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]).gpu_limits(ONE_LEVEL_GPU_LIMITS),
         GoldenState::new("srgb-correct", &["colour_space=srgb_correct"]).gpu_limits(ONE_LEVEL_GPU_LIMITS),
@@ -125,6 +126,11 @@ impl Scene for ShapesScene {
             return Vec::new();
         }
         self.grid.inspect(&self.state.view, at, aspect, time)
+    }
+
+    /// The book's TexColumns demo's code.
+    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
+        crate::scene::lit_code_facts(self, ENTRY.demo)
     }
 
     fn lit_world(&self) -> Option<&LitWorld> {

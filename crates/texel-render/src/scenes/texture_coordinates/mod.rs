@@ -31,6 +31,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(TextureCoordinatesScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<TextureCoordinatesState>,
     shader_source,
+    demo: texel_core::lecture::code_path::Demo::Crate,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
         GoldenState::new("affine", &["perspective=false"]),
@@ -154,8 +155,8 @@ impl Scene for TextureCoordinatesScene {
         Some(&mut self.state)
     }
 
-    fn texture_facts(&self) -> Option<texel_core::lecture::code_path::TextureFacts> {
-        Some(self.texture.texture().facts(0, 1))
+    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
+        (Some(self.texture.texture().facts(0, 1))).map(texel_core::lecture::code_path::CodeFacts::crate_demo)
     }
 
     fn accepted_files(&self) -> Option<&'static str> {

@@ -1,0 +1,384 @@
+//! The D3D12 C++ and HLSL the code panel and `texel code` show, compiled as
+//! a student would use them: the C++ in the book's framework against
+//! Microsoft's DirectX-Headers (g++), the HLSL in the rest of the demo's
+//! Default.hlsl (glslang's HLSL front end), for every scene's default, every
+//! lesson's start and try step, each static sampler, a seventh static
+//! sampler, a heap sampler, a comparison filter, values out of D3D12's
+//! range, DDS files of every kind (legacy formats too), both colour spaces,
+//! every texture-transform kind and the normal-map scene; and checked for
+//! what a compiler cannot see (`texel_core::lecture::code_path::check`).
+//! The scenes are the real ones, on the test GPU (lavapipe by default).
+
+mod d3d12;
+
+use texel_core::d3d12_sampler::StaticSamplerPreset;
+use texel_core::lecture::code_path::{Demo, Listing, check::check, normal_map};
+use texel_core::lecture::code_text;
+use texel_core::lecture::lessons::LESSONS;
+use texel_core::lecture::transform_code::{TransformKind, cpp, vertex_shader};
+use texel_core::texture_transform::{Pivot, TextureTransform};
+use texel_render::code::{SceneCode, scene_code};
+use texel_render::{GpuContext, Scene, registry};
+
+/// One state to show the code of.
+struct Case {
+    label: String,
+    scene: &'static str,
+    sets: Vec<String>,
+    /// A file the scene opens first.
+    open: Option<(String, Vec<u8>)>,
+}
+
+fn case(label: impl Into<String>, scene: &'static str, sets: &[&str]) -> Case {
+    Case { label: label.into(), scene, sets: sets.iter().map(|s| (*s).to_owned()).collect(), open: None }
+}
+
+/// A legacy DDS file of `width` x `height` with a luminance bit mask (no DXGI name).
+fn legacy_luminance(bits: u32, l_mask: u32, a_mask: u32) -> Vec<u8> {
+    let (width, height) = (8u32, 8u32);
+    let mut bytes = b"DDS ".to_vec();
+    let mut word = |v: u32| bytes.extend_from_slice(&v.to_le_bytes());
+    word(124);
+    word(0x1 | 0x2 | 0x4 | 0x1000 | 0x8); // CAPS | HEIGHT | WIDTH | PIXELFORMAT | PITCH
+    word(height);
+    word(width);
+    word(width * bits / 8);
+    word(0);
+    word(1);
+    for _ in 0..11 {
+        word(0);
+    }
+    word(32);
+    word(0x20000 | if a_mask != 0 { 0x1 } else { 0 }); // LUMINANCE (| ALPHAPIXELS)
+    word(0);
+    word(bits);
+    for mask in [l_mask, 0, 0, a_mask] {
+        word(mask);
+    }
+    word(0x1000);
+    for _ in 0..4 {
+        word(0);
+    }
+    bytes.extend((0..width * height * bits / 8).map(|i| (i * 37 % 251) as u8));
+    bytes
+}
+
+fn cube_array() -> Vec<u8> {
+    use texel_core::dds::{EncodeFormat, EncodeOptions, encode_dds};
+    let faces: Vec<_> = (0..12).map(|i| texel_core::lab::checker(32, 4 + i).expect("face")).collect();
+    encode_dds(&faces, &EncodeOptions { format: EncodeFormat::Rgba8, cube: true, ..EncodeOptions::default() })
+        .expect("a cube map array")
+}
+
+fn cases() -> Vec<Case> {
+    let mut all = Vec::new();
+    for entry in registry::SCENES {
+        all.push(case(format!("{} default", entry.name), entry.name, &[]));
+    }
+    for lesson in LESSONS {
+        let start: Vec<&str> = lesson.set.to_vec();
+        all.push(case(format!("lesson {} start", lesson.id), lesson.scene, &start));
+        for (index, tried) in lesson.tries.iter().enumerate() {
+            let sets: Vec<&str> = start.iter().chain(tried.iter()).copied().collect();
+            all.push(case(format!("lesson {} try {}", lesson.id, index + 1), lesson.scene, &sets));
+        }
+    }
+    for preset in StaticSamplerPreset::all() {
+        let desc = serde_json::to_string(&preset.desc).expect("json");
+        let set = format!("sampler={desc}");
+        all.push(case(format!("crate {}", preset.label()), "crate", &[&set]));
+    }
+    let more: &[(&str, &str, &[&str])] = &[
+        ("seventh static sampler", "crate", &["sampler.filter=MIN_MAG_LINEAR_MIP_POINT", "sampler.mip_lod_bias=-1"]),
+        ("static black border", "address-modes", &["sampler.address_u=border", "sampler.border_color=[0,0,0,1]"]),
+        (
+            "heap border colour",
+            "address-modes",
+            &["sampler.address_u=border", "sampler.border_color=[0.25,0.5,0.75,1]"],
+        ),
+        ("heap border colour, lit", "crate", &["sampler.address_v=border", "sampler.border_color=[1,0,0,1]"]),
+        (
+            "comparison filter",
+            "crate",
+            &["sampler.filter=COMPARISON_MIN_MAG_MIP_LINEAR", "sampler.comparison_func=GREATER_EQUAL"],
+        ),
+        ("comparison anisotropic", "filtering", &["sampler.filter=COMPARISON_ANISOTROPIC"]),
+        (
+            "out of range",
+            "filtering",
+            &["sampler.mip_lod_bias=20", "sampler.min_lod=5", "sampler.max_lod=1", "sampler.filter=ANISOTROPIC"],
+        ),
+        ("border out of range", "address-modes", &["sampler.address_v=border", "sampler.border_color=[2,-1,0.5,1]"]),
+        ("srgb-correct crate", "crate", &["colour_space=srgb_correct"]),
+        ("srgb-correct shapes full mips", "shapes", &["colour_space=srgb_correct", "mip_levels.bricks0=full"]),
+        ("normal map srgb-correct", "normal-map", &["colour_space=srgb_correct"]),
+        (
+            "normal map stand two-channel",
+            "normal-map",
+            &["normal_map.layout=stand", "normal_map.two_channel=true", "normal_map.flip_green=true"],
+        ),
+        (
+            "normal map off, no reflections",
+            "normal-map",
+            &["normal_map.enabled=false", "normal_map.reflections=false", "normal_map.strength=1.5"],
+        ),
+        (
+            "normal map heap sampler",
+            "normal-map",
+            &["sampler.address_u=border", "sampler.border_color=[0.5,0.5,0.5,1]"],
+        ),
+        ("normal map seventh sampler", "normal-map", &["sampler.filter=MIN_MAG_MIP_POINT", "sampler.address_u=mirror"]),
+    ];
+    for (label, scene, sets) in more {
+        all.push(case(*label, scene, sets));
+    }
+    for (name, _) in texel_core::dds::samples::SAMPLES {
+        let bytes = texel_core::dds::samples::generate(name).expect("a sample file");
+        all.push(Case { open: Some((name.to_owned(), bytes)), ..case(format!("dds {name}"), "dds-viewer", &[]) });
+    }
+    let dds: [(&str, Vec<u8>); 4] = [
+        ("cube_array.dds", cube_array()),
+        ("a8l8.dds", legacy_luminance(16, 0xff, 0xff00)),
+        ("a4l4.dds", legacy_luminance(8, 0x0f, 0xf0)),
+        ("l8.dds", legacy_luminance(8, 0xff, 0)),
+    ];
+    for (name, bytes) in dds {
+        all.push(Case { open: Some((name.to_owned(), bytes)), ..case(format!("dds {name}"), "dds-viewer", &[]) });
+    }
+    all.push(Case {
+        open: Some((
+            "sample_array.dds".to_owned(),
+            texel_core::dds::samples::generate("sample_array.dds").expect("array"),
+        )),
+        ..case("dds array, layer 2", "dds-viewer", &["layer=2"])
+    });
+    all
+}
+
+/// The scene of `case` on `gpu`, in its state.
+fn open(gpu: &GpuContext, case: &Case) -> Box<dyn Scene> {
+    let entry = registry::find(case.scene).unwrap_or_else(|err| panic!("{}: {err}", case.label));
+    let mut scene = (entry.create)(gpu).unwrap_or_else(|err| panic!("{}: {err}", case.label));
+    if let Some((name, bytes)) = &case.open {
+        scene.open_file(gpu, name, bytes.clone()).unwrap_or_else(|err| panic!("{}: {err}", case.label));
+    }
+    let sets: Vec<&str> = case.sets.iter().map(String::as_str).collect();
+    texel_render::scene::apply_assignments(scene.as_mut(), &sets).unwrap_or_else(|err| panic!("{}: {err}", case.label));
+    scene
+}
+
+/// Every listing the panels show for this scene: the sampler tab, the
+/// resource path (its C++ steps together, as one project holds them, since
+/// a step may use a member another adds; its HLSL), the texture transforms
+/// of its objects and materials, and the normal-map panel's.
+fn listings(scene: &mut dyn Scene, code: &SceneCode, demo: Demo) -> Vec<Listing> {
+    use texel_core::lecture::code_path::Language;
+    let mut all = vec![code.sampler_code.d3d12_cpp.clone(), code.sampler_code.hlsl.clone()];
+    let mut program = Listing::new(Language::Cpp, demo);
+    for step in &code.steps {
+        match step.d3d12.language {
+            Language::Cpp => program.parts.extend(step.d3d12.parts.iter().cloned()),
+            Language::Hlsl | Language::Command => all.push(step.d3d12.clone()),
+        }
+    }
+    all.push(program);
+    if let Some(facet) = scene.texture_transforms_mut() {
+        for (object, material) in facet.links {
+            let t = facet.transforms.objects.get(*object).copied().unwrap_or_default();
+            all.push(cpp(TransformKind::Object, object, &t, demo));
+            let t = facet.transforms.materials.get(*material).copied().unwrap_or_default();
+            all.push(cpp(TransformKind::Material, material, &t, demo));
+        }
+        all.push(vertex_shader(demo));
+    }
+    if let Some(nm) = &code.facts.normal_map {
+        all.push(normal_map::lecture_listing(&nm.shader));
+    }
+    all
+}
+
+#[test]
+fn the_d3d12_code_compiles_and_means_what_the_state_says() {
+    let toolchain = d3d12::Toolchain::new();
+    let gpu = texel_render::testing::gpu("the D3D12 code test");
+    let mut units = Vec::new();
+    let mut problems = Vec::new();
+    let cases = cases();
+    for case in &cases {
+        let mut scene = open(&gpu, case);
+        let Some(code) = scene_code(scene.as_mut(), &gpu.caps, &code_text::EN) else {
+            // A scene without a texture shows no code path: none of ours.
+            panic!("{}: the scene shows no code", case.label);
+        };
+        let korean = scene_code(scene.as_mut(), &gpu.caps, &code_text::KO).expect("the same scene");
+        let pairs = code.steps.iter().zip(&korean.steps);
+        for (en, ko) in pairs {
+            assert_eq!(en.d3d12, ko.d3d12, "{}: step {} differs between the languages", case.label, en.id);
+        }
+        for problem in check(&code.steps, &code.facts, &code.sampler) {
+            problems.push(format!("{}: {problem}", case.label));
+        }
+        let demo = registry::find(case.scene).expect("scene").demo;
+        assert_eq!(code.facts.demo, demo, "{}: the code's demo is the scene's", case.label);
+        for listing in listings(scene.as_mut(), &code, demo) {
+            for unit in d3d12::units(&listing) {
+                units.push((case.label.clone(), unit));
+            }
+        }
+    }
+    // Every kind of texture transform, in every demo, built, uploaded and animated.
+    let kinds = [
+        TextureTransform { scale: [2.0, 3.0], ..TextureTransform::default() },
+        TextureTransform { translation_per_second: [-0.25, 0.1], ..TextureTransform::default() },
+        TextureTransform {
+            rotation_degrees: 30.0,
+            rotation_degrees_per_second: 45.0,
+            pivot: Pivot::Center,
+            ..TextureTransform::default()
+        },
+        TextureTransform {
+            rotation_degrees: 10.0,
+            translation: [0.5, 0.25],
+            wrap_translation: false,
+            ..TextureTransform::default()
+        },
+    ];
+    for demo in Demo::ALL {
+        for (index, t) in kinds.iter().enumerate() {
+            for kind in [TransformKind::Object, TransformKind::Material] {
+                for unit in d3d12::units(&cpp(kind, "box", t, demo)) {
+                    units.push((format!("{demo:?} {kind:?} transform {index}"), unit));
+                }
+            }
+        }
+    }
+    let (cpp_layout, hlsl_layout) = normal_map::input_layout();
+    for listing in [cpp_layout, hlsl_layout] {
+        for unit in d3d12::units(&listing) {
+            units.push(("the vertex with TangentU".to_owned(), unit));
+        }
+    }
+    assert!(problems.is_empty(), "{} problems:\n{}", problems.len(), problems.join("\n"));
+    let (counts, failures) = toolchain.compile(units);
+    eprintln!(
+        "d3d12 code: {} cases, {} distinct C++ units (g++ against DirectX-Headers) and {} HLSL units (glslang) compiled",
+        cases.len(),
+        counts.cpp,
+        counts.hlsl
+    );
+    if !failures.is_empty() {
+        let shown: Vec<String> = failures
+            .iter()
+            .take(3)
+            .map(|f| {
+                format!(
+                    "== {} (and {} more cases)\n{}\n-- the unit:\n{}",
+                    f.cases[0],
+                    f.cases.len() - 1,
+                    f.output,
+                    f.text
+                )
+            })
+            .collect();
+        panic!("{} units do not compile:\n{}", failures.len(), shown.join("\n\n"));
+    }
+}
+
+/// The `D3D12_<enum>_` values `enum` has in the header the checks compile against.
+fn header_enum(header: &str, name: &str) -> Vec<(String, String)> {
+    let end = header.find(&format!("}} \t{name};")).unwrap_or_else(|| panic!("{name} is not in d3d12.h"));
+    let start = header[..end].rfind("typedef").expect("the enum's typedef");
+    header[start..end]
+        .lines()
+        .filter_map(|line| {
+            let (key, value) = line.trim().trim_end_matches(',').split_once('=')?;
+            Some((key.trim().to_owned(), value.trim().to_owned()))
+        })
+        .collect()
+}
+
+/// The filters, address modes, comparison functions, static border colours
+/// and the static sampler limit the app names are the header's.
+#[test]
+fn the_apps_d3d12_names_are_the_headers() {
+    use texel_core::d3d12_sampler::{AddressMode, ComparisonFunc, Filter, StaticBorderColor};
+    let header = std::fs::read_to_string("/usr/include/directx/d3d12.h")
+        .unwrap_or_else(|err| panic!("/usr/include/directx/d3d12.h: {err}; `apt-get install directx-headers-dev`"));
+    let filters = header_enum(&header, "D3D12_FILTER");
+    let ours: Vec<(String, String)> = Filter::ALL
+        .iter()
+        .map(|f| {
+            let value = f.d3d12_value();
+            (f.d3d12_name().to_owned(), if value == 0 { "0".to_owned() } else { format!("{value:#x}") })
+        })
+        .collect();
+    assert_eq!(ours, filters, "the app's D3D12_FILTER list is the header's");
+    let modes: Vec<String> = header_enum(&header, "D3D12_TEXTURE_ADDRESS_MODE").into_iter().map(|(k, _)| k).collect();
+    assert_eq!(AddressMode::ALL.map(|m| m.d3d12_name().to_owned()).to_vec(), modes);
+    let borders: Vec<String> = header_enum(&header, "D3D12_STATIC_BORDER_COLOR").into_iter().map(|(k, _)| k).collect();
+    assert_eq!(StaticBorderColor::ALL.map(|b| b.d3d12_name().to_owned()).to_vec(), borders);
+    let funcs: Vec<String> = header_enum(&header, "D3D12_COMPARISON_FUNC").into_iter().map(|(k, _)| k).collect();
+    let ours: Vec<String> = ComparisonFunc::ALL.iter().map(|f| f.d3d12_name()).collect();
+    // Newer headers add D3D12_COMPARISON_FUNC_NONE, which the Windows SDK the book builds with lacks.
+    assert_eq!(funcs.iter().filter(|f| *f != "D3D12_COMPARISON_FUNC_NONE").cloned().collect::<Vec<_>>(), ours);
+    assert!(header.contains("#define\tD3D12_MAX_LIVE_STATIC_SAMPLERS\t( 2032 )"), "the 2032 the code's comment names");
+}
+
+/// What the code panel shows in each tab is what `texel code` prints, in
+/// English and in Korean: the same code, the titles in the language.
+#[test]
+fn the_panel_and_texel_code_show_the_same_text_in_both_languages() {
+    use egui_kittest::Harness;
+    use egui_kittest::kittest::Queryable;
+    use texel_core::lecture::language::Language;
+    let gpu = texel_render::testing::gpu("the code panel test");
+    let lesson = LESSONS.iter().find(|l| l.id == "address-modes").expect("the address-modes lesson");
+    for language in [Language::En, Language::Ko] {
+        let catalogue = language.catalogue();
+        let sets: Vec<&str> = lesson.set.iter().chain(lesson.tries[1]).copied().collect();
+        let entry = registry::find(lesson.scene).expect("scene");
+        let mut scene = (entry.create)(&gpu).expect("scene");
+        texel_render::scene::apply_assignments(scene.as_mut(), &sets).expect("the try step");
+        let code = scene_code(scene.as_mut(), &gpu.caps, catalogue.code).expect("code");
+        let printed = std::process::Command::new(env!("CARGO_BIN_EXE_texel"))
+            .args(["code", "--lesson", lesson.id, "--try", "2", "--lang", language.code()])
+            .args(["--adapter", &texel_render::testing::adapter_name()])
+            .output()
+            .expect("texel runs");
+        assert!(printed.status.success(), "{}", String::from_utf8_lossy(&printed.stderr));
+        let printed = String::from_utf8(printed.stdout).expect("UTF-8");
+        let expected = format!(
+            "{}{}",
+            code.sampler_text(catalogue.code_sampler_tab, catalogue.code),
+            texel_core::lecture::code_path::as_text(&code.steps)
+        );
+        assert_eq!(printed, expected, "texel code --lang {}", language.code());
+        assert!(printed.contains(catalogue.code.root_signature) && printed.contains("samplerTable.Init("));
+
+        texel_app::i18n::set_language(language);
+        let (desc, plan) = (code.sampler, code.plan.clone());
+        let shown = code.clone();
+        let mut harness = Harness::builder().with_size(egui::vec2(900.0, 4000.0)).build_ui_state(
+            move |ui, (selected, fonts): &mut (usize, bool)| {
+                if !*fonts {
+                    // The app's fonts for the language (they take effect from the next frame).
+                    texel_app::fonts::ensure_language(ui.ctx(), language);
+                    *fonts = true;
+                    return;
+                }
+                texel_app::panels::code::path_ui(ui, selected, Some(&shown), &desc, &plan);
+            },
+            (0usize, false),
+        );
+        harness.run();
+        harness.run();
+        harness.get_by_value(&code.sampler_code.d3d12_cpp.text());
+        harness.get_by_value(&code.sampler_code.hlsl.text());
+        for step in &code.steps {
+            harness.get_by_label(step.title).click();
+            harness.run();
+            harness.get_by_value(&step.d3d12.text());
+            assert!(printed.contains(&step.d3d12.text()), "texel code prints the {} step the panel shows", step.id);
+        }
+    }
+}

@@ -1,0 +1,359 @@
+//! Chapter 9's layout (Crate, TexColumns, TexWaves): one SRV table at t0
+//! (root parameter 0), cbPerObject b0, cbPass b1, cbMaterial b2, a
+//! material's `DiffuseSrvHeapIndex`, the six static samplers; and what the
+//! sampler on screen adds (a seventh static sampler, or a sampler heap with
+//! its table as root parameter 4).
+
+use super::common::{code_format, file_stem, legacy_load_comment, srv_dimension_lines, variable, wgpu_texture};
+use super::sampler::{self, SAMPLER_HEAP_MEMBER, book_preset_declaration, indent_lines, seventh_static_declaration};
+use super::{CodeStep, Demo, Language, Listing, Placement, StepInput, TextureFacts};
+use crate::d3d12_sampler::{SamplerBinding, SamplerDesc, StaticSamplerPreset};
+use std::fmt::Write as _;
+
+/// The root parameter of the sampler table a heap sampler needs (after the book's four).
+pub const SAMPLER_TABLE_PARAMETER: u32 = 4;
+
+pub(super) fn steps(input: &StepInput<'_>) -> Vec<CodeStep> {
+    let facts = input.facts;
+    vec![
+        CodeStep {
+            id: "load",
+            title: input.text.load,
+            d3d12: load_listing(facts.demo, std::slice::from_ref(&facts.texture)),
+            wgpu: wgpu_texture(&facts.texture),
+        },
+        CodeStep {
+            id: "srv",
+            title: input.text.srv,
+            d3d12: descriptor_heaps(facts.demo, &facts.texture, &facts.materials, input.sampler),
+            wgpu: "// WebGPU has no descriptor heaps: a bind group layout says what a group holds,\n\
+                   // and each texture gets its own bind group (texture view, sampler, params).\n\
+                   let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {\n\
+                   \x20   label: Some(\"texture_layout\"),\n\
+                   \x20   entries: &texel_render::sampling::layout_entries(0),\n\
+                   });\n"
+                .to_owned(),
+        },
+        CodeStep {
+            id: "root-signature",
+            title: input.text.root_signature,
+            d3d12: root_signature(facts.demo, input.sampler),
+            wgpu: "// Group 0: pass constants, group 1: object + material constants,\n\
+                   // group 2: the texture (binding 0), its sampler (1) and SamplingParams (2).\n\
+                   let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {\n\
+                   \x20   label: Some(\"lit\"),\n\
+                   \x20   bind_group_layouts: &[Some(&pass_layout), Some(&object_layout), Some(&texture_layout)],\n\
+                   \x20   immediate_size: 0,\n\
+                   });\n\
+                   // Samplers are objects of their own, made per setting (texel_render::sampling::SamplerCache).\n"
+                .to_owned(),
+        },
+        CodeStep {
+            id: "draw",
+            title: input.text.draw,
+            d3d12: draw(facts.demo, &facts.texture, &facts.materials, input.sampler),
+            wgpu: "pass.set_bind_group(2, &texture_bind_group, &[]); // this material's texture and sampler\n\
+                   mesh.draw(&mut pass);\n"
+                .to_owned(),
+        },
+        CodeStep {
+            id: "shader",
+            title: input.text.shader,
+            d3d12: shader(facts.demo, &facts.texture, input.sampler),
+            wgpu: crate::sampler_code::wgsl(input.sampler, input.plan),
+        },
+    ]
+}
+
+/// `LoadTextures`, loading `textures` (the book's loop for several).
+pub(super) fn load_listing(demo: Demo, textures: &[TextureFacts]) -> Listing {
+    let mut body = String::new();
+    for t in textures {
+        let var = variable(&t.name);
+        let (format, _) = code_format(&t.dxgi_format);
+        body.push_str(&indent_lines(&legacy_load_comment(t), "    "));
+        let _ = write!(
+            body,
+            "    // DXGI_FORMAT_{format}, {w} x {h}{layers}, {m} mip level(s)\n\
+             \x20   auto {var} = std::make_unique<Texture>();\n\
+             \x20   {var}->Name = \"{var}\";\n\
+             \x20   {var}->Filename = L\"../../Textures/{stem}.dds\";\n\
+             \x20   ThrowIfFailed(DirectX::CreateDDSTextureFromFile12(md3dDevice.Get(),\n\
+             \x20       mCommandList.Get(), {var}->Filename.c_str(),\n\
+             \x20       {var}->Resource, {var}->UploadHeap));\n\
+             \x20   mTextures[{var}->Name] = std::move({var});\n",
+            w = t.width,
+            h = t.height,
+            layers = layers_note(t),
+            m = t.mip_levels,
+            stem = file_stem(&t.name),
+        );
+    }
+    let code = format!(
+        "// d3dUtil.h: struct Texture {{ std::string Name; std::wstring Filename;\n\
+         //   Microsoft::WRL::ComPtr<ID3D12Resource> Resource, UploadHeap; }};\n\
+         void {class}::LoadTextures()\n{{\n{body}}}\n",
+        class = demo.class()
+    );
+    Listing::new(Language::Cpp, demo).part(Placement::File, code)
+}
+
+fn layers_note(t: &TextureFacts) -> String {
+    use super::SrvDimension as D;
+    match t.dimension {
+        D::Texture2DArray { array_size } => format!(" x {array_size} slices"),
+        D::TextureCube => " x 6 faces".to_owned(),
+        D::TextureCubeArray { cubes } => format!(" x {cubes} cubes"),
+        D::Texture3D { depth } => format!(" x {depth} (depth)"),
+        D::Texture1D | D::Texture2D => String::new(),
+    }
+}
+
+/// `BuildDescriptorHeaps`: the SRV heap, the SRV of the texture on screen, and a heap sampler where one is needed.
+fn descriptor_heaps(demo: Demo, t: &TextureFacts, materials: &[String], desc: &SamplerDesc) -> Listing {
+    let class = demo.class();
+    let var = variable(&t.name);
+    let (format, _) = code_format(&t.dxgi_format);
+    let heap_size = t.heap_size.max(t.heap_index + 1).max(1);
+    let mut body = format!(
+        "    //\n\
+         \x20   // The SRV heap: one SRV per material's texture.\n\
+         \x20   //\n\
+         \x20   D3D12_DESCRIPTOR_HEAP_DESC srvHeapDesc = {{}};\n\
+         \x20   srvHeapDesc.NumDescriptors = {heap_size};\n\
+         \x20   srvHeapDesc.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;\n\
+         \x20   srvHeapDesc.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;\n\
+         \x20   ThrowIfFailed(md3dDevice->CreateDescriptorHeap(&srvHeapDesc, IID_PPV_ARGS(&mSrvDescriptorHeap)));\n\n\
+         \x20   CD3DX12_CPU_DESCRIPTOR_HANDLE hDescriptor(mSrvDescriptorHeap->GetCPUDescriptorHandleForHeapStart());\n"
+    );
+    if t.heap_index > 0 {
+        let _ = writeln!(
+            body,
+            "    hDescriptor.Offset({}, mCbvSrvDescriptorSize); // heap slot {}",
+            t.heap_index, t.heap_index
+        );
+    }
+    let _ = write!(
+        body,
+        "    auto {var} = mTextures[\"{var}\"]->Resource;\n\n\
+         \x20   D3D12_SHADER_RESOURCE_VIEW_DESC srvDesc = {{}};\n\
+         \x20   srvDesc.Shader4ComponentMapping = D3D12_DEFAULT_SHADER_4_COMPONENT_MAPPING;\n\
+         \x20   srvDesc.Format = DXGI_FORMAT_{format}; // {var}->GetDesc().Format\n\
+         {dimension}\
+         \x20   md3dDevice->CreateShaderResourceView({var}.Get(), &srvDesc, hDescriptor);\n",
+        dimension = srv_dimension_lines(t, "    "),
+    );
+    let others: Vec<String> = materials
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| *i as u32 != t.heap_index)
+        .map(|(i, name)| format!("{name} at slot {i}"))
+        .collect();
+    if !others.is_empty() {
+        let _ =
+            writeln!(body, "    // The other materials' textures get their SRVs the same way: {}.", others.join(", "));
+    }
+    let heap = desc.binding() == SamplerBinding::Heap;
+    if heap {
+        body.push('\n');
+        body.push_str(&sampler::sampler_heap_lines(desc, "    "));
+    }
+    let mut listing = Listing::new(Language::Cpp, demo);
+    if heap {
+        listing =
+            listing.part(Placement::Member { class }, format!("// Beside mSrvDescriptorHeap:\n{SAMPLER_HEAP_MEMBER}"));
+    }
+    listing.part(Placement::File, format!("void {class}::BuildDescriptorHeaps()\n{{\n{body}}}\n"))
+}
+
+/// The book's GetStaticSamplers, the six in full, the one on screen marked.
+pub(super) fn get_static_samplers(class: &str, current: Option<u32>) -> String {
+    let mut text = format!(
+        "std::array<const CD3DX12_STATIC_SAMPLER_DESC, 6> {class}::GetStaticSamplers()\n{{\n\
+         \x20   // Static samplers live in the root signature: no sampler heap. A program may have at most\n\
+         \x20   // D3D12_MAX_LIVE_STATIC_SAMPLERS (2032) unique ones across all its live root signatures,\n\
+         \x20   // and each border is one of the five D3D12_STATIC_BORDER_COLORs (TRANSPARENT_BLACK,\n\
+         \x20   // OPAQUE_BLACK, OPAQUE_WHITE, and OPAQUE_BLACK_UINT / OPAQUE_WHITE_UINT for integer textures).\n"
+    );
+    for preset in StaticSamplerPreset::all() {
+        let mark = if current == Some(preset.register) { " <- the sampler on screen" } else { "" };
+        text.push_str(&book_preset_declaration(preset, "    ", mark));
+        text.push('\n');
+    }
+    text.push_str(
+        "    return { pointWrap, pointClamp, linearWrap, linearClamp, anisotropicWrap, anisotropicClamp };\n}\n",
+    );
+    text
+}
+
+/// The lines of BuildRootSignature that gather the static samplers into
+/// `samplers` (the book's six, and a seventh where the sampler needs one).
+pub(super) fn static_sampler_lines(desc: &SamplerDesc) -> String {
+    match desc.binding() {
+        SamplerBinding::SeventhStatic { .. } => format!(
+            "    auto staticSamplers = GetStaticSamplers();\n\
+             \x20   // The sampler on screen is none of the book's six, but a static sampler can hold it:\n\
+             \x20   // a seventh at s6, passed with the six.\n\
+             {}\
+             \x20   std::array<CD3DX12_STATIC_SAMPLER_DESC, 7> samplers;\n\
+             \x20   std::copy(staticSamplers.begin(), staticSamplers.end(), samplers.begin());\n\
+             \x20   samplers[6] = custom;\n",
+            seventh_static_declaration(desc, "    ")
+        ),
+        SamplerBinding::Book(_) | SamplerBinding::Heap => "    auto samplers = GetStaticSamplers();\n".to_owned(),
+    }
+}
+
+/// The end of every BuildRootSignature: serialise and create.
+pub(super) const SERIALIZE_ROOT_SIGNATURE: &str = "\x20   Microsoft::WRL::ComPtr<ID3DBlob> serializedRootSig = nullptr;
+    Microsoft::WRL::ComPtr<ID3DBlob> errorBlob = nullptr;
+    HRESULT hr = D3D12SerializeRootSignature(&rootSigDesc, D3D_ROOT_SIGNATURE_VERSION_1,
+        serializedRootSig.GetAddressOf(), errorBlob.GetAddressOf());
+    if (errorBlob != nullptr)
+        ::OutputDebugStringA((char*)errorBlob->GetBufferPointer());
+    ThrowIfFailed(hr);
+
+    ThrowIfFailed(md3dDevice->CreateRootSignature(0, serializedRootSig->GetBufferPointer(),
+        serializedRootSig->GetBufferSize(), IID_PPV_ARGS(mRootSignature.GetAddressOf())));
+";
+
+/// `BuildRootSignature` (with the sampler table where a heap sampler needs
+/// it) and `GetStaticSamplers`.
+fn root_signature(demo: Demo, desc: &SamplerDesc) -> Listing {
+    let class = demo.class();
+    let binding = desc.binding();
+    let heap = binding == SamplerBinding::Heap;
+    let count = if heap { 5 } else { 4 };
+    let mut body = String::from(
+        "    CD3DX12_DESCRIPTOR_RANGE texTable;\n\
+         \x20   texTable.Init(D3D12_DESCRIPTOR_RANGE_TYPE_SRV, 1, 0); // one SRV at register t0\n",
+    );
+    if heap {
+        body.push_str(
+            "    // The sampler on screen lives in a sampler heap: a table of one sampler at s6.\n\
+             \x20   CD3DX12_DESCRIPTOR_RANGE samplerTable;\n\
+             \x20   samplerTable.Init(D3D12_DESCRIPTOR_RANGE_TYPE_SAMPLER, 1, 6); // one sampler at register s6\n",
+        );
+    }
+    let _ = write!(
+        body,
+        "\n    CD3DX12_ROOT_PARAMETER slotRootParameter[{count}];\n\
+         \x20   slotRootParameter[0].InitAsDescriptorTable(1, &texTable, D3D12_SHADER_VISIBILITY_PIXEL);\n\
+         \x20   slotRootParameter[1].InitAsConstantBufferView(0); // cbPerObject (b0)\n\
+         \x20   slotRootParameter[2].InitAsConstantBufferView(1); // cbPass (b1)\n\
+         \x20   slotRootParameter[3].InitAsConstantBufferView(2); // cbMaterial (b2)\n"
+    );
+    if heap {
+        let _ = writeln!(
+            body,
+            "    slotRootParameter[{SAMPLER_TABLE_PARAMETER}].InitAsDescriptorTable(1, &samplerTable, D3D12_SHADER_VISIBILITY_PIXEL);"
+        );
+    }
+    body.push('\n');
+    body.push_str(&static_sampler_lines(desc));
+    let _ = write!(
+        body,
+        "    CD3DX12_ROOT_SIGNATURE_DESC rootSigDesc({count}, slotRootParameter,\n\
+         \x20       (UINT)samplers.size(), samplers.data(),\n\
+         \x20       D3D12_ROOT_SIGNATURE_FLAG_ALLOW_INPUT_ASSEMBLER_INPUT_LAYOUT);\n\n\
+         {SERIALIZE_ROOT_SIGNATURE}"
+    );
+    let current = match binding {
+        SamplerBinding::Book(preset) => Some(preset.register),
+        _ => None,
+    };
+    let code = format!("void {class}::BuildRootSignature()\n{{\n{body}}}\n\n{}", get_static_samplers(class, current));
+    Listing::new(Language::Cpp, demo).part(Placement::File, code)
+}
+
+/// `Draw`'s binding lines and `DrawRenderItems`.
+fn draw(demo: Demo, t: &TextureFacts, materials: &[String], desc: &SamplerDesc) -> Listing {
+    let class = demo.class();
+    let heap = desc.binding() == SamplerBinding::Heap;
+    let heaps = if heap {
+        "mSrvDescriptorHeap.Get(), mSamplerHeap.Get() /* the member the SRV step adds */"
+    } else {
+        "mSrvDescriptorHeap.Get()"
+    };
+    let mut draw = format!(
+        "// After OMSetRenderTargets:\n\
+         ID3D12DescriptorHeap* descriptorHeaps[] = {{ {heaps} }};\n\
+         mCommandList->SetDescriptorHeaps(_countof(descriptorHeaps), descriptorHeaps);\n\
+         mCommandList->SetGraphicsRootSignature(mRootSignature.Get());\n\n\
+         auto passCB = mCurrFrameResource->PassCB->Resource();\n\
+         mCommandList->SetGraphicsRootConstantBufferView(2, passCB->GetGPUVirtualAddress()); // cbPass\n"
+    );
+    if heap {
+        let _ = writeln!(
+            draw,
+            "// The sampler table: the one sampler at the start of the sampler heap.\n\
+             mCommandList->SetGraphicsRootDescriptorTable({SAMPLER_TABLE_PARAMETER}, mSamplerHeap->GetGPUDescriptorHandleForHeapStart());"
+        );
+    }
+    let _ = writeln!(draw, "\nDrawRenderItems(mCommandList.Get(), {});", demo.opaque_items());
+    let material = materials.get(t.heap_index as usize).map_or("the material".to_owned(), |m| m.clone());
+    let items = format!(
+        "void {class}::DrawRenderItems(ID3D12GraphicsCommandList* cmdList, const std::vector<RenderItem*>& ritems)\n\
+         {{\n\
+         \x20   UINT objCBByteSize = d3dUtil::CalcConstantBufferByteSize(sizeof(ObjectConstants));\n\
+         \x20   UINT matCBByteSize = d3dUtil::CalcConstantBufferByteSize(sizeof(MaterialConstants));\n\
+         \x20   auto objectCB = mCurrFrameResource->ObjectCB->Resource();\n\
+         \x20   auto matCB = mCurrFrameResource->MaterialCB->Resource();\n\n\
+         \x20   for (size_t i = 0; i < ritems.size(); ++i)\n\
+         \x20   {{\n\
+         \x20       auto ri = ritems[i];\n\
+         \x20       D3D12_VERTEX_BUFFER_VIEW vertexBufferView = ri->Geo->VertexBufferView();\n\
+         \x20       D3D12_INDEX_BUFFER_VIEW indexBufferView = ri->Geo->IndexBufferView();\n\
+         \x20       cmdList->IASetVertexBuffers(0, 1, &vertexBufferView);\n\
+         \x20       cmdList->IASetIndexBuffer(&indexBufferView);\n\
+         \x20       cmdList->IASetPrimitiveTopology(ri->PrimitiveType);\n\n\
+         \x20       // The item's texture: its material's slot in the SRV heap ({material}: DiffuseSrvHeapIndex = {index}).\n\
+         \x20       CD3DX12_GPU_DESCRIPTOR_HANDLE tex(mSrvDescriptorHeap->GetGPUDescriptorHandleForHeapStart());\n\
+         \x20       tex.Offset(ri->Mat->DiffuseSrvHeapIndex, mCbvSrvDescriptorSize);\n\n\
+         \x20       D3D12_GPU_VIRTUAL_ADDRESS objCBAddress = objectCB->GetGPUVirtualAddress() + ri->ObjCBIndex*objCBByteSize;\n\
+         \x20       D3D12_GPU_VIRTUAL_ADDRESS matCBAddress = matCB->GetGPUVirtualAddress() + ri->Mat->MatCBIndex*matCBByteSize;\n\n\
+         \x20       cmdList->SetGraphicsRootDescriptorTable(0, tex);\n\
+         \x20       cmdList->SetGraphicsRootConstantBufferView(1, objCBAddress); // cbPerObject\n\
+         \x20       cmdList->SetGraphicsRootConstantBufferView(3, matCBAddress); // cbMaterial\n\n\
+         \x20       cmdList->DrawIndexedInstanced(ri->IndexCount, 1, ri->StartIndexLocation, ri->BaseVertexLocation, 0);\n\
+         \x20   }}\n\
+         }}\n",
+        index = t.heap_index,
+    );
+    Listing::new(Language::Cpp, demo).part(Placement::In { class, function: "Draw" }, draw).part(Placement::File, items)
+}
+
+/// Chapter 9's Default.hlsl: the texture and sampler declarations and the pixel shader.
+fn shader(demo: Demo, t: &TextureFacts, desc: &SamplerDesc) -> Listing {
+    let mut declarations = format!("{}    gDiffuseMap : register(t0);\n", t.dimension.hlsl_type());
+    let binding = desc.binding();
+    if matches!(binding, SamplerBinding::Book(_)) {
+        declarations
+            .push_str("// The book's Default.hlsl declares all six static samplers (s0-s5); the one on screen:\n");
+    }
+    declarations.push_str(&sampler::hlsl_declaration(desc));
+    if demo == Demo::Crate && binding == SamplerBinding::Book(StaticSamplerPreset::all()[0]) {
+        declarations
+            .push_str("// (The Crate's Default.hlsl calls it gsamLinear, but s0 is pointWrap: the book's crate is point-filtered.)\n");
+    }
+    let sample =
+        indent_lines(&sampler::sample_lines("gDiffuseMap", t.dimension, t.shown_layer, desc, "gDiffuseAlbedo"), "    ");
+    let ps = format!(
+        "\nfloat4 PS(VertexOut pin) : SV_Target\n\
+         {{\n\
+         {sample}\n\
+         \x20   // Interpolation shortens the normal: make it unit length again.\n\
+         \x20   pin.NormalW = normalize(pin.NormalW);\n\
+         \x20   float3 toEyeW = normalize(gEyePosW - pin.PosW);\n\n\
+         \x20   float4 ambient = gAmbientLight * diffuseAlbedo;\n\
+         \x20   const float shininess = 1.0f - gRoughness;\n\
+         \x20   Material mat = {{ diffuseAlbedo, gFresnelR0, shininess }};\n\
+         \x20   float3 shadowFactor = 1.0f;\n\
+         \x20   float4 directLight = ComputeLighting(gLights, mat, pin.PosW, pin.NormalW, toEyeW, shadowFactor);\n\n\
+         \x20   float4 litColor = ambient + directLight;\n\
+         \x20   litColor.a = diffuseAlbedo.a; // alpha from the diffuse albedo\n\
+         \x20   return litColor;\n\
+         }}\n"
+    );
+    Listing::new(Language::Hlsl, demo).part(Placement::File, format!("{declarations}{ps}"))
+}

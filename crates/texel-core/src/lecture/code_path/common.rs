@@ -1,0 +1,367 @@
+//! What every layout's code shares: the book's variable names, the format
+//! the code can name (legacy files have none), the SRV description of each
+//! dimension, the wgpu texture, the back buffer and texconv steps.
+
+use super::sampler::indent_lines;
+use super::{CodeStep, Demo, Language, Listing, Placement, SrvDimension, TextureFacts};
+use crate::lecture::code_text::CodeText;
+use crate::state::ColourSpace;
+use std::fmt::Write as _;
+
+/// `wood_crate.dds` -> `woodCrateTex` (the book's naming).
+pub fn variable(name: &str) -> String {
+    let stem = name.rsplit(['/', '\\']).next().unwrap_or(name);
+    let stem = stem.split('.').next().unwrap_or(stem);
+    let mut out = String::new();
+    let mut upper = false;
+    for c in stem.chars() {
+        if c.is_ascii_alphanumeric() {
+            if out.is_empty() && c.is_ascii_digit() {
+                out.push('t');
+            }
+            out.push(if upper {
+                c.to_ascii_uppercase()
+            } else if out.is_empty() {
+                c.to_ascii_lowercase()
+            } else {
+                c
+            });
+            upper = false;
+        } else {
+            upper = !out.is_empty();
+        }
+    }
+    if out.is_empty() { "diffuseTex".to_owned() } else { format!("{out}Tex") }
+}
+
+/// The file name without folders and extension, safe in a command line and a path string.
+pub(super) fn file_stem(name: &str) -> String {
+    let stem = name.rsplit(['/', '\\']).next().unwrap_or(name);
+    let stem = stem.split('.').next().unwrap_or(stem);
+    let safe: String = stem.chars().filter(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-')).collect();
+    if safe.is_empty() { "texture".to_owned() } else { safe }
+}
+
+/// A file format without a DXGI name, and what the book's tools make of it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct LegacyFormat {
+    /// The D3D9-style name the file's header gives: `A8L8`.
+    pub file: String,
+    /// What `CreateDDSTextureFromFile12` creates from it; `None` where it
+    /// refuses the file (ERROR_NOT_SUPPORTED: it never converts texels).
+    pub loader: Option<&'static str>,
+    /// What texconv converts it to; `None` where texconv cannot read it either.
+    pub texconv: Option<&'static str>,
+}
+
+/// Whether `name` (without `DXGI_FORMAT_`) is a `DXGI_FORMAT` identifier.
+pub fn is_dxgi_name(name: &str) -> bool {
+    (1..=255u32).any(|n| crate::dds::DxgiFormat(n).name() == name)
+}
+
+/// The legacy format behind a file format name, if it is one (`A8L8 (legacy)`,
+/// or any name that is not a DXGI identifier). The loader's and texconv's
+/// choices follow DDSTextureLoader12's `GetDXGIFormat` and DirectXTex's
+/// legacy table: luminance becomes R8/R8G8/R16, formats that need their
+/// texels expanded only texconv converts.
+pub fn legacy_format(name: &str) -> Option<LegacyFormat> {
+    let bare = name.trim_end_matches(" (legacy)").trim();
+    if bare == name && is_dxgi_name(name) {
+        return None;
+    }
+    let (loader, texconv): (Option<&'static str>, Option<&'static str>) = match bare {
+        "L8" => (Some("R8_UNORM"), Some("R8_UNORM")),
+        "A8L8" | "L8A8" => (Some("R8G8_UNORM"), Some("R8G8_UNORM")),
+        "L16" => (Some("R16_UNORM"), Some("R16_UNORM")),
+        "A4L4" | "X4R4G4B4" => (None, Some("B4G4R4A4_UNORM")),
+        "X1R5G5B5" => (None, Some("B5G5R5A1_UNORM")),
+        "R3G3B2" => (None, Some("B5G6R5_UNORM")),
+        "A8R3G3B2" | "X8B8G8R8" | "R8G8B8" | "B8G8R8" | "R8G8B8_UNORM" | "B8G8R8_UNORM" | "P8" | "A8P8" => {
+            (None, Some("R8G8B8A8_UNORM"))
+        }
+        "UYVY" => (None, Some("YUY2")),
+        // A DXGI-like name the `dds` crate decodes without an exact DXGI twin
+        // (an X channel where DXGI has A): texconv writes the DXGI format.
+        other => (None, static_dxgi_name(other)),
+    };
+    Some(LegacyFormat { file: bare.to_owned(), loader, texconv })
+}
+
+/// `name` as a `&'static str` when it is a DXGI identifier.
+fn static_dxgi_name(name: &str) -> Option<&'static str> {
+    const KNOWN: [&str; 8] = [
+        "B5G5R5A1_UNORM",
+        "B4G4R4A4_UNORM",
+        "B5G6R5_UNORM",
+        "R8G8B8A8_UNORM",
+        "B8G8R8A8_UNORM",
+        "B8G8R8X8_UNORM",
+        "R10G10B10A2_UNORM",
+        "R16G16_UNORM",
+    ];
+    KNOWN.into_iter().find(|known| *known == name)
+}
+
+/// The DXGI format (without the prefix) the code can name for a file in
+/// `format`: the format itself, the loader's for a legacy file it reads,
+/// texconv's for one it does not, or RGBA8 for one only re-saving helps.
+pub fn code_format(format: &str) -> (String, Option<LegacyFormat>) {
+    match legacy_format(format) {
+        None => (format.to_owned(), None),
+        Some(legacy) => {
+            let named = legacy.loader.or(legacy.texconv).unwrap_or("R8G8B8A8_UNORM").to_owned();
+            (named, Some(legacy))
+        }
+    }
+}
+
+/// The comment above the load call for a legacy file: what the loader does with it.
+pub(super) fn legacy_load_comment(t: &TextureFacts) -> String {
+    let Some(legacy) = legacy_format(&t.dxgi_format) else { return String::new() };
+    let stem = file_stem(&t.name);
+    match (legacy.loader, legacy.texconv) {
+        (Some(loader), _) => format!(
+            "// {stem}.dds holds D3DFMT_{file}, which has no DXGI name: CreateDDSTextureFromFile12 creates it as DXGI_FORMAT_{loader}.\n",
+            file = legacy.file
+        ),
+        (None, Some(texconv)) => format!(
+            "// {stem}.dds holds D3DFMT_{file}, which has no DXGI name and CreateDDSTextureFromFile12 refuses\n\
+             // (ERROR_NOT_SUPPORTED): convert it first (the texconv step: -f {texconv}) and load that file.\n",
+            file = legacy.file
+        ),
+        (None, None) => format!(
+            "// {stem}.dds holds {file}, which neither CreateDDSTextureFromFile12 nor texconv reads:\n\
+             // save it again as R8G8B8A8_UNORM (the texconv step) and load that file.\n",
+            file = legacy.file
+        ),
+    }
+}
+
+/// The `D3D12_SHADER_RESOURCE_VIEW_DESC` lines after Format for `t`, each
+/// line after `indent`.
+pub(super) fn srv_dimension_lines(t: &TextureFacts, indent: &str) -> String {
+    let m = t.dimension.union_member();
+    let mut text = format!("srvDesc.ViewDimension = {};\n", t.dimension.d3d12_name());
+    let _ = writeln!(text, "srvDesc.{m}.MostDetailedMip = 0;");
+    let _ = writeln!(text, "srvDesc.{m}.MipLevels = {};", t.mip_levels);
+    match t.dimension {
+        SrvDimension::Texture2DArray { array_size } => {
+            let _ = writeln!(text, "srvDesc.{m}.FirstArraySlice = 0;");
+            let _ = writeln!(text, "srvDesc.{m}.ArraySize = {array_size};");
+            let _ = writeln!(text, "srvDesc.{m}.PlaneSlice = 0;");
+        }
+        SrvDimension::TextureCubeArray { cubes } => {
+            let _ = writeln!(text, "srvDesc.{m}.First2DArrayFace = 0;");
+            let _ = writeln!(text, "srvDesc.{m}.NumCubes = {cubes};");
+        }
+        _ => {}
+    }
+    let _ = writeln!(text, "srvDesc.{m}.ResourceMinLODClamp = 0.0f;");
+    indent_lines(&text, indent)
+}
+
+/// The wgpu texture and view that hold `t` here.
+pub(super) fn wgpu_texture(t: &TextureFacts) -> String {
+    let dimension = match t.dimension {
+        SrvDimension::Texture1D => "D1",
+        SrvDimension::Texture3D { .. } => "D3",
+        _ => "D2",
+    };
+    let layers = t.dimension.layers();
+    let mut text = format!(
+        "let texture = device.create_texture(&wgpu::TextureDescriptor {{\n\
+         \x20   label: Some(\"{stem}\"),\n\
+         \x20   size: wgpu::Extent3d {{ width: {w}, height: {h}, depth_or_array_layers: {layers} }},\n\
+         \x20   mip_level_count: {m},\n\
+         \x20   sample_count: 1,\n\
+         \x20   dimension: wgpu::TextureDimension::{dimension},\n\
+         \x20   format: wgpu::TextureFormat::{wf},\n\
+         \x20   usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,\n\
+         \x20   view_formats: &[],\n\
+         }});\n\
+         // then queue.write_texture(...) once per mip level and layer: there is no upload heap to manage.\n",
+        stem = file_stem(&t.name),
+        w = t.width,
+        h = t.height,
+        m = t.mip_levels,
+        wf = t.wgpu_format,
+    );
+    let _ = write!(
+        text,
+        "let view = texture.create_view(&wgpu::TextureViewDescriptor {{\n\
+         \x20   format: Some(wgpu::TextureFormat::{wf}),\n\
+         \x20   dimension: Some(wgpu::TextureViewDimension::{view}),\n\
+         \x20   base_mip_level: 0,             // MostDetailedMip\n\
+         \x20   mip_level_count: Some({m}),     // MipLevels\n\
+         \x20   ..Default::default()\n\
+         }});\n",
+        wf = t.wgpu_format,
+        view = t.dimension.wgpu_view(),
+        m = t.mip_levels,
+    );
+    text
+}
+
+/// The back buffer a lit scene renders to in its colour space: the book's
+/// UNORM swap chain, or the same buffers viewed as `_SRGB` (a flip-model
+/// swap chain refuses `_SRGB` buffer formats, so the render-target view carries it).
+pub fn back_buffer_step(colour_space: ColourSpace, demo: Demo, text: &CodeText) -> CodeStep {
+    let lines = |lines: &[&str]| lines.iter().map(|line| format!("{line}\n")).collect::<String>();
+    let (d3d12, wgpu) = match colour_space {
+        ColourSpace::Book => (
+            Listing::new(Language::Cpp, demo).part(
+                Placement::Member { class: "D3DApp" },
+                lines(&[
+                    "// D3DApp.h: one format for the swap chain's buffers (CreateSwapChain) and for every",
+                    "// PSO's render target (BuildPSOs: RTVFormats[0] = mBackBufferFormat), without _SRGB:",
+                    "// the pixel shader's result is the stored byte, so lighting runs on the texels' stored values.",
+                    "DXGI_FORMAT mBackBufferFormat = DXGI_FORMAT_R8G8B8A8_UNORM;",
+                ]),
+            ),
+            lines(&[
+                "// The scene target is always TextureFormat::Rgba8UnormSrgb (what the viewport, the CLI and",
+                "// the tests read). As the book, lighting.wgsl's to_target writes srgb_to_linear(result),",
+                "// whose sRGB encoding is the result itself: the byte the book's UNORM back buffer holds.",
+            ]),
+        ),
+        ColourSpace::SrgbCorrect => (
+            Listing::new(Language::Cpp, demo).part(
+                Placement::In { class: "D3DApp", function: "OnResize" },
+                lines(&[
+                    "// A flip-model swap chain keeps its buffers UNORM (DXGI_FORMAT_R8G8B8A8_UNORM); the",
+                    "// render-target views are _SRGB, so the output merger encodes the shader's linear result.",
+                    "// This replaces the loop that creates the RTVs:",
+                    "D3D12_RENDER_TARGET_VIEW_DESC rtvDesc = {};",
+                    "rtvDesc.Format = DXGI_FORMAT_R8G8B8A8_UNORM_SRGB;",
+                    "rtvDesc.ViewDimension = D3D12_RTV_DIMENSION_TEXTURE2D;",
+                    "CD3DX12_CPU_DESCRIPTOR_HANDLE rtvHeapHandle(mRtvHeap->GetCPUDescriptorHandleForHeapStart());",
+                    "for (UINT i = 0; i < SwapChainBufferCount; i++)",
+                    "{",
+                    "    ThrowIfFailed(mSwapChain->GetBuffer(i, IID_PPV_ARGS(&mSwapChainBuffer[i])));",
+                    "    md3dDevice->CreateRenderTargetView(mSwapChainBuffer[i].Get(), &rtvDesc, rtvHeapHandle);",
+                    "    rtvHeapHandle.Offset(1, mRtvDescriptorSize);",
+                    "}",
+                    "// And in BuildPSOs: opaquePsoDesc.RTVFormats[0] = DXGI_FORMAT_R8G8B8A8_UNORM_SRGB;",
+                    "// the colour textures' SRVs use the _SRGB formats (texconv -srgb).",
+                ]),
+            ),
+            lines(&[
+                "// The scene target is TextureFormat::Rgba8UnormSrgb: the hardware encodes what",
+                "// fs_main returns (to_target passes the linear result through).",
+            ]),
+        ),
+    };
+    CodeStep { id: "back-buffer", title: text.back_buffer, d3d12, wgpu }
+}
+
+/// The `texel dds encode --format` name nearest to a DXGI format.
+fn encode_name(dxgi: &str) -> &'static str {
+    match dxgi.split('_').next().unwrap_or("") {
+        "BC1" => "bc1",
+        "BC3" => "bc3",
+        "BC5" => "bc5",
+        "BC7" => "bc7",
+        "B8G8R8A8" => "bgra8",
+        _ => "rgba8",
+    }
+}
+
+/// How `t`'s file is made: texconv from a PNG (texassemble first for cube
+/// maps, arrays and volumes), or the conversion of a legacy file; each flag
+/// passed is explained on a `rem` line, and only those.
+pub(super) fn texconv_step(t: &TextureFacts, text: &CodeText) -> CodeStep {
+    let (format, legacy) = code_format(&t.dxgi_format);
+    let full = crate::mip::full_mip_count(t.width, t.height);
+    let mips = if t.mip_levels == full { "0".to_owned() } else { t.mip_levels.to_string() };
+    let srgb = format.ends_with("_SRGB");
+    let stem = file_stem(&t.name);
+    let mut lines = String::new();
+    let input = if let Some(legacy) = &legacy {
+        let _ = writeln!(
+            lines,
+            "rem {stem}.dds holds {}, which has no DXGI name: texconv rewrites it as {format}.",
+            legacy.file
+        );
+        format!("{stem}.dds")
+    } else {
+        let assemble = match t.dimension {
+            SrvDimension::TextureCube => {
+                Some(("cube", "posx.png negx.png posy.png negy.png posz.png negz.png".to_owned()))
+            }
+            SrvDimension::TextureCubeArray { cubes } => Some((
+                "cubearray",
+                format!("(6 x {cubes} faces: posx0.png negx0.png ... negz{}.png)", cubes.saturating_sub(1)),
+            )),
+            SrvDimension::Texture2DArray { array_size } => {
+                Some(("array", (0..array_size.min(4)).map(|i| format!("layer{i}.png")).collect::<Vec<_>>().join(" ")))
+            }
+            SrvDimension::Texture3D { depth } => {
+                Some(("volume", (0..depth.min(4)).map(|i| format!("slice{i}.png")).collect::<Vec<_>>().join(" ")))
+            }
+            SrvDimension::Texture1D | SrvDimension::Texture2D => None,
+        };
+        match assemble {
+            Some((kind, files)) => {
+                let _ = writeln!(lines, "texassemble {kind} -o {stem}_rgba.dds {files}");
+                let _ = writeln!(lines, "rem texassemble {kind}: one DDS file from the {kind}'s images, in order.");
+                format!("{stem}_rgba.dds")
+            }
+            None => format!("{stem}.png"),
+        }
+    };
+    let resize = legacy.is_none() && matches!(t.dimension, SrvDimension::Texture2D);
+    let size = if resize { format!(" -w {} -h {}", t.width, t.height) } else { String::new() };
+    let _ = writeln!(
+        lines,
+        "texconv -f {format} -m {mips}{srgb_flag}{size} -o Textures {input}",
+        srgb_flag = if srgb { " -srgb" } else { "" },
+    );
+    let levels = if mips == "0" { "the full mip chain".to_owned() } else { format!("{mips} mip level(s)") };
+    let _ = writeln!(lines, "rem -f {format}: the DXGI format written; -m {mips}: {levels};");
+    if srgb {
+        let _ = writeln!(lines, "rem -srgb: the input and the output are sRGB (the _SRGB format stores sRGB bytes);");
+    }
+    if resize {
+        let _ = writeln!(lines, "rem -w {} -h {}: the size in texels;", t.width, t.height);
+    }
+    let _ =
+        writeln!(lines, "rem -o Textures: the folder the .dds file goes to (../../Textures in the book's projects).");
+    let wgpu = format!(
+        "texel dds encode {stem}.png --format {enc}{srgb_flag}{mips_flag} --out {stem}.dds\n",
+        enc = encode_name(&format),
+        srgb_flag = if srgb { " --srgb" } else { "" },
+        mips_flag = if t.mip_levels > 1 { " --mips" } else { "" },
+    );
+    CodeStep {
+        id: "texconv",
+        title: text.texconv,
+        d3d12: Listing::new(Language::Command, Demo::Crate).part(Placement::File, lines),
+        wgpu,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_become_the_books_variables() {
+        assert_eq!(variable("wood_crate.dds"), "woodCrateTex");
+        assert_eq!(variable("C:\\t\\3d-bricks.png"), "t3dBricksTex");
+        assert_eq!(variable(""), "diffuseTex");
+        assert_eq!(file_stem("my file\"x.dds"), "myfilex");
+    }
+
+    #[test]
+    fn legacy_formats_say_what_the_loader_and_texconv_make() {
+        assert_eq!(legacy_format("BC1_UNORM"), None);
+        let a8l8 = legacy_format("A8L8 (legacy)").expect("legacy");
+        assert_eq!((a8l8.file.as_str(), a8l8.loader, a8l8.texconv), ("A8L8", Some("R8G8_UNORM"), Some("R8G8_UNORM")));
+        let a4l4 = legacy_format("A4L4 (legacy)").expect("legacy");
+        assert_eq!((a4l4.loader, a4l4.texconv), (None, Some("B4G4R4A4_UNORM")));
+        assert_eq!(code_format("A4L4 (legacy)").0, "B4G4R4A4_UNORM");
+        assert_eq!(code_format("MASKED16 (legacy)").0, "R8G8B8A8_UNORM");
+        assert_eq!(code_format("B8G8R8_UNORM (legacy)").0, "R8G8B8A8_UNORM");
+        assert!(is_dxgi_name("BC7_UNORM_SRGB") && !is_dxgi_name("A8L8"));
+    }
+}

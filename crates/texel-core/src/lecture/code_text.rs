@@ -1,0 +1,44 @@
+//! The words of the code path: its steps' titles and what the code panel
+//! says beside the code (where the sampler goes and why, values D3D12
+//! refuses). The code and its comments are the same in every language, as
+//! the book's are. Part of the [`super::catalogue::Catalogue`]: English
+//! here, Korean in [`super::code_text_ko`]; `{0}` is filled by
+//! [`super::template::fill`].
+
+pub use super::code_text_ko::KO;
+
+#[derive(Debug)]
+pub struct CodeText {
+    /// The steps' titles ([`super::code_path::CodeStep::title`]).
+    pub load: &'static str,
+    pub srv: &'static str,
+    pub materials: &'static str,
+    pub root_signature: &'static str,
+    pub back_buffer: &'static str,
+    pub draw: &'static str,
+    pub shader: &'static str,
+    pub texconv: &'static str,
+    /// The sampler is one of the six; {0}: `s4 anisotropicWrap`.
+    pub binding_book: &'static str,
+    /// A seventh static sampler holds it; {0}: its D3D12_STATIC_BORDER_COLOR.
+    pub binding_seventh: &'static str,
+    /// Only a heap sampler holds it; {0}: the border colour.
+    pub binding_heap: &'static str,
+    /// A value out of D3D12's range; {0}: what and what the code writes.
+    pub out_of_range: &'static str,
+}
+
+pub static EN: CodeText = CodeText {
+    load: "Load the DDS (LoadTextures)",
+    srv: "The SRV heap and the SRV (BuildDescriptorHeaps)",
+    materials: "The materials' heap indices (BuildMaterials)",
+    root_signature: "The root signature and the static samplers (BuildRootSignature)",
+    back_buffer: "The back buffer's format",
+    draw: "Binding when drawing (Draw, DrawRenderItems)",
+    shader: "Sampling in the shader (HLSL)",
+    texconv: "Making the DDS (texconv)",
+    binding_book: "{0}: one of the book's six static samplers, declared in the root signature by GetStaticSamplers.",
+    binding_seventh: "None of the book's six, but a static sampler can hold it: a seventh static sampler at s6 (border {0}). Static samplers take any filter, address mode, bias and LOD range; only their border colour is limited to the five D3D12_STATIC_BORDER_COLOR values.",
+    binding_heap: "A BORDER sampler whose BorderColor ({0}) is none of the static border colours: only a sampler heap holds it (CreateSampler into a shader-visible sampler heap, a sampler table at s6 as one more root parameter, both heaps in SetDescriptorHeaps).",
+    out_of_range: "Out of D3D12's range: {0}.",
+};

@@ -1,0 +1,18 @@
+//! [`super::code_text::CodeText`] in Korean. D3D12 identifiers stay as they are.
+
+use super::code_text::CodeText;
+
+pub static KO: CodeText = CodeText {
+    load: "DDS 불러오기 (LoadTextures)",
+    srv: "SRV 힙과 SRV (BuildDescriptorHeaps)",
+    materials: "재질의 힙 인덱스 (BuildMaterials)",
+    root_signature: "루트 서명과 정적 샘플러 (BuildRootSignature)",
+    back_buffer: "후면 버퍼의 형식",
+    draw: "그리기 전에 바인딩 (Draw, DrawRenderItems)",
+    shader: "셰이더에서 샘플링 (HLSL)",
+    texconv: "DDS 만들기 (texconv)",
+    binding_book: "{0}: 책의 정적 샘플러 여섯 개 중 하나이며, GetStaticSamplers가 루트 서명에 선언합니다.",
+    binding_seventh: "책의 여섯 개에는 없지만 정적 샘플러로 표현할 수 있습니다: s6의 일곱 번째 정적 샘플러(테두리 {0}). 정적 샘플러는 어떤 필터, 주소 모드, 바이어스, LOD 범위도 가질 수 있고, 테두리 색만 D3D12_STATIC_BORDER_COLOR의 다섯 값으로 제한됩니다.",
+    binding_heap: "BorderColor({0})가 정적 테두리 색 어느 것과도 같지 않은 BORDER 샘플러이므로 샘플러 힙에만 담을 수 있습니다(셰이더에 보이는 샘플러 힙에 CreateSampler, 루트 매개변수 하나를 더해 s6의 샘플러 테이블, SetDescriptorHeaps에 두 힙 모두).",
+    out_of_range: "D3D12가 받는 범위 밖: {0}.",
+};
