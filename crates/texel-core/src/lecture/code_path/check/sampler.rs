@@ -111,7 +111,13 @@ pub(super) fn check_sampler(
     sampler: &SamplerDesc,
     problems: &mut Vec<String>,
 ) {
-    let (accepted, _) = sampler.d3d12_accepts();
+    let (accepted, out_of_range) = sampler.d3d12_accepts();
+    for value in &out_of_range {
+        let comment = value.comment();
+        if !root.contains(&comment) && !heap.contains(&comment) {
+            problems.push(format!("a value out of D3D12's range is neither clamped nor marked: {comment}"));
+        }
+    }
     match sampler_shown(root, heap) {
         Err(problem) => problems.push(problem),
         Ok((binding, shown)) => {
