@@ -167,6 +167,15 @@ fn declared_names(part: &str) -> Vec<String> {
     names
 }
 
+/// A file-scope part: its text added to `file`, and a `TEXEL_HAS_` define for each name it declares.
+fn add_file_part(code: &str, defines: &mut String, file: &mut String) {
+    for name in declared_names(code) {
+        defines.push_str(&format!("#define TEXEL_HAS_{name}\n"));
+    }
+    file.push_str(code);
+    file.push('\n');
+}
+
 /// The C++ translation unit of `listing`.
 pub fn cpp_unit(listing: &Listing) -> Unit {
     let class = listing.demo.class();
@@ -176,13 +185,7 @@ pub fn cpp_unit(listing: &Listing) -> Unit {
     let mut excerpts = String::new();
     for (index, part) in listing.parts.iter().enumerate() {
         match part.placement {
-            Placement::File => {
-                for name in declared_names(&part.code) {
-                    defines.push_str(&format!("#define TEXEL_HAS_{name}\n"));
-                }
-                file.push_str(&part.code);
-                file.push('\n');
-            }
+            Placement::File => add_file_part(&part.code, &mut defines, &mut file),
             Placement::Member { class: owner } => {
                 for name in declared_names(&part.code) {
                     defines.push_str(&format!("#define TEXEL_HAS_{name}\n"));
@@ -223,13 +226,7 @@ pub fn hlsl_units(listing: &Listing) -> Vec<Unit> {
     let (mut pixel, mut vertex) = (String::new(), String::new());
     for part in &listing.parts {
         match part.placement {
-            Placement::File => {
-                for name in declared_names(&part.code) {
-                    defines.push_str(&format!("#define TEXEL_HAS_{name}\n"));
-                }
-                file.push_str(&part.code);
-                file.push('\n');
-            }
+            Placement::File => add_file_part(&part.code, &mut defines, &mut file),
             Placement::PixelShader => pixel.push_str(&part.code),
             Placement::VertexShader => vertex.push_str(&part.code),
             Placement::Member { .. } | Placement::In { .. } => panic!("an HLSL listing has a C++ part: {listing:?}"),

@@ -124,51 +124,54 @@ fn update_part(kind: TransformKind, demo: Demo) -> (&'static str, String) {
              }\n"
             .to_owned(),
         ),
-        (TransformKind::Material, Demo::NormalMap) => (
-            "UpdateMaterialBuffer",
-            "auto currMaterialBuffer = mCurrFrameResource->MaterialBuffer.get();\n\
-             for (auto& e : mMaterials)\n\
-             {\n\
-             \x20   Material* mat = e.second.get();\n\
-             \x20   if (mat->NumFramesDirty > 0)\n\
-             \x20   {\n\
-             \x20       XMMATRIX matTransform = XMLoadFloat4x4(&mat->MatTransform);\n\
-             \x20       MaterialData matData;\n\
-             \x20       matData.DiffuseAlbedo = mat->DiffuseAlbedo;\n\
-             \x20       matData.FresnelR0 = mat->FresnelR0;\n\
-             \x20       matData.Roughness = mat->Roughness;\n\
-             \x20       // HLSL reads the structured buffer's matrices column-major too: transposed.\n\
-             \x20       XMStoreFloat4x4(&matData.MatTransform, XMMatrixTranspose(matTransform));\n\
-             \x20       matData.DiffuseMapIndex = mat->DiffuseSrvHeapIndex;\n\
-             \x20       matData.NormalMapIndex = mat->NormalSrvHeapIndex;\n\
-             \x20       currMaterialBuffer->CopyData(mat->MatCBIndex, matData);\n\
-             \x20       mat->NumFramesDirty--;\n\
-             \x20   }\n\
-             }\n"
-            .to_owned(),
-        ),
-        (TransformKind::Material, _) => (
-            "UpdateMaterialCBs",
-            "auto currMaterialCB = mCurrFrameResource->MaterialCB.get();\n\
-             for (auto& e : mMaterials)\n\
-             {\n\
-             \x20   Material* mat = e.second.get();\n\
-             \x20   if (mat->NumFramesDirty > 0)\n\
-             \x20   {\n\
-             \x20       XMMATRIX matTransform = XMLoadFloat4x4(&mat->MatTransform);\n\
-             \x20       MaterialConstants matConstants;\n\
-             \x20       matConstants.DiffuseAlbedo = mat->DiffuseAlbedo;\n\
-             \x20       matConstants.FresnelR0 = mat->FresnelR0;\n\
-             \x20       matConstants.Roughness = mat->Roughness;\n\
-             \x20       // HLSL reads constant buffers column-major, so the matrix goes up transposed.\n\
-             \x20       XMStoreFloat4x4(&matConstants.MatTransform, XMMatrixTranspose(matTransform));\n\
-             \x20       currMaterialCB->CopyData(mat->MatCBIndex, matConstants);\n\
-             \x20       mat->NumFramesDirty--;\n\
-             \x20   }\n\
-             }\n"
-            .to_owned(),
-        ),
+        (TransformKind::Material, Demo::NormalMap) => ("UpdateMaterialBuffer", material_update(true)),
+        (TransformKind::Material, _) => ("UpdateMaterialCBs", material_update(false)),
     }
+}
+
+/// UpdateMaterialCBs (chapter 9's constant buffer) or UpdateMaterialBuffer
+/// (the NormalMap demo's structured buffer, which also carries the map indices).
+fn material_update(buffer: bool) -> String {
+    let (source, constants, var, why) = if buffer {
+        (
+            "MaterialBuffer",
+            "MaterialData",
+            "matData",
+            "HLSL reads the structured buffer's matrices column-major too: transposed.",
+        )
+    } else {
+        (
+            "MaterialCB",
+            "MaterialConstants",
+            "matConstants",
+            "HLSL reads constant buffers column-major, so the matrix goes up transposed.",
+        )
+    };
+    let indices = if buffer {
+        "        matData.DiffuseMapIndex = mat->DiffuseSrvHeapIndex;\n        matData.NormalMapIndex = mat->NormalSrvHeapIndex;\n"
+    } else {
+        ""
+    };
+    format!(
+        "auto currMaterial = mCurrFrameResource->{source}.get();\n\
+         for (auto& e : mMaterials)\n\
+         {{\n\
+         \x20   Material* mat = e.second.get();\n\
+         \x20   if (mat->NumFramesDirty > 0)\n\
+         \x20   {{\n\
+         \x20       XMMATRIX matTransform = XMLoadFloat4x4(&mat->MatTransform);\n\
+         \x20       {constants} {var};\n\
+         \x20       {var}.DiffuseAlbedo = mat->DiffuseAlbedo;\n\
+         \x20       {var}.FresnelR0 = mat->FresnelR0;\n\
+         \x20       {var}.Roughness = mat->Roughness;\n\
+         \x20       // {why}\n\
+         \x20       XMStoreFloat4x4(&{var}.MatTransform, XMMatrixTranspose(matTransform));\n\
+         {indices}\
+         \x20       currMaterial->CopyData(mat->MatCBIndex, {var});\n\
+         \x20       mat->NumFramesDirty--;\n\
+         \x20   }}\n\
+         }}\n"
+    )
 }
 
 /// AnimateMaterials' lines: scroll (and wrap for either sign), or rebuild

@@ -115,17 +115,7 @@ fn descriptor_heaps(demo: Demo, t: &TextureFacts, materials: &[String], desc: &S
     let var = variable(&t.name);
     let (format, _) = code_format(&t.dxgi_format);
     let heap_size = t.heap_size.max(t.heap_index + 1).max(1);
-    let mut body = format!(
-        "    //\n\
-         \x20   // The SRV heap: one SRV per material's texture.\n\
-         \x20   //\n\
-         \x20   D3D12_DESCRIPTOR_HEAP_DESC srvHeapDesc = {{}};\n\
-         \x20   srvHeapDesc.NumDescriptors = {heap_size};\n\
-         \x20   srvHeapDesc.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;\n\
-         \x20   srvHeapDesc.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;\n\
-         \x20   ThrowIfFailed(md3dDevice->CreateDescriptorHeap(&srvHeapDesc, IID_PPV_ARGS(&mSrvDescriptorHeap)));\n\n\
-         \x20   CD3DX12_CPU_DESCRIPTOR_HANDLE hDescriptor(mSrvDescriptorHeap->GetCPUDescriptorHandleForHeapStart());\n"
-    );
+    let mut body = srv_heap_lines("one SRV per material's texture", heap_size);
     if t.heap_index > 0 {
         let _ = writeln!(
             body,
@@ -166,8 +156,24 @@ fn descriptor_heaps(demo: Demo, t: &TextureFacts, materials: &[String], desc: &S
     listing.part(Placement::File, format!("void {class}::BuildDescriptorHeaps()\n{{\n{body}}}\n"))
 }
 
+/// BuildDescriptorHeaps' first lines: the shader-visible SRV heap of `size`
+/// descriptors (`what` says what they are) and the handle to its start.
+pub(super) fn srv_heap_lines(what: &str, size: u32) -> String {
+    format!(
+        "    //\n\
+         \x20   // The SRV heap: {what}.\n\
+         \x20   //\n\
+         \x20   D3D12_DESCRIPTOR_HEAP_DESC srvHeapDesc = {{}};\n\
+         \x20   srvHeapDesc.NumDescriptors = {size};\n\
+         \x20   srvHeapDesc.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;\n\
+         \x20   srvHeapDesc.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;\n\
+         \x20   ThrowIfFailed(md3dDevice->CreateDescriptorHeap(&srvHeapDesc, IID_PPV_ARGS(&mSrvDescriptorHeap)));\n\n\
+         \x20   CD3DX12_CPU_DESCRIPTOR_HANDLE hDescriptor(mSrvDescriptorHeap->GetCPUDescriptorHandleForHeapStart());\n"
+    )
+}
+
 /// The book's GetStaticSamplers, the six in full, the one on screen marked.
-pub(super) fn get_static_samplers(class: &str, current: Option<u32>) -> String {
+fn get_static_samplers(class: &str, current: Option<u32>) -> String {
     let mut text = format!(
         "std::array<const CD3DX12_STATIC_SAMPLER_DESC, 6> {class}::GetStaticSamplers()\n{{\n\
          \x20   // Static samplers live in the root signature: no sampler heap. A program may have at most\n\
@@ -188,7 +194,7 @@ pub(super) fn get_static_samplers(class: &str, current: Option<u32>) -> String {
 
 /// The lines of BuildRootSignature that gather the static samplers into
 /// `samplers` (the book's six, and a seventh where the sampler needs one).
-pub(super) fn static_sampler_lines(desc: &SamplerDesc) -> String {
+fn static_sampler_lines(desc: &SamplerDesc) -> String {
     match desc.binding() {
         SamplerBinding::SeventhStatic { .. } => format!(
             "    auto staticSamplers = GetStaticSamplers();\n\
@@ -205,7 +211,7 @@ pub(super) fn static_sampler_lines(desc: &SamplerDesc) -> String {
 }
 
 /// The end of every BuildRootSignature: serialise and create.
-pub(super) const SERIALIZE_ROOT_SIGNATURE: &str = "\x20   Microsoft::WRL::ComPtr<ID3DBlob> serializedRootSig = nullptr;
+const SERIALIZE_ROOT_SIGNATURE: &str = "\x20   Microsoft::WRL::ComPtr<ID3DBlob> serializedRootSig = nullptr;
     Microsoft::WRL::ComPtr<ID3DBlob> errorBlob = nullptr;
     HRESULT hr = D3D12SerializeRootSignature(&rootSigDesc, D3D_ROOT_SIGNATURE_VERSION_1,
         serializedRootSig.GetAddressOf(), errorBlob.GetAddressOf());
@@ -217,17 +223,16 @@ pub(super) const SERIALIZE_ROOT_SIGNATURE: &str = "\x20   Microsoft::WRL::ComPtr
         serializedRootSig->GetBufferSize(), IID_PPV_ARGS(mRootSignature.GetAddressOf())));
 ";
 
-/// `BuildRootSignature` (with the sampler table where a heap sampler needs
-/// it) and `GetStaticSamplers`.
-fn root_signature(demo: Demo, desc: &SamplerDesc) -> Listing {
+/// `BuildRootSignature` of `demo`: the layout's descriptor ranges and root
+/// parameters (`parameters[i]` initialises `slotRootParameter[i]`), then a
+/// sampler table as one more parameter where a heap sampler needs it, the
+/// static samplers, the description, and `GetStaticSamplers`.
+pub(super) fn root_signature_listing(demo: Demo, ranges: &str, parameters: &[&str], desc: &SamplerDesc) -> Listing {
     let class = demo.class();
     let binding = desc.binding();
     let heap = binding == SamplerBinding::Heap;
-    let count = if heap { 5 } else { 4 };
-    let mut body = String::from(
-        "    CD3DX12_DESCRIPTOR_RANGE texTable;\n\
-         \x20   texTable.Init(D3D12_DESCRIPTOR_RANGE_TYPE_SRV, 1, 0); // one SRV at register t0\n",
-    );
+    let count = parameters.len() + usize::from(heap);
+    let mut body = ranges.to_owned();
     if heap {
         body.push_str(
             "    // The sampler on screen lives in a sampler heap: a table of one sampler at s6.\n\
@@ -235,18 +240,15 @@ fn root_signature(demo: Demo, desc: &SamplerDesc) -> Listing {
              \x20   samplerTable.Init(D3D12_DESCRIPTOR_RANGE_TYPE_SAMPLER, 1, 6); // one sampler at register s6\n",
         );
     }
-    let _ = write!(
-        body,
-        "\n    CD3DX12_ROOT_PARAMETER slotRootParameter[{count}];\n\
-         \x20   slotRootParameter[0].InitAsDescriptorTable(1, &texTable, D3D12_SHADER_VISIBILITY_PIXEL);\n\
-         \x20   slotRootParameter[1].InitAsConstantBufferView(0); // cbPerObject (b0)\n\
-         \x20   slotRootParameter[2].InitAsConstantBufferView(1); // cbPass (b1)\n\
-         \x20   slotRootParameter[3].InitAsConstantBufferView(2); // cbMaterial (b2)\n"
-    );
+    let _ = writeln!(body, "\n    CD3DX12_ROOT_PARAMETER slotRootParameter[{count}];");
+    for (index, parameter) in parameters.iter().enumerate() {
+        let _ = writeln!(body, "    slotRootParameter[{index}].{parameter}");
+    }
     if heap {
         let _ = writeln!(
             body,
-            "    slotRootParameter[{SAMPLER_TABLE_PARAMETER}].InitAsDescriptorTable(1, &samplerTable, D3D12_SHADER_VISIBILITY_PIXEL);"
+            "    slotRootParameter[{}].InitAsDescriptorTable(1, &samplerTable, D3D12_SHADER_VISIBILITY_PIXEL);",
+            parameters.len()
         );
     }
     body.push('\n');
@@ -266,30 +268,56 @@ fn root_signature(demo: Demo, desc: &SamplerDesc) -> Listing {
     Listing::new(Language::Cpp, demo).part(Placement::File, code)
 }
 
-/// `Draw`'s binding lines and `DrawRenderItems`.
-fn draw(demo: Demo, t: &TextureFacts, materials: &[String], desc: &SamplerDesc) -> Listing {
-    let class = demo.class();
-    let heap = desc.binding() == SamplerBinding::Heap;
-    let heaps = if heap {
+/// Chapter 9's root signature: the SRV table, cbPerObject, cbPass, cbMaterial.
+fn root_signature(demo: Demo, desc: &SamplerDesc) -> Listing {
+    root_signature_listing(
+        demo,
+        "    CD3DX12_DESCRIPTOR_RANGE texTable;\n\
+         \x20   texTable.Init(D3D12_DESCRIPTOR_RANGE_TYPE_SRV, 1, 0); // one SRV at register t0\n",
+        &[
+            "InitAsDescriptorTable(1, &texTable, D3D12_SHADER_VISIBILITY_PIXEL);",
+            "InitAsConstantBufferView(0); // cbPerObject (b0)",
+            "InitAsConstantBufferView(1); // cbPass (b1)",
+            "InitAsConstantBufferView(2); // cbMaterial (b2)",
+        ],
+        desc,
+    )
+}
+
+/// `Draw`'s first binding lines: the heaps (the sampler heap too where the
+/// sampler needs one), the root signature and cbPass at root parameter `pass`.
+pub(super) fn draw_head(desc: &SamplerDesc, pass: u32) -> String {
+    let heaps = if desc.binding() == SamplerBinding::Heap {
         "mSrvDescriptorHeap.Get(), mSamplerHeap.Get() /* the member the SRV step adds */"
     } else {
         "mSrvDescriptorHeap.Get()"
     };
-    let mut draw = format!(
+    format!(
         "// After OMSetRenderTargets:\n\
          ID3D12DescriptorHeap* descriptorHeaps[] = {{ {heaps} }};\n\
          mCommandList->SetDescriptorHeaps(_countof(descriptorHeaps), descriptorHeaps);\n\
          mCommandList->SetGraphicsRootSignature(mRootSignature.Get());\n\n\
          auto passCB = mCurrFrameResource->PassCB->Resource();\n\
-         mCommandList->SetGraphicsRootConstantBufferView(2, passCB->GetGPUVirtualAddress()); // cbPass\n"
-    );
-    if heap {
-        let _ = writeln!(
-            draw,
-            "// The sampler table: the one sampler at the start of the sampler heap.\n\
-             mCommandList->SetGraphicsRootDescriptorTable({SAMPLER_TABLE_PARAMETER}, mSamplerHeap->GetGPUDescriptorHandleForHeapStart());"
-        );
+         mCommandList->SetGraphicsRootConstantBufferView({pass}, passCB->GetGPUVirtualAddress()); // cbPass\n"
+    )
+}
+
+/// The sampler table's binding at root parameter `parameter`, where a heap sampler needs one.
+pub(super) fn sampler_table_binding(desc: &SamplerDesc, parameter: u32) -> String {
+    if desc.binding() != SamplerBinding::Heap {
+        return String::new();
     }
+    format!(
+        "// The sampler table: the one sampler at the start of the sampler heap.\n\
+         mCommandList->SetGraphicsRootDescriptorTable({parameter}, mSamplerHeap->GetGPUDescriptorHandleForHeapStart());\n"
+    )
+}
+
+/// `Draw`'s binding lines and `DrawRenderItems`.
+fn draw(demo: Demo, t: &TextureFacts, materials: &[String], desc: &SamplerDesc) -> Listing {
+    let class = demo.class();
+    let mut draw = draw_head(desc, 2);
+    draw.push_str(&sampler_table_binding(desc, SAMPLER_TABLE_PARAMETER));
     let _ = writeln!(draw, "\nDrawRenderItems(mCommandList.Get(), {});", demo.opaque_items());
     let material = materials.get(t.heap_index as usize).map_or("the material".to_owned(), |m| m.clone());
     let items = format!(

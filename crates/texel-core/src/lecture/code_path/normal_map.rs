@@ -5,7 +5,7 @@
 //! the material's index (0) and cbPass b1 (1): five root parameters. Each
 //! material names its diffuse and normal map by heap index.
 
-use super::chapter9::{SERIALIZE_ROOT_SIGNATURE, get_static_samplers, load_listing, static_sampler_lines};
+use super::chapter9::{draw_head, load_listing, root_signature_listing, sampler_table_binding, srv_heap_lines};
 use super::common::{code_format, srv_dimension_lines, variable, wgpu_texture};
 use super::sampler::{self, SAMPLER_HEAP_MEMBER};
 use super::{CodeStep, Demo, Language, Listing, NormalMapFacts, Placement, StepInput};
@@ -71,19 +71,11 @@ pub(super) fn steps(input: &StepInput<'_>, nm: &NormalMapFacts) -> Vec<CodeStep>
 fn descriptor_heaps(nm: &NormalMapFacts, input: &StepInput<'_>) -> Listing {
     let n = nm.textures.len();
     let heap_size = n + 1;
-    let mut body = format!(
-        "    //\n\
-         \x20   // The SRV heap: the {n} 2D maps, then the sky's cube map. (The book makes room for 10.)\n\
-         \x20   //\n\
-         \x20   D3D12_DESCRIPTOR_HEAP_DESC srvHeapDesc = {{}};\n\
-         \x20   srvHeapDesc.NumDescriptors = {heap_size};\n\
-         \x20   srvHeapDesc.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;\n\
-         \x20   srvHeapDesc.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;\n\
-         \x20   ThrowIfFailed(md3dDevice->CreateDescriptorHeap(&srvHeapDesc, IID_PPV_ARGS(&mSrvDescriptorHeap)));\n\n\
-         \x20   CD3DX12_CPU_DESCRIPTOR_HANDLE hDescriptor(mSrvDescriptorHeap->GetCPUDescriptorHandleForHeapStart());\n\n\
-         \x20   std::vector<Microsoft::WRL::ComPtr<ID3D12Resource>> tex2DList =\n\
-         \x20   {{\n"
+    let mut body = srv_heap_lines(
+        &format!("the {n} 2D maps, then the sky's cube map (the book makes room for 10)"),
+        heap_size as u32,
     );
+    body.push_str("\n    std::vector<Microsoft::WRL::ComPtr<ID3D12Resource>> tex2DList =\n    {\n");
     for (i, t) in nm.textures.iter().enumerate() {
         let comma = if i + 1 < n { "," } else { "" };
         let (format, _) = code_format(&t.dxgi_format);
@@ -161,82 +153,39 @@ fn materials(nm: &NormalMapFacts) -> Listing {
 
 fn root_signature(nm: &NormalMapFacts, input: &StepInput<'_>) -> Listing {
     let n = nm.textures.len();
-    let binding = input.sampler.binding();
-    let heap = binding == SamplerBinding::Heap;
-    let count = if heap { 6 } else { 5 };
-    let mut body = format!(
+    let ranges = format!(
         "    CD3DX12_DESCRIPTOR_RANGE texTable0;\n\
          \x20   texTable0.Init(D3D12_DESCRIPTOR_RANGE_TYPE_SRV, 1, 0, 0); // the cube map at t0\n\
          \x20   CD3DX12_DESCRIPTOR_RANGE texTable1;\n\
          \x20   texTable1.Init(D3D12_DESCRIPTOR_RANGE_TYPE_SRV, {n}, 1, 0); // gTextureMaps[{n}] at t1-t{n}\n"
     );
-    if heap {
-        body.push_str(
-            "    CD3DX12_DESCRIPTOR_RANGE samplerTable;\n\
-             \x20   samplerTable.Init(D3D12_DESCRIPTOR_RANGE_TYPE_SAMPLER, 1, 6); // one sampler at register s6\n",
-        );
-    }
-    let _ = write!(
-        body,
-        "\n    CD3DX12_ROOT_PARAMETER slotRootParameter[{count}];\n\
-         \x20   slotRootParameter[0].InitAsConstantBufferView(0); // cbPerObject (b0)\n\
-         \x20   slotRootParameter[1].InitAsConstantBufferView(1); // cbPass (b1)\n\
-         \x20   slotRootParameter[2].InitAsShaderResourceView(0, 1); // gMaterialData (t0, space1)\n\
-         \x20   slotRootParameter[3].InitAsDescriptorTable(1, &texTable0, D3D12_SHADER_VISIBILITY_PIXEL);\n\
-         \x20   slotRootParameter[4].InitAsDescriptorTable(1, &texTable1, D3D12_SHADER_VISIBILITY_PIXEL);\n"
-    );
-    if heap {
-        let _ = writeln!(
-            body,
-            "    slotRootParameter[{SAMPLER_TABLE_PARAMETER}].InitAsDescriptorTable(1, &samplerTable, D3D12_SHADER_VISIBILITY_PIXEL);"
-        );
-    }
-    body.push('\n');
-    body.push_str(&static_sampler_lines(input.sampler));
-    let _ = write!(
-        body,
-        "    CD3DX12_ROOT_SIGNATURE_DESC rootSigDesc({count}, slotRootParameter,\n\
-         \x20       (UINT)samplers.size(), samplers.data(),\n\
-         \x20       D3D12_ROOT_SIGNATURE_FLAG_ALLOW_INPUT_ASSEMBLER_INPUT_LAYOUT);\n\n\
-         {SERIALIZE_ROOT_SIGNATURE}"
-    );
-    let current = match binding {
-        SamplerBinding::Book(preset) => Some(preset.register),
-        _ => None,
-    };
-    let code = format!("void {CLASS}::BuildRootSignature()\n{{\n{body}}}\n\n{}", get_static_samplers(CLASS, current));
-    Listing::new(Language::Cpp, Demo::NormalMap).part(Placement::File, code)
+    root_signature_listing(
+        Demo::NormalMap,
+        &ranges,
+        &[
+            "InitAsConstantBufferView(0); // cbPerObject (b0)",
+            "InitAsConstantBufferView(1); // cbPass (b1)",
+            "InitAsShaderResourceView(0, 1); // gMaterialData (t0, space1)",
+            "InitAsDescriptorTable(1, &texTable0, D3D12_SHADER_VISIBILITY_PIXEL);",
+            "InitAsDescriptorTable(1, &texTable1, D3D12_SHADER_VISIBILITY_PIXEL);",
+        ],
+        input.sampler,
+    )
 }
 
 fn draw(input: &StepInput<'_>) -> Listing {
-    let heap = input.sampler.binding() == SamplerBinding::Heap;
-    let heaps = if heap {
-        "mSrvDescriptorHeap.Get(), mSamplerHeap.Get() /* the member the SRV step adds */"
-    } else {
-        "mSrvDescriptorHeap.Get()"
-    };
-    let mut code = format!(
-        "// After OMSetRenderTargets:\n\
-         ID3D12DescriptorHeap* descriptorHeaps[] = {{ {heaps} }};\n\
-         mCommandList->SetDescriptorHeaps(_countof(descriptorHeaps), descriptorHeaps);\n\
-         mCommandList->SetGraphicsRootSignature(mRootSignature.Get());\n\n\
-         auto passCB = mCurrFrameResource->PassCB->Resource();\n\
-         mCommandList->SetGraphicsRootConstantBufferView(1, passCB->GetGPUVirtualAddress()); // cbPass\n\n\
-         // Every material's data at once: a root SRV needs no heap slot.\n\
+    let mut code = draw_head(input.sampler, 1);
+    code.push_str(
+        "\n// Every material's data at once: a root SRV needs no heap slot.\n\
          auto matBuffer = mCurrFrameResource->MaterialBuffer->Resource();\n\
          mCommandList->SetGraphicsRootShaderResourceView(2, matBuffer->GetGPUVirtualAddress());\n\n\
          // The sky's cube map (table 3) and every 2D map (table 4, from the heap's start).\n\
          CD3DX12_GPU_DESCRIPTOR_HANDLE skyTexDescriptor(mSrvDescriptorHeap->GetGPUDescriptorHandleForHeapStart());\n\
          skyTexDescriptor.Offset(mSkyTexHeapIndex, mCbvSrvDescriptorSize);\n\
          mCommandList->SetGraphicsRootDescriptorTable(3, skyTexDescriptor);\n\
-         mCommandList->SetGraphicsRootDescriptorTable(4, mSrvDescriptorHeap->GetGPUDescriptorHandleForHeapStart());\n"
+         mCommandList->SetGraphicsRootDescriptorTable(4, mSrvDescriptorHeap->GetGPUDescriptorHandleForHeapStart());\n",
     );
-    if heap {
-        let _ = writeln!(
-            code,
-            "mCommandList->SetGraphicsRootDescriptorTable({SAMPLER_TABLE_PARAMETER}, mSamplerHeap->GetGPUDescriptorHandleForHeapStart()); // the sampler table"
-        );
-    }
+    code.push_str(&sampler_table_binding(input.sampler, SAMPLER_TABLE_PARAMETER));
     code.push_str(
         "\nDrawRenderItems(mCommandList.Get(), mRitemLayer[(int)RenderLayer::Opaque]);\n\
          // DrawRenderItems sets only cbPerObject (root parameter 0) per item: its gMaterialIndex picks the material.\n",
