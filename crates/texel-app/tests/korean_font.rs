@@ -22,13 +22,14 @@ const KS_X_1001_HANGUL: &str = include_str!("data/ks_x_1001_hangul.txt");
 
 /// The Korean catalogue sources the subset is made from (the list in
 /// `crates/xtask/src/korean_font.rs`), relative to the workspace.
-const CATALOGUE_SOURCES: [&str; 6] = [
+const CATALOGUE_SOURCES: [&str; 7] = [
     "crates/texel-app/src/i18n/ko.rs",
     "crates/texel-core/src/lecture/catalogue_ko.rs",
     "crates/texel-core/src/lecture/book_text_ko.rs",
     "crates/texel-core/src/lecture/sampler_text_ko.rs",
     "crates/texel-core/src/lecture/inspect_text_ko.rs",
     "crates/texel-core/src/lecture/dds_text_ko.rs",
+    "crates/texel-core/src/lecture/code_text_ko.rs",
 ];
 
 /// A font file of `assets/fonts/`, by name.

@@ -24,13 +24,14 @@ const COPYRIGHT: &str = "usr/share/doc/fonts-nanum/copyright";
 /// The Korean catalogues: every non-ASCII character in them goes into the
 /// subset (a missing one is skipped). texel-app's `tests/korean_font.rs`
 /// reads the same list.
-const CATALOGUES: [&str; 6] = [
+const CATALOGUES: [&str; 7] = [
     "crates/texel-app/src/i18n/ko.rs",
     "crates/texel-core/src/lecture/catalogue_ko.rs",
     "crates/texel-core/src/lecture/book_text_ko.rs",
     "crates/texel-core/src/lecture/sampler_text_ko.rs",
     "crates/texel-core/src/lecture/inspect_text_ko.rs",
     "crates/texel-core/src/lecture/dds_text_ko.rs",
+    "crates/texel-core/src/lecture/code_text_ko.rs",
 ];
 
 /// The 2,350 KS X 1001 syllables, one line, for texel-app's font test.
