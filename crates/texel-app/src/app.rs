@@ -308,7 +308,7 @@ impl TexelApp {
                     if toggle.clicked() {
                         self.sheet_open = !self.sheet_open;
                     }
-                    ui.strong(crate::i18n::scene_words(self.entry).0);
+                    ui.strong(crate::scene_words(self.entry).0);
                 });
             });
             if self.sheet_open {

@@ -4,9 +4,7 @@
 
 pub mod app;
 pub mod clock;
-pub mod file_open;
 pub mod fonts;
-pub mod i18n;
 pub mod long_press;
 pub mod panels;
 pub mod recovery;
@@ -32,10 +30,19 @@ mod cli_sample;
 pub mod web;
 
 pub use app::TexelApp;
+/// The words and the file opener are texel-ui's, shared with the topics' panels.
+pub use texel_ui::{files as file_open, i18n, lecture_text};
 
-/// The lecture track's words in the UI's language.
-pub fn lecture_text() -> &'static texel_core::lecture::catalogue::Catalogue {
-    i18n::lecture()
+/// A scene's title and summary in the current language.
+pub fn scene_words(entry: &texel_render::SceneEntry) -> (&'static str, &'static str) {
+    let table = match i18n::language() {
+        i18n::Language::En => i18n::en::SCENES,
+        i18n::Language::Ko => i18n::ko::SCENES,
+    };
+    table
+        .iter()
+        .find(|(name, _, _)| *name == entry.name)
+        .map_or((entry.title, entry.summary), |(_, title, summary)| (*title, *summary))
 }
 
 /// The address that opens `fragment` (`#scene=...`): on the web the page's

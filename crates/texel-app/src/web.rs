@@ -2,18 +2,14 @@
 //! canvas, report the first frame to the page (the browser tests read it),
 //! and show a plain message when neither WebGPU nor WebGL2 works.
 
+use texel_ui::files::web::{fetch_bytes, js_error};
 use wasm_bindgen::{JsCast, JsValue};
-use wasm_bindgen_futures::JsFuture;
 
 const CANVAS_ID: &str = "texel-canvas";
 const LOADING_ID: &str = "texel-loading";
 const FAILURE_ID: &str = "texel-failure";
 /// Where Trunk copies `assets/` (see web/index.html).
 const FONT_URL: &str = "assets/fonts/";
-
-fn js_error(value: JsValue) -> String {
-    value.as_string().or_else(|| js_sys::JSON::stringify(&value).ok().and_then(|s| s.as_string())).unwrap_or_default()
-}
 
 fn document() -> Option<web_sys::Document> {
     web_sys::window()?.document()
@@ -73,14 +69,7 @@ fn starting_language() -> crate::i18n::Language {
         .and_then(|text| crate::session::Saved::from_text(&text).ok())
         .and_then(|saved| saved.language)
         .and_then(|code| crate::i18n::Language::from_tag(&code));
-    saved.unwrap_or_else(|| crate::i18n::Language::from_preferences(&preferred_languages()))
-}
-
-/// `navigator.languages`, most preferred first.
-pub fn preferred_languages() -> Vec<String> {
-    web_sys::window()
-        .map(|w| w.navigator().languages().iter().filter_map(|tag| tag.as_string()).collect())
-        .unwrap_or_default()
+    saved.unwrap_or_else(|| crate::i18n::Language::from_preferences(&texel_ui::i18n::preferred_languages()))
 }
 
 async fn run() -> Result<(), String> {
@@ -233,31 +222,6 @@ fn fetch_later((name, file): (&'static str, &'static str)) {
             // The text stays in the fonts that are here: worth a note, not a stop.
             Err(err) => log::warn!("{}", crate::i18n::fill(crate::i18n::ui().font_failed, &[&err])),
         }
-    });
-}
-
-async fn fetch_bytes(promise: js_sys::Promise, url: &str) -> Result<Vec<u8>, String> {
-    let response: web_sys::Response =
-        JsFuture::from(promise).await.and_then(|r| r.dyn_into()).map_err(|e| format!("{url}: {}", js_error(e)))?;
-    if !response.ok() {
-        return Err(format!("{url}: HTTP {}", response.status()));
-    }
-    let buffer = JsFuture::from(response.array_buffer().map_err(js_error)?).await.map_err(js_error)?;
-    Ok(js_sys::Uint8Array::new(&buffer).to_vec())
-}
-
-/// Where Trunk copies `assets/textures/` (the DDS viewer's sample files).
-const TEXTURE_URL: &str = "assets/textures/";
-
-/// Fetches the sample file `name` into `inbox`, as if the user had opened it.
-pub fn fetch_sample(inbox: crate::file_open::Inbox, name: &str) {
-    let Some(window) = web_sys::window() else { return };
-    let url = format!("{TEXTURE_URL}{name}");
-    let promise = window.fetch_with_str(&url);
-    let name = name.to_owned();
-    wasm_bindgen_futures::spawn_local(async move {
-        let result = fetch_bytes(promise, &url).await.map_err(|e| format!("{name} could not be fetched: {e}"));
-        inbox.push(result.map(|bytes| (name, bytes)));
     });
 }
 
@@ -503,37 +467,4 @@ pub fn report_inspection_message(message: &str) {
         let _ =
             js_sys::Reflect::set(&window, &JsValue::from_str("texelInspectionMessage"), &JsValue::from_str(message));
     }
-}
-
-/// Opens the browser's file dialog; the chosen file's bytes go to `inbox`.
-pub fn pick_file(inbox: crate::file_open::Inbox, accept: &str) {
-    let Some(document) = document() else { return };
-    let Ok(element) = document.create_element("input") else {
-        return;
-    };
-    let Ok(input) = element.dyn_into::<web_sys::HtmlInputElement>() else {
-        return;
-    };
-    input.set_type("file");
-    input.set_accept(accept);
-    let reader_input = input.clone();
-    let on_change = wasm_bindgen::closure::Closure::once_into_js(move || {
-        let Some(file) = reader_input.files().and_then(|files| files.get(0)) else {
-            return;
-        };
-        let name = file.name();
-        if file.size() > crate::file_open::MAX_FILE_BYTES as f64 {
-            inbox.push(Err(format!("{name} is too large to open ({} MB)", (file.size() / 1_048_576.0) as u64)));
-            return;
-        }
-        wasm_bindgen_futures::spawn_local(async move {
-            let result = JsFuture::from(file.array_buffer())
-                .await
-                .map(|buffer| js_sys::Uint8Array::new(&buffer).to_vec())
-                .map_err(|e| format!("{name} could not be read: {}", js_error(e)));
-            inbox.push(result.map(|bytes| (name, bytes)));
-        });
-    });
-    input.set_onchange(Some(on_change.unchecked_ref()));
-    input.click();
 }

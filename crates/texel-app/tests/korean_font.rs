@@ -23,7 +23,7 @@ const KS_X_1001_HANGUL: &str = include_str!("data/ks_x_1001_hangul.txt");
 /// The Korean catalogue sources the subset is made from (the list in
 /// `crates/xtask/src/korean_font.rs`), relative to the workspace.
 const CATALOGUE_SOURCES: [&str; 7] = [
-    "crates/texel-app/src/i18n/ko.rs",
+    "crates/texel-ui/src/i18n/ko.rs",
     "crates/texel-core/src/lecture/catalogue_ko.rs",
     "crates/texel-core/src/lecture/book_text_ko.rs",
     "crates/texel-core/src/lecture/sampler_text_ko.rs",
@@ -241,8 +241,8 @@ fn catalogue_sources_are_drawn() {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
     let fonts = proportional_chain();
     for source in CATALOGUE_SOURCES {
-        // A catalogue not written yet has nothing to draw.
-        let Ok(text) = std::fs::read_to_string(format!("{root}{source}")) else { continue };
+        let text = std::fs::read_to_string(format!("{root}{source}"))
+            .unwrap_or_else(|err| panic!("{source}, a Korean catalogue the font subset is made from: {err}"));
         assert_drawn(source, &text, &fonts);
     }
 }

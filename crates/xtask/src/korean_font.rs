@@ -25,7 +25,7 @@ const COPYRIGHT: &str = "usr/share/doc/fonts-nanum/copyright";
 /// subset (a missing one is skipped). texel-app's `tests/korean_font.rs`
 /// reads the same list.
 const CATALOGUES: [&str; 7] = [
-    "crates/texel-app/src/i18n/ko.rs",
+    "crates/texel-ui/src/i18n/ko.rs",
     "crates/texel-core/src/lecture/catalogue_ko.rs",
     "crates/texel-core/src/lecture/book_text_ko.rs",
     "crates/texel-core/src/lecture/sampler_text_ko.rs",

@@ -82,7 +82,7 @@ impl TexelApp {
             let default = self.default_camera;
             section(ui, words.section_camera, |ui| {
                 panels::camera::ui(ui, camera, &default);
-                panels::book::lens_ui(ui, &mut camera.lens, &default.lens, book_text);
+                texel_ui::widgets::lens_ui(ui, &mut camera.lens, &default.lens, book_text);
             });
             self.lap("camera");
         }

@@ -3,10 +3,10 @@
 //! every value beside the book's with a reset. The book's values are the
 //! scene's default state.
 
-use texel_core::camera::Lens;
 use texel_core::lecture::book_text::BookText;
 use texel_core::lighting::{Material, shininess_exponent};
 use texel_core::state::{ColourSpace, LitView, MipLevels};
+use texel_ui::widgets::reset_button;
 
 /// The notes of the scene (which source it follows, what is easy to miss), then the colour space.
 pub fn colour_ui(ui: &mut egui::Ui, view: &mut LitView, notes: &[&str], text: &BookText) {
@@ -21,13 +21,6 @@ pub fn colour_ui(ui: &mut egui::Ui, view: &mut LitView, notes: &[&str], text: &B
     super::value_row(ui, "DXGI", view.colour_space.dxgi_format().to_owned());
     ui.weak(text.colour_book_note);
     ui.label(text.colour_why);
-}
-
-/// A reset button when `value` is not the book's; shows the book's value on hover.
-fn reset_button<T: PartialEq + Copy + std::fmt::Debug>(ui: &mut egui::Ui, value: &mut T, book: T, text: &BookText) {
-    if *value != book && ui.small_button(text.reset).on_hover_text(format!("{}: {book:?}", text.book_value)).clicked() {
-        *value = book;
-    }
 }
 
 /// Every material: DiffuseAlbedo, FresnelR0, Roughness and its texture's mip levels.
@@ -90,26 +83,6 @@ pub fn ambient_ui(ui: &mut egui::Ui, ambient: &mut [f32; 4], book: [f32; 4], tex
         ui.weak(format!("{}: ({}, {}, {})", text.book_value, book[0], book[1], book[2]));
         reset_button(ui, ambient, book, text);
     });
-}
-
-/// SetLens: field of view (shown in degrees, stored in radians as the book's 0.25π), near, far.
-pub fn lens_ui(ui: &mut egui::Ui, lens: &mut Lens, book: &Lens, text: &BookText) {
-    ui.label(text.lens_title);
-    let mut degrees = lens.fov_y.to_degrees();
-    ui.horizontal_wrapped(|ui| {
-        ui.add(egui::Slider::new(&mut degrees, 10.0..=120.0).suffix("°").text(text.fov));
-        ui.weak(format!("{}: 0.25π = {:.0}°", text.book_value, book.fov_y.to_degrees()));
-    });
-    lens.fov_y = degrees.to_radians();
-    ui.horizontal_wrapped(|ui| {
-        let near = ui.label(text.near);
-        ui.add(egui::DragValue::new(&mut lens.near).speed(0.01).range(0.01..=100.0)).labelled_by(near.id);
-        let far = ui.label(text.far);
-        ui.add(egui::DragValue::new(&mut lens.far).speed(1.0).range(2.0..=100_000.0)).labelled_by(far.id);
-        ui.weak(format!("{}: {}, {}", text.book_value, book.near, book.far));
-        reset_button(ui, lens, *book, text);
-    });
-    lens.clamp();
 }
 
 /// The book's values of a scene: its default state's [`LitView`].

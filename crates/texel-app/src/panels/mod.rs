@@ -9,7 +9,6 @@ pub mod camera;
 pub mod code;
 pub mod dds_viewer;
 pub mod filtering;
-pub mod formats;
 pub mod grid_uv;
 pub mod inspector;
 pub mod layout;
@@ -27,19 +26,9 @@ pub mod texture;
 pub mod texture_coordinates;
 pub mod waves;
 
-/// `name: value`, the value in monospace, wrapping onto the next line in a
-/// narrow panel (a grid of long names would widen the side panel instead).
-pub fn value_row(ui: &mut egui::Ui, name: &str, value: String) {
-    ui.horizontal_wrapped(|ui| {
-        ui.label(format!("{name}:"));
-        ui.monospace(value);
-    });
-}
-
-/// A collapsible section of the side panel: the shell around a panel's `ui`.
-pub fn section(ui: &mut egui::Ui, title: &str, add_contents: impl FnOnce(&mut egui::Ui)) {
-    egui::CollapsingHeader::new(title).default_open(true).show(ui, add_contents);
-}
+/// The shared widgets and the format table are texel-ui's.
+pub use texel_ui::formats;
+pub use texel_ui::widgets::{section, value_row};
 
 /// A scene's own options panel. The app shows the first one of
 /// [`OPTION_PANELS`] whose `show` accepts what the scene's `options_mut`

@@ -65,7 +65,7 @@ pub fn layout_ui(ui: &mut egui::Ui, state: &mut NormalMapState, text: &texel_cor
         if ui.button(words.normal_camera_reset).clicked() {
             *camera = FirstPersonCamera { lens: camera.lens, ..FirstPersonCamera::default() };
         }
-        super::book::lens_ui(ui, &mut camera.lens, &FirstPersonCamera::default().lens, text);
+        texel_ui::widgets::lens_ui(ui, &mut camera.lens, &FirstPersonCamera::default().lens, text);
     }
     ui.checkbox(&mut options.reflections, text.reflections);
 }

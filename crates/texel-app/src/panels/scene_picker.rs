@@ -7,7 +7,7 @@ pub fn ui(ui: &mut egui::Ui, current: &str) -> Option<&'static SceneEntry> {
     let mut picked = None;
     for entry in SCENES {
         let selected = entry.name == current;
-        let (title, summary) = crate::i18n::scene_words(entry);
+        let (title, summary) = crate::scene_words(entry);
         let response = ui.selectable_label(selected, title).on_hover_text(summary);
         super::layout::mark(ui, &format!("scene:{}", entry.name), &response);
         if response.clicked() && !selected {

@@ -51,7 +51,7 @@ pub fn lecture() -> &'static texel_core::lecture::catalogue::Catalogue {
 /// is neither of ours.
 pub fn preferred_language() -> Language {
     #[cfg(target_arch = "wasm32")]
-    let tags = crate::web::preferred_languages();
+    let tags = preferred_languages();
     #[cfg(not(target_arch = "wasm32"))]
     let tags: Vec<String> = ["LC_ALL", "LC_MESSAGES", "LANG"]
         .iter()
@@ -62,16 +62,12 @@ pub fn preferred_language() -> Language {
     Language::from_preferences(&tags)
 }
 
-/// A scene's title and summary in the current language.
-pub fn scene_words(entry: &texel_render::SceneEntry) -> (&'static str, &'static str) {
-    let table = match language() {
-        Language::En => en::SCENES,
-        Language::Ko => ko::SCENES,
-    };
-    table
-        .iter()
-        .find(|(name, _, _)| *name == entry.name)
-        .map_or((entry.title, entry.summary), |(_, title, summary)| (*title, *summary))
+/// `navigator.languages`, most preferred first.
+#[cfg(target_arch = "wasm32")]
+pub fn preferred_languages() -> Vec<String> {
+    web_sys::window()
+        .map(|w| w.navigator().languages().iter().filter_map(|tag| tag.as_string()).collect())
+        .unwrap_or_default()
 }
 
 /// One language's app words.

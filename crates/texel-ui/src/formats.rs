@@ -38,12 +38,12 @@ pub fn bytes_ui(ui: &mut egui::Ui, text: &Catalogue, bytes: &mut [u8; 4]) {
         }
     });
     let p = BytePattern::new(*bytes);
-    super::value_row(ui, text.read_as, format!("{:?}", p.bytes));
-    super::value_row(ui, "R8G8B8A8_UNORM", format!("{:.4?}", p.unorm));
-    super::value_row(ui, "R8G8B8A8_SNORM", format!("{:.4?}", p.snorm));
-    super::value_row(ui, "R8G8B8A8_UINT", format!("{:?}", p.uint));
-    super::value_row(ui, "R8G8B8A8_SINT", format!("{:?}", p.sint));
-    super::value_row(ui, "R8G8B8A8_UNORM_SRGB", format!("{:.4?}", p.srgb));
+    crate::widgets::value_row(ui, text.read_as, format!("{:?}", p.bytes));
+    crate::widgets::value_row(ui, "R8G8B8A8_UNORM", format!("{:.4?}", p.unorm));
+    crate::widgets::value_row(ui, "R8G8B8A8_SNORM", format!("{:.4?}", p.snorm));
+    crate::widgets::value_row(ui, "R8G8B8A8_UINT", format!("{:?}", p.uint));
+    crate::widgets::value_row(ui, "R8G8B8A8_SINT", format!("{:?}", p.sint));
+    crate::widgets::value_row(ui, "R8G8B8A8_UNORM_SRGB", format!("{:.4?}", p.srgb));
     ui.weak(text.r32_note);
     ui.monospace(format!("R32_UINT {}   R32_FLOAT {:e}", p.r32_uint, p.r32_float));
 }

@@ -2,6 +2,9 @@
 //! (native), or dropped on the window (both). They arrive in an inbox the
 //! app empties every frame and hands to the scene.
 
+#[cfg(target_arch = "wasm32")]
+pub mod web;
+
 use std::cell::RefCell;
 use std::rc::Rc;
 
@@ -96,7 +99,7 @@ impl FileOpener<'_> {
         let text = crate::i18n::ui();
         #[cfg(target_arch = "wasm32")]
         if ui.button(crate::i18n::fill(text.file_open_type, &[&accept.replace(',', " / ")])).clicked() {
-            crate::web::pick_file(self.inbox.clone(), accept);
+            web::pick_file(self.inbox.clone(), accept);
         }
         #[cfg(not(target_arch = "wasm32"))]
         {
@@ -116,7 +119,7 @@ impl FileOpener<'_> {
     /// chosen), made in memory natively.
     pub fn open_sample(&self, name: &str) {
         #[cfg(target_arch = "wasm32")]
-        crate::web::fetch_sample(self.inbox.clone(), name);
+        web::fetch_sample(self.inbox.clone(), name);
         #[cfg(not(target_arch = "wasm32"))]
         self.inbox.push(
             texel_core::dds::samples::generate(name)
