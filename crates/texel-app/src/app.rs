@@ -14,8 +14,9 @@ use crate::viewport::SceneViewport;
 use texel_core::camera::OrbitCamera;
 use texel_core::lecture::lessons::LESSONS;
 use texel_core::link::Link;
+use texel_render::SceneEntry;
 use texel_render::{FrameInfo, GpuContext, Scene};
-use texel_render::{SceneEntry, registry};
+use texel_topics::registry;
 
 /// Longest error text kept for the status line.
 const MAX_MESSAGE_CHARS: usize = 300;

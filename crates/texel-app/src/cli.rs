@@ -6,7 +6,8 @@ use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use texel_core::link::Link;
-use texel_render::{FrameInfo, GpuContext, SceneEntry, registry, scene::render_to_image};
+use texel_render::{FrameInfo, GpuContext, SceneEntry, scene::render_to_image};
+use texel_topics::registry;
 
 #[derive(Debug, Parser)]
 #[command(name = "texel", version, about = "Texel Lab: the texturing lecture's scenes, rendered with wgpu")]
@@ -123,7 +124,7 @@ pub fn main() -> ExitCode {
             Ok(())
         }
         Some(Command::Scenes) => {
-            for entry in registry::SCENES {
+            for entry in registry::scenes() {
                 println!("{:<16} {}", entry.name, entry.summary);
             }
             Ok(())

@@ -8,7 +8,8 @@
 
 use serde::Serialize;
 use texel_render::gpu_timer::GpuTimer;
-use texel_render::{FrameInfo, GpuContext, RenderTarget, SceneEntry, registry};
+use texel_render::{FrameInfo, GpuContext, RenderTarget, SceneEntry};
+use texel_topics::registry;
 
 #[derive(Debug, clap::Args)]
 pub struct BenchArgs {
@@ -139,7 +140,7 @@ fn measure(
 
 pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     let entries: Vec<&SceneEntry> = if args.scene.is_empty() {
-        registry::SCENES.iter().collect()
+        registry::scenes().collect()
     } else {
         args.scene.iter().map(|name| registry::find(name)).collect::<Result<_, _>>()?
     };

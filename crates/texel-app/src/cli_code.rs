@@ -6,7 +6,8 @@
 use anyhow::{Context, bail};
 use std::path::PathBuf;
 use texel_core::lecture::language::Language;
-use texel_render::{GpuContext, registry};
+use texel_render::GpuContext;
+use texel_topics::registry;
 
 #[derive(Debug, clap::Args)]
 pub struct CodeArgs {

@@ -8,7 +8,8 @@ use serde_json::Value;
 use texel_core::lecture::lessons::{LESSONS, Lesson};
 use texel_core::link::Link;
 use texel_core::state::{assign, diff_assignments};
-use texel_render::{SceneEntry, registry};
+use texel_render::SceneEntry;
+use texel_topics::registry;
 
 /// The key of the saved form in eframe's storage.
 pub const STORAGE_KEY: &str = "texel-lab";

@@ -7,9 +7,9 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use texel_app::panels;
 use texel_core::scenes::SceneState;
-use texel_core::scenes::hills_waves::HillsWavesState;
-use texel_core::scenes::shapes::ShapesState;
 use texel_core::state::{ColourSpace, LitView, MipLevels};
+use texel_topics::ch09::hills_waves::HillsWavesState;
+use texel_topics::ch09::shapes::ShapesState;
 
 fn text() -> &'static texel_core::lecture::book_text::BookText {
     texel_core::lecture::catalogue::EN.book
@@ -70,7 +70,7 @@ fn materials_show_the_books_values_and_reset_to_them() {
 #[test]
 fn waves_constants_and_the_box_presets() {
     let mut harness = Harness::new_ui_state(
-        |ui, state: &mut HillsWavesState| panels::waves::ui(ui, state, text()),
+        |ui, state: &mut HillsWavesState| texel_topics::ch09::hills_waves::panel_waves::ui(ui, state, text()),
         HillsWavesState::default(),
     );
     harness.run();

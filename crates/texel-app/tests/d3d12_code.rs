@@ -18,7 +18,8 @@ use texel_core::lecture::lessons::LESSONS;
 use texel_core::lecture::transform_code::{TransformKind, cpp, vertex_shader};
 use texel_core::texture_transform::{Pivot, TextureTransform};
 use texel_render::code::{SceneCode, scene_code};
-use texel_render::{GpuContext, Scene, registry};
+use texel_render::{GpuContext, Scene};
+use texel_topics::registry;
 
 /// One state to show the code of.
 struct Case {
@@ -72,7 +73,7 @@ fn cube_array() -> Vec<u8> {
 
 fn cases() -> Vec<Case> {
     let mut all = Vec::new();
-    for entry in registry::SCENES {
+    for entry in registry::scenes() {
         all.push(case(format!("{} default", entry.name), entry.name, &[]));
     }
     for lesson in LESSONS {

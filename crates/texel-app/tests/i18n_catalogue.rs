@@ -160,13 +160,13 @@ fn the_camera_panel_speaks_the_threads_language() {
 #[test]
 fn the_sampler_and_normal_map_panels_switch_language_between_frames() {
     use texel_core::sampler_plan::BackendSupport;
-    use texel_core::scenes::normal_map::NormalMapOptions;
+    use texel_topics::ch19::normal_map::NormalMapOptions;
     let support = BackendSupport { clamp_to_border: false, anisotropic_filtering: true };
     let mut harness = harness(
         (texel_core::state::book_default_sampler(), NormalMapOptions::default()),
         move |ui, (desc, options): &mut (texel_core::d3d12_sampler::SamplerDesc, NormalMapOptions)| {
             panels::sampler::ui(ui, desc, support);
-            panels::normal_map::ui(ui, options);
+            texel_topics::ch19::normal_map::panel::ui(ui, options);
         },
     );
     harness.run();

@@ -104,9 +104,9 @@ fn the_inspectors_rows_are_korean_and_the_report_keeps_its_names() {
 #[test]
 fn the_dds_viewers_descriptions_follow_the_language() {
     use texel_core::dds::{DdsFile, DdsLimits, EncodeFormat, EncodeOptions, encode_dds};
-    use texel_core::scenes::dds_viewer::DdsViewState;
     use texel_render::dds_upload::UploadPath;
-    use texel_render::scenes::dds_viewer::{DdsViewerFacet, DdsViewerOptions, UploadNote};
+    use texel_topics::ch09::dds_viewer::DdsViewState;
+    use texel_topics::ch09::dds_viewer::scene::{DdsViewerFacet, DdsViewerOptions, UploadNote};
     let image = texel_core::lab::checker(64, 8).expect("image");
     let options = EncodeOptions { format: EncodeFormat::Bc1, srgb: true, mips: true, ..EncodeOptions::default() };
     let bytes = encode_dds(&[image], &options).expect("encode");
@@ -131,7 +131,7 @@ fn the_dds_viewers_descriptions_follow_the_language() {
         let inbox = texel_app::file_open::Inbox::default();
         let mut path = String::new();
         let mut files = texel_app::file_open::FileOpener { inbox: &inbox, path: &mut path };
-        let shown = panels::OPTION_PANELS.iter().find(|panel| (panel.show)(ui, viewer, &mut files));
+        let shown = panels::option_panels().find(|panel| (panel.show)(ui, viewer, &mut files));
         assert!(shown.is_some_and(|panel| panel.opens_files), "the DDS viewer's panel takes the scene's options");
     };
     i18n::set_language(Language::Ko);

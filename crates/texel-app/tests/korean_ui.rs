@@ -90,7 +90,7 @@ fn compare_with_golden(image: &image::RgbaImage) {
 
 #[test]
 fn every_scene_has_korean_words() {
-    for entry in texel_render::registry::SCENES {
+    for entry in texel_topics::registry::scenes() {
         let words = i18n::ko::SCENES.iter().find(|(name, _, _)| *name == entry.name);
         let (_, title, summary) = words.unwrap_or_else(|| panic!("no Korean title for the {} scene", entry.name));
         assert!(title.chars().any(|c| ('\u{ac00}'..='\u{d7a3}').contains(&c)), "{title}");

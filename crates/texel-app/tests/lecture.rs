@@ -7,8 +7,8 @@ use std::process::Command;
 use texel_core::lecture::lessons::{LESSONS, find};
 use texel_core::lecture::magnification::StripExample;
 use texel_core::link::Link;
-use texel_render::registry;
 use texel_render::scene::apply_assignments;
+use texel_topics::registry;
 
 #[test]
 fn every_lesson_opens_its_scene_and_every_try_changes_it() {

@@ -9,7 +9,7 @@ use texel_app::session::{self, Saved};
 use texel_core::lecture::lessons::LESSONS;
 use texel_core::link::Link;
 use texel_core::state::assign;
-use texel_render::registry;
+use texel_topics::registry;
 
 /// Equal, with numbers compared as the f32s the scene's state holds.
 fn same(a: &Value, b: &Value) -> bool {
@@ -59,7 +59,7 @@ fn round_trip(entry: &'static texel_render::SceneEntry, lesson: Option<usize>, s
 #[test]
 fn every_scenes_golden_states_round_trip_through_a_link_and_a_reload() {
     let mut checked = 0;
-    for entry in registry::SCENES {
+    for entry in registry::scenes() {
         let defaults = (entry.default_state)();
         let link = session::link_to(entry, None, &defaults, None);
         assert!(link.set.is_empty(), "{}: the defaults need no `set=`: {:?}", entry.name, link.set);
@@ -101,6 +101,6 @@ fn corrupt_saved_forms_and_malformed_links_are_refused() {
     assert_eq!(odd.ignored, ["%zz"]);
     assert_eq!(odd.inspect_point(), None);
     assert!(registry::find("teapot").is_err());
-    let mut state = (registry::SCENES[0].default_state)();
+    let mut state = (registry::first().default_state)();
     assert!(assign(&mut state, "camera.radios=3").is_err(), "a typo is refused, not ignored");
 }

@@ -5,14 +5,14 @@
 
 use egui_kittest::Harness;
 use texel_app::file_open::{FileOpener, Inbox};
-use texel_app::panels::OPTION_PANELS;
-use texel_render::SCENES;
+use texel_app::panels::option_panels;
+use texel_topics::registry::scenes;
 
 #[test]
 fn every_scene_with_options_has_a_panel() {
     let gpu = texel_render::testing::gpu("the option-panel test");
     let mut with_options = Vec::new();
-    for entry in SCENES {
+    for entry in scenes() {
         let mut scene = (entry.create)(&gpu).unwrap_or_else(|err| panic!("{} could not start: {err}", entry.name));
         if scene.options_mut().is_none() {
             continue;
@@ -24,7 +24,7 @@ fn every_scene_with_options_has_a_panel() {
             let mut path = String::new();
             let mut files = FileOpener { inbox: &inbox, path: &mut path };
             if let Some(options) = scene.options_mut() {
-                found = OPTION_PANELS.iter().position(|panel| (panel.show)(ui, &mut *options, &mut files));
+                found = option_panels().position(|panel| (panel.show)(ui, &mut *options, &mut files));
             }
         });
         harness.run();

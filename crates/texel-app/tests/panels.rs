@@ -82,7 +82,7 @@ fn transform_editor_keeps_the_scale_positive_and_shows_the_hlsl_matrix() {
 
 #[test]
 fn transform_panel_edits_the_selected_objects_and_its_materials_transforms() {
-    use texel_core::scenes::hills_waves::HillsWavesState;
+    use texel_topics::ch09::hills_waves::HillsWavesState;
     const LINKS: &[(&str, &str)] = &[("land", "grass"), ("water", "water")];
     let state = HillsWavesState::default().view.texture_transforms;
     let mut panel = panels::texture::TransformPanel::default();
@@ -105,9 +105,9 @@ fn transform_panel_edits_the_selected_objects_and_its_materials_transforms() {
 
 #[test]
 fn address_modes_panel_switches_to_five_up_and_back_to_the_books_range() {
-    use texel_core::scenes::address_modes::{AddressLayout, AddressModesState};
+    use texel_topics::ch09::address_modes::{AddressLayout, AddressModesState};
     let mut harness = Harness::new_ui_state(
-        |ui, state: &mut AddressModesState| panels::address_modes::ui(ui, state),
+        |ui, state: &mut AddressModesState| texel_topics::ch09::address_modes::panel::ui(ui, state),
         AddressModesState::default(),
     );
     harness.state_mut().uv_min = [0.0, 0.0];
@@ -122,9 +122,9 @@ fn address_modes_panel_switches_to_five_up_and_back_to_the_books_range() {
 
 #[test]
 fn filtering_panel_turns_on_coloured_mips_and_the_heat_map() {
-    use texel_core::scenes::filtering::{FilteringState, FilteringTexture};
+    use texel_topics::ch09::filtering::{FilteringState, FilteringTexture};
     let mut harness = Harness::new_ui_state(
-        |ui, state: &mut FilteringState| panels::filtering::ui(ui, state),
+        |ui, state: &mut FilteringState| texel_topics::ch09::filtering::panel::ui(ui, state),
         FilteringState::default(),
     );
     harness.run();
@@ -158,8 +158,8 @@ fn code_panel_shows_the_static_sampler_and_the_emulation_notes() {
 #[test]
 fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
     use texel_core::dds::{DdsFile, DdsLimits, EncodeFormat, EncodeOptions, encode_dds};
-    use texel_core::scenes::dds_viewer::DdsViewState;
-    use texel_render::scenes::dds_viewer::DdsViewerFacet;
+    use texel_topics::ch09::dds_viewer::DdsViewState;
+    use texel_topics::ch09::dds_viewer::scene::DdsViewerFacet;
     let image = texel_core::lab::checker(64, 8).expect("image");
     let options = EncodeOptions { format: EncodeFormat::Bc1, srgb: true, mips: true, ..EncodeOptions::default() };
     let bytes = encode_dds(&[image], &options).expect("encode");
@@ -180,7 +180,7 @@ fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
             let mut path = String::new();
             let mut files = texel_app::file_open::FileOpener { inbox: &inbox, path: &mut path };
             // Found through the app's panel table, as the app finds it.
-            let shown = panels::OPTION_PANELS.iter().find(|panel| (panel.show)(ui, facet, &mut files));
+            let shown = panels::option_panels().find(|panel| (panel.show)(ui, facet, &mut files));
             assert!(shown.is_some_and(|panel| panel.opens_files), "the DDS viewer's panel has its own file section");
         },
         facet,
@@ -278,13 +278,13 @@ fn every_lesson_draws_with_the_shipped_fonts() {
 
 #[test]
 fn texture_coordinate_panel_shows_the_probes_numbers() {
-    use texel_core::scenes::texture_coordinates::TextureCoordinatesState;
+    use texel_topics::ch09::texture_coordinates::TextureCoordinatesState;
     let mut state = TextureCoordinatesState::default();
     // The middle of the top edge, between p0 (w 1, uv (0, 0)) and p1 (w 3, uv (1, 0)).
     let [p0, p1] = [state.vertices[0].position, state.vertices[1].position];
     state.point = [(p0[0] + p1[0]) / 2.0, (p0[1] + p1[1]) / 2.0];
     let mut harness = Harness::new_ui_state(
-        |ui, state: &mut TextureCoordinatesState| panels::texture_coordinates::ui(ui, state),
+        |ui, state: &mut TextureCoordinatesState| texel_topics::ch09::texture_coordinates::panel::ui(ui, state),
         state,
     );
     harness.run();

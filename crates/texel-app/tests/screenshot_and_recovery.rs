@@ -6,7 +6,8 @@
 use std::process::Command;
 use texel_core::link::Link;
 use texel_render::readback::PendingImage;
-use texel_render::{FrameInfo, registry, testing};
+use texel_render::{FrameInfo, testing};
+use texel_topics::registry;
 
 const LINK: &str = "#scene=crate&set=camera.radius=3.25&set=camera.theta=4.4&set=sampler.filter=MIN_MAG_MIP_LINEAR";
 

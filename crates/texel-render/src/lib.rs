@@ -25,10 +25,8 @@ pub mod material_texture;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod probe;
 pub mod readback;
-pub mod registry;
 pub mod sampling;
 pub mod scene;
-pub mod scenes;
 pub mod shaders;
 pub mod target;
 /// Native only: the one way the tests get a GPU.
@@ -41,6 +39,5 @@ pub mod unlit;
 
 pub use context::{Capabilities, GpuContext};
 pub use error::RenderError;
-pub use registry::SCENES;
 pub use scene::{FrameInfo, Scene, SceneEntry};
 pub use target::RenderTarget;

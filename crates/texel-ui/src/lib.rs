@@ -6,6 +6,7 @@
 pub mod files;
 pub mod formats;
 pub mod i18n;
+pub mod panel;
 pub mod widgets;
 
 /// The lecture track's words in the current language.

@@ -44,3 +44,10 @@ pub fn lens_ui(ui: &mut egui::Ui, lens: &mut Lens, book: &Lens, text: &BookText)
     });
     lens.clamp();
 }
+
+/// A grid scene's uv rule drawn on its vertices (Shapes' floor, Hills and Waves' land).
+pub fn grid_uv_ui(ui: &mut egui::Ui, show: &mut bool) {
+    let text = crate::lecture_text();
+    ui.checkbox(show, text.grid_show);
+    ui.weak(text.grid_rule);
+}

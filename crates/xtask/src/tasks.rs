@@ -83,7 +83,7 @@ pub fn test() -> anyhow::Result<()> {
     install::browser_test_packages()?;
     let (browser, browser_ok) = run_counting(
         Command::new("node")
-            .args(["tests/browser/run.mjs", "dist", "tests/golden/crate-default.png"])
+            .args(["tests/browser/run.mjs", "dist", "crates/texel-topics/src/ch09/crate_box/goldens/default.png"])
             .current_dir(root()),
         parse_browser_test,
     )?;
@@ -114,7 +114,7 @@ pub fn bench(extra: &[String]) -> anyhow::Result<()> {
 pub fn bless() -> anyhow::Result<()> {
     install::debian_packages(&TEST_DEBIAN_PACKAGES[..2])?;
     run(Command::new("cargo")
-        .args(["test", "-p", "texel-render", "--test", "golden", "--", "--nocapture"])
+        .args(["test", "-p", "texel-topics", "--test", "golden", "--", "--nocapture"])
         .env("TEXEL_BLESS", "1")
         .current_dir(root()))?;
     // The Korean panel's golden (egui_kittest on the same GPU).
@@ -124,7 +124,7 @@ pub fn bless() -> anyhow::Result<()> {
         .current_dir(root()))?;
     println!("xtask: goldens rewritten; look at each changed one before committing:");
     run(Command::new("git")
-        .args(["status", "--short", "tests/golden", "crates/texel-app/tests/goldens"])
+        .args(["status", "--short", "crates/texel-topics/src", "crates/texel-app/tests/goldens"])
         .current_dir(root()))
 }
 

@@ -7,7 +7,8 @@ use crate::panels::{self, animation::AnimationClock};
 use crate::session::{self, Saved};
 use texel_core::lecture::lessons::{self, LESSONS};
 use texel_core::link::Link;
-use texel_render::{SceneEntry, registry};
+use texel_render::SceneEntry;
+use texel_topics::registry;
 
 /// What a link resolves to, and what in it could not be used.
 pub(super) struct Resolved {
@@ -32,9 +33,9 @@ pub(super) fn resolve(link: &Link) -> Resolved {
         Some(Ok(entry)) => entry,
         Some(Err(err)) => {
             notices.push(err.to_string());
-            &registry::SCENES[0]
+            registry::first()
         }
-        None => &registry::SCENES[0],
+        None => registry::first(),
     };
     if !link.ignored.is_empty() {
         notices.push(crate::i18n::fill(crate::i18n::ui().msg_link_parts, &[&link.ignored.join("&")]));
@@ -150,12 +151,12 @@ impl TexelApp {
     /// browser's language, egui's panel layout, and nothing saved.
     pub(super) fn reset_everything(&mut self, ctx: &egui::Context) {
         self.lecture.current = None;
-        if self.entry.name == registry::SCENES[0].name {
+        if self.entry.name == registry::first().name {
             self.scene.reset();
             self.clock = AnimationClock::default();
             self.update_link();
         } else {
-            self.switch_to(&registry::SCENES[0]);
+            self.switch_to(registry::first());
         }
         self.chosen_language = None;
         crate::i18n::set_language(crate::i18n::preferred_language());
@@ -205,7 +206,7 @@ mod tests {
     #[test]
     fn malformed_links_open_the_defaults_with_a_notice() {
         let resolved = resolve(&Link::parse("#scene=teapot&lesson=nowhere&zzz"));
-        assert_eq!(resolved.entry.name, registry::SCENES[0].name);
+        assert_eq!(resolved.entry.name, registry::first().name);
         assert_eq!(resolved.lesson, None);
         assert_eq!(resolved.notices.len(), 3, "{:?}", resolved.notices);
         let resolved = resolve(&Link::parse("#lesson=magnification"));

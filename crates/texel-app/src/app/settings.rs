@@ -31,7 +31,7 @@ impl TexelApp {
         let shown = self
             .scene
             .options_mut()
-            .and_then(|options| panels::OPTION_PANELS.iter().find(|panel| (panel.show)(ui, &mut *options, &mut files)));
+            .and_then(|options| panels::option_panels().find(|panel| (panel.show)(ui, &mut *options, &mut files)));
         let panel_opens_files = shown.is_some_and(|panel| panel.opens_files);
         self.lap("options");
         let support = texel_render::sampling::backend_support(&self.gpu.caps);

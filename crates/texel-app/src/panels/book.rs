@@ -114,7 +114,7 @@ mod tests {
     fn book_values_follow_the_open_scene() {
         let mut values = super::BookValues::default();
         for name in ["shapes", "crate", "shapes"] {
-            let entry = texel_render::registry::find(name).expect("a scene");
+            let entry = texel_topics::registry::find(name).expect("a scene");
             let expected = super::book_view(&(entry.default_state)());
             assert_eq!(values.of(entry), &expected, "{name}");
         }

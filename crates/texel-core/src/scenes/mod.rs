@@ -1,18 +1,9 @@
-//! Every scene's state, one file per scene: plain serde data that the app
-//! edits, links and the CLI's `--set path=value` change, and the renderer
-//! reads. [`SceneState`] is what a state type implements; [`AnyState`] is
+//! What every topic's state is (the states themselves live in their topics'
+//! folders, texel-topics): plain serde data that the app edits, links and
+//! the CLI's `--set path=value` change, and the renderer reads. [`SceneState`] is what a state type implements; [`AnyState`] is
 //! the same state behind `dyn`, which the renderer's scenes hand out so that
 //! `state_json`, `set_state_json`, `reset` and the panels' facets are
 //! written once, not per scene.
-
-pub mod address_modes;
-pub mod crate_box;
-pub mod dds_viewer;
-pub mod filtering;
-pub mod hills_waves;
-pub mod normal_map;
-pub mod shapes;
-pub mod texture_coordinates;
 
 use crate::camera::OrbitCamera;
 use crate::d3d12_sampler::SamplerDesc;
@@ -118,24 +109,4 @@ fn default_json_of<T: Serialize>(state: &T) -> Value {
 /// The default state of `T` as JSON (a scene entry's `default_state`).
 pub fn default_json<T: SceneState>() -> Value {
     default_json_of(&T::default())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::scenes::crate_box::CrateState;
-
-    #[test]
-    fn set_json_keeps_the_old_state_on_refusal_and_sanitises() {
-        let mut state = CrateState::default();
-        let err = AnyState::set_json(&mut state, serde_json::json!({"camera": {"radius": "far"}}));
-        assert!(err.is_err());
-        assert_eq!(state, CrateState::default());
-        AnyState::set_json(&mut state, serde_json::json!({"camera": {"radius": -5.0}})).expect("a number");
-        let mut clamped = state.view.camera;
-        clamped.clamp();
-        assert_eq!(state.view.camera, clamped, "sanitised");
-        AnyState::reset(&mut state);
-        assert_eq!(state, CrateState::default());
-    }
 }

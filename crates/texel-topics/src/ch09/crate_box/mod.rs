@@ -1,0 +1,35 @@
+//! The book's Crate demo (chapter 9): a lit unit box with a wood texture.
+//! The topic's parts, in this folder: its state (`state.rs`), its scene
+//! (`scene/`, with its shader and inspector), its options panel and its
+//! goldens (`goldens/`); docs/ARCHITECTURE.md, "How to add a topic".
+
+mod state;
+pub use state::*;
+
+#[cfg(feature = "render")]
+pub mod scene;
+
+/// The topic's id: `#scene=` links, `--scene`, GPU labels.
+pub const ID: &str = "crate";
+
+/// The topic, as the list of topics (`crate::TOPICS`) holds it.
+pub struct Topic;
+
+impl crate::Topic for Topic {
+    fn id(&self) -> &'static str {
+        ID
+    }
+
+    fn folder(&self) -> &'static str {
+        "ch09/crate_box"
+    }
+
+    fn new_state(&self) -> Box<dyn texel_core::scenes::AnyState> {
+        Box::new(CrateState::default())
+    }
+
+    #[cfg(feature = "render")]
+    fn scene(&self) -> &'static texel_render::SceneEntry {
+        &scene::ENTRY
+    }
+}

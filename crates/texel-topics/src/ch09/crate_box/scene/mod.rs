@@ -1,0 +1,120 @@
+//! The book's Crate demo (chapter 9): a lit unit box with a wood texture.
+
+use crate::ch09::crate_box::CrateState;
+use glam::Mat4;
+use texel_core::geometry::create_subdivided_box;
+use texel_core::lecture::book_text::BookText;
+use texel_render::context::GpuContext;
+use texel_render::error::RenderError;
+use texel_render::lit::GpuMesh;
+use texel_render::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject};
+use texel_render::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
+use texel_render::target::RenderTarget;
+
+/// 512 texels a side: enough that point sampling shows single texels up
+/// close, small enough to generate in a few milliseconds in the browser.
+const CRATE_TEXTURE_SIZE: u32 = 512;
+const LINKS: &[(&str, &str)] = &[("box", "wood_crate")];
+
+/// The front face up close, the texture magnified ~10x: point shows square
+/// texels, linear blends them (the lecture's magnification slide).
+const MAGNIFIED: [&str; 4] = [
+    "texture_transforms.objects.box.scale=[0.08,0.08]",
+    "camera.radius=1.2",
+    "camera.phi=1.5708",
+    "camera.theta=4.7124",
+];
+
+pub const ENTRY: SceneEntry = SceneEntry {
+    name: super::ID,
+    title: "Crate",
+    summary: "The book's Crate demo: a lit 1x1x1 box with a wood texture, point-filtered through s0 as the book's is",
+    create: |gpu| Ok(Box::new(CrateScene::new(gpu)?)),
+    default_state: texel_core::scenes::default_json::<CrateState>,
+    shader_source: texel_render::lit::chapter_9_source,
+    demo: texel_core::lecture::code_path::Demo::Crate,
+    goldens: Goldens::new(&[
+        GoldenState::new("default", &[]),
+        GoldenState::new("srgb-correct", &["colour_space=srgb_correct"]),
+        GoldenState::new("split-view", &["split_view=true", "sampler.filter=MIN_MAG_MIP_LINEAR"]),
+        GoldenState::new(
+            "point-magnified",
+            &["sampler.filter=MIN_MAG_MIP_POINT", MAGNIFIED[0], MAGNIFIED[1], MAGNIFIED[2], MAGNIFIED[3]],
+        ),
+        GoldenState::new(
+            "linear-magnified",
+            &["sampler.filter=MIN_MAG_MIP_LINEAR", MAGNIFIED[0], MAGNIFIED[1], MAGNIFIED[2], MAGNIFIED[3]],
+        ),
+        GoldenState::new(
+            "tiled-clamp",
+            &["texture_transforms.objects.box.scale=[3,3]", "sampler.address_u=clamp", "sampler.address_v=clamp"],
+        ),
+        GoldenState::new(
+            "tiled-wrap-linear",
+            &["texture_transforms.objects.box.scale=[3,3]", "sampler.filter=MIN_MAG_MIP_LINEAR"],
+        ),
+    ]),
+};
+
+pub struct CrateScene {
+    state: CrateState,
+    world: LitWorld,
+}
+
+impl CrateScene {
+    pub fn new(gpu: &GpuContext) -> Result<Self, RenderError> {
+        let state = CrateState::default();
+        let texture = texel_core::procedural::wood_crate(CRATE_TEXTURE_SIZE)?;
+        let world = LitWorld::new(
+            gpu,
+            "crate",
+            // CreateBox(1, 1, 1, 3): 1,152 vertices.
+            vec![GpuMesh::new(
+                gpu,
+                &texel_render::gpu::label("crate", "box"),
+                &create_subdivided_box(1.0, 1.0, 1.0, 3),
+            )],
+            vec![WorldMaterial::generated("wood_crate", texture)],
+            vec![WorldObject { name: "box", mesh: 0, material: 0, world_from_object: Mat4::IDENTITY }],
+        );
+        Ok(Self { state, world })
+    }
+}
+
+impl Scene for CrateScene {
+    texel_render::scene_state!(state);
+
+    fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {
+        vec![text.follows_book]
+    }
+
+    fn sampler_note(&self, text: &'static BookText) -> Option<&'static str> {
+        Some(text.crate_sampler_note)
+    }
+
+    fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
+        LINKS
+    }
+
+    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
+        texel_render::scene::lit_code_facts(self, ENTRY.demo)
+    }
+
+    fn lit_world(&self) -> Option<&LitWorld> {
+        Some(&self.world)
+    }
+
+    fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
+        Some(&mut self.world)
+    }
+
+    fn render(
+        &mut self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &RenderTarget,
+        frame: FrameInfo,
+    ) {
+        self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
+    }
+}

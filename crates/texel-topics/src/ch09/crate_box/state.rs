@@ -1,0 +1,54 @@
+//! The Crate scene's state (the book's Crate demo, chapter 9).
+
+use serde::{Deserialize, Serialize};
+use texel_core::camera::OrbitCamera;
+use texel_core::d3d12_sampler::StaticSamplerPreset;
+use texel_core::lighting::Material;
+use texel_core::scenes::SceneState;
+use texel_core::state::{LitView, materials, transforms};
+
+/// State of the Crate scene (the book's Crate demo).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct CrateState {
+    #[serde(flatten)]
+    pub view: LitView,
+}
+
+impl Default for CrateState {
+    fn default() -> Self {
+        Self {
+            view: LitView {
+                camera: OrbitCamera::default(),
+                // The shader's `gsamLinear` is register s0, which the book's
+                // GetStaticSamplers fills with pointWrap: the crate is point-filtered.
+                sampler: StaticSamplerPreset::all()[0].desc,
+                light_strengths: [0.6, 0.3, 0.15],
+                materials: materials(&[("wood_crate", Material::default())]),
+                texture_transforms: transforms(
+                    &[("box", [1.0, 1.0])],
+                    &[("wood_crate", texel_core::texture_transform::TextureTransform::default())],
+                ),
+                ..LitView::default()
+            },
+        }
+    }
+}
+
+impl SceneState for CrateState {
+    texel_core::lit_view_facets!();
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use texel_core::d3d12_sampler::Filter;
+
+    #[test]
+    fn the_books_crate_is_point_filtered_in_unorm() {
+        let state = CrateState::default();
+        assert_eq!(state.view.sampler.filter, Filter::MinMagMipPoint, "s0 is pointWrap");
+        assert_eq!(state.view.colour_space, texel_core::state::ColourSpace::Book);
+        assert_eq!(state.view.material("wood_crate"), Material::default());
+    }
+}

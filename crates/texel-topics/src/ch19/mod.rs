@@ -1,0 +1,3 @@
+//! Chapter 19, Normal Mapping: the book's NormalMap demo.
+
+pub mod normal_map;

@@ -1,0 +1,27 @@
+//! One topic of the lecture, as the list of topics holds it: its id, its
+//! state with the book's values (no GPU, no UI), and behind the `render`
+//! and `ui` features its scene and its own options panel.
+
+use texel_core::scenes::AnyState;
+
+pub trait Topic: Sync {
+    /// Stable name: `#scene=` links, `texel --scene`, GPU labels.
+    fn id(&self) -> &'static str;
+    /// Its folder under `crates/texel-topics/src` (`ch09/crate_box`), where
+    /// its goldens are (`goldens/<state>.png`).
+    fn folder(&self) -> &'static str;
+    /// A state with the book's values.
+    fn new_state(&self) -> Box<dyn AnyState>;
+    /// That state as JSON (what `texel state` prints, what links differ from).
+    fn default_state(&self) -> serde_json::Value {
+        self.new_state().to_json()
+    }
+    /// Its scene: the renderer, its shader and goldens.
+    #[cfg(feature = "render")]
+    fn scene(&self) -> &'static texel_render::SceneEntry;
+    /// Its own options panel, where its state has options the shared panels do not edit.
+    #[cfg(feature = "ui")]
+    fn panel(&self) -> Option<&'static texel_ui::panel::OptionsPanel> {
+        None
+    }
+}
