@@ -113,8 +113,9 @@ impl TexelApp {
         crate::i18n::set_language(chosen_language.unwrap_or_else(crate::i18n::preferred_language));
         let resolved = navigation::resolve(&link);
         let entry = resolved.entry;
-        let scene = (entry.create)(&gpu)
-            .map_err(|err| crate::i18n::fill(crate::i18n::ui().msg_scene_start_failed, &[&entry.title, &err]))?;
+        let scene = (entry.create)(&gpu).map_err(|err| {
+            crate::i18n::fill(crate::i18n::ui().msg_scene_start_failed, &[&crate::scene_words(entry).0, &err])
+        })?;
         let viewport = SceneViewport::new(&gpu);
         // The browser benchmark (tests/browser/bench.mjs) reads the overlay's numbers, redrawn every frame.
         #[cfg(target_arch = "wasm32")]
@@ -183,9 +184,10 @@ impl TexelApp {
                 self.transform_panel = TransformPanel::default();
                 self.update_link();
             }
-            Err(err) => {
-                self.show_message(crate::i18n::fill(crate::i18n::ui().msg_scene_start_failed, &[&entry.title, &err]))
-            }
+            Err(err) => self.show_message(crate::i18n::fill(
+                crate::i18n::ui().msg_scene_start_failed,
+                &[&crate::scene_words(entry).0, &err],
+            )),
         }
     }
 

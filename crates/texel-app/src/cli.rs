@@ -125,7 +125,7 @@ pub fn main() -> ExitCode {
         }
         Some(Command::Scenes) => {
             for entry in registry::scenes() {
-                println!("{:<16} {}", entry.name, entry.summary);
+                println!("{:<16} {}", entry.name, crate::scene_words(entry).1);
             }
             Ok(())
         }

@@ -33,16 +33,12 @@ pub use app::TexelApp;
 /// The words and the file opener are texel-ui's, shared with the topics' panels.
 pub use texel_ui::{files as file_open, i18n, lecture_text};
 
-/// A scene's title and summary in the current language.
+/// A scene's title and summary in the current language (its topic's words).
 pub fn scene_words(entry: &texel_render::SceneEntry) -> (&'static str, &'static str) {
-    let table = match i18n::language() {
-        i18n::Language::En => i18n::en::SCENES,
-        i18n::Language::Ko => i18n::ko::SCENES,
-    };
-    table
-        .iter()
-        .find(|(name, _, _)| *name == entry.name)
-        .map_or((entry.title, entry.summary), |(_, title, summary)| (*title, *summary))
+    texel_topics::find(entry.name).map_or((entry.name, ""), |topic| {
+        let words = topic.words(i18n::language());
+        (words.title, words.summary)
+    })
 }
 
 /// The address that opens `fragment` (`#scene=...`): on the web the page's

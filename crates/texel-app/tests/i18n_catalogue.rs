@@ -1,21 +1,22 @@
-//! The app's two catalogues (`texel_app::i18n::{EN, KO}`): every key has
+//! The app's two catalogues (`texel_app::i18n::{EN, KO}`) and every topic's
+//! words (`texel_topics::TOPICS`, each folder's `words.rs`): every key has
 //! words in both languages, the templates agree on their `{n}` values, no
 //! Korean sentence was left in English, and the panels draw in the language
 //! set for their thread (egui_kittest, without a GPU).
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use texel_app::i18n::{self, EN, KO, Language, UiText};
+use texel_app::i18n::{self, EN, KO, Language};
 use texel_app::panels;
 use texel_core::camera::OrbitCamera;
 
 /// A catalogue's `(key, text)` pairs in declaration order, read from its
-/// `Debug` output so that a field added to `UiText` is checked without
-/// being listed here.
-fn fields(text: &UiText) -> Vec<(String, String)> {
+/// `Debug` output so that a field added to `UiText` or a topic's `Words`
+/// is checked without being listed here.
+fn fields(text: &dyn std::fmt::Debug) -> Vec<(String, String)> {
     let debug = format!("{text:#?}");
     let mut lines = debug.lines();
-    assert_eq!(lines.next(), Some("UiText {"), "{debug}");
+    assert!(lines.next().is_some_and(|line| line.ends_with(" {")), "{debug}");
     let mut fields = Vec::new();
     for line in lines {
         if line == "}" {
@@ -68,11 +69,36 @@ fn is_prose(text: &str) -> bool {
             .any(|word| word.len() >= 2 && word.chars().all(|c| c.is_ascii_lowercase()))
 }
 
+/// The app's catalogue and each topic's words: (what, English, Korean).
+fn catalogues() -> Vec<(String, &'static dyn std::fmt::Debug, &'static dyn std::fmt::Debug)> {
+    let mut all: Vec<(String, &'static dyn std::fmt::Debug, &'static dyn std::fmt::Debug)> =
+        vec![("UiText".to_owned(), &EN, &KO)];
+    for topic in texel_topics::TOPICS {
+        all.push((format!("{}'s words", topic.id()), topic.words(Language::En).all, topic.words(Language::Ko).all));
+    }
+    all
+}
+
+#[test]
+fn every_topic_has_words_in_both_languages() {
+    for (what, en, ko) in catalogues().into_iter().skip(1) {
+        let en = fields(en);
+        let ko = fields(ko);
+        assert!(en.len() >= 2, "{what}: a title and a summary at least");
+        assert_eq!(en.iter().map(|(k, _)| k).collect::<Vec<_>>(), ko.iter().map(|(k, _)| k).collect::<Vec<_>>());
+        for (language, fields) in [("EN", &en), ("KO", &ko)] {
+            for (key, text) in fields {
+                assert!(!text.trim().is_empty(), "{what}: {language}.{key} is empty");
+            }
+        }
+    }
+}
+
 #[test]
 fn every_key_has_words_in_both_languages() {
     let en = fields(&EN);
     let ko = fields(&KO);
-    assert!(en.len() >= 150, "only {} keys read from the Debug output", en.len());
+    assert!(en.len() >= 90, "only {} keys read from the Debug output", en.len());
     let en_keys: Vec<&str> = en.iter().map(|(key, _)| key.as_str()).collect();
     let ko_keys: Vec<&str> = ko.iter().map(|(key, _)| key.as_str()).collect();
     assert_eq!(en_keys, ko_keys);
@@ -87,12 +113,18 @@ fn every_key_has_words_in_both_languages() {
     }
     // The reader above reads the real strings back.
     assert!(en.contains(&("camera_reset".to_owned(), EN.camera_reset.to_owned())));
-    assert!(ko.contains(&("normal_convention".to_owned(), KO.normal_convention.to_owned())));
+    let normal = fields(&texel_topics::ch19::normal_map::words::KO);
+    assert!(normal.contains(&(
+        "normal_convention".to_owned(),
+        texel_topics::ch19::normal_map::words::KO.normal_convention.to_owned()
+    )));
 }
 
 #[test]
 fn korean_templates_take_the_same_values_as_the_english_ones() {
-    for ((key, en), (_, ko)) in fields(&EN).iter().zip(fields(&KO).iter()) {
+    let pairs: Vec<((String, String), (String, String))> =
+        catalogues().into_iter().flat_map(|(_, en, ko)| fields(en).into_iter().zip(fields(ko))).collect();
+    for ((key, en), (_, ko)) in &pairs {
         let mut en_values = i18n::placeholders(en);
         let mut ko_values = i18n::placeholders(ko);
         en_values.sort_unstable();
@@ -106,7 +138,7 @@ fn korean_templates_take_the_same_values_as_the_english_ones() {
 
 #[test]
 fn no_korean_sentence_is_left_in_english() {
-    for (key, ko) in fields(&KO) {
+    for (key, ko) in catalogues().into_iter().flat_map(|(_, _, ko)| fields(ko)) {
         if ko.chars().count() > 20 && is_prose(&ko) {
             assert!(ko.chars().any(is_hangul_syllable), "KO.{key} reads as English: {ko:?}");
         }
@@ -171,15 +203,16 @@ fn the_sampler_and_normal_map_panels_switch_language_between_frames() {
     );
     harness.run();
     harness.get_by_label(EN.sampler_plain_webgpu);
-    harness.get_by_label(EN.normal_with);
+    use texel_topics::ch19::normal_map::words::{EN as NORMAL_EN, KO as NORMAL_KO};
+    harness.get_by_label(NORMAL_EN.normal_with);
     i18n::set_language(Language::Ko);
     harness.run();
     harness.get_by_label(KO.sampler_plain_webgpu);
-    harness.get_by_label(KO.normal_view_world);
-    harness.get_by_label(KO.normal_without).click();
+    harness.get_by_label(NORMAL_KO.normal_view_world);
+    harness.get_by_label(NORMAL_KO.normal_without).click();
     harness.run();
     assert!(!harness.state().1.enabled);
-    harness.get_by_label(KO.normal_without_note);
-    assert!(harness.query_by_label(EN.normal_with).is_none());
+    harness.get_by_label(NORMAL_KO.normal_without_note);
+    assert!(harness.query_by_label(NORMAL_EN.normal_with).is_none());
     i18n::set_language(Language::En);
 }

@@ -13,6 +13,7 @@ use skrifa::instance::{LocationRef, Size};
 use skrifa::string::StringId;
 use skrifa::{FontRef, GlyphId, MetadataProvider};
 use texel_app::fonts;
+use texel_core::lecture::language::Language;
 
 const FONT_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/fonts/");
 
@@ -21,7 +22,8 @@ const FONT_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/fonts/
 const KS_X_1001_HANGUL: &str = include_str!("data/ks_x_1001_hangul.txt");
 
 /// The Korean catalogue sources the subset is made from (the list in
-/// `crates/xtask/src/korean_font.rs`), relative to the workspace.
+/// `crates/xtask/src/korean_font.rs`), relative to the workspace; every
+/// topic's `words.rs` besides ([`topic_word_sources`]).
 const CATALOGUE_SOURCES: [&str; 7] = [
     "crates/texel-ui/src/i18n/ko.rs",
     "crates/texel-core/src/lecture/catalogue_ko.rs",
@@ -112,12 +114,14 @@ fn assert_drawn(what: &str, text: &str, fonts: &[Font]) {
 /// Everything the Korean catalogues say, as one string (the lecture
 /// catalogue's `{:?}` includes its book, sampler, inspector and DDS texts).
 fn korean_strings() -> String {
-    format!("{:?}{:?}", texel_app::i18n::ko::KO, texel_core::lecture::catalogue::KO)
+    let topics: String = texel_topics::TOPICS.iter().map(|t| format!("{:?}", t.words(Language::Ko).all)).collect();
+    format!("{:?}{:?}{topics}", texel_app::i18n::ko::KO, texel_core::lecture::catalogue::KO)
 }
 
 /// Everything the English catalogues say, as one string (as `korean_strings`).
 fn english_strings() -> String {
-    format!("{:?}{:?}", texel_app::i18n::EN, texel_core::lecture::catalogue::EN)
+    let topics: String = texel_topics::TOPICS.iter().map(|t| format!("{:?}", t.words(Language::En).all)).collect();
+    format!("{:?}{:?}{topics}", texel_app::i18n::EN, texel_core::lecture::catalogue::EN)
 }
 
 fn ks_x_1001_hangul() -> Vec<char> {
@@ -236,11 +240,17 @@ fn assert_renamed(subset: &Font) {
 /// (the subset is made from the same files, so this also covers a
 /// catalogue not yet reachable from `korean_strings`): it fails when a
 /// catalogue gained a character and the font was not remade.
+/// Every topic's `words.rs` (each has its Korean words), relative to the workspace.
+fn topic_word_sources() -> Vec<String> {
+    texel_topics::TOPICS.iter().map(|t| format!("crates/texel-topics/src/{}/words.rs", t.folder())).collect()
+}
+
 #[test]
 fn catalogue_sources_are_drawn() {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
     let fonts = proportional_chain();
-    for source in CATALOGUE_SOURCES {
+    let topics = topic_word_sources();
+    for source in CATALOGUE_SOURCES.iter().copied().chain(topics.iter().map(String::as_str)) {
         let text = std::fs::read_to_string(format!("{root}{source}"))
             .unwrap_or_else(|err| panic!("{source}, a Korean catalogue the font subset is made from: {err}"));
         assert_drawn(source, &text, &fonts);
@@ -253,7 +263,7 @@ fn the_korean_font_is_the_last_fallback_of_both_families() {
     let name = fonts::KOREAN_FONT.0.to_owned();
     let english = fonts::native_definitions(false);
     assert!(!english.font_data.contains_key(&name), "English needs no Korean font");
-    let mut with_ko = fonts::native_definitions(true);
+    let with_ko = fonts::native_definitions(true);
     for family in [FontFamily::Proportional, FontFamily::Monospace] {
         let mut expected = english.families[&family].clone();
         expected.push(name.clone());
@@ -276,7 +286,7 @@ fn an_english_page_can_draw_the_word_for_korean() {
     // The language picker shows each language in itself; the built-in name font covers "한국어".
     let mut chain = english_chain();
     chain.push(font("TexelHangul-Name.ttf"));
-    let names: String = texel_core::lecture::language::Language::ALL.iter().map(|l| l.native_name()).collect();
+    let names: String = Language::ALL.iter().map(|l| l.native_name()).collect();
     let missing = missing(&names, &chain);
     assert!(missing.is_empty(), "the language picker cannot draw {missing:?} without the Hangul font");
     assert_eq!(

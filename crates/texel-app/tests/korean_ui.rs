@@ -55,8 +55,7 @@ fn korean_harness() -> Harness<'static, Shown> {
 fn the_scene_picker_and_a_lesson_show_hangul() {
     let mut harness = korean_harness();
     // The Korean words are on screen (the accessibility tree has the labels as drawn).
-    let picker = i18n::ko::SCENES.iter().find(|(name, _, _)| *name == "filtering").map(|(_, title, _)| *title);
-    let picker = picker.expect("the Korean catalogue names the filtering scene");
+    let picker = texel_topics::find("filtering").expect("the filtering topic").words(Language::Ko).title;
     harness.get_by_label(picker).click();
     harness.run();
     assert_eq!(harness.state().scene, "filtering", "the Korean picker picks scenes");
@@ -90,9 +89,9 @@ fn compare_with_golden(image: &image::RgbaImage) {
 
 #[test]
 fn every_scene_has_korean_words() {
-    for entry in texel_topics::registry::scenes() {
-        let words = i18n::ko::SCENES.iter().find(|(name, _, _)| *name == entry.name);
-        let (_, title, summary) = words.unwrap_or_else(|| panic!("no Korean title for the {} scene", entry.name));
+    for topic in texel_topics::TOPICS {
+        let words = topic.words(Language::Ko);
+        let (title, summary) = (words.title, words.summary);
         assert!(title.chars().any(|c| ('\u{ac00}'..='\u{d7a3}').contains(&c)), "{title}");
         assert!(summary.chars().any(|c| ('\u{ac00}'..='\u{d7a3}').contains(&c)), "{summary}");
     }

@@ -90,9 +90,6 @@ impl Goldens {
 pub struct SceneEntry {
     /// Stable name used on the command line, in links and in GPU labels.
     pub name: &'static str,
-    pub title: &'static str,
-    /// One line for the picker's tooltip and `texel scenes`.
-    pub summary: &'static str,
     pub create: fn(&GpuContext) -> Result<Box<dyn Scene>, RenderError>,
     /// `texel_core::scenes::default_json::<TheState>`.
     pub default_state: fn() -> serde_json::Value,

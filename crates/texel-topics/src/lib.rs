@@ -11,7 +11,7 @@ pub mod ch19;
 pub mod registry;
 mod topic;
 
-pub use topic::Topic;
+pub use topic::{Topic, TopicWords};
 
 /// Every topic, in the scene picker's order. A new topic is its folder and one line here.
 pub static TOPICS: &[&dyn Topic] = &[

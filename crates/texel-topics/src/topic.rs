@@ -2,7 +2,17 @@
 //! state with the book's values (no GPU, no UI), and behind the `render`
 //! and `ui` features its scene and its own options panel.
 
+use texel_core::lecture::language::Language;
 use texel_core::scenes::AnyState;
+
+/// A topic's words in one language: its title and summary, and all of its
+/// words (its `words.rs`) for the tests that check every language has them.
+#[derive(Clone, Copy)]
+pub struct TopicWords {
+    pub title: &'static str,
+    pub summary: &'static str,
+    pub all: &'static dyn std::fmt::Debug,
+}
 
 pub trait Topic: Sync {
     /// Stable name: `#scene=` links, `texel --scene`, GPU labels.
@@ -10,6 +20,8 @@ pub trait Topic: Sync {
     /// Its folder under `crates/texel-topics/src` (`ch09/crate_box`), where
     /// its goldens are (`goldens/<state>.png`).
     fn folder(&self) -> &'static str;
+    /// Its words in `language` (its folder's `words.rs`).
+    fn words(&self, language: Language) -> TopicWords;
     /// A state with the book's values.
     fn new_state(&self) -> Box<dyn AnyState>;
     /// That state as JSON (what `texel state` prints, what links differ from).

@@ -38,7 +38,10 @@ fn every_wgsl_file_is_compiled_somewhere() {
     wgsl_files(&topics.join("src"), &mut files);
     let topic_files = files.len();
     wgsl_files(&topics.join("../texel-render/src"), &mut files);
-    assert!(topic_files >= 6 && files.len() > topic_files + 3, "expected the topics' and the shared shaders, found {files:?}");
+    assert!(
+        topic_files >= 6 && files.len() > topic_files + 3,
+        "expected the topics' and the shared shaders, found {files:?}"
+    );
     for file in files {
         let text = std::fs::read_to_string(&file).expect("readable shader");
         assert!(

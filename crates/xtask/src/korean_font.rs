@@ -152,6 +152,15 @@ fn make(source: &Source) -> anyhow::Result<()> {
     for catalogue in CATALOGUES {
         subset.arg("--catalogue").arg(root.join(catalogue));
     }
+    // Each topic's words (`crates/texel-topics/src/<chapter>/<topic>/words.rs`).
+    for chapter in std::fs::read_dir(root.join("crates/texel-topics/src"))?.flatten() {
+        for topic in std::fs::read_dir(chapter.path()).into_iter().flatten().flatten() {
+            let words = topic.path().join("words.rs");
+            if words.is_file() {
+                subset.arg("--catalogue").arg(words);
+            }
+        }
+    }
     run(subset.current_dir(&root))?;
     println!("xtask: assets/fonts/{FONT_FILE}, assets/fonts/{UI_FONT_FILE}");
     // The language picker's "한국어", built into the wasm so an English page

@@ -31,14 +31,6 @@ pub static EN: UiText = UiText {
     msg_no_wgpu_renderer: "eframe started without its wgpu renderer, which Texel Lab needs",
 
     // The Address modes scene's panel (`panels/address_modes.rs`).
-    section_address_modes: "Address modes",
-    address_single: "One quad (sampler's AddressU/V)",
-    address_five_up: "All five side by side",
-    address_from: "{0} from",
-    address_to: "to",
-    address_books_range: "Book's range: -1 to 2",
-    address_outline: "Outline the [0, 1] square (the texture itself)",
-    address_note: "Outside [0, 1] the address mode decides which texel a coordinate reads.",
 
     // The animation clock (`panels/animation.rs`).
     animation_pause: "Pause",
@@ -65,49 +57,8 @@ pub static EN: UiText = UiText {
     code_texture_facts: "{0}: {1} ({2}), {3} x {4}, {5} mips, SRV heap slot {6} of {7}.",
 
     // The DDS viewer (`panels/dds_viewer.rs`): the file section, the header table and the view.
-    section_dds_file: "File",
-    section_dds_view: "View",
-    dds_dxgi_format: "DXGI format",
-    dds_legacy_fourcc: "Legacy FourCC",
-    dds_no_fourcc: "- (DX10 header)",
-    dds_header: "Header",
-    dds_size: "Size",
-    dds_mip_levels: "Mip levels",
-    dds_array_size: "Array size",
-    dds_dimension: "Dimension",
-    dds_cube_suffix: " (cube map: 6 faces)",
-    dds_total_bytes: "Total bytes",
-    dds_vs_rgba8: "vs RGBA8",
-    dds_decoded_as: "Decoded as",
-    dds_gpu_upload: "GPU upload",
-    dds_bytes_per_level: "Bytes per level",
-    dds_mip_bytes: "mip {0}: {1}",
-    dds_showing: "Showing {0}",
-    dds_mip_level: "mip level",
-    dds_array_layer: "array layer",
-    dds_cube_cross: "All faces as a cross",
-    dds_depth_slice: "depth slice",
-    dds_zoom: "Zoom",
-    dds_zoom_fit: "fit",
-    dds_pixels_per_texel: "pixels per texel",
-    dds_centre_u: "centre u",
-    dds_centre_v: "centre v",
-    dds_channels: "Channels",
-    dds_exposure: "exposure (stops)",
-    dds_texel_grid: "Texel grid (from 6 pixels per texel)",
-    dds_point_sampled: "Point sampled: every screen pixel shows exactly one stored texel.",
 
     // The Filtering scene's panel (`panels/filtering.rs`).
-    section_filtering: "Filtering",
-    filtering_plane_texture: "Plane texture",
-    filtering_checker: "Checkerboard",
-    filtering_coloured_mips: "Coloured mips",
-    filtering_your_file: "Your file",
-    filtering_mip_colours: "Level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan, 5 blue, 6 purple: the colour says which level is read.",
-    filtering_heat_map: "LOD heat map",
-    filtering_heat_map_hover: "Colour by the LOD after MipLODBias, MinLOD and MaxLOD: white magnified, then the level colours",
-    filtering_close_up: "Magnification close-up (8 x 8 texels)",
-    filtering_tiling: "copies across the plane",
 
     // The texel inspector (`panels/inspector.rs`). The report's rows are texel-core's.
     inspector_switch: "Inspect: click a pixel (I switches it; or long-press)",
@@ -123,39 +74,8 @@ pub static EN: UiText = UiText {
 
     // Numbers about texels in the 1D example and the texture-coordinate probe.
     texel_index: "texel {0}",
-    texel_at: "({0}, {1}) -> texel ({2}, {3})",
 
     // The Normal-map scene's panel (`panels/normal_map.rs`) and its code (`panels/normal_map_code.rs`).
-    section_normal_mapping: "Normal mapping",
-    section_normal_map_code: "Code: HLSL and WGSL",
-    normal_view_lit: "Lit",
-    normal_view_albedo: "Albedo only",
-    normal_view_normal_map: "Normal map (stored rgb)",
-    normal_view_tangent: "Tangent-space normal",
-    normal_view_world: "World-space normal",
-    normal_camera_position: "position",
-    normal_camera_yaw_pitch: "yaw, pitch",
-    normal_camera_reset: "Reset camera: (0, 2, -15)",
-    normal_without: "Without normal mapping",
-    normal_with: "With normal mapping",
-    normal_without_note: "Lit with the interpolated vertex normal: bumpedNormalW = pin.NormalW.",
-    normal_strength: "strength",
-    normal_strength_hover: "Scales the tangent-space x and y before renormalising: 0 is flat, 2 twice as steep",
-    normal_flip_green: "Flip green (OpenGL-convention map)",
-    normal_two_channel: "Two-channel map (BC5 / RG): z = √(1 − x² − y²)",
-    normal_two_channel_hover: "Reads r and g only, as a BC5 texture stores them; no alpha, so no gloss mask",
-    normal_convention: "Decode n = 2c − 1. Red is +x = T (+u, right), green is +y = B = N × T (+v, down the image: the DirectX convention), blue is +z = N. An OpenGL map stores green up; flip green reads it as y = −y.",
-    normal_view_title: "View",
-    normal_view_colours: "Vectors are drawn as colour n × 0.5 + 0.5: flat (0, 0, 1) is the familiar lavender (128, 128, 255).",
-    normal_show_tbn: "Show T, B, N",
-    normal_tbn_length: "length",
-    normal_tbn_note: "At the wall's and sphere's vertices: T red, B green, N blue. T = normalize(T0 − (T0·N)N), B = N × T.",
-    normal_light_orbits: "Key light orbits",
-    normal_light_angle: "key light angle",
-    normal_light_angle_at_zero: "key light angle at time 0",
-    normal_code_hlsl: "HLSL (the NormalMap demo's Default.hlsl)",
-    normal_code_wgsl: "WGSL (what runs here)",
-    normal_code_column_major: "WGSL matrices are column-major: mat3x3(T, B, N) * normal_t is HLSL's mul(normalT, float3x3(T, B, N)).",
 
     // The sampler panel (`panels/sampler.rs`). `D3D12_SAMPLER_DESC` field names (Filter, AddressU, BorderColor,
     // MipLODBias, ...) stay as they are.
@@ -233,6 +153,3 @@ pub static EN: UiText = UiText {
     image_downscale: "Scale it down to fit ({0}) and open it",
     image_keep_scene: "Keep the scene's texture",
 };
-
-/// The scene picker's words: English uses the registry's own titles and summaries.
-pub static SCENES: &[(&str, &str, &str)] = &[];

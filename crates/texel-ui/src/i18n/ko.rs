@@ -31,14 +31,6 @@ pub static KO: UiText = UiText {
     msg_no_wgpu_renderer: "eframe이 wgpu 렌더러 없이 시작되었습니다. Texel Lab에는 wgpu 렌더러가 필요합니다",
 
     // The Address modes scene's panel (`panels/address_modes.rs`).
-    section_address_modes: "주소 모드",
-    address_single: "사각형 하나(샘플러의 AddressU/V)",
-    address_five_up: "다섯 가지 모두 나란히",
-    address_from: "{0} 최솟값",
-    address_to: "최댓값",
-    address_books_range: "책의 범위: -1 ~ 2",
-    address_outline: "[0, 1] 정사각형 윤곽 표시(텍스처 자체)",
-    address_note: "[0, 1] 밖에서는 주소 모드가 좌표가 읽을 텍셀을 결정합니다.",
 
     // The animation clock (`panels/animation.rs`).
     animation_pause: "일시 정지",
@@ -65,49 +57,8 @@ pub static KO: UiText = UiText {
     code_texture_facts: "{0}: {1} ({2}), {3} x {4}, 밉 {5}개, SRV 힙 슬롯 {6}번(전체 {7}개).",
 
     // The DDS viewer (`panels/dds_viewer.rs`): the file section, the header table and the view.
-    section_dds_file: "파일",
-    section_dds_view: "보기",
-    dds_dxgi_format: "DXGI 형식",
-    dds_legacy_fourcc: "레거시 FourCC",
-    dds_no_fourcc: "- (DX10 헤더)",
-    dds_header: "헤더",
-    dds_size: "크기",
-    dds_mip_levels: "밉 수준 수",
-    dds_array_size: "배열 크기",
-    dds_dimension: "차원",
-    dds_cube_suffix: " (큐브 맵: 면 6개)",
-    dds_total_bytes: "전체 바이트",
-    dds_vs_rgba8: "RGBA8 대비",
-    dds_decoded_as: "디코딩 형식",
-    dds_gpu_upload: "GPU 업로드",
-    dds_bytes_per_level: "레벨별 바이트",
-    dds_mip_bytes: "밉 {0}: {1}",
-    dds_showing: "표시 중: {0}",
-    dds_mip_level: "밉 수준",
-    dds_array_layer: "배열 레이어",
-    dds_cube_cross: "모든 면을 십자형으로 펼치기",
-    dds_depth_slice: "깊이 슬라이스",
-    dds_zoom: "확대",
-    dds_zoom_fit: "맞춤",
-    dds_pixels_per_texel: "텍셀당 픽셀 수",
-    dds_centre_u: "중심 u",
-    dds_centre_v: "중심 v",
-    dds_channels: "채널",
-    dds_exposure: "노출(스톱)",
-    dds_texel_grid: "텍셀 격자(텍셀당 6픽셀 이상에서)",
-    dds_point_sampled: "점 샘플링: 화면의 각 픽셀은 저장된 텍셀 하나를 그대로 보여 줍니다.",
 
     // The Filtering scene's panel (`panels/filtering.rs`).
-    section_filtering: "필터링",
-    filtering_plane_texture: "평면 텍스처",
-    filtering_checker: "체커보드",
-    filtering_coloured_mips: "레벨별 색 밉",
-    filtering_your_file: "내 파일",
-    filtering_mip_colours: "레벨 0 빨강, 1 주황, 2 노랑, 3 초록, 4 청록, 5 파랑, 6 보라: 색을 보면 어느 레벨을 읽는지 알 수 있습니다.",
-    filtering_heat_map: "LOD 히트맵",
-    filtering_heat_map_hover: "MipLODBias, MinLOD, MaxLOD를 적용한 LOD로 색을 칠합니다: 확대는 흰색, 그다음은 레벨별 색입니다",
-    filtering_close_up: "확대 부분 보기(8 x 8 텍셀)",
-    filtering_tiling: "평면 위 반복 횟수",
 
     // The texel inspector (`panels/inspector.rs`). The report's rows are texel-core's.
     inspector_switch: "검사: 픽셀 클릭(I 키로 켜고 끄기, 또는 길게 누르기)",
@@ -123,39 +74,8 @@ pub static KO: UiText = UiText {
 
     // Numbers about texels in the 1D example and the texture-coordinate probe.
     texel_index: "텍셀 {0}",
-    texel_at: "({0}, {1}) -> 텍셀 ({2}, {3})",
 
     // The Normal-map scene's panel (`panels/normal_map.rs`) and its code (`panels/normal_map_code.rs`).
-    section_normal_mapping: "법선 매핑",
-    section_normal_map_code: "코드: HLSL과 WGSL",
-    normal_view_lit: "조명 적용",
-    normal_view_albedo: "알베도만",
-    normal_view_normal_map: "법선 맵(저장된 rgb)",
-    normal_view_tangent: "접선 공간 법선",
-    normal_view_world: "월드 공간 법선",
-    normal_camera_position: "위치",
-    normal_camera_yaw_pitch: "요, 피치",
-    normal_camera_reset: "카메라 초기화: (0, 2, -15)",
-    normal_without: "법선 매핑 없이",
-    normal_with: "법선 매핑 사용",
-    normal_without_note: "보간된 정점 법선으로 조명합니다: bumpedNormalW = pin.NormalW.",
-    normal_strength: "세기",
-    normal_strength_hover: "다시 정규화하기 전에 접선 공간의 x와 y에 곱합니다: 0이면 평평하고, 2이면 두 배로 가파릅니다",
-    normal_flip_green: "초록 채널 뒤집기(OpenGL 규약의 맵)",
-    normal_two_channel: "2채널 맵(BC5 / RG): z = √(1 − x² − y²)",
-    normal_two_channel_hover: "BC5 텍스처가 저장하는 대로 r과 g만 읽습니다. 알파가 없으므로 광택 마스크도 없습니다",
-    normal_convention: "n = 2c − 1로 디코딩합니다. 빨강은 +x = T(+u, 오른쪽), 초록은 +y = B = N × T(+v, 이미지의 아래쪽: DirectX 규약), 파랑은 +z = N입니다. OpenGL 맵은 초록을 위쪽으로 저장하므로, 초록 채널 뒤집기를 켜면 y = −y로 읽습니다.",
-    normal_view_title: "보기",
-    normal_view_colours: "벡터는 색 n × 0.5 + 0.5로 그립니다: 평평한 (0, 0, 1)은 익숙한 연보라색 (128, 128, 255)입니다.",
-    normal_show_tbn: "T, B, N 표시",
-    normal_tbn_length: "길이",
-    normal_tbn_note: "벽과 구의 정점에 그립니다: T 빨강, B 초록, N 파랑. T = normalize(T0 − (T0·N)N), B = N × T.",
-    normal_light_orbits: "주 조명 공전",
-    normal_light_angle: "주 조명 각도",
-    normal_light_angle_at_zero: "시간 0에서의 주 조명 각도",
-    normal_code_hlsl: "HLSL (NormalMap 예제의 Default.hlsl)",
-    normal_code_wgsl: "WGSL (여기서 실행되는 코드)",
-    normal_code_column_major: "WGSL 행렬은 열 우선입니다: mat3x3(T, B, N) * normal_t는 HLSL의 mul(normalT, float3x3(T, B, N))과 같습니다.",
 
     // The sampler panel (`panels/sampler.rs`). `D3D12_SAMPLER_DESC` field names (Filter, AddressU, BorderColor,
     // MipLODBias, ...) stay as they are.
@@ -233,23 +153,3 @@ pub static KO: UiText = UiText {
     image_downscale: "맞게 줄여서({0}) 열기",
     image_keep_scene: "장면의 텍스처 유지",
 };
-
-/// The scene picker's words: (scene name, title, one-line summary) for every scene of the registry.
-pub static SCENES: &[(&str, &str, &str)] = &[
-    ("crate", "상자 (Crate)", "교재의 Crate 데모: 조명을 받는 단위 상자와 나무 텍스처, s0(pointWrap)으로 점 필터링"),
-    ("shapes", "도형 (TexColumns)", "교재의 TexColumns 데모: 8배 타일링한 바닥, 돌 상자, 벽돌 기둥, 돌 구"),
-    (
-        "hills-waves",
-        "언덕과 파도 (TexWaves)",
-        "교재의 TexWaves 데모: 풀 언덕, 파도 시뮬레이션, 재질 변환으로 흐르는 물",
-    ),
-    (
-        "normal-map",
-        "법선 매핑 (NormalMap)",
-        "교재의 NormalMap 데모 또는 가까이 보는 받침대: 법선 매핑 켜기/끄기, 세기, 보기 모드",
-    ),
-    ("texture-coordinates", "텍스처 좌표", "정점마다 (u, v)가 있는 삼각형: 정점과 탐침을 끌어 보간과 텍셀을 봅니다"),
-    ("address-modes", "주소 모드", "uv가 -1에서 2까지인 사각형: WRAP, MIRROR, CLAMP, BORDER, MIRROR_ONCE"),
-    ("filtering", "필터링", "멀어지는 바닥과 확대한 8 x 8: 점, 선형, 비등방 필터링과 밉 수준"),
-    ("dds-viewer", "DDS 보기", ".dds 파일 열기: 헤더, 모든 밉·배열·면·깊이 조각을 텍셀 단위로"),
-];

@@ -40,17 +40,6 @@ pub struct UiText {
     pub msg_device_lost: &'static str,
     pub msg_no_wgpu_renderer: &'static str,
 
-    /// The Address modes scene's panel (`panels/address_modes.rs`).
-    pub section_address_modes: &'static str,
-    pub address_single: &'static str,
-    pub address_five_up: &'static str,
-    /// Slider text; {0}: the axis, u or v.
-    pub address_from: &'static str,
-    pub address_to: &'static str,
-    pub address_books_range: &'static str,
-    pub address_outline: &'static str,
-    pub address_note: &'static str,
-
     /// The animation clock (`panels/animation.rs`).
     pub animation_pause: &'static str,
     pub animation_play: &'static str,
@@ -78,54 +67,6 @@ pub struct UiText {
     /// {0}: the lecture's "live values"; {1} name, {2} DXGI format, {3} width, {4} height, {5} mip levels, {6} heap slot, {7} heap size.
     pub code_texture_facts: &'static str,
 
-    /// The DDS viewer (`panels/dds_viewer.rs`): the file section, the header table and the view.
-    pub section_dds_file: &'static str,
-    pub section_dds_view: &'static str,
-    pub dds_dxgi_format: &'static str,
-    pub dds_legacy_fourcc: &'static str,
-    pub dds_no_fourcc: &'static str,
-    pub dds_header: &'static str,
-    pub dds_size: &'static str,
-    pub dds_mip_levels: &'static str,
-    pub dds_array_size: &'static str,
-    pub dds_dimension: &'static str,
-    /// After the dimension, with its leading space.
-    pub dds_cube_suffix: &'static str,
-    pub dds_total_bytes: &'static str,
-    pub dds_vs_rgba8: &'static str,
-    pub dds_decoded_as: &'static str,
-    pub dds_gpu_upload: &'static str,
-    pub dds_bytes_per_level: &'static str,
-    /// {0}: the level; {1}: its size.
-    pub dds_mip_bytes: &'static str,
-    /// {0}: the surface shown.
-    pub dds_showing: &'static str,
-    pub dds_mip_level: &'static str,
-    pub dds_array_layer: &'static str,
-    pub dds_cube_cross: &'static str,
-    pub dds_depth_slice: &'static str,
-    pub dds_zoom: &'static str,
-    pub dds_zoom_fit: &'static str,
-    pub dds_pixels_per_texel: &'static str,
-    pub dds_centre_u: &'static str,
-    pub dds_centre_v: &'static str,
-    pub dds_channels: &'static str,
-    pub dds_exposure: &'static str,
-    pub dds_texel_grid: &'static str,
-    pub dds_point_sampled: &'static str,
-
-    /// The Filtering scene's panel (`panels/filtering.rs`).
-    pub section_filtering: &'static str,
-    pub filtering_plane_texture: &'static str,
-    pub filtering_checker: &'static str,
-    pub filtering_coloured_mips: &'static str,
-    pub filtering_your_file: &'static str,
-    pub filtering_mip_colours: &'static str,
-    pub filtering_heat_map: &'static str,
-    pub filtering_heat_map_hover: &'static str,
-    pub filtering_close_up: &'static str,
-    pub filtering_tiling: &'static str,
-
     /// The texel inspector (`panels/inspector.rs`). The report's rows are texel-core's.
     pub inspector_switch: &'static str,
     pub inspector_reading: &'static str,
@@ -144,40 +85,6 @@ pub struct UiText {
     ///
     /// {0}: the texel's index.
     pub texel_index: &'static str,
-    /// {0}, {1}: the texel coordinate; {2}, {3}: the texel.
-    pub texel_at: &'static str,
-
-    /// The Normal-map scene's panel (`panels/normal_map.rs`) and its code (`panels/normal_map_code.rs`).
-    pub section_normal_mapping: &'static str,
-    pub section_normal_map_code: &'static str,
-    pub normal_view_lit: &'static str,
-    pub normal_view_albedo: &'static str,
-    pub normal_view_normal_map: &'static str,
-    pub normal_view_tangent: &'static str,
-    pub normal_view_world: &'static str,
-    pub normal_camera_position: &'static str,
-    pub normal_camera_yaw_pitch: &'static str,
-    pub normal_camera_reset: &'static str,
-    pub normal_without: &'static str,
-    pub normal_with: &'static str,
-    pub normal_without_note: &'static str,
-    pub normal_strength: &'static str,
-    pub normal_strength_hover: &'static str,
-    pub normal_flip_green: &'static str,
-    pub normal_two_channel: &'static str,
-    pub normal_two_channel_hover: &'static str,
-    pub normal_convention: &'static str,
-    pub normal_view_title: &'static str,
-    pub normal_view_colours: &'static str,
-    pub normal_show_tbn: &'static str,
-    pub normal_tbn_length: &'static str,
-    pub normal_tbn_note: &'static str,
-    pub normal_light_orbits: &'static str,
-    pub normal_light_angle: &'static str,
-    pub normal_light_angle_at_zero: &'static str,
-    pub normal_code_hlsl: &'static str,
-    pub normal_code_wgsl: &'static str,
-    pub normal_code_column_major: &'static str,
 
     /// The sampler panel (`panels/sampler.rs`). `D3D12_SAMPLER_DESC` field names (Filter, AddressU, BorderColor,
     /// MipLODBias, ...) stay as they are.

@@ -32,8 +32,7 @@ pub const PANEL: texel_ui::panel::OptionsPanel = texel_ui::panel::OptionsPanel {
         } else {
             return false;
         };
-        let text = texel_ui::i18n::ui();
-        texel_ui::widgets::section(ui, text.section_dds_file, |ui| {
+        texel_ui::widgets::section(ui, super::words::ui().section_dds_file, |ui| {
             files.ui(ui, ".dds");
             ui.horizontal_wrapped(|ui| {
                 ui.label(texel_ui::lecture_text().sample_files);
@@ -46,7 +45,7 @@ pub const PANEL: texel_ui::panel::OptionsPanel = texel_ui::panel::OptionsPanel {
             });
             header_ui(ui, facet, &name, &upload);
         });
-        texel_ui::widgets::section(ui, text.section_dds_view, |ui| view_ui(ui, facet));
+        texel_ui::widgets::section(ui, super::words::ui().section_dds_view, |ui| view_ui(ui, facet));
         true
     },
     opens_files: true,
@@ -55,7 +54,6 @@ pub const PANEL: texel_ui::panel::OptionsPanel = texel_ui::panel::OptionsPanel {
 /// The file's `name` and header table, with `upload` (how this device
 /// uploads it) in the UI's language.
 pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet, name: &str, upload: &str) {
-    let text = texel_ui::i18n::ui();
     let words = texel_ui::lecture_text().dds;
     let info = &facet.info;
     ui.strong(name);
@@ -68,41 +66,49 @@ pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet, name: &str, upload: 
             ui.monospace(value);
             ui.end_row();
         };
-        row(text.dds_dxgi_format, format!("DXGI_FORMAT_{}", info.format));
-        row(text.dds_legacy_fourcc, info.legacy_fourcc.clone().unwrap_or_else(|| text.dds_no_fourcc.to_owned()));
+        row(super::words::ui().dds_dxgi_format, format!("DXGI_FORMAT_{}", info.format));
+        row(
+            super::words::ui().dds_legacy_fourcc,
+            info.legacy_fourcc.clone().unwrap_or_else(|| super::words::ui().dds_no_fourcc.to_owned()),
+        );
         let header = if info.header == "legacy" { words.header_legacy } else { info.header };
-        row(text.dds_header, header.to_owned());
-        row(text.dds_size, format!("{} x {} x {}", info.width, info.height, info.depth));
-        row(text.dds_mip_levels, info.mip_levels.to_string());
-        row(text.dds_array_size, info.array_size.to_string());
+        row(super::words::ui().dds_header, header.to_owned());
+        row(super::words::ui().dds_size, format!("{} x {} x {}", info.width, info.height, info.depth));
+        row(super::words::ui().dds_mip_levels, info.mip_levels.to_string());
+        row(super::words::ui().dds_array_size, info.array_size.to_string());
         let dimension = if info.dimension == "cube" { words.dimension_cube } else { info.dimension };
-        row(text.dds_dimension, format!("{dimension}{}", if info.is_cube { text.dds_cube_suffix } else { "" }));
-        row(text.dds_total_bytes, bytes(info.total_bytes));
-        row(text.dds_vs_rgba8, format!("{:.2} : 1", info.compression_ratio));
-        row(text.dds_decoded_as, info.decodes_to.to_owned());
-        row(text.dds_gpu_upload, upload.to_owned());
+        row(
+            super::words::ui().dds_dimension,
+            format!("{dimension}{}", if info.is_cube { super::words::ui().dds_cube_suffix } else { "" }),
+        );
+        row(super::words::ui().dds_total_bytes, bytes(info.total_bytes));
+        row(super::words::ui().dds_vs_rgba8, format!("{:.2} : 1", info.compression_ratio));
+        row(super::words::ui().dds_decoded_as, info.decodes_to.to_owned());
+        row(super::words::ui().dds_gpu_upload, upload.to_owned());
     });
     texel_ui::formats::file_format_ui(ui, texel_ui::lecture_text(), &info.format.to_string());
-    egui::CollapsingHeader::new(text.dds_bytes_per_level).default_open(false).show(ui, |ui| {
+    egui::CollapsingHeader::new(super::words::ui().dds_bytes_per_level).default_open(false).show(ui, |ui| {
         for (level, size) in info.bytes_per_level.iter().enumerate() {
-            ui.monospace(texel_ui::i18n::fill(text.dds_mip_bytes, &[&level, &bytes(*size)]));
+            ui.monospace(texel_ui::i18n::fill(super::words::ui().dds_mip_bytes, &[&level, &bytes(*size)]));
         }
     });
 }
 
 pub fn view_ui(ui: &mut egui::Ui, facet: &mut DdsViewerFacet) {
-    let text = texel_ui::i18n::ui();
     let showing = facet.showing_in(texel_ui::lecture_text().dds);
     let info = &facet.info;
     let state = &mut facet.state;
-    ui.label(texel_ui::i18n::fill(text.dds_showing, &[&showing]));
+    ui.label(texel_ui::i18n::fill(super::words::ui().dds_showing, &[&showing]));
     let last_mip = info.mip_levels.saturating_sub(1);
-    ui.add_enabled(last_mip > 0, egui::Slider::new(&mut state.mip, 0..=last_mip).text(text.dds_mip_level));
+    ui.add_enabled(
+        last_mip > 0,
+        egui::Slider::new(&mut state.mip, 0..=last_mip).text(super::words::ui().dds_mip_level),
+    );
     if info.array_size > 1 {
-        ui.add(egui::Slider::new(&mut state.layer, 0..=info.array_size - 1).text(text.dds_array_layer));
+        ui.add(egui::Slider::new(&mut state.layer, 0..=info.array_size - 1).text(super::words::ui().dds_array_layer));
     }
     if info.is_cube {
-        ui.checkbox(&mut state.cube_cross, text.dds_cube_cross);
+        ui.checkbox(&mut state.cube_cross, super::words::ui().dds_cube_cross);
         if !state.cube_cross {
             ui.horizontal(|ui| {
                 for (index, name) in CUBE_FACE_NAMES.iter().enumerate().take(info.faces as usize) {
@@ -113,31 +119,35 @@ pub fn view_ui(ui: &mut egui::Ui, facet: &mut DdsViewerFacet) {
     }
     if info.is_volume {
         let depth = (info.depth >> state.mip).max(1);
-        ui.add(egui::Slider::new(&mut state.slice, 0..=depth - 1).text(text.dds_depth_slice));
+        ui.add(egui::Slider::new(&mut state.slice, 0..=depth - 1).text(super::words::ui().dds_depth_slice));
     }
     ui.horizontal_wrapped(|ui| {
-        ui.label(text.dds_zoom);
+        ui.label(super::words::ui().dds_zoom);
         for step in ZOOM_STEPS {
-            let label = if step == 0.0 { text.dds_zoom_fit.to_owned() } else { format!("{step}x") };
+            let label = if step == 0.0 { super::words::ui().dds_zoom_fit.to_owned() } else { format!("{step}x") };
             if ui.selectable_label(state.zoom == step, label).clicked() {
                 state.zoom = step;
             }
         }
     });
     if state.zoom > 0.0 {
-        ui.add(egui::Slider::new(&mut state.zoom, 1.0..=MAX_ZOOM).logarithmic(true).text(text.dds_pixels_per_texel));
-        ui.add(egui::Slider::new(&mut state.centre[0], 0.0..=1.0).text(text.dds_centre_u));
-        ui.add(egui::Slider::new(&mut state.centre[1], 0.0..=1.0).text(text.dds_centre_v));
+        ui.add(
+            egui::Slider::new(&mut state.zoom, 1.0..=MAX_ZOOM)
+                .logarithmic(true)
+                .text(super::words::ui().dds_pixels_per_texel),
+        );
+        ui.add(egui::Slider::new(&mut state.centre[0], 0.0..=1.0).text(super::words::ui().dds_centre_u));
+        ui.add(egui::Slider::new(&mut state.centre[1], 0.0..=1.0).text(super::words::ui().dds_centre_v));
     }
     ui.horizontal(|ui| {
-        ui.label(text.dds_channels);
+        ui.label(super::words::ui().dds_channels);
         for (index, name) in ["R", "G", "B", "A"].iter().enumerate() {
             ui.toggle_value(&mut state.channels[index], *name);
         }
     });
     if info.is_float {
-        ui.add(egui::Slider::new(&mut state.exposure, -10.0..=10.0).text(text.dds_exposure));
+        ui.add(egui::Slider::new(&mut state.exposure, -10.0..=10.0).text(super::words::ui().dds_exposure));
     }
-    ui.checkbox(&mut state.texel_grid, text.dds_texel_grid);
-    ui.weak(text.dds_point_sampled);
+    ui.checkbox(&mut state.texel_grid, super::words::ui().dds_texel_grid);
+    ui.weak(super::words::ui().dds_point_sampled);
 }

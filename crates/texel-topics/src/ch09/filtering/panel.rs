@@ -7,24 +7,26 @@ use crate::ch09::filtering::{FilteringState, FilteringTexture};
 pub const PANEL: texel_ui::panel::OptionsPanel = texel_ui::panel::OptionsPanel {
     show: |ui, options, _files| {
         let Some(state) = options.downcast_mut::<FilteringState>() else { return false };
-        texel_ui::widgets::section(ui, texel_ui::i18n::ui().section_filtering, |ui| self::ui(ui, state));
+        texel_ui::widgets::section(ui, super::words::ui().section_filtering, |ui| self::ui(ui, state));
         true
     },
     opens_files: false,
 };
 
 pub fn ui(ui: &mut egui::Ui, state: &mut FilteringState) {
-    let text = texel_ui::i18n::ui();
     ui.horizontal(|ui| {
-        ui.label(text.filtering_plane_texture);
-        ui.radio_value(&mut state.texture, FilteringTexture::Checker, text.filtering_checker);
-        ui.radio_value(&mut state.texture, FilteringTexture::ColouredMips, text.filtering_coloured_mips);
-        ui.radio_value(&mut state.texture, FilteringTexture::Opened, text.filtering_your_file);
+        ui.label(super::words::ui().filtering_plane_texture);
+        ui.radio_value(&mut state.texture, FilteringTexture::Checker, super::words::ui().filtering_checker);
+        ui.radio_value(&mut state.texture, FilteringTexture::ColouredMips, super::words::ui().filtering_coloured_mips);
+        ui.radio_value(&mut state.texture, FilteringTexture::Opened, super::words::ui().filtering_your_file);
     });
     if state.texture == FilteringTexture::ColouredMips {
-        ui.weak(text.filtering_mip_colours);
+        ui.weak(super::words::ui().filtering_mip_colours);
     }
-    ui.checkbox(&mut state.lod_heat_map, text.filtering_heat_map).on_hover_text(text.filtering_heat_map_hover);
-    ui.checkbox(&mut state.close_up, text.filtering_close_up);
-    ui.add(egui::Slider::new(&mut state.tiling, 1.0..=400.0).logarithmic(true).text(text.filtering_tiling));
+    ui.checkbox(&mut state.lod_heat_map, super::words::ui().filtering_heat_map)
+        .on_hover_text(super::words::ui().filtering_heat_map_hover);
+    ui.checkbox(&mut state.close_up, super::words::ui().filtering_close_up);
+    ui.add(
+        egui::Slider::new(&mut state.tiling, 1.0..=400.0).logarithmic(true).text(super::words::ui().filtering_tiling),
+    );
 }

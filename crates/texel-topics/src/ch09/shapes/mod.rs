@@ -5,6 +5,7 @@
 
 mod state;
 pub use state::*;
+pub mod words;
 
 #[cfg(feature = "ui")]
 pub mod panel;
@@ -24,6 +25,11 @@ impl crate::Topic for Topic {
 
     fn folder(&self) -> &'static str {
         "ch09/shapes"
+    }
+
+    fn words(&self, language: texel_core::lecture::language::Language) -> crate::TopicWords {
+        let words = words::of(language);
+        crate::TopicWords { title: words.title, summary: words.summary, all: words }
     }
 
     fn new_state(&self) -> Box<dyn texel_core::scenes::AnyState> {

@@ -63,7 +63,7 @@ pub fn ui(ui: &mut egui::Ui, state: &mut TextureCoordinatesState) {
         ui,
         text.texcoord_texel,
         texel_ui::i18n::fill(
-            texel_ui::i18n::ui().texel_at,
+            super::words::ui().texel_at,
             &[
                 &format!("{:.2}", probe.texel_coordinate[0]),
                 &format!("{:.2}", probe.texel_coordinate[1]),

@@ -10,13 +10,12 @@ use texel_core::camera::FirstPersonCamera;
 
 /// The view's name in the panel, as the lecture says it.
 pub fn view_label(view: NormalMapView) -> &'static str {
-    let text = texel_ui::i18n::ui();
     match view {
-        NormalMapView::Lit => text.normal_view_lit,
-        NormalMapView::Albedo => text.normal_view_albedo,
-        NormalMapView::NormalMap => text.normal_view_normal_map,
-        NormalMapView::TangentNormal => text.normal_view_tangent,
-        NormalMapView::WorldNormal => text.normal_view_world,
+        NormalMapView::Lit => super::words::ui().normal_view_lit,
+        NormalMapView::Albedo => super::words::ui().normal_view_albedo,
+        NormalMapView::NormalMap => super::words::ui().normal_view_normal_map,
+        NormalMapView::TangentNormal => super::words::ui().normal_view_tangent,
+        NormalMapView::WorldNormal => super::words::ui().normal_view_world,
     }
 }
 
@@ -26,9 +25,10 @@ pub const PANEL: texel_ui::panel::OptionsPanel = texel_ui::panel::OptionsPanel {
         let Some(state) = options.downcast_mut::<NormalMapState>() else { return false };
         let text = texel_ui::lecture_text().book;
         texel_ui::widgets::section(ui, text.layout_title, |ui| layout_ui(ui, state, text));
-        let words = texel_ui::i18n::ui();
-        texel_ui::widgets::section(ui, words.section_normal_mapping, |ui| self::ui(ui, &mut state.normal_map));
-        egui::CollapsingHeader::new(words.section_normal_map_code)
+        texel_ui::widgets::section(ui, super::words::ui().section_normal_mapping, |ui| {
+            self::ui(ui, &mut state.normal_map)
+        });
+        egui::CollapsingHeader::new(super::words::ui().section_normal_map_code)
             .default_open(false)
             .show(ui, |ui| super::panel_code::ui(ui, &state.normal_map));
         true
@@ -55,14 +55,17 @@ pub fn layout_ui(ui: &mut egui::Ui, state: &mut NormalMapState, text: &texel_cor
         ui.weak(text.first_person_help);
         let camera = &mut state.first_person;
         let [x, y, z] = camera.position;
-        let words = texel_ui::i18n::ui();
-        texel_ui::widgets::value_row(ui, words.normal_camera_position, format!("({x:.2}, {y:.2}, {z:.2})"));
         texel_ui::widgets::value_row(
             ui,
-            words.normal_camera_yaw_pitch,
+            super::words::ui().normal_camera_position,
+            format!("({x:.2}, {y:.2}, {z:.2})"),
+        );
+        texel_ui::widgets::value_row(
+            ui,
+            super::words::ui().normal_camera_yaw_pitch,
             format!("{:.1}°, {:.1}°", camera.yaw.to_degrees(), camera.pitch.to_degrees()),
         );
-        if ui.button(words.normal_camera_reset).clicked() {
+        if ui.button(super::words::ui().normal_camera_reset).clicked() {
             *camera = FirstPersonCamera { lens: camera.lens, ..FirstPersonCamera::default() };
         }
         texel_ui::widgets::lens_ui(ui, &mut camera.lens, &FirstPersonCamera::default().lens, text);
@@ -71,39 +74,43 @@ pub fn layout_ui(ui: &mut egui::Ui, state: &mut NormalMapState, text: &texel_cor
 }
 
 pub fn ui(ui: &mut egui::Ui, options: &mut NormalMapOptions) {
-    let text = texel_ui::i18n::ui();
     ui.horizontal(|ui| {
-        ui.radio_value(&mut options.enabled, false, text.normal_without);
-        ui.radio_value(&mut options.enabled, true, text.normal_with);
+        ui.radio_value(&mut options.enabled, false, super::words::ui().normal_without);
+        ui.radio_value(&mut options.enabled, true, super::words::ui().normal_with);
     });
     if !options.enabled {
-        ui.weak(text.normal_without_note);
+        ui.weak(super::words::ui().normal_without_note);
     }
-    ui.add(egui::Slider::new(&mut options.strength, STRENGTH_RANGE).text(text.normal_strength))
-        .on_hover_text(text.normal_strength_hover);
-    ui.checkbox(&mut options.flip_green, text.normal_flip_green);
-    ui.checkbox(&mut options.two_channel, text.normal_two_channel).on_hover_text(text.normal_two_channel_hover);
-    ui.weak(text.normal_convention);
+    ui.add(egui::Slider::new(&mut options.strength, STRENGTH_RANGE).text(super::words::ui().normal_strength))
+        .on_hover_text(super::words::ui().normal_strength_hover);
+    ui.checkbox(&mut options.flip_green, super::words::ui().normal_flip_green);
+    ui.checkbox(&mut options.two_channel, super::words::ui().normal_two_channel)
+        .on_hover_text(super::words::ui().normal_two_channel_hover);
+    ui.weak(super::words::ui().normal_convention);
     ui.separator();
-    ui.label(text.normal_view_title);
+    ui.label(super::words::ui().normal_view_title);
     for view in NormalMapView::ALL {
         ui.radio_value(&mut options.view, view, view_label(view));
     }
     if matches!(options.view, NormalMapView::NormalMap | NormalMapView::TangentNormal | NormalMapView::WorldNormal) {
-        ui.weak(text.normal_view_colours);
+        ui.weak(super::words::ui().normal_view_colours);
     }
     ui.horizontal(|ui| {
-        ui.checkbox(&mut options.show_tbn, text.normal_show_tbn);
+        ui.checkbox(&mut options.show_tbn, super::words::ui().normal_show_tbn);
         ui.add_enabled(
             options.show_tbn,
-            egui::Slider::new(&mut options.tbn_length, TBN_LENGTH_RANGE).text(text.normal_tbn_length),
+            egui::Slider::new(&mut options.tbn_length, TBN_LENGTH_RANGE).text(super::words::ui().normal_tbn_length),
         );
     });
     if options.show_tbn {
-        ui.weak(text.normal_tbn_note);
+        ui.weak(super::words::ui().normal_tbn_note);
     }
     ui.separator();
-    ui.checkbox(&mut options.light_orbit, text.normal_light_orbits);
-    let angle_text = if options.light_orbit { text.normal_light_angle_at_zero } else { text.normal_light_angle };
+    ui.checkbox(&mut options.light_orbit, super::words::ui().normal_light_orbits);
+    let angle_text = if options.light_orbit {
+        super::words::ui().normal_light_angle_at_zero
+    } else {
+        super::words::ui().normal_light_angle
+    };
     ui.add(egui::Slider::new(&mut options.light_angle, 0.0..=360.0).suffix("°").text(angle_text));
 }

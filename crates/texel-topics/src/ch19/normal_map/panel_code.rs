@@ -53,7 +53,9 @@ pub fn ui(ui: &mut egui::Ui, options: &NormalMapOptions) {
     let words = texel_ui::i18n::ui();
     let hlsl = lecture_listing(&shader_options(options)).text();
     let wgsl = excerpt(SHADER, &["VertexIn", "decode_tangent_normal", "normal_sample_to_world_space"]);
-    for (title, text) in [(words.normal_code_hlsl, hlsl.as_str()), (words.normal_code_wgsl, wgsl.as_str())] {
+    for (title, text) in
+        [(super::words::ui().normal_code_hlsl, hlsl.as_str()), (super::words::ui().normal_code_wgsl, wgsl.as_str())]
+    {
         ui.horizontal(|ui| {
             ui.strong(title);
             if ui.small_button(words.copy).clicked() {
@@ -63,7 +65,7 @@ pub fn ui(ui: &mut egui::Ui, options: &NormalMapOptions) {
         let mut shown = text;
         ui.add(egui::TextEdit::multiline(&mut shown).code_editor().desired_rows(4).desired_width(f32::INFINITY));
     }
-    ui.weak(words.normal_code_column_major);
+    ui.weak(super::words::ui().normal_code_column_major);
 }
 
 #[cfg(test)]

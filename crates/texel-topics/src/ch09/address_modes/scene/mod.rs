@@ -33,8 +33,6 @@ const POINT_EDGES_GPU_LIMITS: FlipLimits = FlipLimits { mean: 0.035, p99: 0.5 };
 
 pub const ENTRY: SceneEntry = SceneEntry {
     name: SCENE,
-    title: "Address modes",
-    summary: "A quad with texture coordinates from -1 to 2: WRAP, MIRROR, CLAMP, BORDER and MIRROR_ONCE, per axis or side by side",
     create: |gpu| Ok(Box::new(AddressModesScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<AddressModesState>,
     shader_source,

@@ -27,8 +27,6 @@ const MAGNIFIED: [&str; 4] = [
 
 pub const ENTRY: SceneEntry = SceneEntry {
     name: super::ID,
-    title: "Crate",
-    summary: "The book's Crate demo: a lit 1x1x1 box with a wood texture, point-filtered through s0 as the book's is",
     create: |gpu| Ok(Box::new(CrateScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<CrateState>,
     shader_source: texel_render::lit::chapter_9_source,

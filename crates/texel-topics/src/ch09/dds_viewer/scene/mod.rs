@@ -28,8 +28,6 @@ const SCENE: &str = super::ID;
 
 pub const ENTRY: SceneEntry = SceneEntry {
     name: SCENE,
-    title: "DDS viewer",
-    summary: "Open a DDS file: its header, every mip level, array layer, cube face and volume slice, texel by texel",
     create: |gpu| Ok(Box::new(DdsViewerScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<DdsViewState>,
     shader_source,

@@ -38,8 +38,6 @@ const VENDOR_LOD: FlipLimits = FlipLimits { mean: 0.15, p99: 1.0 };
 
 pub const ENTRY: SceneEntry = SceneEntry {
     name: SCENE,
-    title: "Filtering",
-    summary: "A receding ground plane and a magnified close-up: point, linear and anisotropic filtering, mip levels, LOD bias and clamps",
     create: |gpu| Ok(Box::new(FilteringScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<FilteringState>,
     shader_source,

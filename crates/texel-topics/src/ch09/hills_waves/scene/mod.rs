@@ -35,8 +35,6 @@ const SCENE: &str = super::ID;
 
 pub const ENTRY: SceneEntry = SceneEntry {
     name: SCENE,
-    title: "Hills and Waves",
-    summary: "The book's TexWaves demo: grass tiled 5x on the hills, water scrolling through its material transform",
     create: |gpu| Ok(Box::new(HillsWavesScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<HillsWavesState>,
     shader_source: texel_render::lit::chapter_9_source,

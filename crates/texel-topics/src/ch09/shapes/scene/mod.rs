@@ -29,8 +29,6 @@ const ONE_LEVEL_GPU_LIMITS: FlipLimits = FlipLimits { mean: 0.05, p99: 0.3 };
 
 pub const ENTRY: SceneEntry = SceneEntry {
     name: super::ID,
-    title: "Shapes",
-    summary: "The book's TexColumns demo: tiled floor, stone box, brick columns and stone spheres",
     create: |gpu| Ok(Box::new(ShapesScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<ShapesState>,
     shader_source: texel_render::lit::chapter_9_source,

@@ -26,8 +26,6 @@ const GRAB_RADIUS: f32 = 14.0;
 
 pub const ENTRY: SceneEntry = SceneEntry {
     name: SCENE,
-    title: "Texture coordinates",
-    summary: "A textured triangle with (u, v) per vertex: drag vertices and a point, barycentric weights, perspective vs affine",
     create: |gpu| Ok(Box::new(TextureCoordinatesScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<TextureCoordinatesState>,
     shader_source,

@@ -56,8 +56,6 @@ const STEEP_GPU_LIMITS: FlipLimits = FlipLimits { mean: 0.045, p99: 0.3 };
 
 pub const ENTRY: SceneEntry = SceneEntry {
     name: SCENE,
-    title: "Normal mapping",
-    summary: "The book's NormalMap demo (box, mirror globe, columns, sky cube map) and a close-up stand: normal mapping on and off, TBN vectors",
     create: |gpu| Ok(Box::new(NormalMapScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<NormalMapState>,
     shader_source,

@@ -1,0 +1,135 @@
+//! The topic's words in each language: its title and summary (the scene
+//! picker, `texel scenes`) and what its own panel says. Templates name
+//! their values `{0}`, `{1}`, ... (filled by `texel_core::lecture::template::fill`);
+//! D3D12 and HLSL identifiers stay as they are in every language.
+
+use texel_core::lecture::language::Language;
+
+#[derive(Debug)]
+pub struct Words {
+    /// The topic's name in the scene picker.
+    pub title: &'static str,
+    /// One line for the picker's tooltip and `texel scenes`.
+    pub summary: &'static str,
+    /// The DDS viewer (`panel.rs`): the file section, the header table and the view.
+    pub section_dds_file: &'static str,
+    pub section_dds_view: &'static str,
+    pub dds_dxgi_format: &'static str,
+    pub dds_legacy_fourcc: &'static str,
+    pub dds_no_fourcc: &'static str,
+    pub dds_header: &'static str,
+    pub dds_size: &'static str,
+    pub dds_mip_levels: &'static str,
+    pub dds_array_size: &'static str,
+    pub dds_dimension: &'static str,
+    /// After the dimension, with its leading space.
+    pub dds_cube_suffix: &'static str,
+    pub dds_total_bytes: &'static str,
+    pub dds_vs_rgba8: &'static str,
+    pub dds_decoded_as: &'static str,
+    pub dds_gpu_upload: &'static str,
+    pub dds_bytes_per_level: &'static str,
+    /// {0}: the level; {1}: its size.
+    pub dds_mip_bytes: &'static str,
+    /// {0}: the surface shown.
+    pub dds_showing: &'static str,
+    pub dds_mip_level: &'static str,
+    pub dds_array_layer: &'static str,
+    pub dds_cube_cross: &'static str,
+    pub dds_depth_slice: &'static str,
+    pub dds_zoom: &'static str,
+    pub dds_zoom_fit: &'static str,
+    pub dds_pixels_per_texel: &'static str,
+    pub dds_centre_u: &'static str,
+    pub dds_centre_v: &'static str,
+    pub dds_channels: &'static str,
+    pub dds_exposure: &'static str,
+    pub dds_texel_grid: &'static str,
+    pub dds_point_sampled: &'static str,
+}
+
+pub static EN: Words = Words {
+    title: "DDS viewer",
+    summary: "Open a DDS file: its header, every mip level, array layer, cube face and volume slice, texel by texel",
+    section_dds_file: "File",
+    section_dds_view: "View",
+    dds_dxgi_format: "DXGI format",
+    dds_legacy_fourcc: "Legacy FourCC",
+    dds_no_fourcc: "- (DX10 header)",
+    dds_header: "Header",
+    dds_size: "Size",
+    dds_mip_levels: "Mip levels",
+    dds_array_size: "Array size",
+    dds_dimension: "Dimension",
+    dds_cube_suffix: " (cube map: 6 faces)",
+    dds_total_bytes: "Total bytes",
+    dds_vs_rgba8: "vs RGBA8",
+    dds_decoded_as: "Decoded as",
+    dds_gpu_upload: "GPU upload",
+    dds_bytes_per_level: "Bytes per level",
+    dds_mip_bytes: "mip {0}: {1}",
+    dds_showing: "Showing {0}",
+    dds_mip_level: "mip level",
+    dds_array_layer: "array layer",
+    dds_cube_cross: "All faces as a cross",
+    dds_depth_slice: "depth slice",
+    dds_zoom: "Zoom",
+    dds_zoom_fit: "fit",
+    dds_pixels_per_texel: "pixels per texel",
+    dds_centre_u: "centre u",
+    dds_centre_v: "centre v",
+    dds_channels: "Channels",
+    dds_exposure: "exposure (stops)",
+    dds_texel_grid: "Texel grid (from 6 pixels per texel)",
+    dds_point_sampled: "Point sampled: every screen pixel shows exactly one stored texel.",
+};
+
+pub static KO: Words = Words {
+    title: "DDS 보기",
+    summary: ".dds 파일 열기: 헤더, 모든 밉·배열·면·깊이 조각을 텍셀 단위로",
+    section_dds_file: "파일",
+    section_dds_view: "보기",
+    dds_dxgi_format: "DXGI 형식",
+    dds_legacy_fourcc: "레거시 FourCC",
+    dds_no_fourcc: "- (DX10 헤더)",
+    dds_header: "헤더",
+    dds_size: "크기",
+    dds_mip_levels: "밉 수준 수",
+    dds_array_size: "배열 크기",
+    dds_dimension: "차원",
+    dds_cube_suffix: " (큐브 맵: 면 6개)",
+    dds_total_bytes: "전체 바이트",
+    dds_vs_rgba8: "RGBA8 대비",
+    dds_decoded_as: "디코딩 형식",
+    dds_gpu_upload: "GPU 업로드",
+    dds_bytes_per_level: "레벨별 바이트",
+    dds_mip_bytes: "밉 {0}: {1}",
+    dds_showing: "표시 중: {0}",
+    dds_mip_level: "밉 수준",
+    dds_array_layer: "배열 레이어",
+    dds_cube_cross: "모든 면을 십자형으로 펼치기",
+    dds_depth_slice: "깊이 슬라이스",
+    dds_zoom: "확대",
+    dds_zoom_fit: "맞춤",
+    dds_pixels_per_texel: "텍셀당 픽셀 수",
+    dds_centre_u: "중심 u",
+    dds_centre_v: "중심 v",
+    dds_channels: "채널",
+    dds_exposure: "노출(스톱)",
+    dds_texel_grid: "텍셀 격자(텍셀당 6픽셀 이상에서)",
+    dds_point_sampled: "점 샘플링: 화면의 각 픽셀은 저장된 텍셀 하나를 그대로 보여 줍니다.",
+};
+
+/// The words in `language`.
+pub fn of(language: Language) -> &'static Words {
+    match language {
+        Language::En => &EN,
+        Language::Ko => &KO,
+    }
+}
+
+/// The words in the UI's language.
+#[cfg(feature = "ui")]
+pub fn ui() -> &'static Words {
+    of(texel_ui::i18n::language())
+}
