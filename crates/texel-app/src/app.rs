@@ -12,10 +12,10 @@ use crate::clock::now_seconds;
 use crate::panels::{self, animation::AnimationClock, status::FrameStats, texture::TransformPanel};
 use crate::viewport::SceneViewport;
 use texel_core::camera::OrbitCamera;
-use texel_core::lecture::lessons::LESSONS;
 use texel_core::link::Link;
 use texel_render::SceneEntry;
 use texel_render::{FrameInfo, GpuContext, Scene};
+use texel_topics::lessons;
 use texel_topics::registry;
 
 /// Longest error text kept for the status line.
@@ -193,7 +193,7 @@ impl TexelApp {
 
     /// Opens lesson `index`: its scene in the book's state changed by the lesson's assignments.
     fn open_lesson(&mut self, index: usize) {
-        let Some(lesson) = LESSONS.get(index) else { return };
+        let Some(lesson) = lessons().get(index).copied() else { return };
         self.lecture.current = Some(index);
         match registry::find(lesson.scene) {
             Ok(entry) if entry.name != self.entry.name => self.switch_to(entry),
@@ -216,7 +216,7 @@ impl TexelApp {
         match action {
             LessonAction::Open(index) => self.open_lesson(index),
             LessonAction::Try(step) => {
-                let Some(lesson) = self.lecture.current.and_then(|index| LESSONS.get(index)) else { return };
+                let Some(lesson) = self.lecture.current.and_then(|index| lessons().get(index).copied()) else { return };
                 if lesson.scene != self.entry.name {
                     self.open_lesson(self.lecture.current.unwrap_or(0));
                 }
@@ -273,7 +273,7 @@ impl TexelApp {
                 &self.gpu.caps,
                 self.first_frame_at.unwrap_or(frame_start),
                 self.viewport_rect,
-                self.lecture.current.map(|index| LESSONS[index].id),
+                self.lecture.current.map(|index| lessons()[index].id),
                 self.recovered,
             );
         }

@@ -116,9 +116,9 @@ pub fn main() -> ExitCode {
         Some(Command::Code(args)) => crate::cli_code::code(&args),
         Some(Command::Inspect(args)) => crate::cli_inspect::run(&args),
         Some(Command::Lessons) => {
-            let text = crate::lecture_text();
-            for lesson in texel_core::lecture::lessons::LESSONS {
-                let title = text.lesson(lesson.id).map_or("", |t| t.title);
+            let language = crate::i18n::language();
+            for lesson in texel_topics::lessons() {
+                let title = texel_topics::lesson::text(lesson.id, language).map_or("", |t| t.title);
                 println!("{:<28} {:<14} {title}", lesson.id, lesson.scene);
             }
             Ok(())
@@ -166,9 +166,9 @@ fn build_state(entry: &SceneEntry, args: &RenderArgs) -> anyhow::Result<serde_js
 }
 
 /// The lesson `--lesson` names (for `render` and `code`), if any.
-fn lesson(id: Option<&str>) -> anyhow::Result<Option<&'static texel_core::lecture::lessons::Lesson>> {
+fn lesson(id: Option<&str>) -> anyhow::Result<Option<&'static texel_topics::Lesson>> {
     let Some(id) = id else { return Ok(None) };
-    match texel_core::lecture::lessons::find(id) {
+    match texel_topics::lesson::find(id) {
         Some((_, lesson)) => Ok(Some(lesson)),
         None => bail!("no lesson is called `{id}`; `texel lessons` lists them"),
     }

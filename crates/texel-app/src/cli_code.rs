@@ -42,7 +42,7 @@ pub fn code(args: &CodeArgs) -> anyhow::Result<()> {
     let catalogue = language.catalogue();
     let lesson = match args.lesson.as_deref() {
         Some(id) => Some(
-            texel_core::lecture::lessons::find(id)
+            texel_topics::lesson::find(id)
                 .map(|(_, lesson)| lesson)
                 .with_context(|| format!("no lesson is called `{id}`; `texel lessons` lists them"))?,
         ),

@@ -5,11 +5,11 @@
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
-use texel_core::lecture::lessons::{LESSONS, Lesson};
 use texel_core::link::Link;
 use texel_core::state::{assign, diff_assignments};
 use texel_render::SceneEntry;
 use texel_topics::registry;
+use texel_topics::{Lesson, lessons};
 
 /// The key of the saved form in eframe's storage.
 pub const STORAGE_KEY: &str = "texel-lab";
@@ -94,7 +94,7 @@ pub fn starting_state(entry: &SceneEntry, lesson: Option<&Lesson>) -> Value {
 /// The link to what is on screen: the scene, the lesson, each setting that
 /// differs from where they start, and the inspected point.
 pub fn link_to(entry: &SceneEntry, lesson: Option<usize>, state: &Value, inspect: Option<[f32; 2]>) -> Link {
-    let lesson = lesson.and_then(|index| LESSONS.get(index));
+    let lesson = lesson.and_then(|index| lessons().get(index).copied());
     Link {
         scene: Some(entry.name.to_owned()),
         lesson: lesson.map(|lesson| lesson.id.to_owned()),

@@ -315,7 +315,7 @@ fn report_lesson(lesson: Option<&str>) {
     let _ =
         js_sys::Reflect::set(&status, &JsValue::from_str("lesson"), &lesson.map_or(JsValue::NULL, JsValue::from_str));
     let ids = js_sys::Array::new();
-    for lesson in texel_core::lecture::lessons::LESSONS {
+    for lesson in texel_topics::lessons() {
         ids.push(&JsValue::from_str(lesson.id));
     }
     let _ = js_sys::Reflect::set(&status, &JsValue::from_str("lessons"), &ids);

@@ -14,11 +14,11 @@ mod d3d12;
 use texel_core::d3d12_sampler::StaticSamplerPreset;
 use texel_core::lecture::code_path::{Demo, Listing, check::check, normal_map};
 use texel_core::lecture::code_text;
-use texel_core::lecture::lessons::LESSONS;
 use texel_core::lecture::transform_code::{TransformKind, cpp, vertex_shader};
 use texel_core::texture_transform::{Pivot, TextureTransform};
 use texel_render::code::{SceneCode, scene_code};
 use texel_render::{GpuContext, Scene};
+use texel_topics::lessons;
 use texel_topics::registry;
 
 /// One state to show the code of.
@@ -76,7 +76,7 @@ fn cases() -> Vec<Case> {
     for entry in registry::scenes() {
         all.push(case(format!("{} default", entry.name), entry.name, &[]));
     }
-    for lesson in LESSONS {
+    for lesson in lessons() {
         let start: Vec<&str> = lesson.set.to_vec();
         all.push(case(format!("lesson {} start", lesson.id), lesson.scene, &start));
         for (index, tried) in lesson.tries.iter().enumerate() {
@@ -333,7 +333,7 @@ fn the_panel_and_texel_code_show_the_same_text_in_both_languages() {
     use egui_kittest::kittest::Queryable;
     use texel_core::lecture::language::Language;
     let gpu = texel_render::testing::gpu("the code panel test");
-    let lesson = LESSONS.iter().find(|l| l.id == "address-modes").expect("the address-modes lesson");
+    let lesson = lessons().iter().find(|l| l.id == "address-modes").expect("the address-modes lesson");
     for language in [Language::En, Language::Ko] {
         let catalogue = language.catalogue();
         let sets: Vec<&str> = lesson.set.iter().chain(lesson.tries[1]).copied().collect();

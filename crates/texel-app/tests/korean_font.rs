@@ -112,15 +112,22 @@ fn assert_drawn(what: &str, text: &str, fonts: &[Font]) {
 }
 
 /// Everything the Korean catalogues say, as one string (the lecture
-/// catalogue's `{:?}` includes its book, sampler, inspector and DDS texts).
+/// catalogue's `{:?}` includes its book, sampler, inspector and DDS texts;
+/// each topic's words and its lessons' words follow).
 fn korean_strings() -> String {
-    let topics: String = texel_topics::TOPICS.iter().map(|t| format!("{:?}", t.words(Language::Ko).all)).collect();
+    let topics: String = texel_topics::TOPICS
+        .iter()
+        .map(|t| format!("{:?}{:?}", t.words(Language::Ko).all, t.lesson_words(Language::Ko)))
+        .collect();
     format!("{:?}{:?}{topics}", texel_app::i18n::ko::KO, texel_core::lecture::catalogue::KO)
 }
 
 /// Everything the English catalogues say, as one string (as `korean_strings`).
 fn english_strings() -> String {
-    let topics: String = texel_topics::TOPICS.iter().map(|t| format!("{:?}", t.words(Language::En).all)).collect();
+    let topics: String = texel_topics::TOPICS
+        .iter()
+        .map(|t| format!("{:?}{:?}", t.words(Language::En).all, t.lesson_words(Language::En)))
+        .collect();
     format!("{:?}{:?}{topics}", texel_app::i18n::EN, texel_core::lecture::catalogue::EN)
 }
 
@@ -236,15 +243,15 @@ fn assert_renamed(subset: &Font) {
     assert!(left.is_empty(), "{}: Reserved Font Names left in the name table: {left:?}", subset.file);
 }
 
-/// Every character of the Korean catalogue sources, comments included
-/// (the subset is made from the same files, so this also covers a
-/// catalogue not yet reachable from `korean_strings`): it fails when a
-/// catalogue gained a character and the font was not remade.
-/// Every topic's `words.rs` (each has its Korean words), relative to the workspace.
+/// Every topic's `words.rs` (each has its Korean words and its lessons'), relative to the workspace.
 fn topic_word_sources() -> Vec<String> {
     texel_topics::TOPICS.iter().map(|t| format!("crates/texel-topics/src/{}/words.rs", t.folder())).collect()
 }
 
+/// Every character of the Korean catalogue sources, comments included
+/// (the subset is made from the same files, so this also covers a
+/// catalogue not yet reachable from `korean_strings`): it fails when a
+/// catalogue gained a character and the font was not remade.
 #[test]
 fn catalogue_sources_are_drawn() {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");

@@ -7,7 +7,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use texel_app::i18n::{self, Language};
 use texel_app::panels;
-use texel_core::lecture::lessons;
+use texel_topics::lesson as lessons;
 
 const GOLDEN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/goldens/korean_panel.png");
 /// Mean difference per channel (of 255) the picture may have from the golden:
@@ -59,7 +59,7 @@ fn the_scene_picker_and_a_lesson_show_hangul() {
     harness.get_by_label(picker).click();
     harness.run();
     assert_eq!(harness.state().scene, "filtering", "the Korean picker picks scenes");
-    let lesson = texel_core::lecture::catalogue::KO.lesson("magnification").expect("a Korean lesson");
+    let lesson = texel_topics::lesson::text("magnification", Language::Ko).expect("a Korean lesson");
     harness.get_by_label_contains(lesson.title);
     let image = harness.render().expect("the harness renders on the test's GPU (lavapipe: mesa-vulkan-drivers)");
     compare_with_golden(&image);

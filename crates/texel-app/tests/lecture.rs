@@ -4,16 +4,17 @@
 //! `texel sample` gives the 1D example's numbers the panel shows.
 
 use std::process::Command;
-use texel_core::lecture::lessons::{LESSONS, find};
 use texel_core::lecture::magnification::StripExample;
 use texel_core::link::Link;
 use texel_render::scene::apply_assignments;
+use texel_topics::lesson::find;
+use texel_topics::lessons;
 use texel_topics::registry;
 
 #[test]
 fn every_lesson_opens_its_scene_and_every_try_changes_it() {
     let gpu = texel_render::testing::gpu("the lesson test");
-    for lesson in LESSONS {
+    for lesson in lessons() {
         let entry = registry::find(lesson.scene).unwrap_or_else(|err| panic!("lesson {}: {err}", lesson.id));
         let mut scene = (entry.create)(&gpu).expect("the scene starts");
         apply_assignments(scene.as_mut(), lesson.set).unwrap_or_else(|err| panic!("lesson {}: {err}", lesson.id));
@@ -32,7 +33,7 @@ fn every_lesson_opens_its_scene_and_every_try_changes_it() {
 
 #[test]
 fn every_lesson_link_round_trips() {
-    for (index, lesson) in LESSONS.iter().enumerate() {
+    for (index, lesson) in lessons().iter().enumerate() {
         let link = Link { scene: Some(lesson.scene.to_owned()), lesson: Some(lesson.id.to_owned()), ..Link::default() };
         let parsed = Link::parse(&link.to_fragment());
         assert_eq!(parsed, link);
@@ -166,7 +167,7 @@ fn hovering_the_grid_names_the_vertex_and_its_uv() {
 #[test]
 fn lessons_open_the_inspector_on_a_pixel_that_shows_their_point() {
     let gpu = texel_render::testing::gpu("the lesson test");
-    let with_inspector: Vec<_> = LESSONS.iter().filter(|lesson| lesson.inspect.is_some()).collect();
+    let with_inspector: Vec<_> = lessons().iter().filter(|lesson| lesson.inspect.is_some()).collect();
     let ids: Vec<_> = with_inspector.iter().map(|lesson| lesson.id).collect();
     assert_eq!(ids, ["magnification", "minification", "anisotropic-filtering", "address-modes"]);
     for lesson in with_inspector {

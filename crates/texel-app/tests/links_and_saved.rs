@@ -6,9 +6,9 @@
 
 use serde_json::Value;
 use texel_app::session::{self, Saved};
-use texel_core::lecture::lessons::LESSONS;
 use texel_core::link::Link;
 use texel_core::state::assign;
+use texel_topics::lessons;
 use texel_topics::registry;
 
 /// Equal, with numbers compared as the f32s the scene's state holds.
@@ -25,7 +25,7 @@ fn same(a: &Value, b: &Value) -> bool {
 
 /// The state a link opens: where it starts (defaults, then the lesson), then its `set=`.
 fn opened(link: &Link) -> Value {
-    let lesson = link.lesson.as_deref().and_then(texel_core::lecture::lessons::find).map(|(_, lesson)| lesson);
+    let lesson = link.lesson.as_deref().and_then(texel_topics::lesson::find).map(|(_, lesson)| lesson);
     let entry = registry::find(link.scene.as_deref().expect("a link names its scene")).expect("a known scene");
     let mut state = session::starting_state(entry, lesson);
     for assignment in &link.set {
@@ -44,7 +44,7 @@ fn round_trip(entry: &'static texel_render::SceneEntry, lesson: Option<usize>, s
     let saved = Saved {
         version: session::SAVED_VERSION,
         scene: entry.name.to_owned(),
-        lesson: lesson.map(|index| LESSONS[index].id.to_owned()),
+        lesson: lesson.map(|index| lessons()[index].id.to_owned()),
         language: Some("ko".to_owned()),
         state: state.clone(),
         time: 12.5,
@@ -77,7 +77,7 @@ fn every_scenes_golden_states_round_trip_through_a_link_and_a_reload() {
 
 #[test]
 fn every_lessons_steps_round_trip_with_the_lesson_in_the_link() {
-    for (index, lesson) in LESSONS.iter().enumerate() {
+    for (index, lesson) in lessons().iter().enumerate() {
         let entry = registry::find(lesson.scene).expect("the lesson's scene");
         let start = session::starting_state(entry, Some(lesson));
         let link = session::link_to(entry, Some(index), &start, None);

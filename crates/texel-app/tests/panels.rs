@@ -210,7 +210,8 @@ fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
 #[test]
 fn lecture_panel_walks_the_lessons_and_works_the_1d_example() {
     use texel_app::panels::lecture::{LecturePanel, LessonAction};
-    use texel_core::lecture::lessons::{LESSONS, find};
+    use texel_topics::lesson::find;
+    use texel_topics::lessons;
     let text = texel_app::lecture_text();
     let mut harness = Harness::new_ui_state(
         move |ui, (panel, action): &mut (LecturePanel, Option<LessonAction>)| {
@@ -238,7 +239,7 @@ fn lecture_panel_walks_the_lessons_and_works_the_1d_example() {
     harness.get_by_label(text.previous).click();
     harness.run();
     assert_eq!(harness.state().1, Some(LessonAction::Open(magnification - 1)));
-    assert!(magnification + 1 < LESSONS.len());
+    assert!(magnification + 1 < lessons().len());
 }
 
 #[test]
@@ -263,7 +264,7 @@ fn format_lesson_reads_one_byte_pattern_every_way() {
 fn every_lesson_draws_with_the_shipped_fonts() {
     use texel_app::panels::lecture::LecturePanel;
     let text = texel_app::lecture_text();
-    for index in 0..texel_core::lecture::lessons::LESSONS.len() {
+    for index in 0..texel_topics::lessons().len() {
         let mut panel = LecturePanel::new();
         panel.current = Some(index);
         let mut harness = Harness::new_ui_state(

@@ -1,16 +1,18 @@
 //! Texel Lab's topics, one folder each (docs/ARCHITECTURE.md, "How to add
 //! a topic"): `ch09/<topic>/` and `ch19/<topic>/` hold the topic's state,
-//! its scene (feature `render`), its options panel (feature `ui`) and its
-//! goldens. [`TOPICS`] is the one list that knows them all: the app's
+//! its scene (feature `render`), its options panel (feature `ui`), its
+//! lessons and its goldens. [`TOPICS`] is the one list that knows them all: the app's
 //! picker, the CLI's `--scene`, links, the model, the naga test and the
 //! golden tests read it.
 
 pub mod ch09;
 pub mod ch19;
+pub mod lesson;
 #[cfg(feature = "render")]
 pub mod registry;
 mod topic;
 
+pub use lesson::{Lesson, LessonExtra, LessonText};
 pub use topic::{Topic, TopicWords};
 
 /// Every topic, in the scene picker's order. A new topic is its folder and one line here.
@@ -24,6 +26,11 @@ pub static TOPICS: &[&dyn Topic] = &[
     &ch09::filtering::Topic,
     &ch09::dds_viewer::Topic,
 ];
+
+/// Every lesson, in the slides' order (each topic holds its own).
+pub fn lessons() -> &'static [&'static Lesson] {
+    lesson::all()
+}
 
 /// The topic called `id`.
 pub fn find(id: &str) -> Option<&'static dyn Topic> {

@@ -22,6 +22,14 @@ pub trait Topic: Sync {
     fn folder(&self) -> &'static str;
     /// Its words in `language` (its folder's `words.rs`).
     fn words(&self, language: Language) -> TopicWords;
+    /// The lessons that open it (its folder's `lessons.rs`); [`crate::lesson::all`] orders them.
+    fn lessons(&self) -> &'static [crate::Lesson] {
+        &[]
+    }
+    /// Their words in `language`, lesson for lesson (its `words.rs`).
+    fn lesson_words(&self, _language: Language) -> &'static [crate::LessonText] {
+        &[]
+    }
     /// A state with the book's values.
     fn new_state(&self) -> Box<dyn AnyState>;
     /// That state as JSON (what `texel state` prints, what links differ from).

@@ -5,9 +5,10 @@
 use super::TexelApp;
 use crate::panels::{self, animation::AnimationClock};
 use crate::session::{self, Saved};
-use texel_core::lecture::lessons::{self, LESSONS};
 use texel_core::link::Link;
 use texel_render::SceneEntry;
+use texel_topics::lesson as lessons;
+use texel_topics::lessons as all_lessons;
 use texel_topics::registry;
 
 /// What a link resolves to, and what in it could not be used.
@@ -74,7 +75,7 @@ impl TexelApp {
             self.show_message(notice.clone());
         }
         self.lecture.current = resolved.lesson;
-        let lesson = resolved.lesson.and_then(|index| LESSONS.get(index));
+        let lesson = resolved.lesson.and_then(|index| all_lessons().get(index).copied());
         let lesson_set = lesson.filter(|lesson| lesson.scene == self.entry.name).map_or(&[][..], |lesson| lesson.set);
         if let Err(err) = texel_render::scene::apply_assignments(self.scene.as_mut(), lesson_set) {
             self.show_message(crate::i18n::fill(crate::i18n::ui().msg_lesson_state, &[&err]));
@@ -105,7 +106,7 @@ impl TexelApp {
     pub(super) fn update_link(&mut self) {
         let address = Link {
             scene: Some(self.entry.name.to_owned()),
-            lesson: self.lecture.current.map(|index| LESSONS[index].id.to_owned()),
+            lesson: self.lecture.current.map(|index| all_lessons()[index].id.to_owned()),
             ..Link::default()
         };
         let fragment = address.to_fragment();
@@ -139,7 +140,7 @@ impl TexelApp {
         Saved {
             version: session::SAVED_VERSION,
             scene: self.entry.name.to_owned(),
-            lesson: self.lecture.current.map(|index| LESSONS[index].id.to_owned()),
+            lesson: self.lecture.current.map(|index| all_lessons()[index].id.to_owned()),
             language: self.chosen_language.map(|language| language.code().to_owned()),
             state: self.scene.state_json(),
             time: self.clock.time,

@@ -4,12 +4,12 @@
 
 use super::{formats, magnification_1d, normal_lesson};
 use texel_core::lecture::catalogue::Catalogue;
-use texel_core::lecture::lessons::{LESSONS, LessonExtra};
+use texel_topics::{LessonExtra, lessons};
 
 /// What the lecture panel keeps between frames.
 #[derive(Clone, Debug, Default)]
 pub struct LecturePanel {
-    /// Index into [`LESSONS`] of the lesson being followed.
+    /// Index into [`lessons()`] of the lesson being followed.
     pub current: Option<usize>,
     pub strip: magnification_1d::Strip,
     pub bytes: [u8; 4],
@@ -33,7 +33,11 @@ impl LecturePanel {
 
     pub fn ui(&mut self, ui: &mut egui::Ui, text: &Catalogue) -> Option<LessonAction> {
         let mut action = None;
-        let title = |index: usize| text.lesson(LESSONS[index].id).map_or(LESSONS[index].id, |t| t.title);
+        let language = crate::i18n::language();
+        let title = |index: usize| {
+            let id = lessons()[index].id;
+            texel_topics::lesson::text(id, language).map_or(id, |t| t.title)
+        };
         let shown = self.current.map_or_else(|| "—".to_owned(), |i| format!("{}. {}", i + 1, title(i)));
         ui.horizontal(|ui| {
             let previous = self.current.and_then(|i| i.checked_sub(1));
@@ -41,7 +45,7 @@ impl LecturePanel {
                 action = previous.map(LessonAction::Open);
             }
             let next = self.current.map_or(0, |i| i + 1);
-            if ui.add_enabled(next < LESSONS.len(), egui::Button::new(text.next)).clicked() {
+            if ui.add_enabled(next < lessons().len(), egui::Button::new(text.next)).clicked() {
                 action = Some(LessonAction::Open(next));
             }
         });
@@ -49,7 +53,7 @@ impl LecturePanel {
             .selected_text(shown)
             .width((ui.available_width() - 70.0).clamp(120.0, 260.0))
             .show_ui(ui, |ui| {
-                for index in 0..LESSONS.len() {
+                for index in 0..lessons().len() {
                     if ui
                         .selectable_label(self.current == Some(index), format!("{}. {}", index + 1, title(index)))
                         .clicked()
@@ -59,8 +63,8 @@ impl LecturePanel {
                 }
             });
         let Some(index) = self.current else { return action };
-        let lesson = &LESSONS[index];
-        let Some(words) = text.lesson(lesson.id) else { return action };
+        let lesson = lessons()[index];
+        let Some(words) = texel_topics::lesson::text(lesson.id, language) else { return action };
         ui.heading(words.title);
         ui.label(words.explanation);
         ui.add(egui::Label::new(egui::RichText::new(words.formula).monospace()).wrap());

@@ -5,6 +5,7 @@
 
 mod state;
 pub use state::*;
+pub mod lessons;
 pub mod words;
 
 #[cfg(feature = "ui")]
@@ -30,6 +31,14 @@ impl crate::Topic for Topic {
     fn words(&self, language: texel_core::lecture::language::Language) -> crate::TopicWords {
         let words = words::of(language);
         crate::TopicWords { title: words.title, summary: words.summary, all: words }
+    }
+
+    fn lessons(&self) -> &'static [crate::Lesson] {
+        lessons::LESSONS
+    }
+
+    fn lesson_words(&self, language: texel_core::lecture::language::Language) -> &'static [crate::LessonText] {
+        words::lessons(language)
     }
 
     fn new_state(&self) -> Box<dyn texel_core::scenes::AnyState> {

@@ -3,6 +3,7 @@
 //! their values `{0}`, `{1}`, ... (filled by `texel_core::lecture::template::fill`);
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
+use crate::lesson::LessonText;
 use texel_core::lecture::language::Language;
 
 #[derive(Debug)]
@@ -48,6 +49,40 @@ pub static KO: Words = Words {
     address_outline: "[0, 1] 정사각형 윤곽 표시(텍스처 자체)",
     address_note: "[0, 1] 밖에서는 주소 모드가 좌표가 읽을 텍셀을 결정합니다.",
 };
+
+/// The words of `lessons.rs`, lesson for lesson.
+pub static LESSONS_EN: &[LessonText] = &[LessonText {
+    id: "address-modes",
+    title: "Address modes",
+    explanation: "Texture coordinates outside [0, 1] are mapped back by the address mode, per axis: WRAP repeats, MIRROR repeats flipped every other time, CLAMP repeats the edge texels, BORDER uses a fixed border colour, and MIRROR_ONCE mirrors once around 0 and then clamps. The quad here runs from −1 to 2, so the texture and its eight neighbours show the mode.",
+    formula: "WRAP: frac(u)   MIRROR: reflect every 1   CLAMP: saturate(u)   BORDER: colour outside [0, 1]",
+    tries: &[
+        "Set AddressU to MIRROR: the F flips at every integer u.",
+        "Set both axes to BORDER: the blue border colour fills everything outside [0, 1].",
+        "Show all five modes side by side.",
+    ],
+}];
+
+/// The words of `lessons.rs`, lesson for lesson.
+pub static LESSONS_KO: &[LessonText] = &[LessonText {
+    id: "address-modes",
+    title: "주소 모드",
+    explanation: "[0, 1]을 벗어난 텍스처 좌표는 축마다 주소 모드에 따라 다시 범위 안으로 대응됩니다. WRAP은 반복하고, MIRROR는 한 번씩 뒤집으며 반복하고, CLAMP는 가장자리 텍셀을 계속 이어 쓰고, BORDER는 정해진 테두리 색을 쓰며, MIRROR_ONCE는 0을 기준으로 한 번 뒤집은 다음 클램프합니다. 여기 사각형은 −1부터 2까지이므로 텍스처와 주변 여덟 칸에서 모드의 효과를 볼 수 있습니다.",
+    formula: "WRAP: frac(u)   MIRROR: 1마다 반사   CLAMP: saturate(u)   BORDER: [0, 1] 밖은 테두리 색",
+    tries: &[
+        "AddressU를 MIRROR로 설정해 보세요: 정수 u마다 F가 뒤집힙니다.",
+        "두 축을 모두 BORDER로 설정해 보세요: [0, 1] 바깥이 모두 파란 테두리 색으로 채워집니다.",
+        "다섯 가지 모드를 나란히 표시해 보세요.",
+    ],
+}];
+
+/// The lessons' words in `language`.
+pub fn lessons(language: Language) -> &'static [LessonText] {
+    match language {
+        Language::En => LESSONS_EN,
+        Language::Ko => LESSONS_KO,
+    }
+}
 
 /// The words in `language`.
 pub fn of(language: Language) -> &'static Words {

@@ -3,6 +3,7 @@
 //! their values `{0}`, `{1}`, ... (filled by `texel_core::lecture::template::fill`);
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
+use crate::lesson::LessonText;
 use texel_core::lecture::language::Language;
 
 #[derive(Debug)]
@@ -22,6 +23,125 @@ pub static KO: Words = Words {
     title: "상자 (Crate)",
     summary: "교재의 Crate 데모: 조명을 받는 단위 상자와 나무 텍스처, s0(pointWrap)으로 점 필터링",
 };
+
+/// The words of `lessons.rs`, lesson for lesson.
+pub static LESSONS_EN: &[LessonText] = &[
+    LessonText {
+        id: "srv-descriptor-heap",
+        title: "SRVs and the descriptor heap",
+        explanation: "A shader does not see a resource directly but through a view: a shader resource view (SRV) says which format, which mips and what kind of texture to read. Views live in a descriptor heap that is visible to shaders; CreateShaderResourceView writes one into a slot of the heap. The code panel shows the D3D12 C++ for the texture on screen beside the wgpu code that runs.",
+        formula: "D3D12_SHADER_RESOURCE_VIEW_DESC { Format, ViewDimension, Texture2D.MipLevels, ... }",
+        tries: &[
+            "The book's crate samples through s0, pointWrap. Switch to linear filtering: the view stays the same, only the sampler changes.",
+        ],
+    },
+    LessonText {
+        id: "binding-to-the-pipeline",
+        title: "Binding to the pipeline",
+        explanation: "The root signature declares a descriptor table of one SRV at register t0; before drawing an item, SetGraphicsRootDescriptorTable points that table at the item's texture in the heap. In HLSL the texture is `Texture2D gDiffuseMap : register(t0)` and the sampler `SamplerState gsamLinear : register(s0)`. Each render item can point at a different heap slot, so each object gets its own texture.",
+        formula: "tex.Offset(ri->Mat->DiffuseSrvHeapIndex, mCbvSrvDescriptorSize)",
+        tries: &["Tile the texture twice: the same texture, a different texture transform per object."],
+    },
+    LessonText {
+        id: "static-samplers",
+        title: "Sampler objects and static samplers",
+        explanation: "A sampler is its own object (D3D12_SAMPLER_DESC: filter, three address modes, LOD bias and clamps, anisotropy, border colour). The book declares six static samplers s0 to s5 in the root signature (point, linear and anisotropic, each with WRAP and CLAMP), so no sampler heap is needed; static samplers allow only three border colours. Pick presets in the sampler panel.",
+        formula: "s0 pointWrap  s1 pointClamp  s2 linearWrap  s3 linearClamp  s4 anisotropicWrap  s5 anisotropicClamp",
+        tries: &[
+            "The book's crate is s0, pointWrap: single texels up close. Switch to linear filtering (s2's): they blend.",
+            "CLAMP with the texture tiled 3 times: the edge texels stretch to the border.",
+        ],
+    },
+    LessonText {
+        id: "sampling-in-a-shader",
+        title: "Sampling a texture in a shader",
+        explanation: "The pixel shader reads the texture with gDiffuseMap.Sample(gsamLinear, pin.TexC): the sampler's settings, the texture and the interpolated coordinate decide the colour, and the GPU computes the derivatives for the LOD from neighbouring pixels. The sample then multiplies the material's DiffuseAlbedo before lighting.",
+        formula: "float4 diffuseAlbedo = gDiffuseMap.Sample(gsamAnisotropicWrap, pin.TexC) * gDiffuseAlbedo;",
+        tries: &[
+            "Bias the LOD by +3: Sample reads three levels smaller, and the crate blurs.",
+            "Move away with MaxLOD 0: without smaller levels the far crate aliases.",
+        ],
+    },
+    LessonText {
+        id: "crate-demo",
+        title: "The Crate demo",
+        explanation: "The book's Crate demo puts it together: a 1 × 1 × 1 box whose vertices carry positions, normals and texture coordinates, one texture in an SRV, the static samplers, and Blinn-Phong lighting with three directional lights. The material's DiffuseAlbedo multiplies the texture sample.",
+        formula: "litColor = ambient × albedo + Σ lights (diffuse + specular);  albedo = texture × DiffuseAlbedo",
+        tries: &["Dim the key light to 0.1: the texture stays, only the lighting changes.", "Move the camera close."],
+    },
+    LessonText {
+        id: "texture-transforms",
+        title: "Texture transformations",
+        explanation: "Texture coordinates can be transformed before sampling: the book multiplies (u, v, 0, 1) by gTexTransform (per object: tiling) and gMatTransform (per material: animation such as scrolling water). Scaling by 3 repeats the texture three times with WRAP; translating over time animates it.",
+        formula: "texC = mul(mul(float4(vin.TexC, 0, 1), gTexTransform), gMatTransform).xy",
+        tries: &["Rotate the texture by 45°.", "Scroll it: translate u by 0.25 per second."],
+    },
+];
+
+/// The words of `lessons.rs`, lesson for lesson.
+pub static LESSONS_KO: &[LessonText] = &[
+    LessonText {
+        id: "srv-descriptor-heap",
+        title: "SRV와 서술자 힙",
+        explanation: "셰이더는 리소스를 직접 보지 않고 뷰를 통해 봅니다. 셰이더 리소스 뷰(SRV)는 어떤 포맷으로, 어떤 밉 수준을, 어떤 종류의 텍스처로 읽을지 정합니다. 뷰는 셰이더가 볼 수 있는 서술자 힙에 들어 있으며, CreateShaderResourceView가 힙의 한 슬롯에 뷰를 기록합니다. 코드 패널에는 화면의 텍스처에 대한 D3D12 C++ 코드와 실제로 실행되는 wgpu 코드가 나란히 표시됩니다.",
+        formula: "D3D12_SHADER_RESOURCE_VIEW_DESC { Format, ViewDimension, Texture2D.MipLevels, ... }",
+        tries: &[
+            "교재의 상자는 s0, 즉 pointWrap으로 샘플링합니다. 선형 필터링으로 바꿔 보세요: 뷰는 그대로이고 샘플러만 바뀝니다.",
+        ],
+    },
+    LessonText {
+        id: "binding-to-the-pipeline",
+        title: "파이프라인에 바인딩하기",
+        explanation: "루트 시그니처는 레지스터 t0에 SRV 하나를 두는 서술자 테이블을 선언합니다. 항목을 그리기 전에 SetGraphicsRootDescriptorTable로 그 테이블이 힙에 있는 해당 항목의 텍스처를 가리키게 합니다. HLSL에서 텍스처는 `Texture2D gDiffuseMap : register(t0)`, 샘플러는 `SamplerState gsamLinear : register(s0)`입니다. 렌더 항목마다 다른 힙 슬롯을 가리킬 수 있으므로 물체마다 자기 텍스처를 가집니다.",
+        formula: "tex.Offset(ri->Mat->DiffuseSrvHeapIndex, mCbvSrvDescriptorSize)",
+        tries: &["텍스처를 두 번 타일링해 보세요: 같은 텍스처라도 물체마다 텍스처 변환이 다를 수 있습니다."],
+    },
+    LessonText {
+        id: "static-samplers",
+        title: "샘플러 객체와 정적 샘플러",
+        explanation: "샘플러는 별도의 객체입니다(D3D12_SAMPLER_DESC: 필터, 세 축의 주소 모드, LOD 바이어스와 범위 제한, 비등방성, 테두리 색). 교재는 루트 시그니처에 정적 샘플러 여섯 개 s0부터 s5까지를 선언하므로(점, 선형, 비등방성 필터마다 WRAP과 CLAMP) 샘플러 힙이 필요 없습니다. 정적 샘플러에서는 테두리 색을 세 가지만 쓸 수 있습니다. 샘플러 패널에서 프리셋을 골라 보세요.",
+        formula: "s0 pointWrap  s1 pointClamp  s2 linearWrap  s3 linearClamp  s4 anisotropicWrap  s5 anisotropicClamp",
+        tries: &[
+            "교재의 상자는 s0, 즉 pointWrap입니다: 가까이서 보면 텍셀 하나하나가 보입니다. 선형 필터링(s2의 필터)으로 바꿔 보세요: 텍셀이 섞입니다.",
+            "텍스처를 3번 타일링한 상태에서 CLAMP를 써 보세요: 가장자리 텍셀이 테두리까지 늘어납니다.",
+        ],
+    },
+    LessonText {
+        id: "sampling-in-a-shader",
+        title: "셰이더에서 텍스처 샘플링하기",
+        explanation: "픽셀 셰이더는 gDiffuseMap.Sample(gsamLinear, pin.TexC)로 텍스처를 읽습니다. 샘플러의 설정, 텍스처, 보간된 좌표가 색을 결정하며, GPU는 LOD에 필요한 미분을 이웃 픽셀들로부터 계산합니다. 샘플링한 값에는 조명 계산 전에 재질의 DiffuseAlbedo를 곱합니다.",
+        formula: "float4 diffuseAlbedo = gDiffuseMap.Sample(gsamAnisotropicWrap, pin.TexC) * gDiffuseAlbedo;",
+        tries: &[
+            "LOD 바이어스를 +3으로 해 보세요: Sample이 세 레벨 더 작은 밉을 읽어 상자가 흐려집니다.",
+            "MaxLOD 0으로 두고 멀리 물러나 보세요: 더 작은 레벨이 없어서 먼 상자에 앨리어싱이 생깁니다.",
+        ],
+    },
+    LessonText {
+        id: "crate-demo",
+        title: "Crate 데모",
+        explanation: "교재의 Crate 데모는 지금까지의 내용을 하나로 모읍니다: 위치, 법선, 텍스처 좌표를 가진 정점들로 된 1 × 1 × 1 상자, SRV에 담긴 텍스처 하나, 정적 샘플러, 그리고 지향광 세 개를 쓰는 Blinn-Phong 조명입니다. 텍스처 샘플에 재질의 DiffuseAlbedo를 곱합니다.",
+        formula: "litColor = ambient × albedo + Σ 광원 (diffuse + specular);  albedo = 텍스처 × DiffuseAlbedo",
+        tries: &[
+            "주 광원을 0.1로 어둡게 해 보세요: 텍스처는 그대로이고 조명만 바뀝니다.",
+            "카메라를 가까이 가져가 보세요.",
+        ],
+    },
+    LessonText {
+        id: "texture-transforms",
+        title: "텍스처 변환",
+        explanation: "텍스처 좌표는 샘플링 전에 변환할 수 있습니다. 교재는 (u, v, 0, 1)에 gTexTransform(물체별: 타일링)과 gMatTransform(재질별: 흐르는 물 같은 애니메이션)을 곱합니다. 3배로 확대 변환하면 WRAP에서 텍스처가 세 번 반복되고, 시간에 따라 이동 변환하면 텍스처가 움직입니다.",
+        formula: "texC = mul(mul(float4(vin.TexC, 0, 1), gTexTransform), gMatTransform).xy",
+        tries: &["텍스처를 45° 회전해 보세요.", "텍스처를 흘려 보세요: u를 초당 0.25만큼 이동합니다."],
+    },
+];
+
+/// The lessons' words in `language`.
+pub fn lessons(language: Language) -> &'static [LessonText] {
+    match language {
+        Language::En => LESSONS_EN,
+        Language::Ko => LESSONS_KO,
+    }
+}
 
 /// The words in `language`.
 pub fn of(language: Language) -> &'static Words {

@@ -3,6 +3,7 @@
 //! their values `{0}`, `{1}`, ... (filled by `texel_core::lecture::template::fill`);
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
+use crate::lesson::LessonText;
 use texel_core::lecture::language::Language;
 
 #[derive(Debug)]
@@ -119,6 +120,62 @@ pub static KO: Words = Words {
     dds_texel_grid: "텍셀 격자(텍셀당 6픽셀 이상에서)",
     dds_point_sampled: "점 샘플링: 화면의 각 픽셀은 저장된 텍셀 하나를 그대로 보여 줍니다.",
 };
+
+/// The words of `lessons.rs`, lesson for lesson.
+pub static LESSONS_EN: &[LessonText] = &[
+    LessonText {
+        id: "textures-and-formats",
+        title: "Textures and formats",
+        explanation: "A texture is a GPU resource made of texels, stored in a DXGI format that fixes how many bits each channel has and how a shader reads them. Unlike a buffer it can have mip levels and array slices, and the sampler can filter it. The format is a promise about bits: the same four bytes mean different numbers as UNORM, SNORM, UINT or _SRGB.",
+        formula: "UNORM x / 255    SNORM max(x / 127, −1)    _SRGB: UNORM then the sRGB curve",
+        tries: &[
+            "Show red only: a single channel is drawn as grey.",
+            "Pick mip level 4: a 16 × 16 level of the 256 × 256 texture.",
+        ],
+    },
+    LessonText {
+        id: "creating-and-loading",
+        title: "Creating and loading textures (DDS, texconv)",
+        explanation: "Direct3D programs usually load textures from DDS files, which store the texels already in a GPU format, with every mip level, array slice or cube face. texconv converts a PNG into one (choosing the format, the mips and sRGB); CreateDDSTextureFromFile12 creates the resource and the upload heap from it. Open your own DDS file here, or look at the generated sample.",
+        formula: "texconv -f BC1_UNORM_SRGB -m 0 wood_crate.png   (-m 0: the full mip chain)",
+        tries: &[
+            "Look at mip 3 up close: every level halves the size until 1 × 1.",
+            "Show alpha only: this BC1 file's alpha is 1 everywhere.",
+        ],
+    },
+];
+
+/// The words of `lessons.rs`, lesson for lesson.
+pub static LESSONS_KO: &[LessonText] = &[
+    LessonText {
+        id: "textures-and-formats",
+        title: "텍스처와 포맷",
+        explanation: "텍스처는 텍셀로 이루어진 GPU 리소스이며, DXGI 포맷으로 저장됩니다. 포맷은 각 채널의 비트 수와 셰이더가 그 값을 읽는 방식을 정합니다. 버퍼와 달리 텍스처는 밉 수준과 배열 슬라이스를 가질 수 있고, 샘플러로 필터링할 수 있습니다. 포맷은 비트에 대한 약속입니다: 같은 네 바이트라도 UNORM, SNORM, UINT, _SRGB 중 무엇으로 읽느냐에 따라 다른 수가 됩니다.",
+        formula: "UNORM x / 255    SNORM max(x / 127, −1)    _SRGB: UNORM 다음에 sRGB 곡선",
+        tries: &[
+            "빨강 채널만 표시해 보세요: 채널 하나는 회색으로 그려집니다.",
+            "밉 수준 4를 골라 보세요: 256 × 256 텍스처의 16 × 16 레벨입니다.",
+        ],
+    },
+    LessonText {
+        id: "creating-and-loading",
+        title: "텍스처 생성과 로딩 (DDS, texconv)",
+        explanation: "Direct3D 프로그램은 보통 DDS 파일에서 텍스처를 읽어 옵니다. DDS 파일은 텍셀을 이미 GPU 포맷으로 저장하며, 모든 밉 수준과 배열 슬라이스, 큐브 면을 함께 담습니다. texconv는 PNG를 DDS로 변환하고(포맷, 밉맵, sRGB 여부를 고릅니다), CreateDDSTextureFromFile12는 그 파일로부터 리소스와 업로드 힙을 만듭니다. 여기서 직접 만든 DDS 파일을 열거나, 생성된 예제를 살펴보세요.",
+        formula: "texconv -f BC1_UNORM_SRGB -m 0 wood_crate.png   (-m 0: 전체 밉 체인)",
+        tries: &[
+            "밉 3을 가까이서 보세요: 레벨마다 크기가 절반으로 줄어 1 × 1까지 내려갑니다.",
+            "알파만 표시해 보세요: 이 BC1 파일의 알파는 모든 곳에서 1입니다.",
+        ],
+    },
+];
+
+/// The lessons' words in `language`.
+pub fn lessons(language: Language) -> &'static [LessonText] {
+    match language {
+        Language::En => LESSONS_EN,
+        Language::Ko => LESSONS_KO,
+    }
+}
 
 /// The words in `language`.
 pub fn of(language: Language) -> &'static Words {

@@ -3,6 +3,7 @@
 //! their values `{0}`, `{1}`, ... (filled by `texel_core::lecture::template::fill`);
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
+use crate::lesson::LessonText;
 use texel_core::lecture::language::Language;
 
 #[derive(Debug)]
@@ -53,6 +54,82 @@ pub static KO: Words = Words {
     filtering_close_up: "확대 부분 보기(8 x 8 텍셀)",
     filtering_tiling: "평면 위 반복 횟수",
 };
+
+/// The words of `lessons.rs`, lesson for lesson.
+pub static LESSONS_EN: &[LessonText] = &[
+    LessonText {
+        id: "magnification",
+        title: "Magnification: nearest and bilinear",
+        explanation: "When a texel covers many pixels the texture is magnified, and the sampler must decide what lies between texel centres. Point filtering takes the nearest texel, so texels show as squares; linear filtering blends the nearest 2 × 2 texels by distance, which is smooth but blurry. The close-up in the corner magnifies an 8 × 8 texture; the 1D example below works the slide's numbers.",
+        formula: "256 × 0.126484375 = 32.38  ->  nearest: texel 32;  linear: 31.88 -> texels 31, 32 at 0.12, 0.88",
+        tries: &[
+            "Switch to point filtering: the close-up shows square texels.",
+            "Point filtering with the LOD heat map: white pixels are magnified (LOD at most 0), coloured ones read that mip level.",
+        ],
+    },
+    LessonText {
+        id: "minification",
+        title: "Minification and mipmaps",
+        explanation: "Far away, one pixel covers many texels, and reading only one or four of them makes the texture shimmer and alias. Mipmaps are the texture pre-filtered at half, quarter, ... size; the sampler picks the level whose texels are about pixel-sized, from the screen-space derivatives of (u, v). Here every mip level has its own colour, so you see which level each pixel reads.",
+        formula: "LOD = log2(max(|∂(u,v)/∂x|, |∂(u,v)/∂y|) in texels);  MIP_POINT: level round(LOD);  MIP_LINEAR: blend",
+        tries: &[
+            "Use MIP_POINT: the colours change in hard bands where the level switches.",
+            "Show the checkerboard with MaxLOD 0 (level 0 only): the distance shimmers and aliases.",
+        ],
+    },
+    LessonText {
+        id: "anisotropic-filtering",
+        title: "Anisotropic filtering",
+        explanation: "A plane seen at a grazing angle is squeezed in one screen direction far more than in the other. Trilinear filtering picks the mip level for the larger footprint and blurs the other direction; anisotropic filtering takes several samples along the long axis and uses a sharper level. MaxAnisotropy caps how many.",
+        formula: "ratio = min(major / minor, MaxAnisotropy);  LOD from the minor axis",
+        tries: &[
+            "Switch to trilinear: the far checkerboard turns grey.",
+            "Show the coloured mips: anisotropic filtering reads sharper (lower) levels far away.",
+        ],
+    },
+];
+
+/// The words of `lessons.rs`, lesson for lesson.
+pub static LESSONS_KO: &[LessonText] = &[
+    LessonText {
+        id: "magnification",
+        title: "확대: 최근접 필터링과 쌍선형 필터링",
+        explanation: "텍셀 하나가 여러 픽셀을 덮으면 텍스처가 확대된 것이고, 샘플러는 텍셀 중심들 사이에 무엇이 있는지 정해야 합니다. 점 필터링은 가장 가까운 텍셀을 취하므로 텍셀이 사각형으로 보입니다. 선형 필터링은 가장 가까운 2 × 2 텍셀을 거리에 따라 섞으므로 부드럽지만 흐릿합니다. 모서리의 확대 화면은 8 × 8 텍스처를 확대한 것이고, 아래의 1D 예제는 슬라이드의 수치를 직접 계산해 봅니다.",
+        formula: "256 × 0.126484375 = 32.38  ->  최근접: 텍셀 32;  선형: 31.88 -> 텍셀 31, 32를 0.12, 0.88로",
+        tries: &[
+            "점 필터링으로 바꿔 보세요: 확대 화면에 사각형 텍셀이 보입니다.",
+            "점 필터링에 LOD 히트맵을 켜 보세요: 흰색 픽셀은 확대된 곳(LOD 0 이하)이고, 색이 있는 픽셀은 그 색의 밉 수준을 읽습니다.",
+        ],
+    },
+    LessonText {
+        id: "minification",
+        title: "축소와 밉맵",
+        explanation: "멀리 있는 곳에서는 한 픽셀이 많은 텍셀을 덮으므로, 그중 한 개나 네 개만 읽으면 텍스처가 반짝거리고 앨리어싱이 생깁니다. 밉맵은 텍스처를 절반, 4분의 1, ... 크기로 미리 필터링해 둔 것입니다. 샘플러는 (u, v)의 화면 공간 미분으로부터 텍셀이 대략 픽셀 크기가 되는 레벨을 고릅니다. 여기서는 밉 수준마다 색이 달라서 각 픽셀이 어느 레벨을 읽는지 볼 수 있습니다.",
+        formula: "LOD = log2(max(|∂(u,v)/∂x|, |∂(u,v)/∂y|) 텍셀 단위);  MIP_POINT: 레벨 round(LOD);  MIP_LINEAR: 두 레벨 혼합",
+        tries: &[
+            "MIP_POINT를 써 보세요: 레벨이 바뀌는 곳에서 색이 뚜렷한 띠 모양으로 바뀝니다.",
+            "MaxLOD 0(레벨 0만)으로 체커보드를 표시해 보세요: 먼 곳이 반짝거리고 앨리어싱이 생깁니다.",
+        ],
+    },
+    LessonText {
+        id: "anisotropic-filtering",
+        title: "비등방성 필터링",
+        explanation: "비스듬히 보이는 평면은 화면의 한 방향으로 다른 방향보다 훨씬 더 많이 압축됩니다. 삼선형 필터링은 더 큰 풋프린트에 맞춰 밉 수준을 고르므로 다른 방향이 흐려집니다. 비등방성 필터링은 긴 축을 따라 여러 번 샘플링하고 더 선명한 레벨을 씁니다. MaxAnisotropy는 그 샘플 수의 상한입니다.",
+        formula: "ratio = min(major / minor, MaxAnisotropy);  LOD는 짧은 축에서",
+        tries: &[
+            "삼선형 필터링으로 바꿔 보세요: 먼 곳의 체커보드가 회색이 됩니다.",
+            "밉 수준을 색으로 표시해 보세요: 비등방성 필터링은 먼 곳에서도 더 선명한(낮은) 레벨을 읽습니다.",
+        ],
+    },
+];
+
+/// The lessons' words in `language`.
+pub fn lessons(language: Language) -> &'static [LessonText] {
+    match language {
+        Language::En => LESSONS_EN,
+        Language::Ko => LESSONS_KO,
+    }
+}
 
 /// The words in `language`.
 pub fn of(language: Language) -> &'static Words {

@@ -3,6 +3,7 @@
 //! their values `{0}`, `{1}`, ... (filled by `texel_core::lecture::template::fill`);
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
+use crate::lesson::LessonText;
 use texel_core::lecture::language::Language;
 
 #[derive(Debug)]
@@ -113,6 +114,115 @@ pub static KO: Words = Words {
     normal_code_wgsl: "WGSL (여기서 실행되는 코드)",
     normal_code_column_major: "WGSL 행렬은 열 우선입니다: mat3x3(T, B, N) * normal_t는 HLSL의 mul(normalT, float3x3(T, B, N))과 같습니다.",
 };
+
+/// The words of `lessons.rs`, lesson for lesson.
+pub static LESSONS_EN: &[LessonText] = &[
+    LessonText {
+        id: "normal-mapping-motivation",
+        title: "Normal mapping: why",
+        explanation: "A flat wall lit with its vertex normals looks flat even when its texture shows bricks, because lighting only sees one normal per face. Adding geometry for every brick is expensive. Normal mapping keeps the flat geometry and reads a normal per texel from a texture.",
+        formula: "bumpedNormalW = pin.NormalW (without normal mapping)",
+        tries: &["Switch normal mapping on: the bricks catch the light."],
+    },
+    LessonText {
+        id: "normal-maps",
+        title: "Normal maps",
+        explanation: "A normal map stores a unit vector per texel in its RGB channels. A vector's components lie in −1..1, so they are compressed into 0..255 bytes and decompressed in the shader; mostly-flat normals point along +z, which is why normal maps look blue.",
+        formula: "f(x) = 255 (0.5 x + 0.5);   f^-1(c) = 2 c / 255 − 1  (the slide's inverse has a typo)",
+        tries: &["Back to the lit view.", "Flip green (an OpenGL-convention map): the bricks look lit from below."],
+    },
+    LessonText {
+        id: "texture-space",
+        title: "Texture space (tangent space)",
+        explanation: "The normals in the map are relative to the texture itself: x along u, y along v, z out of the surface. That space is tangent space; because the map does not know where the surface is, the same map fits any surface its texture is applied to.",
+        formula: "T along +u, B along +v, N = the surface normal",
+        tries: &["Double the strength: the tangent-space x and y grow, so the bumps look steeper."],
+    },
+    LessonText {
+        id: "vertex-tangent-space",
+        title: "Vertex tangent space",
+        explanation: "Each vertex carries its normal N and a tangent T (TangentU, along +u) as vertex attributes; the bitangent follows as B = N × T. Interpolated across the triangle they give the tangent frame at every pixel. The coloured lines show T (red), B (green) and N (blue).",
+        formula: "T = normalize(T − dot(T, N) N);   B = cross(N, T)",
+        tries: &["Lengthen the lines to see the frame on the sphere."],
+    },
+    LessonText {
+        id: "tangent-to-object-space",
+        title: "From tangent space to object and world space",
+        explanation: "The TBN matrix, with T, B and N as its rows, turns a tangent-space normal into world space: normalW = mul(normalT, TBN). This view shows the result as colour; the lighting uses this normal instead of the vertex normal.",
+        formula: "float3x3 TBN = float3x3(T, B, N);   bumpedNormalW = mul(normalT, TBN);",
+        tries: &["Back to the lit view.", "Put the key light on the right."],
+    },
+    LessonText {
+        id: "normal-map-shader",
+        title: "The normal-mapping shader",
+        explanation: "The NormalMap demo's shader samples the normal map, decompresses it with 2c − 1, builds the TBN frame from the interpolated normal and tangent, and lights with the bumped normal; the map's alpha scales the shininess (a gloss mask), and the bumped normal also reflects the sky's cube map, weighted by Fresnel and shininess. This is the book's demo: walk with W/A/S/D and drag to look. The code panel shows the HLSL beside the WGSL that runs.",
+        formula: "normalT = 2.0f * normalMapSample - 1.0f;",
+        tries: &[
+            "Treat the map as two-channel (BC5): z is rebuilt from x and y.",
+            "Strength 0: the normal map is ignored and the bricks are flat again.",
+        ],
+    },
+];
+
+/// The words of `lessons.rs`, lesson for lesson.
+pub static LESSONS_KO: &[LessonText] = &[
+    LessonText {
+        id: "normal-mapping-motivation",
+        title: "법선 매핑: 왜 필요한가",
+        explanation: "평평한 벽을 정점 법선으로 조명하면, 텍스처에 벽돌이 그려져 있어도 평평하게 보입니다. 조명은 면마다 법선 하나만 보기 때문입니다. 벽돌마다 기하 구조를 더하는 것은 비용이 큽니다. 법선 매핑은 평평한 기하 구조를 그대로 두고, 텍셀마다 법선을 텍스처에서 읽습니다.",
+        formula: "bumpedNormalW = pin.NormalW (법선 매핑을 쓰지 않을 때)",
+        tries: &["법선 매핑을 켜 보세요: 벽돌이 빛을 받아 입체적으로 보입니다."],
+    },
+    LessonText {
+        id: "normal-maps",
+        title: "법선 맵",
+        explanation: "법선 맵은 텍셀마다 단위 벡터 하나를 RGB 채널에 저장합니다. 벡터의 성분은 −1..1 범위이므로 0..255 바이트로 압축해 저장하고 셰이더에서 다시 복원합니다. 거의 평평한 곳의 법선은 +z를 향하므로 법선 맵은 파랗게 보입니다.",
+        formula: "f(x) = 255 (0.5 x + 0.5);   f^-1(c) = 2 c / 255 − 1  (슬라이드의 역함수에는 오타가 있습니다)",
+        tries: &[
+            "조명된 화면으로 돌아가 보세요.",
+            "초록 채널을 뒤집어 보세요(OpenGL 규약의 맵): 벽돌이 아래에서 빛을 받는 것처럼 보입니다.",
+        ],
+    },
+    LessonText {
+        id: "texture-space",
+        title: "텍스처 공간 (접선 공간)",
+        explanation: "법선 맵의 법선은 텍스처 자체를 기준으로 합니다: x는 u 방향, y는 v 방향, z는 표면 바깥 방향입니다. 이 공간이 접선 공간입니다. 법선 맵은 표면이 어디에 있는지 모르므로, 같은 맵을 그 텍스처가 입혀지는 어떤 표면에든 쓸 수 있습니다.",
+        formula: "T는 +u 방향, B는 +v 방향, N = 표면 법선",
+        tries: &["세기를 두 배로 해 보세요: 접선 공간의 x와 y가 커져서 요철이 더 가파르게 보입니다."],
+    },
+    LessonText {
+        id: "vertex-tangent-space",
+        title: "정점 접선 공간",
+        explanation: "정점마다 법선 N과 접선 T(TangentU, +u 방향)를 정점 속성으로 가지며, 종접선은 B = N × T로 구합니다. 이들을 삼각형 위에서 보간하면 모든 픽셀에서 접선 좌표계를 얻습니다. 색이 있는 선은 T(빨강), B(초록), N(파랑)을 나타냅니다.",
+        formula: "T = normalize(T − dot(T, N) N);   B = cross(N, T)",
+        tries: &["선을 길게 늘여 구 위의 좌표계를 살펴보세요."],
+    },
+    LessonText {
+        id: "tangent-to-object-space",
+        title: "접선 공간에서 물체 공간과 세계 공간으로",
+        explanation: "T, B, N을 행으로 하는 TBN 행렬은 접선 공간의 법선을 세계 공간으로 변환합니다: normalW = mul(normalT, TBN). 이 화면은 그 결과를 색으로 보여 줍니다. 조명은 정점 법선 대신 이 법선을 사용합니다.",
+        formula: "float3x3 TBN = float3x3(T, B, N);   bumpedNormalW = mul(normalT, TBN);",
+        tries: &["조명된 화면으로 돌아가 보세요.", "주 광원을 오른쪽에 두어 보세요."],
+    },
+    LessonText {
+        id: "normal-map-shader",
+        title: "법선 매핑 셰이더",
+        explanation: "NormalMap 데모의 셰이더는 법선 맵을 샘플링해 2c − 1로 복원하고, 보간된 법선과 접선으로 TBN 좌표계를 만든 다음, 요철이 반영된 법선으로 조명을 계산합니다. 맵의 알파는 광택도를 조절하며(광택 마스크), 요철 법선으로 하늘의 큐브 맵도 반사하는데 그 반사는 프레넬 항과 광택도로 가중됩니다. 교재의 데모 그대로입니다: W/A/S/D로 걷고 드래그해서 둘러보세요. 코드 패널에는 HLSL과 실제로 실행되는 WGSL이 나란히 표시됩니다.",
+        formula: "normalT = 2.0f * normalMapSample - 1.0f;",
+        tries: &[
+            "맵을 2채널(BC5)로 다뤄 보세요: z를 x와 y로부터 다시 계산합니다.",
+            "세기를 0으로 해 보세요: 법선 맵이 무시되어 벽돌이 다시 평평해집니다.",
+        ],
+    },
+];
+
+/// The lessons' words in `language`.
+pub fn lessons(language: Language) -> &'static [LessonText] {
+    match language {
+        Language::En => LESSONS_EN,
+        Language::Ko => LESSONS_KO,
+    }
+}
 
 /// The words in `language`.
 pub fn of(language: Language) -> &'static Words {
