@@ -1,22 +1,26 @@
 //! The app shell: scene picker and settings on the left (a sheet over the
 //! picture on a phone), the viewport in the middle, the status line at the
-//! bottom. Where the app is (links, history, what a reload keeps) is
-//! `navigation`; saving the picture is `capture`.
+//! bottom. Where the app is, is the model's (`texel_model::Model`): the
+//! shell sends it commands and shows what it says (`commands`); links,
+//! history and what a reload keeps are `navigation`; saving the picture is
+//! `capture`.
 
 mod capture;
+mod commands;
 mod files;
 mod navigation;
 mod settings;
 
+pub(crate) use commands::Source;
+
 use crate::clock::now_seconds;
-use crate::panels::{self, animation::AnimationClock, status::FrameStats, texture::TransformPanel};
+use crate::panels::{self, status::FrameStats, texture::TransformPanel};
 use crate::viewport::SceneViewport;
 use texel_core::camera::OrbitCamera;
 use texel_core::link::Link;
+use texel_model::{ClockCommand, Command, Model};
 use texel_render::SceneEntry;
 use texel_render::{FrameInfo, GpuContext, Scene};
-use texel_topics::lessons;
-use texel_topics::registry;
 
 /// Longest error text kept for the status line.
 const MAX_MESSAGE_CHARS: usize = 300;
@@ -24,13 +28,14 @@ const MAX_MESSAGE_CHARS: usize = 300;
 pub struct TexelApp {
     gpu: GpuContext,
     render_state: egui_wgpu::RenderState,
+    /// Where the app is: the topic, its state, the lesson, the inspected point, the clock.
+    model: Model,
+    /// The open topic's scene (the model's topic), with its copy of the state the panels edit.
     entry: &'static SceneEntry,
     scene: Box<dyn Scene>,
     default_camera: OrbitCamera,
     viewport: SceneViewport,
     stats: FrameStats,
-    /// The scene's animation time (play, pause, step, scrub).
-    clock: AnimationClock,
     transform_panel: TransformPanel,
     last_frame_at: Option<f64>,
     /// The latest error, shown in the status line until the next one.
@@ -43,7 +48,7 @@ pub struct TexelApp {
     inbox: crate::file_open::Inbox,
     /// The path typed into the native "Open" field (unused on the web).
     open_path: String,
-    /// The lecture track: which lesson is followed, the 1D example, the byte pattern.
+    /// The lecture panel's own: the 1D example, the byte pattern, the normal.
     lecture: panels::lecture::LecturePanel,
     /// The texel inspector: its switch, the pixel on its way back, its report.
     inspector: panels::inspector::Inspector,
@@ -111,8 +116,10 @@ impl TexelApp {
         let chosen_language =
             saved.as_ref().and_then(|saved| saved.language.as_deref()).and_then(crate::i18n::Language::from_tag);
         crate::i18n::set_language(chosen_language.unwrap_or_else(crate::i18n::preferred_language));
-        let resolved = navigation::resolve(&link);
-        let entry = resolved.entry;
+        // Where the link opens, before any scene starts: only that topic's scene is made.
+        let mut model = Model::default();
+        let opened = model.apply_all(texel_model::link_commands(&link));
+        let entry = model.topic().scene();
         let scene = (entry.create)(&gpu).map_err(|err| {
             crate::i18n::fill(crate::i18n::ui().msg_scene_start_failed, &[&crate::scene_words(entry).0, &err])
         })?;
@@ -126,11 +133,11 @@ impl TexelApp {
             default_camera: default_camera(entry),
             gpu,
             render_state,
+            model,
             entry,
             scene,
             viewport,
             stats: FrameStats::default(),
-            clock: AnimationClock::default(),
             transform_panel: TransformPanel::default(),
             last_frame_at: None,
             message: dropped,
@@ -159,73 +166,15 @@ impl TexelApp {
         if app.recovered {
             app.message = Some(crate::i18n::ui().device_recovered.to_owned());
         }
-        app.apply_link(&link, &resolved);
+        app.follow_model(None);
+        app.show_link_notices(&link, &opened);
         if let Some(saved) = saved {
-            match app.scene.set_state_json(saved.state) {
-                Ok(()) => app.clock.time = saved.time,
-                Err(err) => {
-                    app.scene.reset();
-                    app.show_message(crate::i18n::fill(crate::i18n::ui().msg_saved_dropped, &[&err]));
-                }
+            let restore = vec![Command::SetState(saved.state), Command::Clock(ClockCommand::SetTime(saved.time))];
+            if texel_model::refusals(&app.send(restore, Source::Saved)).next().is_some() {
+                app.send(vec![Command::Reset], Source::Panel);
             }
         }
-        app.update_link();
         Ok(app)
-    }
-
-    fn switch_to(&mut self, entry: &'static SceneEntry) {
-        match (entry.create)(&self.gpu) {
-            Ok(scene) => {
-                self.scene = scene;
-                self.entry = entry;
-                self.inspector.clear();
-                self.default_camera = default_camera(entry);
-                self.clock = AnimationClock::default();
-                self.transform_panel = TransformPanel::default();
-                self.update_link();
-            }
-            Err(err) => self.show_message(crate::i18n::fill(
-                crate::i18n::ui().msg_scene_start_failed,
-                &[&crate::scene_words(entry).0, &err],
-            )),
-        }
-    }
-
-    /// Opens lesson `index`: its scene in the book's state changed by the lesson's assignments.
-    fn open_lesson(&mut self, index: usize) {
-        let Some(lesson) = lessons().get(index).copied() else { return };
-        self.lecture.current = Some(index);
-        match registry::find(lesson.scene) {
-            Ok(entry) if entry.name != self.entry.name => self.switch_to(entry),
-            Ok(_) => {
-                self.scene.reset();
-                self.clock = AnimationClock::default();
-                self.update_link();
-            }
-            Err(err) => return self.show_message(err.to_string()),
-        }
-        if let Err(err) = texel_render::scene::apply_assignments(self.scene.as_mut(), lesson.set) {
-            self.show_message(crate::i18n::fill(crate::i18n::ui().msg_lesson_state, &[&err]));
-        }
-        // A lesson on filtering or addressing opens with the inspector on its pixel.
-        self.inspector = panels::inspector::Inspector::at(lesson.inspect);
-    }
-
-    fn lesson_action(&mut self, action: panels::lecture::LessonAction) {
-        use panels::lecture::LessonAction;
-        match action {
-            LessonAction::Open(index) => self.open_lesson(index),
-            LessonAction::Try(step) => {
-                let Some(lesson) = self.lecture.current.and_then(|index| lessons().get(index).copied()) else { return };
-                if lesson.scene != self.entry.name {
-                    self.open_lesson(self.lecture.current.unwrap_or(0));
-                }
-                let set = lesson.tries.get(step).copied().unwrap_or(&[]);
-                if let Err(err) = texel_render::scene::apply_assignments(self.scene.as_mut(), set) {
-                    self.show_message(crate::i18n::fill(crate::i18n::ui().msg_lesson_step, &[&err]));
-                }
-            }
-        }
     }
 
     fn show_message(&mut self, message: String) {
@@ -258,6 +207,11 @@ impl eframe::App for TexelApp {
 }
 
 impl TexelApp {
+    /// Where the app is: what the commands from its panels, its viewport and its links made.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
     /// CPU ms spent in [`TexelApp::frame_ui`] since the start, and where.
     pub fn cpu_totals(&self) -> &panels::status::CpuTotals {
         &self.cpu_totals
@@ -273,7 +227,7 @@ impl TexelApp {
                 &self.gpu.caps,
                 self.first_frame_at.unwrap_or(frame_start),
                 self.viewport_rect,
-                self.lecture.current.map(|index| lessons()[index].id),
+                self.model.lesson().map(|lesson| lesson.id),
                 self.recovered,
             );
         }
@@ -341,9 +295,9 @@ impl TexelApp {
         }
         let interval = self.last_frame_at.map_or(0.0, |last| frame_start - last);
         if self.scene.is_animated() {
-            self.clock.advance(interval as f32);
+            self.model.apply(Command::Clock(ClockCommand::Advance(interval as f32)));
         }
-        let frame_info = FrameInfo { time: self.clock.time, interactive: true };
+        let frame_info = FrameInfo { time: self.model.clock().time, interactive: true };
         let viewport_start = now_seconds();
         let shown = egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
             self.viewport.show(
@@ -356,6 +310,8 @@ impl TexelApp {
             )
         });
         let viewport_end = now_seconds();
+        // The panels' and the viewport's edits of this frame go to the model.
+        self.commit_edits();
         self.viewport_rect = shown.response.rect;
         match shown.inner {
             Ok(size) => self.stats.target_size = size,
@@ -397,7 +353,7 @@ impl TexelApp {
         }
         #[cfg(not(target_arch = "wasm32"))]
         let _ = settings_rect;
-        if self.frames_shown == 1 || (self.scene.is_animated() && self.clock.playing) || self.overlay {
+        if self.frames_shown == 1 || (self.scene.is_animated() && self.model.clock().playing) || self.overlay {
             ui.ctx().request_repaint();
         }
     }

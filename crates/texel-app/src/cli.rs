@@ -6,18 +6,19 @@ use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use texel_core::link::Link;
-use texel_render::{FrameInfo, GpuContext, SceneEntry, scene::render_to_image};
+use texel_model::{Command, Model};
+use texel_render::{FrameInfo, GpuContext, scene::render_to_image};
 use texel_topics::registry;
 
 #[derive(Debug, Parser)]
 #[command(name = "texel", version, about = "Texel Lab: the texturing lecture's scenes, rendered with wgpu")]
 struct Cli {
     #[command(subcommand)]
-    command: Option<Command>,
+    command: Option<Action>,
 }
 
 #[derive(Debug, Subcommand)]
-enum Command {
+enum Action {
     /// Open the desktop app (the default without arguments).
     App {
         /// Scene to start with.
@@ -62,7 +63,8 @@ pub struct RenderArgs {
     pub height: u32,
     #[arg(long, default_value = "texel.png")]
     pub out: PathBuf,
-    /// A JSON state file (as `texel state` prints; missing fields keep their defaults).
+    /// A JSON state file (as `texel state` prints) laid over the lesson's or the scene's start
+    /// (missing fields keep it), before any `--set`.
     #[arg(long)]
     pub state: Option<PathBuf>,
     /// A file for the scene to open first (the DDS viewer: a .dds file).
@@ -108,14 +110,14 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         None => run_app(Link::default()),
-        Some(Command::App { scene, lesson }) => run_app(Link { scene, lesson, ..Link::default() }),
-        Some(Command::Render(args)) => render(&args),
-        Some(Command::Bench(args)) => crate::cli_bench::bench(&args),
-        Some(Command::Sample(args)) => crate::cli_sample::run(&args),
-        Some(Command::Dds(args)) => crate::cli_dds::run(&args),
-        Some(Command::Code(args)) => crate::cli_code::code(&args),
-        Some(Command::Inspect(args)) => crate::cli_inspect::run(&args),
-        Some(Command::Lessons) => {
+        Some(Action::App { scene, lesson }) => run_app(Link { scene, lesson, ..Link::default() }),
+        Some(Action::Render(args)) => render(&args),
+        Some(Action::Bench(args)) => crate::cli_bench::bench(&args),
+        Some(Action::Sample(args)) => crate::cli_sample::run(&args),
+        Some(Action::Dds(args)) => crate::cli_dds::run(&args),
+        Some(Action::Code(args)) => crate::cli_code::code(&args),
+        Some(Action::Inspect(args)) => crate::cli_inspect::run(&args),
+        Some(Action::Lessons) => {
             let language = crate::i18n::language();
             for lesson in texel_topics::lessons() {
                 let title = texel_topics::lesson::text(lesson.id, language).map_or("", |t| t.title);
@@ -123,13 +125,13 @@ pub fn main() -> ExitCode {
             }
             Ok(())
         }
-        Some(Command::Scenes) => {
+        Some(Action::Scenes) => {
             for entry in registry::scenes() {
                 println!("{:<16} {}", entry.name, crate::scene_words(entry).1);
             }
             Ok(())
         }
-        Some(Command::State { scene }) => print_state(&scene),
+        Some(Action::State { scene }) => print_state(&scene),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -146,82 +148,93 @@ fn print_state(scene: &str) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The scene's default state, then the state file, then each `--set`.
-fn build_state(entry: &SceneEntry, args: &RenderArgs) -> anyhow::Result<serde_json::Value> {
-    let mut state = (entry.default_state)();
+/// Applies `commands` to `model`, stopping at the first refusal (the CLI
+/// does not fall back: what it was asked must be what it renders).
+pub(crate) fn apply_or_bail(model: &mut Model, commands: Vec<Command>, what: &str) -> anyhow::Result<()> {
+    for command in commands {
+        if let Some(refusal) = texel_model::refusals(&model.apply(command)).next() {
+            let hint = match refusal {
+                texel_model::Refusal::UnknownLesson(_) => "; `texel lessons` lists them",
+                _ => "",
+            };
+            bail!("{what}: {refusal}{hint}");
+        }
+    }
+    Ok(())
+}
+
+/// Where a frame's arguments put the model: the link's topic, lesson and
+/// settings, or the lesson's (or the `--scene`'s) start; then the state
+/// file, the seed and each `--set`, in that order.
+pub(crate) fn frame_model(args: &RenderArgs) -> anyhow::Result<Model> {
+    let mut model = Model::default();
+    match &args.link {
+        Some(address) => {
+            let fragment = address.split_once('#').map_or(address.as_str(), |(_, fragment)| fragment);
+            let link = Link::parse(fragment);
+            if !link.ignored.is_empty() {
+                bail!("the link's parts `{}` are not Texel Lab's", link.ignored.join("&"));
+            }
+            // `--lesson` and `--scene` where the link names neither.
+            let link = Link {
+                lesson: link.lesson.clone().or_else(|| args.lesson.clone()),
+                scene: link.scene.clone().or_else(|| Some(args.scene.clone())),
+                ..link
+            };
+            let opens = texel_model::link_commands(&link);
+            apply_or_bail(&mut model, opens, "the link")?;
+        }
+        None => {
+            let open = match &args.lesson {
+                Some(lesson) => Command::OpenLesson(lesson.clone()),
+                None => Command::SwitchTopic(args.scene.clone()),
+            };
+            apply_or_bail(&mut model, vec![open], "`--scene` / `--lesson`")?;
+        }
+    }
     if let Some(path) = &args.state {
         let text =
             std::fs::read_to_string(path).with_context(|| format!("reading the state file {}", path.display()))?;
         let file: serde_json::Value =
             serde_json::from_str(&text).with_context(|| format!("{} is not valid JSON", path.display()))?;
-        texel_core::state::merge(&mut state, file);
+        apply_or_bail(&mut model, vec![Command::SetState(file)], &format!("the state file {}", path.display()))?;
     }
-    let seed = args.seed.map(|seed| format!("seed={seed}"));
-    let from_lesson =
-        lesson(args.lesson.as_deref())?.map_or(&[][..], |lesson| lesson.set).iter().map(|set| (*set).to_owned());
-    for assignment in from_lesson.collect::<Vec<_>>().iter().chain(seed.iter()).chain(&args.assignments) {
-        texel_core::state::assign(&mut state, assignment).with_context(|| format!("`--set {assignment}`"))?;
+    if let Some(seed) = args.seed {
+        apply_or_bail(&mut model, vec![Command::Assign(vec![format!("seed={seed}")])], "`--seed`")?;
     }
-    Ok(state)
+    for assignment in &args.assignments {
+        apply_or_bail(&mut model, vec![Command::Assign(vec![assignment.clone()])], &format!("`--set {assignment}`"))?;
+    }
+    apply_or_bail(&mut model, vec![Command::Clock(texel_model::ClockCommand::SetTime(args.time))], "`--time`")?;
+    Ok(model)
 }
 
-/// The lesson `--lesson` names (for `render` and `code`), if any.
-fn lesson(id: Option<&str>) -> anyhow::Result<Option<&'static texel_topics::Lesson>> {
-    let Some(id) = id else { return Ok(None) };
-    match texel_topics::lesson::find(id) {
-        Some((_, lesson)) => Ok(Some(lesson)),
-        None => bail!("no lesson is called `{id}`; `texel lessons` lists them"),
+/// The model's topic's scene on `gpu`, with `open` opened first (the DDS
+/// viewer fits its state to the file) and then the model's state.
+pub(crate) fn scene_for(
+    gpu: &GpuContext,
+    model: &Model,
+    open: Option<&std::path::Path>,
+) -> anyhow::Result<Box<dyn texel_render::Scene>> {
+    let mut scene = (model.topic().scene().create)(gpu)?;
+    if let Some(path) = open {
+        let (name, bytes) = crate::file_open::read_path(path).map_err(anyhow::Error::msg)?;
+        eprintln!("{}", scene.open_file(gpu, &name, bytes)?);
     }
-}
-
-/// The scene a frame's arguments name (or their lesson's, or their link's) and its state.
-pub(crate) fn frame_state(args: &RenderArgs) -> anyhow::Result<(&'static SceneEntry, serde_json::Value)> {
-    let linked;
-    let args = match &args.link {
-        Some(address) => {
-            linked = with_link(args, address)?;
-            &linked
-        }
-        None => args,
-    };
-    let entry = registry::find(lesson(args.lesson.as_deref())?.map_or(args.scene.as_str(), |lesson| lesson.scene))?;
-    Ok((entry, build_state(entry, args)?))
-}
-
-/// `args` with a link's scene, lesson and settings (its `set=` before the `--set`s).
-fn with_link(args: &RenderArgs, address: &str) -> anyhow::Result<RenderArgs> {
-    let fragment = address.split_once('#').map_or(address, |(_, fragment)| fragment);
-    let link = Link::parse(fragment);
-    if !link.ignored.is_empty() {
-        bail!("the link's parts `{}` are not Texel Lab's", link.ignored.join("&"));
-    }
-    let mut linked = RenderArgs { link: None, ..args.clone() };
-    if let Some(scene) = link.scene {
-        linked.scene = scene;
-    }
-    if link.lesson.is_some() {
-        linked.lesson = link.lesson;
-    }
-    linked.assignments = link.set.into_iter().chain(args.assignments.iter().cloned()).collect();
-    Ok(linked)
+    scene.set_state(model.state());
+    Ok(scene)
 }
 
 fn render(args: &RenderArgs) -> anyhow::Result<()> {
-    let (entry, state) = frame_state(args)?;
+    let model = frame_model(args)?;
     let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
-    let mut scene = (entry.create)(&gpu)?;
-    if let Some(path) = &args.open {
-        let (name, bytes) = crate::file_open::read_path(path).map_err(anyhow::Error::msg)?;
-        let done = scene.open_file(&gpu, &name, bytes)?;
-        eprintln!("{done}");
-    }
-    scene.set_state_json(state).context("the state does not fit this scene")?;
+    let mut scene = scene_for(&gpu, &model, args.open.as_deref())?;
     let image = render_to_image(
         &gpu,
         scene.as_mut(),
         args.width,
         args.height,
-        FrameInfo { time: args.time, interactive: false },
+        FrameInfo { time: model.clock().time, interactive: false },
     )?;
     let errors = gpu.errors.take();
     if !errors.is_empty() {
@@ -234,7 +247,7 @@ fn render(args: &RenderArgs) -> anyhow::Result<()> {
         args.out.display(),
         image.width,
         image.height,
-        entry.name,
+        model.topic().id(),
         gpu.caps.adapter_name,
         gpu.caps.backend_label()
     );
@@ -278,37 +291,47 @@ fn run_app(link: Link) -> anyhow::Result<()> {
 mod tests {
     use super::*;
 
-    fn args(assignments: &[&str]) -> RenderArgs {
-        let argv = ["texel", "render"].into_iter().chain(assignments.iter().flat_map(|a| ["--set", a]));
-        match Cli::parse_from(argv).command {
-            Some(Command::Render(args)) => args,
+    fn model_of(argv: &[&str]) -> anyhow::Result<Model> {
+        match Cli::parse_from(["texel", "render"].iter().chain(argv)).command {
+            Some(Action::Render(args)) => frame_model(&args),
             other => panic!("parsed as {other:?}"),
         }
     }
 
     #[test]
     fn state_builds_from_defaults_and_assignments() {
-        let entry = registry::find("crate").expect("crate");
-        let state = build_state(entry, &args(&["camera.radius=4", "sampler.filter=MIN_MAG_MIP_POINT"])).expect("valid");
+        let model =
+            model_of(&["--set", "camera.radius=4", "--set", "sampler.filter=MIN_MAG_MIP_POINT"]).expect("valid");
+        let state = model.state_json();
         assert_eq!(state["camera"]["radius"], 4.0);
         assert_eq!(state["sampler"]["filter"], "MIN_MAG_MIP_POINT");
-        assert!(build_state(entry, &args(&["camera.radios=4"])).is_err());
-        assert!(build_state(entry, &args(&["radius"])).is_err());
+        let err = model_of(&["--set", "camera.radios=4"]).err().map(|err| err.to_string()).unwrap_or_default();
+        assert!(err.starts_with("`--set camera.radios=4`: the state has no field `camera.radios`"), "{err}");
+        assert!(model_of(&["--set", "radius"]).is_err());
+        assert!(model_of(&["--scene", "teapot"]).is_err());
     }
 
     #[test]
     fn a_lesson_sets_its_scene_and_state_before_the_sets() {
-        let argv = ["texel", "render", "--lesson", "minification", "--set", "sampler.max_lod=2"];
-        let Some(Command::Render(args)) = Cli::parse_from(argv).command else { panic!("a render command") };
-        let entry =
-            registry::find(lesson(args.lesson.as_deref()).expect("known").expect("given").scene).expect("registered");
-        assert_eq!(entry.name, "filtering");
-        let state = build_state(entry, &args).expect("valid");
+        let model = model_of(&["--lesson", "minification", "--set", "sampler.max_lod=2"]).expect("valid");
+        assert_eq!(model.topic().id(), "filtering");
+        let state = model.state_json();
         assert_eq!(state["texture"], "coloured_mips");
         assert_eq!(state["sampler"]["max_lod"], 2.0);
-        let argv = ["texel", "render", "--lesson", "no-such"];
-        let Some(Command::Render(args)) = Cli::parse_from(argv).command else { panic!("a render command") };
-        assert!(lesson(args.lesson.as_deref()).is_err());
+        assert!(model_of(&["--lesson", "no-such"]).is_err());
+    }
+
+    #[test]
+    fn a_link_opens_its_lesson_and_settings_and_the_sets_come_after() {
+        let link = "https://example.invalid/#lesson=minification&set=sampler.max_lod=1&set=camera.radius=3";
+        let model = model_of(&["--link", link, "--set", "camera.radius=5"]).expect("valid");
+        assert_eq!((model.topic().id(), model.lesson().map(|l| l.id)), ("filtering", Some("minification")));
+        assert_eq!(
+            (model.state_json()["sampler"]["max_lod"].clone(), model.state_json()["camera"]["radius"].clone()),
+            (1.0.into(), 5.0.into())
+        );
+        assert!(model_of(&["--link", "#scene=crate&zzz"]).is_err(), "parts that are not Texel Lab's");
+        assert!(model_of(&["--link", "#lesson=nowhere"]).is_err(), "no fallback on the command line");
     }
 
     #[test]
@@ -318,12 +341,5 @@ mod tests {
         assert!(parse_time("1e9").is_err());
         assert!(parse_time("NaN").is_err());
         assert!(parse_time("soon").is_err());
-    }
-
-    #[test]
-    fn state_files_overlay_the_defaults() {
-        let mut base = serde_json::json!({"camera": {"radius": 2.5, "theta": 1.0}, "sampler": {"filter": "linear"}});
-        texel_core::state::merge(&mut base, serde_json::json!({"camera": {"radius": 7}}));
-        assert_eq!(base, serde_json::json!({"camera": {"radius": 7, "theta": 1.0}, "sampler": {"filter": "linear"}}));
     }
 }

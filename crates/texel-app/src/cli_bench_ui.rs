@@ -181,18 +181,7 @@ fn measure_app(
 
 /// `texel bench --ui`: the bare shell first, then each scene's app frames.
 pub fn bench_ui(args: &BenchArgs, entries: &[&SceneEntry]) -> anyhow::Result<()> {
-    let (instance, adapter, gpu) = pollster::block_on(GpuContext::headless_with_adapter(args.adapter.as_deref()))?;
-    let target_format = wgpu::TextureFormat::Rgba8UnormSrgb;
-    let renderer = egui_wgpu::Renderer::new(&gpu.device, target_format, egui_wgpu::RendererOptions::default());
-    let render_state = egui_wgpu::RenderState {
-        adapter: adapter.clone(),
-        available_adapters: vec![adapter],
-        instance,
-        device: gpu.device.clone(),
-        queue: gpu.queue.clone(),
-        target_format,
-        renderer: std::sync::Arc::new(egui::mutex::RwLock::new(renderer)),
-    };
+    let (render_state, gpu) = crate::setup::headless_render_state(args.adapter.as_deref())?;
     if args.json {
         let header = serde_json::json!({
             "ui_adapter": gpu.caps.adapter_label(), "backend": gpu.caps.backend_label(),

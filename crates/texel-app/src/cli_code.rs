@@ -6,8 +6,8 @@
 use anyhow::{Context, bail};
 use std::path::PathBuf;
 use texel_core::lecture::language::Language;
+use texel_model::Command;
 use texel_render::GpuContext;
-use texel_topics::registry;
 
 #[derive(Debug, clap::Args)]
 pub struct CodeArgs {
@@ -40,40 +40,25 @@ pub fn code(args: &CodeArgs) -> anyhow::Result<()> {
     let language =
         Language::from_tag(&args.lang).with_context(|| format!("`{}` is not a language: en or ko", args.lang))?;
     let catalogue = language.catalogue();
-    let lesson = match args.lesson.as_deref() {
-        Some(id) => Some(
-            texel_topics::lesson::find(id)
-                .map(|(_, lesson)| lesson)
-                .with_context(|| format!("no lesson is called `{id}`; `texel lessons` lists them"))?,
-        ),
-        None => None,
+    let mut model = texel_model::Model::default();
+    let open = match &args.lesson {
+        Some(lesson) => Command::OpenLesson(lesson.clone()),
+        None => Command::SwitchTopic(args.scene.clone()),
     };
-    let entry = registry::find(lesson.map_or(args.scene.as_str(), |lesson| lesson.scene))?;
-    let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
-    let mut scene = (entry.create)(&gpu)?;
-    if let Some(path) = &args.open {
-        let (name, bytes) = crate::file_open::read_path(path).map_err(anyhow::Error::msg)?;
-        eprintln!("{}", scene.open_file(&gpu, &name, bytes)?);
+    crate::cli::apply_or_bail(&mut model, vec![open], "`--scene` / `--lesson`")?;
+    match (args.lesson.is_some(), args.try_step) {
+        (true, Some(n)) => crate::cli::apply_or_bail(&mut model, vec![Command::TryStep(n.wrapping_sub(1))], "`--try`")?,
+        (false, Some(_)) => bail!("--try needs --lesson"),
+        (_, None) => {}
     }
-    let tried: &[&str] = match (lesson, args.try_step) {
-        (Some(lesson), Some(n)) => lesson
-            .tries
-            .get(n.wrapping_sub(1))
-            .copied()
-            .with_context(|| format!("lesson `{}` has try steps 1 to {}", lesson.id, lesson.tries.len()))?,
-        (None, Some(_)) => bail!("--try needs --lesson"),
-        (_, None) => &[],
-    };
-    let sets: Vec<&str> = lesson
-        .map_or(&[][..], |lesson| lesson.set)
-        .iter()
-        .chain(tried)
-        .copied()
-        .chain(args.assignments.iter().map(String::as_str))
-        .collect();
-    texel_render::scene::apply_assignments(scene.as_mut(), &sets)?;
+    for assignment in &args.assignments {
+        let assign = Command::Assign(vec![assignment.clone()]);
+        crate::cli::apply_or_bail(&mut model, vec![assign], &format!("`--set {assignment}`"))?;
+    }
+    let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
+    let mut scene = crate::cli::scene_for(&gpu, &model, args.open.as_deref())?;
     let code = texel_render::code::scene_code(scene.as_mut(), &gpu.caps, catalogue.code)
-        .with_context(|| format!("the {} scene shows no texture", entry.name))?;
+        .with_context(|| format!("the {} scene shows no texture", model.topic().id()))?;
     let sampler = code.sampler_text(catalogue.code_sampler_tab, catalogue.code);
     match args.step.as_deref() {
         None => print!("{sampler}{}", texel_core::lecture::code_path::as_text(&code.steps)),

@@ -32,19 +32,15 @@ pub fn run(args: &InspectArgs) -> anyhow::Result<()> {
     let frame = &args.frame;
     let size = (frame.width, frame.height);
     let pixel = parse_pixel(&args.pixel, size)?;
-    let (entry, state) = crate::cli::frame_state(frame)?;
+    let model = crate::cli::frame_model(frame)?;
     let gpu = pollster::block_on(GpuContext::headless(frame.adapter.as_deref()))?;
-    let mut scene = (entry.create)(&gpu)?;
-    if let Some(path) = &frame.open {
-        let (name, bytes) = crate::file_open::read_path(path).map_err(anyhow::Error::msg)?;
-        eprintln!("{}", scene.open_file(&gpu, &name, bytes)?);
-    }
-    scene.set_state_json(state).context("the state does not fit this scene")?;
+    let mut scene = crate::cli::scene_for(&gpu, &model, frame.open.as_deref())?;
     if !scene.can_inspect() {
-        bail!("the {} scene has no texel inspector (it shows no sampled texture)", entry.name);
+        bail!("the {} scene has no texel inspector (it shows no sampled texture)", model.topic().id());
     }
-    render_to_image(&gpu, scene.as_mut(), size.0, size.1, FrameInfo { time: frame.time, interactive: false })?;
-    let pending = scene.inspect_pixel(&gpu, size, pixel, frame.time).context("the scene could not be inspected")?;
+    let time = model.clock().time;
+    render_to_image(&gpu, scene.as_mut(), size.0, size.1, FrameInfo { time, interactive: false })?;
+    let pending = scene.inspect_pixel(&gpu, size, pixel, time).context("the scene could not be inspected")?;
     let words = pending.wait(&gpu)?;
     let report = scene.inspection_report(&pending, &words)?;
     match (report, args.json) {

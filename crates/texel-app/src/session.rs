@@ -1,15 +1,11 @@
-//! What survives a reload and what a link carries. The saved form is JSON
-//! in eframe's storage (local storage on the web, a file natively); a link
-//! is the `#scene=...&lesson=...&set=path=value` fragment with only what
-//! differs from where the scene or lesson starts.
+//! What survives a reload: JSON in eframe's storage (local storage on the
+//! web, a file natively). The link to what is on screen is the model's
+//! (`texel_model::Model::link`).
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use texel_core::link::Link;
-use texel_core::state::{assign, diff_assignments};
-use texel_render::SceneEntry;
 use texel_topics::registry;
-use texel_topics::{Lesson, lessons};
 
 /// The key of the saved form in eframe's storage.
 pub const STORAGE_KEY: &str = "texel-lab";
@@ -78,29 +74,6 @@ impl Saved {
             return Err(SavedError::UnknownScene(saved.scene));
         }
         Ok(saved)
-    }
-}
-
-/// Where a scene starts: its defaults, then the lesson's assignments when the lesson is on that scene.
-pub fn starting_state(entry: &SceneEntry, lesson: Option<&Lesson>) -> Value {
-    let mut state = (entry.default_state)();
-    for assignment in lesson.filter(|lesson| lesson.scene == entry.name).map_or(&[][..], |lesson| lesson.set) {
-        // The lesson table's own assignments are checked by its tests.
-        let _ = assign(&mut state, assignment);
-    }
-    state
-}
-
-/// The link to what is on screen: the scene, the lesson, each setting that
-/// differs from where they start, and the inspected point.
-pub fn link_to(entry: &SceneEntry, lesson: Option<usize>, state: &Value, inspect: Option<[f32; 2]>) -> Link {
-    let lesson = lesson.and_then(|index| lessons().get(index).copied());
-    Link {
-        scene: Some(entry.name.to_owned()),
-        lesson: lesson.map(|lesson| lesson.id.to_owned()),
-        set: diff_assignments(&starting_state(entry, lesson), state),
-        inspect: inspect.map(|[x, y]| format!("{x:.4},{y:.4}")),
-        ignored: Vec::new(),
     }
 }
 

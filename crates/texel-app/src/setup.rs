@@ -21,3 +21,25 @@ pub fn wgpu_configuration() -> egui_wgpu::WgpuConfiguration {
     create.device_descriptor = Arc::new(texel_render::context::device_descriptor);
     egui_wgpu::WgpuConfiguration { wgpu_setup: create.into(), ..Default::default() }
 }
+
+/// egui's wgpu renderer on a headless device (no window): what
+/// `texel bench --ui` and the whole-app tests run the app on. `adapter`
+/// picks one by part of its name or backend.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn headless_render_state(
+    adapter: Option<&str>,
+) -> Result<(egui_wgpu::RenderState, texel_render::GpuContext), texel_render::RenderError> {
+    let (instance, adapter, gpu) = pollster::block_on(texel_render::GpuContext::headless_with_adapter(adapter))?;
+    let target_format = wgpu::TextureFormat::Rgba8UnormSrgb;
+    let renderer = egui_wgpu::Renderer::new(&gpu.device, target_format, egui_wgpu::RendererOptions::default());
+    let render_state = egui_wgpu::RenderState {
+        adapter: adapter.clone(),
+        available_adapters: vec![adapter],
+        instance,
+        device: gpu.device.clone(),
+        queue: gpu.queue.clone(),
+        target_format,
+        renderer: Arc::new(egui::mutex::RwLock::new(renderer)),
+    };
+    Ok((render_state, gpu))
+}

@@ -164,7 +164,7 @@ fn open(gpu: &GpuContext, case: &Case) -> Box<dyn Scene> {
         scene.open_file(gpu, name, bytes.clone()).unwrap_or_else(|err| panic!("{}: {err}", case.label));
     }
     let sets: Vec<&str> = case.sets.iter().map(String::as_str).collect();
-    texel_render::scene::apply_assignments(scene.as_mut(), &sets).unwrap_or_else(|err| panic!("{}: {err}", case.label));
+    texel_render::scene::assign(scene.as_mut(), &sets).unwrap_or_else(|err| panic!("{}: {err}", case.label));
     scene
 }
 
@@ -339,7 +339,7 @@ fn the_panel_and_texel_code_show_the_same_text_in_both_languages() {
         let sets: Vec<&str> = lesson.set.iter().chain(lesson.tries[1]).copied().collect();
         let entry = registry::find(lesson.scene).expect("scene");
         let mut scene = (entry.create)(&gpu).expect("scene");
-        texel_render::scene::apply_assignments(scene.as_mut(), &sets).expect("the try step");
+        texel_render::scene::assign(scene.as_mut(), &sets).expect("the try step");
         let code = scene_code(scene.as_mut(), &gpu.caps, catalogue.code).expect("code");
         let printed = std::process::Command::new(env!("CARGO_BIN_EXE_texel"))
             .args(["code", "--lesson", lesson.id, "--try", "2", "--lang", language.code()])

@@ -22,10 +22,10 @@ struct Shown {
 
 fn korean_harness() -> Harness<'static, Shown> {
     i18n::set_language(Language::Ko);
-    let mut lecture = panels::lecture::LecturePanel::new();
-    lecture.current = lessons::find("magnification").map(|(index, _)| index);
+    let lecture = panels::lecture::LecturePanel::new();
+    let current = lessons::find("magnification").map(|(index, _)| index);
     let mut harness = Harness::builder().with_size(egui::vec2(420.0, 900.0)).wgpu().build_ui_state(
-        |ui, shown: &mut Shown| {
+        move |ui, shown: &mut Shown| {
             if !shown.fonts_set {
                 // The app's fonts for Korean (they take effect from the next frame).
                 texel_app::fonts::ensure_language(ui.ctx(), Language::Ko);
@@ -42,7 +42,7 @@ fn korean_harness() -> Harness<'static, Shown> {
             });
             let text = i18n::lecture();
             panels::section(ui, text.lecture, |ui| {
-                shown.lecture.ui(ui, text);
+                shown.lecture.ui(ui, text, current);
             });
         },
         Shown { lecture, scene: "crate", fonts_set: false },

@@ -6,7 +6,7 @@
 use std::process::Command;
 use texel_core::lecture::magnification::StripExample;
 use texel_core::link::Link;
-use texel_render::scene::apply_assignments;
+use texel_render::scene::assign;
 use texel_topics::lesson::find;
 use texel_topics::lessons;
 use texel_topics::registry;
@@ -17,15 +17,14 @@ fn every_lesson_opens_its_scene_and_every_try_changes_it() {
     for lesson in lessons() {
         let entry = registry::find(lesson.scene).unwrap_or_else(|err| panic!("lesson {}: {err}", lesson.id));
         let mut scene = (entry.create)(&gpu).expect("the scene starts");
-        apply_assignments(scene.as_mut(), lesson.set).unwrap_or_else(|err| panic!("lesson {}: {err}", lesson.id));
+        assign(scene.as_mut(), lesson.set).unwrap_or_else(|err| panic!("lesson {}: {err}", lesson.id));
         let start = scene.state_json();
         if !lesson.set.is_empty() {
             assert_ne!(start, (entry.default_state)(), "lesson {}'s state is the default", lesson.id);
         }
         for (step, set) in lesson.tries.iter().enumerate() {
             scene.set_state_json(start.clone()).expect("back to the lesson's state");
-            apply_assignments(scene.as_mut(), set)
-                .unwrap_or_else(|err| panic!("lesson {} try {step}: {err}", lesson.id));
+            assign(scene.as_mut(), set).unwrap_or_else(|err| panic!("lesson {} try {step}: {err}", lesson.id));
             assert_ne!(scene.state_json(), start, "lesson {} try {step} changes nothing", lesson.id);
         }
     }
@@ -145,7 +144,7 @@ fn hovering_the_grid_names_the_vertex_and_its_uv() {
     let entry = registry::find("shapes").expect("registered");
     let mut scene = (entry.create)(&gpu).expect("scene");
     assert!(scene.inspect([0.5, 0.9], 16.0 / 9.0, 0.0).is_empty(), "nothing while the rule is off");
-    apply_assignments(scene.as_mut(), &["grid_uv=true"]).expect("valid");
+    assign(scene.as_mut(), &["grid_uv=true"]).expect("valid");
     let rows = scene.inspect([0.5, 0.9], 16.0 / 9.0, 0.0);
     let value = |name: &str| rows.iter().find(|(n, _)| n == name).map(|(_, v)| v.clone()).unwrap_or_default();
     assert!(value("grid vertex").ends_with("of 60 x 40"), "{rows:?}");
@@ -175,7 +174,7 @@ fn lessons_open_the_inspector_on_a_pixel_that_shows_their_point() {
         for size in [(1280u32, 720u32), (960, 720), (800, 900)] {
             let entry = registry::find(lesson.scene).expect("scene");
             let mut scene = (entry.create)(&gpu).expect("the scene starts");
-            apply_assignments(scene.as_mut(), lesson.set).expect("the lesson's state");
+            assign(scene.as_mut(), lesson.set).expect("the lesson's state");
             let frame = texel_render::FrameInfo::default();
             texel_render::scene::render_to_image(&gpu, scene.as_mut(), size.0, size.1, frame).expect("render");
             let pixel = [(fx * size.0 as f32) as u32, (fy * size.1 as f32) as u32];

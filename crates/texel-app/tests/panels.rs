@@ -209,36 +209,37 @@ fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
 
 #[test]
 fn lecture_panel_walks_the_lessons_and_works_the_1d_example() {
-    use texel_app::panels::lecture::{LecturePanel, LessonAction};
+    use texel_app::panels::lecture::LecturePanel;
+    use texel_model::Command;
     use texel_topics::lesson::find;
     use texel_topics::lessons;
     let text = texel_app::lecture_text();
     let mut harness = Harness::new_ui_state(
-        move |ui, (panel, action): &mut (LecturePanel, Option<LessonAction>)| {
-            if let Some(new) = panel.ui(ui, text) {
-                *action = Some(new);
+        move |ui, (panel, current, asked): &mut (LecturePanel, Option<usize>, Option<Command>)| {
+            if let Some(new) = panel.ui(ui, text, *current) {
+                *asked = Some(new);
             }
         },
-        (LecturePanel::new(), None),
+        (LecturePanel::new(), None, None),
     );
     harness.run();
     harness.get_by_label(text.next).click();
     harness.run();
-    assert_eq!(harness.state().1, Some(LessonAction::Open(0)));
+    assert_eq!(harness.state().2, Some(Command::OpenLesson(lessons()[0].id.to_owned())));
 
     let (magnification, _) = find("magnification").expect("the magnification lesson");
-    harness.state_mut().0.current = Some(magnification);
-    harness.state_mut().1 = None;
+    harness.state_mut().1 = Some(magnification);
+    harness.state_mut().2 = None;
     harness.run();
     harness.get_by_label_contains("= 32.3800");
     harness.get_by_label("texel 32");
     harness.get_by_label_contains("texel 31 × 0.1200 + texel 32 × 0.8800");
     harness.get_by_label_contains("1. Switch to point filtering").click();
     harness.run();
-    assert_eq!(harness.state().1, Some(LessonAction::Try(0)));
+    assert_eq!(harness.state().2, Some(Command::TryStep(0)));
     harness.get_by_label(text.previous).click();
     harness.run();
-    assert_eq!(harness.state().1, Some(LessonAction::Open(magnification - 1)));
+    assert_eq!(harness.state().2, Some(Command::OpenLesson(lessons()[magnification - 1].id.to_owned())));
     assert!(magnification + 1 < lessons().len());
 }
 
@@ -265,13 +266,11 @@ fn every_lesson_draws_with_the_shipped_fonts() {
     use texel_app::panels::lecture::LecturePanel;
     let text = texel_app::lecture_text();
     for index in 0..texel_topics::lessons().len() {
-        let mut panel = LecturePanel::new();
-        panel.current = Some(index);
         let mut harness = Harness::new_ui_state(
             move |ui, panel: &mut LecturePanel| {
-                egui::ScrollArea::vertical().show(ui, |ui| panel.ui(ui, text));
+                egui::ScrollArea::vertical().show(ui, |ui| panel.ui(ui, text, Some(index)));
             },
-            panel,
+            LecturePanel::new(),
         );
         harness.run();
     }

@@ -17,7 +17,7 @@ fn the_screenshot_is_the_picture_texel_render_makes_for_the_link() {
     let link = Link::parse(LINK);
     let entry = registry::find(link.scene.as_deref().expect("scene")).expect("crate");
     let mut scene = (entry.create)(&gpu).expect("the scene starts");
-    texel_render::scene::apply_assignments(scene.as_mut(), &link.set).expect("the link's state");
+    texel_render::scene::assign(scene.as_mut(), &link.set).expect("the link's state");
     let pending = PendingImage::render(&gpu, scene.as_mut(), (320, 200), FrameInfo { time: 0.0, interactive: false })
         .expect("the picture renders");
     let shot = pending.wait(&gpu).expect("the picture comes back");

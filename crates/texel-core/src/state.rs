@@ -271,13 +271,14 @@ where
 
 /// Applies `path=value` assignments to a typed state, checking the result
 /// still deserialises (so `camera.radius=far` is refused with a reason).
-pub fn apply_assignments<T>(state: &T, assignments: &[String]) -> Result<T, StateError>
+pub fn apply_assignments<T, S>(state: &T, assignments: &[S]) -> Result<T, StateError>
 where
     T: Serialize + for<'de> Deserialize<'de>,
+    S: AsRef<str>,
 {
     let mut json = serde_json::to_value(state)?;
     for assignment in assignments {
-        let (path, raw) = assign(&mut json, assignment)?;
+        let (path, raw) = assign(&mut json, assignment.as_ref())?;
         if let Err(err) = serde_json::from_value::<T>(json.clone()) {
             return Err(StateError::BadValue { path: path.to_owned(), value: raw.to_owned(), reason: err.to_string() });
         }

@@ -168,9 +168,18 @@ pub trait Scene {
     fn state_json(&self) -> serde_json::Value {
         self.state().to_json()
     }
+    /// Takes the model's state (the same type as its own; another is
+    /// ignored). A scene that must fit the state to what it shows (the DDS
+    /// viewer's mip to its file) does so here.
+    fn set_state(&mut self, state: &dyn AnyState) {
+        self.state_mut().copy_from(state);
+    }
     /// Replaces the whole or part of the state; invalid JSON is refused and the old state kept.
     fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
-        Ok(self.state_mut().set_json(state)?)
+        let mut new = self.state().clone_box();
+        new.set_json(state)?;
+        self.set_state(new.as_ref());
+        Ok(())
     }
     /// Back to the scene's default state (the book's values).
     fn reset(&mut self) {
@@ -357,17 +366,15 @@ macro_rules! scene_state {
     };
 }
 
-/// Applies `path=value` assignments (links, `--set`, golden states) to the
-/// scene's state; a bad one is refused with its reason and the state stays.
-pub fn apply_assignments<S: AsRef<str>>(scene: &mut dyn Scene, assignments: &[S]) -> Result<(), RenderError> {
-    if assignments.is_empty() {
-        return Ok(());
-    }
-    let mut state = scene.state_json();
-    for assignment in assignments {
-        texel_core::state::assign(&mut state, assignment.as_ref())?;
-    }
-    scene.set_state_json(state)
+/// `path=value` assignments (golden states, tests) on the scene's state,
+/// with the one engine the model uses ([`AnyState::assign`]: each step
+/// checked, a bad one refused with its reason and the state kept).
+pub fn assign<S: AsRef<str>>(scene: &mut dyn Scene, assignments: &[S]) -> Result<(), RenderError> {
+    let set: Vec<&str> = assignments.iter().map(AsRef::as_ref).collect();
+    let mut state = scene.state().clone_box();
+    state.assign(&set)?;
+    scene.set_state(state.as_ref());
+    Ok(())
 }
 
 /// Renders one frame of `scene` and reads it back (CLI and tests).

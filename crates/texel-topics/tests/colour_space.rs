@@ -6,7 +6,7 @@
 use texel_core::dds::{EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind, encode_dds};
 use texel_core::image::srgb;
 use texel_render::GpuContext;
-use texel_render::scene::{FrameInfo, Scene, apply_assignments, render_to_image};
+use texel_render::scene::{FrameInfo, Scene, assign, render_to_image};
 use texel_topics::registry;
 
 const SIZE: (u32, u32) = (160, 90);
@@ -22,7 +22,7 @@ fn gpu() -> GpuContext {
 fn crate_under_ambient(gpu: &GpuContext, colour_space: &str, file: (&str, Vec<u8>)) -> Box<dyn Scene> {
     let mut scene = (registry::find("crate").expect("crate").create)(gpu).expect("scene");
     scene.open_file(gpu, file.0, file.1).expect("the file opens");
-    apply_assignments(
+    assign(
         scene.as_mut(),
         &["light_strengths=[0,0,0]", "ambient_light=[0.6,0.6,0.6,1]", &format!("colour_space={colour_space}")],
     )
@@ -95,7 +95,7 @@ fn the_split_view_is_the_book_on_the_left_and_srgb_correct_on_the_right() {
     let mut book = crate_under_ambient(&gpu, "book", ("grey.png", grey_png()));
     let mut srgb_correct = crate_under_ambient(&gpu, "srgb_correct", ("grey.png", grey_png()));
     let mut split = crate_under_ambient(&gpu, "book", ("grey.png", grey_png()));
-    apply_assignments(split.as_mut(), &["split_view=true"]).expect("split");
+    assign(split.as_mut(), &["split_view=true"]).expect("split");
     let frame = FrameInfo::default();
     let book = render_to_image(&gpu, book.as_mut(), SIZE.0, SIZE.1, frame).expect("render");
     let srgb_correct = render_to_image(&gpu, srgb_correct.as_mut(), SIZE.0, SIZE.1, frame).expect("render");
@@ -119,7 +119,7 @@ fn mip_levels_follow_the_switch_and_the_code_path_says_so() {
     let mut scene = (registry::find("shapes").expect("shapes").create)(&gpu).expect("scene");
     let facts = scene.code_facts().expect("a texture").texture;
     assert_eq!((facts.mip_levels, facts.dxgi_format.as_str()), (1, "R8G8B8A8_UNORM"), "bricks0 as the book's file");
-    apply_assignments(scene.as_mut(), &["mip_levels.bricks0=full", "colour_space=srgb_correct"]).expect("state");
+    assign(scene.as_mut(), &["mip_levels.bricks0=full", "colour_space=srgb_correct"]).expect("state");
     let facts = scene.code_facts().expect("a texture").texture;
     assert_eq!((facts.mip_levels, facts.dxgi_format.as_str()), (9, "R8G8B8A8_UNORM_SRGB"));
 }

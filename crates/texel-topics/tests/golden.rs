@@ -8,7 +8,7 @@
 
 use anyhow::{Context, bail};
 use std::path::{Path, PathBuf};
-use texel_render::scene::{FlipLimits, GoldenState, SceneEntry, apply_assignments, render_to_image};
+use texel_render::scene::{FlipLimits, GoldenState, SceneEntry, assign, render_to_image};
 use texel_render::{FrameInfo, GpuContext};
 use texel_topics::registry::scenes;
 
@@ -107,7 +107,7 @@ fn render_state(gpu: &GpuContext, scene: &str, assignments: &[&str]) -> anyhow::
 fn render_at(gpu: &GpuContext, scene: &str, assignments: &[&str], time: f32) -> anyhow::Result<texel_core::RgbaImage> {
     let entry = texel_topics::registry::find(scene)?;
     let mut scene = (entry.create)(gpu)?;
-    apply_assignments(scene.as_mut(), assignments)?;
+    assign(scene.as_mut(), assignments)?;
     Ok(render_to_image(gpu, scene.as_mut(), GOLDEN_WIDTH, GOLDEN_HEIGHT, FrameInfo { time, interactive: false })?)
 }
 

@@ -164,7 +164,7 @@ fn address_modes_outside_the_unit_square() {
     use texel_topics::ch09::address_modes::FIVE_UP;
     let gpu = texel_render::testing::gpu("the texel inspector test");
     let mut scene = (registry::find("address-modes").expect("scene").create)(&gpu).expect("scene");
-    texel_render::scene::apply_assignments(scene.as_mut(), &["layout=five_up", "sampler.filter=MIN_MAG_MIP_LINEAR"])
+    texel_render::scene::assign(scene.as_mut(), &["layout=five_up", "sampler.filter=MIN_MAG_MIP_LINEAR"])
         .expect("state");
     let size = (1000, 300);
     render_to_image(&gpu, scene.as_mut(), size.0, size.1, FrameInfo::default()).expect("render");

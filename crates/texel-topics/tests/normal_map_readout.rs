@@ -21,7 +21,7 @@ fn the_readout_names_the_object_and_the_vectors_under_the_cursor() {
     let globe = scene.inspect([0.5, 0.5], 16.0 / 9.0, 0.0);
     assert!(value(&globe, "object").starts_with("globe (mirror0)"), "{globe:?}");
     assert!(value(&scene.inspect([0.5, 0.97], 16.0 / 9.0, 0.0), "object").starts_with("grid"));
-    texel_render::scene::apply_assignments(scene.as_mut(), &texel_topics::ch19::normal_map::STAND).expect("stand");
+    texel_render::scene::assign(scene.as_mut(), &texel_topics::ch19::normal_map::STAND).expect("stand");
     // The stand's view has the wall at the upper left and the floor at the bottom.
     let wall = scene.inspect([0.25, 0.35], 16.0 / 9.0, 0.0);
     assert!(value(&wall, "object").starts_with("wall"), "{wall:?}");
@@ -54,7 +54,7 @@ fn the_first_person_camera_walks_and_looks() {
     assert!(scene.drag([0.25, 0.5], [0.75, 0.5], [720.0, 400.0], true));
     let yaw = scene.state_json()["first_person"]["yaw"].as_f64().unwrap_or(0.0);
     assert!((yaw - std::f64::consts::FRAC_PI_2).abs() < 1e-5, "yaw {yaw}");
-    texel_render::scene::apply_assignments(scene.as_mut(), &texel_topics::ch19::normal_map::STAND).expect("stand");
+    texel_render::scene::assign(scene.as_mut(), &texel_topics::ch19::normal_map::STAND).expect("stand");
     assert!(!scene.walk(1.0, 0.0, 0.5), "the orbit camera does not walk");
     assert!(!scene.drag([0.25, 0.5], [0.75, 0.5], [720.0, 400.0], true));
     assert!(scene.camera_mut().is_some());

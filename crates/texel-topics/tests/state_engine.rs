@@ -12,7 +12,7 @@ use texel_topics::ch09::hills_waves::HillsWavesState;
 fn assignments_reach_nested_fields() {
     let state = apply_assignments(
         &CrateState::default(),
-        &["camera.radius=4".into(), "sampler.filter=min_mag_mip_point".into(), "light_strengths.1=0.9".into()],
+        &["camera.radius=4", "sampler.filter=min_mag_mip_point", "light_strengths.1=0.9"],
     )
     .expect("valid assignments");
     assert_eq!(state.view.camera.radius, 4.0);
@@ -23,13 +23,13 @@ fn assignments_reach_nested_fields() {
 #[test]
 fn typos_and_bad_values_are_refused_with_reasons() {
     let base = CrateState::default();
-    let err = apply_assignments(&base, &["camera.radios=4".into()]).expect_err("typo");
+    let err = apply_assignments(&base, &["camera.radios=4"]).expect_err("typo");
     assert!(err.to_string().contains("radius"), "{err}");
-    let err = apply_assignments(&base, &["camera.radius=far".into()]).expect_err("not a number");
+    let err = apply_assignments(&base, &["camera.radius=far"]).expect_err("not a number");
     assert!(matches!(err, StateError::BadValue { .. }), "{err}");
-    let err = apply_assignments(&base, &["camera=3".into()]).expect_err("a group");
+    let err = apply_assignments(&base, &["camera=3"]).expect_err("a group");
     assert!(matches!(err, StateError::BadValue { .. }), "{err}");
-    assert!(matches!(apply_assignments(&base, &["radius".into()]), Err(StateError::NotAnAssignment(_))));
+    assert!(matches!(apply_assignments(&base, &["radius"]), Err(StateError::NotAnAssignment(_))));
 }
 
 #[test]
@@ -37,11 +37,7 @@ fn a_diff_applied_to_its_base_gives_the_state_back() {
     let base = serde_json::to_value(CrateState::default()).expect("JSON");
     let changed = apply_assignments(
         &CrateState::default(),
-        &[
-            "camera.radius=4.5".into(),
-            "sampler.filter=min_mag_mip_point".into(),
-            "light_strengths=[0.3,0.2,0.1]".into(),
-        ],
+        &["camera.radius=4.5", "sampler.filter=min_mag_mip_point", "light_strengths=[0.3,0.2,0.1]"],
     )
     .expect("valid");
     let current = serde_json::to_value(&changed).expect("JSON");

@@ -32,7 +32,7 @@ pub fn file_name(scene: &str, (width, height): (u32, u32)) -> String {
 impl TexelApp {
     pub(super) fn start_capture(&mut self) {
         let size = if self.capture_full_hd { (1920, 1080) } else { self.stats.target_size };
-        let frame = FrameInfo { time: self.clock.time, interactive: false };
+        let frame = FrameInfo { time: self.model.clock().time, interactive: false };
         match PendingImage::render(&self.gpu, self.scene.as_mut(), size, frame) {
             Ok(image) => self.capture = Some(PendingCapture { image, name: file_name(self.entry.name, size) }),
             Err(err) => self.show_message(crate::i18n::fill(crate::i18n::ui().screenshot_failed, &[&err])),

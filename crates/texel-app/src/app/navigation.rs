@@ -2,47 +2,10 @@
 //! the back and forward buttons), the address bar's history, the link to
 //! what is on screen, and the saved form a reload reads back.
 
-use super::TexelApp;
-use crate::panels::{self, animation::AnimationClock};
+use super::{Source, TexelApp};
 use crate::session::{self, Saved};
 use texel_core::link::Link;
-use texel_render::SceneEntry;
-use texel_topics::lesson as lessons;
-use texel_topics::lessons as all_lessons;
-use texel_topics::registry;
-
-/// What a link resolves to, and what in it could not be used.
-pub(super) struct Resolved {
-    pub entry: &'static SceneEntry,
-    pub lesson: Option<usize>,
-    pub notices: Vec<String>,
-}
-
-/// The scene and lesson `link` names; an unknown one falls back to the first
-/// scene (or no lesson) with a notice, as do parts that are not Texel Lab's.
-pub(super) fn resolve(link: &Link) -> Resolved {
-    let mut notices = Vec::new();
-    let lesson = link.lesson.as_deref().and_then(|id| {
-        let found = lessons::find(id);
-        if found.is_none() {
-            notices.push(crate::i18n::fill(crate::i18n::ui().msg_unknown_lesson, &[&id]));
-        }
-        found
-    });
-    let scene = lesson.map(|(_, lesson)| lesson.scene).or(link.scene.as_deref());
-    let entry = match scene.map(registry::find) {
-        Some(Ok(entry)) => entry,
-        Some(Err(err)) => {
-            notices.push(err.to_string());
-            registry::first()
-        }
-        None => registry::first(),
-    };
-    if !link.ignored.is_empty() {
-        notices.push(crate::i18n::fill(crate::i18n::ui().msg_link_parts, &[&link.ignored.join("&")]));
-    }
-    Resolved { entry, lesson: lesson.map(|(index, _)| index), notices }
-}
+use texel_model::{Command, Event, refusals};
 
 /// Which link the app opens: the page's own (a shared link), or what was
 /// saved when the page was last open at this address (a reload). A saved
@@ -68,47 +31,32 @@ pub(super) fn starting_point(link: &Link, stored: Option<String>) -> (Link, Opti
 }
 
 impl TexelApp {
-    /// The link's lesson state, its `set=` assignments and inspected point,
-    /// on the scene that is open (the resolved one).
-    pub(super) fn apply_link(&mut self, link: &Link, resolved: &Resolved) {
-        for notice in &resolved.notices {
-            self.show_message(notice.clone());
+    /// What opening `link` could not use: its refusals (`events`, from
+    /// [`texel_model::Model::apply_all`]), and parts that are not Texel Lab's.
+    pub(super) fn show_link_notices(&mut self, link: &Link, events: &[Event]) {
+        let notices: Vec<String> =
+            refusals(events).map(|refusal| super::commands::notice(refusal, Source::Link)).collect();
+        for notice in notices {
+            self.show_message(notice);
         }
-        self.lecture.current = resolved.lesson;
-        let lesson = resolved.lesson.and_then(|index| all_lessons().get(index).copied());
-        let lesson_set = lesson.filter(|lesson| lesson.scene == self.entry.name).map_or(&[][..], |lesson| lesson.set);
-        if let Err(err) = texel_render::scene::apply_assignments(self.scene.as_mut(), lesson_set) {
-            self.show_message(crate::i18n::fill(crate::i18n::ui().msg_lesson_state, &[&err]));
+        if !link.ignored.is_empty() {
+            self.show_message(crate::i18n::fill(crate::i18n::ui().msg_link_parts, &[&link.ignored.join("&")]));
         }
-        if let Err(err) = texel_render::scene::apply_assignments(self.scene.as_mut(), &link.set) {
-            self.show_message(crate::i18n::fill(crate::i18n::ui().msg_link_state, &[&err]));
-        }
-        self.inspector =
-            panels::inspector::Inspector::at(link.inspect_point().or(lesson.and_then(|lesson| lesson.inspect)));
     }
 
     /// Goes where `link` says (the back or forward button, an edited address).
     #[cfg(target_arch = "wasm32")]
     pub(super) fn navigate(&mut self, link: &Link) {
-        let resolved = resolve(link);
-        if resolved.entry.name == self.entry.name {
-            self.scene.reset();
-            self.clock = AnimationClock::default();
-        } else {
-            self.switch_to(resolved.entry);
-        }
-        self.apply_link(link, &resolved);
+        // The address bar already shows it: no new history entry.
         self.shown_address = session::address_of(link).to_fragment();
+        self.send(texel_model::link_commands(link), Source::Link);
+        self.show_link_notices(link, &[]);
     }
 
-    /// The address bar follows the scene and lesson: a change is a new
+    /// The address bar follows the topic and lesson: a change is a new
     /// history entry, so the browser's back button returns to the one before.
     pub(super) fn update_link(&mut self) {
-        let address = Link {
-            scene: Some(self.entry.name.to_owned()),
-            lesson: self.lecture.current.map(|index| all_lessons()[index].id.to_owned()),
-            ..Link::default()
-        };
+        let address = self.model.address();
         let fragment = address.to_fragment();
         if fragment != self.shown_address {
             self.shown_address = fragment;
@@ -132,33 +80,27 @@ impl TexelApp {
 
     /// The link to exactly what is on screen.
     pub fn current_link(&self) -> Link {
-        session::link_to(self.entry, self.lecture.current, &self.scene.state_json(), self.inspector.point())
+        self.model.link()
     }
 
     /// What a reload brings back.
     pub fn saved(&self) -> Saved {
         Saved {
             version: session::SAVED_VERSION,
-            scene: self.entry.name.to_owned(),
-            lesson: self.lecture.current.map(|index| all_lessons()[index].id.to_owned()),
+            scene: self.model.topic().id().to_owned(),
+            lesson: self.model.lesson().map(|lesson| lesson.id.to_owned()),
             language: self.chosen_language.map(|language| language.code().to_owned()),
-            state: self.scene.state_json(),
-            time: self.clock.time,
+            state: self.model.state_json(),
+            time: self.model.clock().time,
             address: self.shown_address.clone(),
         }
     }
 
-    /// Back to the book's values everywhere: the first scene, no lesson, the
+    /// Back to the book's values everywhere: the first topic, no lesson, the
     /// browser's language, egui's panel layout, and nothing saved.
     pub(super) fn reset_everything(&mut self, ctx: &egui::Context) {
-        self.lecture.current = None;
-        if self.entry.name == registry::first().name {
-            self.scene.reset();
-            self.clock = AnimationClock::default();
-            self.update_link();
-        } else {
-            self.switch_to(registry::first());
-        }
+        let first = texel_model::first_topic().id().to_owned();
+        self.send(vec![Command::LeaveLesson, Command::SwitchTopic(first), Command::Reset], Source::Panel);
         self.chosen_language = None;
         crate::i18n::set_language(crate::i18n::preferred_language());
         ctx.memory_mut(|memory| *memory = Default::default());
@@ -202,16 +144,5 @@ mod tests {
         assert!(notice.is_some_and(|notice| notice.contains("could not be read")));
         let (_, saved, notice) = starting_point(&Link::default(), Some(r#"{"version":0}"#.into()));
         assert!(saved.is_none() && notice.is_some(), "an older version is dropped");
-    }
-
-    #[test]
-    fn malformed_links_open_the_defaults_with_a_notice() {
-        let resolved = resolve(&Link::parse("#scene=teapot&lesson=nowhere&zzz"));
-        assert_eq!(resolved.entry.name, registry::first().name);
-        assert_eq!(resolved.lesson, None);
-        assert_eq!(resolved.notices.len(), 3, "{:?}", resolved.notices);
-        let resolved = resolve(&Link::parse("#lesson=magnification"));
-        assert!(resolved.notices.is_empty());
-        assert_eq!(Some(resolved.entry.name), lessons::find("magnification").map(|(_, lesson)| lesson.scene));
     }
 }

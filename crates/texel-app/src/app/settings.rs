@@ -1,9 +1,10 @@
 //! The side panel (or the phone's sheet): the site's own controls, the
 //! lecture, the scene picker and each facet's section of the open scene.
 
-use super::TexelApp;
+use super::{Source, TexelApp};
 use crate::clock::now_seconds;
-use crate::panels::{self, animation::AnimationClock, section};
+use crate::panels::{self, section};
+use texel_model::Command;
 
 impl TexelApp {
     pub(super) fn settings_ui(&mut self, ui: &mut egui::Ui) {
@@ -15,17 +16,21 @@ impl TexelApp {
         ui.separator();
         self.lap("site");
         let text = crate::lecture_text();
-        let mut action = None;
-        section(ui, text.lecture, |ui| action = self.lecture.ui(ui, text));
-        if let Some(action) = action {
-            self.lesson_action(action);
+        let mut asked = None;
+        let current = self.model.lesson_index();
+        section(ui, text.lecture, |ui| asked = self.lecture.ui(ui, text, current));
+        if let Some(command) = asked.take() {
+            self.send(vec![command], Source::Panel);
         }
         self.lap("lecture");
         section(ui, words.section_scene, |ui| {
             if let Some(entry) = panels::scene_picker::ui(ui, self.entry.name) {
-                self.switch_to(entry);
+                asked = Some(Command::SwitchTopic(entry.name.to_owned()));
             }
         });
+        if let Some(command) = asked.take() {
+            self.send(vec![command], Source::Panel);
+        }
         self.lap("scene");
         let mut files = crate::file_open::FileOpener { inbox: &self.inbox, path: &mut self.open_path };
         let shown = self
@@ -69,10 +74,12 @@ impl TexelApp {
             self.lap("inspector");
         }
         if self.scene.is_animated() {
-            section(ui, words.section_animation, |ui| self.clock.ui(ui));
+            let mut asked = Vec::new();
+            section(ui, words.section_animation, |ui| asked = panels::animation::ui(ui, self.model.clock()));
+            self.send(asked.into_iter().map(Command::Clock).collect(), Source::Panel);
             self.lap("animation");
         }
-        let time = self.clock.time;
+        let time = self.model.clock().time;
         if let Some(facet) = self.scene.texture_transforms_mut() {
             let demo = self.entry.demo;
             section(ui, words.section_texture_transform, |ui| self.transform_panel.ui(ui, facet, time, demo));
@@ -108,13 +115,15 @@ impl TexelApp {
         ui.separator();
         ui.horizontal_wrapped(|ui| {
             if ui.button(words.reset_to_book).clicked() {
-                self.scene.reset();
-                self.clock = AnimationClock::default();
+                asked = Some(Command::Reset);
             }
             if ui.button(words.reset_everything).on_hover_text(words.reset_everything_hint).clicked() {
                 self.reset_everything(ui.ctx());
             }
         });
+        if let Some(command) = asked {
+            self.send(vec![command], Source::Panel);
+        }
         self.lap("reset");
     }
 

@@ -4,26 +4,16 @@
 
 use super::{formats, magnification_1d, normal_lesson};
 use texel_core::lecture::catalogue::Catalogue;
+use texel_model::Command;
 use texel_topics::{LessonExtra, lessons};
 
-/// What the lecture panel keeps between frames.
+/// What the lecture panel keeps between frames (the lesson followed is the model's).
 #[derive(Clone, Debug, Default)]
 pub struct LecturePanel {
-    /// Index into [`lessons()`] of the lesson being followed.
-    pub current: Option<usize>,
     pub strip: magnification_1d::Strip,
     pub bytes: [u8; 4],
     /// The normal the compression example stores and decodes.
     pub normal: [f32; 3],
-}
-
-/// What the user asked for this frame.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum LessonAction {
-    /// Open lesson `index` (its scene in its starting state).
-    Open(usize),
-    /// Apply try `step` of the current lesson.
-    Try(usize),
 }
 
 impl LecturePanel {
@@ -31,22 +21,26 @@ impl LecturePanel {
         Self { bytes: [0x00, 0x80, 0xff, 0x40], normal: [0.3, -0.2, 0.93], ..Self::default() }
     }
 
-    pub fn ui(&mut self, ui: &mut egui::Ui, text: &Catalogue) -> Option<LessonAction> {
+    /// The lecture panel for lesson `current` (an index into
+    /// [`texel_topics::lessons`]); what the user asked this frame: open a
+    /// lesson or take one of its try steps.
+    pub fn ui(&mut self, ui: &mut egui::Ui, text: &Catalogue, current: Option<usize>) -> Option<Command> {
         let mut action = None;
+        let open = |index: usize| lessons().get(index).map(|lesson| Command::OpenLesson(lesson.id.to_owned()));
         let language = crate::i18n::language();
         let title = |index: usize| {
             let id = lessons()[index].id;
             texel_topics::lesson::text(id, language).map_or(id, |t| t.title)
         };
-        let shown = self.current.map_or_else(|| "—".to_owned(), |i| format!("{}. {}", i + 1, title(i)));
+        let shown = current.map_or_else(|| "—".to_owned(), |i| format!("{}. {}", i + 1, title(i)));
         ui.horizontal(|ui| {
-            let previous = self.current.and_then(|i| i.checked_sub(1));
+            let previous = current.and_then(|i| i.checked_sub(1));
             if ui.add_enabled(previous.is_some(), egui::Button::new(text.previous)).clicked() {
-                action = previous.map(LessonAction::Open);
+                action = previous.and_then(open);
             }
-            let next = self.current.map_or(0, |i| i + 1);
+            let next = current.map_or(0, |i| i + 1);
             if ui.add_enabled(next < lessons().len(), egui::Button::new(text.next)).clicked() {
-                action = Some(LessonAction::Open(next));
+                action = open(next);
             }
         });
         egui::ComboBox::new("texel_app::lesson", text.lesson_of)
@@ -54,15 +48,13 @@ impl LecturePanel {
             .width((ui.available_width() - 70.0).clamp(120.0, 260.0))
             .show_ui(ui, |ui| {
                 for index in 0..lessons().len() {
-                    if ui
-                        .selectable_label(self.current == Some(index), format!("{}. {}", index + 1, title(index)))
-                        .clicked()
+                    if ui.selectable_label(current == Some(index), format!("{}. {}", index + 1, title(index))).clicked()
                     {
-                        action = Some(LessonAction::Open(index));
+                        action = open(index);
                     }
                 }
             });
-        let Some(index) = self.current else { return action };
+        let Some(index) = current else { return action };
         let lesson = lessons()[index];
         let Some(words) = texel_topics::lesson::text(lesson.id, language) else { return action };
         ui.heading(words.title);
@@ -72,11 +64,11 @@ impl LecturePanel {
         ui.strong(text.try_this);
         for (step, sentence) in words.tries.iter().enumerate() {
             if ui.button(format!("{}. {sentence}", step + 1)).clicked() {
-                action = Some(LessonAction::Try(step));
+                action = Some(Command::TryStep(step));
             }
         }
         if ui.small_button(text.open_lesson).clicked() {
-            action = Some(LessonAction::Open(index));
+            action = open(index);
         }
         match lesson.extra {
             LessonExtra::None => {}

@@ -1,9 +1,10 @@
 //! What every topic's state is (the states themselves live in their topics'
 //! folders, texel-topics): plain serde data that the app edits, links and
-//! the CLI's `--set path=value` change, and the renderer reads. [`SceneState`] is what a state type implements; [`AnyState`] is
-//! the same state behind `dyn`, which the renderer's scenes hand out so that
-//! `state_json`, `set_state_json`, `reset` and the panels' facets are
-//! written once, not per scene.
+//! the CLI's `--set path=value` change, and the renderer reads.
+//! [`SceneState`] is what a state type implements; [`AnyState`] is the
+//! same state behind `dyn`, which the model holds and the scenes hand out,
+//! so that the JSON round trip, the one assignment engine, reset and the
+//! panels' facets are written once, not per topic.
 
 use crate::camera::OrbitCamera;
 use crate::d3d12_sampler::SamplerDesc;
@@ -16,7 +17,7 @@ use std::any::Any;
 /// A scene's state. The defaults are the book's values; the facets let a
 /// panel edit the camera, sampler, lights, materials or texture transforms
 /// without knowing which scene it is.
-pub trait SceneState: Default + Serialize + DeserializeOwned + 'static {
+pub trait SceneState: Default + Clone + PartialEq + Serialize + DeserializeOwned + 'static {
     /// Brings values a link or a JSON file may carry back into range (the
     /// camera's clamps, slider ranges). Lit scenes clamp their camera.
     fn sanitize(&mut self) {
@@ -62,12 +63,24 @@ pub trait AnyState {
     fn set_json(&mut self, value: Value) -> Result<(), StateError>;
     /// Back to the book's values.
     fn reset(&mut self);
+    /// `path=value` assignments (`camera.radius=4`), with
+    /// [`crate::state::apply_assignments`]' checks: each step must still be
+    /// a valid state, a bad one is refused with its reason (naming the
+    /// fields there are) and the state stays as it was. Sanitised after.
+    fn assign(&mut self, assignments: &[&str]) -> Result<(), StateError>;
+    /// A copy of the state.
+    fn clone_box(&self) -> Box<dyn AnyState>;
+    /// Whether `other` is the same type and the same values.
+    fn same_as(&self, other: &dyn AnyState) -> bool;
+    /// Takes `other`'s values where it is the same type; returns whether it was.
+    fn copy_from(&mut self, other: &dyn AnyState) -> bool;
     fn lit_view(&self) -> Option<&LitView>;
     fn lit_view_mut(&mut self) -> Option<&mut LitView>;
     fn camera_mut(&mut self) -> Option<&mut OrbitCamera>;
     fn sampler_mut(&mut self) -> Option<&mut SamplerDesc>;
     /// The concrete state, for a scene's own options panel.
     fn as_any_mut(&mut self) -> &mut dyn Any;
+    fn as_any(&self) -> &dyn Any;
 }
 
 impl<T: SceneState> AnyState for T {
@@ -83,6 +96,27 @@ impl<T: SceneState> AnyState for T {
     fn reset(&mut self) {
         *self = T::default();
     }
+    fn assign(&mut self, assignments: &[&str]) -> Result<(), StateError> {
+        let mut state = crate::state::apply_assignments(self, assignments)?;
+        state.sanitize();
+        *self = state;
+        Ok(())
+    }
+    fn clone_box(&self) -> Box<dyn AnyState> {
+        Box::new(self.clone())
+    }
+    fn same_as(&self, other: &dyn AnyState) -> bool {
+        other.as_any().downcast_ref::<T>().is_some_and(|other| other == self)
+    }
+    fn copy_from(&mut self, other: &dyn AnyState) -> bool {
+        match other.as_any().downcast_ref::<T>() {
+            Some(other) => {
+                self.clone_from(other);
+                true
+            }
+            None => false,
+        }
+    }
     fn lit_view(&self) -> Option<&LitView> {
         SceneState::lit_view(self)
     }
@@ -96,6 +130,9 @@ impl<T: SceneState> AnyState for T {
         SceneState::sampler_mut(self)
     }
     fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
+    }
+    fn as_any(&self) -> &dyn Any {
         self
     }
 }

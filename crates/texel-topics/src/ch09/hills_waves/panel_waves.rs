@@ -37,7 +37,7 @@ pub fn ui(ui: &mut egui::Ui, state: &mut HillsWavesState, text: &BookText) {
         state.view.materials.insert("wood_crate".into(), slide.view.material("wood_crate"));
     }
     if ui.radio(is_book, text.box_book).clicked()
-        && let Ok(book) = texel_core::state::apply_assignments(&*state, &BOOK_BOX.map(String::from))
+        && let Ok(book) = texel_core::state::apply_assignments(&*state, &BOOK_BOX)
     {
         *state = book;
     }

@@ -91,12 +91,11 @@ mod tests {
         assert_eq!(state.view.texture_transforms.material("water").translation_per_second, [0.1, 0.02]);
         assert!(state.view.texture_transforms.is_animated());
         assert_eq!(state.view.camera.radius, 50.0);
-        let edited =
-            apply_assignments(&state, &["texture_transforms.objects.land.scale=[8,8]".into(), "seed=3".into()])
-                .expect("nested names are settable");
+        let edited = apply_assignments(&state, &["texture_transforms.objects.land.scale=[8,8]", "seed=3"])
+            .expect("nested names are settable");
         assert_eq!(edited.view.texture_transforms.object("land").scale, [8.0, 8.0]);
         assert_eq!(edited.seed, 3);
-        let book = apply_assignments(&state, &BOOK_BOX.map(String::from)).expect("the preset applies");
+        let book = apply_assignments(&state, &BOOK_BOX).expect("the preset applies");
         assert_eq!(book.box_position, [3.0, 2.0, -9.0]);
         assert_eq!(book.view.material("wood_crate").roughness, 0.25);
     }

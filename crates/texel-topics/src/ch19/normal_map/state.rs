@@ -401,7 +401,7 @@ mod tests {
     fn state_takes_assignments_and_sanitises() {
         let state = apply_assignments(
             &NormalMapState::default(),
-            &["normal_map.view=world_normal".into(), "normal_map.strength=5".into(), "camera.radius=4".into()],
+            &["normal_map.view=world_normal", "normal_map.strength=5", "camera.radius=4"],
         )
         .expect("valid assignments");
         assert_eq!(state.normal_map.view, NormalMapView::WorldNormal);

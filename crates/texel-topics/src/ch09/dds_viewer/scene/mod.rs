@@ -314,10 +314,9 @@ impl DdsViewerScene {
 impl Scene for DdsViewerScene {
     texel_render::scene_state!(options.facet.state);
 
-    fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
-        self.options.facet.state.set_json(state)?;
+    fn set_state(&mut self, state: &dyn AnyState) {
+        self.options.facet.state.copy_from(state);
         self.options.facet.state.clamp_to(&self.file);
-        Ok(())
     }
 
     /// The open file, as the book would load it (the viewer itself shows a CPU decode).

@@ -1,0 +1,78 @@
+//! What can be asked of the model, and what it answers. Every way in (the
+//! panels, the viewport, links, back and forward, the CLI, the tests) says
+//! what it wants as [`Command`]s; [`crate::Model::apply`] answers each with
+//! [`Event`]s.
+
+use serde::{Deserialize, Serialize};
+
+use crate::clock::ClockCommand;
+
+/// One thing asked of the model (serde: `{"assign": ["camera.radius=4"]}`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Command {
+    /// Open topic `id` in its book state (nothing happens if it is open).
+    SwitchTopic(String),
+    /// Open lesson `id`: its topic in the book's state changed by the
+    /// lesson's assignments, its clock at 0, the inspector where it says.
+    OpenLesson(String),
+    /// Follow no lesson.
+    LeaveLesson,
+    /// Take "try this" step `n` (from 0) of the lesson followed.
+    TryStep(usize),
+    /// `path=value` assignments, checked one by one: a bad one is refused
+    /// with its reason (naming the fields there are) and the state stays.
+    Assign(Vec<String>),
+    /// Fields of a state as JSON (a saved form, a `--state` file) laid over
+    /// the current one; refused as a whole if it does not fit.
+    SetState(serde_json::Value),
+    /// The topic's state back to the book's values and its clock to 0.
+    Reset,
+    /// The texel inspector on this point of the picture (fractions of its
+    /// width and height from the top left), or off.
+    Inspect(Option<[f32; 2]>),
+    Clock(ClockCommand),
+}
+
+/// What a command did.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Event {
+    /// Another topic is open, in its book state.
+    TopicSwitched {
+        from: &'static str,
+        to: &'static str,
+    },
+    /// The state changed (after a topic switch too).
+    StateChanged,
+    LessonOpened(&'static str),
+    LessonLeft,
+    /// The inspected point changed.
+    InspectorMoved(Option<[f32; 2]>),
+    ClockChanged,
+    /// The command could not be done: nothing it would have changed changed.
+    Refused(Refusal),
+}
+
+/// Why a command was refused.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Refusal {
+    #[error("no scene is called `{name}`; scenes are: {known}")]
+    UnknownTopic { name: String, known: String },
+    #[error("no lesson is called `{0}`")]
+    UnknownLesson(String),
+    #[error("no lesson is being followed")]
+    NoLesson,
+    #[error("lesson `{lesson}` has try steps 1 to {steps}")]
+    NoSuchStep { lesson: &'static str, steps: usize },
+    /// The lesson's own starting assignments (its table is checked by tests).
+    #[error("the lesson's state: {0}")]
+    LessonState(String),
+    /// A try step's assignments.
+    #[error("the lesson's step: {0}")]
+    StepState(String),
+    /// An assignment or a state that does not fit the topic.
+    #[error("{0}")]
+    State(String),
+    #[error("the inspected point ({0}, {1}) is outside the picture (0 to 1)")]
+    OutsidePicture(f32, f32),
+}

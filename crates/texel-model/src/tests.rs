@@ -1,0 +1,218 @@
+//! The model without a GPU: every command's effect and its refusals, links
+//! as commands, and every lesson's start and steps against its topic.
+
+use super::*;
+use texel_core::link::Link;
+
+fn refused(events: &[Event]) -> Vec<String> {
+    refusals(events).map(ToString::to_string).collect()
+}
+
+#[test]
+fn a_new_model_is_the_first_topic_in_its_book_state() {
+    let model = Model::default();
+    assert_eq!(model.topic().id(), texel_topics::TOPICS[0].id());
+    assert_eq!(model.state_json(), texel_topics::TOPICS[0].default_state());
+    assert_eq!((model.lesson_index(), model.inspected()), (None, None));
+    assert_eq!(model.clock(), &Clock::default());
+    assert_eq!(model.link(), Link { scene: Some(model.topic().id().into()), ..Link::default() });
+}
+
+#[test]
+fn assignments_are_checked_one_by_one_and_a_bad_one_changes_nothing() {
+    let mut model = Model::default();
+    let done = model.apply(Command::Assign(vec!["camera.radius=4".into(), "sampler.filter=MIN_MAG_MIP_POINT".into()]));
+    assert_eq!(done, [Event::StateChanged]);
+    assert_eq!(model.state_json()["camera"]["radius"], 4.0);
+    let before = model.state_json();
+    let done = model.apply(Command::Assign(vec!["camera.radius=2".into(), "camera.radios=4".into()]));
+    let reasons = refused(&done);
+    assert_eq!(reasons.len(), 1, "{done:?}");
+    assert!(reasons[0].contains("no field `camera.radios`") && reasons[0].contains("radius"), "{}", reasons[0]);
+    assert_eq!(model.state_json(), before, "the first, valid step was not kept either");
+    let done = model.apply(Command::Assign(vec!["camera.radius=far".into()]));
+    assert!(refused(&done)[0].contains("camera.radius"), "{done:?}");
+    assert!(model.apply(Command::Assign(vec!["camera.radius=4".into()])).is_empty(), "no change, no event");
+}
+
+#[test]
+fn switching_topics_starts_the_new_one_from_the_book() {
+    let mut model = Model::default();
+    model.apply_all([Command::Assign(vec!["camera.radius=4".into()]), Command::Inspect(Some([0.5, 0.5]))]);
+    model.apply(Command::Clock(ClockCommand::SetTime(3.0)));
+    let done = model.apply(Command::SwitchTopic("filtering".into()));
+    assert!(done.contains(&Event::TopicSwitched { from: "crate", to: "filtering" }), "{done:?}");
+    assert!(done.contains(&Event::InspectorMoved(None)));
+    assert_eq!(model.state_json(), texel_topics::find("filtering").map(|t| t.default_state()).unwrap_or_default());
+    assert_eq!((model.clock().time, model.inspected()), (0.0, None));
+    assert!(model.apply(Command::SwitchTopic("filtering".into())).is_empty(), "already open");
+    let done = model.apply(Command::SwitchTopic("teapot".into()));
+    assert!(refused(&done)[0].starts_with("no scene is called `teapot`; scenes are: crate, "), "{done:?}");
+    assert_eq!(model.topic().id(), "filtering");
+}
+
+#[test]
+fn a_lesson_opens_its_topic_and_state_and_its_steps_change_it() {
+    let mut model = Model::default();
+    let done = model.apply(Command::OpenLesson("minification".into()));
+    assert!(refused(&done).is_empty(), "{done:?}");
+    assert_eq!(model.topic().id(), "filtering");
+    assert_eq!(model.state_json()["texture"], "coloured_mips");
+    assert_eq!(model.inspected(), Some([0.4, 0.47]));
+    assert_eq!(model.lesson().map(|l| l.id), Some("minification"));
+    model.apply(Command::TryStep(1));
+    assert_eq!(
+        (model.state_json()["texture"].clone(), model.state_json()["sampler"]["max_lod"].clone()),
+        ("checker".into(), 0.0.into())
+    );
+    // The link carries what differs from the lesson's start, not from the book.
+    let link = model.link();
+    assert_eq!(link.lesson.as_deref(), Some("minification"));
+    assert_eq!(link.set, ["sampler.max_lod=0", "texture=checker"]);
+    let done = model.apply(Command::TryStep(9));
+    assert_eq!(refused(&done), ["lesson `minification` has try steps 1 to 2"]);
+    // A step after the user left the lesson's topic opens the lesson again first.
+    model.apply(Command::SwitchTopic("crate".into()));
+    model.apply(Command::TryStep(0));
+    assert_eq!(model.topic().id(), "filtering");
+    assert_eq!(model.state_json()["sampler"]["filter"], "MIN_MAG_LINEAR_MIP_POINT");
+    model.apply(Command::LeaveLesson);
+    assert_eq!(refused(&model.apply(Command::TryStep(0))), ["no lesson is being followed"]);
+    assert_eq!(refused(&model.apply(Command::OpenLesson("nowhere".into()))), ["no lesson is called `nowhere`"]);
+}
+
+#[test]
+fn reopening_a_lesson_on_its_own_topic_resets_it() {
+    let mut model = Model::default();
+    model.apply(Command::OpenLesson("crate-demo".into()));
+    model.apply_all([Command::Assign(vec!["camera.radius=9".into()]), Command::Clock(ClockCommand::Pause)]);
+    model.apply(Command::OpenLesson("crate-demo".into()));
+    assert_eq!(model.state_json(), model.starting_state());
+    assert_eq!(model.clock(), &Clock::default());
+}
+
+#[test]
+fn every_lesson_opens_and_every_step_applies_to_its_topic() {
+    for (index, lesson) in texel_topics::lessons().iter().enumerate() {
+        let mut model = Model::default();
+        let done = model.apply(Command::OpenLesson(lesson.id.into()));
+        assert!(refused(&done).is_empty(), "{}: {done:?}", lesson.id);
+        assert_eq!((model.topic().id(), model.lesson_index()), (lesson.scene, Some(index)));
+        for step in 0..lesson.tries.len() {
+            let done = model.apply(Command::TryStep(step));
+            assert!(refused(&done).is_empty(), "{} step {}: {done:?}", lesson.id, step + 1);
+            assert!(done.contains(&Event::StateChanged), "{} step {} changes nothing", lesson.id, step + 1);
+        }
+    }
+}
+
+#[test]
+fn set_state_lays_fields_over_the_state_and_refuses_what_does_not_fit() {
+    let mut model = Model::default();
+    model.apply(Command::Assign(vec!["camera.theta=1".into()]));
+    let done = model.apply(Command::SetState(serde_json::json!({"camera": {"radius": 7}})));
+    assert_eq!(done, [Event::StateChanged]);
+    assert_eq!(
+        (model.state_json()["camera"]["radius"].clone(), model.state_json()["camera"]["theta"].clone()),
+        (7.0.into(), 1.0.into())
+    );
+    let before = model.state_json();
+    let done = model.apply(Command::SetState(serde_json::json!({"camera": {"radius": "far"}})));
+    assert_eq!(refused(&done).len(), 1);
+    assert_eq!(model.state_json(), before);
+}
+
+#[test]
+fn the_inspector_takes_points_in_the_picture_only() {
+    let mut model = Model::default();
+    assert_eq!(model.apply(Command::Inspect(Some([0.25, 0.5]))), [Event::InspectorMoved(Some([0.25, 0.5]))]);
+    assert_eq!(model.link().inspect.as_deref(), Some("0.2500,0.5000"));
+    assert_eq!(refused(&model.apply(Command::Inspect(Some([1.5, 0.0])))).len(), 1);
+    assert_eq!(refused(&model.apply(Command::Inspect(Some([f32::NAN, 0.0])))).len(), 1);
+    assert_eq!(model.inspected(), Some([0.25, 0.5]));
+}
+
+#[test]
+fn links_are_commands_and_a_model_reads_its_own_link_back() {
+    let mut model = Model::default();
+    model.apply_all([
+        Command::OpenLesson("address-modes".into()),
+        Command::TryStep(0),
+        Command::Assign(vec!["camera.radius=3".into()]),
+        Command::Inspect(Some([0.125, 0.75])),
+    ]);
+    let link = model.link();
+    let mut again = Model::default();
+    let done = again.apply_all(link_commands(&Link::parse(&link.to_fragment())));
+    assert!(refused(&done).is_empty(), "{done:?}");
+    assert_eq!(again.state_json(), model.state_json());
+    assert_eq!((again.lesson_index(), again.inspected()), (model.lesson_index(), model.inspected()));
+}
+
+#[test]
+fn a_link_always_starts_from_the_book_state() {
+    let mut model = Model::default();
+    model.apply_all([Command::Assign(vec!["camera.radius=9".into()]), Command::Inspect(Some([0.5, 0.5]))]);
+    model.apply_all(link_commands(&Link::parse("#scene=crate&set=camera.phi=1")));
+    assert_eq!(model.state_json()["camera"]["radius"], model.topic().default_state()["camera"]["radius"]);
+    assert_eq!(model.state_json()["camera"]["phi"], 1.0);
+    assert_eq!(model.inspected(), None);
+}
+
+#[test]
+fn malformed_links_open_the_first_topic_with_a_refusal_each() {
+    let mut model = Model::default();
+    model.apply(Command::SwitchTopic("filtering".into()));
+    let done = model.apply_all(link_commands(&Link::parse("#scene=teapot&lesson=nowhere&set=camera.radios=1")));
+    let reasons = refused(&done);
+    assert_eq!(reasons.len(), 3, "{reasons:?}");
+    assert!(reasons[0].contains("nowhere") && reasons[1].contains("teapot") && reasons[2].contains("radios"));
+    assert_eq!((model.topic().id(), model.lesson_index()), (first_topic().id(), None));
+    // A known lesson wins over the link's scene.
+    model.apply_all(link_commands(&Link::parse("#scene=crate&lesson=magnification")));
+    assert_eq!(model.topic().id(), "filtering");
+}
+
+#[test]
+fn commands_are_serde_data() {
+    let commands = vec![
+        Command::OpenLesson("magnification".into()),
+        Command::TryStep(1),
+        Command::Assign(vec!["camera.radius=4".into()]),
+        Command::Inspect(Some([0.5, 0.25])),
+        Command::Clock(ClockCommand::SetTime(2.5)),
+        Command::Reset,
+    ];
+    let text = serde_json::to_string(&commands).unwrap_or_default();
+    assert!(
+        text.starts_with(r#"[{"open_lesson":"magnification"},{"try_step":1},{"assign":["camera.radius=4"]}"#),
+        "{text}"
+    );
+    let back: Vec<Command> = serde_json::from_str(&text).unwrap_or_default();
+    assert_eq!(back, commands);
+}
+
+#[test]
+fn the_journal_keeps_what_was_done_and_replays_it() {
+    let mut model = Model::default();
+    model.apply_all([
+        Command::OpenLesson("minification".into()),
+        Command::Assign(vec!["camera.radios=1".into()]),
+        Command::Clock(ClockCommand::Advance(0.05)),
+        Command::TryStep(0),
+        Command::Inspect(Some([0.5, 0.5])),
+    ]);
+    let journal: Vec<Command> = model.journal().cloned().collect();
+    assert_eq!(
+        journal,
+        [Command::OpenLesson("minification".into()), Command::TryStep(0), Command::Inspect(Some([0.5, 0.5]))],
+        "not the refused one, not the frame's advance"
+    );
+    let mut replayed = Model::default();
+    replayed.apply_all(journal);
+    assert!(replayed.state().same_as(model.state()));
+    for _ in 0..JOURNAL_LENGTH + 10 {
+        model.apply(Command::Reset);
+    }
+    assert_eq!(model.journal().count(), JOURNAL_LENGTH);
+}
