@@ -5,9 +5,9 @@
 //! follow number by number.
 
 use crate::d3d12_sampler::{FilterMode, Lod, SampleResult, SamplerDesc, Texture2d, sample};
-use crate::lecture::inspect_text::InspectText;
-use crate::lecture::template::fill;
 use crate::lighting::{DirectionalLight, Material, shininess_exponent};
+use crate::words::inspect_text::InspectText;
+use crate::words::template::fill;
 use glam::Vec3;
 use serde::Serialize;
 
@@ -279,7 +279,7 @@ impl Report {
     /// in English: what `texel inspect` prints ([`Report::rows_in`] with
     /// the English [`InspectText`]).
     pub fn rows(&self) -> Vec<(String, String)> {
-        self.rows_in(&crate::lecture::inspect_text::EN)
+        self.rows_in(&crate::words::inspect_text::EN)
     }
 
     /// The report as (name, value) rows, in the order the lecture follows,
@@ -406,7 +406,8 @@ mod tests {
 
     #[test]
     fn rows_are_worded_in_the_words_given() {
-        use crate::lecture::inspect_text::{EN, KO};
+        use crate::words::inspect_text::EN;
+        use crate::words::inspect_text_ko::KO;
         let bytes: Vec<u8> = (0..16u8).flat_map(|i| [i * 16, 255 - i * 16, 128, 255]).collect();
         let texture = Texture2d::from_srgb_rgba8(4, 4, &bytes).expect("texture");
         let sampler = crate::d3d12_sampler::StaticSamplerPreset::all()[2].desc;

@@ -20,7 +20,6 @@ pub mod normal_map;
 pub mod pick;
 pub mod procedural;
 pub mod random;
-pub mod sampler_code;
 pub mod sampler_plan;
 pub mod scenes;
 pub mod sky;
@@ -29,6 +28,7 @@ pub mod tangent;
 pub mod tbn;
 pub mod texture_transform;
 pub mod waves;
+pub mod words;
 
 pub use camera::OrbitCamera;
 pub use image::RgbaImage;

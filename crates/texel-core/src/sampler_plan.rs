@@ -19,8 +19,8 @@
 //!   when a test asks for it as a cross-check.
 
 use crate::d3d12_sampler::{AddressMode, AnisotropyUse, FilterMode, FilterReduction, SamplerDesc, WebGpuColourSupport};
-use crate::lecture::sampler_text::SamplerText;
-use crate::lecture::template::fill;
+use crate::words::sampler_text::SamplerText;
+use crate::words::template::fill;
 use serde::Serialize;
 
 /// The LOD range wgpu samplers get at most: more levels than any texture has
@@ -423,7 +423,8 @@ mod tests {
 
     #[test]
     fn emulations_and_notes_are_worded_in_the_words_given() {
-        use crate::lecture::sampler_text::{EN, KO};
+        use crate::words::sampler_text::EN;
+        use crate::words::sampler_text_ko::KO;
         let desc = SamplerDesc {
             filter: Filter::MinimumMinMagMipLinear,
             address_u: AddressMode::MirrorOnce,

@@ -1,5 +1,5 @@
 //! Normal-map texels, normals from height fields, renormalised mips and the
-//! gloss mask (issue 6, part 2).
+//! gloss mask (docs/ARCHITECTURE.md, "Colour space, materials and mips").
 
 use glam::{Vec2, Vec3};
 use texel_core::image::{RgbaImage, srgb};

@@ -1,5 +1,5 @@
 //! Tangents of every generated mesh, and the general tangent generator
-//! checked against them (issue 6, part 1).
+//! checked against them (docs/ARCHITECTURE.md, "Colour space, materials and mips").
 
 use glam::{Vec2, Vec3};
 use texel_core::geometry::{create_cylinder, create_grid, create_hills, create_sphere, create_subdivided_box};

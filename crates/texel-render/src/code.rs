@@ -5,11 +5,11 @@
 use crate::context::Capabilities;
 use crate::scene::Scene;
 use texel_core::d3d12_sampler::SamplerDesc;
+use texel_core::lecture::code_path::sampler_code::{SamplerCode, sampler_code};
 use texel_core::lecture::code_path::{CodeFacts, CodeStep, code_path};
-use texel_core::lecture::code_text::CodeText;
-use texel_core::sampler_code::{SamplerCode, sampler_code};
 use texel_core::sampler_plan::SamplerPlan;
 use texel_core::state::ColourSpace;
+use texel_core::words::code_text::CodeText;
 
 /// Everything the code panel shows for a scene.
 #[derive(Clone, Debug)]
@@ -27,8 +27,8 @@ pub struct SceneCode {
 
 /// The code of `scene` on a device of `caps`; `None` for a scene that shows no texture.
 pub fn scene_code(scene: &mut dyn Scene, caps: &Capabilities, text: &CodeText) -> Option<SceneCode> {
-    let facts = scene.code_facts()?;
-    let sampler = scene.sampler_mut().map(|s| *s).unwrap_or_else(texel_core::state::book_default_sampler);
+    let facts = scene.caps().code()?.code_facts()?;
+    let sampler = scene.state_mut().sampler_mut().map(|s| *s).unwrap_or_else(texel_core::state::book_default_sampler);
     let plan = crate::sampling::plan_for(caps, &sampler);
     let back_buffer = scene.state().lit_view().map(|view| view.colour_space);
     let steps = code_path(&facts, &sampler, &plan, back_buffer, text);

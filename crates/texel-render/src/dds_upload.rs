@@ -94,10 +94,6 @@ impl UploadPath {
         }
     }
 
-    pub fn is_cpu_decoded(&self) -> bool {
-        matches!(self, UploadPath::CpuDecoded { .. })
-    }
-
     /// One line for the UI about a file of `source_format` taking this path.
     pub fn describe(&self, source_format: &str) -> String {
         match self {

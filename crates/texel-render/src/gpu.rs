@@ -127,11 +127,6 @@ pub fn depth_state(compare: wgpu::CompareFunction, write: bool) -> wgpu::DepthSt
     }
 }
 
-/// The scene target's colour state, with `blend` (None: replace).
-pub fn color_target(blend: Option<wgpu::BlendState>) -> [Option<wgpu::ColorTargetState>; 1] {
-    [Some(wgpu::ColorTargetState { format: COLOR_FORMAT, blend, write_mask: wgpu::ColorWrites::ALL })]
-}
-
 /// A WGSL module.
 pub fn shader_module(gpu: &GpuContext, label: &str, source: &str) -> wgpu::ShaderModule {
     gpu.device.create_shader_module(wgpu::ShaderModuleDescriptor {

@@ -43,18 +43,21 @@ pub struct GridOverlay {
     material: &'static str,
 }
 
+/// The grid an overlay draws the lines of.
+pub struct GridMesh {
+    /// The m x n grid as `create_grid` / `create_hills` made it.
+    pub mesh: MeshData,
+    /// (m, n): rows and columns of vertices.
+    pub size: (u32, u32),
+    pub world_from_object: Mat4,
+    /// The render item's name (its gTexTransform) and its material's (gMatTransform).
+    pub names: (&'static str, &'static str),
+}
+
 impl GridOverlay {
-    /// `mesh` is the m x n grid as `create_grid` / `create_hills` made it.
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        gpu: &GpuContext,
-        scene: &str,
-        world: &LitWorld,
-        mesh: MeshData,
-        (m, n): (u32, u32),
-        world_from_object: Mat4,
-        (object, material): (&'static str, &'static str),
-    ) -> Self {
+    /// The lines of `grid`, drawn with `world`'s pass.
+    pub fn new(gpu: &GpuContext, scene: &str, world: &LitWorld, grid: GridMesh) -> Self {
+        let GridMesh { mesh, size: (m, n), world_from_object, names: (object, material) } = grid;
         let vertex = |i: u32, j: u32| {
             let v = mesh.vertices.get((i * n + j) as usize).map_or([0.0; 3], |v| v.position);
             let p = world_from_object.transform_point3(Vec3::from(v)) + Vec3::Y * LIFT;

@@ -256,33 +256,3 @@ pub fn opened_file_has_no_cpu_copy() -> RenderError {
             .to_owned(),
     )
 }
-
-/// `can_inspect`, `inspect_pixel` and `inspection_report` of a scene whose
-/// `start_inspection(gpu, size, pixel)` and `report(pending, words)` do the
-/// work: `crate::inspectable!();` inside the `impl Scene`.
-#[macro_export]
-macro_rules! inspectable {
-    () => {
-        fn can_inspect(&self) -> bool {
-            true
-        }
-
-        fn inspect_pixel(
-            &mut self,
-            gpu: &$crate::context::GpuContext,
-            size: (u32, u32),
-            pixel: [u32; 2],
-            _time: f32,
-        ) -> Option<$crate::inspect_pass::PendingPixel> {
-            self.start_inspection(gpu, size, pixel)
-        }
-
-        fn inspection_report(
-            &self,
-            pending: &$crate::inspect_pass::PendingPixel,
-            words: &[[u32; 4]; texel_core::inspect::INSPECT_MODES],
-        ) -> Result<Option<texel_core::inspect::Report>, $crate::error::RenderError> {
-            self.report(pending, words)
-        }
-    };
-}

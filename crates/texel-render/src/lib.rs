@@ -10,6 +10,7 @@
 //! (`lit`, `lit_world`, `unlit`) -> `scenes/*` -> `registry`.
 
 pub mod baseline;
+pub mod caps;
 pub mod code;
 pub mod context;
 pub mod dds_upload;
@@ -36,8 +37,10 @@ pub mod texture;
 pub mod texture_file;
 pub mod uniforms;
 pub mod unlit;
+pub mod unlit_inspect;
 
 pub use context::{Capabilities, GpuContext};
 pub use error::RenderError;
+pub use scene::Caps;
 pub use scene::{FrameInfo, Scene, SceneEntry};
 pub use target::RenderTarget;

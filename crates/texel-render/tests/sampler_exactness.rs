@@ -1,4 +1,4 @@
-//! The GPU samples as the CPU reference does (docs/ARCHITECTURE.md §4, issue 3).
+//! The GPU samples as the CPU reference does (docs/ARCHITECTURE.md, "Sampler semantics").
 //!
 //! Every standard filter x AddressU x AddressV x border colour (three
 //! presets and one custom) is sampled on the GPU through `sampling.wgsl`
@@ -31,7 +31,7 @@ use texel_render::texture::upload_rgba8_levels;
 /// Exact: a point sample returns one texel's value (tiny slack for the
 /// unorm-to-float conversion's last bit).
 const POINT_TOLERANCE: f32 = 1e-6;
-/// docs/ARCHITECTURE.md §4: bilinear RGBA8 within 2/255.
+/// docs/ARCHITECTURE.md, "Sampler semantics": bilinear RGBA8 within 2/255.
 const BILINEAR_TOLERANCE: f32 = 2.0 / 255.0;
 /// Trilinear at a given LOD (SampleLevel, or the shader's own LOD on the
 /// manual path): two bilinear results blended by frac(LOD), each within the

@@ -6,7 +6,7 @@
 
 use std::sync::OnceLock;
 
-use texel_core::lecture::language::Language;
+use texel_core::words::language::Language;
 
 /// Something a lesson shows beside its scene.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

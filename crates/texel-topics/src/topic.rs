@@ -2,8 +2,8 @@
 //! state with the book's values (no GPU, no UI), and behind the `render`
 //! and `ui` features its scene and its own options panel.
 
-use texel_core::lecture::language::Language;
 use texel_core::scenes::AnyState;
+use texel_core::words::language::Language;
 
 /// A topic's words in one language: its title and summary, and all of its
 /// words (its `words.rs`) for the tests that check every language has them.

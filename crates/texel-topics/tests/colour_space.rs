@@ -110,17 +110,17 @@ fn the_split_view_is_the_book_on_the_left_and_srgb_correct_on_the_right() {
     let korean = split.overlay_labels(SIZE.0, SIZE.1, texel_core::lecture::catalogue::KO.book);
     let words: Vec<&str> = korean.iter().map(|label| label.text.as_str()).collect();
     assert_eq!(words, ["교재대로 (UNORM)", "sRGB를 올바르게 처리 (_SRGB)"], "in the words passed");
-    assert!(split.labels(SIZE.0, SIZE.1).is_empty(), "the crate has no labels of its own");
+    assert!(split.caps().overlay().is_none(), "the crate has no labels of its own");
 }
 
 #[test]
 fn mip_levels_follow_the_switch_and_the_code_path_says_so() {
     let gpu = gpu();
     let mut scene = (registry::find("shapes").expect("shapes").create)(&gpu).expect("scene");
-    let facts = scene.code_facts().expect("a texture").texture;
+    let facts = scene.caps().code().and_then(|code| code.code_facts()).expect("a texture").texture;
     assert_eq!((facts.mip_levels, facts.dxgi_format.as_str()), (1, "R8G8B8A8_UNORM"), "bricks0 as the book's file");
     assign(scene.as_mut(), &["mip_levels.bricks0=full", "colour_space=srgb_correct"]).expect("state");
-    let facts = scene.code_facts().expect("a texture").texture;
+    let facts = scene.caps().code().and_then(|code| code.code_facts()).expect("a texture").texture;
     assert_eq!((facts.mip_levels, facts.dxgi_format.as_str()), (9, "R8G8B8A8_UNORM_SRGB"));
 }
 

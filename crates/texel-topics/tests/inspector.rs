@@ -9,6 +9,21 @@ use texel_topics::registry;
 
 const SIZE: (u32, u32) = (320, 180);
 
+/// The inspectable scenes, lit (chapter 9's and the normal-map shader, whose
+/// lighting the report recomputes) or not (the sampler labs), from the
+/// topics' list: a new topic with an inspector is checked without a line here.
+fn inspectable(gpu: &texel_render::GpuContext, lit: bool) -> Vec<&'static str> {
+    let names: Vec<&'static str> = registry::scenes()
+        .filter(|entry| {
+            let mut scene = (entry.create)(gpu).expect("scene");
+            scene.can_inspect() && scene.caps().lit().is_some() == lit
+        })
+        .map(|entry| entry.name)
+        .collect();
+    assert!(names.len() >= 3, "inspectable scenes (lit: {lit}): {names:?}");
+    names
+}
+
 /// What the sampler tolerances allow for this report: point sampling picks
 /// the same texel, its value within 1/255 (the GPU's own sRGB decoding table:
 /// lavapipe's is 0.24/255 off the exact curve at some bytes), except within the 8 bits of sub-texel precision D3D asks of the
@@ -37,7 +52,7 @@ fn tolerance(report: &texel_core::inspect::Report) -> f32 {
 #[test]
 fn the_cpu_reference_gives_what_the_gpu_sampled_across_each_scene() {
     let gpu = texel_render::testing::gpu("the texel inspector test");
-    for name in ["crate", "shapes", "hills-waves", "normal-map"] {
+    for name in inspectable(&gpu, true) {
         let entry = registry::find(name).expect("scene");
         let mut scene = (entry.create)(&gpu).expect("scene");
         let time = entry.goldens.time;
@@ -128,7 +143,7 @@ fn the_receding_plane_matches_the_closed_form() {
 #[test]
 fn the_sampler_lab_scenes_match_across_the_picture() {
     let gpu = texel_render::testing::gpu("the texel inspector test");
-    for name in ["filtering", "address-modes", "texture-coordinates"] {
+    for name in inspectable(&gpu, false) {
         let mut scene = (registry::find(name).expect("scene").create)(&gpu).expect("scene");
         render_to_image(&gpu, scene.as_mut(), SIZE.0, SIZE.1, FrameInfo::default()).expect("render");
         assert!(scene.can_inspect(), "{name}");

@@ -1,44 +1,214 @@
-//! The "How to add a scene" checklist of docs/ARCHITECTURE.md, kept honest:
-//! every registered scene has a golden image for each of its golden states,
-//! a row in README's Scenes table, and a shader among those naga validates
-//! (`tests/wgsl.rs` validates `registry::all_shaders()`).
+//! The list of topics is the only place that knows them all, and each topic
+//! is whole: the "How to add a topic" checklist of docs/ARCHITECTURE.md,
+//! kept honest. For every topic of `TOPICS`: its folder has the parts the
+//! checklist names (and no folder under `src/ch*/` is missing from the
+//! list); each golden state applies to its state and has its picture, and
+//! no picture is left without a state; its words exist in every language,
+//! for it and each of its lessons; it has an options panel exactly when its
+//! state has options the shared panels do not edit; README's Scenes table
+//! has its row; naga checks its shader. No GPU needed.
 
-use std::path::Path;
-use texel_topics::registry::{all_shaders, scenes};
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+use texel_core::words::language::Language;
+use texel_topics::registry::{all_shaders, golden_path};
+use texel_topics::{TOPICS, Topic};
 
 fn repository() -> &'static Path {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
 }
 
-#[test]
-fn every_scene_has_its_goldens() {
-    let missing: Vec<String> = scenes()
-        .flat_map(|entry| {
-            entry.goldens.states.iter().map(move |state| texel_topics::registry::golden_path(entry.name, state.name))
-        })
-        .filter(|file| !file.is_file())
-        .map(|file| file.display().to_string())
-        .collect();
-    assert!(scenes().all(|entry| !entry.goldens.states.is_empty()), "a scene lists no golden states");
-    assert!(missing.is_empty(), "goldens missing: {missing:?} (cargo xtask bless, then look at them)");
+fn source() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("src")
+}
+
+fn read(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|err| panic!("{}: {err}", path.display()))
+}
+
+/// A part of a topic's folder, and whether this topic must have it.
+fn parts(topic: &dyn Topic) -> Vec<(&'static str, bool)> {
+    vec![
+        ("mod.rs", true),
+        ("state.rs", true),
+        ("words.rs", true),
+        ("scene/mod.rs", true),
+        ("goldens/", true),
+        ("lessons.rs", !topic.lessons().is_empty()),
+        ("panel.rs", topic.panel().is_some()),
+    ]
 }
 
 #[test]
-fn every_scene_has_a_readme_row() {
-    let readme = std::fs::read_to_string(repository().join("README.md")).expect("README.md");
-    for entry in scenes() {
-        assert!(
-            readme.lines().any(|line| line.starts_with(&format!("| `{}` |", entry.name))),
-            "README.md's Scenes table has no row `| `{}` | ... |`",
-            entry.name
+fn every_topic_folder_has_the_parts_the_checklist_names() {
+    let notes = read(&repository().join("docs/ARCHITECTURE.md"));
+    let checklist =
+        notes.split("## How to add a topic").nth(1).expect("docs/ARCHITECTURE.md has \"## How to add a topic\"");
+    let checklist = checklist.split("\n## ").next().unwrap_or(checklist);
+    // The checklist names exactly the parts this test checks.
+    let named: BTreeSet<&str> =
+        checklist.split('`').skip(1).step_by(2).filter_map(|code| code.strip_prefix("<folder>/")).collect();
+    let checked: BTreeSet<&str> = parts(TOPICS[0]).into_iter().map(|(part, _)| part).collect();
+    assert_eq!(named, checked, "the checklist's `<folder>/...` parts and this test's differ");
+    assert!(checklist.contains("`TOPICS`"), "the checklist names the one line in `TOPICS`");
+    for topic in TOPICS {
+        let folder = source().join(topic.folder());
+        for (part, needed) in parts(*topic) {
+            let there = folder.join(part).exists();
+            assert_eq!(
+                there,
+                needed,
+                "{}: {} {}",
+                topic.id(),
+                folder.join(part).display(),
+                if needed { "is missing" } else { "is there, but the topic does not use it (its lessons or panel)" }
+            );
+        }
+    }
+}
+
+#[test]
+fn every_topic_folder_is_in_the_list() {
+    let listed: BTreeSet<String> = TOPICS.iter().map(|topic| topic.folder().to_owned()).collect();
+    let mut found = BTreeSet::new();
+    for chapter in std::fs::read_dir(source()).expect("src").flatten() {
+        let name = chapter.file_name().to_string_lossy().into_owned();
+        if !name.starts_with("ch") || !chapter.path().is_dir() {
+            continue;
+        }
+        for topic in std::fs::read_dir(chapter.path()).expect("chapter folder").flatten() {
+            if topic.path().is_dir() {
+                found.insert(format!("{name}/{}", topic.file_name().to_string_lossy()));
+            }
+        }
+    }
+    assert_eq!(found, listed, "a topic folder that TOPICS does not list, or one TOPICS lists that is not there");
+}
+
+#[test]
+fn every_golden_state_applies_and_has_its_picture_and_no_picture_is_stale() {
+    for topic in TOPICS {
+        let entry = topic.scene();
+        assert!(!entry.goldens.states.is_empty(), "{} lists no golden states", topic.id());
+        let mut expected = BTreeSet::new();
+        for state in entry.goldens.states {
+            let mut fresh = topic.new_state();
+            fresh.assign(state.set).unwrap_or_else(|err| panic!("{} golden `{}`: {err}", topic.id(), state.name));
+            let file = golden_path(entry.name, state.name);
+            assert!(file.is_file(), "golden missing: {} (cargo xtask bless, then look at it)", file.display());
+            expected.insert(format!("{}.png", state.name));
+        }
+        let folder = source().join(topic.folder()).join("goldens");
+        let present: BTreeSet<String> = std::fs::read_dir(&folder)
+            .expect("goldens folder")
+            .flatten()
+            .map(|f| f.file_name().to_string_lossy().into_owned())
+            .filter(|name| name.ends_with(".png"))
+            .collect();
+        let stale: Vec<&String> = present.difference(&expected).collect();
+        assert!(stale.is_empty(), "{}: pictures no golden state makes: {stale:?}", folder.display());
+    }
+}
+
+#[test]
+fn every_topic_and_lesson_has_its_words_in_every_language() {
+    for topic in TOPICS {
+        for language in Language::ALL {
+            let words = topic.words(language);
+            assert!(!words.title.trim().is_empty(), "{} has no title in {language:?}", topic.id());
+            assert!(!words.summary.trim().is_empty(), "{} has no summary in {language:?}", topic.id());
+            let lessons = topic.lesson_words(language);
+            assert_eq!(lessons.len(), topic.lessons().len(), "{}: lesson words in {language:?}", topic.id());
+            for (lesson, text) in topic.lessons().iter().zip(lessons) {
+                assert!(!text.title.trim().is_empty(), "lesson {} has no title in {language:?}", lesson.id);
+            }
+        }
+        let (en, ko) = (topic.words(Language::En), topic.words(Language::Ko));
+        assert_ne!(en.summary, ko.summary, "{}: the Korean summary is the English one", topic.id());
+    }
+}
+
+#[test]
+fn every_lesson_starts_and_steps_from_its_topics_state() {
+    for topic in TOPICS {
+        for lesson in topic.lessons() {
+            assert_eq!(
+                lesson.scene,
+                topic.id(),
+                "lesson {} is held by {} but opens {}",
+                lesson.id,
+                topic.id(),
+                lesson.scene
+            );
+            let mut state = topic.new_state();
+            state.assign(lesson.set).unwrap_or_else(|err| panic!("lesson {}'s start: {err}", lesson.id));
+            let start = state.to_json();
+            for (n, step) in lesson.tries.iter().enumerate() {
+                let mut tried = state.clone_box();
+                tried.assign(step).unwrap_or_else(|err| panic!("lesson {} try {}: {err}", lesson.id, n + 1));
+                assert_ne!(tried.to_json(), start, "lesson {} try {} changes nothing", lesson.id, n + 1);
+            }
+            let words = topic.lesson_words(Language::En).iter().find(|text| text.id == lesson.id);
+            let words = words.unwrap_or_else(|| panic!("lesson {} has no English words", lesson.id));
+            assert_eq!(words.tries.len(), lesson.tries.len(), "lesson {}: a sentence per try step", lesson.id);
+        }
+    }
+}
+
+/// The state's own keys: those no shared panel edits (the lit scenes'
+/// view, the sampler and the camera have theirs).
+fn own_keys(topic: &dyn Topic) -> Vec<String> {
+    let shared = serde_json::to_value(texel_core::state::LitView::default()).expect("LitView as JSON");
+    let shared = shared.as_object().expect("an object");
+    let state = topic.default_state();
+    state
+        .as_object()
+        .expect("a topic's state is a JSON object")
+        .keys()
+        .filter(|key| !shared.contains_key(*key) && !["camera", "sampler"].contains(&key.as_str()))
+        .cloned()
+        .collect()
+}
+
+#[test]
+fn a_topic_has_an_options_panel_exactly_when_its_state_has_options_of_its_own() {
+    for topic in TOPICS {
+        let own = own_keys(*topic);
+        assert_eq!(
+            topic.panel().is_some(),
+            !own.is_empty(),
+            "{}: its own options are {own:?}; a topic with options of its own has a panel (its panel.rs), one without has none",
+            topic.id()
         );
     }
 }
 
 #[test]
-fn every_scene_shader_is_validated() {
+fn every_topic_has_a_readme_row_with_its_words() {
+    let readme = read(&repository().join("README.md"));
+    let table = readme.split("## Scenes").nth(1).expect("README.md has ## Scenes");
+    let rows: Vec<&str> =
+        table.lines().take_while(|line| !line.starts_with("## ")).filter(|l| l.starts_with("| `")).collect();
+    let ids: Vec<String> = rows.iter().filter_map(|row| row.split('`').nth(1).map(str::to_owned)).collect();
+    let listed: Vec<String> = TOPICS.iter().map(|topic| topic.id().to_owned()).collect();
+    assert_eq!(ids, listed, "README.md's Scenes table: one row per topic, in the picker's order");
+    for (topic, row) in TOPICS.iter().zip(&rows) {
+        // The row tells what the topic's own summary tells: its first words.
+        let summary = topic.words(Language::En).summary.to_lowercase();
+        let first: String = summary.split_whitespace().take(3).collect::<Vec<_>>().join(" ");
+        assert!(
+            row.to_lowercase().contains(&first),
+            "README row for `{}` does not begin as its summary does (\"{first}\"): {row}",
+            topic.id()
+        );
+    }
+}
+
+#[test]
+fn every_topic_shader_is_validated() {
     let shaders = all_shaders();
-    for entry in scenes() {
+    for topic in TOPICS {
+        let entry = topic.scene();
         let source = (entry.shader_source)();
         assert!(source.contains("fn "), "{}'s shader_source is empty", entry.name);
         assert!(
@@ -51,8 +221,6 @@ fn every_scene_shader_is_validated() {
 
 #[test]
 fn the_architecture_notes_exist_and_the_readme_links_them() {
-    let notes = std::fs::read_to_string(repository().join("docs/ARCHITECTURE.md")).expect("docs/ARCHITECTURE.md");
-    assert!(notes.contains("## How to add a scene"));
-    let readme = std::fs::read_to_string(repository().join("README.md")).expect("README.md");
+    let readme = read(&repository().join("README.md"));
     assert!(readme.contains("docs/ARCHITECTURE.md"), "README.md links docs/ARCHITECTURE.md");
 }

@@ -1,6 +1,6 @@
 //! What a topic's own options panel is to the app: the app shows the panel
-//! of the open topic, handing it the state its scene's `options_mut`
-//! returns (the panel downcasts it to its own state type).
+//! of the open topic, handing it what its scene's options are (its state,
+//! or the DDS viewer's file and state; the panel downcasts it to its type).
 
 use crate::files::FileOpener;
 

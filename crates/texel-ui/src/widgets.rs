@@ -2,7 +2,7 @@
 //! `name: value` row, a reset-to-the-book button and the lens editor.
 
 use texel_core::camera::Lens;
-use texel_core::lecture::book_text::BookText;
+use texel_core::words::book_text::BookText;
 
 /// `name: value`, the value in monospace, wrapping onto the next line in a
 /// narrow panel (a grid of long names would widen the side panel instead).

@@ -5,8 +5,8 @@
 use serde::{Deserialize, Serialize};
 
 use super::{AddressMode, ComparisonFunc, Filter, FilterMode, FilterReduction};
-use crate::lecture::sampler_text::SamplerText;
-use crate::lecture::template::fill;
+use crate::words::sampler_text::SamplerText;
+use crate::words::template::fill;
 
 /// The largest `MaxAnisotropy` D3D12 accepts (`D3D12_MAX_MAXANISOTROPY`).
 pub const MAX_MAX_ANISOTROPY: u32 = 16;
@@ -184,7 +184,7 @@ impl SamplerDescError {
 
 impl std::fmt::Display for SamplerDescError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.describe(&crate::lecture::sampler_text::EN))
+        f.write_str(&self.describe(&crate::words::sampler_text::EN))
     }
 }
 
@@ -282,7 +282,7 @@ mod tests {
         );
         assert!(
             SamplerDescError::MaxAnisotropyOutOfRange(17)
-                .describe(&crate::lecture::sampler_text::KO)
+                .describe(&crate::words::sampler_text_ko::KO)
                 .starts_with("MaxAnisotropy 17: ")
         );
         assert!(matches!(
@@ -297,7 +297,7 @@ mod tests {
         let point = SamplerDesc { max_anisotropy: 4, ..desc(Filter::MinMagLinearMipPoint, AddressMode::Wrap) };
         let refused = point.anisotropy_use().unwrap();
         assert_eq!(refused, AnisotropyUse::IgnoredByFilter { max_anisotropy: 4, all_stages_linear: false });
-        let (en, ko) = (&crate::lecture::sampler_text::EN, &crate::lecture::sampler_text::KO);
+        let (en, ko) = (&crate::words::sampler_text::EN, &crate::words::sampler_text_ko::KO);
         assert!(refused.explanation(en).contains("all linear"));
         assert!(refused.explanation(ko).starts_with("MaxAnisotropy 4: "), "{}", refused.explanation(ko));
         assert_eq!(

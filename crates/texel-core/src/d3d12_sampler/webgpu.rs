@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{Filter, FilterReduction};
-use crate::lecture::sampler_text::SamplerText;
+use crate::words::sampler_text::SamplerText;
 
 /// Whether a filter can be used to sample a colour texture on WebGPU.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -63,9 +63,9 @@ mod tests {
             WebGpuColourSupport::ComparisonIsDepthOnly
         );
         assert_eq!(Filter::MinimumAnisotropic.webgpu_colour_support(), WebGpuColourSupport::NoMinMaxReduction);
-        let en = &crate::lecture::sampler_text::EN;
+        let en = &crate::words::sampler_text::EN;
         assert!(WebGpuColourSupport::ComparisonIsDepthOnly.explanation(en).contains("depth"));
-        let ko = &crate::lecture::sampler_text::KO;
+        let ko = &crate::words::sampler_text_ko::KO;
         assert!(WebGpuColourSupport::ComparisonIsDepthOnly.explanation(ko).contains("깊이 텍스처"));
     }
 }

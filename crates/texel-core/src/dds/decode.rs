@@ -90,18 +90,11 @@ impl DdsFile {
 
         let pixels = match format.codec {
             Codec::Bc { bc, rxgb } => decode_bc(bc, rxgb, data, width, height, values, format.srgb),
-            Codec::Crate { format: crate_format, channels } => decode_with_crate(
-                crate_format,
-                channels,
-                format.float,
-                format.snorm,
-                data,
-                width,
-                height,
-                values,
-                format.srgb,
-            )
-            .map_err(|reason| DdsError::Decode { format: format.name.clone(), reason })?,
+            Codec::Crate { format: crate_format, channels } => {
+                let surface = Surface { data, width, height, values };
+                decode_with_crate((crate_format, channels), format, &surface)
+                    .map_err(|reason| DdsError::Decode { format: format.name.clone(), reason })?
+            }
             Codec::Mask(mask) => decode_mask(&mask, data, values),
         };
         Ok(DecodedImage { width, height, pixels })
@@ -252,18 +245,23 @@ fn for_each_texel(bx: usize, by: usize, w: usize, h: usize, mut f: impl FnMut(us
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn decode_with_crate(
-    format: dds::Format,
-    channels: dds::Channels,
-    float: bool,
-    snorm: bool,
-    data: &[u8],
+/// One surface's bytes and what they decode to: `values` = 4 per texel.
+struct Surface<'a> {
+    data: &'a [u8],
     width: u32,
     height: u32,
     values: usize,
-    srgb: bool,
+}
+
+/// A surface through the `dds` crate's decoder (`format`'s float, SNORM and sRGB say what to).
+fn decode_with_crate(
+    (crate_format, channels): (dds::Format, dds::Channels),
+    format: &super::format::FormatDesc,
+    surface: &Surface<'_>,
 ) -> Result<DecodedPixels, String> {
+    let Surface { data, width, height, values } = *surface;
+    let (float, snorm, srgb) = (format.float, format.snorm, format.srgb);
+    let format = crate_format;
     let size = dds::Size::new(width, height);
     let options = dds::DecodeOptions::default();
     let mut reader = data;

@@ -1,5 +1,5 @@
 //! DDS files: read every file the lecture's tools write, decode any surface,
-//! and write our own (issue 4).
+//! and write our own (docs/ARCHITECTURE.md, "Crates").
 //!
 //! - [`DdsFile::parse`] validates the header, the format, every [`DdsLimits`]
 //!   cap and the data length up front, with checked `u64` arithmetic and

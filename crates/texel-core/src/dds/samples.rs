@@ -6,7 +6,7 @@
 
 use super::{DdsError, EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind, encode_dds, write_volume_dds};
 use crate::image::RgbaImage;
-use crate::lecture::dds_text::DdsText;
+use crate::words::dds_text::DdsText;
 
 /// (file name, what it is in English), in the order the viewer offers
 /// them; [`description`] says what each is in the UI's language.
@@ -146,7 +146,8 @@ mod tests {
 
     #[test]
     fn every_sample_is_described_in_either_language() {
-        use crate::lecture::dds_text::{EN, KO};
+        use crate::words::dds_text::EN;
+        use crate::words::dds_text_ko::KO;
         for (name, what) in SAMPLES {
             assert_eq!(description(name, &EN), Some(what), "the English words are the list's");
             let korean = description(name, &KO).unwrap_or_default();

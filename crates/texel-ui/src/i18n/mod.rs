@@ -20,7 +20,7 @@ use std::cell::Cell;
 
 /// The languages the app speaks: texel-core's, so the lecture track and the
 /// app's panels always switch together.
-pub use texel_core::lecture::language::Language;
+pub use texel_core::words::language::Language;
 
 thread_local! {
     static LANGUAGE: Cell<Language> = Cell::new(Language::default());
@@ -80,7 +80,7 @@ pub fn text_of(language: Language) -> &'static UiText {
 
 /// `template` with each `{n}` replaced by `args[n]`: the core's one
 /// implementation, shared with the lecture catalogues.
-pub use texel_core::lecture::template::fill;
+pub use texel_core::words::template::fill;
 
 /// The placeholders `{n}` of a template, in order of appearance.
 pub fn placeholders(template: &str) -> Vec<usize> {

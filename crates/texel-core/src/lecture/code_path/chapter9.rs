@@ -60,7 +60,7 @@ pub(super) fn steps(input: &StepInput<'_>) -> Vec<CodeStep> {
             id: "shader",
             title: input.text.shader,
             d3d12: shader(facts.demo, &facts.texture, input.sampler),
-            wgpu: crate::sampler_code::wgsl(input.sampler, input.plan),
+            wgpu: crate::lecture::code_path::sampler_code::wgsl(input.sampler, input.plan),
         },
     ]
 }

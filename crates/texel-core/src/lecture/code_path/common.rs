@@ -4,8 +4,8 @@
 
 use super::sampler::indent_lines;
 use super::{CodeStep, Demo, Language, Listing, Placement, SrvDimension, TextureFacts};
-use crate::lecture::code_text::CodeText;
 use crate::state::ColourSpace;
+use crate::words::code_text::CodeText;
 use std::fmt::Write as _;
 
 /// `wood_crate.dds` -> `woodCrateTex` (the book's naming).

@@ -23,11 +23,12 @@ pub mod check;
 mod common;
 pub mod normal_map;
 pub mod sampler;
+pub mod sampler_code;
 
 use crate::d3d12_sampler::SamplerDesc;
-use crate::lecture::code_text::CodeText;
 use crate::sampler_plan::SamplerPlan;
 use crate::state::ColourSpace;
+use crate::words::code_text::CodeText;
 use std::fmt::Write as _;
 
 pub use common::{LegacyFormat, back_buffer_step, code_format, legacy_format, variable};

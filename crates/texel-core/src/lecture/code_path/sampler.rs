@@ -4,8 +4,8 @@
 
 use super::{Demo, Listing, Placement, SrvDimension};
 use crate::d3d12_sampler::{MAX_MAX_ANISOTROPY, OutOfRange, SamplerBinding, SamplerDesc, StaticSamplerPreset};
-use crate::lecture::code_text::CodeText;
-use crate::lecture::template::fill;
+use crate::words::code_text::CodeText;
+use crate::words::template::fill;
 use std::fmt::Write as _;
 
 /// `1.0f`, `-0.5f`, `D3D12_FLOAT32_MAX`, and never `NaNf` (NaN is written as 0).

@@ -3,8 +3,9 @@
 
 use super::*;
 use crate::d3d12_sampler::{AddressMode, ComparisonFunc, Filter, StaticSamplerPreset};
-use crate::lecture::code_text::{EN, KO};
 use crate::sampler_plan::{BackendSupport, PlanOptions, plan};
+use crate::words::code_text::EN;
+use crate::words::code_text_ko::KO;
 
 const WEB: BackendSupport = BackendSupport { clamp_to_border: false, anisotropic_filtering: true };
 

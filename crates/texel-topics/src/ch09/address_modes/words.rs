@@ -1,10 +1,10 @@
 //! The topic's words in each language: its title and summary (the scene
 //! picker, `texel scenes`) and what its own panel says. Templates name
-//! their values `{0}`, `{1}`, ... (filled by `texel_core::lecture::template::fill`);
+//! their values `{0}`, `{1}`, ... (filled by `texel_core::words::template::fill`);
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
 use crate::lesson::LessonText;
-use texel_core::lecture::language::Language;
+use texel_core::words::language::Language;
 
 #[derive(Debug)]
 pub struct Words {

@@ -28,7 +28,7 @@ impl crate::Topic for Topic {
         "ch09/dds_viewer"
     }
 
-    fn words(&self, language: texel_core::lecture::language::Language) -> crate::TopicWords {
+    fn words(&self, language: texel_core::words::language::Language) -> crate::TopicWords {
         let words = words::of(language);
         crate::TopicWords { title: words.title, summary: words.summary, all: words }
     }
@@ -37,7 +37,7 @@ impl crate::Topic for Topic {
         lessons::LESSONS
     }
 
-    fn lesson_words(&self, language: texel_core::lecture::language::Language) -> &'static [crate::LessonText] {
+    fn lesson_words(&self, language: texel_core::words::language::Language) -> &'static [crate::LessonText] {
         words::lessons(language)
     }
 

@@ -2,8 +2,8 @@
 //! the disturbances', and where the box stands (the slide's or the book's).
 
 use crate::ch09::hills_waves::{BOOK_BOX, HillsWavesState};
-use texel_core::lecture::book_text::BookText;
 use texel_core::waves::WaveParams;
+use texel_core::words::book_text::BookText;
 
 pub fn ui(ui: &mut egui::Ui, state: &mut HillsWavesState, text: &BookText) {
     let book = WaveParams::default();

@@ -27,7 +27,7 @@ impl crate::Topic for Topic {
         "ch09/shapes"
     }
 
-    fn words(&self, language: texel_core::lecture::language::Language) -> crate::TopicWords {
+    fn words(&self, language: texel_core::words::language::Language) -> crate::TopicWords {
         let words = words::of(language);
         crate::TopicWords { title: words.title, summary: words.summary, all: words }
     }

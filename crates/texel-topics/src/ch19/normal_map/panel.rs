@@ -37,7 +37,7 @@ pub const PANEL: texel_ui::panel::OptionsPanel = texel_ui::panel::OptionsPanel {
 };
 
 /// The book's layout or the stand (each with its camera), the camera, the reflections.
-pub fn layout_ui(ui: &mut egui::Ui, state: &mut NormalMapState, text: &texel_core::lecture::book_text::BookText) {
+pub fn layout_ui(ui: &mut egui::Ui, state: &mut NormalMapState, text: &texel_core::words::book_text::BookText) {
     let options = &mut state.normal_map;
     if ui.radio(options.layout == NormalMapLayout::Book, text.layout_book).clicked() {
         options.layout = NormalMapLayout::Book;

@@ -9,12 +9,14 @@ use crate::ch09::address_modes::{AddressLayout, AddressModesState, FIVE_UP};
 use bytemuck::{Pod, Zeroable};
 use texel_core::d3d12_sampler::SamplerDesc;
 use texel_core::lab::address_texture;
+use texel_core::lecture::code_path::{CodeFacts, Demo};
 use texel_core::mip::{ColorSpace, MipChain};
+use texel_render::caps::{Code, IMAGE_FILES, OpenFiles, Overlay};
 use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
 use texel_render::gpu;
 use texel_render::sampling::{SampledBinding, SamplerCache, plan_for};
-use texel_render::scene::{FlipLimits, FrameInfo, GoldenState, Goldens, IMAGE_FILES, Label, Scene, SceneEntry};
+use texel_render::scene::{Caps, FlipLimits, FrameInfo, GoldenState, Goldens, Label, Scene, SceneEntry};
 use texel_render::target::RenderTarget;
 use texel_render::unlit;
 use wgpu::util::DeviceExt;
@@ -36,7 +38,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(AddressModesScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<AddressModesState>,
     shader_source,
-    demo: texel_core::lecture::code_path::Demo::Crate,
+    demo: Demo::Crate,
     goldens: Goldens::new(&[
         GoldenState::new("wrap", &[]),
         GoldenState::new("mirror", &["sampler.address_u=mirror", "sampler.address_v=mirror"]),
@@ -184,43 +186,8 @@ impl AddressModesScene {
 impl Scene for AddressModesScene {
     texel_render::scene_state!(state);
 
-    fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
-        Some(&mut self.state)
-    }
-
-    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
-        (self.panels.first().map(|panel| panel.texture.texture().facts(0, 1)))
-            .map(texel_core::lecture::code_path::CodeFacts::crate_demo)
-    }
-
-    fn labels(&self, width: u32, height: u32) -> Vec<Label> {
-        if self.state.layout != AddressLayout::FiveUp {
-            return Vec::new();
-        }
-        layout(&self.state, width, height)
-            .iter()
-            .zip(FIVE_UP)
-            .map(|([x, y, side], mode)| Label {
-                at: [(x + side / 2.0) / width as f32, (y + side) / height as f32 + FIVE_UP_LABEL_GAP / 2.0],
-                text: mode.d3d12_name().trim_start_matches("D3D12_TEXTURE_ADDRESS_MODE_").to_owned(),
-            })
-            .collect()
-    }
-
-    fn accepted_files(&self) -> Option<&'static str> {
-        Some(IMAGE_FILES)
-    }
-
-    texel_render::inspectable!();
-
-    /// A PNG, JPEG or DDS file replaces the letter texture on every quad.
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
-        let (texture, what) = texel_render::texture_file::open_colour(gpu, SCENE, name, bytes)?;
-        for panel in &mut self.panels {
-            panel.texture.set_texture(texture.clone());
-        }
-        self.cpu_chain = None;
-        Ok(format!("{what} is now the quads' texture"))
+    fn caps(&mut self) -> Caps<'_> {
+        Caps::of(self).inspect().code().files().overlay().into()
     }
 
     fn render(
@@ -249,3 +216,43 @@ impl Scene for AddressModesScene {
         }
     }
 }
+
+impl Code for AddressModesScene {
+    fn code_facts(&self) -> Option<CodeFacts> {
+        (self.panels.first().map(|panel| panel.texture.texture().facts(0, 1))).map(CodeFacts::crate_demo)
+    }
+}
+
+impl OpenFiles for AddressModesScene {
+    fn accepted_files(&self) -> &'static str {
+        IMAGE_FILES
+    }
+
+    /// A PNG, JPEG or DDS file replaces the letter texture on every quad.
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+        let (texture, what) = texel_render::texture_file::open_colour(gpu, SCENE, name, bytes)?;
+        for panel in &mut self.panels {
+            panel.texture.set_texture(texture.clone());
+        }
+        self.cpu_chain = None;
+        Ok(format!("{what} is now the quads' texture"))
+    }
+}
+
+impl Overlay for AddressModesScene {
+    fn labels(&self, width: u32, height: u32) -> Vec<Label> {
+        if self.state.layout != AddressLayout::FiveUp {
+            return Vec::new();
+        }
+        layout(&self.state, width, height)
+            .iter()
+            .zip(FIVE_UP)
+            .map(|([x, y, side], mode)| Label {
+                at: [(x + side / 2.0) / width as f32, (y + side) / height as f32 + FIVE_UP_LABEL_GAP / 2.0],
+                text: mode.d3d12_name().trim_start_matches("D3D12_TEXTURE_ADDRESS_MODE_").to_owned(),
+            })
+            .collect()
+    }
+}
+
+texel_render::inspectable!(AddressModesScene);

@@ -3,12 +3,14 @@
 use crate::ch09::crate_box::CrateState;
 use glam::Mat4;
 use texel_core::geometry::create_subdivided_box;
-use texel_core::lecture::book_text::BookText;
+use texel_core::lecture::code_path::Demo;
+use texel_core::words::book_text::BookText;
+use texel_render::caps::BookNotes;
 use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
 use texel_render::lit::GpuMesh;
 use texel_render::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject};
-use texel_render::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
+use texel_render::scene::{Caps, FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use texel_render::target::RenderTarget;
 
 /// 512 texels a side: enough that point sampling shows single texels up
@@ -30,7 +32,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(CrateScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<CrateState>,
     shader_source: texel_render::lit::chapter_9_source,
-    demo: texel_core::lecture::code_path::Demo::Crate,
+    demo: Demo::Crate,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
         GoldenState::new("srgb-correct", &["colour_space=srgb_correct"]),
@@ -82,28 +84,8 @@ impl CrateScene {
 impl Scene for CrateScene {
     texel_render::scene_state!(state);
 
-    fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {
-        vec![text.follows_book]
-    }
-
-    fn sampler_note(&self, text: &'static BookText) -> Option<&'static str> {
-        Some(text.crate_sampler_note)
-    }
-
-    fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
-        LINKS
-    }
-
-    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
-        texel_render::scene::lit_code_facts(self, ENTRY.demo)
-    }
-
-    fn lit_world(&self) -> Option<&LitWorld> {
-        Some(&self.world)
-    }
-
-    fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
-        Some(&mut self.world)
+    fn caps(&mut self) -> Caps<'_> {
+        Caps::of(self).lit().files().book().into()
     }
 
     fn render(
@@ -114,5 +96,19 @@ impl Scene for CrateScene {
         frame: FrameInfo,
     ) {
         self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
+    }
+}
+
+texel_render::lit_scene!(CrateScene, LINKS, ENTRY.demo);
+
+texel_render::lit_files!(CrateScene);
+
+impl BookNotes for CrateScene {
+    fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {
+        vec![text.follows_book]
+    }
+
+    fn sampler_note(&self, text: &'static BookText) -> Option<&'static str> {
+        Some(text.crate_sampler_note)
     }
 }

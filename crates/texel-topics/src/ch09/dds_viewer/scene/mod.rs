@@ -8,14 +8,15 @@ use bytemuck::{Pod, Zeroable};
 use texel_core::dds::{
     CUBE_FACE_NAMES, DdsFile, DdsInfo, DdsLimits, EncodeFormat, EncodeOptions, encode_dds, mip_dimension,
 };
-use texel_core::lecture::dds_text::{self, DdsText};
-use texel_core::lecture::template::fill;
-use texel_core::scenes::AnyState;
+use texel_core::lecture::code_path::{CodeFacts, Demo};
+use texel_core::words::dds_text::{self, DdsText};
+use texel_core::words::template::fill;
+use texel_render::caps::{Code, FitState, OpenFiles, Options};
 use texel_render::context::GpuContext;
 use texel_render::dds_upload::{CpuReason, UploadPath};
 use texel_render::error::RenderError;
 use texel_render::gpu;
-use texel_render::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
+use texel_render::scene::{Caps, FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use texel_render::target::RenderTarget;
 use texel_render::unlit;
 use wgpu::util::DeviceExt;
@@ -31,7 +32,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(DdsViewerScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<DdsViewState>,
     shader_source,
-    demo: texel_core::lecture::code_path::Demo::Crate,
+    demo: Demo::Crate,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
         GoldenState::new("mip-3-zoom-8-grid", &["mip=3", "zoom=8"]),
@@ -314,77 +315,8 @@ impl DdsViewerScene {
 impl Scene for DdsViewerScene {
     texel_render::scene_state!(options.facet.state);
 
-    fn set_state(&mut self, state: &dyn AnyState) {
-        self.options.facet.state.copy_from(state);
-        self.options.facet.state.clamp_to(&self.file);
-    }
-
-    /// The open file, as the book would load it (the viewer itself shows a CPU decode).
-    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
-        use texel_core::lecture::code_path::{CodeFacts, SrvDimension, TextureFacts};
-        let facet = &self.options.facet;
-        let info = &facet.info;
-        let state = &facet.state;
-        let (dimension, shown_layer) = if info.is_volume {
-            (SrvDimension::Texture3D { depth: info.depth }, state.slice)
-        } else if info.is_cube && info.array_size > 1 {
-            (SrvDimension::TextureCubeArray { cubes: info.array_size }, state.layer)
-        } else if info.is_cube {
-            (SrvDimension::TextureCube, 0)
-        } else if info.array_size > 1 {
-            (SrvDimension::Texture2DArray { array_size: info.array_size }, state.layer)
-        } else if info.dimension == "1D" {
-            (SrvDimension::Texture1D, 0)
-        } else {
-            (SrvDimension::Texture2D, 0)
-        };
-        Some(CodeFacts::crate_demo(TextureFacts {
-            name: facet.name.split(' ').next().unwrap_or("texture").to_owned(),
-            dxgi_format: info.format.to_string(),
-            wgpu_format: format!("{:?}", facet.gpu_format),
-            width: info.width,
-            height: info.height,
-            mip_levels: info.mip_levels,
-            heap_index: 0,
-            heap_size: 1,
-            dimension,
-            shown_layer,
-        }))
-    }
-
-    fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
-        self.options.facet.showing = self.options.facet.showing_in(&dds_text::EN);
-        Some(&mut self.options)
-    }
-
-    fn accepted_files(&self) -> Option<&'static str> {
-        Some(".dds")
-    }
-
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
-        match DdsFile::parse_owned(bytes, &DdsLimits::default()) {
-            Ok(file) => {
-                let info = file.info();
-                let summary = format!(
-                    "opened {name}: {} {} x {} x {}, {} mips, {} layer(s)",
-                    info.format, info.width, info.height, info.depth, info.mip_levels, info.array_size
-                );
-                let state = DdsViewState {
-                    channels: self.options.facet.state.channels,
-                    texel_grid: self.options.facet.state.texel_grid,
-                    ..DdsViewState::default()
-                };
-                self.options = DdsViewerOptions::new(gpu, name, &file, state, false);
-                self.file = file;
-                self.generation += 1;
-                Ok(summary)
-            }
-            Err(err) => {
-                let message = format!("{name} could not be opened: {err}");
-                self.options.facet.error = Some(message.clone());
-                Err(RenderError::FileNotAccepted(message))
-            }
-        }
+    fn caps(&mut self) -> Caps<'_> {
+        Caps::of(self).code().files().options().fit().into()
     }
 
     fn render(
@@ -425,10 +357,91 @@ impl Scene for DdsViewerScene {
     }
 }
 
+impl Code for DdsViewerScene {
+    /// The open file, as the book would load it (the viewer itself shows a CPU decode).
+    fn code_facts(&self) -> Option<CodeFacts> {
+        use texel_core::lecture::code_path::{SrvDimension, TextureFacts};
+        let facet = &self.options.facet;
+        let info = &facet.info;
+        let state = &facet.state;
+        let (dimension, shown_layer) = if info.is_volume {
+            (SrvDimension::Texture3D { depth: info.depth }, state.slice)
+        } else if info.is_cube && info.array_size > 1 {
+            (SrvDimension::TextureCubeArray { cubes: info.array_size }, state.layer)
+        } else if info.is_cube {
+            (SrvDimension::TextureCube, 0)
+        } else if info.array_size > 1 {
+            (SrvDimension::Texture2DArray { array_size: info.array_size }, state.layer)
+        } else if info.dimension == "1D" {
+            (SrvDimension::Texture1D, 0)
+        } else {
+            (SrvDimension::Texture2D, 0)
+        };
+        Some(CodeFacts::crate_demo(TextureFacts {
+            name: facet.name.split(' ').next().unwrap_or("texture").to_owned(),
+            dxgi_format: info.format.to_string(),
+            wgpu_format: format!("{:?}", facet.gpu_format),
+            width: info.width,
+            height: info.height,
+            mip_levels: info.mip_levels,
+            heap_index: 0,
+            heap_size: 1,
+            dimension,
+            shown_layer,
+        }))
+    }
+}
+
+impl OpenFiles for DdsViewerScene {
+    fn accepted_files(&self) -> &'static str {
+        ".dds"
+    }
+
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+        match DdsFile::parse_owned(bytes, &DdsLimits::default()) {
+            Ok(file) => {
+                let info = file.info();
+                let summary = format!(
+                    "opened {name}: {} {} x {} x {}, {} mips, {} layer(s)",
+                    info.format, info.width, info.height, info.depth, info.mip_levels, info.array_size
+                );
+                let state = DdsViewState {
+                    channels: self.options.facet.state.channels,
+                    texel_grid: self.options.facet.state.texel_grid,
+                    ..DdsViewState::default()
+                };
+                self.options = DdsViewerOptions::new(gpu, name, &file, state, false);
+                self.file = file;
+                self.generation += 1;
+                Ok(summary)
+            }
+            Err(err) => {
+                let message = format!("{name} could not be opened: {err}");
+                self.options.facet.error = Some(message.clone());
+                Err(RenderError::FileNotAccepted(message))
+            }
+        }
+    }
+}
+
+impl Options for DdsViewerScene {
+    fn options(&mut self) -> &mut dyn std::any::Any {
+        self.options.facet.showing = self.options.facet.showing_in(&dds_text::EN);
+        &mut self.options
+    }
+}
+
+impl FitState for DdsViewerScene {
+    fn fit_state(&mut self) {
+        self.options.facet.state.clamp_to(&self.file);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use texel_core::lecture::dds_text::{EN, KO};
+    use texel_core::words::dds_text::EN;
+    use texel_core::words::dds_text_ko::KO;
 
     fn facet(sample: &str, state: DdsViewState) -> DdsViewerFacet {
         let bytes = texel_core::dds::samples::generate(sample).expect("sample");

@@ -9,12 +9,14 @@ mod inspect;
 use crate::ch09::filtering::{FilteringState, FilteringTexture};
 use bytemuck::{Pod, Zeroable};
 use texel_core::lab::{checker_chain, coloured_mips, magnification_texture};
+use texel_core::lecture::code_path::{CodeFacts, Demo};
 use texel_core::mip::{ColorSpace, MipChain};
+use texel_render::caps::{Code, IMAGE_FILES, OpenFiles};
 use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
 use texel_render::gpu;
 use texel_render::sampling::{SampledBinding, SampledTexture, SamplerCache, plan_for};
-use texel_render::scene::{FlipLimits, FrameInfo, GoldenState, Goldens, IMAGE_FILES, Scene, SceneEntry};
+use texel_render::scene::{Caps, FlipLimits, FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use texel_render::target::RenderTarget;
 use texel_render::unlit;
 use wgpu::util::DeviceExt;
@@ -41,7 +43,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(FilteringScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<FilteringState>,
     shader_source,
-    demo: texel_core::lecture::code_path::Demo::Crate,
+    demo: Demo::Crate,
     goldens: Goldens::new(&[
         GoldenState::new("trilinear", &[]),
         GoldenState::new("point", &["sampler.filter=MIN_MAG_MIP_POINT"]),
@@ -174,29 +176,8 @@ impl FilteringScene {
 impl Scene for FilteringScene {
     texel_render::scene_state!(state);
 
-    fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
-        Some(&mut self.state)
-    }
-
-    /// The ground plane's texture (the close-up's is the second SRV).
-    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
-        (Some(self.plane.texture().facts(0, 2))).map(texel_core::lecture::code_path::CodeFacts::crate_demo)
-    }
-
-    fn accepted_files(&self) -> Option<&'static str> {
-        Some(IMAGE_FILES)
-    }
-
-    texel_render::inspectable!();
-
-    /// A PNG, JPEG or DDS file on the ground plane.
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
-        let (texture, what) = texel_render::texture_file::open_colour(gpu, SCENE, name, bytes)?;
-        self.opened = Some(texture);
-        self.state.texture = FilteringTexture::Opened;
-        // Shown afresh even if an opened file was already on the plane.
-        self.shown_texture = None;
-        Ok(format!("{what} is now on the ground plane"))
+    fn caps(&mut self) -> Caps<'_> {
+        Caps::of(self).inspect().code().files().into()
     }
 
     fn render(
@@ -237,3 +218,28 @@ impl Scene for FilteringScene {
         }
     }
 }
+
+impl Code for FilteringScene {
+    /// The ground plane's texture (the close-up's is the second SRV).
+    fn code_facts(&self) -> Option<CodeFacts> {
+        (Some(self.plane.texture().facts(0, 2))).map(CodeFacts::crate_demo)
+    }
+}
+
+impl OpenFiles for FilteringScene {
+    fn accepted_files(&self) -> &'static str {
+        IMAGE_FILES
+    }
+
+    /// A PNG, JPEG or DDS file on the ground plane.
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+        let (texture, what) = texel_render::texture_file::open_colour(gpu, SCENE, name, bytes)?;
+        self.opened = Some(texture);
+        self.state.texture = FilteringTexture::Opened;
+        // Shown afresh even if an opened file was already on the plane.
+        self.shown_texture = None;
+        Ok(format!("{what} is now on the ground plane"))
+    }
+}
+
+texel_render::inspectable!(FilteringScene);

@@ -4,15 +4,17 @@
 use crate::ch09::hills_waves::{BOOK_BOX, HillsWavesState};
 use glam::{Mat4, Vec3};
 use texel_core::geometry::{create_grid, create_hills, create_subdivided_box};
-use texel_core::lecture::book_text::BookText;
+use texel_core::lecture::code_path::Demo;
 use texel_core::mesh::Vertex;
 use texel_core::waves::{WaveParams, Waves};
+use texel_core::words::book_text::BookText;
+use texel_render::caps::{Animated, BookNotes, Hover};
 use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
-use texel_render::grid_overlay::GridOverlay;
+use texel_render::grid_overlay::{GridMesh, GridOverlay};
 use texel_render::lit::GpuMesh;
 use texel_render::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject};
-use texel_render::scene::{FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
+use texel_render::scene::{Caps, FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use texel_render::target::RenderTarget;
 
 /// Tiling textures repeat 5x, so 256 texels keep them sharp at the demo's distance.
@@ -38,7 +40,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(HillsWavesScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<HillsWavesState>,
     shader_source: texel_render::lit::chapter_9_source,
-    demo: texel_core::lecture::code_path::Demo::TexWaves,
+    demo: Demo::TexWaves,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
         GoldenState::new("srgb-correct", &["colour_space=srgb_correct"]),
@@ -116,7 +118,17 @@ impl HillsWavesScene {
             },
         ];
         let world = LitWorld::new(gpu, SCENE, meshes, materials()?, objects);
-        let grid = GridOverlay::new(gpu, SCENE, &world, land, (LAND_M, LAND_N), Mat4::IDENTITY, ("land", "grass"));
+        let grid = GridOverlay::new(
+            gpu,
+            SCENE,
+            &world,
+            GridMesh {
+                mesh: land,
+                size: (LAND_M, LAND_N),
+                world_from_object: Mat4::IDENTITY,
+                names: ("land", "grass"),
+            },
+        );
         let simulated_for = (state.seed, state.disturbances, state.waves);
         Ok(Self { state, world, grid, waves, simulated: 0, simulated_for, vertices, upload_pending: false })
     }
@@ -157,49 +169,13 @@ impl HillsWavesScene {
         self.simulated = 0;
         self.upload_pending = true;
     }
-
-    /// CPU cost of the water alone (the benchmark measures it).
-    pub fn waves_mut(&mut self) -> &mut Waves {
-        &mut self.waves
-    }
 }
 
 impl Scene for HillsWavesScene {
     texel_render::scene_state!(state);
 
-    fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {
-        vec![text.follows_slide, text.box_note]
-    }
-
-    fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
-        LINKS
-    }
-
-    fn is_animated(&self) -> bool {
-        true
-    }
-
-    fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
-        Some(&mut self.state)
-    }
-
-    fn inspect(&self, at: [f32; 2], aspect: f32, time: f32) -> Vec<(String, String)> {
-        if !self.state.grid_uv {
-            return Vec::new();
-        }
-        self.grid.inspect(&self.state.view, at, aspect, time)
-    }
-    /// The book's TexWaves demo's code.
-    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
-        texel_render::scene::lit_code_facts(self, ENTRY.demo)
-    }
-
-    fn lit_world(&self) -> Option<&LitWorld> {
-        Some(&self.world)
-    }
-
-    fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
-        Some(&mut self.world)
+    fn caps(&mut self) -> Caps<'_> {
+        Caps::of(self).lit().files().book().hover().animated().into()
     }
 
     fn render(
@@ -225,3 +201,28 @@ impl Scene for HillsWavesScene {
         }
     }
 }
+
+texel_render::lit_scene!(HillsWavesScene, LINKS, ENTRY.demo);
+
+impl BookNotes for HillsWavesScene {
+    fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {
+        vec![text.follows_slide, text.box_note]
+    }
+}
+
+impl Hover for HillsWavesScene {
+    fn hover(&self, at: [f32; 2], aspect: f32, time: f32) -> Vec<(String, String)> {
+        if !self.state.grid_uv {
+            return Vec::new();
+        }
+        self.grid.inspect(&self.state.view, at, aspect, time)
+    }
+}
+
+impl Animated for HillsWavesScene {
+    fn is_animated(&self) -> bool {
+        true
+    }
+}
+
+texel_render::lit_files!(HillsWavesScene);

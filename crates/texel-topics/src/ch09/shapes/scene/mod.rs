@@ -5,13 +5,15 @@
 use crate::ch09::shapes::ShapesState;
 use glam::{Mat4, Vec3};
 use texel_core::geometry::{create_cylinder, create_grid, create_sphere, create_subdivided_box};
-use texel_core::lecture::book_text::BookText;
+use texel_core::lecture::code_path::Demo;
+use texel_core::words::book_text::BookText;
+use texel_render::caps::{BookNotes, Hover};
 use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
-use texel_render::grid_overlay::GridOverlay;
+use texel_render::grid_overlay::{GridMesh, GridOverlay};
 use texel_render::lit::GpuMesh;
 use texel_render::lit_world::{LitWorld, WorldFrame, WorldMaterial, WorldObject};
-use texel_render::scene::{FlipLimits, FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
+use texel_render::scene::{Caps, FlipLimits, FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use texel_render::target::RenderTarget;
 
 const TEXTURE_SIZE: u32 = 256;
@@ -32,7 +34,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(ShapesScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<ShapesState>,
     shader_source: texel_render::lit::chapter_9_source,
-    demo: texel_core::lecture::code_path::Demo::TexColumns,
+    demo: Demo::TexColumns,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]).gpu_limits(ONE_LEVEL_GPU_LIMITS),
         GoldenState::new("srgb-correct", &["colour_space=srgb_correct"]).gpu_limits(ONE_LEVEL_GPU_LIMITS),
@@ -99,7 +101,17 @@ impl ShapesScene {
             }
         }
         let world = LitWorld::new(gpu, "shapes", meshes, materials, objects);
-        let grid = GridOverlay::new(gpu, "shapes", &world, grid, (GRID_M, GRID_N), Mat4::IDENTITY, ("grid", "tile0"));
+        let grid = GridOverlay::new(
+            gpu,
+            "shapes",
+            &world,
+            GridMesh {
+                mesh: grid,
+                size: (GRID_M, GRID_N),
+                world_from_object: Mat4::IDENTITY,
+                names: ("grid", "tile0"),
+            },
+        );
         Ok(Self { state: ShapesState::default(), world, grid })
     }
 }
@@ -107,36 +119,8 @@ impl ShapesScene {
 impl Scene for ShapesScene {
     texel_render::scene_state!(state);
 
-    fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {
-        vec![text.follows_book]
-    }
-
-    fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
-        LINKS
-    }
-
-    fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
-        Some(&mut self.state)
-    }
-
-    fn inspect(&self, at: [f32; 2], aspect: f32, time: f32) -> Vec<(String, String)> {
-        if !self.state.grid_uv {
-            return Vec::new();
-        }
-        self.grid.inspect(&self.state.view, at, aspect, time)
-    }
-
-    /// The book's TexColumns demo's code.
-    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
-        texel_render::scene::lit_code_facts(self, ENTRY.demo)
-    }
-
-    fn lit_world(&self) -> Option<&LitWorld> {
-        Some(&self.world)
-    }
-
-    fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
-        Some(&mut self.world)
+    fn caps(&mut self) -> Caps<'_> {
+        Caps::of(self).lit().files().book().hover().into()
     }
 
     fn render(
@@ -152,3 +136,22 @@ impl Scene for ShapesScene {
         }
     }
 }
+
+texel_render::lit_scene!(ShapesScene, LINKS, ENTRY.demo);
+
+impl BookNotes for ShapesScene {
+    fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {
+        vec![text.follows_book]
+    }
+}
+
+impl Hover for ShapesScene {
+    fn hover(&self, at: [f32; 2], aspect: f32, time: f32) -> Vec<(String, String)> {
+        if !self.state.grid_uv {
+            return Vec::new();
+        }
+        self.grid.inspect(&self.state.view, at, aspect, time)
+    }
+}
+
+texel_render::lit_files!(ShapesScene);

@@ -1,39 +1,19 @@
-//! The Texture coordinates scene's texel inspector: the triangle drawn
-//! again with `fs_inspect` through the inspection pass (one frame uniform
-//! per group of words, with the zoom onto the pixel), and the report with
-//! the CPU reference at the interpolated (u, v).
+//! The Texture coordinates scene's texel inspector (texel-render's unlit
+//! inspector): the triangle drawn again with `fs_inspect`, and the report
+//! with the CPU reference at the interpolated (u, v).
 
 use super::{FrameUniform, SCENE, TextureCoordinatesScene};
+use std::borrow::Cow;
 use texel_core::inspect::{INSPECT_MODES, Report};
 use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
 use texel_render::gpu;
-use texel_render::inspect_pass::{InspectTarget, PendingPixel, zoom_onto};
+use texel_render::inspect_pass::{PendingPixel, opened_file_has_no_cpu_copy};
 use texel_render::sampling::plan_for;
 use texel_render::unlit;
+use texel_render::unlit_inspect::{InspectDraw, Sampled, UnlitInspector, report};
 
-pub(super) struct Inspector {
-    pipeline: wgpu::RenderPipeline,
-    frames: Vec<(wgpu::Buffer, wgpu::BindGroup)>,
-    target: InspectTarget,
-}
-
-impl Inspector {
-    fn new(gpu: &GpuContext, scene: &TextureCoordinatesScene) -> Self {
-        let label = |what: &str| gpu::label(SCENE, what);
-        let layouts = [&scene.frame_layout, &scene.texture_layout];
-        let pipeline =
-            unlit::inspect_pipeline(gpu, &label("inspect::pipeline"), &scene.module, &layouts, "vs_main", false);
-        let frames = texel_render::inspect_pass::mode_uniforms(
-            gpu,
-            SCENE,
-            "frame",
-            &scene.frame_layout,
-            &FrameUniform::default(),
-        );
-        Self { pipeline, frames, target: InspectTarget::new(gpu, SCENE) }
-    }
-}
+pub(super) type Inspector = UnlitInspector<FrameUniform>;
 
 impl TextureCoordinatesScene {
     pub(super) fn start_inspection(
@@ -43,23 +23,20 @@ impl TextureCoordinatesScene {
         pixel: [u32; 2],
     ) -> Option<PendingPixel> {
         if self.inspector.is_none() {
-            self.inspector = Some(Inspector::new(gpu, self));
+            let layouts = [&self.frame_layout, &self.texture_layout];
+            let label = gpu::label(SCENE, "inspect::pipeline");
+            let pipeline = unlit::inspect_pipeline(gpu, &label, &self.module, &layouts, "vs_main", false);
+            self.inspector = Some(UnlitInspector::new(gpu, SCENE, vec![pipeline], &self.frame_layout));
         }
         let frame = self.frame_uniform(size);
-        let zoom = zoom_onto(pixel, size).to_cols_array_2d();
         let plan = plan_for(&gpu.caps, &self.state.sampler);
-        let inspector = self.inspector.as_ref()?;
-        for (mode, (buffer, _)) in inspector.frames.iter().enumerate() {
-            let uniform = FrameUniform { options: [frame.options[0], frame.options[1], mode as u32, 0], zoom, ..frame };
-            gpu.queue.write_buffer(buffer, 0, bytemuck::bytes_of(&uniform));
-        }
         let textures = self.texture.bind_group(&plan.native)?;
-        Some(inspector.target.run(gpu, pixel, size, |pass, mode| {
-            let Some((_, frame)) = inspector.frames.get(mode) else { return };
-            pass.set_pipeline(&inspector.pipeline);
-            pass.set_bind_group(0, frame, &[]);
-            pass.set_bind_group(1, textures, &[]);
-            pass.draw(0..3, 0..1);
+        let draws = [InspectDraw { pipeline: 0, textures, vertices: 0..3 }];
+        let inspector = self.inspector.as_mut()?;
+        Some(inspector.run(gpu, size, pixel, &draws, |_, mode, zoom| FrameUniform {
+            options: [frame.options[0], frame.options[1], mode, 0],
+            zoom: zoom.to_cols_array_2d(),
+            ..frame
         }))
     }
 
@@ -68,18 +45,16 @@ impl TextureCoordinatesScene {
         pending: &PendingPixel,
         words: &[[u32; 4]; INSPECT_MODES],
     ) -> Result<Option<Report>, RenderError> {
-        let Some(data) = texel_render::inspect_pass::pixel_data(words) else { return Ok(None) };
-        if self.opened {
-            return Err(texel_render::inspect_pass::opened_file_has_no_cpu_copy());
-        }
-        let context = texel_core::inspect::Context {
-            object: "triangle",
-            material_name: "letter texture",
-            texture: &self.cpu_texture,
-            srgb: true,
-            sampler: &self.state.sampler,
-            lighting: None,
-        };
-        texel_render::inspect_pass::report(pending, data, &context)
+        report(pending, words, |_| {
+            if self.opened {
+                return Err(opened_file_has_no_cpu_copy());
+            }
+            Ok(Sampled {
+                object: Cow::Borrowed("triangle"),
+                material: "letter texture",
+                texture: Cow::Borrowed(&self.cpu_texture),
+                sampler: self.state.sampler,
+            })
+        })
     }
 }

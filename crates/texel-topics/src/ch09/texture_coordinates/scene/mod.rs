@@ -10,12 +10,14 @@ use crate::ch09::texture_coordinates::{TEXTURE_SIZE, TextureCoordinatesState, te
 use bytemuck::{Pod, Zeroable};
 use texel_core::d3d12_sampler::Texture2d;
 use texel_core::lab::address_texture;
+use texel_core::lecture::code_path::{CodeFacts, Demo};
 use texel_core::mip::{ColorSpace, MipChain};
+use texel_render::caps::{Code, Hover, IMAGE_FILES, OpenFiles, Overlay, Pointer};
 use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
 use texel_render::gpu;
 use texel_render::sampling::{SampledBinding, SamplerCache, plan_for};
-use texel_render::scene::{FrameInfo, GoldenState, Goldens, IMAGE_FILES, Label, Scene, SceneEntry};
+use texel_render::scene::{Caps, FrameInfo, GoldenState, Goldens, Label, Scene, SceneEntry};
 use texel_render::target::RenderTarget;
 use texel_render::unlit;
 use wgpu::util::DeviceExt;
@@ -29,7 +31,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(TextureCoordinatesScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<TextureCoordinatesState>,
     shader_source,
-    demo: texel_core::lecture::code_path::Demo::Crate,
+    demo: Demo::Crate,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
         GoldenState::new("affine", &["perspective=false"]),
@@ -150,73 +152,8 @@ fn fmt3(v: [f32; 3]) -> String {
 impl Scene for TextureCoordinatesScene {
     texel_render::scene_state!(state);
 
-    fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
-        Some(&mut self.state)
-    }
-
-    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
-        (Some(self.texture.texture().facts(0, 1))).map(texel_core::lecture::code_path::CodeFacts::crate_demo)
-    }
-
-    fn accepted_files(&self) -> Option<&'static str> {
-        Some(IMAGE_FILES)
-    }
-
-    /// A PNG, JPEG or DDS file on the triangle (the probe's CPU samples keep the built-in texture).
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
-        let (texture, what) = texel_render::texture_file::open_colour(gpu, SCENE, name, bytes)?;
-        self.texture.set_texture(texture);
-        self.opened = true;
-        Ok(format!("{what} is now on the triangle"))
-    }
-
-    texel_render::inspectable!();
-
-    fn drag(&mut self, from: [f32; 2], to: [f32; 2], size: [f32; 2], start: bool) -> bool {
-        if start {
-            self.dragging = self.state.handle_at(from, size[0], size[1], GRAB_RADIUS);
-        }
-        match self.dragging {
-            Some(handle) => {
-                self.state.move_handle(handle, to);
-                true
-            }
-            None => false,
-        }
-    }
-
-    fn inspect(&self, at: [f32; 2], aspect: f32, _time: f32) -> Vec<(String, String)> {
-        let mut probe = self.state.clone();
-        probe.point = at;
-        let Some(p) = probe.probe(aspect, 1.0, &self.cpu_texture) else { return Vec::new() };
-        if !p.inside {
-            return Vec::new();
-        }
-        vec![
-            ("barycentric (screen)".to_owned(), fmt3(p.screen_weights)),
-            ("weights used".to_owned(), fmt3(p.weights)),
-            ("(u, v)".to_owned(), format!("({:.4}, {:.4})", p.uv[0], p.uv[1])),
-            (
-                "texel".to_owned(),
-                format!(
-                    "({:.2}, {:.2}) -> ({}, {})",
-                    p.texel_coordinate[0], p.texel_coordinate[1], p.texel[0], p.texel[1]
-                ),
-            ),
-        ]
-    }
-
-    fn labels(&self, width: u32, height: u32) -> Vec<Label> {
-        let _ = (width, height);
-        self.state
-            .vertices
-            .iter()
-            .enumerate()
-            .map(|(i, v)| Label {
-                at: [v.position[0], (v.position[1] + 0.04).min(0.98)],
-                text: format!("p{i} uv ({:.2}, {:.2}) w {:.1}", v.uv[0], v.uv[1], v.depth),
-            })
-            .collect()
+    fn caps(&mut self) -> Caps<'_> {
+        Caps::of(self).inspect().code().files().hover().pointer().overlay().into()
     }
 
     fn render(
@@ -243,3 +180,78 @@ impl Scene for TextureCoordinatesScene {
         pass.draw(0..3, 0..1);
     }
 }
+
+impl Code for TextureCoordinatesScene {
+    fn code_facts(&self) -> Option<CodeFacts> {
+        (Some(self.texture.texture().facts(0, 1))).map(CodeFacts::crate_demo)
+    }
+}
+
+impl OpenFiles for TextureCoordinatesScene {
+    fn accepted_files(&self) -> &'static str {
+        IMAGE_FILES
+    }
+
+    /// A PNG, JPEG or DDS file on the triangle (the probe's CPU samples keep the built-in texture).
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+        let (texture, what) = texel_render::texture_file::open_colour(gpu, SCENE, name, bytes)?;
+        self.texture.set_texture(texture);
+        self.opened = true;
+        Ok(format!("{what} is now on the triangle"))
+    }
+}
+
+impl Hover for TextureCoordinatesScene {
+    fn hover(&self, at: [f32; 2], aspect: f32, _time: f32) -> Vec<(String, String)> {
+        let mut probe = self.state.clone();
+        probe.point = at;
+        let Some(p) = probe.probe(aspect, 1.0, &self.cpu_texture) else { return Vec::new() };
+        if !p.inside {
+            return Vec::new();
+        }
+        vec![
+            ("barycentric (screen)".to_owned(), fmt3(p.screen_weights)),
+            ("weights used".to_owned(), fmt3(p.weights)),
+            ("(u, v)".to_owned(), format!("({:.4}, {:.4})", p.uv[0], p.uv[1])),
+            (
+                "texel".to_owned(),
+                format!(
+                    "({:.2}, {:.2}) -> ({}, {})",
+                    p.texel_coordinate[0], p.texel_coordinate[1], p.texel[0], p.texel[1]
+                ),
+            ),
+        ]
+    }
+}
+
+impl Pointer for TextureCoordinatesScene {
+    fn drag(&mut self, from: [f32; 2], to: [f32; 2], size: [f32; 2], start: bool) -> bool {
+        if start {
+            self.dragging = self.state.handle_at(from, size[0], size[1], GRAB_RADIUS);
+        }
+        match self.dragging {
+            Some(handle) => {
+                self.state.move_handle(handle, to);
+                true
+            }
+            None => false,
+        }
+    }
+}
+
+impl Overlay for TextureCoordinatesScene {
+    fn labels(&self, width: u32, height: u32) -> Vec<Label> {
+        let _ = (width, height);
+        self.state
+            .vertices
+            .iter()
+            .enumerate()
+            .map(|(i, v)| Label {
+                at: [v.position[0], (v.position[1] + 0.04).min(0.98)],
+                text: format!("p{i} uv ({:.2}, {:.2}) w {:.1}", v.uv[0], v.uv[1], v.depth),
+            })
+            .collect()
+    }
+}
+
+texel_render::inspectable!(TextureCoordinatesScene);

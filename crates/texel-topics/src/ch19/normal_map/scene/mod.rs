@@ -20,11 +20,13 @@ use crate::ch19::normal_map::{CameraMode, NormalMapLayout, NormalMapOptions, Nor
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 use layout::{BRICKS, MATERIALS, layout_of};
-use texel_core::lecture::book_text::BookText;
+use texel_core::lecture::code_path::{CodeFacts, Demo};
 use texel_core::mesh::MeshData;
 use texel_core::mip::ColorSpace;
 use texel_core::normal_map::NormalMapError;
 use texel_core::tbn::TbnVertex;
+use texel_core::words::book_text::BookText;
+use texel_render::caps::{Animated, BookNotes, Code, Hover, IMAGE_FILES, Lit, OpenFiles, Pointer};
 use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
 use texel_render::gpu;
@@ -32,7 +34,7 @@ use texel_render::lit::{GpuMesh, LitShader, UniformBuffer};
 use texel_render::lit_world::{LitWorld, WorldFrame, WorldMaterial};
 use texel_render::material_texture::TextureSource;
 use texel_render::sampling::SampledTexture;
-use texel_render::scene::{FlipLimits, FrameInfo, GoldenState, Goldens, IMAGE_FILES, Scene, SceneEntry};
+use texel_render::scene::{Caps, FlipLimits, FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use texel_render::target::RenderTarget;
 use wgpu::util::DeviceExt;
 
@@ -59,7 +61,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
     create: |gpu| Ok(Box::new(NormalMapScene::new(gpu)?)),
     default_state: texel_core::scenes::default_json::<NormalMapState>,
     shader_source,
-    demo: texel_core::lecture::code_path::Demo::NormalMap,
+    demo: Demo::NormalMap,
     goldens: Goldens::new(&[
         GoldenState::new("default", &[]),
         GoldenState::new("book-flat", &["normal_map.enabled=false"]),
@@ -288,7 +290,7 @@ impl NormalMapScene {
 
     /// The book's NormalMap layout of what is drawn: the 2D maps of the
     /// layout's materials (each texture once, diffuse then normal), the sky after them.
-    fn normal_map_code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
+    fn normal_map_code_facts(&self) -> Option<CodeFacts> {
         use texel_core::lecture::code_path::{
             CodeFacts, Demo, NormalMapFacts, NormalMapMaterial, NormalMapShader, TextureFacts,
         };
@@ -371,100 +373,8 @@ impl NormalMapScene {
 impl Scene for NormalMapScene {
     texel_render::scene_state!(state);
 
-    fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {
-        vec![text.follows_book, text.layout_note]
-    }
-
-    fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
-        layout::LINKS
-    }
-
-    fn lit_world(&self) -> Option<&LitWorld> {
-        Some(&self.world)
-    }
-
-    fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
-        self.normal_map_code_facts()
-    }
-
-    fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
-        Some(&mut self.state)
-    }
-
-    fn is_animated(&self) -> bool {
-        self.state.normal_map.light_orbit || self.state.view.texture_transforms.is_animated()
-    }
-
-    fn accepted_files(&self) -> Option<&'static str> {
-        Some(IMAGE_FILES)
-    }
-
-    /// The first-person camera takes the drag: a quarter of a degree a
-    /// point, `Pitch(dy)` and `RotateY(dx)` as the book's `OnMouseMove`.
-    fn drag(&mut self, from: [f32; 2], to: [f32; 2], size: [f32; 2], _start: bool) -> bool {
-        if self.state.normal_map.camera != CameraMode::FirstPerson {
-            return false;
-        }
-        let dx = (to[0] - from[0]) * size[0];
-        let dy = (to[1] - from[1]) * size[1];
-        self.state.first_person.turn_by_pixels(dx, dy);
-        true
-    }
-
-    fn walk(&mut self, forward: f32, right: f32, seconds: f32) -> bool {
-        if self.state.normal_map.camera != CameraMode::FirstPerson {
-            return false;
-        }
-        self.state.first_person.walk(forward, right, seconds);
-        true
-    }
-
-    /// A PNG, JPEG or DDS file for the bricks: a normal map when its name
-    /// says so (`*_n.png`, `*normal*`, `*_nrm*`), otherwise its colour map.
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
-        if texel_render::texture_file::looks_like_normal_map(name) {
-            let file = texel_render::texture_file::decode(name, bytes)?;
-            let description = file.description.clone();
-            let label = label(&format!("opened::{name}"));
-            let two_channel = file.two_channel;
-            let base = file
-                .levels
-                .into_iter()
-                .next()
-                .ok_or_else(|| RenderError::FileNotAccepted(format!("{name} has no image")))?;
-            let texture = normal_map_texture(gpu, &label, base.clone())?;
-            self.set_normal_map(gpu, BRICKS, &texture);
-            if let Some(image) = self.normal_images.get_mut(BRICKS) {
-                *image = base;
-            }
-            self.state.normal_map.two_channel = two_channel;
-            let note = if two_channel { "; two-channel (z reconstructed) switched on" } else { "" };
-            Ok(format!("{name} ({description}) is now the bricks' normal map{note}"))
-        } else {
-            let (texture, what) = texel_render::texture_file::open_colour_source(gpu, SCENE, name, bytes)?;
-            self.set_colour_map(BRICKS, texture);
-            Ok(format!("{what} is now the bricks' colour map (name a file *_n.png or *normal* to load a normal map)"))
-        }
-    }
-
-    fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
-        Some(&mut self.world)
-    }
-
-    /// The frame as drawn: the camera in use and the key light where it is at `time`.
-    fn inspect_frame(&self, aspect: f32, time: f32) -> Option<texel_render::lit_world::InspectFrame> {
-        let viewpoint = self.state.viewpoint();
-        Some(texel_render::lit_world::InspectFrame {
-            view: self.state.view.clone(),
-            clip_from_world: viewpoint.clip_from_world(aspect),
-            eye: viewpoint.eye(),
-            lights: self.lights(&self.sane_options(), time),
-            time,
-        })
-    }
-
-    fn inspect(&self, at: [f32; 2], aspect: f32, time: f32) -> Vec<(String, String)> {
-        inspect::texel_under(self, at, aspect, time)
+    fn caps(&mut self) -> Caps<'_> {
+        Caps::of(self).lit().files().book().hover().pointer().animated().into()
     }
 
     fn render(
@@ -497,5 +407,119 @@ impl Scene for NormalMapScene {
             pass.set_vertex_buffer(0, self.tbn_vertices.slice(..));
             pass.draw(lines, 0..1);
         }
+    }
+}
+
+impl Lit for NormalMapScene {
+    fn view(&self) -> &texel_core::state::LitView {
+        &self.state.view
+    }
+
+    fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
+        layout::LINKS
+    }
+
+    fn world(&self) -> &LitWorld {
+        &self.world
+    }
+
+    fn world_mut(&mut self) -> &mut LitWorld {
+        &mut self.world
+    }
+
+    /// The frame as drawn: the camera in use and the key light where it is at `time`.
+    fn inspect_frame(&self, aspect: f32, time: f32) -> Option<texel_render::lit_world::InspectFrame> {
+        let viewpoint = self.state.viewpoint();
+        Some(texel_render::lit_world::InspectFrame {
+            view: self.state.view.clone(),
+            clip_from_world: viewpoint.clip_from_world(aspect),
+            eye: viewpoint.eye(),
+            lights: self.lights(&self.sane_options(), time),
+            time,
+        })
+    }
+
+    fn demo(&self) -> Demo {
+        ENTRY.demo
+    }
+}
+
+impl Code for NormalMapScene {
+    fn code_facts(&self) -> Option<CodeFacts> {
+        self.normal_map_code_facts()
+    }
+}
+
+impl OpenFiles for NormalMapScene {
+    fn accepted_files(&self) -> &'static str {
+        IMAGE_FILES
+    }
+
+    /// A PNG, JPEG or DDS file for the bricks: a normal map when its name
+    /// says so (`*_n.png`, `*normal*`, `*_nrm*`), otherwise its colour map.
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+        if texel_render::texture_file::looks_like_normal_map(name) {
+            let file = texel_render::texture_file::decode(name, bytes)?;
+            let description = file.description.clone();
+            let label = label(&format!("opened::{name}"));
+            let two_channel = file.two_channel;
+            let base = file
+                .levels
+                .into_iter()
+                .next()
+                .ok_or_else(|| RenderError::FileNotAccepted(format!("{name} has no image")))?;
+            let texture = normal_map_texture(gpu, &label, base.clone())?;
+            self.set_normal_map(gpu, BRICKS, &texture);
+            if let Some(image) = self.normal_images.get_mut(BRICKS) {
+                *image = base;
+            }
+            self.state.normal_map.two_channel = two_channel;
+            let note = if two_channel { "; two-channel (z reconstructed) switched on" } else { "" };
+            Ok(format!("{name} ({description}) is now the bricks' normal map{note}"))
+        } else {
+            let (texture, what) = texel_render::texture_file::open_colour_source(gpu, SCENE, name, bytes)?;
+            self.set_colour_map(BRICKS, texture);
+            Ok(format!("{what} is now the bricks' colour map (name a file *_n.png or *normal* to load a normal map)"))
+        }
+    }
+}
+
+impl BookNotes for NormalMapScene {
+    fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {
+        vec![text.follows_book, text.layout_note]
+    }
+}
+
+impl Hover for NormalMapScene {
+    fn hover(&self, at: [f32; 2], aspect: f32, time: f32) -> Vec<(String, String)> {
+        inspect::texel_under(self, at, aspect, time)
+    }
+}
+
+impl Pointer for NormalMapScene {
+    /// The first-person camera takes the drag: a quarter of a degree a
+    /// point, `Pitch(dy)` and `RotateY(dx)` as the book's `OnMouseMove`.
+    fn drag(&mut self, from: [f32; 2], to: [f32; 2], size: [f32; 2], _start: bool) -> bool {
+        if self.state.normal_map.camera != CameraMode::FirstPerson {
+            return false;
+        }
+        let dx = (to[0] - from[0]) * size[0];
+        let dy = (to[1] - from[1]) * size[1];
+        self.state.first_person.turn_by_pixels(dx, dy);
+        true
+    }
+
+    fn walk(&mut self, forward: f32, right: f32, seconds: f32) -> bool {
+        if self.state.normal_map.camera != CameraMode::FirstPerson {
+            return false;
+        }
+        self.state.first_person.walk(forward, right, seconds);
+        true
+    }
+}
+
+impl Animated for NormalMapScene {
+    fn is_animated(&self) -> bool {
+        self.state.normal_map.light_orbit || self.state.view.texture_transforms.is_animated()
     }
 }

@@ -8,8 +8,6 @@
 //! [`super::sampler_text_ko`]. `{0}`, `{1}` are filled by
 //! [`super::template::fill`]; D3D12 and WebGPU identifiers stay as they are.
 
-pub use super::sampler_text_ko::KO;
-
 #[derive(Debug)]
 pub struct SamplerText {
     /// [`crate::d3d12_sampler::WebGpuColourSupport`]: an ordinary filter.

@@ -1,8 +1,6 @@
 //! The languages the lecture track is written in, and which one a browser's
 //! `navigator.languages` (BCP-47 tags, most preferred first) asks for.
 
-use super::catalogue::{self, Catalogue};
-
 /// A language of the lecture track. English is the default and the fallback.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -45,14 +43,6 @@ impl Language {
     /// lecture; English when none does.
     pub fn from_preferences<S: AsRef<str>>(tags: &[S]) -> Language {
         tags.iter().find_map(|tag| Language::from_tag(tag.as_ref())).unwrap_or_default()
-    }
-
-    /// The lecture track's words in this language.
-    pub fn catalogue(self) -> &'static Catalogue {
-        match self {
-            Language::En => &catalogue::EN,
-            Language::Ko => &catalogue::KO,
-        }
     }
 }
 

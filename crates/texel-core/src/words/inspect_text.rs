@@ -6,8 +6,6 @@
 //! HLSL names (texC, gTexTransform, DiffuseAlbedo, N.L), `d(texC)/dx`, LOD
 //! and the numbers stay as they are; the JSON report has no words.
 
-pub use super::inspect_text_ko::KO;
-
 #[derive(Debug)]
 pub struct InspectText {
     pub row_pixel: &'static str,

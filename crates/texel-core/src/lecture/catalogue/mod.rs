@@ -1,11 +1,12 @@
 //! Every user-visible string of the lecture track, one catalogue per
-//! language: English here, Korean in [`super::catalogue_ko`] (the same
-//! struct filled in; [`super::language::Language::catalogue`] picks one).
+//! language: English here, Korean in [`ko`] (the same
+//! struct filled in; [`crate::words::language::Language::catalogue`] picks one).
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
-use super::formats::ChannelType;
+use crate::lecture::formats::ChannelType;
 
-pub use super::catalogue_ko::KO;
+mod ko;
+pub use ko::KO;
 
 /// What each [`ChannelType`] means, a sentence each (the format table's
 /// last column): [`Catalogue::channel_type`] reads them.
@@ -89,15 +90,25 @@ pub struct Catalogue {
     /// What each channel type means (see [`Catalogue::channel_type`]).
     pub channel_types: ChannelTypeText,
     /// The "as the book / improved" switches.
-    pub book: &'static super::book_text::BookText,
+    pub book: &'static crate::words::book_text::BookText,
     /// The sampler and code panels' explanations (the anisotropy rule, WebGPU's support, the emulations).
-    pub sampler: &'static super::sampler_text::SamplerText,
+    pub sampler: &'static crate::words::sampler_text::SamplerText,
     /// The code path's step titles and the words beside the code.
-    pub code: &'static super::code_text::CodeText,
+    pub code: &'static crate::words::code_text::CodeText,
     /// The texel inspector's report.
-    pub inspect: &'static super::inspect_text::InspectText,
+    pub inspect: &'static crate::words::inspect_text::InspectText,
     /// The DDS viewer's descriptions.
-    pub dds: &'static super::dds_text::DdsText,
+    pub dds: &'static crate::words::dds_text::DdsText,
+}
+
+impl crate::words::language::Language {
+    /// The lecture track's words in this language.
+    pub fn catalogue(self) -> &'static Catalogue {
+        match self {
+            Self::En => &EN,
+            Self::Ko => &KO,
+        }
+    }
 }
 
 impl Catalogue {
@@ -190,9 +201,9 @@ pub static EN: Catalogue = Catalogue {
         unorm_srgb: "_SRGB: UNORM whose RGB are sRGB-encoded; the sampler decodes them to linear (alpha stays linear).",
         block_compressed: "BC: 4 x 4 texel blocks of 64 or 128 bits; the GPU decodes them when sampling.",
     },
-    book: &super::book_text::EN,
-    sampler: &super::sampler_text::EN,
-    code: &super::code_text::EN,
-    inspect: &super::inspect_text::EN,
-    dds: &super::dds_text::EN,
+    book: &crate::words::book_text::EN,
+    sampler: &crate::words::sampler_text::EN,
+    code: &crate::words::code_text::EN,
+    inspect: &crate::words::inspect_text::EN,
+    dds: &crate::words::dds_text::EN,
 };

@@ -7,8 +7,6 @@
 //! (+X ... -Z), file names and numbers stay as they are; the JSON of
 //! `texel dds info` keeps its own values ("cube", "legacy").
 
-pub use super::dds_text_ko::KO;
-
 #[derive(Debug)]
 pub struct DdsText {
     /// [`crate::dds::samples::SAMPLES`], one field a file (see [`crate::dds::samples::description`]).

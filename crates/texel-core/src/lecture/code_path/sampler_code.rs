@@ -3,8 +3,8 @@
 
 use crate::d3d12_sampler::{AddressMode, FilterMode, SamplerDesc};
 use crate::lecture::code_path::{CodeFacts, Demo, Listing, SrvDimension, sampler};
-use crate::lecture::sampler_text::SamplerText;
 use crate::sampler_plan::{NativeAddress, NativeBorder, SamplePath, SamplerPlan};
+use crate::words::sampler_text::SamplerText;
 use std::fmt::Write as _;
 
 /// The four listings (code: their comments stay English, as the book's do;
@@ -143,8 +143,9 @@ pub fn code_notes(plan: &SamplerPlan, text: &SamplerText) -> Vec<String> {
 mod tests {
     use super::*;
     use crate::d3d12_sampler::{Filter, StaticSamplerPreset};
-    use crate::lecture::sampler_text::{EN, KO};
     use crate::sampler_plan::{BackendSupport, PlanOptions, plan};
+    use crate::words::sampler_text::EN;
+    use crate::words::sampler_text_ko::KO;
 
     const WEB: BackendSupport = BackendSupport { clamp_to_border: false, anisotropic_filtering: true };
 

@@ -3,8 +3,6 @@
 //! demo's layout and camera. Part of the [`super::catalogue::Catalogue`]:
 //! English here, Korean in [`super::book_text_ko`].
 
-pub use super::book_text_ko::KO;
-
 #[derive(Debug)]
 pub struct BookText {
     pub colour_space_title: &'static str,

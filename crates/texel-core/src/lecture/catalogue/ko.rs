@@ -1,9 +1,9 @@
-//! The Korean catalogue of the lecture track ([`super::catalogue::KO`]): the
+//! The Korean catalogue of the lecture track ([`super::KO`]): the
 //! same [`Catalogue`] as the English one, in the words of a Korean lecture.
 //! D3D12, DXGI, HLSL, WGSL and wgpu identifiers, code, formulas, numbers and
 //! the lesson ids (link keys) stay exactly as in English.
 
-use super::catalogue::{Catalogue, ChannelTypeText};
+use super::{Catalogue, ChannelTypeText};
 
 pub static KO: Catalogue = Catalogue {
     language: "한국어",
@@ -78,23 +78,23 @@ pub static KO: Catalogue = Catalogue {
         unorm_srgb: "_SRGB: RGB가 sRGB로 인코딩된 UNORM입니다. 샘플러가 선형 값으로 디코딩합니다 (알파는 원래 선형).",
         block_compressed: "BC: 64비트 또는 128비트로 된 4 x 4 텍셀 블록입니다. GPU가 샘플링할 때 디코딩합니다.",
     },
-    book: &super::book_text_ko::KO,
-    sampler: &super::sampler_text_ko::KO,
-    code: &super::code_text_ko::KO,
-    inspect: &super::inspect_text_ko::KO,
-    dds: &super::dds_text_ko::KO,
+    book: &crate::words::book_text_ko::KO,
+    sampler: &crate::words::sampler_text_ko::KO,
+    code: &crate::words::code_text_ko::KO,
+    inspect: &crate::words::inspect_text_ko::KO,
+    dds: &crate::words::dds_text_ko::KO,
 };
 
 #[cfg(test)]
 mod tests {
-    use super::super::book_text::{self, BookText};
-    use super::super::catalogue::{self, Catalogue, ChannelTypeText};
-    use super::super::code_text::CodeText;
-    use super::super::dds_text::{self, DdsText};
-    use super::super::inspect_text::{self, InspectText};
-    use super::super::language::Language;
-    use super::super::sampler_text::{self, SamplerText};
+    use super::super::{self as catalogue, Catalogue, ChannelTypeText};
     use super::*;
+    use crate::words::book_text::{self, BookText};
+    use crate::words::code_text::CodeText;
+    use crate::words::dds_text::{self, DdsText};
+    use crate::words::inspect_text::{self, InspectText};
+    use crate::words::language::Language;
+    use crate::words::sampler_text::{self, SamplerText};
 
     /// The `&str` fields of a struct, by an exhaustive destructuring (no
     /// `..`): a field added to the struct and not listed here stops the
@@ -196,11 +196,11 @@ mod tests {
     #[allow(unused_qualifications, reason = "the re-exports are what is tested")]
     fn ko_is_reachable_by_its_language_and_the_reexports() {
         assert!(std::ptr::eq(Language::Ko.catalogue(), &catalogue::KO));
-        assert!(std::ptr::eq(catalogue::KO.book, &book_text::KO));
+        assert!(std::ptr::eq(catalogue::KO.book, &crate::words::book_text_ko::KO));
         assert!(std::ptr::eq(Language::En.catalogue().book, &book_text::EN));
-        assert!(std::ptr::eq(catalogue::KO.sampler, &sampler_text::KO));
-        assert!(std::ptr::eq(catalogue::KO.inspect, &inspect_text::KO));
-        assert!(std::ptr::eq(catalogue::KO.dds, &dds_text::KO));
+        assert!(std::ptr::eq(catalogue::KO.sampler, &crate::words::sampler_text_ko::KO));
+        assert!(std::ptr::eq(catalogue::KO.inspect, &crate::words::inspect_text_ko::KO));
+        assert!(std::ptr::eq(catalogue::KO.dds, &crate::words::dds_text_ko::KO));
         assert!(std::ptr::eq(Language::En.catalogue().sampler, &sampler_text::EN));
         assert!(std::ptr::eq(Language::En.catalogue().inspect, &inspect_text::EN));
         assert!(std::ptr::eq(Language::En.catalogue().dds, &dds_text::EN));
@@ -252,7 +252,7 @@ mod tests {
 
     #[test]
     fn ko_channel_types_are_korean_and_en_keeps_its_sentences() {
-        use super::super::formats::ChannelType;
+        use crate::lecture::formats::ChannelType;
         assert!(has_hangul(KO.channel_type(ChannelType::Snorm)));
         assert!(KO.channel_type(ChannelType::UnormSrgb).starts_with("_SRGB: "));
         assert_eq!(

@@ -5,8 +5,6 @@
 //! here, Korean in [`super::code_text_ko`]; `{0}` is filled by
 //! [`super::template::fill`].
 
-pub use super::code_text_ko::KO;
-
 #[derive(Debug)]
 pub struct CodeText {
     /// The steps' titles ([`super::code_path::CodeStep::title`]).

@@ -1,20 +1,25 @@
 //! What every scene is and what the registry lists: the one small trait a
-//! scene implements, its registry entry (with its golden states and their
-//! tolerances), and the facets the app's panels edit.
+//! scene implements (its capabilities are `crate::caps`), its registry
+//! entry (with its golden states and their tolerances), and the facets the
+//! app's panels edit.
 //!
-//! This module names no scene: the scenes import it, and only
-//! `registry.rs` knows them all (see docs/ARCHITECTURE.md).
+//! This module names no scene: the topics' scenes import it, and only the
+//! list of topics knows them all (docs/ARCHITECTURE.md).
 
+mod caps;
+
+pub use crate::caps::Label;
 use crate::context::GpuContext;
 use crate::error::RenderError;
-use crate::lit_world::LitWorld;
+use crate::inspect_pass::PendingPixel;
 use crate::target::RenderTarget;
-use texel_core::camera::OrbitCamera;
-use texel_core::d3d12_sampler::SamplerDesc;
-use texel_core::lecture::book_text::BookText;
-use texel_core::lecture::code_path::{CodeFacts, Demo};
+pub use caps::{Caps, CapsOf};
+use std::any::Any;
+use texel_core::inspect::{INSPECT_MODES, Report};
+use texel_core::lecture::code_path::Demo;
 use texel_core::scenes::AnyState;
 use texel_core::state::{LitView, TextureTransforms};
+use texel_core::words::book_text::BookText;
 
 /// FLIP limits of a golden comparison: the mean and the 99th percentile of
 /// the per-pixel FLIP error. The 99th percentile catches a local change (a
@@ -115,14 +120,6 @@ pub struct TransformsFacet<'a> {
     pub links: &'static [(&'static str, &'static str)],
 }
 
-/// A text the app draws over the picture (the five-up view's mode names).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Label {
-    /// Centre of the text, in 0..1 of the target's width and height.
-    pub at: [f32; 2],
-    pub text: String,
-}
-
 /// What changes from frame to frame outside the scene's own state.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FrameInfo {
@@ -135,44 +132,38 @@ pub struct FrameInfo {
     pub interactive: bool,
 }
 
-/// A lit scene's code facts in `demo`: its first material's texture, its materials in heap order.
-pub fn lit_code_facts<S: Scene + ?Sized>(scene: &S, demo: Demo) -> Option<CodeFacts> {
-    let view = scene.state().lit_view()?;
-    let world = scene.lit_world()?;
-    Some(CodeFacts {
-        demo,
-        texture: world.texture_facts(0, view)?,
-        materials: world.material_names(),
-        normal_map: None,
-    })
-}
-
-/// The files a scene opens: a file dialog's `accept` list.
-pub const IMAGE_FILES: &str = ".png,.jpg,.jpeg,.dds";
-
 /// A scene: made from the device, updated from its state and the time,
 /// rendered into any target. It never sees a window, so the same code draws
 /// to the app's viewport, the CLI's image and the tests' goldens.
 ///
-/// A scene implements `state` / `state_mut` (its `texel_core::scenes` state)
-/// and `render`; the JSON round trip, reset and the facets the panels edit
-/// come from the state.
-pub trait Scene {
+/// A scene implements `state` / `state_mut` (its topic's state) and
+/// `render`; whatever else it offers (the inspector, files, the pointer,
+/// the lit world, the book's notes, ...) it names in [`Scene::caps`]. The
+/// JSON round trip and reset come from the state.
+pub trait Scene: Any {
     fn state(&self) -> &dyn AnyState;
     fn state_mut(&mut self) -> &mut dyn AnyState;
 
     /// Records the draw of one frame into `target`.
     fn render(&mut self, gpu: &GpuContext, encoder: &mut wgpu::CommandEncoder, target: &RenderTarget, frame: FrameInfo);
 
+    /// What the scene offers besides its state and picture (nothing by default).
+    fn caps(&mut self) -> Caps<'_> {
+        Caps::none()
+    }
+
     /// The whole state as JSON (what `texel state` prints and links carry).
     fn state_json(&self) -> serde_json::Value {
         self.state().to_json()
     }
     /// Takes the model's state (the same type as its own; another is
-    /// ignored). A scene that must fit the state to what it shows (the DDS
-    /// viewer's mip to its file) does so here.
+    /// ignored), fitted to what the scene shows where it can
+    /// ([`FitState`](crate::caps::FitState)).
     fn set_state(&mut self, state: &dyn AnyState) {
         self.state_mut().copy_from(state);
+        if let Some(fit) = self.caps().fit() {
+            fit.fit_state();
+        }
     }
     /// Replaces the whole or part of the state; invalid JSON is refused and the old state kept.
     fn set_state_json(&mut self, state: serde_json::Value) -> Result<(), RenderError> {
@@ -185,157 +176,105 @@ pub trait Scene {
     fn reset(&mut self) {
         self.state_mut().reset();
     }
+}
 
-    /// (object, material) name pairs for the texture-transform panel.
-    fn transform_links(&self) -> &'static [(&'static str, &'static str)] {
-        &[]
-    }
-    fn lit_view_mut(&mut self) -> Option<&mut LitView> {
-        self.state_mut().lit_view_mut()
-    }
-    fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
-        self.state_mut().camera_mut()
-    }
-    fn sampler_mut(&mut self) -> Option<&mut SamplerDesc> {
-        self.state_mut().sampler_mut()
-    }
-    /// Grey strengths of the three directional lights.
-    fn light_strengths_mut(&mut self) -> Option<&mut [f32; 3]> {
-        self.lit_view_mut().map(|view| &mut view.light_strengths)
-    }
-    /// The objects' gTexTransform and the materials' gMatTransform.
-    fn texture_transforms_mut(&mut self) -> Option<TransformsFacet<'_>> {
-        let links = self.transform_links();
-        self.lit_view_mut().map(|view| TransformsFacet { transforms: &mut view.texture_transforms, links })
-    }
-    /// The scene's own options for its panel in the app (the app's panel
-    /// table finds the panel by the type behind the `Any`).
-    fn options_mut(&mut self) -> Option<&mut dyn std::any::Any> {
-        None
-    }
-    /// The lit world a scene draws with, where it has one: the default
-    /// [`Scene::open_file`] puts an opened image on its first material, and
-    /// the default [`Scene::texture_facts`] describes that material's texture.
-    fn lit_world(&self) -> Option<&LitWorld> {
-        None
-    }
-    fn lit_world_mut(&mut self) -> Option<&mut LitWorld> {
-        None
-    }
-    /// What the lecture's D3D12 code path shows with live values: the
-    /// book's demo the code goes into and the texture on screen (a lit
-    /// scene's is [`lit_code_facts`]).
-    fn code_facts(&self) -> Option<CodeFacts> {
-        None
-    }
-    /// Which files [`Scene::open_file`] takes, as a file dialog's `accept`
-    /// list (".dds" or [`IMAGE_FILES`]); `None` when it takes none. Lit
-    /// scenes take images.
-    fn accepted_files(&self) -> Option<&'static str> {
-        self.state().lit_view().map(|_| IMAGE_FILES)
-    }
-    /// Opens a file the user picked or dropped (`name` for messages and to
-    /// tell the format). Returns what was done, in words; on an error the
-    /// scene keeps what it had. By default a PNG, JPEG or DDS file becomes
-    /// the lit world's first material's diffuse map.
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
-        match self.lit_world_mut() {
-            Some(world) => world.open_colour_file(0, name, bytes, gpu),
-            None => Err(RenderError::FileNotAccepted(format!(
-                "this scene does not open files (not opening {name}); the DDS viewer does"
-            ))),
+/// The capabilities as the app, the CLI and the tests use them, one call each.
+impl dyn Scene {
+    /// Whether the picture changes with time (the app then redraws every
+    /// frame): lit scenes when a texture transform animates, others by
+    /// [`Animated`](crate::caps::Animated).
+    pub fn is_animated(&mut self) -> bool {
+        if let Some(animated) = self.caps().animated() {
+            return animated.is_animated();
         }
+        self.state().lit_view().is_some_and(|view| view.texture_transforms.is_animated())
     }
-    /// A drag in the picture that the scene handles itself instead of the
-    /// camera (the texture-coordinate scene's vertices): from `from` to `to`,
-    /// 0..1 across the picture of `size` pixels (or points), `start` on the
-    /// drag's first frame. Returns whether the scene used it.
-    fn drag(&mut self, _from: [f32; 2], _to: [f32; 2], _size: [f32; 2], _start: bool) -> bool {
-        false
-    }
-    /// What the panel says of the scene's fidelity: which source it follows
-    /// (the book's demo, or the slide where it differs) and what is easy to
-    /// miss, in the words of `text` (the UI language's [`BookText`]).
-    fn book_notes(&self, _text: &'static BookText) -> Vec<&'static str> {
-        Vec::new()
-    }
-    /// A note the sampler panel shows (the Crate's gsamLinear is pointWrap),
-    /// in the words of `text`.
-    fn sampler_note(&self, _text: &'static BookText) -> Option<&'static str> {
-        None
-    }
-    /// Keys held (W/S forward and back, A/D left and right, -1..1) for
-    /// `seconds`: a scene with a first-person camera walks. Returns whether
-    /// it did (the app then keeps drawing).
-    fn walk(&mut self, _forward: f32, _right: f32, _seconds: f32) -> bool {
-        false
-    }
+
     /// Whether the texel inspector can inspect this scene's pixels.
-    fn can_inspect(&self) -> bool {
-        self.lit_world().is_some_and(LitWorld::can_inspect)
+    pub fn can_inspect(&mut self) -> bool {
+        self.caps().inspect().is_some_and(|inspect| inspect.can_inspect())
     }
-    /// The frame the scene draws at `time` into a picture of `aspect`, as
-    /// the inspector draws it again.
-    fn inspect_frame(&self, aspect: f32, time: f32) -> Option<crate::lit_world::InspectFrame> {
-        let view = self.state().lit_view()?;
-        Some(crate::lit_world::InspectFrame {
-            view: view.clone(),
-            clip_from_world: view.camera.clip_from_world(aspect),
-            eye: view.camera.eye(),
-            lights: texel_core::lighting::three_point_rig(view.light_strengths),
-            time,
-        })
-    }
+
     /// Starts inspecting `pixel` of a picture of `size` just rendered at
-    /// `time`: the words come back asynchronously. `None` where the scene
-    /// cannot be inspected.
-    fn inspect_pixel(
+    /// `time`; `None` where the scene cannot be inspected.
+    pub fn inspect_pixel(
         &mut self,
         gpu: &GpuContext,
         size: (u32, u32),
         pixel: [u32; 2],
         time: f32,
-    ) -> Option<crate::lit_world::PendingPixel> {
-        let frame = self.inspect_frame(size.0 as f32 / size.1.max(1) as f32, time)?;
-        self.lit_world_mut()?.inspect(gpu, size, pixel, &frame)
+    ) -> Option<PendingPixel> {
+        self.caps().inspect().filter(|inspect| inspect.can_inspect())?.inspect_pixel(gpu, size, pixel, time)
     }
-    /// The report of an inspected pixel once its words are back: `Ok(None)`
-    /// where nothing was drawn.
-    fn inspection_report(
-        &self,
-        pending: &crate::lit_world::PendingPixel,
-        words: &[[u32; 4]; texel_core::inspect::INSPECT_MODES],
-    ) -> Result<Option<texel_core::inspect::Report>, RenderError> {
-        match self.lit_world() {
-            Some(world) => world.report(pending, words),
+
+    /// The report of an inspected pixel once its words are back: `Ok(None)` where nothing was drawn.
+    pub fn inspection_report(
+        &mut self,
+        pending: &PendingPixel,
+        words: &[[u32; 4]; INSPECT_MODES],
+    ) -> Result<Option<Report>, RenderError> {
+        match self.caps().inspect() {
+            Some(inspect) => inspect.inspection_report(pending, words),
             None => Ok(None),
         }
     }
-    /// Rows (name, value) about what is under the cursor at `at` (0..1 across
-    /// the target, top-left origin), for the texel inspector.
-    fn inspect(&self, _at: [f32; 2], _aspect: f32, _time: f32) -> Vec<(String, String)> {
-        Vec::new()
+
+    /// Rows about what is under the cursor at `at` ([`Hover`](crate::caps::Hover)); none by default.
+    pub fn hover(&mut self, at: [f32; 2], aspect: f32, time: f32) -> Vec<(String, String)> {
+        self.caps().hover().map(|hover| hover.hover(at, aspect, time)).unwrap_or_default()
     }
-    /// The scene's own texts over a picture of `width` x `height` pixels
-    /// (the texture-coordinate scene's vertices, the address modes' names):
-    /// numbers and identifiers only, the same in every language. None by
-    /// default; [`Scene::overlay_labels`] is everything drawn.
-    fn labels(&self, _width: u32, _height: u32) -> Vec<Label> {
-        Vec::new()
+
+    /// The files the scene opens, as a file dialog's `accept` list; `None` when it opens none.
+    pub fn accepted_files(&mut self) -> Option<&'static str> {
+        self.caps().files().map(|files| files.accepted_files())
     }
-    /// Everything to draw over a picture of `width` x `height` pixels: a
-    /// lit scene in the split view names its two halves in the words of
-    /// `text` (the UI language's [`BookText`]), then the scene's own
-    /// [`Scene::labels`].
-    fn overlay_labels(&self, width: u32, height: u32, text: &'static BookText) -> Vec<Label> {
+
+    /// Opens a file the user picked or dropped; on an error the scene keeps what it had.
+    pub fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+        match self.caps().files() {
+            Some(files) => files.open_file(gpu, name, bytes),
+            None => Err(RenderError::FileNotAccepted(format!(
+                "this scene does not open files (not opening {name}); the DDS viewer does"
+            ))),
+        }
+    }
+
+    /// A drag the scene takes itself instead of the camera; whether it did.
+    pub fn drag(&mut self, from: [f32; 2], to: [f32; 2], size: [f32; 2], start: bool) -> bool {
+        self.caps().pointer().is_some_and(|pointer| pointer.drag(from, to, size, start))
+    }
+
+    /// Keys held for `seconds`: a scene with a first-person camera walks; whether it did.
+    pub fn walk(&mut self, forward: f32, right: f32, seconds: f32) -> bool {
+        self.caps().pointer().is_some_and(|pointer| pointer.walk(forward, right, seconds))
+    }
+
+    /// The scene's notes on its fidelity and its sampler, in the words of `text`.
+    pub fn book_notes(&mut self, text: &'static BookText) -> (Vec<&'static str>, Option<&'static str>) {
+        self.caps().book().map_or((Vec::new(), None), |book| (book.book_notes(text), book.sampler_note(text)))
+    }
+
+    /// What the scene's own options panel edits: its own options, or else its state.
+    pub fn options(&mut self) -> Option<&mut dyn Any> {
+        self.caps().options()
+    }
+
+    /// The scene's texture transforms, with which material each object uses.
+    pub fn texture_transforms(&mut self) -> Option<TransformsFacet<'_>> {
+        let links = self.caps().lit().map_or(&[][..], |lit| lit.transform_links());
+        self.state_mut().lit_view_mut().map(|view| TransformsFacet { transforms: &mut view.texture_transforms, links })
+    }
+
+    /// Everything to draw over a picture of `width` x `height` pixels: a lit
+    /// scene in the split view names its two halves in the words of `text`
+    /// (the UI language's [`BookText`]), then the scene's own
+    /// [`Overlay`](crate::caps::Overlay).
+    pub fn overlay_labels(&mut self, width: u32, height: u32, text: &'static BookText) -> Vec<Label> {
         let mut labels = split_view_labels(self.state().lit_view(), text);
-        labels.extend(self.labels(width, height));
+        if let Some(overlay) = self.caps().overlay() {
+            labels.extend(overlay.labels(width, height));
+        }
         labels
-    }
-    /// Whether the picture changes with time (the app then redraws every
-    /// frame). Lit scenes animate when a texture transform does.
-    fn is_animated(&self) -> bool {
-        self.state().lit_view().is_some_and(|view| view.texture_transforms.is_animated())
     }
 }
 
