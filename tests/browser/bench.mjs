@@ -1,6 +1,9 @@
 // The browser benchmark (cargo xtask bench runs it):
 //
-//   node tests/browser/bench.mjs SITE_DIST BARE_DIST OUT_JSON
+//   node tests/browser/bench.mjs SITE_DIST BARE_DIST OUT_JSON SCENES_JSON
+//
+// SCENES_JSON is what `texel scenes --json` prints: the topics' list is the
+// only list of scenes (the benchmark keeps none of its own).
 //
 // In headless Chromium, on WebGPU and on WebGL2 (the same flags as the
 // browser tests), for the bare eframe + wgpu page (crates/bare-shell, built
@@ -23,19 +26,18 @@
 import { CONFIGS, launch, serve } from './chromium.mjs';
 import fs from 'node:fs';
 
-const [siteDir, bareDir, outJson] = process.argv.slice(2);
-if (!siteDir || !bareDir || !outJson) {
-  console.error('usage: node bench.mjs SITE_DIST BARE_DIST OUT_JSON');
+const [siteDir, bareDir, outJson, scenesJson] = process.argv.slice(2);
+if (!siteDir || !bareDir || !outJson || !scenesJson) {
+  console.error('usage: node bench.mjs SITE_DIST BARE_DIST OUT_JSON SCENES_JSON');
   process.exit(2);
 }
 
-const SCENES = ['crate', 'shapes', 'hills-waves', 'normal-map', 'texture-coordinates', 'address-modes', 'filtering', 'dds-viewer'];
+const SCENES = JSON.parse(fs.readFileSync(scenesJson, 'utf8')).map((scene) => scene.name);
 // First-frame runs: more for the two pages the budget compares, fewer for the other scenes.
 const RUNS = Number(process.env.TEXEL_BENCH_RUNS ?? 5);
 const SCENE_RUNS = Number(process.env.TEXEL_BENCH_SCENE_RUNS ?? 3);
 const STEADY_MS = 5000;
-// Scenes measured again in a small window (the side panel the same, the picture smaller).
-const SMALL_WINDOW_SCENES = ['crate', 'shapes', 'hills-waves', 'normal-map', 'filtering'];
+// Every scene is measured again in a small window (the side panel the same, the picture smaller).
 const SMALL_WINDOW = { width: 640, height: 360 };
 const TIMEOUT_MS = 180_000;
 
@@ -122,12 +124,10 @@ for (const config of CONFIGS.filter((c) => !c.expectFailure)) {
   for (const scene of SCENES) {
     const runs = scene === SCENES[0] ? RUNS : SCENE_RUNS;
     const figures = { scene, ...(await measure(config, `${siteUrl}#scene=${scene}`, runs)) };
-    if (SMALL_WINDOW_SCENES.includes(scene)) {
-      // The same widgets with a sixth of the picture's pixels: what SwiftShader's
-      // rasterising (on the same two cores) adds to the page's CPU figures.
-      const small = await visit(config, `${siteUrl}#scene=${scene}`, true, { viewport: SMALL_WINDOW });
-      figures.smallWindow = { width: SMALL_WINDOW.width, height: SMALL_WINDOW.height, fps: small.fps, cpuMs: small.cpuMs, cpuParts: small.cpuParts };
-    }
+    // The same widgets with a sixth of the picture's pixels: what SwiftShader's
+    // rasterising (on the same two cores) adds to the page's CPU figures.
+    const small = await visit(config, `${siteUrl}#scene=${scene}`, true, { viewport: SMALL_WINDOW });
+    figures.smallWindow = { width: SMALL_WINDOW.width, height: SMALL_WINDOW.height, fps: small.fps, cpuMs: small.cpuMs, cpuParts: small.cpuParts };
     entry.scenes.push(figures);
     console.log(`bench ${config.name}: ${JSON.stringify(figures)}`);
   }

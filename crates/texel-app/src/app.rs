@@ -3,24 +3,24 @@
 //! bottom. Where the app is, is the model's (`texel_model::Model`): the
 //! shell sends it commands and shows what it says (`commands`); links,
 //! history and what a reload keeps are `navigation`; saving the picture is
-//! `capture`.
+//! `capture`; one frame, in the order its parts run, is `frame`.
 
 mod capture;
 mod commands;
 mod files;
+mod frame;
 mod navigation;
 mod settings;
 
 pub(crate) use commands::Source;
 
-use crate::clock::now_seconds;
 use crate::panels::{self, status::FrameStats, texture::TransformPanel};
 use crate::viewport::SceneViewport;
 use texel_core::camera::OrbitCamera;
 use texel_core::link::Link;
 use texel_model::{ClockCommand, Command, Model};
 use texel_render::SceneEntry;
-use texel_render::{FrameInfo, GpuContext, Scene};
+use texel_render::{GpuContext, Scene};
 
 /// Longest error text kept for the status line.
 const MAX_MESSAGE_CHARS: usize = 300;
@@ -126,7 +126,7 @@ impl TexelApp {
         let viewport = SceneViewport::new(&gpu);
         // The browser benchmark (tests/browser/bench.mjs) reads the overlay's numbers, redrawn every frame.
         #[cfg(target_arch = "wasm32")]
-        let overlay = crate::web::benchmarking();
+        let overlay = crate::platform::web::report::benchmarking();
         #[cfg(not(target_arch = "wasm32"))]
         let overlay = false;
         let mut app = Self {
@@ -215,173 +215,5 @@ impl TexelApp {
     /// CPU ms spent in [`TexelApp::frame_ui`] since the start, and where.
     pub fn cpu_totals(&self) -> &panels::status::CpuTotals {
         &self.cpu_totals
-    }
-
-    /// One frame of the app: `storage` is where a lost device's last state is saved.
-    pub fn frame_ui(&mut self, ui: &mut egui::Ui, storage: Option<&mut (dyn eframe::Storage + 'static)>) {
-        let frame_start = now_seconds();
-        if self.frames_shown == 1 {
-            // The first frame has been presented by the time the second starts.
-            #[cfg(target_arch = "wasm32")]
-            crate::web::report_first_frame(
-                &self.gpu.caps,
-                self.first_frame_at.unwrap_or(frame_start),
-                self.viewport_rect,
-                self.model.lesson().map(|lesson| lesson.id),
-                self.recovered,
-            );
-        }
-        if self.check_device(ui.ctx(), storage) {
-            return;
-        }
-        #[cfg(target_arch = "wasm32")]
-        self.follow_address_bar();
-        self.inbox.collect_dropped(ui.ctx());
-        if self.inspector.poll(&self.gpu, self.scene.as_ref()) {
-            ui.ctx().request_repaint();
-        }
-        self.poll_capture(ui.ctx());
-        self.deliver_files();
-        self.oversized_ui(ui.ctx());
-        for error in self.gpu.errors.take() {
-            if self.errors_seen.insert(error.clone()) {
-                self.show_message(crate::i18n::fill(crate::i18n::ui().gpu_error, &[&error]));
-            }
-        }
-
-        egui::Panel::bottom("texel_app::status").show(ui, |ui| {
-            panels::status::ui(ui, &self.gpu.caps, &self.stats, self.message.as_deref());
-        });
-        let phone = panels::layout::is_phone(ui.available_width());
-        let mut settings_rect = None;
-        if phone {
-            egui::Panel::top("texel_app::sheet_bar").show(ui, |ui| {
-                panels::layout::touch_style(ui);
-                ui.horizontal(|ui| {
-                    let text = crate::i18n::ui();
-                    let label = if self.sheet_open { text.hide_settings } else { text.show_settings };
-                    let toggle = ui.button(label);
-                    panels::layout::mark(ui, "sheet", &toggle);
-                    if toggle.clicked() {
-                        self.sheet_open = !self.sheet_open;
-                    }
-                    ui.strong(crate::scene_words(self.entry).0);
-                });
-            });
-            if self.sheet_open {
-                let height = ui.available_height() * 0.55;
-                let sheet =
-                    egui::Panel::bottom("texel_app::sheet").resizable(true).default_size(height).show(ui, |ui| {
-                        panels::layout::touch_style(ui);
-                        // Anything wider than the phone scrolls inside the sheet instead of widening it.
-                        egui::ScrollArea::both().auto_shrink([false, true]).show(ui, |ui| {
-                            ui.set_max_width(ui.available_width());
-                            self.settings_ui(ui);
-                        });
-                    });
-                settings_rect = Some(sheet.response.rect);
-            }
-        } else {
-            // The viewport keeps at least half the window: long panel content wraps instead of widening it.
-            let max_panel = (ui.available_width() * 0.5).max(280.0);
-            let panel = egui::Panel::left("texel_app::settings")
-                .resizable(true)
-                .default_size(300.0)
-                .max_size(max_panel)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| self.settings_ui(ui));
-                });
-            settings_rect = Some(panel.response.rect);
-        }
-        let interval = self.last_frame_at.map_or(0.0, |last| frame_start - last);
-        if self.scene.is_animated() {
-            self.model.apply(Command::Clock(ClockCommand::Advance(interval as f32)));
-        }
-        let frame_info = FrameInfo { time: self.model.clock().time, interactive: true };
-        let viewport_start = now_seconds();
-        let shown = egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
-            self.viewport.show(
-                ui,
-                (&self.gpu, &self.render_state),
-                self.scene.as_mut(),
-                frame_info,
-                &self.default_camera,
-                &mut self.inspector,
-            )
-        });
-        let viewport_end = now_seconds();
-        // The panels' and the viewport's edits of this frame go to the model.
-        self.commit_edits();
-        self.viewport_rect = shown.response.rect;
-        match shown.inner {
-            Ok(size) => self.stats.target_size = size,
-            Err(err) => self.show_message(err.to_string()),
-        }
-        self.stats.gpu_ms = self.viewport.gpu_ms(&self.gpu);
-        if self.overlay {
-            panels::overlay::show(
-                ui.ctx(),
-                self.viewport_rect,
-                &self.gpu.caps,
-                &self.stats,
-                self.viewport.has_gpu_timer(),
-            );
-        }
-
-        let frame_end = now_seconds();
-        self.stats.record((frame_end - frame_start) * 1000.0, interval * 1000.0);
-        self.cpu_totals.add(frame_start, viewport_start, viewport_end, frame_end);
-        self.last_frame_at = Some(frame_start);
-        self.frames_shown += 1;
-        if self.frames_shown == 1 {
-            self.first_frame_at = Some(frame_end);
-            // Where the first frame's own time went (the browser benchmark lists the marks).
-            #[cfg(target_arch = "wasm32")]
-            crate::web::startup_mark(&format!(
-                "first frame: panels {:.0} ms (slowest sections: {}), viewport {:.0} ms (the scene's first encode and submit, its pipelines' first use)",
-                self.cpu_totals.panels,
-                self.cpu_totals.slowest_sections(3),
-                self.cpu_totals.viewport
-            ));
-        }
-        #[cfg(target_arch = "wasm32")]
-        {
-            let interacted = ui.input(|i| !i.events.is_empty());
-            let link = (interacted || self.frames_shown % 30 == 1).then(|| self.current_link().to_fragment());
-            crate::web::report_layout(ui.ctx(), self.viewport_rect, settings_rect, (phone, self.sheet_open), link);
-            crate::web::report_bench(self.frames_shown, &self.cpu_totals);
-        }
-        #[cfg(not(target_arch = "wasm32"))]
-        let _ = settings_rect;
-        if self.frames_shown == 1 || (self.scene.is_animated() && self.model.clock().playing) || self.overlay {
-            ui.ctx().request_repaint();
-        }
-    }
-}
-
-impl TexelApp {
-    /// A lost device: save what there is, ask for a new device (the page's
-    /// runner or the desktop loop starts the app again) and draw nothing more.
-    fn check_device(&mut self, ctx: &egui::Context, storage: Option<&mut (dyn eframe::Storage + 'static)>) -> bool {
-        #[cfg(target_arch = "wasm32")]
-        let lost = self.gpu.errors.device_lost().or_else(crate::web::context_lost);
-        #[cfg(not(target_arch = "wasm32"))]
-        let lost = self.gpu.errors.device_lost();
-        let Some(lost) = lost else { return false };
-        if !self.restarting {
-            self.restarting = true;
-            log::warn!("the GPU device was lost ({lost}); starting a new one");
-            if let Some(storage) = storage {
-                eframe::App::save(self, storage);
-                storage.flush();
-            }
-            crate::recovery::request_restart();
-            #[cfg(target_arch = "wasm32")]
-            crate::web::restart();
-            #[cfg(not(target_arch = "wasm32"))]
-            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-        }
-        let _ = ctx;
-        true
     }
 }

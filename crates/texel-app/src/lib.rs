@@ -7,6 +7,7 @@ pub mod clock;
 pub mod fonts;
 pub mod long_press;
 pub mod panels;
+pub mod platform;
 pub mod recovery;
 pub mod session;
 pub mod setup;
@@ -14,18 +15,6 @@ pub mod viewport;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
-#[cfg(not(target_arch = "wasm32"))]
-mod cli_bench;
-#[cfg(not(target_arch = "wasm32"))]
-mod cli_bench_ui;
-#[cfg(not(target_arch = "wasm32"))]
-mod cli_code;
-#[cfg(not(target_arch = "wasm32"))]
-mod cli_dds;
-#[cfg(not(target_arch = "wasm32"))]
-mod cli_inspect;
-#[cfg(not(target_arch = "wasm32"))]
-mod cli_sample;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
@@ -45,7 +34,7 @@ pub fn scene_words(entry: &texel_render::SceneEntry) -> (&'static str, &'static 
 /// own address with it; natively the fragment, which `texel render --link` takes.
 pub fn web_address(fragment: &str) -> String {
     #[cfg(target_arch = "wasm32")]
-    return web::page_address(fragment);
+    return platform::web::history::page_address(fragment);
     #[cfg(not(target_arch = "wasm32"))]
     fragment.to_owned()
 }

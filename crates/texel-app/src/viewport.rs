@@ -65,7 +65,7 @@ impl SceneViewport {
         let walking = walk_input(ui, &response, rect, scene);
         if !walking
             && !scene_drag(ui, &response, rect, scene)
-            && let Some(camera) = scene.camera_mut()
+            && let Some(camera) = scene.state_mut().camera_mut()
         {
             orbit_input(ui, &response, camera, default_camera);
         }
@@ -117,7 +117,7 @@ impl SceneViewport {
         ui.painter().image(texture_id, rect, uv, egui::Color32::WHITE);
         if let Some(pointer) = response.hover_pos() {
             let at = [(pointer.x - rect.min.x) / rect.width(), (pointer.y - rect.min.y) / rect.height()];
-            let rows = scene.inspect(at, width as f32 / height.max(1) as f32, frame.time);
+            let rows = scene.hover(at, width as f32 / height.max(1) as f32, frame.time);
             if !rows.is_empty() {
                 let text: Vec<String> = rows.iter().map(|(name, value)| format!("{name}: {value}")).collect();
                 let corner = rect.left_top() + egui::vec2(8.0, 8.0);

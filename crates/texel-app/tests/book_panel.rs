@@ -11,7 +11,7 @@ use texel_core::state::{ColourSpace, LitView, MipLevels};
 use texel_topics::ch09::hills_waves::HillsWavesState;
 use texel_topics::ch09::shapes::ShapesState;
 
-fn text() -> &'static texel_core::lecture::book_text::BookText {
+fn text() -> &'static texel_core::words::book_text::BookText {
     texel_core::lecture::catalogue::EN.book
 }
 

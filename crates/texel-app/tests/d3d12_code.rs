@@ -13,9 +13,9 @@ mod d3d12;
 
 use texel_core::d3d12_sampler::StaticSamplerPreset;
 use texel_core::lecture::code_path::{Demo, Listing, check::check, normal_map};
-use texel_core::lecture::code_text;
 use texel_core::lecture::transform_code::{TransformKind, cpp, vertex_shader};
 use texel_core::texture_transform::{Pivot, TextureTransform};
+use texel_core::words::code_text;
 use texel_render::code::{SceneCode, scene_code};
 use texel_render::{GpuContext, Scene};
 use texel_topics::lessons;
@@ -183,7 +183,7 @@ fn listings(scene: &mut dyn Scene, code: &SceneCode, demo: Demo) -> Vec<Listing>
         }
     }
     all.push(program);
-    if let Some(facet) = scene.texture_transforms_mut() {
+    if let Some(facet) = scene.texture_transforms() {
         for (object, material) in facet.links {
             let t = facet.transforms.objects.get(*object).copied().unwrap_or_default();
             all.push(cpp(TransformKind::Object, object, &t, demo));
@@ -211,7 +211,8 @@ fn the_d3d12_code_compiles_and_means_what_the_state_says() {
             // A scene without a texture shows no code path: none of ours.
             panic!("{}: the scene shows no code", case.label);
         };
-        let korean = scene_code(scene.as_mut(), &gpu.caps, &code_text::KO).expect("the same scene");
+        let korean =
+            scene_code(scene.as_mut(), &gpu.caps, &texel_core::words::code_text_ko::KO).expect("the same scene");
         let pairs = code.steps.iter().zip(&korean.steps);
         for (en, ko) in pairs {
             assert_eq!(en.d3d12, ko.d3d12, "{}: step {} differs between the languages", case.label, en.id);
@@ -331,7 +332,7 @@ fn the_apps_d3d12_names_are_the_headers() {
 fn the_panel_and_texel_code_show_the_same_text_in_both_languages() {
     use egui_kittest::Harness;
     use egui_kittest::kittest::Queryable;
-    use texel_core::lecture::language::Language;
+    use texel_core::words::language::Language;
     let gpu = texel_render::testing::gpu("the code panel test");
     let lesson = lessons().iter().find(|l| l.id == "address-modes").expect("the address-modes lesson");
     for language in [Language::En, Language::Ko] {

@@ -131,8 +131,8 @@ fn the_dds_viewers_descriptions_follow_the_language() {
         let inbox = texel_app::file_open::Inbox::default();
         let mut path = String::new();
         let mut files = texel_app::file_open::FileOpener { inbox: &inbox, path: &mut path };
-        let shown = panels::option_panels().find(|panel| (panel.show)(ui, viewer, &mut files));
-        assert!(shown.is_some_and(|panel| panel.opens_files), "the DDS viewer's panel takes the scene's options");
+        let panel = texel_topics::find("dds-viewer").and_then(|topic| topic.panel()).expect("a panel");
+        assert!((panel.show)(ui, viewer, &mut files), "the DDS viewer's panel takes the scene's options");
     };
     i18n::set_language(Language::Ko);
     let mut harness = words_harness(viewer, show);

@@ -13,7 +13,7 @@ use skrifa::instance::{LocationRef, Size};
 use skrifa::string::StringId;
 use skrifa::{FontRef, GlyphId, MetadataProvider};
 use texel_app::fonts;
-use texel_core::lecture::language::Language;
+use texel_core::words::language::Language;
 
 const FONT_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/fonts/");
 
@@ -21,18 +21,16 @@ const FONT_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/fonts/
 /// written by `crates/xtask/korean_font_subset.py`.
 const KS_X_1001_HANGUL: &str = include_str!("data/ks_x_1001_hangul.txt");
 
-/// The Korean catalogue sources the subset is made from (the list in
-/// `crates/xtask/src/korean_font.rs`), relative to the workspace; every
-/// topic's `words.rs` besides ([`topic_word_sources`]).
-const CATALOGUE_SOURCES: [&str; 7] = [
-    "crates/texel-ui/src/i18n/ko.rs",
-    "crates/texel-core/src/lecture/catalogue_ko.rs",
-    "crates/texel-core/src/lecture/book_text_ko.rs",
-    "crates/texel-core/src/lecture/sampler_text_ko.rs",
-    "crates/texel-core/src/lecture/inspect_text_ko.rs",
-    "crates/texel-core/src/lecture/dds_text_ko.rs",
-    "crates/texel-core/src/lecture/code_text_ko.rs",
-];
+/// The Korean catalogue sources the subset is made from
+/// (`crates/xtask/korean_catalogues.txt`, which `cargo xtask korean-font`
+/// reads), relative to the workspace; every topic's `words.rs` besides
+/// ([`topic_word_sources`]).
+const CATALOGUE_LIST: &str = include_str!("../../xtask/korean_catalogues.txt");
+
+/// The paths of the list the font subset is made from (`cargo xtask korean-font`).
+fn catalogue_sources() -> Vec<&'static str> {
+    CATALOGUE_LIST.lines().map(str::trim).filter(|line| !line.is_empty() && !line.starts_with('#')).collect()
+}
 
 /// A font file of `assets/fonts/`, by name.
 struct Font {
@@ -184,7 +182,7 @@ fn a_korean_first_frame_draws_every_korean_string_before_ubuntu_arrives() {
     assert_eq!(chain[1].file, fonts::KOREAN_UI_FONT.1);
     assert_drawn("the Korean catalogues, first frame", &korean_strings(), &chain);
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
-    for source in CATALOGUE_SOURCES {
+    for source in catalogue_sources() {
         let Ok(text) = std::fs::read_to_string(format!("{root}{source}")) else { continue };
         assert_drawn(source, &text, &chain);
     }
@@ -257,7 +255,7 @@ fn catalogue_sources_are_drawn() {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
     let fonts = proportional_chain();
     let topics = topic_word_sources();
-    for source in CATALOGUE_SOURCES.iter().copied().chain(topics.iter().map(String::as_str)) {
+    for source in catalogue_sources().into_iter().chain(topics.iter().map(String::as_str)) {
         let text = std::fs::read_to_string(format!("{root}{source}"))
             .unwrap_or_else(|err| panic!("{source}, a Korean catalogue the font subset is made from: {err}"));
         assert_drawn(source, &text, &fonts);

@@ -143,9 +143,9 @@ fn hovering_the_grid_names_the_vertex_and_its_uv() {
     let gpu = texel_render::testing::gpu("the grid-uv test");
     let entry = registry::find("shapes").expect("registered");
     let mut scene = (entry.create)(&gpu).expect("scene");
-    assert!(scene.inspect([0.5, 0.9], 16.0 / 9.0, 0.0).is_empty(), "nothing while the rule is off");
+    assert!(scene.hover([0.5, 0.9], 16.0 / 9.0, 0.0).is_empty(), "nothing while the rule is off");
     assign(scene.as_mut(), &["grid_uv=true"]).expect("valid");
-    let rows = scene.inspect([0.5, 0.9], 16.0 / 9.0, 0.0);
+    let rows = scene.hover([0.5, 0.9], 16.0 / 9.0, 0.0);
     let value = |name: &str| rows.iter().find(|(n, _)| n == name).map(|(_, v)| v.clone()).unwrap_or_default();
     assert!(value("grid vertex").ends_with("of 60 x 40"), "{rows:?}");
     let uv = value("(u, v)");

@@ -179,9 +179,10 @@ fn dds_viewer_panel_shows_the_header_and_picks_a_mip() {
         move |ui, facet: &mut DdsViewerFacet| {
             let mut path = String::new();
             let mut files = texel_app::file_open::FileOpener { inbox: &inbox, path: &mut path };
-            // Found through the app's panel table, as the app finds it.
-            let shown = panels::option_panels().find(|panel| (panel.show)(ui, facet, &mut files));
-            assert!(shown.is_some_and(|panel| panel.opens_files), "the DDS viewer's panel has its own file section");
+            // The DDS viewer topic's panel, as the app finds it for the open topic.
+            let panel = texel_topics::find("dds-viewer").and_then(|topic| topic.panel()).expect("a panel");
+            assert!((panel.show)(ui, facet, &mut files), "the panel takes the viewer's facet");
+            assert!(panel.opens_files, "the DDS viewer's panel has its own file section");
         },
         facet,
     );

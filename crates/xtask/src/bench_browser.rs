@@ -16,6 +16,8 @@ pub const CPU_RATIO_BUDGET: f64 = 1.3;
 /// Where the bare page is built (inside target/: never committed).
 const BARE_DIST: &str = "target/dist-bare";
 const REPORT: &str = "target/browser-bench.json";
+/// The scenes to measure, as `texel scenes --json` lists them.
+const SCENES: &str = "target/browser-bench-scenes.json";
 
 /// Builds the bare page and runs the benchmark against it and `dist/` (the
 /// release site, built before). Returns the benchmark's report.
@@ -27,7 +29,17 @@ pub fn run_bench() -> anyhow::Result<Value> {
         .current_dir(root()))?;
     install::debian_packages(&["chromium"])?;
     install::browser_test_packages()?;
-    run(Command::new("node").args(["tests/browser/bench.mjs", "dist", BARE_DIST, REPORT]).current_dir(root()))?;
+    let scenes = Command::new("cargo")
+        .args(["run", "--quiet", "--release", "-p", "texel-app", "--bin", "texel", "--", "scenes", "--json"])
+        .current_dir(root())
+        .output()?;
+    anyhow::ensure!(
+        scenes.status.success(),
+        "`texel scenes --json` failed: {}",
+        String::from_utf8_lossy(&scenes.stderr)
+    );
+    std::fs::write(root().join(SCENES), &scenes.stdout)?;
+    run(Command::new("node").args(["tests/browser/bench.mjs", "dist", BARE_DIST, REPORT, SCENES]).current_dir(root()))?;
     let text = std::fs::read_to_string(root().join(REPORT))?;
     Ok(serde_json::from_str(&text)?)
 }

@@ -60,7 +60,7 @@ impl TexelApp {
 /// A download in the browser.
 #[cfg(target_arch = "wasm32")]
 fn save(name: &str, png: Vec<u8>) -> Result<String, String> {
-    crate::web::download(name, "image/png", &png)?;
+    crate::platform::web::download::download(name, "image/png", &png)?;
     Ok(name.to_owned())
 }
 

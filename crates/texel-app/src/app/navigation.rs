@@ -61,7 +61,7 @@ impl TexelApp {
         if fragment != self.shown_address {
             self.shown_address = fragment;
             #[cfg(target_arch = "wasm32")]
-            crate::web::push_address(&address);
+            crate::platform::web::history::push_address(&address);
         }
     }
 
@@ -69,7 +69,7 @@ impl TexelApp {
     /// page's fragment: open what it names.
     #[cfg(target_arch = "wasm32")]
     pub(super) fn follow_address_bar(&mut self) {
-        let hash = crate::web::location_hash();
+        let hash = crate::platform::web::history::location_hash();
         let link = Link::parse(&hash);
         if session::address_of(&link).to_fragment() != self.shown_address
             && (link != Link::default() || !self.shown_address.is_empty())

@@ -7,14 +7,34 @@ use crate::panels::{self, section};
 use texel_model::Command;
 
 impl TexelApp {
+    /// The side panel's sections, top to bottom; each ends with a lap for
+    /// the benchmark's breakdown (`lap`).
     pub(super) fn settings_ui(&mut self, ui: &mut egui::Ui) {
-        let words = crate::i18n::ui();
         self.cpu_totals.start_laps(now_seconds());
         ui.heading("Texel Lab");
-        ui.weak(words.app_subtitle);
+        ui.weak(crate::i18n::ui().app_subtitle);
         self.site_ui(ui);
         ui.separator();
         self.lap("site");
+        self.lecture_and_picker_ui(ui);
+        let panel_opens_files = self.topic_panel_ui(ui);
+        self.lap("options");
+        let (notes, sampler_note) = self.scene.book_notes(crate::lecture_text().book);
+        self.lap("book defaults");
+        if let Some(view) = self.scene.state_mut().lit_view_mut() {
+            let book = crate::lecture_text().book;
+            section(ui, book.colour_space_title, |ui| panels::book::colour_ui(ui, view, &notes, book));
+        }
+        self.lap("colour space");
+        self.sampler_and_code_ui(ui, sampler_note);
+        self.scene_facets_ui(ui);
+        self.view_ui(ui, panel_opens_files);
+        self.reset_ui(ui);
+        self.lap("reset");
+    }
+
+    /// The lecture (its lessons and figures) and the scene picker.
+    fn lecture_and_picker_ui(&mut self, ui: &mut egui::Ui) {
         let text = crate::lecture_text();
         let mut asked = None;
         let current = self.model.lesson_index();
@@ -23,52 +43,56 @@ impl TexelApp {
             self.send(vec![command], Source::Panel);
         }
         self.lap("lecture");
-        section(ui, words.section_scene, |ui| {
+        section(ui, crate::i18n::ui().section_scene, |ui| {
             if let Some(entry) = panels::scene_picker::ui(ui, self.entry.name) {
                 asked = Some(Command::SwitchTopic(entry.name.to_owned()));
             }
         });
-        if let Some(command) = asked.take() {
+        if let Some(command) = asked {
             self.send(vec![command], Source::Panel);
         }
         self.lap("scene");
+    }
+
+    /// The open topic's own panel, on what its scene's options are (its
+    /// state, or the DDS viewer's file). Returns whether it opens files itself.
+    fn topic_panel_ui(&mut self, ui: &mut egui::Ui) -> bool {
         let mut files = crate::file_open::FileOpener { inbox: &self.inbox, path: &mut self.open_path };
         let shown = self
-            .scene
-            .options_mut()
-            .and_then(|options| panels::option_panels().find(|panel| (panel.show)(ui, &mut *options, &mut files)));
-        let panel_opens_files = shown.is_some_and(|panel| panel.opens_files);
-        self.lap("options");
+            .model
+            .topic()
+            .panel()
+            .filter(|panel| self.scene.options().is_some_and(|options| (panel.show)(ui, options, &mut files)));
+        shown.is_some_and(|panel| panel.opens_files)
+    }
+
+    /// The sampler (with the book's note on it) and, while open, the D3D12 code path for it.
+    fn sampler_and_code_ui(&mut self, ui: &mut egui::Ui, sampler_note: Option<&'static str>) {
+        let words = crate::i18n::ui();
         let support = texel_render::sampling::backend_support(&self.gpu.caps);
-        let book_text = text.book;
-        let notes = self.scene.book_notes(crate::lecture_text().book);
-        // Borrowed where it is used, not copied each frame (the materials' section below).
-        let book_ambient = self.book_values.of(self.entry).ambient_light;
-        self.lap("book defaults");
-        if let Some(view) = self.scene.lit_view_mut() {
-            section(ui, book_text.colour_space_title, |ui| panels::book::colour_ui(ui, view, &notes, book_text));
-        }
-        self.lap("colour space");
-        let sampler_note = self.scene.sampler_note(crate::lecture_text().book);
-        if let Some(sampler) = self.scene.sampler_mut() {
-            section(ui, words.section_sampler, |ui| {
-                if let Some(note) = sampler_note {
-                    ui.label(note);
-                }
-                panels::sampler::ui(ui, sampler, support);
-            });
-            self.cpu_totals.lap("sampler", now_seconds());
-            let plan = texel_render::sampling::plan_for(&self.gpu.caps, sampler);
-            let desc = *sampler;
-            let selected = &mut self.code_tab;
-            let (scene, caps) = (&mut self.scene, &self.gpu.caps);
-            // Made only while the section is open: it is text for the eye, not per-frame state.
-            egui::CollapsingHeader::new(words.section_code).default_open(false).show(ui, |ui| {
-                let code = texel_render::code::scene_code(scene.as_mut(), caps, crate::lecture_text().code);
-                panels::code::path_ui(ui, selected, code.as_ref(), &desc, &plan);
-            });
-            self.lap("code path");
-        }
+        let Some(sampler) = self.scene.state_mut().sampler_mut() else { return };
+        section(ui, words.section_sampler, |ui| {
+            if let Some(note) = sampler_note {
+                ui.label(note);
+            }
+            panels::sampler::ui(ui, sampler, support);
+        });
+        self.cpu_totals.lap("sampler", now_seconds());
+        let plan = texel_render::sampling::plan_for(&self.gpu.caps, sampler);
+        let desc = *sampler;
+        let selected = &mut self.code_tab;
+        let (scene, caps) = (&mut self.scene, &self.gpu.caps);
+        // Made only while the section is open: it is text for the eye, not per-frame state.
+        egui::CollapsingHeader::new(words.section_code).default_open(false).show(ui, |ui| {
+            let code = texel_render::code::scene_code(scene.as_mut(), caps, crate::lecture_text().code);
+            panels::code::path_ui(ui, selected, code.as_ref(), &desc, &plan);
+        });
+        self.lap("code path");
+    }
+
+    /// What the scene can do: the inspector, the animation's clock, the texture transforms.
+    fn scene_facets_ui(&mut self, ui: &mut egui::Ui) {
+        let words = crate::i18n::ui();
         if self.scene.can_inspect() {
             section(ui, words.section_inspector, |ui| self.inspector.ui(ui));
             self.lap("inspector");
@@ -80,12 +104,20 @@ impl TexelApp {
             self.lap("animation");
         }
         let time = self.model.clock().time;
-        if let Some(facet) = self.scene.texture_transforms_mut() {
+        if let Some(facet) = self.scene.texture_transforms() {
             let demo = self.entry.demo;
             section(ui, words.section_texture_transform, |ui| self.transform_panel.ui(ui, facet, time, demo));
             self.lap("texture transform");
         }
-        if let Some(camera) = self.scene.camera_mut() {
+    }
+
+    /// How the scene is seen and lit: camera, lights, your texture, materials.
+    fn view_ui(&mut self, ui: &mut egui::Ui, panel_opens_files: bool) {
+        let words = crate::i18n::ui();
+        let book_text = crate::lecture_text().book;
+        // Borrowed where it is used, not copied each frame (the materials' section below).
+        let book_ambient = self.book_values.of(self.entry).ambient_light;
+        if let Some(camera) = self.scene.state_mut().camera_mut() {
             let default = self.default_camera;
             section(ui, words.section_camera, |ui| {
                 panels::camera::ui(ui, camera, &default);
@@ -93,7 +125,7 @@ impl TexelApp {
             });
             self.lap("camera");
         }
-        if let Some(view) = self.scene.lit_view_mut() {
+        if let Some(view) = self.scene.state_mut().lit_view_mut() {
             section(ui, words.section_lights, |ui| {
                 panels::lighting::lights_ui(ui, &mut view.light_strengths);
                 panels::book::ambient_ui(ui, &mut view.ambient_light, book_ambient, book_text);
@@ -107,24 +139,27 @@ impl TexelApp {
             });
             self.lap("your texture");
         }
-        if let Some(view) = self.scene.lit_view_mut().filter(|view| !view.materials.is_empty()) {
+        if let Some(view) = self.scene.state_mut().lit_view_mut().filter(|view| !view.materials.is_empty()) {
             let book = self.book_values.of(self.entry);
             section(ui, book_text.materials_title, |ui| panels::book::materials_ui(ui, view, book, book_text));
             self.lap("materials");
         }
+    }
+
+    /// Back to the book's values (this scene), or to everything's start.
+    fn reset_ui(&mut self, ui: &mut egui::Ui) {
+        let words = crate::i18n::ui();
         ui.separator();
+        let mut reset = false;
         ui.horizontal_wrapped(|ui| {
-            if ui.button(words.reset_to_book).clicked() {
-                asked = Some(Command::Reset);
-            }
+            reset = ui.button(words.reset_to_book).clicked();
             if ui.button(words.reset_everything).on_hover_text(words.reset_everything_hint).clicked() {
                 self.reset_everything(ui.ctx());
             }
         });
-        if let Some(command) = asked {
-            self.send(vec![command], Source::Panel);
+        if reset {
+            self.send(vec![Command::Reset], Source::Panel);
         }
-        self.lap("reset");
     }
 
     /// The section `id` of the side panel ends now (the benchmark's breakdown of `panels`).
@@ -154,7 +189,7 @@ impl TexelApp {
                 let address = crate::web_address(&link);
                 ui.ctx().copy_text(address.clone());
                 #[cfg(target_arch = "wasm32")]
-                crate::web::report_copied_link(&address);
+                crate::platform::web::report::report_copied_link(&address);
                 self.copied_link = Some(address);
             }
             let save = ui.button(text.screenshot).on_hover_text(text.screenshot_hint);

@@ -5,7 +5,7 @@
 
 use anyhow::{Context, bail};
 use std::path::PathBuf;
-use texel_core::lecture::language::Language;
+use texel_core::words::language::Language;
 use texel_model::Command;
 use texel_render::GpuContext;
 
@@ -45,18 +45,20 @@ pub fn code(args: &CodeArgs) -> anyhow::Result<()> {
         Some(lesson) => Command::OpenLesson(lesson.clone()),
         None => Command::SwitchTopic(args.scene.clone()),
     };
-    crate::cli::apply_or_bail(&mut model, vec![open], "`--scene` / `--lesson`")?;
+    super::frame::apply_or_bail(&mut model, vec![open], "`--scene` / `--lesson`")?;
     match (args.lesson.is_some(), args.try_step) {
-        (true, Some(n)) => crate::cli::apply_or_bail(&mut model, vec![Command::TryStep(n.wrapping_sub(1))], "`--try`")?,
+        (true, Some(n)) => {
+            super::frame::apply_or_bail(&mut model, vec![Command::TryStep(n.wrapping_sub(1))], "`--try`")?
+        }
         (false, Some(_)) => bail!("--try needs --lesson"),
         (_, None) => {}
     }
     for assignment in &args.assignments {
         let assign = Command::Assign(vec![assignment.clone()]);
-        crate::cli::apply_or_bail(&mut model, vec![assign], &format!("`--set {assignment}`"))?;
+        super::frame::apply_or_bail(&mut model, vec![assign], &format!("`--set {assignment}`"))?;
     }
     let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
-    let mut scene = crate::cli::scene_for(&gpu, &model, args.open.as_deref())?;
+    let mut scene = super::frame::scene_for(&gpu, &model, args.open.as_deref())?;
     let code = texel_render::code::scene_code(scene.as_mut(), &gpu.caps, catalogue.code)
         .with_context(|| format!("the {} scene shows no texture", model.topic().id()))?;
     let sampler = code.sampler_text(catalogue.code_sampler_tab, catalogue.code);

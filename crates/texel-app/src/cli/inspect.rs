@@ -9,7 +9,7 @@ use texel_render::scene::{FrameInfo, render_to_image};
 pub struct InspectArgs {
     /// The frame, as `texel render` takes it (`--out` is not written).
     #[command(flatten)]
-    pub frame: crate::cli::RenderArgs,
+    pub frame: super::frame::RenderArgs,
     /// The pixel, `x,y` from the top left of the picture.
     #[arg(long)]
     pub pixel: String,
@@ -32,9 +32,9 @@ pub fn run(args: &InspectArgs) -> anyhow::Result<()> {
     let frame = &args.frame;
     let size = (frame.width, frame.height);
     let pixel = parse_pixel(&args.pixel, size)?;
-    let model = crate::cli::frame_model(frame)?;
+    let model = super::frame::frame_model(frame)?;
     let gpu = pollster::block_on(GpuContext::headless(frame.adapter.as_deref()))?;
-    let mut scene = crate::cli::scene_for(&gpu, &model, frame.open.as_deref())?;
+    let mut scene = super::frame::scene_for(&gpu, &model, frame.open.as_deref())?;
     if !scene.can_inspect() {
         bail!("the {} scene has no texel inspector (it shows no sampled texture)", model.topic().id());
     }

@@ -17,6 +17,9 @@
 //! 1001 syllables, for text a user brings) after it. Natively the full
 //! subset is built in.
 
+#[cfg(target_arch = "wasm32")]
+pub mod fetch;
+
 use egui::{FontData, FontDefinitions, FontFamily};
 use std::sync::Arc;
 
@@ -47,7 +50,7 @@ pub const KOREAN_FONT: (&str, &str) = ("TexelHangul", "TexelHangul.ttf");
 /// them from the Hangul subset), built in so an English page's language
 /// picker can offer Korean without fetching the Hangul font.
 pub const LANGUAGE_NAME_FONT: (&str, &[u8]) =
-    ("TexelHangul-Name", include_bytes!("../../../assets/fonts/TexelHangul-Name.ttf"));
+    ("TexelHangul-Name", include_bytes!("../../../../assets/fonts/TexelHangul-Name.ttf"));
 
 #[cfg(not(target_arch = "wasm32"))]
 fn add_language_names(definitions: &mut FontDefinitions) {
@@ -107,7 +110,7 @@ fn add_korean(definitions: &mut FontDefinitions, data: FontData) {
 /// native app (about 0.75 MB; the web build fetches the same file instead).
 #[cfg(not(target_arch = "wasm32"))]
 pub fn native_korean_bytes() -> &'static [u8] {
-    include_bytes!("../../../assets/fonts/TexelHangul.ttf")
+    include_bytes!("../../../../assets/fonts/TexelHangul.ttf")
 }
 
 /// The native app's fonts: egui's built-in ones, plus Korean when asked.
@@ -123,15 +126,15 @@ pub fn native_definitions(korean: bool) -> FontDefinitions {
 
 /// The fonts `language` needs: Korean adds the Hangul font (fetched on the
 /// web the first time, built in natively); English needs nothing more.
-pub fn ensure_language(ctx: &egui::Context, language: crate::i18n::Language) {
-    if language != crate::i18n::Language::Ko {
+pub fn ensure_language(ctx: &egui::Context, language: texel_ui::i18n::Language) {
+    if language != texel_ui::i18n::Language::Ko {
         return;
     }
     // On the web the fonts are installed on the context the fetch finds when it is done.
     #[cfg(target_arch = "wasm32")]
     {
         let _ = ctx;
-        crate::web::ensure_korean_font();
+        fetch::ensure_korean_font();
     }
     #[cfg(not(target_arch = "wasm32"))]
     {

@@ -3,9 +3,9 @@
 //! every value beside the book's with a reset. The book's values are the
 //! scene's default state.
 
-use texel_core::lecture::book_text::BookText;
 use texel_core::lighting::{Material, shininess_exponent};
 use texel_core::state::{ColourSpace, LitView, MipLevels};
+use texel_core::words::book_text::BookText;
 use texel_ui::widgets::reset_button;
 
 /// The notes of the scene (which source it follows, what is easy to miss), then the colour space.

@@ -7,7 +7,7 @@
 
 use texel_core::d3d12_sampler::SamplerDesc;
 use texel_core::lecture::code_path::sampler::{binding_note, range_notes};
-use texel_core::sampler_code::{SamplerCode, code_notes, sampler_code};
+use texel_core::lecture::code_path::sampler_code::{SamplerCode, code_notes, sampler_code};
 use texel_core::sampler_plan::SamplerPlan;
 use texel_render::code::SceneCode;
 

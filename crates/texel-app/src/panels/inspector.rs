@@ -49,7 +49,7 @@ impl Inspector {
 
     /// Takes the pixel's words if they are back and makes the report.
     /// Returns whether it is still waiting (the app then draws again).
-    pub fn poll(&mut self, gpu: &GpuContext, scene: &dyn Scene) -> bool {
+    pub fn poll(&mut self, gpu: &GpuContext, scene: &mut dyn Scene) -> bool {
         let Some(pending) = &self.pending else { return false };
         let Some(words) = pending.try_take(gpu) else { return true };
         let [x, y] = pending.pixel;
@@ -67,8 +67,8 @@ impl Inspector {
     pub fn show(&mut self, shown: Result<Report, String>) {
         #[cfg(target_arch = "wasm32")]
         match &shown {
-            Ok(report) => crate::web::report_inspection(report),
-            Err(message) => crate::web::report_inspection_message(message),
+            Ok(report) => crate::platform::web::report::report_inspection(report),
+            Err(message) => crate::platform::web::report::report_inspection_message(message),
         }
         self.pixel = shown.as_ref().ok().map(|report| report.pixel).or(self.pixel);
         self.shown = Some(shown.map(Box::new));

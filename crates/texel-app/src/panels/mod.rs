@@ -24,9 +24,3 @@ pub use texel_ui::widgets::{section, value_row};
 
 /// What a topic's own options panel is (texel-ui's).
 pub use texel_ui::panel::OptionsPanel;
-
-/// The open topic's options panel: the first of the topics' panels whose
-/// `show` accepts what the scene's `options_mut` returns, so the app names no topic.
-pub fn option_panels() -> impl Iterator<Item = &'static OptionsPanel> {
-    texel_topics::TOPICS.iter().filter_map(|topic| topic.panel())
-}

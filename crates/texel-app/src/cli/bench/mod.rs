@@ -6,6 +6,8 @@
 //! scene to the baseline, and with `--json` one object per scene for
 //! `cargo xtask bench`.
 
+mod ui;
+
 use serde::Serialize;
 use texel_render::gpu_timer::GpuTimer;
 use texel_render::{FrameInfo, GpuContext, RenderTarget, SceneEntry};
@@ -145,7 +147,7 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
         args.scene.iter().map(|name| registry::find(name)).collect::<Result<_, _>>()?
     };
     if args.ui {
-        return crate::cli_bench_ui::bench_ui(args, &entries);
+        return ui::bench_ui(args, &entries);
     }
     let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
     if let Some(path) = &args.open {

@@ -7,8 +7,8 @@
 //! natively, with the side panel's sections (where `panels` goes) and
 //! egui's tessellation beside it.
 
-use crate::TexelApp;
-use crate::cli_bench::{BenchArgs, median};
+use super::{BenchArgs, median};
+use crate::app::TexelApp;
 use serde::Serialize;
 use std::time::Instant;
 use texel_render::{GpuContext, SceneEntry};
