@@ -21,18 +21,15 @@ pub const LICENCE_FILE: &str = "TexelHangul-OFL.txt";
 const INSTALLED_FONT: &str = "/usr/share/fonts/truetype/nanum/NanumGothic.ttf";
 const COPYRIGHT: &str = "usr/share/doc/fonts-nanum/copyright";
 
-/// The Korean catalogues: every non-ASCII character in them goes into the
-/// subset (a missing one is skipped). texel-app's `tests/korean_font.rs`
-/// reads the same list.
-const CATALOGUES: [&str; 7] = [
-    "crates/texel-ui/src/i18n/ko.rs",
-    "crates/texel-core/src/lecture/catalogue_ko.rs",
-    "crates/texel-core/src/lecture/book_text_ko.rs",
-    "crates/texel-core/src/lecture/sampler_text_ko.rs",
-    "crates/texel-core/src/lecture/inspect_text_ko.rs",
-    "crates/texel-core/src/lecture/dds_text_ko.rs",
-    "crates/texel-core/src/lecture/code_text_ko.rs",
-];
+/// The Korean catalogues besides the topics' words (one file lists them,
+/// which texel-app's `tests/korean_font.rs` reads too): every non-ASCII
+/// character in them goes into the subset.
+const CATALOGUES: &str = include_str!("../korean_catalogues.txt");
+
+/// The paths of [`CATALOGUES`].
+fn catalogues() -> impl Iterator<Item = &'static str> {
+    CATALOGUES.lines().map(str::trim).filter(|line| !line.is_empty() && !line.starts_with('#'))
+}
 
 /// The 2,350 KS X 1001 syllables, one line, for texel-app's font test.
 const KS_LIST: &str = "crates/texel-app/tests/data/ks_x_1001_hangul.txt";
@@ -149,7 +146,7 @@ fn make(source: &Source) -> anyhow::Result<()> {
         .arg(root.join(KS_LIST))
         .arg("--ui-output")
         .arg(fonts.join(UI_FONT_FILE));
-    for catalogue in CATALOGUES {
+    for catalogue in catalogues() {
         subset.arg("--catalogue").arg(root.join(catalogue));
     }
     // Each topic's words (`crates/texel-topics/src/<chapter>/<topic>/words.rs`).
