@@ -7,6 +7,7 @@
 pub mod camera;
 pub mod d3d12_sampler;
 pub mod dds;
+pub mod exercise;
 pub mod geometry;
 pub mod image;
 pub mod inspect;

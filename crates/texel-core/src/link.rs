@@ -1,5 +1,5 @@
 //! The address-bar fragment that opens Texel Lab in a given place:
-//! `#scene=NAME&lesson=ID&set=PATH=VALUE&set=...&inspect=X,Y`. Parsing and writing it
+//! `#scene=NAME&lesson=ID&set=PATH=VALUE&set=...&inspect=X,Y&exercise=ID&work=PATH=VALUE`. Parsing and writing it
 //! are plain string work (the web build reads and writes `location.hash`).
 
 /// What a link names. Unknown parts are ignored (and said in `ignored`).
@@ -12,6 +12,10 @@ pub struct Link {
     /// `inspect=0.5,0.25`: the texel inspector on, at this point of the
     /// picture (fractions of its width and height from the top left).
     pub inspect: Option<String>,
+    /// `exercise=ID`: the exercise being done.
+    pub exercise: Option<String>,
+    /// `work=PATH=VALUE`: the exercise's work (what the student typed), percent-decoded.
+    pub work: Vec<String>,
     /// Parts that are none of the above.
     pub ignored: Vec<String>,
 }
@@ -66,6 +70,8 @@ impl Link {
             && self.lesson.is_none()
             && self.set.is_empty()
             && self.inspect.is_none()
+            && self.exercise.is_none()
+            && self.work.is_empty()
             && self.ignored.is_empty()
     }
 
@@ -81,6 +87,10 @@ impl Link {
                 link.set.push(percent_decode(set));
             } else if let Some(at) = part.strip_prefix("inspect=") {
                 link.inspect = Some(percent_decode(at));
+            } else if let Some(exercise) = part.strip_prefix("exercise=") {
+                link.exercise = Some(percent_decode(exercise));
+            } else if let Some(work) = part.strip_prefix("work=") {
+                link.work.push(percent_decode(work));
             } else {
                 link.ignored.push(percent_decode(part));
             }
@@ -99,6 +109,8 @@ impl Link {
         }
         parts.extend(self.set.iter().map(|set| format!("set={}", percent_encode(set))));
         parts.extend(self.inspect.iter().map(|at| format!("inspect={}", percent_encode(at))));
+        parts.extend(self.exercise.iter().map(|id| format!("exercise={}", percent_encode(id))));
+        parts.extend(self.work.iter().map(|work| format!("work={}", percent_encode(work))));
         format!("#{}", parts.join("&"))
     }
 
@@ -121,6 +133,8 @@ mod tests {
             lesson: Some("magnification".into()),
             set: vec!["camera.radius=4".into(), "sampler.border_color=[1,0.5,0,1]".into(), "a=b&c#d".into()],
             inspect: Some("0.5,0.25".into()),
+            exercise: Some("surface-maths".into()),
+            work: vec!["attempt=2".into(), "s=0.125".into()],
             ignored: Vec::new(),
         };
         assert_eq!(Link::parse(&link.to_fragment()), link);

@@ -7,11 +7,13 @@
 
 pub mod ch09;
 pub mod ch19;
+pub mod exercise;
 pub mod lesson;
 #[cfg(feature = "render")]
 pub mod registry;
 mod topic;
 
+pub use exercise::{Exercise, ExerciseText};
 pub use lesson::{Lesson, LessonExtra, LessonText};
 pub use topic::{Topic, TopicWords};
 
@@ -30,6 +32,11 @@ pub static TOPICS: &[&dyn Topic] = &[
 /// Every lesson, in the slides' order (each topic holds its own).
 pub fn lessons() -> &'static [&'static Lesson] {
     lesson::all()
+}
+
+/// Every exercise, in the book's order (each topic holds its own).
+pub fn exercises() -> &'static [&'static Exercise] {
+    exercise::all()
 }
 
 /// The topic called `id`.

@@ -30,6 +30,14 @@ pub trait Topic: Sync {
     fn lesson_words(&self, _language: Language) -> &'static [crate::LessonText] {
         &[]
     }
+    /// The book's exercises done in it (its folder's `exercises.rs`); [`crate::exercise::all`] orders them.
+    fn exercises(&self) -> &'static [crate::Exercise] {
+        &[]
+    }
+    /// Their words in `language`, exercise for exercise (its `words.rs`).
+    fn exercise_words(&self, _language: Language) -> &'static [crate::ExerciseText] {
+        &[]
+    }
     /// A state with the book's values.
     fn new_state(&self) -> Box<dyn AnyState>;
     /// That state as JSON (what `texel state` prints, what links differ from).
@@ -45,3 +53,82 @@ pub trait Topic: Sync {
         None
     }
 }
+
+/// A topic folder's `ID`, `Topic` and its `impl Topic`, from the parts the
+/// checklist names (docs/ARCHITECTURE.md, "How to add a topic"): its
+/// `words::of` (and `words::lessons`, `words::exercises` where it has
+/// lessons or exercises), its state's `Default`, `scene::ENTRY`, and its
+/// panel where it has one.
+macro_rules! topic_parts {
+    (
+        id: $id:literal,
+        folder: $folder:literal,
+        state: $state:ty
+        $(, lessons: $lessons:expr)?
+        $(, exercises: $exercises:expr)?
+        $(, panel: $panel:expr)?
+        $(,)?
+    ) => {
+        /// The topic's id: `#scene=` links, `--scene`, GPU labels.
+        pub const ID: &str = $id;
+
+        /// The topic, as the list of topics (`crate::TOPICS`) holds it.
+        pub struct Topic;
+
+        impl $crate::Topic for Topic {
+            fn id(&self) -> &'static str {
+                ID
+            }
+
+            fn folder(&self) -> &'static str {
+                $folder
+            }
+
+            fn words(&self, language: texel_core::words::language::Language) -> $crate::TopicWords {
+                let words = words::of(language);
+                $crate::TopicWords { title: words.title, summary: words.summary, all: words }
+            }
+
+            $(
+                fn lessons(&self) -> &'static [$crate::Lesson] {
+                    $lessons
+                }
+
+                fn lesson_words(&self, language: texel_core::words::language::Language) -> &'static [$crate::LessonText] {
+                    words::lessons(language)
+                }
+            )?
+
+            $(
+                fn exercises(&self) -> &'static [$crate::Exercise] {
+                    $exercises
+                }
+
+                fn exercise_words(
+                    &self,
+                    language: texel_core::words::language::Language,
+                ) -> &'static [$crate::ExerciseText] {
+                    words::exercises(language)
+                }
+            )?
+
+            fn new_state(&self) -> Box<dyn texel_core::scenes::AnyState> {
+                Box::new(<$state>::default())
+            }
+
+            #[cfg(feature = "render")]
+            fn scene(&self) -> &'static texel_render::SceneEntry {
+                &scene::ENTRY
+            }
+
+            $(
+                #[cfg(feature = "ui")]
+                fn panel(&self) -> Option<&'static texel_ui::panel::OptionsPanel> {
+                    Some(&$panel)
+                }
+            )?
+        }
+    };
+}
+
+pub(crate) use topic_parts;

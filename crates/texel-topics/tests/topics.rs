@@ -35,6 +35,7 @@ fn parts(topic: &dyn Topic) -> Vec<(&'static str, bool)> {
         ("scene/mod.rs", true),
         ("goldens/", true),
         ("lessons.rs", !topic.lessons().is_empty()),
+        ("exercises.rs", !topic.exercises().is_empty()),
         ("panel.rs", topic.panel().is_some()),
     ]
 }
@@ -125,6 +126,39 @@ fn every_topic_and_lesson_has_its_words_in_every_language() {
         }
         let (en, ko) = (topic.words(Language::En), topic.words(Language::Ko));
         assert_ne!(en.summary, ko.summary, "{}: the Korean summary is the English one", topic.id());
+    }
+}
+
+#[test]
+fn every_exercise_fails_at_its_start_passes_its_solution_and_has_its_words() {
+    let exercises = texel_topics::exercises();
+    assert!(!exercises.is_empty());
+    let mut ids = BTreeSet::new();
+    for exercise in exercises {
+        assert!(ids.insert(exercise.id), "two exercises are called {}", exercise.id);
+        let topic = texel_topics::find(exercise.topic)
+            .unwrap_or_else(|| panic!("{}: no topic {}", exercise.id, exercise.topic));
+        assert!(topic.exercises().iter().any(|e| e.id == exercise.id), "{} is not its topic's", exercise.id);
+        let mut state = topic.new_state();
+        state.assign(exercise.set).unwrap_or_else(|err| panic!("{}'s start: {err}", exercise.id));
+        for attempt in 0..5 {
+            let work = exercise.check.start(attempt);
+            exercise.check.accepts(&work).unwrap_or_else(|err| panic!("{}'s start: {err}", exercise.id));
+            assert!(!exercise.check.check(&work, state.as_ref()).passed, "{} passes at its start", exercise.id);
+            let (solved, set) = exercise.check.solution(&work);
+            let mut solved_state = state.clone_box();
+            solved_state
+                .assign(&set.iter().map(String::as_str).collect::<Vec<_>>())
+                .unwrap_or_else(|err| panic!("{}'s solution: {err}", exercise.id));
+            let verdict = exercise.check.check(&solved, solved_state.as_ref());
+            assert!(verdict.passed, "{}'s solution fails: {verdict:?}", exercise.id);
+        }
+        for language in Language::ALL {
+            let text = texel_topics::exercise::text(exercise.id, language)
+                .unwrap_or_else(|| panic!("{} has no words in {language:?}", exercise.id));
+            assert!(!text.title.is_empty() && !text.statement.is_empty() && !text.hints.is_empty(), "{}", exercise.id);
+            assert_eq!(text.labels.len(), exercise.check.answers().len(), "{}: a label per answer", exercise.id);
+        }
     }
 }
 

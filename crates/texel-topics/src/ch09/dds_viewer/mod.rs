@@ -13,44 +13,10 @@ pub mod panel;
 #[cfg(feature = "render")]
 pub mod scene;
 
-/// The topic's id: `#scene=` links, `--scene`, GPU labels.
-pub const ID: &str = "dds-viewer";
-
-/// The topic, as the list of topics (`crate::TOPICS`) holds it.
-pub struct Topic;
-
-impl crate::Topic for Topic {
-    fn id(&self) -> &'static str {
-        ID
-    }
-
-    fn folder(&self) -> &'static str {
-        "ch09/dds_viewer"
-    }
-
-    fn words(&self, language: texel_core::words::language::Language) -> crate::TopicWords {
-        let words = words::of(language);
-        crate::TopicWords { title: words.title, summary: words.summary, all: words }
-    }
-
-    fn lessons(&self) -> &'static [crate::Lesson] {
-        lessons::LESSONS
-    }
-
-    fn lesson_words(&self, language: texel_core::words::language::Language) -> &'static [crate::LessonText] {
-        words::lessons(language)
-    }
-
-    fn new_state(&self) -> Box<dyn texel_core::scenes::AnyState> {
-        Box::new(DdsViewState::default())
-    }
-
-    #[cfg(feature = "render")]
-    fn scene(&self) -> &'static texel_render::SceneEntry {
-        &scene::ENTRY
-    }
-    #[cfg(feature = "ui")]
-    fn panel(&self) -> Option<&'static texel_ui::panel::OptionsPanel> {
-        Some(&panel::PANEL)
-    }
+crate::topic::topic_parts! {
+    id: "dds-viewer",
+    folder: "ch09/dds_viewer",
+    state: DdsViewState,
+    lessons: lessons::LESSONS,
+    panel: panel::PANEL,
 }

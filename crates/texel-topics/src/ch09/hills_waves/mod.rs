@@ -15,44 +15,10 @@ pub mod panel_waves;
 #[cfg(feature = "render")]
 pub mod scene;
 
-/// The topic's id: `#scene=` links, `--scene`, GPU labels.
-pub const ID: &str = "hills-waves";
-
-/// The topic, as the list of topics (`crate::TOPICS`) holds it.
-pub struct Topic;
-
-impl crate::Topic for Topic {
-    fn id(&self) -> &'static str {
-        ID
-    }
-
-    fn folder(&self) -> &'static str {
-        "ch09/hills_waves"
-    }
-
-    fn words(&self, language: texel_core::words::language::Language) -> crate::TopicWords {
-        let words = words::of(language);
-        crate::TopicWords { title: words.title, summary: words.summary, all: words }
-    }
-
-    fn lessons(&self) -> &'static [crate::Lesson] {
-        lessons::LESSONS
-    }
-
-    fn lesson_words(&self, language: texel_core::words::language::Language) -> &'static [crate::LessonText] {
-        words::lessons(language)
-    }
-
-    fn new_state(&self) -> Box<dyn texel_core::scenes::AnyState> {
-        Box::new(HillsWavesState::default())
-    }
-
-    #[cfg(feature = "render")]
-    fn scene(&self) -> &'static texel_render::SceneEntry {
-        &scene::ENTRY
-    }
-    #[cfg(feature = "ui")]
-    fn panel(&self) -> Option<&'static texel_ui::panel::OptionsPanel> {
-        Some(&panel::PANEL)
-    }
+crate::topic::topic_parts! {
+    id: "hills-waves",
+    folder: "ch09/hills_waves",
+    state: HillsWavesState,
+    lessons: lessons::LESSONS,
+    panel: panel::PANEL,
 }

@@ -5,6 +5,7 @@
 
 mod state;
 pub use state::*;
+pub mod exercises;
 pub mod lessons;
 pub mod words;
 
@@ -13,44 +14,11 @@ pub mod panel;
 #[cfg(feature = "render")]
 pub mod scene;
 
-/// The topic's id: `#scene=` links, `--scene`, GPU labels.
-pub const ID: &str = "texture-coordinates";
-
-/// The topic, as the list of topics (`crate::TOPICS`) holds it.
-pub struct Topic;
-
-impl crate::Topic for Topic {
-    fn id(&self) -> &'static str {
-        ID
-    }
-
-    fn folder(&self) -> &'static str {
-        "ch09/texture_coordinates"
-    }
-
-    fn words(&self, language: texel_core::words::language::Language) -> crate::TopicWords {
-        let words = words::of(language);
-        crate::TopicWords { title: words.title, summary: words.summary, all: words }
-    }
-
-    fn lessons(&self) -> &'static [crate::Lesson] {
-        lessons::LESSONS
-    }
-
-    fn lesson_words(&self, language: texel_core::words::language::Language) -> &'static [crate::LessonText] {
-        words::lessons(language)
-    }
-
-    fn new_state(&self) -> Box<dyn texel_core::scenes::AnyState> {
-        Box::new(TextureCoordinatesState::default())
-    }
-
-    #[cfg(feature = "render")]
-    fn scene(&self) -> &'static texel_render::SceneEntry {
-        &scene::ENTRY
-    }
-    #[cfg(feature = "ui")]
-    fn panel(&self) -> Option<&'static texel_ui::panel::OptionsPanel> {
-        Some(&panel::PANEL)
-    }
+crate::topic::topic_parts! {
+    id: "texture-coordinates",
+    folder: "ch09/texture_coordinates",
+    state: TextureCoordinatesState,
+    lessons: lessons::LESSONS,
+    exercises: exercises::EXERCISES,
+    panel: panel::PANEL,
 }

@@ -3,6 +3,7 @@
 //! their values `{0}`, `{1}`, ... (filled by `texel_core::words::template::fill`);
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
+use crate::exercise::ExerciseText;
 use crate::lesson::LessonText;
 use texel_core::words::language::Language;
 
@@ -74,4 +75,44 @@ pub fn of(language: Language) -> &'static Words {
 #[cfg(feature = "ui")]
 pub fn ui() -> &'static Words {
     of(texel_ui::i18n::language())
+}
+
+/// The answers' labels (formulas: the same in every language).
+const LABELS: &[&str] =
+    &["s", "t", "p.x", "p.y", "p.z", "∂p/∂u.x", "∂p/∂u.y", "∂p/∂u.z", "∂p/∂v.x", "∂p/∂v.y", "∂p/∂v.z"];
+
+/// The words of `exercises.rs`, exercise for exercise.
+pub static EXERCISES_EN: &[ExerciseText] = &[ExerciseText {
+    id: "surface-maths",
+    title: "The texture coordinates of a point (exercise 9.5)",
+    statement: "A triangle has the positions p0, p1, p2 and the texture coordinates q0, q1, q2. One of its points has the texture coordinates (u, v). Find (s, t) with (u, v) - q0 = s (q1 - q0) + t (q2 - q0); the point p(u, v) = p0 + s (p1 - p0) + t (p2 - p0); and its derivatives ∂p/∂u and ∂p/∂v. Type each number (three decimals are enough) and press Check. Each new problem is a new triangle.",
+    hints: &[
+        "Write (u, v) - q0 as the 2 × 2 matrix [q1 - q0, q2 - q0] (its columns) times (s, t), and invert the matrix.",
+        "p(u, v) is linear in s and t, and s and t are linear in u and v: ∂p/∂u = (∂s/∂u)(p1 - p0) + (∂t/∂u)(p2 - p0). The four ∂s/∂u, ∂t/∂u, ∂s/∂v, ∂t/∂v are the inverse matrix's entries.",
+        "The inverse of [[a, b], [c, d]] is [[d, -b], [-c, a]] / (ad - bc).",
+    ],
+    solution: "∂p/∂u and ∂p/∂v are the directions in which u and v grow across the surface: the tangent T and bitangent B of normal mapping (chapter 19), before they are normalised. The same 2 × 2 inverse is what texel_core::tangent::triangle_uv_frame computes for every triangle of a normal-mapped mesh.",
+    labels: LABELS,
+}];
+
+/// The words of `exercises.rs`, exercise for exercise.
+pub static EXERCISES_KO: &[ExerciseText] = &[ExerciseText {
+    id: "surface-maths",
+    title: "한 점의 텍스처 좌표 (연습문제 9.5)",
+    statement: "삼각형의 정점 위치가 p0, p1, p2이고 텍스처 좌표가 q0, q1, q2입니다. 삼각형 위의 한 점의 텍스처 좌표가 (u, v)일 때, (u, v) - q0 = s (q1 - q0) + t (q2 - q0)를 만족하는 (s, t), 그 점의 위치 p(u, v) = p0 + s (p1 - p0) + t (p2 - p0), 그리고 도함수 ∂p/∂u와 ∂p/∂v를 구하세요. 각 값을 입력하고(소수 셋째 자리면 충분합니다) 확인을 누르세요. 새 문제마다 삼각형이 바뀝니다.",
+    hints: &[
+        "(u, v) - q0를 2 × 2 행렬 [q1 - q0, q2 - q0](두 열)와 (s, t)의 곱으로 쓰고, 그 행렬의 역행렬을 구하세요.",
+        "p(u, v)는 s와 t에 대해 선형이고, s와 t는 u와 v에 대해 선형입니다: ∂p/∂u = (∂s/∂u)(p1 - p0) + (∂t/∂u)(p2 - p0). ∂s/∂u, ∂t/∂u, ∂s/∂v, ∂t/∂v 네 값이 역행렬의 성분입니다.",
+        "[[a, b], [c, d]]의 역행렬은 [[d, -b], [-c, a]] / (ad - bc)입니다.",
+    ],
+    solution: "∂p/∂u와 ∂p/∂v는 표면 위에서 u와 v가 증가하는 방향입니다. 즉 법선 매핑(19장)의 접선 T와 종접선 B를 정규화하기 전의 값입니다. 법선 매핑된 메시의 모든 삼각형에 대해 texel_core::tangent::triangle_uv_frame이 계산하는 것도 바로 이 2 × 2 역행렬입니다.",
+    labels: LABELS,
+}];
+
+/// The words of `exercises.rs` in `language`.
+pub fn exercises(language: Language) -> &'static [ExerciseText] {
+    match language {
+        Language::En => EXERCISES_EN,
+        Language::Ko => EXERCISES_KO,
+    }
 }

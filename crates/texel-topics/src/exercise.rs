@@ -1,0 +1,84 @@
+//! The chapter's exercises, each held by its topic (its `exercises.rs`,
+//! its words in `words.rs`): what the student starts from, what they
+//! change (the topic's state, and for some the exercise's own work: the
+//! numbers they type), the check that gives the verdict and the solution.
+//! [`all`] puts them in the book's order.
+
+use serde_json::Value;
+use std::sync::OnceLock;
+use texel_core::exercise::Verdict;
+use texel_core::scenes::AnyState;
+use texel_core::words::language::Language;
+
+/// How an exercise is checked, with no GPU: from the student's work (JSON,
+/// the exercise's own form) and the topic's state.
+pub trait Check: Sync {
+    /// The work of attempt `attempt` (each attempt may be a new problem).
+    fn start(&self, attempt: u32) -> Value;
+    /// Whether `work` has the exercise's form (a typed answer that is not a
+    /// number is refused before it is kept).
+    fn accepts(&self, work: &Value) -> Result<(), String>;
+    /// The verdict on the work and the state.
+    fn check(&self, work: &Value, state: &dyn AnyState) -> Verdict;
+    /// The solution: the work and the state's assignments that solve it.
+    fn solution(&self, work: &Value) -> (Value, Vec<String>);
+    /// What the problem gives the student, as rows (label, value).
+    fn givens(&self, work: &Value) -> Vec<(String, String)>;
+    /// The fields of the work the student types, in the panel's order.
+    fn answers(&self) -> &'static [&'static str];
+}
+
+/// One exercise.
+pub struct Exercise {
+    /// Stable: `#exercise=` links, `texel check --exercise`.
+    pub id: &'static str,
+    /// The book's number (`9.5`: chapter 9, exercise 5).
+    pub book: &'static str,
+    /// The topic it is done in.
+    pub topic: &'static str,
+    /// The topic's state at the start (`path=value` on its book state).
+    pub set: &'static [&'static str],
+    pub check: &'static dyn Check,
+}
+
+/// An exercise's words in one language.
+#[derive(Debug)]
+pub struct ExerciseText {
+    pub id: &'static str,
+    pub title: &'static str,
+    /// What to do.
+    pub statement: &'static str,
+    /// Shown one at a time.
+    pub hints: &'static [&'static str],
+    /// What the solution shows (said with "Show solution").
+    pub solution: &'static str,
+    /// The answers' labels, as [`Check::answers`] orders them.
+    pub labels: &'static [&'static str],
+}
+
+/// Every exercise, in the book's order (chapter, then number).
+pub fn all() -> &'static [&'static Exercise] {
+    static ALL: OnceLock<Vec<&'static Exercise>> = OnceLock::new();
+    ALL.get_or_init(|| {
+        let mut all: Vec<&'static Exercise> = crate::TOPICS.iter().flat_map(|topic| topic.exercises()).collect();
+        all.sort_by_key(|exercise| book_order(exercise.book));
+        all
+    })
+}
+
+fn book_order(number: &str) -> (u32, u32) {
+    let (chapter, exercise) = number.split_once('.').unwrap_or((number, "0"));
+    (chapter.parse().unwrap_or(u32::MAX), exercise.parse().unwrap_or(u32::MAX))
+}
+
+/// The exercise called `id`, with its index in [`all`].
+pub fn find(id: &str) -> Option<(usize, &'static Exercise)> {
+    all().iter().copied().enumerate().find(|(_, exercise)| exercise.id == id)
+}
+
+/// The exercise's words in `language` (its topic's `words.rs`).
+pub fn text(id: &str, language: Language) -> Option<&'static ExerciseText> {
+    let (_, exercise) = find(id)?;
+    let topic = crate::find(exercise.topic)?;
+    topic.exercise_words(language).iter().find(|text| text.id == id)
+}
