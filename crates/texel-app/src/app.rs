@@ -50,6 +50,8 @@ pub struct TexelApp {
     open_path: String,
     /// The lecture panel's own: the 1D example, the byte pattern, the normal.
     lecture: panels::lecture::LecturePanel,
+    /// The exercises panel's own: the text in its answer fields.
+    exercises: panels::exercises::ExercisesPanel,
     /// The texel inspector: its switch, the pixel on its way back, its report.
     inspector: panels::inspector::Inspector,
     /// The code panel's tab: 0 the sampler, then the D3D12 path's steps.
@@ -147,6 +149,7 @@ impl TexelApp {
             inbox: crate::file_open::Inbox::default(),
             open_path: String::new(),
             lecture: panels::lecture::LecturePanel::new(),
+            exercises: Default::default(),
             inspector: panels::inspector::Inspector::default(),
             code_tab: 0,
             shown_address: String::new(),

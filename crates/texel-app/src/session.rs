@@ -31,6 +31,11 @@ pub struct Saved {
     /// same address and gets the saved state, another link wins.
     #[serde(default)]
     pub address: String,
+    /// The exercise being done, and its work as `path=value` (what a link carries).
+    #[serde(default)]
+    pub exercise: Option<String>,
+    #[serde(default)]
+    pub work: Vec<String>,
 }
 
 /// Why a saved form was not used.
@@ -79,7 +84,7 @@ impl Saved {
 
 /// The scene and lesson a link's address names, for the history (back and forward step through these).
 pub fn address_of(link: &Link) -> Link {
-    Link { scene: link.scene.clone(), lesson: link.lesson.clone(), ..Link::default() }
+    Link { scene: link.scene.clone(), lesson: link.lesson.clone(), exercise: link.exercise.clone(), ..Link::default() }
 }
 
 #[cfg(test)]
@@ -95,6 +100,8 @@ mod tests {
             state: serde_json::json!({}),
             time: 1.5,
             address: "#scene=crate".into(),
+            exercise: None,
+            work: Vec::new(),
         }
     }
 

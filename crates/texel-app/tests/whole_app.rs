@@ -45,8 +45,12 @@ fn a_link_a_lesson_step_a_panel_and_the_picker_all_go_through_the_model() {
     assert_eq!((model.topic().id(), model.lesson().map(|l| l.id)), ("filtering", Some("minification")));
     let journal: Vec<Command> = model.journal().cloned().collect();
     assert_eq!(
-        journal[..2],
-        [Command::OpenLesson("minification".into()), Command::Assign(vec!["sampler.max_lod=3".into()])],
+        journal[..3],
+        [
+            Command::LeaveExercise,
+            Command::OpenLesson("minification".into()),
+            Command::Assign(vec!["sampler.max_lod=3".into()])
+        ],
         "the link, as commands"
     );
 

@@ -32,6 +32,22 @@ pub enum Command {
     /// width and height from the top left), or off.
     Inspect(Option<[f32; 2]>),
     Clock(ClockCommand),
+    /// Open exercise `id`: its topic at the exercise's start, no lesson,
+    /// its first problem.
+    OpenExercise(String),
+    /// Do no exercise.
+    LeaveExercise,
+    /// `path=value` assignments on the exercise's work (`s=0.25`); one
+    /// that does not fit its form is refused and the work stays.
+    Work(Vec<String>),
+    /// The exercise's next problem (a new triangle), the answers cleared.
+    NewProblem,
+    /// Show one more hint.
+    Hint,
+    /// Check the work and the state: [`Event::Checked`] with the verdict.
+    Check,
+    /// The solution: the work and the state as they solve it.
+    ShowSolution,
 }
 
 /// What a command did.
@@ -49,6 +65,14 @@ pub enum Event {
     /// The inspected point changed.
     InspectorMoved(Option<[f32; 2]>),
     ClockChanged,
+    ExerciseOpened(&'static str),
+    ExerciseLeft,
+    /// The exercise's work changed (its verdict is cleared).
+    WorkChanged,
+    /// This many hints are shown.
+    HintShown(usize),
+    /// The check's verdict.
+    Checked(texel_core::exercise::Verdict),
     /// The command could not be done: nothing it would have changed changed.
     Refused(Refusal),
 }
@@ -73,6 +97,13 @@ pub enum Refusal {
     /// An assignment or a state that does not fit the topic.
     #[error("{0}")]
     State(String),
+    #[error("no exercise is called `{0}`")]
+    UnknownExercise(String),
+    #[error("no exercise is being done")]
+    NoExercise,
+    /// An answer that does not fit the exercise's work.
+    #[error("the answer: {0}")]
+    Work(String),
     #[error("the inspected point ({0}, {1}) is outside the picture (0 to 1)")]
     OutsidePicture(f32, f32),
 }

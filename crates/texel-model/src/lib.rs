@@ -7,10 +7,12 @@
 
 pub mod clock;
 mod command;
+mod exercise;
 mod link;
 
 pub use clock::{Clock, ClockCommand};
 pub use command::{Command, Event, Refusal};
+pub use exercise::ExerciseWork;
 pub use link::link_commands;
 
 use serde_json::Value;
@@ -27,6 +29,8 @@ pub struct Model {
     lesson: Option<usize>,
     inspect: Option<[f32; 2]>,
     clock: Clock,
+    /// The exercise being done (none: free, or following a lesson).
+    exercise: Option<ExerciseWork>,
     /// The latest commands done (not the clock's per-frame advances), oldest first.
     journal: std::collections::VecDeque<Command>,
 }
@@ -42,6 +46,7 @@ impl Clone for Model {
             lesson: self.lesson,
             inspect: self.inspect,
             clock: self.clock.clone(),
+            exercise: self.exercise.clone(),
             journal: self.journal.clone(),
         }
     }
@@ -79,6 +84,7 @@ impl Model {
             lesson: None,
             inspect: None,
             clock: Clock::default(),
+            exercise: None,
             journal: Default::default(),
         }
     }
@@ -117,6 +123,9 @@ impl Model {
     }
 
     fn run(&mut self, command: Command, events: &mut Vec<Event>) -> Result<(), Refusal> {
+        if self.run_exercise(&command, events)? {
+            return Ok(());
+        }
         match command {
             Command::SwitchTopic(id) => {
                 let topic = texel_topics::find(&id)
@@ -172,16 +181,27 @@ impl Model {
                     events.push(Event::ClockChanged);
                 }
             }
+            // Done by `run_exercise`.
+            Command::OpenExercise(_)
+            | Command::LeaveExercise
+            | Command::Work(_)
+            | Command::NewProblem
+            | Command::Hint
+            | Command::Check
+            | Command::ShowSolution => {}
         }
         Ok(())
     }
 
     /// Opens `topic` in its book state with a new clock and no inspector.
-    fn switch(&mut self, topic: &'static dyn Topic, events: &mut Vec<Event>) {
+    pub(crate) fn switch(&mut self, topic: &'static dyn Topic, events: &mut Vec<Event>) {
         if topic.id() == self.topic.id() {
             return;
         }
         events.push(Event::TopicSwitched { from: self.topic.id(), to: topic.id() });
+        if self.exercise.as_ref().is_some_and(|work| work.exercise().topic != topic.id()) {
+            self.leave_exercise(events);
+        }
         self.topic = topic;
         self.state = topic.new_state();
         events.push(Event::StateChanged);
@@ -196,6 +216,7 @@ impl Model {
             name: lesson.scene.to_owned(),
             known: texel_topics::ids().join(", "),
         })?;
+        self.leave_exercise(events);
         if topic.id() == self.topic.id() {
             self.run(Command::Reset, events)?;
         } else {
@@ -209,7 +230,7 @@ impl Model {
     }
 
     /// Core's assignment engine on the typed state: each step checked.
-    fn assign(&mut self, set: &[&str], events: &mut Vec<Event>) -> Result<(), String> {
+    pub(crate) fn assign(&mut self, set: &[&str], events: &mut Vec<Event>) -> Result<(), String> {
         if set.is_empty() {
             return Ok(());
         }
@@ -286,6 +307,10 @@ impl Model {
             // The lesson table's own assignments are checked by its tests.
             let _ = start.assign(lesson.set);
         }
+        if let Some(exercise) = self.exercise().map(ExerciseWork::exercise) {
+            // Checked by texel-topics' tests, as the lessons' are.
+            let _ = start.assign(exercise.set);
+        }
         start.to_json()
     }
 
@@ -297,6 +322,8 @@ impl Model {
             lesson: self.lesson().map(|lesson| lesson.id.to_owned()),
             set: diff_assignments(&self.starting_state(), &self.state.to_json()),
             inspect: self.inspect.map(|[x, y]| format!("{x:.4},{y:.4}")),
+            exercise: self.exercise().map(|work| work.exercise().id.to_owned()),
+            work: self.work_assignments(),
             ignored: Vec::new(),
         }
     }
@@ -307,6 +334,7 @@ impl Model {
         Link {
             scene: Some(self.topic.id().to_owned()),
             lesson: self.lesson().map(|lesson| lesson.id.to_owned()),
+            exercise: self.exercise().map(|work| work.exercise().id.to_owned()),
             ..Link::default()
         }
     }

@@ -10,6 +10,22 @@ use crate::{Command, first_topic};
 /// (Parts that are not Texel Lab's are the caller's to tell: `link.ignored`.)
 pub fn link_commands(link: &Link) -> Vec<Command> {
     let mut commands = Vec::new();
+    // An exercise opens its topic at its start; then the link's settings and work.
+    if let Some(id) = link.exercise.as_deref().filter(|id| texel_topics::exercise::find(id).is_some()) {
+        commands.push(Command::OpenExercise(id.to_owned()));
+        commands.push(Command::Inspect(None));
+        if !link.set.is_empty() {
+            commands.push(Command::Assign(link.set.clone()));
+        }
+        if !link.work.is_empty() {
+            commands.push(Command::Work(link.work.clone()));
+        }
+        commands.extend(link.inspect_point().map(|point| Command::Inspect(Some(point))));
+        return commands;
+    }
+    // Refused, for its notice; the rest of the link opens as without it.
+    commands.extend(link.exercise.as_ref().map(|id| Command::OpenExercise(id.clone())));
+    commands.push(Command::LeaveExercise);
     let lesson = link.lesson.as_deref();
     let known_lesson = lesson.and_then(texel_topics::lesson::find).is_some();
     if let Some(id) = lesson.filter(|_| known_lesson) {

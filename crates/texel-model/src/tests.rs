@@ -216,3 +216,58 @@ fn the_journal_keeps_what_was_done_and_replays_it() {
     }
     assert_eq!(model.journal().count(), JOURNAL_LENGTH);
 }
+
+#[test]
+fn an_exercise_opens_its_topic_takes_answers_and_gives_a_verdict() {
+    let mut model = Model::default();
+    model.apply(Command::OpenLesson("minification".into()));
+    let done = model.apply(Command::OpenExercise("surface-maths".into()));
+    assert!(refused(&done).is_empty(), "{done:?}");
+    assert!(done.contains(&Event::LessonLeft) && done.contains(&Event::ExerciseOpened("surface-maths")), "{done:?}");
+    assert_eq!((model.topic().id(), model.lesson_index()), ("texture-coordinates", None));
+    let checked = model.apply(Command::Check);
+    assert!(matches!(&checked[..], [Event::Checked(verdict)] if !verdict.passed), "{checked:?}");
+    // A typed answer that is no number is refused; a number is kept and clears the verdict.
+    assert!(refused(&model.apply(Command::Work(vec!["s=soon".into()])))[0].starts_with("the answer: "));
+    assert!(refused(&model.apply(Command::Work(vec!["speed=1".into()])))[0].contains("no field `speed`"));
+    assert_eq!(model.apply(Command::Work(vec!["s=0.25".into()])), [Event::WorkChanged]);
+    assert_eq!(model.exercise().map(|work| work.verdict.clone()), Some(None));
+    assert_eq!(model.work_assignments(), ["s=0.25"]);
+    // The solution passes; a new problem is a new triangle, unanswered.
+    model.apply(Command::ShowSolution);
+    let checked = model.apply(Command::Check);
+    assert!(matches!(&checked[..], [Event::Checked(verdict)] if verdict.passed), "{checked:?}");
+    model.apply(Command::NewProblem);
+    assert_eq!(model.work_assignments(), ["attempt=1"]);
+    assert_eq!(model.apply(Command::Hint), [Event::HintShown(1)]);
+    // Leaving the topic leaves the exercise; without one, its commands are refused.
+    let done = model.apply(Command::SwitchTopic("crate".into()));
+    assert!(done.contains(&Event::ExerciseLeft), "{done:?}");
+    assert_eq!(refused(&model.apply(Command::Check)), ["no exercise is being done"]);
+    assert_eq!(refused(&model.apply(Command::OpenExercise("teapot".into()))), ["no exercise is called `teapot`"]);
+}
+
+#[test]
+fn an_exercise_link_carries_the_work_and_opens_it_again() {
+    let mut model = Model::default();
+    model.apply_all([
+        Command::OpenExercise("surface-maths".into()),
+        Command::NewProblem,
+        Command::Work(vec!["s=0.125".into(), "dp_du_x=-1.5".into()]),
+        Command::Assign(vec!["perspective=false".into()]),
+    ]);
+    let link = model.link();
+    assert_eq!(link.exercise.as_deref(), Some("surface-maths"));
+    let read = Link::parse(&link.to_fragment());
+    let mut opened = Model::default();
+    let done = opened.apply_all(link_commands(&read));
+    assert!(refused(&done).is_empty(), "{done:?}");
+    assert_eq!(opened.exercise().map(|w| &w.work), model.exercise().map(|w| &w.work));
+    assert!(opened.state().same_as(model.state()));
+    assert_eq!(opened.address().exercise.as_deref(), Some("surface-maths"));
+    // An unknown exercise is refused and the rest of the link opens as without it.
+    let mut odd = Model::default();
+    let done = odd.apply_all(link_commands(&Link::parse("#exercise=nope&scene=filtering")));
+    assert_eq!(refused(&done), ["no exercise is called `nope`"]);
+    assert_eq!((odd.topic().id(), odd.exercise().is_none()), ("filtering", true));
+}

@@ -26,6 +26,7 @@ pub(super) fn notice(refusal: &Refusal, source: Source) -> String {
     let text = words();
     match (refusal, source) {
         (Refusal::UnknownLesson(id), _) => fill(text.msg_unknown_lesson, &[id]),
+        (Refusal::UnknownExercise(id), _) => fill(text.msg_unknown_exercise, &[id]),
         (Refusal::LessonState(reason), _) => fill(text.msg_lesson_state, &[reason]),
         (Refusal::StepState(reason), _) => fill(text.msg_lesson_step, &[reason]),
         (Refusal::State(reason), Source::Link) => fill(text.msg_link_state, &[reason]),
@@ -37,7 +38,7 @@ pub(super) fn notice(refusal: &Refusal, source: Source) -> String {
 /// Whether `command` may open another topic (the app then keeps the model
 /// as it was, to go back to if the new scene cannot start).
 fn may_switch(command: &Command) -> bool {
-    matches!(command, Command::SwitchTopic(_) | Command::OpenLesson(_) | Command::TryStep(_))
+    matches!(command, Command::SwitchTopic(_) | Command::OpenLesson(_) | Command::TryStep(_) | Command::OpenExercise(_))
 }
 
 impl TexelApp {

@@ -200,6 +200,10 @@ impl TexelApp {
         };
         report::report_layout(layout, link);
         let cpu = &self.cpu_totals;
+        let exercise = self.model.exercise().map(|work| {
+            serde_json::json!({ "id": work.exercise().id, "work": work.work, "verdict": work.verdict }).to_string()
+        });
+        report::report_exercise(exercise);
         report::report_bench(&report::CpuFigures {
             frames: self.frames_shown,
             all: cpu.all,

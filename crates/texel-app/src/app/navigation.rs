@@ -23,7 +23,13 @@ pub(super) fn starting_point(link: &Link, stored: Option<String>) -> (Link, Opti
         |saved: &Saved| link.is_empty() || (session::address_of(link) == *link && Link::parse(&saved.address) == *link);
     match saved.filter(reload) {
         Some(saved) => {
-            let link = Link { scene: Some(saved.scene.clone()), lesson: saved.lesson.clone(), ..Link::default() };
+            let link = Link {
+                scene: Some(saved.scene.clone()),
+                lesson: saved.lesson.clone(),
+                exercise: saved.exercise.clone(),
+                work: saved.work.clone(),
+                ..Link::default()
+            };
             (link, Some(saved), None)
         }
         None => (link.clone(), None, None),
@@ -93,6 +99,8 @@ impl TexelApp {
             state: self.model.state_json(),
             time: self.model.clock().time,
             address: self.shown_address.clone(),
+            exercise: self.model.exercise().map(|work| work.exercise().id.to_owned()),
+            work: self.model.work_assignments(),
         }
     }
 
@@ -100,7 +108,10 @@ impl TexelApp {
     /// browser's language, egui's panel layout, and nothing saved.
     pub(super) fn reset_everything(&mut self, ctx: &egui::Context) {
         let first = texel_model::first_topic().id().to_owned();
-        self.send(vec![Command::LeaveLesson, Command::SwitchTopic(first), Command::Reset], Source::Panel);
+        self.send(
+            vec![Command::LeaveExercise, Command::LeaveLesson, Command::SwitchTopic(first), Command::Reset],
+            Source::Panel,
+        );
         self.chosen_language = None;
         crate::i18n::set_language(crate::i18n::preferred_language());
         ctx.memory_mut(|memory| *memory = Default::default());
@@ -120,6 +131,8 @@ mod tests {
             state: serde_json::json!({}),
             time: 0.0,
             address: address.into(),
+            exercise: None,
+            work: Vec::new(),
         }
         .to_text()
     }

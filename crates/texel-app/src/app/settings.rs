@@ -33,7 +33,7 @@ impl TexelApp {
         self.lap("reset");
     }
 
-    /// The lecture (its lessons and figures) and the scene picker.
+    /// The lecture (its lessons and figures), the scene picker and the exercises.
     fn lecture_and_picker_ui(&mut self, ui: &mut egui::Ui) {
         let text = crate::lecture_text();
         let mut asked = None;
@@ -52,6 +52,13 @@ impl TexelApp {
             self.send(vec![command], Source::Panel);
         }
         self.lap("scene");
+        let mut asked = Vec::new();
+        // Closed until an exercise is being done (a link can open one).
+        egui::CollapsingHeader::new(crate::i18n::ui().section_exercises)
+            .default_open(self.model.exercise().is_some())
+            .show(ui, |ui| asked = self.exercises.ui(ui, self.model.exercise()));
+        self.send(asked, Source::Panel);
+        self.lap("exercises");
     }
 
     /// The open topic's own panel, on what its scene's options are (its

@@ -2,6 +2,7 @@
 //! scenes, print a scene's state; with no arguments, the desktop app.
 
 mod bench;
+mod check;
 mod code;
 mod dds;
 mod frame;
@@ -52,6 +53,11 @@ enum Action {
     },
     /// List the lecture's lessons in the slides' order: id, scene, title.
     Lessons,
+    /// List the book's exercises: id, the book's number, scene, title.
+    Exercises,
+    /// Grade students' links for an exercise (the browser's check): one line a link, pass or fail
+    /// with the reason; exit status 0 when all pass.
+    Check(check::CheckArgs),
     /// The texel inspector for one pixel: uv, texC, derivatives, LOD, mips, taps and weights, the CPU
     /// reference against what the GPU sampled, and in the lit scenes the lighting.
     Inspect(inspect::InspectArgs),
@@ -83,6 +89,15 @@ pub fn main() -> ExitCode {
             Ok(())
         }
         Some(Action::Scenes { json }) => print_scenes(json),
+        Some(Action::Exercises) => {
+            let language = crate::i18n::language();
+            for exercise in texel_topics::exercises() {
+                let title = texel_topics::exercise::text(exercise.id, language).map_or("", |t| t.title);
+                println!("{:<20} {:<6} {:<20} {title}", exercise.id, exercise.book, exercise.topic);
+            }
+            Ok(())
+        }
+        Some(Action::Check(args)) => check::run(&args),
         Some(Action::State { scene }) => print_state(&scene),
     };
     match result {

@@ -28,6 +28,38 @@ pub struct UiText {
     pub msg_scene_start_failed: &'static str,
     /// {0}: the lesson id the link names.
     pub msg_unknown_lesson: &'static str,
+    /// The book's exercises: the section's title.
+    pub section_exercises: &'static str,
+    /// The exercise picker with none chosen.
+    pub exercise_none: &'static str,
+    /// {0}: the book's number (9.5).
+    pub exercise_book: &'static str,
+    /// The problem's data.
+    pub exercise_given: &'static str,
+    /// The student's answers.
+    pub exercise_answers: &'static str,
+    /// Shows the next hint.
+    pub exercise_hint: &'static str,
+    /// Checks the work.
+    pub exercise_check: &'static str,
+    /// Shows the solution.
+    pub exercise_solution: &'static str,
+    /// A new problem (a new triangle).
+    pub exercise_new_problem: &'static str,
+    /// Stops doing the exercise.
+    pub exercise_leave: &'static str,
+    /// The verdict: right.
+    pub exercise_passed: &'static str,
+    /// The verdict: not yet; its findings follow.
+    pub exercise_failed: &'static str,
+    /// {0}: the answer's label, {1}: what was typed, {2}: how far off.
+    pub exercise_off_by: &'static str,
+    /// {0}: the answer's label.
+    pub exercise_unanswered: &'static str,
+    /// {0}: what was typed.
+    pub exercise_not_a_number: &'static str,
+    /// {0}: the id a link or the picker named.
+    pub msg_unknown_exercise: &'static str,
     /// {0}: the error.
     pub msg_link_state: &'static str,
     /// {0}: the error.

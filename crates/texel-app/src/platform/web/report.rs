@@ -185,3 +185,23 @@ pub fn report_inspection(report: &texel_core::inspect::Report) {
 pub fn report_inspection_message(message: &str) {
     super::set_on_window("texelInspectionMessage", &JsValue::from_str(message));
 }
+
+/// The exercise being done as `window.texelExercise` (`{ id, work, verdict }`,
+/// JSON the app made), or none; written when it changes.
+pub fn report_exercise(json: Option<String>) {
+    thread_local! {
+        static LAST: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
+    }
+    let changed = LAST.with(|last| {
+        let changed = *last.borrow() != json;
+        if changed {
+            last.borrow_mut().clone_from(&json);
+        }
+        changed
+    });
+    if !changed {
+        return;
+    }
+    let value = json.and_then(|text| js_sys::JSON::parse(&text).ok()).unwrap_or(JsValue::NULL);
+    super::set_on_window("texelExercise", &value);
+}

@@ -1,0 +1,184 @@
+//! The book's exercises: pick one, read what to do and what is given, type
+//! the answers, take hints one at a time, Check (the verdict says which
+//! answer is off and by how much), Show solution, a New problem. The work
+//! and the verdict are the model's; the panel keeps only the text being
+//! typed, and answers with commands.
+
+use crate::i18n::{self, fill};
+use serde_json::Value;
+use texel_core::exercise::{Finding, Verdict};
+use texel_model::{Command, ExerciseWork};
+use texel_topics::exercise::{self, ExerciseText};
+
+/// The text in each answer field: the model holds the number, the field
+/// what is being typed ("0." while typing 0.5).
+#[derive(Clone, Debug, Default)]
+pub struct ExercisesPanel {
+    /// Field -> typed text.
+    typed: std::collections::BTreeMap<&'static str, String>,
+    /// Field -> the model's number when the panel last looked.
+    seen: std::collections::BTreeMap<&'static str, Option<f64>>,
+}
+
+impl ExercisesPanel {
+    /// The panel on `current` (the model's exercise, if one is being done);
+    /// what the student asked this frame.
+    pub fn ui(&mut self, ui: &mut egui::Ui, current: Option<&ExerciseWork>) -> Vec<Command> {
+        let mut asked = Vec::new();
+        let words = i18n::ui();
+        let language = i18n::language();
+        let title_of = |id: &str| exercise::text(id, language).map_or(id.to_owned(), |t| t.title.to_owned());
+        let shown = current.map_or_else(|| words.exercise_none.to_owned(), |work| title_of(work.exercise().id));
+        let picker = egui::ComboBox::from_id_salt("texel_app::exercise")
+            .selected_text(shown)
+            .truncate()
+            .width(ui.available_width().clamp(120.0, 300.0))
+            .show_ui(ui, |ui| {
+                for candidate in texel_topics::exercises() {
+                    let chosen = current.is_some_and(|work| work.exercise().id == candidate.id);
+                    if ui.selectable_label(chosen, title_of(candidate.id)).clicked() && !chosen {
+                        asked.push(Command::OpenExercise(candidate.id.to_owned()));
+                    }
+                }
+            });
+        // Its name for screen readers (and the tests): the section's.
+        picker
+            .response
+            .widget_info(|| egui::WidgetInfo::labeled(egui::WidgetType::ComboBox, true, words.section_exercises));
+        let Some(work) = current else {
+            self.typed.clear();
+            self.seen.clear();
+            return asked;
+        };
+        let Some(text) = exercise::text(work.exercise().id, language) else { return asked };
+        ui.weak(fill(words.exercise_book, &[&work.exercise().book]));
+        ui.label(text.statement);
+        self.givens_ui(ui, work);
+        asked.extend(self.answers_ui(ui, work, text));
+        asked.extend(buttons_ui(ui, work, text));
+        for (n, hint) in text.hints.iter().take(work.hints).enumerate() {
+            ui.label(format!("{} {}: {hint}", words.exercise_hint, n + 1));
+        }
+        if let Some(verdict) = &work.verdict {
+            verdict_ui(ui, verdict, work, text);
+        }
+        asked
+    }
+
+    fn givens_ui(&self, ui: &mut egui::Ui, work: &ExerciseWork) {
+        let givens = work.exercise().check.givens(&work.work);
+        if givens.is_empty() {
+            return;
+        }
+        ui.strong(i18n::ui().exercise_given);
+        egui::Grid::new("texel_app::exercise_givens").num_columns(2).show(ui, |ui| {
+            for (label, value) in givens {
+                ui.monospace(label);
+                ui.monospace(value);
+                ui.end_row();
+            }
+        });
+    }
+
+    /// A field per answer; a typed number goes to the model as it is typed,
+    /// cleared text clears the answer.
+    fn answers_ui(&mut self, ui: &mut egui::Ui, work: &ExerciseWork, text: &ExerciseText) -> Vec<Command> {
+        let fields = work.exercise().check.answers();
+        if fields.is_empty() {
+            return Vec::new();
+        }
+        // When the model's number changes (the solution, a new problem, a
+        // link), the field shows it, unless its text already says it (what
+        // was just typed); otherwise the text stays as typed.
+        for field in fields {
+            let held = work.work.get(*field).and_then(Value::as_f64);
+            if self.seen.get(field) == Some(&held) {
+                continue;
+            }
+            self.seen.insert(field, held);
+            let typed = self.typed.entry(field).or_default();
+            if typed.trim().parse::<f64>().ok() != held {
+                *typed = held.map(|number| format!("{number}")).unwrap_or_default();
+            }
+        }
+        let mut asked = Vec::new();
+        ui.strong(i18n::ui().exercise_answers);
+        egui::Grid::new("texel_app::exercise_answers").num_columns(2).show(ui, |ui| {
+            for (field, label) in fields.iter().zip(text.labels) {
+                let name = ui.monospace(*label);
+                let typed = self.typed.entry(field).or_default();
+                let edit = ui.add(egui::TextEdit::singleline(typed).desired_width(90.0)).labelled_by(name.id);
+                crate::panels::layout::mark(ui, &format!("answer:{field}"), &edit);
+                if edit.changed() {
+                    let trimmed = typed.trim();
+                    if trimmed.is_empty() {
+                        asked.push(Command::Work(vec![format!("{field}=null")]));
+                    } else if let Ok(number) = trimmed.parse::<f64>() {
+                        asked.push(Command::Work(vec![format!("{field}={number}")]));
+                    }
+                }
+                if !typed.trim().is_empty() && typed.trim().parse::<f64>().is_err() {
+                    ui.colored_label(
+                        ui.visuals().warn_fg_color,
+                        fill(i18n::ui().exercise_not_a_number, &[&typed.trim()]),
+                    );
+                }
+                ui.end_row();
+            }
+        });
+        asked
+    }
+}
+
+fn buttons_ui(ui: &mut egui::Ui, work: &ExerciseWork, text: &ExerciseText) -> Vec<Command> {
+    let words = i18n::ui();
+    let mut asked = Vec::new();
+    ui.horizontal_wrapped(|ui| {
+        let check = ui.button(words.exercise_check);
+        crate::panels::layout::mark(ui, "exerciseCheck", &check);
+        if check.clicked() {
+            asked.push(Command::Check);
+        }
+        if ui.add_enabled(work.hints < text.hints.len(), egui::Button::new(words.exercise_hint)).clicked() {
+            asked.push(Command::Hint);
+        }
+        let solution = ui.button(words.exercise_solution);
+        crate::panels::layout::mark(ui, "exerciseSolution", &solution);
+        if solution.clicked() {
+            asked.extend([Command::ShowSolution, Command::Check]);
+        }
+        if !work.exercise().check.answers().is_empty() && ui.button(words.exercise_new_problem).clicked() {
+            asked.push(Command::NewProblem);
+        }
+        if ui.button(words.exercise_leave).clicked() {
+            asked.push(Command::LeaveExercise);
+        }
+    });
+    asked
+}
+
+/// A finding in the UI's words, with the answer's label.
+pub fn finding_text(finding: &Finding, work: &ExerciseWork, text: &ExerciseText) -> String {
+    let words = i18n::ui();
+    let fields = work.exercise().check.answers();
+    let label = fields.iter().position(|f| *f == finding.what).and_then(|i| text.labels.get(i)).copied();
+    let label = label.unwrap_or(finding.what.as_str());
+    match finding.off_by {
+        Some(off) => fill(words.exercise_off_by, &[&label, &finding.given, &format!("{off:+.4}")]),
+        None if finding.given.is_empty() => fill(words.exercise_unanswered, &[&label]),
+        None => fill(words.exercise_off_by, &[&label, &finding.given, &finding.expected]),
+    }
+}
+
+fn verdict_ui(ui: &mut egui::Ui, verdict: &Verdict, work: &ExerciseWork, text: &ExerciseText) {
+    let words = i18n::ui();
+    if verdict.passed {
+        ui.colored_label(egui::Color32::from_rgb(60, 170, 90), words.exercise_passed);
+        ui.label(text.solution);
+        return;
+    }
+    ui.colored_label(ui.visuals().warn_fg_color, words.exercise_failed);
+    for finding in &verdict.findings {
+        ui.label(format!("- {}", finding_text(finding, work, text)));
+    }
+}

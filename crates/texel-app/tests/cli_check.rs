@@ -1,0 +1,88 @@
+//! `texel check` grades a file of students' links for an exercise with the
+//! browser's check: the solution passes, the start and near misses fail
+//! with the answer that is off, links for another exercise or with parts
+//! that are not Texel Lab's fail, and the exit status says whether all passed.
+
+use std::process::{Command, Output};
+use texel_core::exercise::surface_maths::Problem;
+use texel_core::link::Link;
+
+fn texel(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_texel")).env("LANG", "C").args(args).output().expect("the texel binary runs")
+}
+
+/// A link to exercise 9.5, attempt `attempt`, with these answers.
+fn answered(attempt: u32, answers: &[(&str, f64)]) -> String {
+    let mut work = vec![format!("attempt={attempt}")];
+    work.extend(answers.iter().map(|(field, value)| format!("{field}={value}")));
+    let link = Link {
+        scene: Some("texture-coordinates".into()),
+        exercise: Some("surface-maths".into()),
+        work,
+        ..Link::default()
+    };
+    format!("https://example.invalid/texel/{}", link.to_fragment())
+}
+
+fn solved(attempt: u32) -> Vec<(&'static str, f64)> {
+    let r = Problem::of_attempt(attempt).solution();
+    vec![
+        ("s", r.s),
+        ("t", r.t),
+        ("p_x", r.p[0]),
+        ("p_y", r.p[1]),
+        ("p_z", r.p[2]),
+        ("dp_du_x", r.dp_du[0]),
+        ("dp_du_y", r.dp_du[1]),
+        ("dp_du_z", r.dp_du[2]),
+        ("dp_dv_x", r.dp_dv[0]),
+        ("dp_dv_y", r.dp_dv[1]),
+        ("dp_dv_z", r.dp_dv[2]),
+    ]
+}
+
+#[test]
+fn a_file_of_links_gets_a_verdict_each() {
+    let good = answered(4, &solved(4));
+    let mut near = solved(2);
+    near[0].1 += 0.1;
+    let near_miss = answered(2, &near);
+    let start = answered(0, &[]);
+    let other = "#scene=filtering&lesson=minification".to_owned();
+    let junk = format!("{}&zzz", answered(1, &solved(1)));
+    let file = std::env::temp_dir().join(format!("texel-check-{}.txt", std::process::id()));
+    let text = format!("# the class's links\n{good}\n\n{near_miss}\n{start}\n{other}\n{junk}\n");
+    std::fs::write(&file, text).expect("a temporary file");
+    let output = texel(&["check", "--exercise", "surface-maths", "--links", &file.to_string_lossy()]);
+    let _ = std::fs::remove_file(&file);
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(lines.len(), 5, "{stdout}");
+    assert!(lines[0].starts_with("pass  ") && lines[0].ends_with(&good), "{}", lines[0]);
+    assert!(
+        lines[1].starts_with("fail  ") && lines[1].contains("s = ") && lines[1].contains("+0.1000"),
+        "{}",
+        lines[1]
+    );
+    assert!(!lines[1].contains("dp/du"), "only the answer that is off: {}", lines[1]);
+    assert!(lines[2].starts_with("fail  ") && lines[2].contains("not answered"), "{}", lines[2]);
+    assert!(lines[3].starts_with("fail  ") && lines[3].contains("names no exercise"), "{}", lines[3]);
+    assert!(lines[4].starts_with("fail  ") && lines[4].contains("zzz"), "{}", lines[4]);
+    assert!(!output.status.success(), "some links fail");
+    assert!(String::from_utf8_lossy(&output.stderr).contains("4 of 5 links do not pass"));
+
+    let one = texel(&["check", "--exercise", "surface-maths", "--link", &good]);
+    assert!(one.status.success(), "{}", String::from_utf8_lossy(&one.stdout));
+}
+
+#[test]
+fn unknown_exercises_and_missing_files_are_errors_not_panics() {
+    let unknown = texel(&["check", "--exercise", "teapot", "--link", "#exercise=teapot"]);
+    assert!(!unknown.status.success());
+    assert!(String::from_utf8_lossy(&unknown.stderr).contains("exercises are: surface-maths"));
+    let missing = texel(&["check", "--exercise", "surface-maths", "--links", "/nonexistent/links.txt"]);
+    assert!(!missing.status.success());
+    assert!(String::from_utf8_lossy(&missing.stderr).contains("opening /nonexistent/links.txt"));
+    let listed = texel(&["exercises"]);
+    assert!(String::from_utf8_lossy(&listed.stdout).contains("surface-maths"));
+}

@@ -1,0 +1,133 @@
+//! The exercise followed, in the model: which one, the student's work (the
+//! exercise's own JSON: the numbers they typed, the attempt), the hints
+//! shown and the latest verdict. Opening an exercise opens its topic at
+//! the exercise's start and leaves any lesson; a link carries the work
+//! (`exercise=<id>&work=path=value`).
+
+use serde_json::Value;
+use texel_core::exercise::Verdict;
+use texel_topics::Exercise;
+
+use crate::{Command, Event, Model, Refusal};
+
+/// The exercise being done.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExerciseWork {
+    /// Index into [`texel_topics::exercises`].
+    pub index: usize,
+    /// The student's work, in the exercise's form ([`texel_topics::exercise::Check::start`]).
+    pub work: Value,
+    /// How many hints are shown.
+    pub hints: usize,
+    /// The latest check's verdict (none since the work last changed).
+    pub verdict: Option<Verdict>,
+}
+
+impl ExerciseWork {
+    pub fn exercise(&self) -> &'static Exercise {
+        texel_topics::exercises()[self.index]
+    }
+}
+
+impl Model {
+    /// The exercise commands; `Ok(false)` for a command that is not one.
+    pub(crate) fn run_exercise(&mut self, command: &Command, events: &mut Vec<Event>) -> Result<bool, Refusal> {
+        match command {
+            Command::OpenExercise(id) => {
+                let (index, exercise) =
+                    texel_topics::exercise::find(id).ok_or_else(|| Refusal::UnknownExercise(id.clone()))?;
+                self.open_exercise(index, exercise, events)?;
+            }
+            Command::LeaveExercise => self.leave_exercise(events),
+            Command::Work(assignments) => {
+                let work = self.exercise.as_ref().ok_or(Refusal::NoExercise)?;
+                let mut json = work.work.clone();
+                for assignment in assignments {
+                    texel_core::state::assign(&mut json, assignment).map_err(|err| Refusal::Work(err.to_string()))?;
+                }
+                work.exercise().check.accepts(&json).map_err(Refusal::Work)?;
+                self.take_work(json, events);
+            }
+            Command::NewProblem => {
+                let work = self.exercise.as_ref().ok_or(Refusal::NoExercise)?;
+                let attempt = work.work.get("attempt").and_then(Value::as_u64).unwrap_or(0) as u32;
+                let next = work.exercise().check.start(attempt.wrapping_add(1));
+                self.take_work(next, events);
+            }
+            Command::Hint => {
+                let work = self.exercise.as_mut().ok_or(Refusal::NoExercise)?;
+                work.hints += 1;
+                events.push(Event::HintShown(work.hints));
+            }
+            Command::Check => {
+                let work = self.exercise.as_mut().ok_or(Refusal::NoExercise)?;
+                let verdict = work.exercise().check.check(&work.work, self.state.as_ref());
+                work.verdict = Some(verdict.clone());
+                events.push(Event::Checked(verdict));
+            }
+            Command::ShowSolution => {
+                let work = self.exercise.as_ref().ok_or(Refusal::NoExercise)?;
+                let (solved, set) = work.exercise().check.solution(&work.work);
+                let set: Vec<&str> = set.iter().map(String::as_str).collect();
+                self.assign(&set, events).map_err(Refusal::State)?;
+                self.take_work(solved, events);
+            }
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+
+    /// Its topic (from the book state, changed by the exercise's start), no
+    /// lesson, the first attempt's work.
+    fn open_exercise(
+        &mut self,
+        index: usize,
+        exercise: &'static Exercise,
+        events: &mut Vec<Event>,
+    ) -> Result<(), Refusal> {
+        let topic = texel_topics::find(exercise.topic).ok_or_else(|| Refusal::UnknownTopic {
+            name: exercise.topic.to_owned(),
+            known: texel_topics::ids().join(", "),
+        })?;
+        if self.lesson.take().is_some() {
+            events.push(Event::LessonLeft);
+        }
+        if topic.id() == self.topic.id() {
+            self.run(Command::Reset, events)?;
+        } else {
+            self.switch(topic, events);
+        }
+        self.exercise = Some(ExerciseWork { index, work: exercise.check.start(0), hints: 0, verdict: None });
+        events.push(Event::ExerciseOpened(exercise.id));
+        self.assign(exercise.set, events).map_err(Refusal::State)
+    }
+
+    pub(crate) fn leave_exercise(&mut self, events: &mut Vec<Event>) {
+        if self.exercise.take().is_some() {
+            events.push(Event::ExerciseLeft);
+        }
+    }
+
+    fn take_work(&mut self, json: Value, events: &mut Vec<Event>) {
+        if let Some(work) = self.exercise.as_mut()
+            && work.work != json
+        {
+            work.work = json;
+            work.verdict = None;
+            events.push(Event::WorkChanged);
+        }
+    }
+
+    /// The exercise being done.
+    pub fn exercise(&self) -> Option<&ExerciseWork> {
+        self.exercise.as_ref()
+    }
+
+    /// The work's `path=value` differences from the first attempt's start
+    /// (what a link carries as `work=`).
+    pub fn work_assignments(&self) -> Vec<String> {
+        self.exercise.as_ref().map_or_else(Vec::new, |work| {
+            texel_core::state::diff_assignments(&work.exercise().check.start(0), &work.work)
+        })
+    }
+}
