@@ -201,8 +201,7 @@ fn ident(s: &str) -> &str {
 fn expand(s: &str, prefix: ModulePath, found: &mut Vec<ModulePath>) {
     let mut path = prefix;
     let mut rest = s;
-    loop {
-        let Some(after) = rest.strip_prefix("::") else { break };
+    while let Some(after) = rest.strip_prefix("::") {
         let after = after.trim_start();
         if let Some(group) = after.strip_prefix('{') {
             let mut depth = 1;

@@ -42,9 +42,7 @@ impl ExercisesPanel {
                 }
             });
         // Its name for screen readers (and the tests): the section's.
-        picker
-            .response
-            .widget_info(|| egui::WidgetInfo::labeled(egui::WidgetType::ComboBox, true, words.section_exercises));
+        picker.response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::ComboBox, true, words.section_exercises));
         let Some(work) = current else {
             self.typed.clear();
             self.seen.clear();

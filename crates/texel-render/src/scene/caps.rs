@@ -15,6 +15,7 @@ fn concrete<S: Scene>(scene: &mut dyn Scene) -> Option<&mut S> {
 }
 
 /// A scene's capabilities: which it has, and the way to each.
+#[derive(Default)]
 pub struct Caps<'a> {
     scene: Option<&'a mut dyn Scene>,
     inspect: Option<Get<dyn Inspect>>,
@@ -28,25 +29,6 @@ pub struct Caps<'a> {
     options: Option<Get<dyn Options>>,
     fit: Option<Get<dyn FitState>>,
     lit: Option<Get<dyn Lit>>,
-}
-
-impl Default for Caps<'_> {
-    fn default() -> Self {
-        Self {
-            scene: None,
-            inspect: None,
-            hover: None,
-            files: None,
-            pointer: None,
-            book: None,
-            overlay: None,
-            animated: None,
-            code: None,
-            options: None,
-            fit: None,
-            lit: None,
-        }
-    }
 }
 
 /// Builds a scene's [`Caps`]: one method per capability it implements.

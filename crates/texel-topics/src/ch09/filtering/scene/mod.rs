@@ -222,7 +222,7 @@ impl Scene for FilteringScene {
 impl Code for FilteringScene {
     /// The ground plane's texture (the close-up's is the second SRV).
     fn code_facts(&self) -> Option<CodeFacts> {
-        (Some(self.plane.texture().facts(0, 2))).map(CodeFacts::crate_demo)
+        Some(CodeFacts::crate_demo(self.plane.texture().facts(0, 2)))
     }
 }
 

@@ -183,7 +183,7 @@ impl Scene for TextureCoordinatesScene {
 
 impl Code for TextureCoordinatesScene {
     fn code_facts(&self) -> Option<CodeFacts> {
-        (Some(self.texture.texture().facts(0, 1))).map(CodeFacts::crate_demo)
+        Some(CodeFacts::crate_demo(self.texture.texture().facts(0, 1)))
     }
 }
 
