@@ -4,7 +4,7 @@
 //! that are not Texel Lab's fail, and the exit status says whether all passed.
 
 use std::process::{Command, Output};
-use texel_core::exercise::surface_maths::Problem;
+use texel_core::exercise::surface_maths::{self, Problem};
 use texel_core::link::Link;
 
 fn texel(args: &[&str]) -> Output {
@@ -25,20 +25,7 @@ fn answered(attempt: u32, answers: &[(&str, f64)]) -> String {
 }
 
 fn solved(attempt: u32) -> Vec<(&'static str, f64)> {
-    let r = Problem::of_attempt(attempt).solution();
-    vec![
-        ("s", r.s),
-        ("t", r.t),
-        ("p_x", r.p[0]),
-        ("p_y", r.p[1]),
-        ("p_z", r.p[2]),
-        ("dp_du_x", r.dp_du[0]),
-        ("dp_du_y", r.dp_du[1]),
-        ("dp_du_z", r.dp_du[2]),
-        ("dp_dv_x", r.dp_dv[0]),
-        ("dp_dv_y", r.dp_dv[1]),
-        ("dp_dv_z", r.dp_dv[2]),
-    ]
+    surface_maths::FIELDS.into_iter().zip(Problem::of_attempt(attempt).solution().values()).collect()
 }
 
 #[test]

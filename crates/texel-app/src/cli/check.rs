@@ -5,7 +5,6 @@
 use anyhow::{Context, bail};
 use std::io::Read;
 use std::path::PathBuf;
-use texel_core::link::Link;
 use texel_model::{Command, Event, Model, refusals};
 
 /// Longest links file read (a class's links are a few KB).
@@ -26,15 +25,11 @@ pub struct CheckArgs {
 
 /// The verdict on one link: `Ok(())` passes, `Err(reason)` fails.
 pub fn grade(exercise: &str, address: &str) -> Result<(), String> {
-    let fragment = address.split_once('#').map_or(address, |(_, fragment)| fragment);
-    let link = Link::parse(fragment);
+    let link = super::frame::read_link(address)?;
     match link.exercise.as_deref() {
         None => return Err("the link names no exercise".to_owned()),
         Some(id) if id != exercise => return Err(format!("the link is for exercise `{id}`")),
         Some(_) => {}
-    }
-    if !link.ignored.is_empty() {
-        return Err(format!("the link's parts `{}` are not Texel Lab's", link.ignored.join("&")));
     }
     let mut model = Model::default();
     let opened = model.apply_all(texel_model::link_commands(&link));

@@ -78,16 +78,24 @@ pub fn apply_or_bail(model: &mut Model, commands: Vec<Command>, what: &str) -> a
 
 /// Where a frame's arguments put the model: the link's topic, lesson and
 /// settings, or the lesson's (or the `--scene`'s) start; then the state
+/// A link from the site (the whole address or its `#...` part), refused
+/// when it has parts that are not Texel Lab's: the command line does not
+/// fall back.
+pub fn read_link(address: &str) -> Result<Link, String> {
+    let fragment = address.split_once('#').map_or(address, |(_, fragment)| fragment);
+    let link = Link::parse(fragment);
+    if !link.ignored.is_empty() {
+        return Err(format!("the link's parts `{}` are not Texel Lab's", link.ignored.join("&")));
+    }
+    Ok(link)
+}
+
 /// file, the seed and each `--set`, in that order.
 pub fn frame_model(args: &RenderArgs) -> anyhow::Result<Model> {
     let mut model = Model::default();
     match &args.link {
         Some(address) => {
-            let fragment = address.split_once('#').map_or(address.as_str(), |(_, fragment)| fragment);
-            let link = Link::parse(fragment);
-            if !link.ignored.is_empty() {
-                bail!("the link's parts `{}` are not Texel Lab's", link.ignored.join("&"));
-            }
+            let link = read_link(address).map_err(anyhow::Error::msg)?;
             // `--lesson` and `--scene` where the link names neither.
             let link = Link {
                 lesson: link.lesson.clone().or_else(|| args.lesson.clone()),

@@ -26,6 +26,10 @@ pub struct Problem {
     pub uv: [f64; 2],
 }
 
+/// The answers' names, in the panel's order: the fields of [`Answers`].
+pub const FIELDS: [&str; 11] =
+    ["s", "t", "p_x", "p_y", "p_z", "dp_du_x", "dp_du_y", "dp_du_z", "dp_dv_x", "dp_dv_y", "dp_dv_z"];
+
 /// The right answers.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Solution {
@@ -54,6 +58,33 @@ pub struct Answers {
     pub dp_dv_x: Option<f64>,
     pub dp_dv_y: Option<f64>,
     pub dp_dv_z: Option<f64>,
+}
+
+impl Solution {
+    /// The answers in [`FIELDS`]' order.
+    pub fn values(&self) -> [f64; 11] {
+        let [p, du, dv] = [self.p, self.dp_du, self.dp_dv];
+        [self.s, self.t, p[0], p[1], p[2], du[0], du[1], du[2], dv[0], dv[1], dv[2]]
+    }
+}
+
+impl Answers {
+    /// What was typed, in [`FIELDS`]' order.
+    pub fn values(&self) -> [Option<f64>; 11] {
+        [
+            self.s,
+            self.t,
+            self.p_x,
+            self.p_y,
+            self.p_z,
+            self.dp_du_x,
+            self.dp_du_y,
+            self.dp_du_z,
+            self.dp_dv_x,
+            self.dp_dv_y,
+            self.dp_dv_z,
+        ]
+    }
 }
 
 impl Problem {
@@ -117,24 +148,12 @@ impl Problem {
     /// The verdict on `answers` (for this problem): each answer within
     /// [`TOLERANCE`], or a finding naming it, the right value and how far off.
     pub fn check(&self, answers: &Answers) -> Verdict {
-        let right = self.solution();
-        let a = answers;
-        let typed = [
-            ("s", right.s, a.s),
-            ("t", right.t, a.t),
-            ("p_x", right.p[0], a.p_x),
-            ("p_y", right.p[1], a.p_y),
-            ("p_z", right.p[2], a.p_z),
-            ("dp_du_x", right.dp_du[0], a.dp_du_x),
-            ("dp_du_y", right.dp_du[1], a.dp_du_y),
-            ("dp_du_z", right.dp_du[2], a.dp_du_z),
-            ("dp_dv_x", right.dp_dv[0], a.dp_dv_x),
-            ("dp_dv_y", right.dp_dv[1], a.dp_dv_y),
-            ("dp_dv_z", right.dp_dv[2], a.dp_dv_z),
-        ];
-        let findings: Vec<Finding> = typed
+        let typed = answers.values();
+        let right = self.solution().values();
+        let findings: Vec<Finding> = FIELDS
             .iter()
-            .filter_map(|(what, expected, given)| check_number(what, *expected, *given, TOLERANCE))
+            .zip(right.iter().zip(typed))
+            .filter_map(|(what, (expected, given))| check_number(what, *expected, given, TOLERANCE))
             .collect();
         Verdict::from_findings(findings)
     }

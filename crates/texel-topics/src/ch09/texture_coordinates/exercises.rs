@@ -7,7 +7,7 @@
 use crate::exercise::{Check, Exercise};
 use serde_json::Value;
 use texel_core::exercise::Verdict;
-use texel_core::exercise::surface_maths::{Answers, Problem};
+use texel_core::exercise::surface_maths::{self, Answers, Problem};
 use texel_core::scenes::AnyState;
 
 pub static EXERCISES: &[Exercise] =
@@ -60,6 +60,6 @@ impl Check for SurfaceMaths {
     }
 
     fn answers(&self) -> &'static [&'static str] {
-        &["s", "t", "p_x", "p_y", "p_z", "dp_du_x", "dp_du_y", "dp_du_z", "dp_dv_x", "dp_dv_y", "dp_dv_z"]
+        &surface_maths::FIELDS
     }
 }
