@@ -32,6 +32,9 @@ pub enum Command {
     /// width and height from the top left), or off.
     Inspect(Option<[f32; 2]>),
     Clock(ClockCommand),
+    /// A presentation remote's move through the lecture: the next or the
+    /// previous try step, then lesson ([`SlideMove`]).
+    Slide(SlideMove),
     /// Open exercise `id`: its topic at the exercise's start, no lesson,
     /// its first problem.
     OpenExercise(String),
@@ -52,6 +55,20 @@ pub enum Command {
     /// `texel check` drew them on the GPU after [`Event::PicturesWanted`]):
     /// the check's verdict follows with them.
     PicturesJudged(Vec<texel_core::exercise::Finding>),
+}
+
+/// Where a presentation remote (PageDown, PageUp, a digit) moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SlideMove {
+    /// The lesson's next try step; after its last, the next lesson's start
+    /// (with no lesson followed, the first lesson).
+    Next,
+    /// Back one try step (the lesson's start and the steps before it, taken
+    /// again); from a lesson's start, the previous lesson's last step.
+    Previous,
+    /// The lesson at this place in the lecture track (from 1), at its start.
+    Lesson(usize),
 }
 
 /// What a command did.
@@ -107,6 +124,12 @@ pub enum Refusal {
     /// An assignment or a state that does not fit the topic.
     #[error("{0}")]
     State(String),
+    #[error("the lecture has lessons 1 to {0}")]
+    NoSuchLesson(usize),
+    #[error("this is the last step of the last lesson")]
+    LectureEnd,
+    #[error("this is the start of the first lesson")]
+    LectureStart,
     #[error("no exercise is called `{0}`")]
     UnknownExercise(String),
     #[error("no exercise is being done")]

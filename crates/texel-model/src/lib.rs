@@ -9,9 +9,10 @@ pub mod clock;
 mod command;
 mod exercise;
 mod link;
+pub mod present;
 
 pub use clock::{Clock, ClockCommand};
-pub use command::{Command, Event, Refusal};
+pub use command::{Command, Event, Refusal, SlideMove};
 pub use exercise::ExerciseWork;
 pub use link::link_commands;
 
@@ -27,6 +28,8 @@ pub struct Model {
     state: Box<dyn AnyState>,
     /// Index into [`texel_topics::lessons`].
     lesson: Option<usize>,
+    /// The lesson's try steps taken: 0 at its start, `n + 1` after step `n`.
+    step: usize,
     inspect: Option<[f32; 2]>,
     clock: Clock,
     /// The exercise being done (none: free, or following a lesson).
@@ -44,6 +47,7 @@ impl Clone for Model {
             topic: self.topic,
             state: self.state.clone_box(),
             lesson: self.lesson,
+            step: self.step,
             inspect: self.inspect,
             clock: self.clock.clone(),
             exercise: self.exercise.clone(),
@@ -82,6 +86,7 @@ impl Model {
             topic,
             state: topic.new_state(),
             lesson: None,
+            step: 0,
             inspect: None,
             clock: Clock::default(),
             exercise: None,
@@ -151,7 +156,9 @@ impl Model {
                     self.open_lesson(index, lesson, events)?;
                 }
                 self.assign(set, events).map_err(Refusal::StepState)?;
+                self.step = step + 1;
             }
+            Command::Slide(to) => self.slide(to, events)?,
             Command::Assign(assignments) => {
                 let set: Vec<&str> = assignments.iter().map(String::as_str).collect();
                 self.assign(&set, events).map_err(Refusal::State)?;
@@ -224,10 +231,53 @@ impl Model {
             self.switch(topic, events);
         }
         self.lesson = Some(index);
+        self.step = 0;
         events.push(Event::LessonOpened(lesson.id));
         // A lesson on filtering or addressing opens with the inspector on its pixel.
         self.inspect_at(lesson.inspect, events);
         self.assign(lesson.set, events).map_err(Refusal::LessonState)
+    }
+
+    /// A presentation remote's move ([`SlideMove`]).
+    fn slide(&mut self, to: SlideMove, events: &mut Vec<Event>) -> Result<(), Refusal> {
+        let lessons = texel_topics::lessons();
+        let at_step = |model: &mut Self, index: usize, steps: usize, events: &mut Vec<Event>| {
+            let lesson = lessons[index];
+            model.open_lesson(index, lesson, events)?;
+            for step in 0..steps.min(lesson.tries.len()) {
+                model.assign(lesson.tries[step], events).map_err(Refusal::StepState)?;
+                model.step = step + 1;
+            }
+            Ok(())
+        };
+        match (to, self.lesson_followed()) {
+            (SlideMove::Lesson(number), _) => {
+                let index = number.checked_sub(1).filter(|index| *index < lessons.len());
+                at_step(self, index.ok_or(Refusal::NoSuchLesson(lessons.len()))?, 0, events)
+            }
+            (SlideMove::Next, None) => at_step(self, 0, 0, events),
+            (SlideMove::Next, Some((index, lesson))) => {
+                if self.step < lesson.tries.len() {
+                    let step = self.step;
+                    self.run(Command::TryStep(step), events)
+                } else if index + 1 < lessons.len() {
+                    at_step(self, index + 1, 0, events)
+                } else {
+                    Err(Refusal::LectureEnd)
+                }
+            }
+            (SlideMove::Previous, None) => Err(Refusal::NoLesson),
+            (SlideMove::Previous, Some((index, lesson))) => {
+                let step = self.step.min(lesson.tries.len());
+                if step > 0 {
+                    at_step(self, index, step - 1, events)
+                } else if index > 0 {
+                    at_step(self, index - 1, usize::MAX, events)
+                } else {
+                    Err(Refusal::LectureStart)
+                }
+            }
+        }
     }
 
     /// Core's assignment engine on the typed state: each step checked.
@@ -275,6 +325,11 @@ impl Model {
     /// The lesson followed.
     pub fn lesson(&self) -> Option<&'static Lesson> {
         self.lesson_followed().map(|(_, lesson)| lesson)
+    }
+
+    /// The lesson's try steps taken: 0 at its start, `n + 1` after try step `n`.
+    pub fn step(&self) -> usize {
+        self.lesson.map_or(0, |_| self.step)
     }
 
     /// Its index in [`texel_topics::lessons`].

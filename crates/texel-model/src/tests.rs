@@ -308,3 +308,40 @@ fn a_check_by_picture_asks_for_its_pictures_and_gives_its_verdict_with_them() {
     let link = model.link();
     assert!(link.set.iter().any(|s| s.starts_with("shader=") && s.contains("flare_alpha_map")), "{link:?}");
 }
+
+/// A presentation remote walks the lecture: each try step, then the next
+/// lesson; back one step is the lesson's start with the steps before it
+/// taken again; back from a start is the previous lesson's last step.
+#[test]
+fn the_clicker_steps_through_try_steps_then_lessons() {
+    let lessons = texel_topics::lessons();
+    let mut model = Model::default();
+    assert_eq!(refused(&model.apply(Command::Slide(SlideMove::Previous))), vec!["no lesson is being followed"]);
+    model.apply(Command::Slide(SlideMove::Next));
+    assert_eq!((model.lesson().map(|l| l.id), model.step()), (Some(lessons[0].id), 0));
+    assert_eq!(refused(&model.apply(Command::Slide(SlideMove::Previous))), vec!["this is the start of the first lesson"]);
+    // Every step of every lesson in order, and each step back gives the state the step forward had.
+    let mut states = vec![(0, 0, model.state_json())];
+    loop {
+        let events = model.apply(Command::Slide(SlideMove::Next));
+        if !refused(&events).is_empty() {
+            assert_eq!(refused(&events), vec!["this is the last step of the last lesson"]);
+            break;
+        }
+        let index = model.lesson_index().expect("a lesson");
+        assert!(model.step() <= lessons[index].tries.len());
+        states.push((index, model.step(), model.state_json()));
+    }
+    let steps: usize = lessons.iter().map(|lesson| lesson.tries.len() + 1).sum();
+    assert_eq!(states.len(), steps, "every lesson's start and each try step");
+    for (index, step, state) in states.iter().rev().skip(1) {
+        model.apply(Command::Slide(SlideMove::Previous));
+        assert_eq!((model.lesson_index(), model.step()), (Some(*index), *step));
+        assert_eq!(&model.state_json(), state, "{} step {step}", lessons[*index].id);
+    }
+    model.apply(Command::Slide(SlideMove::Lesson(3)));
+    assert_eq!((model.lesson().map(|l| l.id), model.step()), (Some(lessons[2].id), 0));
+    let too_far = Command::Slide(SlideMove::Lesson(lessons.len() + 1));
+    assert_eq!(refused(&model.apply(too_far)), vec![format!("the lecture has lessons 1 to {}", lessons.len())]);
+    assert_eq!(refused(&model.apply(Command::Slide(SlideMove::Lesson(0)))).len(), 1);
+}
