@@ -319,7 +319,10 @@ fn the_clicker_steps_through_try_steps_then_lessons() {
     assert_eq!(refused(&model.apply(Command::Slide(SlideMove::Previous))), vec!["no lesson is being followed"]);
     model.apply(Command::Slide(SlideMove::Next));
     assert_eq!((model.lesson().map(|l| l.id), model.step()), (Some(lessons[0].id), 0));
-    assert_eq!(refused(&model.apply(Command::Slide(SlideMove::Previous))), vec!["this is the start of the first lesson"]);
+    assert_eq!(
+        refused(&model.apply(Command::Slide(SlideMove::Previous))),
+        vec!["this is the start of the first lesson"]
+    );
     // Every step of every lesson in order, and each step back gives the state the step forward had.
     let mut states = vec![(0, 0, model.state_json())];
     loop {

@@ -52,6 +52,21 @@ pub struct LessonText {
     pub tries: &'static [&'static str],
 }
 
+/// The presenter's notes on one step of a lesson (its start, or a try
+/// step): what the audience sees now, and what to point at on the screen.
+#[derive(Clone, Copy, Debug)]
+pub struct Note {
+    pub shows: &'static str,
+    pub point_at: &'static str,
+}
+
+/// A lesson's presenter notes: one [`Note`] for its start, then one per try step.
+#[derive(Clone, Copy, Debug)]
+pub struct LessonNotes {
+    pub id: &'static str,
+    pub steps: &'static [Note],
+}
+
 /// A lesson with nothing beside its scene and no inspector.
 pub const fn lesson(
     slide: u8,
@@ -84,6 +99,17 @@ pub fn text(id: &str, language: Language) -> Option<&'static LessonText> {
     topic.lesson_words(language).iter().find(|text| text.id == id)
 }
 
+/// The presenter's notes of lesson `id` in `language`.
+pub fn notes(id: &str, language: Language) -> Option<&'static LessonNotes> {
+    let topic = crate::find(find(id)?.1.scene)?;
+    topic.lesson_notes(language).iter().find(|notes| notes.id == id)
+}
+
+/// The presenter's note on `step` of lesson `id` (0: its start, then each try step).
+pub fn note(id: &str, step: usize, language: Language) -> Option<&'static Note> {
+    notes(id, language)?.steps.get(step)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -110,6 +136,29 @@ mod tests {
                 assert_eq!(ko.matches('{').count(), en.matches('{').count(), "{}.{what}", lesson.id);
             }
         }
+    }
+
+    /// The presenter screen has a note for every lesson's start and each of
+    /// its try steps, in both languages, and the Korean ones are Korean.
+    #[test]
+    fn every_lesson_has_presenter_notes_for_each_step() {
+        for lesson in all() {
+            for language in [Language::En, Language::Ko] {
+                let notes =
+                    notes(lesson.id, language).unwrap_or_else(|| panic!("{}: no {language:?} notes", lesson.id));
+                assert_eq!(notes.steps.len(), lesson.tries.len() + 1, "{} ({language:?}): start + each try", lesson.id);
+                for (step, note) in notes.steps.iter().enumerate() {
+                    for (what, text) in [("shows", note.shows), ("point_at", note.point_at)] {
+                        assert!(!text.trim().is_empty(), "{} step {step} ({language:?}): {what} is empty", lesson.id);
+                        if language == Language::Ko {
+                            assert!(has_hangul(text), "{} step {step}: {what} has no Hangul: {text}", lesson.id);
+                        }
+                    }
+                }
+            }
+        }
+        assert!(note("address-modes", 3, Language::Ko).is_some());
+        assert!(note("address-modes", 4, Language::En).is_none());
     }
 
     #[test]

@@ -17,7 +17,7 @@ pub mod registry;
 mod topic;
 
 pub use exercise::{Exercise, ExerciseText};
-pub use lesson::{Lesson, LessonExtra, LessonText};
+pub use lesson::{Lesson, LessonExtra, LessonNotes, LessonText, Note};
 pub use topic::{Topic, TopicWords};
 
 /// Every topic, in the scene picker's order. A new topic is its folder and one line here.

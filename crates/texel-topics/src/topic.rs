@@ -30,6 +30,10 @@ pub trait Topic: Sync {
     fn lesson_words(&self, _language: Language) -> &'static [crate::LessonText] {
         &[]
     }
+    /// The presenter's notes on them in `language`, lesson for lesson (its `words.rs`).
+    fn lesson_notes(&self, _language: Language) -> &'static [crate::LessonNotes] {
+        &[]
+    }
     /// The book's exercises done in it (its folder's `exercises.rs`); [`crate::exercise::all`] orders them.
     fn exercises(&self) -> &'static [crate::Exercise] {
         &[]
@@ -96,6 +100,10 @@ macro_rules! topic_parts {
 
                 fn lesson_words(&self, language: texel_core::words::language::Language) -> &'static [$crate::LessonText] {
                     words::lessons(language)
+                }
+
+                fn lesson_notes(&self, language: texel_core::words::language::Language) -> &'static [$crate::LessonNotes] {
+                    words::notes(language)
                 }
             )?
 

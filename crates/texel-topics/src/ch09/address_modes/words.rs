@@ -3,7 +3,7 @@
 //! their values `{0}`, `{1}`, ... (filled by `texel_core::words::template::fill`);
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
-use crate::lesson::LessonText;
+use crate::lesson::{LessonNotes, LessonText, Note};
 use texel_core::words::language::Language;
 
 #[derive(Debug)]
@@ -96,4 +96,58 @@ pub fn of(language: Language) -> &'static Words {
 #[cfg(feature = "ui")]
 pub fn ui() -> &'static Words {
     of(texel_ui::i18n::language())
+}
+
+/// The presenter's notes on `lessons.rs`, lesson for lesson: for its start
+/// and each try step, what the audience sees and what to point at.
+pub static NOTES_EN: &[LessonNotes] = &[LessonNotes {
+    id: "address-modes",
+    steps: &[
+        Note {
+            shows: "One quad with uv from −1 to 2 under s0 pointWrap: nine crisp copies of the F; the outlined square, [0, 1], is the texture itself.",
+            point_at: "Point at the outlined square, then its eight neighbours: WRAP reads frac(u), frac(v), so every copy is the same upright F.",
+        },
+        Note {
+            shows: "AddressU is MIRROR, AddressV still WRAP: along u every other copy of the F is flipped left to right.",
+            point_at: "Point at the outline's edges u = 0 and u = 1: the F's on either side of each are mirror images.",
+        },
+        Note {
+            shows: "Both axes BORDER: only the outlined square shows the F; everything outside [0, 1] is the blue border colour.",
+            point_at: "Point at the blue: BorderColor (0, 0, 1, 1) is no static border colour, so this sampler needs a sampler heap.",
+        },
+        Note {
+            shows: "Five quads side by side, each with one mode on both axes: WRAP, MIRROR, CLAMP, BORDER, MIRROR_ONCE.",
+            point_at: "Point at CLAMP's stretched edge texels, then MIRROR_ONCE: mirrored once on the −1..0 side, clamped past 1.",
+        },
+    ],
+}];
+
+/// The presenter's notes, lesson for lesson.
+pub static NOTES_KO: &[LessonNotes] = &[LessonNotes {
+    id: "address-modes",
+    steps: &[
+        Note {
+            shows: "uv가 −1부터 2까지인 사각형 하나를 s0 pointWrap으로 그립니다: 선명한 F가 아홉 개 보이고, 윤곽선 안의 [0, 1] 정사각형이 텍스처 자체입니다.",
+            point_at: "윤곽선 정사각형과 주변 여덟 칸을 가리키세요: WRAP은 frac(u), frac(v)를 읽으므로 모두 같은 방향의 F입니다.",
+        },
+        Note {
+            shows: "AddressU는 MIRROR, AddressV는 그대로 WRAP입니다: u 방향으로 F가 한 칸 걸러 좌우로 뒤집힙니다.",
+            point_at: "윤곽선의 u = 0, u = 1 경계를 가리키세요: 경계 양쪽의 F는 서로 거울상입니다.",
+        },
+        Note {
+            shows: "두 축 모두 BORDER입니다: 윤곽선 안에만 F가 있고 [0, 1] 밖은 모두 파란 테두리 색입니다.",
+            point_at: "파란 부분을 가리키세요: BorderColor (0, 0, 1, 1)은 정적 샘플러의 테두리 색에 없으므로 샘플러 힙이 필요합니다.",
+        },
+        Note {
+            shows: "사각형 다섯 개가 나란히 있고, 각각 두 축에 WRAP, MIRROR, CLAMP, BORDER, MIRROR_ONCE를 씁니다.",
+            point_at: "CLAMP에서 늘어난 가장자리 텍셀을, MIRROR_ONCE에서 −1..0 쪽은 한 번 뒤집히고 1 너머는 클램프된 모습을 가리키세요.",
+        },
+    ],
+}];
+
+pub fn notes(language: Language) -> &'static [LessonNotes] {
+    match language {
+        Language::En => NOTES_EN,
+        Language::Ko => NOTES_KO,
+    }
 }

@@ -4,7 +4,7 @@
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
 use crate::exercise::ExerciseText;
-use crate::lesson::LessonText;
+use crate::lesson::{LessonNotes, LessonText, Note};
 use texel_core::words::language::Language;
 
 #[derive(Debug)]
@@ -278,4 +278,208 @@ pub fn of(language: Language) -> &'static Words {
 #[cfg(feature = "ui")]
 pub fn ui() -> &'static Words {
     of(texel_ui::i18n::language())
+}
+
+/// The presenter's notes on `lessons.rs`, lesson for lesson: for its start
+/// and each try step, what the audience sees and what to point at.
+pub static NOTES_EN: &[LessonNotes] = &[
+    LessonNotes {
+        id: "srv-descriptor-heap",
+        steps: &[
+            Note {
+                shows: "The book's Crate: the wood texture on the 1 × 1 × 1 box, sampled through s0 pointWrap; the code panel shows its SRV description.",
+                point_at: "Point at the code panel's D3D12_SHADER_RESOURCE_VIEW_DESC: Format, ViewDimension and MipLevels describe this texture.",
+            },
+            Note {
+                shows: "Filter MIN_MAG_MIP_LINEAR: the same wood texture, now with neighbouring texels blended instead of point-sampled.",
+                point_at: "Point at the code panel: the SRV and its heap slot are unchanged; only the sampler's Filter differs.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "binding-to-the-pipeline",
+        steps: &[
+            Note {
+                shows: "The Crate with its one texture: every face shows the whole wood texture once, uv 0 to 1.",
+                point_at: "Point at the code panel: SetGraphicsRootDescriptorTable binds the texture's heap slot to t0; gsamLinear is s0.",
+            },
+            Note {
+                shows: "The box's texture transform scales uv by 2: every face now shows the wood 2 × 2 times (WRAP).",
+                point_at: "Point at one face's four copies: the same SRV in the same heap slot; only gTexTransform changed.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "static-samplers",
+        steps: &[
+            Note {
+                shows: "The camera 1.2 from the box's centre, facing its front face: under s0 pointWrap the wood's single texels show as small squares.",
+                point_at: "Point at a texel's hard edge: MIN_MAG_MIP_POINT takes the nearest texel, with no blending.",
+            },
+            Note {
+                shows: "Filter MIN_MAG_MIP_LINEAR (s2 linearWrap's filter): the same texels now blend smoothly into one another.",
+                point_at: "Point where the squares were: bilinear filtering mixes the nearest 2 × 2 texels by distance.",
+            },
+            Note {
+                shows: "uv scaled by 3 and AddressU CLAMP: along u the crate shows once, then its edge texels stretch; along v it still repeats (WRAP).",
+                point_at: "Point right of u = 1, a third of the way across the face: the last column of texels is smeared to the face's edge.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "sampling-in-a-shader",
+        steps: &[
+            Note {
+                shows: "The Crate as the book draws it: Sample(gsamLinear, pin.TexC) through s0 pointWrap, times DiffuseAlbedo, then lit.",
+                point_at: "Point at the Sample line in the code panel: the texture, the sampler and the interpolated TexC decide each pixel's colour.",
+            },
+            Note {
+                shows: "MipLODBias +3: every pixel reads a level about three steps smaller, so the wood loses its fine grain and turns blocky.",
+                point_at: "Point at the grain: L = LOD + 3, so a level 8 times smaller per side is stretched over the face.",
+            },
+            Note {
+                shows: "MaxLOD 0 and the camera at radius 6: L is clamped to 0, so the small, far crate reads level 0 only; the +3 bias no longer matters.",
+                point_at: "Point at the far crate's grain: point-sampled level 0 aliases; orbit a little to show it shimmer.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "crate-demo",
+        steps: &[
+            Note {
+                shows: "The Crate demo: the textured box under three directional lights (0.6, 0.3, 0.15) plus ambient (0.25, 0.25, 0.35).",
+                point_at: "Compare the brightest face with the darker ones: the same texture, a different N·L; albedo = texture × DiffuseAlbedo.",
+            },
+            Note {
+                shows: "The key light dimmed from 0.6 to 0.1: the faces it lit darken, while the wood pattern stays exactly the same.",
+                point_at: "Point at the wood on a darkened face: the texture sample is unchanged; only the lighting term shrank.",
+            },
+            Note {
+                shows: "The camera moved in to radius 1.5 (key light still 0.1): the box fills the view and each wood texel is larger on screen.",
+                point_at: "Point at the nearest face: a texel now covers more than one pixel, so pointWrap's hard texel edges begin to show.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "texture-transforms",
+        steps: &[
+            Note {
+                shows: "gTexTransform scales the box's uv by 3: every face shows the crate's boards 3 × 3 times, repeated by WRAP.",
+                point_at: "Count the copies along one edge: three; the vertex shader computes texC = (uv, 0, 1) × gTexTransform × gMatTransform.",
+            },
+            Note {
+                shows: "Rotation 45° about uv (0, 0), after the ×3 scale: the tiled pattern on every face now runs diagonally.",
+                point_at: "Point at the boards' lines: they turned 45°; the code panel shows the new rows of gTexTransform.",
+            },
+            Note {
+                shows: "Scrolling: u translates by 0.25 per second, wrapped to [0, 1); it comes after the 45° rotation, so the pattern drifts diagonally.",
+                point_at: "Follow one board's corner: it moves one tile every 4 s; only the matrix changes each frame, never the vertices.",
+            },
+        ],
+    },
+];
+
+/// The presenter's notes, lesson for lesson.
+pub static NOTES_KO: &[LessonNotes] = &[
+    LessonNotes {
+        id: "srv-descriptor-heap",
+        steps: &[
+            Note {
+                shows: "교재의 Crate입니다: 1 × 1 × 1 상자에 나무 텍스처를 s0 pointWrap으로 샘플링합니다. 코드 패널에 이 텍스처의 SRV 서술이 보입니다.",
+                point_at: "코드 패널의 D3D12_SHADER_RESOURCE_VIEW_DESC를 가리키세요: Format, ViewDimension, MipLevels가 이 텍스처를 설명합니다.",
+            },
+            Note {
+                shows: "필터가 MIN_MAG_MIP_LINEAR입니다: 같은 나무 텍스처지만 이제 점 샘플링 대신 이웃한 텍셀들이 섞입니다.",
+                point_at: "코드 패널을 가리키세요: SRV와 힙 슬롯은 그대로이고 샘플러의 Filter만 달라졌습니다.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "binding-to-the-pipeline",
+        steps: &[
+            Note {
+                shows: "텍스처 하나를 입힌 상자입니다: 각 면에 uv 0부터 1까지, 나무 텍스처 전체가 한 번씩 보입니다.",
+                point_at: "코드 패널을 가리키세요: SetGraphicsRootDescriptorTable이 텍스처의 힙 슬롯을 t0에 바인딩하고, gsamLinear는 s0입니다.",
+            },
+            Note {
+                shows: "상자의 텍스처 변환이 uv를 2배로 확대합니다: 이제 각 면에 나무 텍스처가 2 × 2번 반복됩니다(WRAP).",
+                point_at: "한 면의 네 복사본을 가리키세요: 같은 힙 슬롯의 같은 SRV이고, gTexTransform만 바뀌었습니다.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "static-samplers",
+        steps: &[
+            Note {
+                shows: "카메라가 상자 중심에서 1.2 거리에서 앞면을 정면으로 봅니다: s0 pointWrap이라 나무의 텍셀 하나하나가 작은 사각형으로 보입니다.",
+                point_at: "텍셀의 날카로운 경계를 가리키세요: MIN_MAG_MIP_POINT는 섞지 않고 가장 가까운 텍셀 하나를 취합니다.",
+            },
+            Note {
+                shows: "필터가 MIN_MAG_MIP_LINEAR(s2 linearWrap의 필터)입니다: 같은 텍셀들이 이제 부드럽게 섞입니다.",
+                point_at: "사각형이 보이던 곳을 가리키세요: 쌍선형 필터링은 가장 가까운 2 × 2 텍셀을 거리에 따라 섞습니다.",
+            },
+            Note {
+                shows: "uv를 3배로 확대하고 AddressU를 CLAMP로 했습니다: u 방향으로는 상자 무늬가 한 번 나온 뒤 가장자리 텍셀이 늘어나고, v 방향은 그대로 반복됩니다(WRAP).",
+                point_at: "면의 3분의 1 지점인 u = 1의 오른쪽을 가리키세요: 마지막 열의 텍셀이 면의 끝까지 늘어납니다.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "sampling-in-a-shader",
+        steps: &[
+            Note {
+                shows: "교재가 그리는 그대로의 상자입니다: s0 pointWrap으로 Sample(gsamLinear, pin.TexC)를 읽고 DiffuseAlbedo를 곱한 다음 조명합니다.",
+                point_at: "코드 패널의 Sample 줄을 가리키세요: 텍스처, 샘플러, 보간된 TexC가 각 픽셀의 색을 정합니다.",
+            },
+            Note {
+                shows: "MipLODBias +3: 모든 픽셀이 세 단계쯤 작은 레벨을 읽어서 나무결이 뭉개지고 텍셀이 큼직한 블록으로 보입니다.",
+                point_at: "나무결을 가리키세요: L = LOD + 3이므로 한 변이 8배 작은 레벨이 면 전체에 늘어납니다.",
+            },
+            Note {
+                shows: "MaxLOD 0, 카메라 반지름 6: L이 0으로 제한되어 작고 먼 상자가 레벨 0만 읽습니다. +3 바이어스는 이제 소용이 없습니다.",
+                point_at: "먼 상자의 나무결을 가리키세요: 점 샘플링한 레벨 0에 앨리어싱이 생깁니다. 카메라를 살짝 돌려 반짝임을 보여 주세요.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "crate-demo",
+        steps: &[
+            Note {
+                shows: "Crate 데모입니다: 텍스처를 입힌 상자를 지향광 세 개(0.6, 0.3, 0.15)와 주변광 (0.25, 0.25, 0.35)으로 조명합니다.",
+                point_at: "가장 밝은 면과 어두운 면을 비교하세요: 텍스처는 같고 N·L만 다릅니다. albedo = 텍스처 × DiffuseAlbedo입니다.",
+            },
+            Note {
+                shows: "주 광원을 0.6에서 0.1로 어둡게 했습니다: 그 빛을 받던 면이 어두워지지만 나무 무늬는 그대로입니다.",
+                point_at: "어두워진 면의 나무 무늬를 가리키세요: 텍스처 샘플은 같고 조명 항만 작아졌습니다.",
+            },
+            Note {
+                shows: "카메라를 반지름 1.5로 가까이 옮겼습니다(주 광원은 여전히 0.1): 상자가 화면을 채우고 나무 텍셀이 더 크게 보입니다.",
+                point_at: "가장 가까운 면을 가리키세요: 텍셀 하나가 픽셀 여러 개를 덮어 pointWrap의 날카로운 텍셀 경계가 보이기 시작합니다.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "texture-transforms",
+        steps: &[
+            Note {
+                shows: "gTexTransform이 상자의 uv를 3배로 확대합니다: 모든 면에 상자 무늬가 WRAP으로 3 × 3번 반복됩니다.",
+                point_at: "한 모서리를 따라 복사본 수를 세어 보세요: 세 개입니다. 정점 셰이더가 texC = (uv, 0, 1) × gTexTransform × gMatTransform을 계산합니다.",
+            },
+            Note {
+                shows: "×3 확대에 이어 uv (0, 0)을 중심으로 45° 회전합니다: 모든 면의 반복 무늬가 대각선 방향으로 놓입니다.",
+                point_at: "판자의 선을 가리키세요: 45° 돌아갔습니다. 코드 패널에 gTexTransform의 새 행들이 보입니다.",
+            },
+            Note {
+                shows: "흐르게 했습니다: u가 초당 0.25씩 이동하고 [0, 1) 범위로 되돌아갑니다. 45° 회전 다음에 이동하므로 무늬가 대각선으로 흘러갑니다.",
+                point_at: "판자 모서리 하나를 따라가 보세요: 4초마다 타일 하나만큼 움직입니다. 매 프레임 바뀌는 것은 정점이 아니라 행렬뿐입니다.",
+            },
+        ],
+    },
+];
+
+pub fn notes(language: Language) -> &'static [LessonNotes] {
+    match language {
+        Language::En => NOTES_EN,
+        Language::Ko => NOTES_KO,
+    }
 }

@@ -3,7 +3,7 @@
 //! their values `{0}`, `{1}`, ... (filled by `texel_core::words::template::fill`);
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
-use crate::lesson::LessonText;
+use crate::lesson::{LessonNotes, LessonText, Note};
 use texel_core::words::language::Language;
 
 #[derive(Debug)]
@@ -189,4 +189,88 @@ pub fn of(language: Language) -> &'static Words {
 #[cfg(feature = "ui")]
 pub fn ui() -> &'static Words {
     of(texel_ui::i18n::language())
+}
+
+/// The presenter's notes on `lessons.rs`, lesson for lesson: for its start
+/// and each try step, what the audience sees and what to point at.
+pub static NOTES_EN: &[LessonNotes] = &[
+    LessonNotes {
+        id: "textures-and-formats",
+        steps: &[
+            Note {
+                shows: "The generated wood_crate.dds (BC1_UNORM_SRGB, 256 × 256, nine mip levels), beside the format table and one byte pattern.",
+                point_at: "Point at the bytes 00 80 FF 40: 0x80 reads 0.502 as UNORM but −1.0 as SNORM; the same bits in another format.",
+            },
+            Note {
+                shows: "Red channel only: the crate's red values drawn as grey, brighter where the wood has more red.",
+                point_at: "Point at light and dark boards: a single channel carries no hue, so the viewer shows it as grey.",
+            },
+            Note {
+                shows: "Mip level 4, 16 × 16 (256 / 16), still red only, fitted to the view: each texel is a large square.",
+                point_at: "Point at the texel grid: 16 texels a side, which BC1 stores as 4 × 4 blocks of 4 × 4 texels.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "creating-and-loading",
+        steps: &[
+            Note {
+                shows: "wood_crate.dds as texconv would make it: BC1_UNORM_SRGB with the full mip chain; level 0, 256 × 256, fitted to the view.",
+                point_at: "Point at the texconv line: -f picks the format, -m 0 the full chain; CreateDDSTextureFromFile12 loads the file.",
+            },
+            Note {
+                shows: "Mip 3, the 32 × 32 level, at zoom 8: each texel is 8 × 8 pixels, with the texel grid drawn between them.",
+                point_at: "Point at a 4 × 4 group of texels: BC1 stores each such block in 8 bytes, two colours and 2-bit indices.",
+            },
+            Note {
+                shows: "Alpha only: the whole 32 × 32 level is white, because alpha is 1 at every texel.",
+                point_at: "Point at the flat white: this BC1 file has no transparent texels, so every alpha decodes to 1.",
+            },
+        ],
+    },
+];
+
+/// The presenter's notes, lesson for lesson.
+pub static NOTES_KO: &[LessonNotes] = &[
+    LessonNotes {
+        id: "textures-and-formats",
+        steps: &[
+            Note {
+                shows: "생성된 wood_crate.dds(BC1_UNORM_SRGB, 256 × 256, 밉 수준 9개)와 포맷 표, 바이트 패턴 하나가 보입니다.",
+                point_at: "바이트 00 80 FF 40을 가리키세요: 0x80은 UNORM으로 0.502지만 SNORM으로는 −1.0입니다. 같은 비트, 다른 포맷입니다.",
+            },
+            Note {
+                shows: "빨강 채널만 표시합니다: 상자의 빨강 값이 회색으로 그려지며, 빨강이 많은 곳일수록 밝습니다.",
+                point_at: "밝은 판자와 어두운 판자를 가리키세요: 채널 하나에는 색상이 없으므로 회색으로 표시됩니다.",
+            },
+            Note {
+                shows: "밉 수준 4, 16 × 16(256 / 16)입니다. 여전히 빨강만 표시하며, 화면에 맞춰 확대되어 텍셀 하나가 큰 사각형입니다.",
+                point_at: "텍셀 격자를 가리키세요: 한 변에 16텍셀이며, BC1은 이를 4 × 4텍셀 블록 4 × 4개로 저장합니다.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "creating-and-loading",
+        steps: &[
+            Note {
+                shows: "texconv로 만든 것과 같은 wood_crate.dds입니다: 전체 밉 체인을 가진 BC1_UNORM_SRGB이며, 256 × 256인 레벨 0이 보입니다.",
+                point_at: "texconv 명령을 가리키세요: -f가 포맷을, -m 0이 전체 밉 체인을 고르고, CreateDDSTextureFromFile12가 파일을 읽습니다.",
+            },
+            Note {
+                shows: "밉 3, 즉 32 × 32 레벨을 8배 확대했습니다: 텍셀 하나가 8 × 8픽셀이고 텍셀 사이에 격자가 그려집니다.",
+                point_at: "4 × 4 텍셀 묶음을 가리키세요: BC1은 이런 블록 하나를 8바이트, 즉 색 두 개와 2비트 인덱스로 저장합니다.",
+            },
+            Note {
+                shows: "알파만 표시합니다: 모든 텍셀의 알파가 1이므로 32 × 32 레벨 전체가 흰색입니다.",
+                point_at: "균일한 흰색을 가리키세요: 이 BC1 파일에는 투명한 텍셀이 없어서 디코딩하면 알파가 모두 1입니다.",
+            },
+        ],
+    },
+];
+
+pub fn notes(language: Language) -> &'static [LessonNotes] {
+    match language {
+        Language::En => NOTES_EN,
+        Language::Ko => NOTES_KO,
+    }
 }

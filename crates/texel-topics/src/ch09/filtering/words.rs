@@ -3,7 +3,7 @@
 //! their values `{0}`, `{1}`, ... (filled by `texel_core::words::template::fill`);
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
-use crate::lesson::LessonText;
+use crate::lesson::{LessonNotes, LessonText, Note};
 use texel_core::words::language::Language;
 
 #[derive(Debug)]
@@ -143,4 +143,122 @@ pub fn of(language: Language) -> &'static Words {
 #[cfg(feature = "ui")]
 pub fn ui() -> &'static Words {
     of(texel_ui::i18n::language())
+}
+
+/// The presenter's notes on `lessons.rs`, lesson for lesson: for its start
+/// and each try step, what the audience sees and what to point at.
+pub static NOTES_EN: &[LessonNotes] = &[
+    LessonNotes {
+        id: "magnification",
+        steps: &[
+            Note {
+                shows: "s2 linearWrap: in the close-up at the bottom right, the magnified 8 × 8 texture's texels blend smoothly into each other.",
+                point_at: "Point at the 1D example: 256 × 0.126484375 = 32.38; linear uses 31.88: texels 31 and 32 at 0.12 and 0.88.",
+            },
+            Note {
+                shows: "MIN_MAG_MIP_POINT: the close-up turns into 64 hard-edged squares, one per texel.",
+                point_at: "Point at the inspector on the close-up: one tap, the texel floor(u × 8); in the 1D example that is texel 32.",
+            },
+            Note {
+                shows: "LOD heat map with point filtering: the close-up is white (LOD ≤ 0, magnified); coloured plane pixels show the mip level they read.",
+                point_at: "Point from the white close-up to the plane: red is level 0, then orange, yellow, green, cyan toward the horizon.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "minification",
+        steps: &[
+            Note {
+                shows: "Coloured mips on the receding plane, trilinear (MIN_MAG_MIP_LINEAR): red level 0 nearby blends smoothly into higher levels toward the horizon.",
+                point_at: "Point at the inspector's far pixel: its LOD lies between two levels, and it blends those two mips by frac(LOD).",
+            },
+            Note {
+                shows: "MIN_MAG_LINEAR_MIP_POINT: the colours now change in hard bands, one mip level per band.",
+                point_at: "Point at a band's edge: there floor(LOD + 0.5) switches to the next level.",
+            },
+            Note {
+                shows: "The checkerboard with MaxLOD 0: every pixel reads level 0 only, so the far plane breaks into moiré and noise.",
+                point_at: "Point near the horizon: each pixel covers many texels but reads only 2 × 2; orbit a little to show the shimmer.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "anisotropic-filtering",
+        steps: &[
+            Note {
+                shows: "ANISOTROPIC with MaxAnisotropy 16 on the checkerboard: the squares stay distinct far toward the horizon.",
+                point_at: "Point at the far checkerboard: several taps along the squeezed direction, with the LOD from the footprint's minor axis.",
+            },
+            Note {
+                shows: "MIN_MAG_MIP_LINEAR (trilinear): the same far checkerboard blurs to grey.",
+                point_at: "Point at the grey band: the level is chosen for the footprint's long axis, which blurs the short one.",
+            },
+            Note {
+                shows: "The coloured mips, still trilinear from the last step: toward the horizon the colours climb to higher, blurrier levels.",
+                point_at: "Switch the filter back to ANISOTROPIC: the far colours fall to lower, sharper levels, since the LOD comes from the minor axis.",
+            },
+        ],
+    },
+];
+
+/// The presenter's notes, lesson for lesson.
+pub static NOTES_KO: &[LessonNotes] = &[
+    LessonNotes {
+        id: "magnification",
+        steps: &[
+            Note {
+                shows: "s2 linearWrap: 오른쪽 아래의 확대 화면에서 확대된 8 × 8 텍스처의 텍셀들이 부드럽게 섞여 보입니다.",
+                point_at: "1D 예제를 가리키세요: 256 × 0.126484375 = 32.38이고, 선형 필터링은 31.88을 써서 텍셀 31과 32를 0.12, 0.88로 섞습니다.",
+            },
+            Note {
+                shows: "MIN_MAG_MIP_POINT: 확대 화면이 텍셀마다 하나씩, 경계가 뚜렷한 사각형 64개로 바뀝니다.",
+                point_at: "확대 화면의 텍셀 검사기를 가리키세요: 탭은 텍셀 floor(u × 8) 하나뿐이며, 1D 예제에서는 텍셀 32입니다.",
+            },
+            Note {
+                shows: "점 필터링에 LOD 히트맵: 확대 화면은 흰색(LOD ≤ 0, 확대)이고, 평면의 색은 그 픽셀이 읽는 밉 수준입니다.",
+                point_at: "흰 확대 화면에서 평면으로 옮겨 가리키세요: 빨강이 레벨 0이고, 지평선 쪽으로 주황, 노랑, 초록, 청록이 이어집니다.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "minification",
+        steps: &[
+            Note {
+                shows: "멀어지는 평면에 밉 수준별 색을 입히고 삼선형(MIN_MAG_MIP_LINEAR)으로 필터링합니다: 가까운 빨강 레벨 0이 지평선 쪽 높은 레벨로 부드럽게 이어집니다.",
+                point_at: "텍셀 검사기의 먼 픽셀을 가리키세요: LOD가 두 레벨 사이에 있고, 두 밉을 frac(LOD)로 섞습니다.",
+            },
+            Note {
+                shows: "MIN_MAG_LINEAR_MIP_POINT: 이제 색이 뚜렷한 띠로 바뀌며, 띠 하나가 밉 수준 하나입니다.",
+                point_at: "띠의 경계를 가리키세요: 거기서 floor(LOD + 0.5)가 다음 레벨로 바뀝니다.",
+            },
+            Note {
+                shows: "MaxLOD 0인 체커보드: 모든 픽셀이 레벨 0만 읽으므로 먼 평면이 모아레와 잡음으로 깨집니다.",
+                point_at: "지평선 근처를 가리키세요: 픽셀 하나가 많은 텍셀을 덮지만 2 × 2만 읽습니다. 카메라를 살짝 돌려 반짝임을 보여 주세요.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "anisotropic-filtering",
+        steps: &[
+            Note {
+                shows: "체커보드에 MaxAnisotropy 16인 ANISOTROPIC 필터: 지평선 가까이까지 사각형이 또렷하게 구분됩니다.",
+                point_at: "먼 체커보드를 가리키세요: 압축된 방향을 따라 여러 번 샘플링하고, LOD는 풋프린트의 짧은 축에서 구합니다.",
+            },
+            Note {
+                shows: "MIN_MAG_MIP_LINEAR(삼선형): 같은 먼 체커보드가 회색으로 뭉개집니다.",
+                point_at: "회색 띠를 가리키세요: 풋프린트의 긴 축에 맞춰 레벨을 고르므로 짧은 축 방향이 흐려집니다.",
+            },
+            Note {
+                shows: "밉 수준별 색을 표시합니다(필터는 앞 단계의 삼선형 그대로): 지평선 쪽으로 갈수록 더 높고 흐린 레벨의 색이 됩니다.",
+                point_at: "필터를 다시 ANISOTROPIC으로 바꿔 보세요: LOD를 짧은 축에서 구하므로 먼 곳의 색이 더 낮고 선명한 레벨로 내려갑니다.",
+            },
+        ],
+    },
+];
+
+pub fn notes(language: Language) -> &'static [LessonNotes] {
+    match language {
+        Language::En => NOTES_EN,
+        Language::Ko => NOTES_KO,
+    }
 }

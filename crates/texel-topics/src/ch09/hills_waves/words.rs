@@ -4,7 +4,7 @@
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
 use crate::exercise::ExerciseText;
-use crate::lesson::LessonText;
+use crate::lesson::{LessonNotes, LessonText, Note};
 use texel_core::words::language::Language;
 
 #[derive(Debug)]
@@ -103,4 +103,50 @@ pub fn of(language: Language) -> &'static Words {
 #[cfg(feature = "ui")]
 pub fn ui() -> &'static Words {
     of(texel_ui::i18n::language())
+}
+
+/// The presenter's notes on `lessons.rs`, lesson for lesson: for its start
+/// and each try step, what the audience sees and what to point at.
+pub static NOTES_EN: &[LessonNotes] = &[LessonNotes {
+    id: "hills-and-waves",
+    steps: &[
+        Note {
+            shows: "TexWaves: grass tiled 5 × 5 over the 160 × 160 hills, water scrolling (0.1, 0.02) per second, the crate at (3, 5, −9).",
+            point_at: "Point at the water: gMatTransform's translation moves the texture, while the wave simulation moves the vertices.",
+        },
+        Note {
+            shows: "The water's scrolling stopped, (0, 0) per second: the waves still rise and fall, but the water texture stays put.",
+            point_at: "Point at one spot of the water texture: it bobs with the waves but no longer drifts.",
+        },
+        Note {
+            shows: "The land's texture scale at 1 × 1: one 256-texel grass texture spread over 160 units, magnified into a blur.",
+            point_at: "Point at the hills near the camera: 1.6 texels per unit, so each texel is smeared over many pixels.",
+        },
+    ],
+}];
+
+/// The presenter's notes, lesson for lesson.
+pub static NOTES_KO: &[LessonNotes] = &[LessonNotes {
+    id: "hills-and-waves",
+    steps: &[
+        Note {
+            shows: "TexWaves: 160 × 160 언덕에 잔디를 5 × 5로 타일링하고, 물은 초당 (0.1, 0.02)만큼 흐르며, 상자는 (3, 5, −9)에 있습니다.",
+            point_at: "물을 가리키세요: gMatTransform의 이동이 텍스처를 움직이고, 파도 시뮬레이션이 정점을 움직입니다.",
+        },
+        Note {
+            shows: "물의 흐름을 멈췄습니다(초당 (0, 0)): 파도는 계속 오르내리지만 물 텍스처는 제자리에 있습니다.",
+            point_at: "물 텍스처의 한 지점을 가리키세요: 파도를 따라 오르내릴 뿐 더는 흘러가지 않습니다.",
+        },
+        Note {
+            shows: "땅의 텍스처 배율을 1 × 1로 했습니다: 256텍셀 잔디 텍스처 하나가 160단위에 펼쳐져 흐릿하게 확대됩니다.",
+            point_at: "카메라 가까운 언덕을 가리키세요: 단위당 1.6텍셀이라 텍셀 하나가 여러 픽셀에 걸쳐 번집니다.",
+        },
+    ],
+}];
+
+pub fn notes(language: Language) -> &'static [LessonNotes] {
+    match language {
+        Language::En => NOTES_EN,
+        Language::Ko => NOTES_KO,
+    }
 }

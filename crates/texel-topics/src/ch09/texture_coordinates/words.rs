@@ -4,7 +4,7 @@
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
 use crate::exercise::ExerciseText;
-use crate::lesson::LessonText;
+use crate::lesson::{LessonNotes, LessonText, Note};
 use texel_core::words::language::Language;
 
 #[derive(Debug)]
@@ -114,5 +114,59 @@ pub fn exercises(language: Language) -> &'static [ExerciseText] {
     match language {
         Language::En => EXERCISES_EN,
         Language::Ko => EXERCISES_KO,
+    }
+}
+
+/// The presenter's notes on `lessons.rs`, lesson for lesson: for its start
+/// and each try step, what the audience sees and what to point at.
+pub static NOTES_EN: &[LessonNotes] = &[LessonNotes {
+    id: "texture-coordinates",
+    steps: &[
+        Note {
+            shows: "A triangle with uv (0, 0), (1, 0), (0, 1) at p0, p1, p2 showing the F; p1 is three times farther (w = 3), perspective-correct.",
+            point_at: "Point at the probe point and the panel: its barycentric weights, interpolated (u, v) and texel (u × 64, v × 64).",
+        },
+        Note {
+            shows: "Affine interpolation: (u, v) blended with the screen-space weights, so the F no longer crowds toward the far vertex p1.",
+            point_at: "Point at the probe's (u, v) in the panel: it changed though the point did not move, since nothing is divided by w.",
+        },
+        Note {
+            shows: "p1's u = 2 and p2's v = 2: (u, v) now spans 0 to 2, so the F repeats twice along each axis (WRAP uses the fraction).",
+            point_at: "Point at the copy past u = 1: WRAP reads frac(u), so texel coordinates start again from 0.",
+        },
+        Note {
+            shows: "p1 brought to w = 1 like the others: with equal w, perspective-correct and affine interpolation give the same (u, v).",
+            point_at: "Toggle the perspective switch now: nothing moves, since dividing every weight by the same w changes nothing.",
+        },
+    ],
+}];
+
+/// The presenter's notes, lesson for lesson.
+pub static NOTES_KO: &[LessonNotes] = &[LessonNotes {
+    id: "texture-coordinates",
+    steps: &[
+        Note {
+            shows: "p0, p1, p2에 uv (0, 0), (1, 0), (0, 1)을 준 삼각형에 F 텍스처가 보입니다. p1은 세 배 멀리(w = 3) 있고 원근 보정 보간을 씁니다.",
+            point_at: "탐침과 패널을 가리키세요: 그 점의 무게중심 가중치, 보간된 (u, v), 텍셀 (u × 64, v × 64)가 나옵니다.",
+        },
+        Note {
+            shows: "아핀 보간: (u, v)를 화면 공간 가중치로 섞으므로 F가 더 이상 먼 정점 p1 쪽으로 몰리지 않습니다.",
+            point_at: "패널에서 탐침의 (u, v)를 가리키세요: 점은 그대로인데 값이 바뀌었습니다. w로 나누지 않기 때문입니다.",
+        },
+        Note {
+            shows: "p1의 u = 2, p2의 v = 2: (u, v)가 0부터 2까지 이어지므로 F가 축마다 두 번 반복됩니다(WRAP은 소수 부분만 씁니다).",
+            point_at: "u = 1 너머의 복사본을 가리키세요: WRAP은 frac(u)를 읽으므로 텍셀 좌표가 다시 0부터 시작합니다.",
+        },
+        Note {
+            shows: "p1을 다른 정점처럼 w = 1로 가져왔습니다: w가 모두 같으면 원근 보정 보간과 아핀 보간이 같은 (u, v)를 줍니다.",
+            point_at: "이제 원근 보정 스위치를 켜고 꺼 보세요: 모든 가중치를 같은 w로 나누므로 아무것도 움직이지 않습니다.",
+        },
+    ],
+}];
+
+pub fn notes(language: Language) -> &'static [LessonNotes] {
+    match language {
+        Language::En => NOTES_EN,
+        Language::Ko => NOTES_KO,
     }
 }

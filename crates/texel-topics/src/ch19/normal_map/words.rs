@@ -4,7 +4,7 @@
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
 use crate::exercise::ExerciseText;
-use crate::lesson::LessonText;
+use crate::lesson::{LessonNotes, LessonText, Note};
 use texel_core::words::language::Language;
 
 #[derive(Debug)]
@@ -273,4 +273,200 @@ pub fn of(language: Language) -> &'static Words {
 #[cfg(feature = "ui")]
 pub fn ui() -> &'static Words {
     of(texel_ui::i18n::language())
+}
+
+/// The presenter's notes on `lessons.rs`, lesson for lesson: for its start
+/// and each try step, what the audience sees and what to point at.
+pub static NOTES_EN: &[LessonNotes] = &[
+    LessonNotes {
+        id: "normal-mapping-motivation",
+        steps: &[
+            Note {
+                shows: "The stand: brick wall, tiled floor and stone sphere, lit with vertex normals only (normal mapping off): the bricks look painted on.",
+                point_at: "Point at the wall: one normal for the whole face, so bricks and mortar catch the light evenly.",
+            },
+            Note {
+                shows: "Normal mapping on: each pixel reads its normal from the map, so brick edges and mortar catch light and shade.",
+                point_at: "Point at a brick's edges: the geometry is the same flat wall; only the per-pixel normal changed.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "normal-maps",
+        steps: &[
+            Note {
+                shows: "The normal map's stored RGB on wall, floor and sphere: mostly light blue, since a flat normal (0, 0, 1) is stored as (128, 128, 255).",
+                point_at: "Point at the compression panel: f(x) = 255(0.5x + 0.5) maps −1..1 to bytes; the shader's 2c − 1 undoes it.",
+            },
+            Note {
+                shows: "Back to the lit view: the same normals, decoded with 2c − 1, now drive the lighting; the bricks look raised.",
+                point_at: "Point at a brick's upper edge: its normal tilts up toward the light, so it is brighter than the lower edge.",
+            },
+            Note {
+                shows: "Flip green: y = −y after decoding, as for an OpenGL-convention map; the bricks now look lit from below.",
+                point_at: "Point at the bricks' top and bottom edges: their bright and dark sides have swapped.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "texture-space",
+        steps: &[
+            Note {
+                shows: "The decoded tangent-space normal as colour n × 0.5 + 0.5: blue where the surface is flat, red and green tints where bricks slope.",
+                point_at: "Point at a brick's side and top edges: x (red) runs along u, y (green) along v, z (blue) out of the surface.",
+            },
+            Note {
+                shows: "Strength 2: tangent-space x and y are doubled before renormalising, so the red and green tints at brick edges grow stronger.",
+                point_at: "Point at the brick edges, then switch to the lit view: the doubled x and y make the bumps look steeper.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "vertex-tangent-space",
+        steps: &[
+            Note {
+                shows: "TBN lines at the wall's and sphere's vertices, 0.25 long: T red (along +u), B green (B = N × T), N blue.",
+                point_at: "Point at one vertex on the sphere: T follows u around it, N points outward, B completes the frame.",
+            },
+            Note {
+                shows: "The TBN lines lengthened to 0.6: the frame at every vertex is now visible from the back of the hall.",
+                point_at: "Point along the sphere's equator: T turns with the surface; interpolated per pixel, it gives a frame everywhere.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "tangent-to-object-space",
+        steps: &[
+            Note {
+                shows: "The world-space normal as colour n × 0.5 + 0.5: the wall (facing −z) olive, the floor (facing +y) light green, each brick's tilt around that.",
+                point_at: "Point at the code: bumpedNormalW = mul(normalT, TBN), with T, B and N as the rows of the matrix.",
+            },
+            Note {
+                shows: "Back to the lit view: the lighting uses that world-space bumped normal instead of the vertex normal.",
+                point_at: "Point at the bricks: each pixel's N·L uses the normal the previous view showed as colour.",
+            },
+            Note {
+                shows: "The key light turned 270° round the vertical axis: it now comes from the right, so the bricks' right-hand edges light up.",
+                point_at: "Point at a brick's right and left edges: the lit side moved with the light, as world-space normals should.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "normal-map-shader",
+        steps: &[
+            Note {
+                shows: "The book's NormalMap demo: brick box and columns, tiled floor, mirror globe and spheres under the sky, first-person camera at (0, 2, −15).",
+                point_at: "Point at the code panel: normalT = 2 × sample − 1, the TBN from normal and tangent, and alpha as the gloss mask.",
+            },
+            Note {
+                shows: "Two-channel (BC5): only r and g are read and z = sqrt(1 − x² − y²); there is no alpha, so the gloss mask is 1 everywhere.",
+                point_at: "Point at the mortar lines: the bumps look the same, but the mortar now gets the bricks' shininess and sky reflection.",
+            },
+            Note {
+                shows: "Strength 0 (two-channel still on): the normal map is ignored and every surface is lit as flat again.",
+                point_at: "Point at the columns: the brick pattern is colour only now; the shading follows the smooth vertex normals.",
+            },
+        ],
+    },
+];
+
+/// The presenter's notes, lesson for lesson.
+pub static NOTES_KO: &[LessonNotes] = &[
+    LessonNotes {
+        id: "normal-mapping-motivation",
+        steps: &[
+            Note {
+                shows: "받침대 배치: 벽돌 벽, 타일 바닥, 돌 구를 정점 법선만으로 조명합니다(법선 매핑 끔). 벽돌이 그려 놓은 그림처럼 보입니다.",
+                point_at: "벽을 가리키세요: 면 전체에 법선이 하나뿐이라 벽돌과 줄눈이 똑같이 빛을 받습니다.",
+            },
+            Note {
+                shows: "법선 매핑을 켰습니다: 픽셀마다 맵에서 법선을 읽으므로 벽돌 가장자리와 줄눈에 빛과 그늘이 생깁니다.",
+                point_at: "벽돌 가장자리를 가리키세요: 기하 구조는 같은 평평한 벽이고, 픽셀마다의 법선만 바뀌었습니다.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "normal-maps",
+        steps: &[
+            Note {
+                shows: "벽, 바닥, 구에 법선 맵에 저장된 RGB가 보입니다: 평평한 법선 (0, 0, 1)이 (128, 128, 255)로 저장되므로 대부분 연한 파랑입니다.",
+                point_at: "압축 패널을 가리키세요: f(x) = 255(0.5x + 0.5)가 −1..1을 바이트로 바꾸고, 셰이더의 2c − 1이 되돌립니다.",
+            },
+            Note {
+                shows: "조명된 화면으로 돌아왔습니다: 같은 법선을 2c − 1로 복원해 조명에 쓰므로 벽돌이 튀어나와 보입니다.",
+                point_at: "벽돌의 위쪽 가장자리를 가리키세요: 법선이 빛 쪽인 위로 기울어 아래쪽 가장자리보다 밝습니다.",
+            },
+            Note {
+                shows: "초록 채널 뒤집기: 복원한 뒤 y = −y로 바꿉니다(OpenGL 규약의 맵). 이제 벽돌이 아래에서 빛을 받는 것처럼 보입니다.",
+                point_at: "벽돌의 위아래 가장자리를 가리키세요: 밝은 쪽과 어두운 쪽이 서로 바뀌었습니다.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "texture-space",
+        steps: &[
+            Note {
+                shows: "복원한 접선 공간 법선을 색 n × 0.5 + 0.5로 보여 줍니다: 평평한 곳은 파랗고, 벽돌이 기운 곳에는 빨강과 초록이 섞입니다.",
+                point_at: "벽돌의 옆과 위 가장자리를 가리키세요: x(빨강)는 u 방향, y(초록)는 v 방향, z(파랑)는 표면 바깥 방향입니다.",
+            },
+            Note {
+                shows: "세기 2: 다시 정규화하기 전에 접선 공간의 x와 y를 두 배로 하므로 벽돌 가장자리의 빨강과 초록이 더 진해집니다.",
+                point_at: "벽돌 가장자리를 가리킨 뒤 조명된 화면으로 바꿔 보세요: 두 배가 된 x와 y로 요철이 더 가파르게 보입니다.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "vertex-tangent-space",
+        steps: &[
+            Note {
+                shows: "벽과 구의 정점마다 길이 0.25인 TBN 선이 보입니다: T는 빨강(+u 방향), B는 초록(B = N × T), N은 파랑입니다.",
+                point_at: "구의 정점 하나를 가리키세요: T는 구를 도는 u 방향을 따르고, N은 바깥을 향하며, B가 좌표계를 완성합니다.",
+            },
+            Note {
+                shows: "TBN 선을 0.6으로 늘였습니다: 이제 강의실 뒤에서도 정점마다의 좌표계가 보입니다.",
+                point_at: "구의 적도를 따라 가리키세요: T가 표면을 따라 돌아가며, 픽셀마다 보간하면 모든 곳에서 좌표계가 생깁니다.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "tangent-to-object-space",
+        steps: &[
+            Note {
+                shows: "세계 공간 법선을 색 n × 0.5 + 0.5로 보여 줍니다: −z를 향한 벽은 올리브색, +y를 향한 바닥은 연두색이고, 벽돌마다 기울기만큼 색이 달라집니다.",
+                point_at: "코드를 가리키세요: bumpedNormalW = mul(normalT, TBN)이며, T, B, N이 행렬의 행입니다.",
+            },
+            Note {
+                shows: "조명된 화면으로 돌아왔습니다: 조명은 정점 법선 대신 그 세계 공간 요철 법선을 씁니다.",
+                point_at: "벽돌을 가리키세요: 픽셀마다의 N·L에 앞 화면에서 색으로 본 법선이 쓰입니다.",
+            },
+            Note {
+                shows: "주 광원을 수직축 둘레로 270° 돌렸습니다: 이제 빛이 오른쪽에서 오므로 벽돌의 오른쪽 가장자리가 밝아집니다.",
+                point_at: "벽돌의 오른쪽과 왼쪽 가장자리를 가리키세요: 세계 공간 법선이므로 밝은 쪽이 광원을 따라 옮겨 갔습니다.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "normal-map-shader",
+        steps: &[
+            Note {
+                shows: "교재의 NormalMap 데모입니다: 벽돌 상자와 기둥, 타일 바닥, 하늘 아래의 거울 구들이 있고, 1인칭 카메라가 (0, 2, −15)에 있습니다.",
+                point_at: "코드 패널을 가리키세요: normalT = 2 × sample − 1, 법선과 접선으로 만든 TBN, 광택 마스크로 쓰는 알파가 보입니다.",
+            },
+            Note {
+                shows: "2채널(BC5): r과 g만 읽고 z = sqrt(1 − x² − y²)로 구합니다. 알파가 없으므로 광택 마스크가 모든 곳에서 1입니다.",
+                point_at: "줄눈을 가리키세요: 요철은 그대로지만 이제 줄눈도 벽돌과 같은 광택과 하늘 반사를 받습니다.",
+            },
+            Note {
+                shows: "세기 0(2채널은 그대로): 법선 맵이 무시되어 모든 표면이 다시 평평하게 조명됩니다.",
+                point_at: "기둥을 가리키세요: 벽돌 무늬는 색으로만 남고, 음영은 매끈한 정점 법선을 따릅니다.",
+            },
+        ],
+    },
+];
+
+pub fn notes(language: Language) -> &'static [LessonNotes] {
+    match language {
+        Language::En => NOTES_EN,
+        Language::Ko => NOTES_KO,
+    }
 }
