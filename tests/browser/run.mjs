@@ -15,6 +15,7 @@ import * as product from './product.mjs';
 import {
   checkExercise, checkMipExercise, checkShaderDeviceLoss, checkShaderExercise, checkTargetExercise,
 } from './exercises.mjs';
+import { checkPresenting } from './present.mjs';
 import { PNG } from 'pngjs';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -431,7 +432,7 @@ async function check(config, url, golden) {
     // TEXEL_BROWSER_ONLY=checkPhone,checkLanguages runs only those product checks (while working on them).
     const only = process.env.TEXEL_BROWSER_ONLY?.split(',');
     if (only) {
-      for (const name of only) results.push(await ({ ...product, checkExercise, checkShaderExercise, checkTargetExercise, checkMipExercise, checkShaderDeviceLoss })[name](config, TOOLS, url.split("#")[0]));
+      for (const name of only) results.push(await ({ ...product, checkExercise, checkShaderExercise, checkTargetExercise, checkMipExercise, checkShaderDeviceLoss, checkPresenting })[name](config, TOOLS, url.split("#")[0]));
       return results;
     }
     const base = url.split('#')[0];
@@ -451,7 +452,7 @@ async function check(config, url, golden) {
     }
     for (const productCheck of [product.checkLanguages, product.checkPersistenceAndLinks, product.checkDesktopLayouts,
       product.checkPhone, product.checkScreenshot, product.checkDeviceLoss, product.checkContentSecurity, checkExercise,
-      checkShaderExercise, checkTargetExercise, checkMipExercise, checkShaderDeviceLoss]) {
+      checkShaderExercise, checkTargetExercise, checkMipExercise, checkShaderDeviceLoss, checkPresenting]) {
       try {
         results.push(await timed(productCheck.name, () => productCheck(config, TOOLS, base)));
       } catch (error) {

@@ -11,6 +11,7 @@ mod files;
 mod frame;
 mod judge;
 mod navigation;
+mod present;
 mod settings;
 
 pub(crate) use commands::Source;
@@ -87,6 +88,8 @@ pub struct TexelApp {
     recovered: bool,
     /// An image larger than the device allows, waiting for the user's answer to "scale it down?".
     oversized: Option<files::Oversized>,
+    /// Presenting: this window is the presenter's or the audience's view (or neither).
+    present: crate::present::Role,
 }
 
 impl TexelApp {
@@ -172,6 +175,7 @@ impl TexelApp {
             restarting: false,
             recovered: crate::recovery::take_recovered(),
             oversized: None,
+            present: Default::default(),
         };
         if app.recovered {
             app.message = Some(crate::i18n::ui().device_recovered.to_owned());
@@ -208,7 +212,14 @@ fn default_camera(entry: &SceneEntry) -> OrbitCamera {
 
 impl eframe::App for TexelApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        storage.set_string(crate::session::STORAGE_KEY, self.saved().to_text());
+        // The audience view shows the presenter's state: what is saved is the presenter's.
+        if !self.is_audience() {
+            storage.set_string(crate::session::STORAGE_KEY, self.saved().to_text());
+        }
+    }
+
+    fn persist_egui_memory(&self) -> bool {
+        !self.is_audience()
     }
 
     /// A setting changed just before a reload or a crash is still there.

@@ -8,6 +8,7 @@ pub mod fonts;
 pub mod long_press;
 pub mod panels;
 pub mod platform;
+pub mod present;
 pub mod recovery;
 pub mod session;
 pub mod setup;

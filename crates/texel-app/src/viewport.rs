@@ -17,13 +17,29 @@ pub struct SceneViewport {
     /// The scene's GPU time, where the device has timestamp queries.
     timer: Option<texel_render::gpu_timer::GpuTimer>,
     long_press: crate::long_press::LongPress,
+    /// The picture's width over its height, letterboxed in the space given
+    /// (the presenter frames its picture as the audience's); none: all of it.
+    pub aspect: Option<f32>,
+    /// Input moves the camera and inspects (the audience view takes none).
+    pub interactive: bool,
+    /// The arrow keys walk a first-person camera (a presenter's remote sends them to the lecture instead).
+    pub arrows_walk: bool,
 }
 
 impl SceneViewport {
     pub fn new(gpu: &GpuContext) -> Self {
         let blit = (!gpu.caps.view_formats).then(|| DisplayBlit::new(gpu));
         let timer = texel_render::gpu_timer::GpuTimer::new(gpu, "texel_app::viewport");
-        Self { target: None, texture_id: None, blit, timer, long_press: Default::default() }
+        Self {
+            target: None,
+            texture_id: None,
+            blit,
+            timer,
+            long_press: Default::default(),
+            aspect: None,
+            interactive: true,
+            arrows_walk: true,
+        }
     }
 
     /// The scene's latest GPU time in ms (a few frames late).
@@ -33,6 +49,11 @@ impl SceneViewport {
 
     pub fn has_gpu_timer(&self) -> bool {
         self.timer.is_some()
+    }
+
+    /// The texture the scene was last drawn into, as egui shows it (the presenter's small copy).
+    pub fn texture_id(&self) -> Option<egui::TextureId> {
+        self.texture_id
     }
 
     /// Lays out the viewport in the rest of `ui`, renders `scene` and shows it.
@@ -47,8 +68,13 @@ impl SceneViewport {
         default_camera: &OrbitCamera,
         inspector: &mut crate::panels::inspector::Inspector,
     ) -> Result<(u32, u32), RenderError> {
-        let rect = ui.available_rect_before_wrap();
-        let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+        let space = ui.available_rect_before_wrap();
+        let rect = letterbox(space, self.aspect);
+        if rect != space {
+            ui.painter().rect_filled(space, 0.0, egui::Color32::BLACK);
+        }
+        let sense = if self.interactive { egui::Sense::click_and_drag() } else { egui::Sense::hover() };
+        let response = ui.allocate_rect(rect, sense);
         // I over the picture switches the inspector (keys count only while no text field has them).
         let typing = ui.ctx().memory(|m| m.focused().is_some());
         if response.hovered() && !typing && ui.input(|i| i.key_pressed(egui::Key::I)) {
@@ -62,8 +88,9 @@ impl SceneViewport {
             let [x, y] = inspector.wanted.take()?;
             Some(rect.min + egui::vec2(x * rect.width(), y * rect.height()))
         });
-        let walking = walk_input(ui, &response, rect, scene);
-        if !walking
+        let walking = self.interactive && walk_input(ui, &response, rect, scene, self.arrows_walk);
+        if self.interactive
+            && !walking
             && !scene_drag(ui, &response, rect, scene)
             && let Some(camera) = scene.state_mut().camera_mut()
         {
@@ -115,7 +142,7 @@ impl SceneViewport {
         }
         let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
         ui.painter().image(texture_id, rect, uv, egui::Color32::WHITE);
-        if let Some(pointer) = response.hover_pos() {
+        if let Some(pointer) = response.hover_pos().filter(|_| self.interactive) {
             let at = [(pointer.x - rect.min.x) / rect.width(), (pointer.y - rect.min.y) / rect.height()];
             let rows = scene.hover(at, width as f32 / height.max(1) as f32, frame.time);
             if !rows.is_empty() {
@@ -166,6 +193,18 @@ impl SceneViewport {
     }
 }
 
+/// The largest rect of width over height `aspect` centred in `space` (all of it without one).
+pub fn letterbox(space: egui::Rect, aspect: Option<f32>) -> egui::Rect {
+    let Some(aspect) = aspect.filter(|a| a.is_finite() && *a > 0.0) else { return space };
+    let size = if space.width() > space.height() * aspect {
+        egui::vec2(space.height() * aspect, space.height())
+    } else {
+        egui::vec2(space.width(), space.width() / aspect)
+    };
+    let rect = egui::Rect::from_center_size(space.center(), size);
+    egui::Rect::from_min_max(rect.min.round(), rect.max.round())
+}
+
 /// Points from the press to full speed on the touch joystick.
 const JOYSTICK_RADIUS: f32 = 60.0;
 
@@ -173,13 +212,13 @@ const JOYSTICK_RADIUS: f32 = 60.0;
 /// screen a drag that starts in the left quarter of the picture is a
 /// joystick. Returns whether the drag was the joystick's (the look drag
 /// then does not also turn the camera). Keeps the app drawing while walking.
-fn walk_input(ui: &egui::Ui, response: &egui::Response, rect: egui::Rect, scene: &mut dyn Scene) -> bool {
+fn walk_input(ui: &egui::Ui, response: &egui::Response, rect: egui::Rect, scene: &mut dyn Scene, arrows: bool) -> bool {
     // A walk of no time asks whether the scene walks at all.
     if !scene.walk(0.0, 0.0, 0.0) {
         return false;
     }
     let (forward, right, seconds, touch) = ui.input(|i| {
-        let held = |keys: [egui::Key; 2]| keys.iter().any(|k| i.key_down(*k));
+        let held = |keys: [egui::Key; 2]| keys.iter().take(if arrows { 2 } else { 1 }).any(|k| i.key_down(*k));
         let axis = |plus: [egui::Key; 2], minus: [egui::Key; 2]| {
             f32::from(u8::from(held(plus))) - f32::from(u8::from(held(minus)))
         };

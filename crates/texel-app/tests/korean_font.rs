@@ -111,11 +111,18 @@ fn assert_drawn(what: &str, text: &str, fonts: &[Font]) {
 
 /// Everything the Korean catalogues say, as one string (the lecture
 /// catalogue's `{:?}` includes its book, sampler, inspector and DDS texts;
-/// each topic's words and its lessons' words follow).
+/// each topic's words, its lessons' words and their presenter notes follow).
 fn korean_strings() -> String {
     let topics: String = texel_topics::TOPICS
         .iter()
-        .map(|t| format!("{:?}{:?}", t.words(Language::Ko).all, t.lesson_words(Language::Ko)))
+        .map(|t| {
+            format!(
+                "{:?}{:?}{:?}",
+                t.words(Language::Ko).all,
+                t.lesson_words(Language::Ko),
+                t.lesson_notes(Language::Ko)
+            )
+        })
         .collect();
     format!("{:?}{:?}{topics}", texel_app::i18n::ko::KO, texel_core::lecture::catalogue::KO)
 }
@@ -124,7 +131,14 @@ fn korean_strings() -> String {
 fn english_strings() -> String {
     let topics: String = texel_topics::TOPICS
         .iter()
-        .map(|t| format!("{:?}{:?}", t.words(Language::En).all, t.lesson_words(Language::En)))
+        .map(|t| {
+            format!(
+                "{:?}{:?}{:?}",
+                t.words(Language::En).all,
+                t.lesson_words(Language::En),
+                t.lesson_notes(Language::En)
+            )
+        })
         .collect();
     format!("{:?}{:?}{topics}", texel_app::i18n::EN, texel_core::lecture::catalogue::EN)
 }

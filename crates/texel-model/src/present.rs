@@ -120,7 +120,8 @@ impl Stage {
 pub enum Message {
     /// From the presenter: what to show.
     Stage(Stage),
-    /// From an audience view that has just started (or reloaded): send the stage.
+    /// From a view that has just started (or reloaded): from the audience,
+    /// "send the stage"; from the presenter, "say your size".
     Hello,
     /// From the audience: its picture's size in pixels (the presenter frames its copy the same).
     Picture { width: u32, height: u32 },

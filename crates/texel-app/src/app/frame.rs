@@ -27,7 +27,15 @@ impl TexelApp {
         if self.check_device(ui.ctx(), storage) {
             return;
         }
+        if self.is_audience() {
+            self.take_arrivals(ui.ctx());
+            self.audience_frame(ui);
+            self.frames_shown += 1;
+            return;
+        }
         self.take_arrivals(ui.ctx());
+        self.present_key(ui.ctx());
+        self.presenter_input(ui.ctx());
         let (phone, settings_rect) = self.panels_ui(ui);
         let interval = self.last_frame_at.map_or(0.0, |last| start - last);
         if self.scene.is_animated() {
@@ -38,6 +46,7 @@ impl TexelApp {
         let times = FrameTimes { start, viewport_start, viewport_end: now_seconds(), interval };
         // The panels' and the viewport's edits of this frame go to the model.
         self.commit_edits();
+        self.presenter_output(ui.ctx());
         self.finish_frame(&times);
         #[cfg(target_arch = "wasm32")]
         self.report_to_page(ui, phone, settings_rect);
@@ -45,6 +54,18 @@ impl TexelApp {
         let _ = (phone, settings_rect);
         if self.frames_shown == 1 || (self.scene.is_animated() && self.model.clock().playing) || self.overlay {
             ui.ctx().request_repaint();
+        }
+        if self.presenting() {
+            // The presenter's clock and timer tick; the native audience window draws with this one.
+            ui.ctx().request_repaint_after(std::time::Duration::from_millis(500));
+        }
+    }
+
+    /// P starts presenting (with no text field taking the keys).
+    fn present_key(&mut self, ctx: &egui::Context) {
+        if !self.presenting() && !ctx.egui_wants_keyboard_input() && ctx.input(|i| i.key_pressed(egui::Key::P)) {
+            self.start_presenting(crate::present::now_ms());
+            self.open_audience();
         }
     }
 
@@ -76,6 +97,9 @@ impl TexelApp {
             panels::status::ui(ui, &self.gpu.caps, &self.stats, self.message.as_deref());
         });
         let phone = panels::layout::is_phone(ui.available_width());
+        if self.presenting() {
+            self.presenter_panel(ui);
+        }
         if phone {
             return (true, self.phone_sheet_ui(ui));
         }

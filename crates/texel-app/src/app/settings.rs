@@ -212,6 +212,14 @@ impl TexelApp {
             }
             ui.checkbox(&mut self.capture_full_hd, "1920 × 1080");
         });
+        if !self.presenting() {
+            let present = ui.button(text.present).on_hover_text(text.present_hint);
+            panels::layout::mark(ui, "present", &present);
+            if present.clicked() {
+                self.start_presenting(crate::present::now_ms());
+                self.open_audience();
+            }
+        }
         if let Some(link) = &mut self.copied_link {
             ui.add(egui::TextEdit::singleline(link).desired_width(f32::INFINITY));
         }

@@ -8,6 +8,7 @@ mod dds;
 mod frame;
 mod inspect;
 mod sample;
+pub mod slides;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -33,6 +34,11 @@ enum Action {
         /// Lesson to start with (`texel lessons` lists them): its scene and state.
         #[arg(long)]
         lesson: Option<String>,
+        /// Teach with it: a second window is the audience view (the scene with a large caption, for
+        /// the projector), this one the presenter's (notes, clock, a small copy). PageDown/PageUp
+        /// step through the lecture, B blanks, F full screen, I inspector, hold L for the laser.
+        #[arg(long)]
+        present: bool,
     },
     /// Render one frame of a scene to a PNG file, without a window.
     Render(RenderArgs),
@@ -61,6 +67,9 @@ enum Action {
     /// The texel inspector for one pixel: uv, texC, derivatives, LOD, mips, taps and weights, the CPU
     /// reference against what the GPU sampled, and in the lit scenes the lighting.
     Inspect(inspect::InspectArgs),
+    /// Figures for slides: every lesson's start and each try step as the audience view shows it
+    /// (PNG files with the caption), and an index.md naming each file.
+    Slides(slides::SlidesArgs),
     /// Print a scene's default state as JSON (edit it and pass it to `render --state`).
     State {
         #[arg(long)]
@@ -72,9 +81,10 @@ pub fn main() -> ExitCode {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
     let cli = Cli::parse();
     let result = match cli.command {
-        None => run_app(Link::default()),
-        Some(Action::App { scene, lesson }) => run_app(Link { scene, lesson, ..Link::default() }),
+        None => run_app(Link::default(), false),
+        Some(Action::App { scene, lesson, present }) => run_app(Link { scene, lesson, ..Link::default() }, present),
         Some(Action::Render(args)) => frame::render(&args),
+        Some(Action::Slides(args)) => slides::run(&args),
         Some(Action::Bench(args)) => bench::bench(&args),
         Some(Action::Sample(args)) => sample::run(&args),
         Some(Action::Dds(args)) => dds::run(&args),
@@ -137,7 +147,7 @@ fn print_state(scene: &str) -> anyhow::Result<()> {
 /// The desktop app. After a lost GPU device the app saves and closes its
 /// window, and this loop opens a new one (a new device and egui renderer)
 /// on the saved state.
-fn run_app(link: Link) -> anyhow::Result<()> {
+fn run_app(link: Link, present: bool) -> anyhow::Result<()> {
     let mut link = link;
     loop {
         let options = eframe::NativeOptions {
@@ -152,8 +162,11 @@ fn run_app(link: Link) -> anyhow::Result<()> {
             options,
             Box::new(move |cc| {
                 cc.egui_ctx.set_fonts(crate::fonts::native_definitions(false));
-                let app = crate::app::TexelApp::new(cc, &opened)?;
+                let mut app = crate::app::TexelApp::new(cc, &opened)?;
                 crate::fonts::ensure_language(&cc.egui_ctx, crate::i18n::language());
+                if present {
+                    app.start_presenting(crate::present::now_ms());
+                }
                 Ok(Box::new(app))
             }),
         )

@@ -65,7 +65,12 @@ async fn run() -> Result<(), String> {
                 startup_mark("GPU device and surface ready (eframe)");
                 cc.egui_ctx.set_fonts(fetch::current_definitions());
                 context::set_egui_context(&cc.egui_ctx);
-                let app = crate::app::TexelApp::new(cc, &link)?;
+                let mut app = crate::app::TexelApp::new(cc, &link)?;
+                match crate::platform::web::present::view_from_address() {
+                    crate::platform::web::present::View::Audience => app.become_audience(),
+                    crate::platform::web::present::View::Presenter(since) => app.start_presenting(since),
+                    crate::platform::web::present::View::Alone => {}
+                }
                 startup_mark("app created (saved state, first scene, its textures and pipelines)");
                 Ok(Box::new(app))
             }),

@@ -248,4 +248,42 @@ pub struct UiText {
     /// {0}: the largest side.
     pub image_downscale: &'static str,
     pub image_keep_scene: &'static str,
+
+    /// The button that starts presenting (and `P`).
+    pub present: &'static str,
+    pub present_hint: &'static str,
+    pub present_stop: &'static str,
+
+    /// The presenter view's panel (`present/presenter.rs`).
+    pub presenter_title: &'static str,
+    pub presenter_clock: &'static str,
+    pub presenter_elapsed: &'static str,
+    pub presenter_restart_timer: &'static str,
+    pub presenter_shows: &'static str,
+    pub presenter_point_at: &'static str,
+    pub presenter_next: &'static str,
+    /// {0}: the step's number; {1}: its words.
+    pub presenter_next_step: &'static str,
+    /// {0}: the lesson's number; {1}: its title.
+    pub presenter_next_lesson: &'static str,
+    pub presenter_lecture_end: &'static str,
+    pub presenter_no_lesson: &'static str,
+    pub presenter_audience_sees: &'static str,
+    /// {0} x {1}: the audience picture's size.
+    pub presenter_audience_connected: &'static str,
+    pub presenter_audience_waiting: &'static str,
+    pub presenter_open_again: &'static str,
+    pub presenter_blank: &'static str,
+    pub presenter_full_screen: &'static str,
+    pub presenter_keys: &'static str,
+    /// {0}: the digits typed so far.
+    pub presenter_jump: &'static str,
+
+    /// The audience caption (`present/stage_view.rs`). {0}: the step; {1}: the steps.
+    pub caption_step: &'static str,
+    /// {0}: the lesson's number; {1}: its title.
+    pub caption_lesson: &'static str,
+    pub audience_full_screen_hint: &'static str,
+    pub audience_window_title: &'static str,
+    pub audience_waiting: &'static str,
 }

@@ -34,9 +34,10 @@ pub fn location_hash() -> String {
     web_sys::window().and_then(|w| w.location().hash().ok()).unwrap_or_default()
 }
 
-/// The page's address with `fragment` in place of its own.
+/// The page's address with `fragment` in place of its own (without its
+/// query: a presenter's `?view=presenter` is not part of a shared link).
 pub fn page_address(fragment: &str) -> String {
     let href = web_sys::window().and_then(|w| w.location().href().ok()).unwrap_or_default();
-    let page = href.split_once('#').map_or(href.as_str(), |(page, _)| page);
+    let page = href.split(['#', '?']).next().unwrap_or_default();
     format!("{page}{fragment}")
 }

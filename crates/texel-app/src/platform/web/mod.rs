@@ -5,6 +5,7 @@
 pub mod context;
 pub mod download;
 pub mod history;
+pub mod present;
 pub mod report;
 
 /// The canvas the app draws on (web/index.html).

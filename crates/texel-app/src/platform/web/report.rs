@@ -205,3 +205,22 @@ pub fn report_exercise(json: Option<String>) {
     let value = json.and_then(|text| js_sys::JSON::parse(&text).ok()).unwrap_or(JsValue::NULL);
     super::set_on_window("texelExercise", &value);
 }
+
+/// Where a presentation is, as `window.texelPresent` (JSON the app made:
+/// the view, the lesson and step, the link, the marks), or none; written when it changes.
+pub fn report_present(json: Option<String>) {
+    thread_local! {
+        static LAST: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
+    }
+    let changed = LAST.with(|last| {
+        let changed = *last.borrow() != json;
+        if changed {
+            last.borrow_mut().clone_from(&json);
+        }
+        changed
+    });
+    if changed {
+        let value = json.and_then(|text| js_sys::JSON::parse(&text).ok()).unwrap_or(JsValue::NULL);
+        super::set_on_window("texelPresent", &value);
+    }
+}
