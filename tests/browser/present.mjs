@@ -152,6 +152,39 @@ export async function checkPresenting(config, tools, baseUrl) {
       await presenter.mouse.move(vx + 5, vy + vh - 5);
     }
 
+    // Holding L over the presenter's picture is the laser too (its picture is letterboxed about the viewport's centre).
+    await presenter.keyboard.down('l');
+    await presenter.mouse.move(vx + vw / 2, vy + vh / 2);
+    await presenter.mouse.move(vx + vw / 2 + 1, vy + vh / 2);
+    await audience.waitForFunction(() => {
+      const l = window.texelPresent?.laser;
+      return l && Math.abs(l[0] - 0.5) < 0.05 && Math.abs(l[1] - 0.5) < 0.05;
+    }, null, { timeout: 5000 }).catch(async () => problems.push(`holding L over the picture's centre puts the laser at ${JSON.stringify((await present(audience))?.laser)}`));
+    await presenter.keyboard.up('l');
+    await presenter.mouse.move(vx + 5, vy + vh - 5);
+    await audience.waitForFunction(() => window.texelPresent?.laser == null, null, { timeout: 5000 })
+      .catch(() => problems.push('the laser stays after L is let go'));
+
+    // F in the audience window: full screen (the browser allows it after a key there).
+    await audience.keyboard.press('f');
+    await audience.waitForFunction(() => document.fullscreenElement != null, null, { timeout: 5000 })
+      .catch(() => problems.push('F in the audience window did not make it full screen'));
+    await audience.keyboard.press('f');
+    await audience.waitForFunction(() => document.fullscreenElement == null, null, { timeout: 5000 }).catch(() => {});
+
+    // The presenter's language is the audience's: Korean words in the caption.
+    const korean = await presenter.evaluate(() => window.texelLayout?.controls?.['language:ko']);
+    if (korean) {
+      await presenter.mouse.click(korean[0] + korean[2] / 2, korean[1] + korean[3] / 2);
+      await audience.waitForFunction(() => /[\uac00-\ud7a3]/.test(window.texelPresent?.caption ?? ''), null, { timeout: 20_000 })
+        .catch(() => problems.push('the audience caption did not follow the presenter into Korean'));
+      await audience.waitForTimeout(1500);
+      fs.writeFileSync(path.join(tools.outDir, `present-audience-ko-${config.name}.png`), await audience.screenshot());
+      summary.koreanCaption = await audience.evaluate(() => window.texelPresent?.caption);
+    } else {
+      problems.push('the presenter reports no Korean language button');
+    }
+
     // B blanks the audience view; B again brings the picture back.
     await presenter.keyboard.press('b');
     await audience.waitForFunction(() => window.texelPresent?.blank === true, null, { timeout: 5000 })
