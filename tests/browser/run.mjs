@@ -319,6 +319,37 @@ async function dropFile(page, name, bytes) {
   }, [name, bytes]);
 }
 
+// A JPEG dropped on the Crate becomes its texture: the browser decodes it
+// (the site carries no JPEG decoder of its own), so the crate turns red.
+async function checkJpegTexture(config, context, baseUrl) {
+  const consoleErrors = [];
+  const { page, status } = await openApp(context, `${baseUrl}#scene=crate`, consoleErrors);
+  await page.waitForTimeout(500);
+  const red = (png) => share(png, (r, g, b) => r > 150 && g < 80 && b < 80);
+  const jpeg = await page.evaluate(async () => {
+    const canvas = new OffscreenCanvas(64, 64);
+    const context = canvas.getContext('2d');
+    context.fillStyle = 'rgb(220, 30, 30)';
+    context.fillRect(0, 0, 64, 64);
+    const blob = await canvas.convertToBlob({ type: 'image/jpeg', quality: 0.95 });
+    return Array.from(new Uint8Array(await blob.arrayBuffer()));
+  });
+  await dropFile(page, 'red.jpg', jpeg);
+  let after = null;
+  for (let tries = 0; tries < 20 && !(after && red(after) > 0.05); tries++) {
+    await page.waitForTimeout(300);
+    after = PNG.sync.read(await viewportShot(page, status));
+  }
+  const shot = await viewportShot(page, status);
+  fs.writeFileSync(path.join(outDir, `crate-jpeg-${config.name}.png`), shot);
+  const redShare = red(PNG.sync.read(shot));
+  const problems = [];
+  if (redShare < 0.05) problems.push(`after dropping a red JPEG only ${(redShare * 100).toFixed(1)}% of the picture is red`);
+  if (consoleErrors.length) problems.push(`console errors: ${consoleErrors.join(' | ')}`);
+  await page.close();
+  return { ok: problems.length === 0, summary: { config: `${config.name} jpeg texture`, red: +redShare.toFixed(3), bytes: jpeg.length }, problems };
+}
+
 // The DDS viewer shows its generated BC1 crate, then a dropped file; a
 // broken file gets a message and the picture stays.
 async function checkDdsViewer(config, context, baseUrl) {
@@ -432,7 +463,7 @@ async function check(config, url, golden) {
     // TEXEL_BROWSER_ONLY=checkPhone,checkLanguages runs only those product checks (while working on them).
     const only = process.env.TEXEL_BROWSER_ONLY?.split(',');
     if (only) {
-      for (const name of only) results.push(await ({ ...product, checkExercise, checkShaderExercise, checkTargetExercise, checkMipExercise, checkShaderDeviceLoss, checkPresenting })[name](config, TOOLS, url.split("#")[0]));
+      for (const name of only) results.push(await ({ ...product, checkExercise, checkShaderExercise, checkTargetExercise, checkMipExercise, checkShaderDeviceLoss, checkPresenting, checkJpegTexture: (c, t, b) => t.launch(c, {}).then(async (ctx) => { try { return await checkJpegTexture(c, ctx, b); } finally { await ctx.close(); } }) })[name](config, TOOLS, url.split("#")[0]));
       return results;
     }
     const base = url.split('#')[0];
@@ -447,7 +478,7 @@ async function check(config, url, golden) {
     };
     for (const [name, run] of [['animation', checkAnimation], ['sampler scenes', checkSamplerScenes],
       ['normal mapping', checkNormalMapping], ['book normal map', checkBookNormalMap], ['colour space', checkColourSpace],
-      ['inspector', checkInspector], ['dds viewer', checkDdsViewer], ['lessons', checkLessons]]) {
+      ['inspector', checkInspector], ['dds viewer', checkDdsViewer], ['jpeg texture', checkJpegTexture], ['lessons', checkLessons]]) {
       results.push(...[await timed(name, () => run(config, context, base))].flat());
     }
     for (const productCheck of [product.checkLanguages, product.checkPersistenceAndLinks, product.checkDesktopLayouts,

@@ -146,10 +146,14 @@ pub fn decode(name: &str, bytes: Vec<u8>) -> Result<TextureFile, RenderError> {
         .to_rgba8();
     let (width, height) = decoded.dimensions();
     let image = RgbaImage::from_pixels(width, height, decoded.into_raw())?;
+    // On the web a JPEG arrives as the PNG the browser decoded it to (texel_ui::files::web).
+    let lower = name.to_ascii_lowercase();
+    let jpeg_name = lower.ends_with(".jpg") || lower.ends_with(".jpeg");
+    let kind = if format == image::ImageFormat::Png && jpeg_name { "JPEG".to_owned() } else { format!("{format:?}") };
     Ok(TextureFile {
         levels: vec![image],
         srgb: true,
-        description: format!("{format:?} {width} x {height}"),
+        description: format!("{kind} {width} x {height}"),
         two_channel: false,
         dds: None,
     })
@@ -213,6 +217,19 @@ mod tests {
         let err = decode("notes.txt", b"hello".to_vec()).err().map(|e| e.to_string()).unwrap_or_default();
         assert!(err.contains("notes.txt"), "{err}");
         assert!(decode("empty.dds", b"DDS ".to_vec()).is_err());
+    }
+
+    /// Natively the app decodes a JPEG itself (on the web the browser does, `texel_ui::files::web`).
+    #[test]
+    fn a_jpeg_file_opens_as_its_colours() {
+        let mut jpeg = Vec::new();
+        let plain = image::RgbImage::from_pixel(32, 16, image::Rgb([200, 60, 40]));
+        image::codecs::jpeg::JpegEncoder::new_with_quality(&mut jpeg, 95).encode_image(&plain).expect("encode a JPEG");
+        assert_eq!(image_size(&jpeg), Some((32, 16)));
+        let file = decode("photo.jpg", jpeg).expect("a JPEG opens");
+        let [r, g, b, a] = file.levels[0].get(10, 8);
+        assert!(r.abs_diff(200) <= 3 && g.abs_diff(60) <= 3 && b.abs_diff(40) <= 3 && a == 255, "{r} {g} {b} {a}");
+        assert!(file.srgb, "a photograph's bytes are sRGB-encoded colour");
     }
 
     #[test]

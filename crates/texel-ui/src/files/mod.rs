@@ -53,7 +53,11 @@ impl Inbox {
                         .bytes_async()
                         .await
                         .map_err(|e| crate::i18n::fill(crate::i18n::ui().file_read_failed, &[&name, &e]));
-                    inbox.push(result.map(|bytes| (name, bytes)));
+                    let result = match result {
+                        Ok(bytes) => web::as_opened(name, bytes).await,
+                        Err(err) => Err(err),
+                    };
+                    inbox.push(result);
                 });
             }
         }

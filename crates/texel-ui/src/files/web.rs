@@ -1,6 +1,8 @@
-//! The browser's side of opening files: its file dialog and fetching the
-//! site's own files (the DDS viewer's samples). A leaf: it knows only the
-//! inbox the bytes go to.
+//! The browser's side of opening files: its file dialog, fetching the
+//! site's own files (the DDS viewer's samples), and JPEG files decoded by
+//! the browser (handed on as PNG, so the site carries no JPEG decoder of its
+//! own: the first visit stays small). A leaf: it knows only the inbox the
+//! bytes go to.
 
 use super::{Inbox, MAX_FILE_BYTES};
 use wasm_bindgen::{JsCast, JsValue};
@@ -37,6 +39,54 @@ pub fn fetch_sample(inbox: Inbox, name: &str) {
     });
 }
 
+/// Whether `bytes` are a JPEG file (its start-of-image marker).
+pub fn is_jpeg(bytes: &[u8]) -> bool {
+    bytes.starts_with(&[0xFF, 0xD8, 0xFF])
+}
+
+/// A file as the scenes take it: a JPEG decoded by the browser and encoded
+/// again as PNG (its bytes as stored: no colour-space conversion, no
+/// premultiplied alpha), anything else as it is.
+pub async fn as_opened(name: String, bytes: Vec<u8>) -> Result<(String, Vec<u8>), String> {
+    if !is_jpeg(&bytes) {
+        return Ok((name, bytes));
+    }
+    let png = jpeg_to_png(&bytes).await.map_err(|e| {
+        crate::i18n::fill(
+            crate::i18n::ui().file_read_failed,
+            &[&name, &format!("the browser could not decode it: {e}")],
+        )
+    })?;
+    Ok((name, png))
+}
+
+async fn jpeg_to_png(bytes: &[u8]) -> Result<Vec<u8>, String> {
+    let window = web_sys::window().ok_or("no window")?;
+    let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
+    let kind = web_sys::BlobPropertyBag::new();
+    kind.set_type("image/jpeg");
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &kind).map_err(js_error)?;
+    let options = web_sys::ImageBitmapOptions::new();
+    options.set_color_space_conversion(web_sys::ColorSpaceConversion::None);
+    options.set_premultiply_alpha(web_sys::PremultiplyAlpha::None);
+    let promise = window.create_image_bitmap_with_blob_and_image_bitmap_options(&blob, &options).map_err(js_error)?;
+    let bitmap: web_sys::ImageBitmap = JsFuture::from(promise).await.map_err(js_error)?.dyn_into().map_err(js_error)?;
+    let canvas = web_sys::OffscreenCanvas::new(bitmap.width(), bitmap.height()).map_err(js_error)?;
+    let context: web_sys::OffscreenCanvasRenderingContext2d =
+        canvas.get_context("2d").map_err(js_error)?.ok_or("no 2D canvas")?.dyn_into().map_err(|_| "no 2D canvas")?;
+    context.draw_image_with_image_bitmap(&bitmap, 0.0, 0.0).map_err(js_error)?;
+    bitmap.close();
+    let encode = web_sys::ImageEncodeOptions::new();
+    encode.set_type("image/png");
+    let png: web_sys::Blob = JsFuture::from(canvas.convert_to_blob_with_options(&encode).map_err(js_error)?)
+        .await
+        .map_err(js_error)?
+        .dyn_into()
+        .map_err(js_error)?;
+    let buffer = JsFuture::from(png.array_buffer()).await.map_err(js_error)?;
+    Ok(js_sys::Uint8Array::new(&buffer).to_vec())
+}
+
 /// Opens the browser's file dialog; the chosen file's bytes go to `inbox`.
 pub fn pick_file(inbox: Inbox, accept: &str) {
     let Some(document) = web_sys::window().and_then(|w| w.document()) else { return };
@@ -63,7 +113,11 @@ pub fn pick_file(inbox: Inbox, accept: &str) {
                 .await
                 .map(|buffer| js_sys::Uint8Array::new(&buffer).to_vec())
                 .map_err(|e| format!("{name} could not be read: {}", js_error(e)));
-            inbox.push(result.map(|bytes| (name, bytes)));
+            let result = match result {
+                Ok(bytes) => as_opened(name, bytes).await,
+                Err(err) => Err(err),
+            };
+            inbox.push(result);
         });
     });
     input.set_onchange(Some(on_change.unchecked_ref()));
