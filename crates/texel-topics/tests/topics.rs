@@ -267,3 +267,42 @@ fn the_architecture_notes_exist_and_the_readme_links_them() {
     let readme = read(&repository().join("README.md"));
     assert!(readme.contains("docs/ARCHITECTURE.md"), "README.md links docs/ARCHITECTURE.md");
 }
+
+/// The DDS lesson's texconv line is the code panel's for the wood crate as
+/// BC1_UNORM_SRGB with its full chain (the line `tests/d3d12_code.rs`
+/// covers): with `-srgb`, without which texconv reads the PNG as linear
+/// and the texture comes out washed out.
+#[test]
+fn the_lessons_texconv_line_is_the_code_panels() {
+    use texel_core::d3d12_sampler::SamplerDesc;
+    use texel_core::lecture::code_path::{CodeFacts, SrvDimension, TextureFacts, code_path};
+    use texel_core::sampler_plan::{BackendSupport, PlanOptions, plan};
+    let texture = TextureFacts {
+        name: "wood_crate.dds".into(),
+        dxgi_format: "BC1_UNORM_SRGB".into(),
+        wgpu_format: "Bc1RgbaUnormSrgb".into(),
+        width: 256,
+        height: 256,
+        mip_levels: 9,
+        heap_index: 0,
+        heap_size: 1,
+        dimension: SrvDimension::Texture2D,
+        shown_layer: 0,
+    };
+    let sampler = SamplerDesc::default();
+    let support = BackendSupport { clamp_to_border: false, anisotropic_filtering: true };
+    let steps = code_path(
+        &CodeFacts::crate_demo(texture),
+        &sampler,
+        &plan(&sampler, support, PlanOptions::default()),
+        None,
+        &texel_core::words::code_text::EN,
+    );
+    let texconv = steps.iter().find(|step| step.id == "texconv").expect("a texconv step").d3d12.text();
+    let line = texconv.lines().find(|line| line.starts_with("texconv ")).expect("the texconv line");
+    assert!(line.contains(" -srgb"), "{line}");
+    for language in [Language::En, Language::Ko] {
+        let lesson = texel_topics::lesson::text("creating-and-loading", language).expect("the DDS lesson");
+        assert!(lesson.formula.starts_with(line), "{language:?}: {} is not the code panel's {line}", lesson.formula);
+    }
+}

@@ -47,6 +47,7 @@ pub fn ui(ui: &mut egui::Ui, text: &Catalogue, strip: &mut Strip) {
             ui.colored_label(ui.visuals().error_fg_color, err.to_string());
         }
     }
+    ui.weak(text.strip_definitions);
     ui.weak(text.strip_centres);
     ui.weak(text.strip_source);
 }

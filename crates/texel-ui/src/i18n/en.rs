@@ -22,7 +22,7 @@ pub static EN: UiText = UiText {
     your_texture_hint: "A PNG, JPEG or DDS file replaces the scene's first texture (the normal-map scene: *_n.png or *normal* files are normal maps).",
     reset_to_book: "Reset to the book's values",
     msg_scene_start_failed: "the {0} scene could not start: {1}",
-    msg_unknown_lesson: "the link names no lesson `{0}`",
+    msg_unknown_lesson: "there is no lesson `{0}`",
     section_exercises: "Exercises",
     exercise_none: "Choose an exercise",
     exercise_book: "Book exercise {0}",

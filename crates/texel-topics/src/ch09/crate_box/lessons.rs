@@ -14,7 +14,7 @@ pub static LESSONS: &[Lesson] = &[
         &["camera.radius=1.2", "camera.phi=1.5708", "camera.theta=4.7124"],
         &[
             &["sampler.filter=MIN_MAG_MIP_LINEAR"],
-            &["sampler.address_u=clamp", "texture_transforms.objects.box.scale=[3,3]"],
+            &["sampler.address_u=clamp", "sampler.address_v=clamp", "texture_transforms.objects.box.scale=[3,3]"],
         ],
     ),
     lesson(

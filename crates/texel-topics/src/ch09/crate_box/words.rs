@@ -60,17 +60,17 @@ pub static LESSONS_EN: &[LessonText] = &[
     LessonText {
         id: "static-samplers",
         title: "Sampler objects and static samplers",
-        explanation: "A sampler is its own object (D3D12_SAMPLER_DESC: filter, three address modes, LOD bias and clamps, anisotropy, border colour). The book declares six static samplers s0 to s5 in the root signature (point, linear and anisotropic, each with WRAP and CLAMP), so no sampler heap is needed; static samplers allow only three border colours. Pick presets in the sampler panel.",
+        explanation: "A sampler is its own object (D3D12_SAMPLER_DESC: filter, three address modes, LOD bias and clamps, anisotropy, comparison function, border colour). The book declares six static samplers s0 to s5 in the root signature (point, linear and anisotropic, each with WRAP and CLAMP), so no sampler heap is needed; static samplers allow only three border colours. Pick presets in the sampler panel.",
         formula: "s0 pointWrap  s1 pointClamp  s2 linearWrap  s3 linearClamp  s4 anisotropicWrap  s5 anisotropicClamp",
         tries: &[
             "The book's crate is s0, pointWrap: single texels up close. Switch to linear filtering (s2's): they blend.",
-            "CLAMP with the texture tiled 3 times: the edge texels stretch to the border.",
+            "CLAMP in u and v with the texture tiled 3 times: the edge texels stretch to the border.",
         ],
     },
     LessonText {
         id: "sampling-in-a-shader",
         title: "Sampling a texture in a shader",
-        explanation: "The pixel shader reads the texture with gDiffuseMap.Sample(gsamLinear, pin.TexC): the sampler's settings, the texture and the interpolated coordinate decide the colour, and the GPU computes the derivatives for the LOD from neighbouring pixels. The sample then multiplies the material's DiffuseAlbedo before lighting.",
+        explanation: "The pixel shader reads the texture with gDiffuseMap.Sample(gsamLinear, pin.TexC): the sampler's settings, the texture and the interpolated coordinate decide the colour, and the GPU computes the derivatives for the LOD from neighbouring pixels. The sample then multiplies the material's DiffuseAlbedo before lighting. (The Crate demo's shader names its one sampler gsamLinear; from TexColumns on, the book's shaders declare all six static samplers and sample with gsamAnisotropicWrap, as in the formula.)",
         formula: "float4 diffuseAlbedo = gDiffuseMap.Sample(gsamAnisotropicWrap, pin.TexC) * gDiffuseAlbedo;",
         tries: &[
             "Bias the LOD by +3: Sample reads three levels smaller, and the crate blurs.",
@@ -114,7 +114,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "static-samplers",
         title: "샘플러 객체와 정적 샘플러",
-        explanation: "샘플러는 별도의 객체입니다(D3D12_SAMPLER_DESC: 필터, 세 축의 주소 모드, LOD 바이어스와 범위 제한, 비등방성, 테두리 색). 교재는 루트 시그니처에 정적 샘플러 여섯 개 s0부터 s5까지를 선언하므로(점, 선형, 비등방성 필터마다 WRAP과 CLAMP) 샘플러 힙이 필요 없습니다. 정적 샘플러에서는 테두리 색을 세 가지만 쓸 수 있습니다. 샘플러 패널에서 프리셋을 골라 보세요.",
+        explanation: "샘플러는 별도의 객체입니다(D3D12_SAMPLER_DESC: 필터, 세 축의 주소 모드, LOD 바이어스와 범위 제한, 비등방성, 비교 함수, 테두리 색). 교재는 루트 시그니처에 정적 샘플러 여섯 개 s0부터 s5까지를 선언하므로(점, 선형, 비등방성 필터마다 WRAP과 CLAMP) 샘플러 힙이 필요 없습니다. 정적 샘플러에서는 테두리 색을 세 가지만 쓸 수 있습니다. 샘플러 패널에서 프리셋을 골라 보세요.",
         formula: "s0 pointWrap  s1 pointClamp  s2 linearWrap  s3 linearClamp  s4 anisotropicWrap  s5 anisotropicClamp",
         tries: &[
             "교재의 상자는 s0, 즉 pointWrap입니다: 가까이서 보면 텍셀 하나하나가 보입니다. 선형 필터링(s2의 필터)으로 바꿔 보세요: 텍셀이 섞입니다.",
@@ -124,7 +124,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "sampling-in-a-shader",
         title: "셰이더에서 텍스처 샘플링하기",
-        explanation: "픽셀 셰이더는 gDiffuseMap.Sample(gsamLinear, pin.TexC)로 텍스처를 읽습니다. 샘플러의 설정, 텍스처, 보간된 좌표가 색을 결정하며, GPU는 LOD에 필요한 미분을 이웃 픽셀들로부터 계산합니다. 샘플링한 값에는 조명 계산 전에 재질의 DiffuseAlbedo를 곱합니다.",
+        explanation: "픽셀 셰이더는 gDiffuseMap.Sample(gsamLinear, pin.TexC)로 텍스처를 읽습니다. 샘플러의 설정, 텍스처, 보간된 좌표가 색을 결정하며, GPU는 LOD에 필요한 미분을 이웃 픽셀들로부터 계산합니다. 샘플링한 값에는 조명 계산 전에 재질의 DiffuseAlbedo를 곱합니다. (Crate 데모의 셰이더는 하나뿐인 샘플러를 gsamLinear라고 부릅니다. TexColumns부터 교재의 셰이더는 정적 샘플러 여섯 개를 모두 선언하고, 공식처럼 gsamAnisotropicWrap으로 샘플링합니다.)",
         formula: "float4 diffuseAlbedo = gDiffuseMap.Sample(gsamAnisotropicWrap, pin.TexC) * gDiffuseAlbedo;",
         tries: &[
             "LOD 바이어스를 +3으로 해 보세요: Sample이 세 레벨 더 작은 밉을 읽어 상자가 흐려집니다.",
@@ -144,7 +144,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "texture-transforms",
         title: "텍스처 변환",
-        explanation: "텍스처 좌표는 샘플링 전에 변환할 수 있습니다. 교재는 (u, v, 0, 1)에 gTexTransform(물체별: 타일링)과 gMatTransform(재질별: 흐르는 물 같은 애니메이션)을 곱합니다. 3배로 확대 변환하면 WRAP에서 텍스처가 세 번 반복되고, 시간에 따라 이동 변환하면 텍스처가 움직입니다.",
+        explanation: "텍스처 좌표는 샘플링 전에 변환할 수 있습니다. 교재는 (u, v, 0, 1)에 gTexTransform(물체별: 타일링)과 gMatTransform(재질별: 흐르는 물 같은 애니메이션)을 곱합니다. 텍스처 좌표에 3을 곱하면(배율 3) WRAP에서 텍스처가 세 번 반복되어 작아 보이고, 시간에 따라 이동 변환하면 텍스처가 움직입니다.",
         formula: "texC = mul(mul(float4(vin.TexC, 0, 1), gTexTransform), gMatTransform).xy",
         tries: &["텍스처를 45° 회전해 보세요.", "텍스처를 흘려 보세요: u를 초당 0.25만큼 이동합니다."],
     },
@@ -321,7 +321,7 @@ pub static NOTES_EN: &[LessonNotes] = &[
                 point_at: "Point where the squares were: bilinear filtering mixes the nearest 2 × 2 texels by distance.",
             },
             Note {
-                shows: "uv scaled by 3 and AddressU CLAMP: along u the crate shows once, then its edge texels stretch; along v it still repeats (WRAP).",
+                shows: "uv scaled by 3 and AddressU and AddressV CLAMP: the crate shows once in the corner, then its edge texels stretch to the face's edges.",
                 point_at: "Point right of u = 1, a third of the way across the face: the last column of texels is smeared to the face's edge.",
             },
         ],
@@ -419,7 +419,7 @@ pub static NOTES_KO: &[LessonNotes] = &[
                 point_at: "사각형이 보이던 곳을 가리키세요: 쌍선형 필터링은 가장 가까운 2 × 2 텍셀을 거리에 따라 섞습니다.",
             },
             Note {
-                shows: "uv를 3배로 확대하고 AddressU를 CLAMP로 했습니다: u 방향으로는 상자 무늬가 한 번 나온 뒤 가장자리 텍셀이 늘어나고, v 방향은 그대로 반복됩니다(WRAP).",
+                shows: "uv에 3을 곱하고 AddressU와 AddressV를 CLAMP로 했습니다: 상자 무늬가 한 번 나온 뒤 가장자리 텍셀이 늘어납니다.",
                 point_at: "면의 3분의 1 지점인 u = 1의 오른쪽을 가리키세요: 마지막 열의 텍셀이 면의 끝까지 늘어납니다.",
             },
         ],
@@ -462,7 +462,7 @@ pub static NOTES_KO: &[LessonNotes] = &[
         id: "texture-transforms",
         steps: &[
             Note {
-                shows: "gTexTransform이 상자의 uv를 3배로 확대합니다: 모든 면에 상자 무늬가 WRAP으로 3 × 3번 반복됩니다.",
+                shows: "gTexTransform이 상자의 uv에 3을 곱합니다: 모든 면에 상자 무늬가 WRAP으로 3 × 3번 반복됩니다.",
                 point_at: "한 모서리를 따라 복사본 수를 세어 보세요: 세 개입니다. 정점 셰이더가 texC = (uv, 0, 1) × gTexTransform × gMatTransform을 계산합니다.",
             },
             Note {

@@ -137,7 +137,7 @@ pub static LESSONS_EN: &[LessonText] = &[
         id: "creating-and-loading",
         title: "Creating and loading textures (DDS, texconv)",
         explanation: "Direct3D programs usually load textures from DDS files, which store the texels already in a GPU format, with every mip level, array slice or cube face. texconv converts a PNG into one (choosing the format, the mips and sRGB); CreateDDSTextureFromFile12 creates the resource and the upload heap from it. Open your own DDS file here, or look at the generated sample.",
-        formula: "texconv -f BC1_UNORM_SRGB -m 0 wood_crate.png   (-m 0: the full mip chain)",
+        formula: "texconv -f BC1_UNORM_SRGB -m 0 -srgb -w 256 -h 256 -o Textures wood_crate.png   (-m 0: the full mip chain; -srgb: the PNG holds sRGB colour)",
         tries: &[
             "Look at mip 3 up close: every level halves the size until 1 × 1.",
             "Show alpha only: this BC1 file's alpha is 1 everywhere.",
@@ -161,7 +161,7 @@ pub static LESSONS_KO: &[LessonText] = &[
         id: "creating-and-loading",
         title: "텍스처 생성과 로딩 (DDS, texconv)",
         explanation: "Direct3D 프로그램은 보통 DDS 파일에서 텍스처를 읽어 옵니다. DDS 파일은 텍셀을 이미 GPU 포맷으로 저장하며, 모든 밉 수준과 배열 슬라이스, 큐브 면을 함께 담습니다. texconv는 PNG를 DDS로 변환하고(포맷, 밉맵, sRGB 여부를 고릅니다), CreateDDSTextureFromFile12는 그 파일로부터 리소스와 업로드 힙을 만듭니다. 여기서 직접 만든 DDS 파일을 열거나, 생성된 예제를 살펴보세요.",
-        formula: "texconv -f BC1_UNORM_SRGB -m 0 wood_crate.png   (-m 0: 전체 밉 체인)",
+        formula: "texconv -f BC1_UNORM_SRGB -m 0 -srgb -w 256 -h 256 -o Textures wood_crate.png   (-m 0: 전체 밉 체인, -srgb: PNG가 sRGB 색을 담음)",
         tries: &[
             "밉 3을 가까이서 보세요: 레벨마다 크기가 절반으로 줄어 1 × 1까지 내려갑니다.",
             "알파만 표시해 보세요: 이 BC1 파일의 알파는 모든 곳에서 1입니다.",

@@ -35,7 +35,7 @@ pub static LESSONS: &[Lesson] = &[
             "anisotropic-filtering",
             super::ID,
             &["sampler.filter=ANISOTROPIC", "sampler.max_anisotropy=16"],
-            &[&["sampler.filter=MIN_MAG_MIP_LINEAR"], &["texture=coloured_mips"]],
+            &[&["sampler.filter=MIN_MAG_MIP_LINEAR"], &["sampler.filter=ANISOTROPIC", "texture=coloured_mips"]],
         )
     },
 ];

@@ -80,11 +80,11 @@ pub static LESSONS_EN: &[LessonText] = &[
     LessonText {
         id: "anisotropic-filtering",
         title: "Anisotropic filtering",
-        explanation: "A plane seen at a grazing angle is squeezed in one screen direction far more than in the other. Trilinear filtering picks the mip level for the larger footprint and blurs the other direction; anisotropic filtering takes several samples along the long axis and uses a sharper level. MaxAnisotropy caps how many.",
-        formula: "ratio = min(major / minor, MaxAnisotropy);  LOD from the minor axis",
+        explanation: "A plane seen at a grazing angle is squeezed in one screen direction far more than in the other. Trilinear filtering picks the mip level for the larger footprint and blurs the other direction; anisotropic filtering takes several samples along the long axis and uses a sharper level. MaxAnisotropy caps how many. The LOD is the long axis's divided by the number of taps, log2(major / N): the minor axis's LOD only while the ratio stays under MaxAnisotropy. This lesson starts at 16, the most D3D12 allows; the book's anisotropic samplers use 8.",
+        formula: "N = min(major / minor, MaxAnisotropy) taps;  LOD = log2(major / N)  (the minor axis's until N reaches MaxAnisotropy)",
         tries: &[
             "Switch to trilinear: the far checkerboard turns grey.",
-            "Show the coloured mips: anisotropic filtering reads sharper (lower) levels far away.",
+            "Back to anisotropic, with the coloured mips: anisotropic filtering reads sharper (lower) levels far away than trilinear did.",
         ],
     },
 ];
@@ -114,11 +114,11 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "anisotropic-filtering",
         title: "비등방성 필터링",
-        explanation: "비스듬히 보이는 평면은 화면의 한 방향으로 다른 방향보다 훨씬 더 많이 압축됩니다. 삼선형 필터링은 더 큰 풋프린트에 맞춰 밉 수준을 고르므로 다른 방향이 흐려집니다. 비등방성 필터링은 긴 축을 따라 여러 번 샘플링하고 더 선명한 레벨을 씁니다. MaxAnisotropy는 그 샘플 수의 상한입니다.",
-        formula: "ratio = min(major / minor, MaxAnisotropy);  LOD는 짧은 축에서",
+        explanation: "비스듬히 보이는 평면은 화면의 한 방향으로 다른 방향보다 훨씬 더 많이 압축됩니다. 삼선형 필터링은 더 큰 풋프린트에 맞춰 밉 수준을 고르므로 다른 방향이 흐려집니다. 비등방성 필터링은 긴 축을 따라 여러 번 샘플링하고 더 선명한 레벨을 씁니다. MaxAnisotropy는 그 샘플 수의 상한입니다. LOD는 긴 축을 탭 수로 나눈 길이의 LOD, 즉 log2(major / N)이며, 비율이 MaxAnisotropy보다 작을 때만 짧은 축의 LOD와 같습니다. 이 단원은 D3D12가 허용하는 최댓값인 16에서 시작하고, 교재의 비등방성 샘플러는 8을 씁니다.",
+        formula: "N = min(major / minor, MaxAnisotropy)개 탭;  LOD = log2(major / N)  (N이 MaxAnisotropy에 닿기 전까지는 짧은 축의 LOD)",
         tries: &[
             "삼선형 필터링으로 바꿔 보세요: 먼 곳의 체커보드가 회색이 됩니다.",
-            "밉 수준을 색으로 표시해 보세요: 비등방성 필터링은 먼 곳에서도 더 선명한(낮은) 레벨을 읽습니다.",
+            "비등방성 필터링으로 되돌리고 밉 수준을 색으로 표시해 보세요: 비등방성 필터링은 먼 곳에서 삼선형 필터링보다 더 선명한(낮은) 밉 수준을 읽습니다.",
         ],
     },
 ];
@@ -187,15 +187,15 @@ pub static NOTES_EN: &[LessonNotes] = &[
         steps: &[
             Note {
                 shows: "ANISOTROPIC with MaxAnisotropy 16 on the checkerboard: the squares stay distinct far toward the horizon.",
-                point_at: "Point at the far checkerboard: several taps along the squeezed direction, with the LOD from the footprint's minor axis.",
+                point_at: "Point at the far checkerboard: several taps along the squeezed direction; the LOD is log2(major / N), the minor axis's while N is under 16.",
             },
             Note {
                 shows: "MIN_MAG_MIP_LINEAR (trilinear): the same far checkerboard blurs to grey.",
                 point_at: "Point at the grey band: the level is chosen for the footprint's long axis, which blurs the short one.",
             },
             Note {
-                shows: "The coloured mips, still trilinear from the last step: toward the horizon the colours climb to higher, blurrier levels.",
-                point_at: "Switch the filter back to ANISOTROPIC: the far colours fall to lower, sharper levels, since the LOD comes from the minor axis.",
+                shows: "ANISOTROPIC again, on the coloured mips: toward the horizon the colours stay at lower, sharper levels than trilinear reads.",
+                point_at: "Point at the far colours: with N taps along the long axis the LOD is log2(major / N), lower than trilinear's log2(major).",
             },
         ],
     },
@@ -242,15 +242,15 @@ pub static NOTES_KO: &[LessonNotes] = &[
         steps: &[
             Note {
                 shows: "체커보드에 MaxAnisotropy 16인 ANISOTROPIC 필터: 지평선 가까이까지 사각형이 또렷하게 구분됩니다.",
-                point_at: "먼 체커보드를 가리키세요: 압축된 방향을 따라 여러 번 샘플링하고, LOD는 풋프린트의 짧은 축에서 구합니다.",
+                point_at: "먼 체커보드를 가리키세요: 압축된 방향을 따라 여러 번 샘플링하고, LOD는 log2(major / N)으로 N이 16보다 작을 때는 짧은 축의 LOD와 같습니다.",
             },
             Note {
                 shows: "MIN_MAG_MIP_LINEAR(삼선형): 같은 먼 체커보드가 회색으로 뭉개집니다.",
                 point_at: "회색 띠를 가리키세요: 풋프린트의 긴 축에 맞춰 레벨을 고르므로 짧은 축 방향이 흐려집니다.",
             },
             Note {
-                shows: "밉 수준별 색을 표시합니다(필터는 앞 단계의 삼선형 그대로): 지평선 쪽으로 갈수록 더 높고 흐린 레벨의 색이 됩니다.",
-                point_at: "필터를 다시 ANISOTROPIC으로 바꿔 보세요: LOD를 짧은 축에서 구하므로 먼 곳의 색이 더 낮고 선명한 레벨로 내려갑니다.",
+                shows: "다시 ANISOTROPIC으로, 밉 수준별 색을 표시합니다: 지평선 쪽에서도 삼선형보다 더 낮고 선명한 밉 수준의 색이 유지됩니다.",
+                point_at: "먼 곳의 색을 가리키세요: 긴 축을 따라 N번 샘플링하므로 LOD는 log2(major / N)이며, 삼선형의 log2(major)보다 낮습니다.",
             },
         ],
     },

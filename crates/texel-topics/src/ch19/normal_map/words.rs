@@ -157,7 +157,7 @@ pub static LESSONS_EN: &[LessonText] = &[
     LessonText {
         id: "normal-mapping-motivation",
         title: "Normal mapping: why",
-        explanation: "A flat wall lit with its vertex normals looks flat even when its texture shows bricks, because lighting only sees one normal per face. Adding geometry for every brick is expensive. Normal mapping keeps the flat geometry and reads a normal per texel from a texture.",
+        explanation: "A flat wall lit with its vertex normals looks flat even when its texture shows bricks, because its vertex normals, interpolated across the wall, cannot change from one brick to the next. Adding geometry for every brick is expensive. Normal mapping keeps the flat geometry and reads a normal per texel from a texture.",
         formula: "bumpedNormalW = pin.NormalW (without normal mapping)",
         tries: &["Switch normal mapping on: the bricks catch the light."],
     },
@@ -206,7 +206,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "normal-mapping-motivation",
         title: "법선 매핑: 왜 필요한가",
-        explanation: "평평한 벽을 정점 법선으로 조명하면, 텍스처에 벽돌이 그려져 있어도 평평하게 보입니다. 조명은 면마다 법선 하나만 보기 때문입니다. 벽돌마다 기하 구조를 더하는 것은 비용이 큽니다. 법선 매핑은 평평한 기하 구조를 그대로 두고, 텍셀마다 법선을 텍스처에서 읽습니다.",
+        explanation: "평평한 벽을 정점 법선으로 조명하면, 텍스처에 벽돌이 그려져 있어도 평평하게 보입니다. 벽 위에서 보간되는 정점 법선은 벽돌마다 달라질 수 없기 때문입니다. 벽돌마다 기하 구조를 더하는 것은 비용이 큽니다. 법선 매핑은 평평한 기하 구조를 그대로 두고, 텍셀마다 법선을 텍스처에서 읽습니다.",
         formula: "bumpedNormalW = pin.NormalW (법선 매핑을 쓰지 않을 때)",
         tries: &["법선 매핑을 켜 보세요: 벽돌이 빛을 받아 입체적으로 보입니다."],
     },
