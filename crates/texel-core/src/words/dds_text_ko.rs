@@ -18,7 +18,7 @@ pub static KO: DdsText = DdsText {
     dimension_cube: "큐브",
     header_legacy: "레거시",
     upload_native: "{0}: 저장된 그대로 업로드합니다",
-    upload_cpu: "{0}: CPU에서 {1} 형식으로 디코딩해 업로드합니다. {2}",
+    upload_cpu: "{0}: CPU에서 {1} 포맷으로 디코딩해 업로드합니다. {2}",
     not_uploadable: "여기서는 업로드할 수 없습니다: {0} x {1} 크기가 이 장치가 허용하는 한 변의 최대 크기({2}텍셀)를 넘습니다",
     reason_forced: "CPU 경로를 요청했기 때문입니다",
     reason_no_bc: "이 장치가 BC 압축을 지원하지 않기 때문입니다",
@@ -26,5 +26,5 @@ pub static KO: DdsText = DdsText {
     reason_no_bc_volumes: "이 장치는 BC 데이터를 3D 텍스처에 담을 수 없기 때문입니다",
     reason_no_bgra_on_gl: "OpenGL ES / WebGL2는 BGRA 텍셀을 업로드할 수 없기 때문입니다",
     reason_float32_not_filterable: "이 장치는 RGBA32F 텍스처를 필터링할 수 없기 때문입니다(RGBA16F는 필터링할 수 있습니다)",
-    reason_no_native_format: "{0} 텍셀을 그대로 저장할 수 있는 GPU 형식이 없기 때문입니다",
+    reason_no_native_format: "{0} 텍셀을 그대로 저장할 수 있는 GPU 포맷이 없기 때문입니다",
 };

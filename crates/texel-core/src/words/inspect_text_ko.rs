@@ -10,7 +10,7 @@ pub static KO: InspectText = InspectText {
     row_mesh_uv: "메시의 uv",
     row_tex_c: "texC (gTexTransform, gMatTransform 적용 후)",
     derivative: "{0} uv = {1} 텍셀",
-    lod: "{0} (비등방 비율 {1}, {2}) -> 바이어스 적용 {3} -> 범위 제한 {4}: {5}",
+    lod: "{0} (비등방성 비율 {1}, {2}) -> 바이어스 적용 {3} -> 범위 제한 {4}: {5}",
     step_one: "{0}단계",
     step_many: "{0}단계",
     magnified: "확대 (확대 필터, 밉 수준 0)",

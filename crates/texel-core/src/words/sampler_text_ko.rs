@@ -10,7 +10,7 @@ pub static KO: SamplerText = SamplerText {
     webgpu_supported: "WebGPU의 필터링 샘플러로 이 필터를 그대로 표현할 수 있습니다",
     webgpu_comparison_depth_only: "COMPARISON_ 필터는 각 탭을 기준값과 비교합니다(SampleCmp). WebGPU는 이 비교를 깊이 텍스처의 비교 샘플러에서만 제공하고, 색 샘플링에는 제공하지 않습니다",
     webgpu_no_min_max: "MINIMUM_/MAXIMUM_ 필터는 탭들의 최솟값/최댓값을 돌려줍니다(D3D12 타일드 리소스의 리덕션). WebGPU에는 리덕션 샘플러가 없으므로 WebGPU의 색 샘플링에는 적용되지 않습니다",
-    anisotropy_off: "비등방 필터링이 꺼져 있습니다(필터가 ANISOTROPIC이 아님)",
+    anisotropy_off: "비등방성 필터링이 꺼져 있습니다(필터가 ANISOTROPIC이 아님)",
     anisotropy_active: "ANISOTROPIC은 풋프린트의 긴 축을 따라 탭을 최대 {0}개 취합니다. WebGPU에서는 anisotropyClamp {0}에 해당하며, WebGPU는 이 값을 쓸 때 축소, 확대, 밉 필터가 모두 선형일 것을 요구합니다",
     anisotropy_ignored: "MaxAnisotropy {0}: 아무 효과가 없습니다. D3D12는 MaxAnisotropy를 ANISOTROPIC 필터에서만 씁니다. {1}",
     anisotropy_ignored_all_linear: "축소, 확대, 밉이 모두 선형인 이 필터라면 WebGPU는 anisotropyClamp를 받아들이지만, D3D12는 MaxAnisotropy를 ANISOTROPIC에서만 적용하므로 WebGPU 샘플러에는 anisotropyClamp 1을 줍니다",
@@ -24,6 +24,6 @@ pub static KO: SamplerText = SamplerText {
     instead_bias: "WebGPU 샘플러에는 LOD 바이어스가 없으므로 셰이더가 더합니다(textureSampleBias로, 또는 SampleLevel의 LOD에)",
     instead_inverted_lod: "WebGPU는 lodMinClamp > lodMaxClamp를 거부합니다. 이때 D3D12는 항상 MinLOD를 쓰므로 두 범위 제한 값을 모두 MinLOD로 둡니다",
     note_native_border: "{0} = BORDER: wgpu의 네이티브 ClampToBorder를 씁니다(교차 검증용)",
-    note_no_anisotropic_filtering: "이 장치는 비등방 필터링을 지원하지 않으므로 여기서는 ANISOTROPIC이 삼선형으로 샘플링합니다",
+    note_no_anisotropic_filtering: "이 장치는 비등방성 필터링을 지원하지 않으므로 여기서는 ANISOTROPIC이 삼선형으로 샘플링합니다",
     note_max_anisotropy_range: "MaxAnisotropy {0}: 1-16 범위를 벗어납니다. ANISOTROPIC 필터라면 D3D12가 거부합니다",
 };

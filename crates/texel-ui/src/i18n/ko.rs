@@ -20,7 +20,7 @@ pub static KO: UiText = UiText {
     section_lights: "조명",
     section_your_texture: "내 텍스처",
     your_texture_hint: "PNG, JPEG, DDS 파일을 열면 장면의 첫 번째 텍스처를 대신합니다(법선 맵 장면에서는 *_n.png 또는 *normal* 파일을 법선 맵으로 읽습니다).",
-    reset_to_book: "책의 값으로 되돌리기",
+    reset_to_book: "교재의 값으로 되돌리기",
     msg_scene_start_failed: "{0} 장면을 시작할 수 없습니다: {1}",
     msg_unknown_lesson: "`{0}`라는 단원은 없습니다",
     section_exercises: "연습문제",
@@ -99,10 +99,10 @@ pub static KO: UiText = UiText {
     inspector_reading: "GPU에서 픽셀을 읽어 오는 중…",
     inspector_intro: "GPU가 픽셀의 색을 얻은 과정을 보여 줍니다: uv, texC, 미분, LOD, 밉, 탭과 가중치, GPU 샘플과 나란히 놓은 CPU 기준값, 그리고 조명입니다.",
     inspector_no_item: "픽셀 ({0}, {1})에는 텍스처를 입힌 물체가 없습니다",
-    inspector_magnifier: "레벨 {0}: 주소 모드 적용 전 텍셀 ({1}, {2})부터 ({3}, {4})까지. 노란색: 탭과 그 가중치, 빨간색: 샘플 위치 ({5}, {6}) 텍셀.",
+    inspector_magnifier: "밉 수준 {0}: 주소 모드 적용 전 텍셀 ({1}, {2})부터 ({3}, {4})까지. 노란색: 탭과 그 가중치, 빨간색: 샘플 위치 ({5}, {6}) 텍셀.",
 
     // The three directional lights (`panels/lighting.rs`).
-    lights_key: "주 조명",
+    lights_key: "주 광원",
     lights_fill: "보조 조명",
     lights_back: "후면 조명",
 
@@ -145,7 +145,7 @@ pub static KO: UiText = UiText {
     transform_about_centre: "중심 기준",
     transform_scroll: "초당 이동",
     transform_spin: "초당 회전",
-    transform_wrap: "이동량을 1 미만으로 감싸기",
+    transform_wrap: "이동량의 소수 부분만 쓰기(1 미만으로)",
     transform_matrix_caption: "셰이더가 받는 그대로(HLSL 행 기준, 이동 성분은 행 3):",
 
     // Opening files (`file_open.rs`).

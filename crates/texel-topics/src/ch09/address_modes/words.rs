@@ -45,7 +45,7 @@ pub static KO: Words = Words {
     address_five_up: "다섯 가지 모두 나란히",
     address_from: "{0} 최솟값",
     address_to: "최댓값",
-    address_books_range: "책의 범위: -1 ~ 2",
+    address_books_range: "교재의 범위: -1 ~ 2",
     address_outline: "[0, 1] 정사각형 윤곽 표시(텍스처 자체)",
     address_note: "[0, 1] 밖에서는 주소 모드가 좌표가 읽을 텍셀을 결정합니다.",
 };

@@ -107,7 +107,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "binding-to-the-pipeline",
         title: "파이프라인에 바인딩하기",
-        explanation: "루트 시그니처는 레지스터 t0에 SRV 하나를 두는 서술자 테이블을 선언합니다. 항목을 그리기 전에 SetGraphicsRootDescriptorTable로 그 테이블이 힙에 있는 해당 항목의 텍스처를 가리키게 합니다. HLSL에서 텍스처는 `Texture2D gDiffuseMap : register(t0)`, 샘플러는 `SamplerState gsamLinear : register(s0)`입니다. 렌더 항목마다 다른 힙 슬롯을 가리킬 수 있으므로 물체마다 자기 텍스처를 가집니다.",
+        explanation: "루트 시그니처는 레지스터 t0에 SRV 하나를 두는 서술자 테이블을 선언합니다. 렌더 항목을 그리기 전에 SetGraphicsRootDescriptorTable로 그 테이블이 힙에 있는 해당 렌더 항목의 텍스처를 가리키게 합니다. HLSL에서 텍스처는 `Texture2D gDiffuseMap : register(t0)`, 샘플러는 `SamplerState gsamLinear : register(s0)`입니다. 렌더 항목마다 다른 힙 슬롯을 가리킬 수 있으므로 물체마다 자기 텍스처를 가집니다.",
         formula: "tex.Offset(ri->Mat->DiffuseSrvHeapIndex, mCbvSrvDescriptorSize)",
         tries: &["텍스처를 두 번 타일링해 보세요: 같은 텍스처라도 물체마다 텍스처 변환이 다를 수 있습니다."],
     },
@@ -118,7 +118,7 @@ pub static LESSONS_KO: &[LessonText] = &[
         formula: "s0 pointWrap  s1 pointClamp  s2 linearWrap  s3 linearClamp  s4 anisotropicWrap  s5 anisotropicClamp",
         tries: &[
             "교재의 상자는 s0, 즉 pointWrap입니다: 가까이서 보면 텍셀 하나하나가 보입니다. 선형 필터링(s2의 필터)으로 바꿔 보세요: 텍셀이 섞입니다.",
-            "텍스처를 3번 타일링한 상태에서 CLAMP를 써 보세요: 가장자리 텍셀이 테두리까지 늘어납니다.",
+            "텍스처를 3번 타일링한 상태에서 CLAMP를 써 보세요: 가장자리 텍셀이 가장자리까지 늘어납니다.",
         ],
     },
     LessonText {
@@ -127,8 +127,8 @@ pub static LESSONS_KO: &[LessonText] = &[
         explanation: "픽셀 셰이더는 gDiffuseMap.Sample(gsamLinear, pin.TexC)로 텍스처를 읽습니다. 샘플러의 설정, 텍스처, 보간된 좌표가 색을 결정하며, GPU는 LOD에 필요한 미분을 이웃 픽셀들로부터 계산합니다. 샘플링한 값에는 조명 계산 전에 재질의 DiffuseAlbedo를 곱합니다. (Crate 데모의 셰이더는 하나뿐인 샘플러를 gsamLinear라고 부릅니다. TexColumns부터 교재의 셰이더는 정적 샘플러 여섯 개를 모두 선언하고, 공식처럼 gsamAnisotropicWrap으로 샘플링합니다.)",
         formula: "float4 diffuseAlbedo = gDiffuseMap.Sample(gsamAnisotropicWrap, pin.TexC) * gDiffuseAlbedo;",
         tries: &[
-            "LOD 바이어스를 +3으로 해 보세요: Sample이 세 레벨 더 작은 밉을 읽어 상자가 흐려집니다.",
-            "MaxLOD 0으로 두고 멀리 물러나 보세요: 더 작은 레벨이 없어서 먼 상자에 앨리어싱이 생깁니다.",
+            "LOD 바이어스를 +3으로 해 보세요: Sample이 세 수준 더 작은 밉을 읽어 상자가 흐려집니다.",
+            "MaxLOD 0으로 두고 멀리 물러나 보세요: 더 작은 수준이 없어서 먼 상자에 앨리어싱이 생깁니다.",
         ],
     },
     LessonText {
@@ -146,7 +146,7 @@ pub static LESSONS_KO: &[LessonText] = &[
         title: "텍스처 변환",
         explanation: "텍스처 좌표는 샘플링 전에 변환할 수 있습니다. 교재는 (u, v, 0, 1)에 gTexTransform(물체별: 타일링)과 gMatTransform(재질별: 흐르는 물 같은 애니메이션)을 곱합니다. 텍스처 좌표에 3을 곱하면(배율 3) WRAP에서 텍스처가 세 번 반복되어 작아 보이고, 시간에 따라 이동 변환하면 텍스처가 움직입니다.",
         formula: "texC = mul(mul(float4(vin.TexC, 0, 1), gTexTransform), gMatTransform).xy",
-        tries: &["텍스처를 45° 회전해 보세요.", "텍스처를 흘려 보세요: u를 초당 0.25만큼 이동합니다."],
+        tries: &["텍스처를 45° 회전해 보세요.", "텍스처가 흐르게 해 보세요: u를 초당 0.25만큼 이동합니다."],
     },
 ];
 
@@ -432,12 +432,12 @@ pub static NOTES_KO: &[LessonNotes] = &[
                 point_at: "코드 패널의 Sample 줄을 가리키세요: 텍스처, 샘플러, 보간된 TexC가 각 픽셀의 색을 정합니다.",
             },
             Note {
-                shows: "MipLODBias +3: 모든 픽셀이 세 단계쯤 작은 레벨을 읽어서 나무결이 뭉개지고 텍셀이 큼직한 블록으로 보입니다.",
-                point_at: "나무결을 가리키세요: L = LOD + 3이므로 한 변이 8배 작은 레벨이 면 전체에 늘어납니다.",
+                shows: "MipLODBias +3: 모든 픽셀이 세 단계쯤 작은 수준을 읽어서 나무결이 뭉개지고 텍셀이 큼직한 블록으로 보입니다.",
+                point_at: "나무결을 가리키세요: L = LOD + 3이므로 한 변이 8배 작은 수준이 면 전체에 늘어납니다.",
             },
             Note {
-                shows: "MaxLOD 0, 카메라 반지름 6: L이 0으로 제한되어 작고 먼 상자가 레벨 0만 읽습니다. +3 바이어스는 이제 소용이 없습니다.",
-                point_at: "먼 상자의 나무결을 가리키세요: 점 샘플링한 레벨 0에 앨리어싱이 생깁니다. 카메라를 살짝 돌려 반짝임을 보여 주세요.",
+                shows: "MaxLOD 0, 카메라 반지름 6: L이 0으로 제한되어 작고 먼 상자가 수준 0만 읽습니다. +3 바이어스는 이제 소용이 없습니다.",
+                point_at: "먼 상자의 나무결을 가리키세요: 점 샘플링한 수준 0에 앨리어싱이 생깁니다. 카메라를 살짝 돌려 반짝임을 보여 주세요.",
             },
         ],
     },

@@ -87,10 +87,10 @@ pub static EN: Words = Words {
 
 pub static KO: Words = Words {
     title: "DDS 보기",
-    summary: ".dds 파일 열기: 헤더, 모든 밉·배열·면·깊이 조각을 텍셀 단위로",
+    summary: ".dds 파일 열기: 헤더, 모든 밉·배열·면·깊이 슬라이스를 텍셀 단위로",
     section_dds_file: "파일",
     section_dds_view: "보기",
-    dds_dxgi_format: "DXGI 형식",
+    dds_dxgi_format: "DXGI 포맷",
     dds_legacy_fourcc: "레거시 FourCC",
     dds_no_fourcc: "- (DX10 헤더)",
     dds_header: "헤더",
@@ -101,9 +101,9 @@ pub static KO: Words = Words {
     dds_cube_suffix: " (큐브 맵: 면 6개)",
     dds_total_bytes: "전체 바이트",
     dds_vs_rgba8: "RGBA8 대비",
-    dds_decoded_as: "디코딩 형식",
+    dds_decoded_as: "디코딩 포맷",
     dds_gpu_upload: "GPU 업로드",
-    dds_bytes_per_level: "레벨별 바이트",
+    dds_bytes_per_level: "수준별 바이트",
     dds_mip_bytes: "밉 {0}: {1}",
     dds_showing: "표시 중: {0}",
     dds_mip_level: "밉 수준",
@@ -154,7 +154,7 @@ pub static LESSONS_KO: &[LessonText] = &[
         formula: "UNORM x / 255    SNORM max(x / 127, −1)    _SRGB: UNORM 다음에 sRGB 곡선",
         tries: &[
             "빨강 채널만 표시해 보세요: 채널 하나는 회색으로 그려집니다.",
-            "밉 수준 4를 골라 보세요: 256 × 256 텍스처의 16 × 16 레벨입니다.",
+            "밉 수준 4를 골라 보세요: 256 × 256 텍스처의 16 × 16 수준입니다.",
         ],
     },
     LessonText {
@@ -163,7 +163,7 @@ pub static LESSONS_KO: &[LessonText] = &[
         explanation: "Direct3D 프로그램은 보통 DDS 파일에서 텍스처를 읽어 옵니다. DDS 파일은 텍셀을 이미 GPU 포맷으로 저장하며, 모든 밉 수준과 배열 슬라이스, 큐브 면을 함께 담습니다. texconv는 PNG를 DDS로 변환하고(포맷, 밉맵, sRGB 여부를 고릅니다), CreateDDSTextureFromFile12는 그 파일로부터 리소스와 업로드 힙을 만듭니다. 여기서 직접 만든 DDS 파일을 열거나, 생성된 예제를 살펴보세요.",
         formula: "texconv -f BC1_UNORM_SRGB -m 0 -srgb -w 256 -h 256 -o Textures wood_crate.png   (-m 0: 전체 밉 체인, -srgb: PNG가 sRGB 색을 담음)",
         tries: &[
-            "밉 3을 가까이서 보세요: 레벨마다 크기가 절반으로 줄어 1 × 1까지 내려갑니다.",
+            "밉 3을 가까이서 보세요: 수준마다 크기가 절반으로 줄어 1 × 1까지 내려갑니다.",
             "알파만 표시해 보세요: 이 BC1 파일의 알파는 모든 곳에서 1입니다.",
         ],
     },
@@ -253,15 +253,15 @@ pub static NOTES_KO: &[LessonNotes] = &[
         id: "creating-and-loading",
         steps: &[
             Note {
-                shows: "texconv로 만든 것과 같은 wood_crate.dds입니다: 전체 밉 체인을 가진 BC1_UNORM_SRGB이며, 256 × 256인 레벨 0이 보입니다.",
+                shows: "texconv로 만든 것과 같은 wood_crate.dds입니다: 전체 밉 체인을 가진 BC1_UNORM_SRGB이며, 256 × 256인 수준 0이 보입니다.",
                 point_at: "texconv 명령을 가리키세요: -f가 포맷을, -m 0이 전체 밉 체인을 고르고, CreateDDSTextureFromFile12가 파일을 읽습니다.",
             },
             Note {
-                shows: "밉 3, 즉 32 × 32 레벨을 8배 확대했습니다: 텍셀 하나가 8 × 8픽셀이고 텍셀 사이에 격자가 그려집니다.",
+                shows: "밉 3, 즉 32 × 32 수준을 8배 확대했습니다: 텍셀 하나가 8 × 8픽셀이고 텍셀 사이에 격자가 그려집니다.",
                 point_at: "4 × 4 텍셀 묶음을 가리키세요: BC1은 이런 블록 하나를 8바이트, 즉 색 두 개와 2비트 인덱스로 저장합니다.",
             },
             Note {
-                shows: "알파만 표시합니다: 모든 텍셀의 알파가 1이므로 32 × 32 레벨 전체가 흰색입니다.",
+                shows: "알파만 표시합니다: 모든 텍셀의 알파가 1이므로 32 × 32 수준 전체가 흰색입니다.",
                 point_at: "균일한 흰색을 가리키세요: 이 BC1 파일에는 투명한 텍셀이 없어서 디코딩하면 알파가 모두 1입니다.",
             },
         ],

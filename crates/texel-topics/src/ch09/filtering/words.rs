@@ -42,15 +42,15 @@ pub static EN: Words = Words {
 
 pub static KO: Words = Words {
     title: "필터링",
-    summary: "멀어지는 바닥과 확대한 8 x 8: 점, 선형, 비등방 필터링과 밉 수준",
+    summary: "멀어지는 바닥과 확대한 8 x 8: 점, 선형, 비등방성 필터링과 밉 수준",
     section_filtering: "필터링",
     filtering_plane_texture: "평면 텍스처",
     filtering_checker: "체커보드",
-    filtering_coloured_mips: "레벨별 색 밉",
+    filtering_coloured_mips: "밉 수준별 색",
     filtering_your_file: "내 파일",
-    filtering_mip_colours: "레벨 0 빨강, 1 주황, 2 노랑, 3 초록, 4 청록, 5 파랑, 6 보라: 색을 보면 어느 레벨을 읽는지 알 수 있습니다.",
+    filtering_mip_colours: "수준 0 빨강, 1 주황, 2 노랑, 3 초록, 4 청록, 5 파랑, 6 보라: 색을 보면 어느 수준을 읽는지 알 수 있습니다.",
     filtering_heat_map: "LOD 히트맵",
-    filtering_heat_map_hover: "MipLODBias, MinLOD, MaxLOD를 적용한 LOD로 색을 칠합니다: 확대는 흰색, 그다음은 레벨별 색입니다",
+    filtering_heat_map_hover: "MipLODBias, MinLOD, MaxLOD를 적용한 LOD로 색을 칠합니다: 확대는 흰색, 그다음은 수준별 색입니다",
     filtering_close_up: "확대 부분 보기(8 x 8 텍셀)",
     filtering_tiling: "평면 위 반복 횟수",
 };
@@ -104,17 +104,17 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "minification",
         title: "축소와 밉맵",
-        explanation: "멀리 있는 곳에서는 한 픽셀이 많은 텍셀을 덮으므로, 그중 한 개나 네 개만 읽으면 텍스처가 반짝거리고 앨리어싱이 생깁니다. 밉맵은 텍스처를 절반, 4분의 1, ... 크기로 미리 필터링해 둔 것입니다. 샘플러는 (u, v)의 화면 공간 미분으로부터 텍셀이 대략 픽셀 크기가 되는 레벨을 고릅니다. 여기서는 밉 수준마다 색이 달라서 각 픽셀이 어느 레벨을 읽는지 볼 수 있습니다.",
-        formula: "LOD = log2(max(|∂(u,v)/∂x|, |∂(u,v)/∂y|) 텍셀 단위);  MIP_POINT: 레벨 round(LOD);  MIP_LINEAR: 두 레벨 혼합",
+        explanation: "멀리 있는 곳에서는 한 픽셀이 많은 텍셀을 덮으므로, 그중 한 개나 네 개만 읽으면 텍스처가 반짝거리고 앨리어싱이 생깁니다. 밉맵은 텍스처를 절반, 4분의 1, ... 크기로 미리 필터링해 둔 것입니다. 샘플러는 (u, v)의 화면 공간 미분으로부터 텍셀이 대략 픽셀 크기가 되는 수준을 고릅니다. 여기서는 밉 수준마다 색이 달라서 각 픽셀이 어느 수준을 읽는지 볼 수 있습니다.",
+        formula: "LOD = log2(max(|∂(u,v)/∂x|, |∂(u,v)/∂y|) 텍셀 단위);  MIP_POINT: 수준 round(LOD);  MIP_LINEAR: 두 수준 혼합",
         tries: &[
-            "MIP_POINT를 써 보세요: 레벨이 바뀌는 곳에서 색이 뚜렷한 띠 모양으로 바뀝니다.",
-            "MaxLOD 0(레벨 0만)으로 체커보드를 표시해 보세요: 먼 곳이 반짝거리고 앨리어싱이 생깁니다.",
+            "MIP_POINT를 써 보세요: 수준이 바뀌는 곳에서 색이 뚜렷한 띠 모양으로 바뀝니다.",
+            "MaxLOD 0(수준 0만)으로 체커보드를 표시해 보세요: 먼 곳이 반짝거리고 앨리어싱이 생깁니다.",
         ],
     },
     LessonText {
         id: "anisotropic-filtering",
         title: "비등방성 필터링",
-        explanation: "비스듬히 보이는 평면은 화면의 한 방향으로 다른 방향보다 훨씬 더 많이 압축됩니다. 삼선형 필터링은 더 큰 풋프린트에 맞춰 밉 수준을 고르므로 다른 방향이 흐려집니다. 비등방성 필터링은 긴 축을 따라 여러 번 샘플링하고 더 선명한 레벨을 씁니다. MaxAnisotropy는 그 샘플 수의 상한입니다. LOD는 긴 축을 탭 수로 나눈 길이의 LOD, 즉 log2(major / N)이며, 비율이 MaxAnisotropy보다 작을 때만 짧은 축의 LOD와 같습니다. 이 단원은 D3D12가 허용하는 최댓값인 16에서 시작하고, 교재의 비등방성 샘플러는 8을 씁니다.",
+        explanation: "비스듬히 보이는 평면은 화면의 한 방향으로 다른 방향보다 훨씬 더 많이 압축됩니다. 삼선형 필터링은 더 큰 풋프린트에 맞춰 밉 수준을 고르므로 다른 방향이 흐려집니다. 비등방성 필터링은 긴 축을 따라 여러 번 샘플링하고 더 선명한 수준을 씁니다. MaxAnisotropy는 그 샘플 수의 상한입니다. LOD는 긴 축을 탭 수로 나눈 길이의 LOD, 즉 log2(major / N)이며, 비율이 MaxAnisotropy보다 작을 때만 짧은 축의 LOD와 같습니다. 이 단원은 D3D12가 허용하는 최댓값인 16에서 시작하고, 교재의 비등방성 샘플러는 8을 씁니다.",
         formula: "N = min(major / minor, MaxAnisotropy)개 탭;  LOD = log2(major / N)  (N이 MaxAnisotropy에 닿기 전까지는 짧은 축의 LOD)",
         tries: &[
             "삼선형 필터링으로 바꿔 보세요: 먼 곳의 체커보드가 회색이 됩니다.",
@@ -216,7 +216,7 @@ pub static NOTES_KO: &[LessonNotes] = &[
             },
             Note {
                 shows: "점 필터링에 LOD 히트맵: 확대 화면은 흰색(LOD ≤ 0, 확대)이고, 평면의 색은 그 픽셀이 읽는 밉 수준입니다.",
-                point_at: "흰 확대 화면에서 평면으로 옮겨 가리키세요: 빨강이 레벨 0이고, 지평선 쪽으로 주황, 노랑, 초록, 청록이 이어집니다.",
+                point_at: "흰 확대 화면에서 평면으로 옮겨 가리키세요: 빨강이 수준 0이고, 지평선 쪽으로 주황, 노랑, 초록, 청록이 이어집니다.",
             },
         ],
     },
@@ -224,15 +224,15 @@ pub static NOTES_KO: &[LessonNotes] = &[
         id: "minification",
         steps: &[
             Note {
-                shows: "멀어지는 평면에 밉 수준별 색을 입히고 삼선형(MIN_MAG_MIP_LINEAR)으로 필터링합니다: 가까운 빨강 레벨 0이 지평선 쪽 높은 레벨로 부드럽게 이어집니다.",
-                point_at: "텍셀 검사기의 먼 픽셀을 가리키세요: LOD가 두 레벨 사이에 있고, 두 밉을 frac(LOD)로 섞습니다.",
+                shows: "멀어지는 평면에 밉 수준별 색을 입히고 삼선형(MIN_MAG_MIP_LINEAR)으로 필터링합니다: 가까운 빨강 수준 0이 지평선 쪽 높은 수준로 부드럽게 이어집니다.",
+                point_at: "텍셀 검사기의 먼 픽셀을 가리키세요: LOD가 두 수준 사이에 있고, 두 밉을 frac(LOD)로 섞습니다.",
             },
             Note {
                 shows: "MIN_MAG_LINEAR_MIP_POINT: 이제 색이 뚜렷한 띠로 바뀌며, 띠 하나가 밉 수준 하나입니다.",
-                point_at: "띠의 경계를 가리키세요: 거기서 floor(LOD + 0.5)가 다음 레벨로 바뀝니다.",
+                point_at: "띠의 경계를 가리키세요: 거기서 floor(LOD + 0.5)가 다음 수준로 바뀝니다.",
             },
             Note {
-                shows: "MaxLOD 0인 체커보드: 모든 픽셀이 레벨 0만 읽으므로 먼 평면이 모아레와 잡음으로 깨집니다.",
+                shows: "MaxLOD 0인 체커보드: 모든 픽셀이 수준 0만 읽으므로 먼 평면이 모아레와 잡음으로 깨집니다.",
                 point_at: "지평선 근처를 가리키세요: 픽셀 하나가 많은 텍셀을 덮지만 2 × 2만 읽습니다. 카메라를 살짝 돌려 반짝임을 보여 주세요.",
             },
         ],
@@ -246,7 +246,7 @@ pub static NOTES_KO: &[LessonNotes] = &[
             },
             Note {
                 shows: "MIN_MAG_MIP_LINEAR(삼선형): 같은 먼 체커보드가 회색으로 뭉개집니다.",
-                point_at: "회색 띠를 가리키세요: 풋프린트의 긴 축에 맞춰 레벨을 고르므로 짧은 축 방향이 흐려집니다.",
+                point_at: "회색 띠를 가리키세요: 풋프린트의 긴 축에 맞춰 수준을 고르므로 짧은 축 방향이 흐려집니다.",
             },
             Note {
                 shows: "다시 ANISOTROPIC으로, 밉 수준별 색을 표시합니다: 지평선 쪽에서도 삼선형보다 더 낮고 선명한 밉 수준의 색이 유지됩니다.",
