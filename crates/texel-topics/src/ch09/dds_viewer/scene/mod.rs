@@ -496,7 +496,7 @@ mod tests {
         assert!(
             decoded
                 .text(&KO)
-                .starts_with("BC1_UNORM: CPU에서 RGBA8 형식으로 디코딩해 업로드합니다. 밉 수준 0의 크기가 6 x 5")
+                .starts_with("BC1_UNORM: CPU에서 RGBA8 포맷으로 디코딩해 업로드합니다. 밉 수준 0의 크기가 6 x 5")
         );
         let reasons = [
             CpuReason::Forced,
