@@ -10,11 +10,18 @@ pub const FIELD_OF_VIEW_Y: f32 = 0.25 * PI;
 pub const NEAR_PLANE: f32 = 1.0;
 pub const FAR_PLANE: f32 = 1000.0;
 
-/// Closest the orbit may come. The book clamps the radius to 5..150, which
-/// hides the texels the lecture wants to show; 1.0 keeps the eye outside the
-/// unit crate's faces (at 0.5) while a single texel can fill the screen.
+/// Closest the orbit may come with the smooth feel. The book clamps the
+/// radius to 5..150 ([`BOOK_RADIUS`]), which hides the texels the lecture
+/// wants to show; 1.0 keeps the eye outside the unit crate's faces (at 0.5)
+/// while a single texel can fill the screen.
 pub const MIN_RADIUS: f32 = 1.0;
 pub const MAX_RADIUS: f32 = 150.0;
+/// The radius the book's demos clamp a zoom to (`MathHelper::Clamp(mRadius, 5.0f, 150.0f)`).
+pub const BOOK_RADIUS: (f32, f32) = (5.0, 150.0);
+/// The angle `phi` the book's demos clamp a rotation to (0.1 to pi - 0.1).
+pub const BOOK_PHI_MARGIN: f32 = 0.1;
+/// Units a pixel of right-drag in the Crate and TexColumns demos (TexWaves: 0.2).
+pub const BOOK_ZOOM_PER_PIXEL: f32 = 0.05;
 /// Keeps the camera off the poles, where the look-at up vector degenerates.
 const PHI_EPSILON: f32 = 0.01;
 
@@ -57,6 +64,21 @@ pub trait Viewpoint {
     fn clip_from_world(&self, aspect: f32) -> Mat4;
 }
 
+/// How the orbit camera answers the mouse.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Feel {
+    /// As the book's demo: a right-drag moves the camera a fixed distance a
+    /// pixel ([`OrbitCamera::book_zoom`]) and clamps the radius to 5..150
+    /// (so the Crate, which starts at 2.5, jumps out to 5 on its first
+    /// zoom); rotation keeps `phi` within 0.1 of the poles.
+    #[default]
+    Book,
+    /// Zooming scales the distance (the same feel near and far) and may come
+    /// within 1 unit, close enough for single texels.
+    Smooth,
+}
+
 /// Spherical camera: `theta` around y, `phi` down from +y, `radius` from target.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -66,6 +88,9 @@ pub struct OrbitCamera {
     pub radius: f32,
     pub target: [f32; 3],
     pub lens: Lens,
+    pub feel: Feel,
+    /// The book demo's right-drag: units a pixel (0.05 in Crate and TexColumns, 0.2 in TexWaves).
+    pub book_zoom: f32,
 }
 
 impl Default for OrbitCamera {
@@ -77,7 +102,15 @@ impl Default for OrbitCamera {
 
 impl OrbitCamera {
     pub fn new(theta: f32, phi: f32, radius: f32) -> Self {
-        Self { theta, phi, radius, target: [0.0; 3], lens: Lens::default() }
+        Self {
+            theta,
+            phi,
+            radius,
+            target: [0.0; 3],
+            lens: Lens::default(),
+            feel: Feel::Book,
+            book_zoom: BOOK_ZOOM_PER_PIXEL,
+        }
     }
 
     /// Eye position exactly as the book's `UpdateCamera` computes it.
@@ -112,14 +145,26 @@ impl OrbitCamera {
     pub fn rotate_by_pixels(&mut self, dx: f32, dy: f32) {
         self.theta += (0.25 * dx).to_radians();
         self.phi += (0.25 * dy).to_radians();
+        if self.feel == Feel::Book {
+            self.phi = self.phi.clamp(BOOK_PHI_MARGIN, PI - BOOK_PHI_MARGIN);
+        }
         self.clamp();
     }
 
-    /// The book's right-drag zoom (`mRadius += dx - dy`, 0.05 units a pixel
-    /// in the Crate demo), made a factor (0.5 % a pixel) so it feels the same
-    /// near and far: dragging right or up moves away.
+    /// The right-drag zoom: dragging right or up moves away. As the book
+    /// (`mRadius += dx - dy`, [`OrbitCamera::book_zoom`] units a pixel, then
+    /// clamped to 5..150), or smooth: a factor (0.5 % a pixel), the same
+    /// near and far.
     pub fn zoom_by_drag(&mut self, dx: f32, dy: f32) {
-        self.zoom_by((0.005 * (dx - dy)).exp());
+        match self.feel {
+            Feel::Book if (dx - dy).is_finite() => {
+                let step = if self.book_zoom.is_finite() { self.book_zoom } else { BOOK_ZOOM_PER_PIXEL };
+                self.radius = (self.radius + step * (dx - dy)).clamp(BOOK_RADIUS.0, BOOK_RADIUS.1);
+                self.clamp();
+            }
+            Feel::Book => {}
+            Feel::Smooth => self.zoom_by((0.005 * (dx - dy)).exp()),
+        }
     }
 
     /// Moves the target (and the eye with it) in the picture's plane: a
@@ -140,11 +185,15 @@ impl OrbitCamera {
         }
     }
 
-    /// Zoom by a factor (> 1 moves away). Multiplicative so the wheel feels
-    /// the same at radius 1 and at radius 100.
+    /// Zoom by a factor (> 1 moves away): the wheel and a pinch, which the
+    /// book's demos do not have. Multiplicative so it feels the same at
+    /// radius 1 and at radius 100; with the book's feel, within its 5..150.
     pub fn zoom_by(&mut self, factor: f32) {
         if factor.is_finite() && factor > 0.0 {
             self.radius *= factor;
+            if self.feel == Feel::Book {
+                self.radius = self.radius.clamp(BOOK_RADIUS.0, BOOK_RADIUS.1);
+            }
             self.clamp();
         }
     }
@@ -157,6 +206,10 @@ impl OrbitCamera {
         }
         self.theta = self.theta.rem_euclid(2.0 * PI);
         self.lens.clamp();
+        if !(self.book_zoom.is_finite() && self.book_zoom > 0.0) {
+            self.book_zoom = BOOK_ZOOM_PER_PIXEL;
+        }
+        self.book_zoom = self.book_zoom.min(10.0);
     }
 }
 
@@ -296,7 +349,7 @@ mod tests {
 
     #[test]
     fn clamps_keep_the_camera_valid() {
-        let mut camera = OrbitCamera::default();
+        let mut camera = OrbitCamera { feel: Feel::Smooth, ..OrbitCamera::default() };
         camera.rotate_by_pixels(0.0, 1.0e6);
         assert!(camera.phi > 0.0 && camera.phi < PI);
         camera.zoom_by(1.0e-9);
@@ -329,7 +382,7 @@ mod tests {
     #[test]
     fn a_drag_adds_to_the_angles_as_the_book_does() {
         // OnMouseMove: mTheta += dx; mPhi += dy, a quarter of a degree a pixel.
-        let mut camera = OrbitCamera::new(1.0, 1.0, 3.0);
+        let mut camera = OrbitCamera::new(1.0, 1.0, 20.0);
         camera.rotate_by_pixels(4.0, 0.0);
         assert!((camera.theta - (1.0 + 1.0f32.to_radians())).abs() < 1e-6, "positive dx increases theta");
         camera.rotate_by_pixels(0.0, 8.0);
@@ -340,6 +393,30 @@ mod tests {
         assert!(camera.radius > radius);
         camera.zoom_by_drag(0.0, 30.0);
         assert!(camera.radius < radius);
+    }
+
+    /// The book's feel: the Crate starts at 2.5, inside the book's own clamp,
+    /// so its first zoom jumps out to 5; then 0.05 units a pixel, up to 150;
+    /// rotation stops 0.1 from the poles and never touches the radius.
+    #[test]
+    fn the_books_camera_zooms_linearly_within_5_to_150() {
+        let mut camera = OrbitCamera::default();
+        assert_eq!((camera.feel, camera.radius, camera.book_zoom), (Feel::Book, 2.5, 0.05));
+        camera.rotate_by_pixels(30.0, 1.0e4);
+        assert_eq!(camera.radius, 2.5, "rotating leaves the radius");
+        assert!((camera.phi - (PI - BOOK_PHI_MARGIN)).abs() < 1e-6, "{}", camera.phi);
+        camera.zoom_by_drag(1.0, 0.0);
+        assert_eq!(camera.radius, 5.0, "the first zoom: 2.5 + 0.05, clamped to 5");
+        camera.zoom_by_drag(20.0, 0.0);
+        assert!((camera.radius - 6.0).abs() < 1e-5, "{}", camera.radius);
+        camera.zoom_by_drag(0.0, -1.0e5);
+        assert_eq!(camera.radius, BOOK_RADIUS.1);
+        let mut waves = OrbitCamera { book_zoom: 0.2, ..OrbitCamera::new(0.0, 1.0, 50.0) };
+        waves.zoom_by_drag(10.0, 0.0);
+        assert!((waves.radius - 52.0).abs() < 1e-4, "TexWaves: 0.2 a pixel");
+        let mut smooth = OrbitCamera { feel: Feel::Smooth, ..OrbitCamera::default() };
+        smooth.zoom_by_drag(-100.0, 0.0);
+        assert!(smooth.radius < 2.5 && smooth.radius >= MIN_RADIUS, "smooth comes closer: {}", smooth.radius);
     }
 
     #[test]

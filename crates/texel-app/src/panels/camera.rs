@@ -1,6 +1,6 @@
 //! The orbit camera: angles, distance, and how the mouse drives them.
 
-use texel_core::camera::{MAX_RADIUS, MIN_RADIUS, OrbitCamera};
+use texel_core::camera::{Feel, MAX_RADIUS, MIN_RADIUS, OrbitCamera};
 
 pub fn ui(ui: &mut egui::Ui, camera: &mut OrbitCamera, default: &OrbitCamera) {
     let text = crate::i18n::ui();
@@ -15,5 +15,11 @@ pub fn ui(ui: &mut egui::Ui, camera: &mut OrbitCamera, default: &OrbitCamera) {
     if ui.button(text.camera_reset).clicked() {
         *camera = *default;
     }
+    let mut book = camera.feel == Feel::Book;
+    let label = crate::i18n::fill(text.camera_book_feel, &[&camera.book_zoom]);
+    if ui.checkbox(&mut book, label).on_hover_text(text.camera_feel_why).changed() {
+        camera.feel = if book { Feel::Book } else { Feel::Smooth };
+    }
+    ui.weak(text.camera_feel_why);
     ui.weak(text.camera_help);
 }

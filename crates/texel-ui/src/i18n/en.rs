@@ -84,6 +84,8 @@ pub static EN: UiText = UiText {
     camera_radius: "radius",
     camera_reset: "Reset camera",
     camera_help: "Drag to rotate; wheel, right-drag or pinch to zoom; double-click to reset.",
+    camera_book_feel: "Zoom as the book's demo ({0} units a pixel of right-drag, radius 5 to 150)",
+    camera_feel_why: "The book's demos move the camera a fixed distance per pixel of right-drag and keep it 5 to 150 units away, so the Crate, which starts at 2.5, jumps out to 5 on its first zoom. Off, the zoom scales the distance instead and comes within 1 unit, close enough to see single texels.",
 
     // The code panel (`panels/code.rs`).
     code_nothing_emulated: "Nothing emulated: the WebGPU sampler matches the D3D12 one.",

@@ -84,6 +84,8 @@ pub static KO: UiText = UiText {
     camera_radius: "반지름",
     camera_reset: "카메라 초기화",
     camera_help: "드래그하면 회전합니다. 휠, 오른쪽 드래그, 핀치로 확대/축소하고, 더블 클릭하면 처음 상태로 돌아갑니다.",
+    camera_book_feel: "교재 데모처럼 확대/축소 (오른쪽 드래그 한 픽셀에 {0}, 반지름 5~150)",
+    camera_feel_why: "교재의 데모는 오른쪽 드래그 한 픽셀마다 카메라를 정해진 거리만큼 옮기고 거리를 5~150으로 제한합니다. 그래서 2.5에서 시작하는 Crate는 처음 확대/축소할 때 5로 튀어 나갑니다. 끄면 거리에 비례해 확대/축소하며 1까지 다가갈 수 있어, 텍셀 하나하나가 보일 만큼 가까이 갈 수 있습니다.",
 
     // The code panel (`panels/code.rs`).
     code_nothing_emulated: "에뮬레이션 없음: WebGPU 샘플러가 D3D12 샘플러와 같습니다.",

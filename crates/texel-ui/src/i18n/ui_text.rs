@@ -128,6 +128,9 @@ pub struct UiText {
     pub camera_radius: &'static str,
     pub camera_reset: &'static str,
     pub camera_help: &'static str,
+    /// The camera's feel: as the book's demo, or smooth (`panels/camera.rs`).
+    pub camera_book_feel: &'static str,
+    pub camera_feel_why: &'static str,
 
     /// The code panel (`panels/code.rs`).
     pub code_nothing_emulated: &'static str,

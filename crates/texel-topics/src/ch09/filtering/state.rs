@@ -40,7 +40,11 @@ impl Default for FilteringState {
     fn default() -> Self {
         Self {
             sampler: StaticSamplerPreset::all()[2].desc,
-            camera: OrbitCamera::new(1.5 * std::f32::consts::PI, 1.45, 6.0),
+            // The site's own sampler lab (no book demo): the smooth zoom, which comes close to the texels.
+            camera: OrbitCamera {
+                feel: texel_core::camera::Feel::Smooth,
+                ..OrbitCamera::new(1.5 * std::f32::consts::PI, 1.45, 6.0)
+            },
             texture: FilteringTexture::Checker,
             lod_heat_map: false,
             close_up: true,

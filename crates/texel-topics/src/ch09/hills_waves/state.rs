@@ -45,7 +45,11 @@ impl Default for HillsWavesState {
         let scrolling_water = TextureTransform { translation_per_second: [0.1, 0.02], ..TextureTransform::default() };
         Self {
             view: LitView {
-                camera: OrbitCamera::new(1.5 * std::f32::consts::PI, std::f32::consts::FRAC_PI_2 - 0.1, 50.0),
+                // TexWaves' right-drag: 0.2 units a pixel.
+                camera: OrbitCamera {
+                    book_zoom: 0.2,
+                    ..OrbitCamera::new(1.5 * std::f32::consts::PI, std::f32::consts::FRAC_PI_2 - 0.1, 50.0)
+                },
                 sampler: book_default_sampler(),
                 light_strengths: [0.9, 0.5, 0.2],
                 materials: materials(&[

@@ -208,8 +208,10 @@ impl Default for NormalMapState {
         let materials = ["bricks0", "tile0", "mirror0", "stone0"];
         Self {
             view: LitView {
+                // The close-up stand is the site's own view (the book's layout walks): the smooth zoom.
                 camera: OrbitCamera {
                     target: [0.5, 1.3, 1.0],
+                    feel: texel_core::camera::Feel::Smooth,
                     ..OrbitCamera::new(1.45 * std::f32::consts::PI, 0.45 * std::f32::consts::PI, 6.0)
                 },
                 sampler: book_default_sampler(),
