@@ -28,7 +28,26 @@ pub struct WaveParams {
     pub disturbance_interval: f32,
     /// A disturbance raises a random point by a height in this range.
     pub disturbance_magnitude: [f32; 2],
+    /// When the solver steps: as the book's `Waves::Update` (the default), or every dt.
+    pub stepping: Stepping,
 }
+
+/// When the solver takes a step.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Stepping {
+    /// The book's rule: once a frame, when at least dt has built up, and then
+    /// the count starts again from zero (what was left over is lost). At the
+    /// demo's 60 frames a second that is every other frame, 30 steps a
+    /// second: [`BOOK_FRAME_SECONDS`] frames, [`WaveParams::step_interval`].
+    #[default]
+    Book,
+    /// One step for every dt of time (33 a second for dt = 0.03).
+    Fixed,
+}
+
+/// The frame the book's rule is counted in: the demo's 60 frames a second.
+pub const BOOK_FRAME_SECONDS: f64 = 1.0 / 60.0;
 
 impl Default for WaveParams {
     fn default() -> Self {
@@ -41,6 +60,7 @@ impl Default for WaveParams {
             damping: 0.2,
             disturbance_interval: DISTURBANCE_INTERVAL,
             disturbance_magnitude: [0.2, 0.5],
+            stepping: Stepping::Book,
         }
     }
 }
@@ -50,6 +70,16 @@ impl WaveParams {
     /// scheme needs speed x dt / dx below 1/sqrt(2); 0.7 keeps a margin.
     pub fn max_speed(&self) -> f32 {
         0.7 * self.spatial_step / self.time_step
+    }
+
+    /// Seconds between two solver steps: dt, or with the book's rule the
+    /// whole 60 Hz frames it takes to build up dt (2/60 s for dt = 0.03).
+    pub fn step_interval(&self) -> f64 {
+        let dt = f64::from(self.time_step);
+        match self.stepping {
+            Stepping::Fixed => dt,
+            Stepping::Book => ((dt / BOOK_FRAME_SECONDS) - 1e-9).ceil().max(1.0) * BOOK_FRAME_SECONDS,
+        }
     }
 
     /// Into the range the solver stays stable and finite in.
@@ -152,6 +182,14 @@ impl Waves {
             }
         }
         self.pending += dt;
+        if self.params.stepping == Stepping::Book {
+            // Waves::Update: one step when dt has built up, and the timer back to zero.
+            if self.pending >= self.params.time_step {
+                self.step();
+                self.pending = 0.0;
+            }
+            return;
+        }
         let mut steps = 0;
         while self.pending >= self.params.time_step && steps < MAX_STEPS_PER_UPDATE {
             self.step();
@@ -176,7 +214,7 @@ impl Waves {
         self.pending = 0.0;
         if disturb {
             let interval = f64::from(self.params.disturbance_interval);
-            let total = f64::from(self.since_disturbance) + steps as f64 * f64::from(self.params.time_step);
+            let total = f64::from(self.since_disturbance) + steps as f64 * self.params.step_interval();
             let count = (total / interval).floor();
             for _ in 0..count as u64 {
                 self.draw_disturbance();
@@ -313,13 +351,19 @@ mod tests {
 
     #[test]
     fn one_step_every_time_step_of_simulated_time() {
-        // 60 frames of 1/60 s are one second: 33 steps of 0.03 s (the
-        // book's reset-to-zero would give 30).
-        let mut waves = Waves::new(small(), 1);
+        // 60 frames of 1/60 s are one second: with a fixed step 33 steps of
+        // 0.03 s; with the book's reset-to-zero (the default) 30.
+        let mut fixed = Waves::new(WaveParams { stepping: Stepping::Fixed, ..small() }, 1);
+        let mut book = Waves::new(small(), 1);
         for _ in 0..60 {
-            waves.update(1.0 / 60.0, false);
+            fixed.update(1.0 / 60.0, false);
+            book.update(1.0 / 60.0, false);
         }
-        assert_eq!(waves.steps(), 33);
+        assert_eq!((fixed.steps(), book.steps()), (33, 30));
+        assert!((small().step_interval() - 2.0 / 60.0).abs() < 1e-12);
+        assert_eq!(WaveParams { stepping: Stepping::Fixed, ..small() }.step_interval(), f64::from(0.03f32));
+        let coarse = WaveParams { time_step: 0.05, ..small() };
+        assert!((coarse.step_interval() - 3.0 / 60.0).abs() < 1e-12, "0.05 s builds up in 3 frames");
     }
 
     #[test]

@@ -5,8 +5,9 @@ use serde::{Deserialize, Serialize};
 
 /// Longest time the scrub bar reaches, seconds.
 pub const SCRUB_SECONDS: f32 = 120.0;
-/// One step is the wave solver's time step (0.03 s): each click moves the water once.
-pub const STEP_SECONDS: f32 = 0.03;
+/// One step is the wave solver's step as the book takes it (every other
+/// frame at 60 Hz, 1/30 s): each click moves the water once.
+pub const STEP_SECONDS: f32 = 1.0 / 30.0;
 /// Fastest playback, animation seconds per real second.
 pub const MAX_SPEED: f32 = 4.0;
 /// Latest time a command may set: a day (the CLI's `--time` limit).

@@ -70,7 +70,7 @@ pub static EN: UiText = UiText {
     animation_pause: "Pause",
     animation_play: "Play",
     animation_step: "Step",
-    animation_step_hover: "Pause and advance one wave step (0.03 s)",
+    animation_step_hover: "Pause and advance one wave step (1/30 s, the book's rate at 60 FPS)",
     animation_reset: "Reset time",
     animation_time: "time",
     animation_speed: "speed",

@@ -70,7 +70,7 @@ pub static KO: UiText = UiText {
     animation_pause: "일시 정지",
     animation_play: "재생",
     animation_step: "한 단계",
-    animation_step_hover: "일시 정지하고 파동을 한 단계(0.03초) 진행합니다",
+    animation_step_hover: "일시 정지하고 파동을 한 단계(1/30초, 60 FPS에서 교재의 속도) 진행합니다",
     animation_reset: "시간 초기화",
     animation_time: "시간",
     animation_speed: "속도",

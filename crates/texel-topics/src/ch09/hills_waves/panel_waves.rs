@@ -26,6 +26,11 @@ pub fn ui(ui: &mut egui::Ui, state: &mut HillsWavesState, text: &BookText) {
     let [low, high] = &mut waves.disturbance_magnitude;
     row(ui, text.waves_magnitude, low, book.disturbance_magnitude[0], 0.0..=2.0);
     row(ui, text.waves_magnitude, high, book.disturbance_magnitude[1], 0.0..=2.0);
+    let mut book_stepping = waves.stepping == texel_core::waves::Stepping::Book;
+    if ui.checkbox(&mut book_stepping, text.waves_book_stepping).changed() {
+        waves.stepping =
+            if book_stepping { texel_core::waves::Stepping::Book } else { texel_core::waves::Stepping::Fixed };
+    }
     waves.sanitize();
     ui.weak(text.waves_note);
     ui.separator();

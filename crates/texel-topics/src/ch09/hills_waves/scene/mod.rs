@@ -142,8 +142,8 @@ impl HillsWavesScene {
         Ok(Self { state, world, student, grid, waves, simulated: 0, simulated_for, vertices, upload_pending: false })
     }
 
-    /// Brings the water towards `time`: one solver step per dt of simulated
-    /// time, or from the start when asked for an earlier time (scrubbing
+    /// Brings the water towards `time`: one solver step per step interval
+    /// (dt, or the book's whole frames), or from the start when asked for an earlier time (scrubbing
     /// back), another seed or other constants. `budget` caps the steps run
     /// now (`None`: all of them); a long jump ahead skips to still water
     /// [`FAST_FORWARD_SECONDS`] before `time` first.
@@ -152,7 +152,8 @@ impl HillsWavesScene {
         params.sanitize();
         let wanted = (self.state.seed, self.state.disturbances, params);
         let time = if time.is_finite() { f64::from(time.max(0.0)) } else { 0.0 };
-        let dt = f64::from(params.time_step);
+        // The book's rule steps once every whole number of 60 Hz frames (see `Stepping`).
+        let dt = params.step_interval();
         let target = ((time + 1e-6) / dt).floor() as u64;
         if target < self.simulated || self.simulated_for != wanted {
             self.restart(wanted);
@@ -166,7 +167,7 @@ impl HillsWavesScene {
         }
         let steps = (target - self.simulated).min(budget.unwrap_or(u64::MAX));
         for _ in 0..steps {
-            self.waves.update(params.time_step, self.state.disturbances);
+            self.waves.update(dt as f32, self.state.disturbances);
         }
         self.simulated += steps;
         self.waves.steps() != before
