@@ -90,6 +90,8 @@ pub struct TexelApp {
     oversized: Option<files::Oversized>,
     /// Presenting: this window is the presenter's or the audience's view (or neither).
     present: crate::present::Role,
+    /// The picture framed 4:3, as the book's 800 x 600 window (for comparing with the book).
+    book_frame: bool,
 }
 
 impl TexelApp {
@@ -176,6 +178,7 @@ impl TexelApp {
             recovered: crate::recovery::take_recovered(),
             oversized: None,
             present: Default::default(),
+            book_frame: false,
         };
         if app.recovered {
             app.message = Some(crate::i18n::ui().device_recovered.to_owned());
@@ -185,6 +188,7 @@ impl TexelApp {
         // An exercise the link opened shows its target.
         app.start_judging(&opened);
         if let Some(saved) = saved {
+            app.book_frame = saved.book_frame;
             let restore = vec![Command::SetState(saved.state), Command::Clock(ClockCommand::SetTime(saved.time))];
             if texel_model::refusals(&app.send(restore, Source::Saved)).next().is_some() {
                 app.send(vec![Command::Reset], Source::Panel);
@@ -236,6 +240,11 @@ impl TexelApp {
     /// Where the app is: what the commands from its panels, its viewport and its links made.
     pub fn model(&self) -> &Model {
         &self.model
+    }
+
+    /// The picture's size in pixels, as last drawn.
+    pub fn picture_size(&self) -> (u32, u32) {
+        self.stats.target_size
     }
 
     /// CPU ms spent in [`TexelApp::frame_ui`] since the start, and where.

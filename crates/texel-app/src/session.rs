@@ -36,6 +36,9 @@ pub struct Saved {
     pub exercise: Option<String>,
     #[serde(default)]
     pub work: Vec<String>,
+    /// The picture framed 4:3, as the book's 800 x 600 window.
+    #[serde(default)]
+    pub book_frame: bool,
 }
 
 /// Why a saved form was not used.
@@ -102,6 +105,7 @@ mod tests {
             address: "#scene=crate".into(),
             exercise: None,
             work: Vec::new(),
+            book_frame: false,
         }
     }
 

@@ -49,6 +49,7 @@ fn round_trip(model: &mut Model, what: &str) {
         address: session::address_of(&link).to_fragment(),
         exercise: None,
         work: Vec::new(),
+        book_frame: true,
     };
     let read = Saved::from_text(&saved.to_text()).unwrap_or_else(|err| panic!("{what}: the saved form: {err}"));
     // JSON text reads f64s back to the nearest value, the same f32 the state holds.

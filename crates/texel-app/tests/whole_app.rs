@@ -88,3 +88,19 @@ fn a_bad_link_opens_the_first_topic_and_the_app_keeps_running() {
     harness.run_steps(2);
     assert!(harness.state().saved().state.is_object(), "it still saves");
 }
+
+/// The 4:3 switch frames the picture as the book's 800 x 600 window, and a reload keeps it.
+#[test]
+fn the_book_frame_is_four_by_three() {
+    let mut harness = app_at("#scene=crate");
+    let (width, height) = harness.state().picture_size();
+    assert!(
+        (width as f32 / height as f32 - 4.0 / 3.0).abs() > 0.05,
+        "the window's own shape first: {width} x {height}"
+    );
+    harness.get_by_label("4:3 picture, as the book's 800 × 600 window").click();
+    harness.run_steps(3);
+    let (width, height) = harness.state().picture_size();
+    assert!((width as f32 / height as f32 - 4.0 / 3.0).abs() < 0.01, "{width} x {height}");
+    assert!(harness.state().saved().book_frame, "the saved form keeps it");
+}

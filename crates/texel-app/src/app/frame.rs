@@ -9,6 +9,9 @@ use crate::panels;
 use texel_model::{ClockCommand, Command};
 use texel_render::FrameInfo;
 
+/// The book's window, 800 x 600.
+const BOOK_FRAME_ASPECT: f32 = 800.0 / 600.0;
+
 /// When a frame's parts began and ended (seconds, [`now_seconds`]).
 struct FrameTimes {
     start: f64,
@@ -147,6 +150,10 @@ impl TexelApp {
 
     /// The picture: the scene drawn at the model's time, with the frame overlay on top.
     fn viewport_ui(&mut self, ui: &mut egui::Ui) {
+        // Presenting frames the picture as the audience's; else 4:3 when asked, as the book's window.
+        if !self.presenting() {
+            self.viewport.aspect = self.book_frame.then_some(BOOK_FRAME_ASPECT);
+        }
         let frame_info = FrameInfo { time: self.model.clock().time, interactive: true };
         let shown = egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
             self.viewport.show(

@@ -101,6 +101,7 @@ impl TexelApp {
             address: self.shown_address.clone(),
             exercise: self.model.exercise().map(|work| work.exercise().id.to_owned()),
             work: self.model.work_assignments(),
+            book_frame: self.book_frame,
         }
     }
 
@@ -133,6 +134,7 @@ mod tests {
             address: address.into(),
             exercise: None,
             work: Vec::new(),
+            book_frame: false,
         }
         .to_text()
     }

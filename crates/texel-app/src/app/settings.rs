@@ -224,6 +224,8 @@ impl TexelApp {
             ui.add(egui::TextEdit::singleline(link).desired_width(f32::INFINITY));
         }
         ui.checkbox(&mut self.overlay, text.overlay);
+        let frame = ui.checkbox(&mut self.book_frame, text.book_frame).on_hover_text(text.book_frame_hint);
+        panels::layout::mark(ui, "bookFrame", &frame);
     }
 
     /// Switches the UI's words (and, on the web, fetches the Hangul font first time).

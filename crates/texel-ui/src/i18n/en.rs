@@ -168,6 +168,8 @@ pub static EN: UiText = UiText {
     screenshot_saved: "Saved {0}",
     screenshot_failed: "The picture could not be saved: {0}",
     overlay: "Frame overlay (FPS, CPU and GPU time)",
+    book_frame: "4:3 picture, as the book's 800 × 600 window",
+    book_frame_hint: "Frames the picture as the book's demos open (800 × 600), so a screenshot compares with the book's figures; the wider window shows more at the sides.",
     overlay_not_available: "not available",
     overlay_cpu: "CPU per frame",
     overlay_gpu: "GPU per frame",

@@ -168,6 +168,8 @@ pub static KO: UiText = UiText {
     screenshot_saved: "{0} 파일을 저장했습니다",
     screenshot_failed: "그림을 저장할 수 없습니다: {0}",
     overlay: "프레임 정보 표시(FPS, CPU·GPU 시간)",
+    book_frame: "4:3 화면 (교재의 800 × 600 창처럼)",
+    book_frame_hint: "교재의 데모가 여는 창(800 × 600)처럼 화면 비율을 맞춰, 스크린샷을 교재의 그림과 비교할 수 있게 합니다. 더 넓은 창은 양옆이 더 보입니다.",
     overlay_not_available: "사용할 수 없음",
     overlay_cpu: "프레임당 CPU",
     overlay_gpu: "프레임당 GPU",

@@ -224,6 +224,8 @@ pub struct UiText {
     /// {0}: the error.
     pub screenshot_failed: &'static str,
     pub overlay: &'static str,
+    pub book_frame: &'static str,
+    pub book_frame_hint: &'static str,
     pub overlay_not_available: &'static str,
     pub overlay_cpu: &'static str,
     pub overlay_gpu: &'static str,
