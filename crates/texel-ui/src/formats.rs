@@ -44,6 +44,7 @@ pub fn bytes_ui(ui: &mut egui::Ui, text: &Catalogue, bytes: &mut [u8; 4]) {
     crate::widgets::value_row(ui, "R8G8B8A8_UINT", format!("{:?}", p.uint));
     crate::widgets::value_row(ui, "R8G8B8A8_SINT", format!("{:?}", p.sint));
     crate::widgets::value_row(ui, "R8G8B8A8_UNORM_SRGB", format!("{:.4?}", p.srgb));
+    crate::widgets::value_row(ui, "B8G8R8A8_UNORM", format!("{:.4?}", p.bgra_unorm()));
     ui.weak(text.r32_note);
     ui.monospace(format!("R32_UINT {}   R32_FLOAT {:e}", p.r32_uint, p.r32_float));
 }

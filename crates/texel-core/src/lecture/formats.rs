@@ -56,6 +56,11 @@ pub const SLIDE_FORMATS: &[FormatRow] = &[
     FormatRow { name: "R8G8B8A8_SNORM", bits_per_texel: 32.0, channels: "RGBA", channel_type: ChannelType::Snorm },
     FormatRow { name: "R8G8B8A8_SINT", bits_per_texel: 32.0, channels: "RGBA", channel_type: ChannelType::Sint },
     FormatRow { name: "R8G8B8A8_UINT", bits_per_texel: 32.0, channels: "RGBA", channel_type: ChannelType::Uint },
+    // The book's uncompressed DDS files store B, G, R, A (or X, unused) in memory order: the
+    // formats of its textures and of many back buffers.
+    FormatRow { name: "B8G8R8A8_UNORM", bits_per_texel: 32.0, channels: "BGRA", channel_type: ChannelType::Unorm },
+    FormatRow { name: "B8G8R8X8_UNORM", bits_per_texel: 32.0, channels: "BGRX", channel_type: ChannelType::Unorm },
+    FormatRow { name: "R16G16B16A16_FLOAT", bits_per_texel: 64.0, channels: "RGBA", channel_type: ChannelType::Float },
     FormatRow {
         name: "R8G8B8A8_TYPELESS",
         bits_per_texel: 32.0,
@@ -156,6 +161,13 @@ pub struct BytePattern {
 }
 
 impl BytePattern {
+    /// The four bytes read through B8G8R8A8_UNORM: the shader still gets
+    /// (R, G, B, A), taken from bytes 2, 1, 0 and 3.
+    pub fn bgra_unorm(&self) -> [f32; 4] {
+        let [b, g, r, a] = self.unorm;
+        [r, g, b, a]
+    }
+
     pub fn new(bytes: [u8; 4]) -> Self {
         let mut srgb = bytes.map(srgb8);
         srgb[3] = unorm8(bytes[3]);
@@ -203,6 +215,7 @@ mod tests {
         assert_eq!(p.srgb[3], p.unorm[3], "alpha is linear in _SRGB formats");
         assert_eq!(p.r32_uint, 0x40ff_8000);
         assert_eq!(p.r32_float, f32::from_bits(0x40ff_8000));
+        assert_eq!(p.bgra_unorm(), [1.0, unorm8(0x80), 0.0, unorm8(0x40)], "B8G8R8A8: red is the third byte");
     }
 
     #[test]
