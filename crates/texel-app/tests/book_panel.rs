@@ -77,7 +77,14 @@ fn waves_constants_and_the_box_presets() {
     for name in [text().waves_speed, text().waves_damping, text().waves_dt, text().waves_interval] {
         harness.get_by_label(name);
     }
-    harness.get_by_label_contains("runs 10 % slow");
+    harness.get_by_label_contains("30 steps a second");
+    // The book's stepping is on; the switch takes the fixed step.
+    harness.get_by_label(text().waves_book_stepping).click();
+    harness.run();
+    assert_eq!(harness.state().waves.stepping, texel_core::waves::Stepping::Fixed);
+    harness.get_by_label(text().waves_book_stepping).click();
+    harness.run();
+    assert_eq!(harness.state().waves.stepping, texel_core::waves::Stepping::Book);
     harness.get_by_label(text().box_book).click();
     harness.run();
     assert_eq!(harness.state().box_position, [3.0, 2.0, -9.0]);
@@ -89,4 +96,21 @@ fn waves_constants_and_the_box_presets() {
     let mut state = harness.state().clone();
     state.sanitize();
     assert_eq!(&state, harness.state());
+}
+
+/// The camera section's switch: the book demo's zoom by default, the smooth zoom a click away.
+#[test]
+fn the_camera_feel_switch() {
+    use texel_core::camera::{Feel, OrbitCamera};
+    let mut harness = Harness::new_ui_state(
+        |ui, camera: &mut OrbitCamera| texel_app::panels::camera::ui(ui, camera, &OrbitCamera::default()),
+        OrbitCamera::default(),
+    );
+    harness.run();
+    assert_eq!(harness.state().feel, Feel::Book);
+    let label = texel_app::i18n::fill(texel_app::i18n::ui().camera_book_feel, &[&0.05f32]);
+    harness.get_by_label(&label).click();
+    harness.run();
+    assert_eq!(harness.state().feel, Feel::Smooth);
+    harness.get_by_label_contains("jumps out to 5 on its first zoom");
 }

@@ -78,7 +78,8 @@ impl WaveParams {
         let dt = f64::from(self.time_step);
         match self.stepping {
             Stepping::Fixed => dt,
-            Stepping::Book => ((dt / BOOK_FRAME_SECONDS) - 1e-9).ceil().max(1.0) * BOOK_FRAME_SECONDS,
+            // Within f32 rounding of a whole frame count (0.05 s is 3 frames, not 4).
+            Stepping::Book => ((dt / BOOK_FRAME_SECONDS) - 1e-6).ceil().max(1.0) * BOOK_FRAME_SECONDS,
         }
     }
 
@@ -369,9 +370,10 @@ mod tests {
     #[test]
     fn skipping_draws_the_same_disturbances_as_simulating() {
         let (mut full, mut skipped) = (Waves::new(small(), 4), Waves::new(small(), 4));
-        // 1010 steps are 30.3 s: 121 disturbances, with no boundary within rounding.
+        // 1010 steps of the book's 1/30 s are 33.67 s: 134 disturbances, with no boundary within rounding.
+        let interval = small().step_interval() as f32;
         for _ in 0..1010 {
-            full.update(0.03, true);
+            full.update(interval, true);
         }
         skipped.skip(1010, true);
         assert_eq!(skipped.steps(), full.steps());

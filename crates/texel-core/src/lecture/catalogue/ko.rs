@@ -134,7 +134,7 @@ mod tests {
             colour_space_title, colour_book, colour_srgb, split_view, colour_why, colour_book_note, mips_title,
             mips_full, mips_one, mips_why, materials_title, book_value, reset, ambient, lens_title, fov, near,
             far, crate_sampler_note, follows_book, follows_slide, waves_title, waves_speed, waves_damping,
-            waves_dt, waves_interval, waves_magnitude, waves_note, box_slide, box_book, box_note, layout_title,
+            waves_dt, waves_interval, waves_magnitude, waves_note, waves_book_stepping, box_slide, box_book, box_note, layout_title,
             layout_book, layout_stand, layout_note, camera_first_person, camera_orbit, first_person_help,
             reflections,
         } skip {});
