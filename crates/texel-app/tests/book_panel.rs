@@ -103,7 +103,7 @@ fn waves_constants_and_the_box_presets() {
 fn the_camera_feel_switch() {
     use texel_core::camera::{Feel, OrbitCamera};
     let mut harness = Harness::new_ui_state(
-        |ui, camera: &mut OrbitCamera| texel_app::panels::camera::ui(ui, camera, &OrbitCamera::default()),
+        |ui, camera: &mut OrbitCamera| panels::camera::ui(ui, camera, &OrbitCamera::default()),
         OrbitCamera::default(),
     );
     harness.run();
