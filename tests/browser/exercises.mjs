@@ -162,9 +162,20 @@ export async function checkTargetExercise(config, tools, baseUrl) {
     const { page } = await tools.openApp(context, `${baseUrl}#exercise=address-modes`, consoleErrors);
     await page.waitForFunction(() => window.texelExercise?.id === 'address-modes', null, { timeout: 10_000 })
       .catch(() => problems.push('the link did not open exercise 9.1'));
-    const target = await page.waitForFunction(() => window.texelLayout?.controls?.exerciseTarget, null,
-      { timeout: 30_000 }).then(() => true, () => false);
+    // The target picture comes once the GPU has drawn it; it may be below the panel's fold (scrolled to, as a user would).
+    let target = false;
+    for (const deadline = Date.now() + 40_000; !target && Date.now() < deadline;) {
+      target = await find(page, 'exerciseTarget').then(() => true, () => false);
+      if (!target) await page.waitForTimeout(1000);
+    }
     if (!target) problems.push('no target picture is shown');
+    // Back to the panel's top: the buttons below are found by scrolling down again.
+    const settings = await page.evaluate(() => window.texelLayout?.settings);
+    if (settings) {
+      await page.mouse.move(settings[0] + settings[2] / 2, settings[1] + settings[3] / 2);
+      await page.mouse.wheel(0, -5000);
+      await page.waitForTimeout(300);
+    }
     const checkAndWait = async () => {
       await press(page, 'exerciseCheck');
       await page.waitForFunction(() => window.texelExercise?.verdict != null && !window.texelExercise?.checking, null,
