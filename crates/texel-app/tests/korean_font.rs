@@ -109,38 +109,23 @@ fn assert_drawn(what: &str, text: &str, fonts: &[Font]) {
     }
 }
 
-/// Everything the Korean catalogues say, as one string (the lecture
+/// Everything `language`'s catalogues say, as one string (the lecture
 /// catalogue's `{:?}` includes its book, sampler, inspector and DDS texts;
 /// each topic's words, its lessons' words and their presenter notes follow).
-fn korean_strings() -> String {
+fn catalogue_strings(language: Language) -> String {
     let topics: String = texel_topics::TOPICS
         .iter()
-        .map(|t| {
-            format!(
-                "{:?}{:?}{:?}",
-                t.words(Language::Ko).all,
-                t.lesson_words(Language::Ko),
-                t.lesson_notes(Language::Ko)
-            )
-        })
+        .map(|t| format!("{:?}{:?}{:?}", t.words(language).all, t.lesson_words(language), t.lesson_notes(language)))
         .collect();
-    format!("{:?}{:?}{topics}", texel_app::i18n::ko::KO, texel_core::lecture::catalogue::KO)
+    format!("{:?}{:?}{topics}", texel_app::i18n::text_of(language), language.catalogue())
 }
 
-/// Everything the English catalogues say, as one string (as `korean_strings`).
+fn korean_strings() -> String {
+    catalogue_strings(Language::Ko)
+}
+
 fn english_strings() -> String {
-    let topics: String = texel_topics::TOPICS
-        .iter()
-        .map(|t| {
-            format!(
-                "{:?}{:?}{:?}",
-                t.words(Language::En).all,
-                t.lesson_words(Language::En),
-                t.lesson_notes(Language::En)
-            )
-        })
-        .collect();
-    format!("{:?}{:?}{topics}", texel_app::i18n::EN, texel_core::lecture::catalogue::EN)
+    catalogue_strings(Language::En)
 }
 
 fn ks_x_1001_hangul() -> Vec<char> {

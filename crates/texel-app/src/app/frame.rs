@@ -67,8 +67,7 @@ impl TexelApp {
     /// P starts presenting (with no text field taking the keys).
     fn present_key(&mut self, ctx: &egui::Context) {
         if !self.presenting() && !ctx.egui_wants_keyboard_input() && ctx.input(|i| i.key_pressed(egui::Key::P)) {
-            self.start_presenting(crate::present::now_ms());
-            self.open_audience();
+            self.begin_presenting();
         }
     }
 

@@ -55,6 +55,12 @@ impl TexelApp {
         self.present = Role::Presenter(presenting);
     }
 
+    /// Present (the button, `P`): this window the presenter's, the audience view opened.
+    pub(crate) fn begin_presenting(&mut self) {
+        self.start_presenting(present::now_ms());
+        self.open_audience();
+    }
+
     /// Opens the audience page (web; natively its window is part of the app).
     pub(crate) fn open_audience(&mut self) {
         #[cfg(target_arch = "wasm32")]
@@ -200,7 +206,7 @@ impl TexelApp {
             presenting.sent_at = now;
         }
         #[cfg(not(target_arch = "wasm32"))]
-        self.native_audience(ctx, &mut presenting);
+        let closed = self.native_audience(ctx, &mut presenting);
         #[cfg(target_arch = "wasm32")]
         {
             let _ = ctx;
@@ -217,13 +223,18 @@ impl TexelApp {
             crate::platform::web::report::report_present(Some(report.to_string()));
         }
         self.present = Role::Presenter(presenting);
+        #[cfg(not(target_arch = "wasm32"))]
+        if closed {
+            self.stop_presenting();
+        }
     }
 
     /// Natively: the audience window, a second egui viewport of this app,
-    /// drawing the scene again at its own size; its keys are the remote's too.
+    /// drawing the scene again at its own size; its keys are the remote's
+    /// too. Returns whether the user closed it (presenting then stops).
     #[cfg(not(target_arch = "wasm32"))]
-    fn native_audience(&mut self, ctx: &egui::Context, presenting: &mut Presenting) {
-        let Some(mut viewport) = presenting.audience.take() else { return };
+    fn native_audience(&mut self, ctx: &egui::Context, presenting: &mut Presenting) -> bool {
+        let Some(mut viewport) = presenting.audience.take() else { return false };
         let builder = egui::ViewportBuilder::default()
             .with_title(crate::i18n::ui().audience_window_title)
             .with_inner_size([1280.0, 720.0])
@@ -257,12 +268,7 @@ impl TexelApp {
                 self.clicker(presenting, clicker);
             }
         }
-        if closed {
-            presenting.audience = None;
-            self.present = Role::Alone;
-            self.viewport.aspect = None;
-            self.viewport.arrows_walk = true;
-        }
+        closed
     }
 
     /// This window is the audience's: start listening and say hello.

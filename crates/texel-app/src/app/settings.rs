@@ -216,8 +216,7 @@ impl TexelApp {
             let present = ui.button(text.present).on_hover_text(text.present_hint);
             panels::layout::mark(ui, "present", &present);
             if present.clicked() {
-                self.start_presenting(crate::present::now_ms());
-                self.open_audience();
+                self.begin_presenting();
             }
         }
         if let Some(link) = &mut self.copied_link {

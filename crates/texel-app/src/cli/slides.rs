@@ -160,6 +160,8 @@ fn index_text(slides: &[Slide], args: &SlidesArgs) -> String {
 struct SlidePainter {
     ctx: egui::Context,
     renderer: egui_wgpu::Renderer,
+    /// Only on devices that cannot view the sRGB target as UNORM (as the viewport's).
+    blit: Option<texel_render::target::DisplayBlit>,
 }
 
 impl SlidePainter {
@@ -168,7 +170,10 @@ impl SlidePainter {
         ctx.set_fonts(crate::fonts::native_definitions(korean));
         let options = egui_wgpu::RendererOptions { dithering: false, ..Default::default() };
         let renderer = egui_wgpu::Renderer::new(&gpu.device, SLIDE_FORMAT, options);
-        Self { ctx, renderer }
+        let blit = (!gpu.caps.view_formats).then(|| texel_render::target::DisplayBlit::new(gpu));
+        // One pixel a point: the stage is laid out in the slide's own pixels.
+        ctx.set_pixels_per_point(1.0);
+        Self { ctx, renderer, blit }
     }
 
     /// The stage of `model` at `width` x `height` pixels, as RGBA8 rows.
@@ -180,17 +185,15 @@ impl SlidePainter {
         (width, height): (u32, u32),
     ) -> anyhow::Result<Vec<u8>> {
         let (picture_width, picture_height) = stage_view::picture_size(width, height);
-        let blit = (!gpu.caps.view_formats).then(|| texel_render::target::DisplayBlit::new(gpu));
-        let target = RenderTarget::new(gpu, picture_width, picture_height, blit.as_ref())?;
+        let target = RenderTarget::new(gpu, picture_width, picture_height, self.blit.as_ref())?;
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
         scene.render(gpu, &mut encoder, &target, FrameInfo { time: model.clock().time, interactive: false });
-        target.update_display(&mut encoder, blit.as_ref());
+        target.update_display(&mut encoder, self.blit.as_ref());
         gpu.queue.submit([encoder.finish()]);
         let picture =
             self.renderer.register_native_texture(&gpu.device, target.display_view(), wgpu::FilterMode::Nearest);
         let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(width as f32, height as f32));
         let input = egui::RawInput { screen_rect: Some(screen), ..Default::default() };
-        input_pixels_per_point(&self.ctx);
         let caption = Caption::of(model);
         let marks = Marks { inspect: model.inspected(), ..Marks::default() };
         let mut output = self.ctx.run_ui(input, |ui| {
@@ -240,12 +243,5 @@ impl SlidePainter {
         self.renderer.free_texture(&picture);
         output.textures_delta.clear();
         Ok(pixels)
-    }
-}
-
-/// Slides are drawn one pixel per point.
-fn input_pixels_per_point(ctx: &egui::Context) {
-    if ctx.pixels_per_point() != 1.0 {
-        ctx.set_pixels_per_point(1.0);
     }
 }

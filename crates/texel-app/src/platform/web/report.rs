@@ -192,18 +192,7 @@ pub fn report_exercise(json: Option<String>) {
     thread_local! {
         static LAST: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
     }
-    let changed = LAST.with(|last| {
-        let changed = *last.borrow() != json;
-        if changed {
-            last.borrow_mut().clone_from(&json);
-        }
-        changed
-    });
-    if !changed {
-        return;
-    }
-    let value = json.and_then(|text| js_sys::JSON::parse(&text).ok()).unwrap_or(JsValue::NULL);
-    super::set_on_window("texelExercise", &value);
+    LAST.with(|last| set_json_on_change(last, "texelExercise", json));
 }
 
 /// Where a presentation is, as `window.texelPresent` (JSON the app made:
@@ -212,15 +201,15 @@ pub fn report_present(json: Option<String>) {
     thread_local! {
         static LAST: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
     }
-    let changed = LAST.with(|last| {
-        let changed = *last.borrow() != json;
-        if changed {
-            last.borrow_mut().clone_from(&json);
-        }
-        changed
-    });
-    if changed {
-        let value = json.and_then(|text| js_sys::JSON::parse(&text).ok()).unwrap_or(JsValue::NULL);
-        super::set_on_window("texelPresent", &value);
+    LAST.with(|last| set_json_on_change(last, "texelPresent", json));
+}
+
+/// `window[key]` = the parsed `json` (null for none), only when it differs from `last`.
+fn set_json_on_change(last: &std::cell::RefCell<Option<String>>, key: &str, json: Option<String>) {
+    if *last.borrow() == json {
+        return;
     }
+    last.borrow_mut().clone_from(&json);
+    let value = json.and_then(|text| js_sys::JSON::parse(&text).ok()).unwrap_or(JsValue::NULL);
+    super::set_on_window(key, &value);
 }
