@@ -260,6 +260,14 @@ fn the_d3d12_code_compiles_and_means_what_the_state_says() {
             units.push(("the vertex with TangentU".to_owned(), unit));
         }
     }
+    // Chapter 9's vertex: its static_asserts check TexC's offset (24) and the stride (32) when it compiles.
+    let (cpp_layout, hlsl_layout) = texel_core::lecture::code_path::texcoord_input_layout();
+    assert!(cpp_layout.text().contains("DXGI_FORMAT_R32G32_FLOAT, 0, 24,"), "{}", cpp_layout.text());
+    for listing in [cpp_layout, hlsl_layout] {
+        for unit in d3d12::units(&listing) {
+            units.push(("the vertex with TexC".to_owned(), unit));
+        }
+    }
     assert!(problems.is_empty(), "{} problems:\n{}", problems.len(), problems.join("\n"));
     let (counts, failures) = toolchain.compile(units);
     eprintln!(

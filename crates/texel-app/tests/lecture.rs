@@ -168,7 +168,7 @@ fn lessons_open_the_inspector_on_a_pixel_that_shows_their_point() {
     let gpu = texel_render::testing::gpu("the lesson test");
     let with_inspector: Vec<_> = lessons().iter().filter(|lesson| lesson.inspect.is_some()).collect();
     let ids: Vec<_> = with_inspector.iter().map(|lesson| lesson.id).collect();
-    assert_eq!(ids, ["magnification", "minification", "anisotropic-filtering", "address-modes"]);
+    assert_eq!(ids, ["magnification", "minification", "anisotropic-filtering", "address-modes", "sampler-heap"]);
     for lesson in with_inspector {
         let [fx, fy] = lesson.inspect.unwrap_or_default();
         for size in [(1280u32, 720u32), (960, 720), (800, 900)] {

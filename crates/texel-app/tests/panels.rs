@@ -311,3 +311,24 @@ fn normal_compression_round_trips_an_edited_normal() {
     harness.get_by_label("(127.50, 127.50, 255.00) -> (128, 128, 255)");
     harness.get_by_label_contains("(0.0039, 0.0039, 1.0000)");
 }
+
+/// The tangent-to-world example: the decoded texel, and the transpose of
+/// TBN taking the world-space normal back to it, for any turn of the wall.
+#[test]
+fn tbn_example_takes_the_texel_to_world_space_and_back() {
+    use texel_app::panels::normal_lesson::{TbnInput, tbn_ui};
+    let text = texel_app::lecture_text();
+    let mut harness = Harness::new_ui_state(
+        move |ui, input: &mut TbnInput| tbn_ui(ui, text, input),
+        TbnInput { yaw_degrees: 0.0, stored: [128, 128, 255] },
+    );
+    harness.run();
+    // Unturned: TangentW = T = +x, B = cross(N, T) = -y, N = -z.
+    assert_eq!(harness.query_all_by_label("(1.0000, 0.0000, 0.0000)").count(), 2);
+    harness.get_by_label("(0.0000, -1.0000, 0.0000)");
+    // normalT and mul(TBN, bumpedNormalW) are the same row.
+    assert_eq!(harness.query_all_by_label("(0.0039, 0.0039, 1.0000)").count(), 2);
+    *harness.state_mut() = TbnInput { yaw_degrees: 30.0, stored: [200, 128, 220] };
+    harness.run();
+    assert_eq!(harness.query_all_by_label("(0.5686, 0.0039, 0.7255)").count(), 2);
+}

@@ -94,11 +94,14 @@ fn the_presenter_steps_through_the_lecture_with_its_notes() {
     let next = texel_topics::lesson::text(lessons[10].id, Language::En).expect("words").title;
     harness.get_by_label(&format!("Lesson 11: {next}"));
 
-    // I puts the inspector on at the lesson's point (or the centre) and takes it off.
+    // I puts the inspector on at the lesson's point (or the centre) and takes it off
+    // (a lesson that opens with it on, as lesson 10 may, starts from on).
+    let inspecting = |harness: &Harness<'_, TexelApp>| harness.state().stage().expect("presenting").inspect.is_some();
+    let before = inspecting(&harness);
     press(&mut harness, egui::Key::I);
-    assert!(harness.state().stage().expect("presenting").inspect.is_some());
+    assert_ne!(inspecting(&harness), before, "I toggles the inspector");
     press(&mut harness, egui::Key::I);
-    assert!(harness.state().stage().expect("presenting").inspect.is_none());
+    assert_eq!(inspecting(&harness), before, "and back");
 
     harness.get_by_label("Stop presenting").click();
     harness.run_steps(2);

@@ -20,6 +20,10 @@ pub enum LessonExtra {
     NormalCompression,
     /// The vertex with TangentU in the input layout (C++ and wgpu).
     TangentInputLayout,
+    /// Chapter 9's vertex with TexC in the input layout (C++, HLSL and wgpu).
+    TexCoordInputLayout,
+    /// One normal-map texel taken to world space through TBN and back by its transpose, with every number.
+    TangentToWorld,
 }
 
 /// One lesson: its place in the slides, the topic it opens, the

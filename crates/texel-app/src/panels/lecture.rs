@@ -14,11 +14,13 @@ pub struct LecturePanel {
     pub bytes: [u8; 4],
     /// The normal the compression example stores and decodes.
     pub normal: [f32; 3],
+    /// The tangent-to-world example's wall turn and texel.
+    pub tbn: normal_lesson::TbnInput,
 }
 
 impl LecturePanel {
     pub fn new() -> Self {
-        Self { bytes: [0x00, 0x80, 0xff, 0x40], normal: [0.3, -0.2, 0.93], ..Self::default() }
+        Self { bytes: [0x00, 0x80, 0xff, 0x40], normal: [0.3, -0.2, 0.93], tbn: normal_lesson::TbnInput::default(), ..Self::default() }
     }
 
     /// The lecture panel for lesson `current` (an index into
@@ -89,6 +91,14 @@ impl LecturePanel {
             LessonExtra::TangentInputLayout => {
                 ui.separator();
                 normal_lesson::input_layout_ui(ui, text);
+            }
+            LessonExtra::TexCoordInputLayout => {
+                ui.separator();
+                normal_lesson::texcoord_layout_ui(ui, text);
+            }
+            LessonExtra::TangentToWorld => {
+                ui.separator();
+                normal_lesson::tbn_ui(ui, text, &mut self.tbn);
             }
         }
         action

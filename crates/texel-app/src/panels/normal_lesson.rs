@@ -1,6 +1,8 @@
-//! The normal-mapping lessons' extras: a normal the student edits, stored
-//! as bytes f(x) = 255 (0.5 x + 0.5) and decoded back; and the vertex with
-//! TangentU in the book's input layout beside the wgpu vertex layout here.
+//! The vertex lessons' extras: a normal the student edits, stored as bytes
+//! f(x) = 255 (0.5 x + 0.5) and decoded back; the vertex with TexC
+//! (chapter 9) and with TangentU (normal mapping) in the book's input
+//! layout beside the wgpu vertex layout here; and one texel taken from
+//! tangent space to world space and back (`texel_core::lecture::tbn`).
 
 use glam::Vec3;
 use texel_core::lecture::catalogue::Catalogue;
@@ -17,6 +19,56 @@ wgpu::VertexBufferLayout {\n\
 fn code(ui: &mut egui::Ui, text: &str) {
     let mut shown = text;
     ui.add(egui::TextEdit::multiline(&mut shown).code_editor().desired_rows(2).desired_width(f32::INFINITY));
+}
+
+pub fn texcoord_layout_ui(ui: &mut egui::Ui, text: &Catalogue) {
+    ui.strong(text.texc_layout_title);
+    let (cpp, hlsl) = texel_core::lecture::code_path::texcoord_input_layout();
+    code(ui, &format!("{}\n{}", cpp.text(), hlsl.text()));
+    ui.label(text.texc_layout_here);
+    code(ui, WGPU_LAYOUT);
+}
+
+/// What the tangent-to-world example starts from (the student edits both).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TbnInput {
+    pub yaw_degrees: f32,
+    pub stored: [u8; 3],
+}
+
+impl Default for TbnInput {
+    fn default() -> Self {
+        Self { yaw_degrees: 30.0, stored: [200, 128, 220] }
+    }
+}
+
+fn vector(v: Vec3) -> String {
+    format!("({:.4}, {:.4}, {:.4})", v.x, v.y, v.z)
+}
+
+pub fn tbn_ui(ui: &mut egui::Ui, text: &Catalogue, input: &mut TbnInput) {
+    use super::value_row;
+    ui.strong(text.tbn_title);
+    ui.horizontal_wrapped(|ui| {
+        let label = ui.label(text.tbn_yaw);
+        ui.add(egui::DragValue::new(&mut input.yaw_degrees).range(-180.0..=180.0).speed(1.0).max_decimals(1))
+            .labelled_by(label.id);
+    });
+    ui.horizontal_wrapped(|ui| {
+        let label = ui.label(text.tbn_stored);
+        for value in &mut input.stored {
+            ui.add(egui::DragValue::new(value).range(0..=255)).labelled_by(label.id);
+        }
+    });
+    let e = texel_core::lecture::tbn::example(input.yaw_degrees, input.stored);
+    value_row(ui, text.tbn_normal_w, vector(e.normal_w));
+    value_row(ui, text.tbn_tangent_w, vector(e.tangent_w));
+    value_row(ui, text.tbn_t, vector(e.t));
+    value_row(ui, text.tbn_b, vector(e.b));
+    value_row(ui, text.tbn_normal_t, vector(e.normal_t));
+    value_row(ui, text.tbn_bumped, vector(e.bumped_w));
+    value_row(ui, text.tbn_back, vector(e.back_t));
+    ui.weak(text.tbn_note);
 }
 
 pub fn input_layout_ui(ui: &mut egui::Ui, text: &Catalogue) {

@@ -114,6 +114,7 @@ struct VertexIn
 };
 #endif
 
+#ifndef TEXEL_HAS_VertexOut
 struct VertexOut
 {
     float4 PosH    : SV_POSITION;
@@ -124,5 +125,6 @@ struct VertexOut
 #endif
     float2 TexC    : TEXCOORD;
 };
+#endif
 
 // ---- the listing ----

@@ -9,4 +9,5 @@ pub mod catalogue;
 pub mod code_path;
 pub mod formats;
 pub mod magnification;
+pub mod tbn;
 pub mod transform_code;

@@ -20,6 +20,7 @@
 
 mod chapter9;
 pub mod check;
+mod input_layout;
 mod common;
 pub mod normal_map;
 pub mod sampler;
@@ -32,6 +33,7 @@ use crate::words::code_text::CodeText;
 use std::fmt::Write as _;
 
 pub use common::{LegacyFormat, back_buffer_step, code_format, legacy_format, variable};
+pub use input_layout::{TEXC_OFFSET, VERTEX_SIZE, texcoord_input_layout};
 
 /// The book's demo a listing goes into (its app class and shaders).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -9,7 +9,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         inspect: Some([0.35, 0.3]),
         ..lesson(
-            9,
+            10,
             "address-modes",
             super::ID,
             &[],
@@ -18,6 +18,17 @@ pub static LESSONS: &[Lesson] = &[
                 &["sampler.address_u=border", "sampler.address_v=border"],
                 &["layout=five_up"],
             ],
+        )
+    },
+    // A BORDER sampler: black fits a static sampler, blue needs the sampler heap, white fits again.
+    Lesson {
+        inspect: Some([0.35, 0.3]),
+        ..lesson(
+            12,
+            "sampler-heap",
+            super::ID,
+            &["sampler.address_u=border", "sampler.address_v=border", "sampler.border_color=[0,0,0,1]"],
+            &[&["sampler.border_color=[0,0,1,1]"], &["sampler.border_color=[1,1,1,1]"]],
         )
     },
 ];

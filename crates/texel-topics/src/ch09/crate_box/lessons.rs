@@ -5,10 +5,10 @@
 use crate::lesson::{Lesson, lesson};
 
 pub static LESSONS: &[Lesson] = &[
-    lesson(4, "srv-descriptor-heap", super::ID, &[], &[&["sampler.filter=MIN_MAG_MIP_LINEAR"]]),
-    lesson(5, "binding-to-the-pipeline", super::ID, &[], &[&["texture_transforms.objects.box.scale=[2,2]"]]),
+    lesson(5, "srv-descriptor-heap", super::ID, &[], &[&["sampler.filter=MIN_MAG_MIP_LINEAR"]]),
+    lesson(6, "binding-to-the-pipeline", super::ID, &[], &[&["texture_transforms.objects.box.scale=[2,2]"]]),
     lesson(
-        10,
+        11,
         "static-samplers",
         super::ID,
         &["camera.radius=1.2", "camera.phi=1.5708", "camera.theta=4.7124"],
@@ -18,15 +18,15 @@ pub static LESSONS: &[Lesson] = &[
         ],
     ),
     lesson(
-        11,
+        13,
         "sampling-in-a-shader",
         super::ID,
         &[],
         &[&["sampler.mip_lod_bias=3"], &["sampler.max_lod=0", "camera.radius=6"]],
     ),
-    lesson(12, "crate-demo", super::ID, &[], &[&["light_strengths.0=0.1"], &["camera.radius=1.5"]]),
+    lesson(14, "crate-demo", super::ID, &[], &[&["light_strengths.0=0.1"], &["camera.radius=1.5"]]),
     lesson(
-        13,
+        16,
         "texture-transforms",
         super::ID,
         &["texture_transforms.objects.box.scale=[3,3]"],

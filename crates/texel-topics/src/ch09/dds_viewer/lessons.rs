@@ -9,5 +9,5 @@ pub static LESSONS: &[Lesson] = &[
         extra: LessonExtra::Formats,
         ..lesson(1, "textures-and-formats", super::ID, &[], &[&["channels=[true,false,false,false]"], &["mip=4"]])
     },
-    lesson(3, "creating-and-loading", super::ID, &[], &[&["mip=3", "zoom=8"], &["channels=[false,false,false,true]"]]),
+    lesson(4, "creating-and-loading", super::ID, &[], &[&["mip=3", "zoom=8"], &["channels=[false,false,false,true]"]]),
 ];

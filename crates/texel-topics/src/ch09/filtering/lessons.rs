@@ -10,7 +10,7 @@ pub static LESSONS: &[Lesson] = &[
         // A pixel of the magnified close-up in the corner.
         inspect: Some([0.9, 0.85]),
         ..lesson(
-            6,
+            7,
             "magnification",
             super::ID,
             &[],
@@ -21,7 +21,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         inspect: Some([0.4, 0.47]),
         ..lesson(
-            7,
+            8,
             "minification",
             super::ID,
             &["texture=coloured_mips", "sampler.filter=MIN_MAG_MIP_LINEAR"],
@@ -31,7 +31,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         inspect: Some([0.4, 0.47]),
         ..lesson(
-            8,
+            9,
             "anisotropic-filtering",
             super::ID,
             &["sampler.filter=ANISOTROPIC", "sampler.max_anisotropy=16"],

@@ -6,6 +6,7 @@
 mod state;
 pub use state::*;
 pub mod exercises;
+pub mod lessons;
 pub mod words;
 
 #[cfg(feature = "ui")]
@@ -17,6 +18,7 @@ crate::topic::topic_parts! {
     id: "shapes",
     folder: "ch09/shapes",
     state: ShapesState,
+    lessons: lessons::LESSONS,
     exercises: exercises::EXERCISES,
     panel: panel::PANEL,
 }

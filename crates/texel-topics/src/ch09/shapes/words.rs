@@ -4,6 +4,7 @@
 //! D3D12 and HLSL identifiers stay as they are in every language.
 
 use crate::exercise::ExerciseText;
+use crate::lesson::{LessonNotes, LessonText, Note};
 use texel_core::words::language::Language;
 
 #[derive(Debug)]
@@ -82,4 +83,82 @@ pub fn of(language: Language) -> &'static Words {
 #[cfg(feature = "ui")]
 pub fn ui() -> &'static Words {
     of(texel_ui::i18n::language())
+}
+
+/// The words of `lessons.rs`, lesson for lesson.
+pub static LESSONS_EN: &[LessonText] = &[LessonText {
+    id: "render-items",
+    title: "A texture per render item",
+    explanation: "In TexColumns each render item points at a material (ri->Mat), and each material names its texture's slot in the SRV heap, DiffuseSrvHeapIndex (bricks0 0, stone0 1, tile0 2). Before each draw, DrawRenderItems offsets the heap's GPU handle by that index and binds it with SetGraphicsRootDescriptorTable, so one shader and one root signature draw every item with its own texture. The sample is multiplied by the material's DiffuseAlbedo, which TexColumns sets to white so the texture shows as it is.",
+    formula: "tex.Offset(ri->Mat->DiffuseSrvHeapIndex, mCbvSrvDescriptorSize);  cmdList->SetGraphicsRootDescriptorTable(0, tex);",
+    tries: &[
+        "Point the box at bricks0's material: its draw now binds heap slot 0, and the box shows bricks.",
+        "Give the materials chapter 8's colours (ForestGreen, LightSteelBlue, LightGray): they multiply the textures and tint them, which is why TexColumns sets DiffuseAlbedo to white.",
+    ],
+}];
+
+/// The words of `lessons.rs`, lesson for lesson.
+pub static LESSONS_KO: &[LessonText] = &[LessonText {
+    id: "render-items",
+    title: "렌더 항목마다 텍스처 하나",
+    explanation: "TexColumns에서 렌더 항목은 각자 재질을 가리키고(ri->Mat), 재질은 자기 텍스처가 SRV 힙의 몇 번 슬롯에 있는지 DiffuseSrvHeapIndex로 밝힙니다(bricks0 0, stone0 1, tile0 2). DrawRenderItems는 그리기 직전에 힙의 GPU 핸들을 그 인덱스만큼 옮겨 SetGraphicsRootDescriptorTable로 바인딩하므로, 셰이더 하나와 루트 서명 하나로 모든 렌더 항목을 각자의 텍스처로 그립니다. 샘플에는 재질의 DiffuseAlbedo가 곱해지는데, TexColumns는 텍스처가 그대로 보이도록 이 값을 흰색으로 둡니다.",
+    formula: "tex.Offset(ri->Mat->DiffuseSrvHeapIndex, mCbvSrvDescriptorSize);  cmdList->SetGraphicsRootDescriptorTable(0, tex);",
+    tries: &[
+        "상자가 bricks0의 재질을 가리키게 해 보세요: 이제 상자를 그릴 때 힙 슬롯 0이 바인딩되어 상자에 벽돌이 보입니다.",
+        "재질에 8장의 색(ForestGreen, LightSteelBlue, LightGray)을 줘 보세요: 이 색이 텍스처에 곱해져 색조가 생깁니다. 그래서 TexColumns는 DiffuseAlbedo를 흰색으로 둡니다.",
+    ],
+}];
+
+/// The lessons' words in `language`.
+pub fn lessons(language: Language) -> &'static [LessonText] {
+    match language {
+        Language::En => LESSONS_EN,
+        Language::Ko => LESSONS_KO,
+    }
+}
+
+/// The presenter's notes, lesson for lesson.
+pub static NOTES_EN: &[LessonNotes] = &[LessonNotes {
+    id: "render-items",
+    steps: &[
+        Note {
+            shows: "TexColumns: the floor with tile0 tiled 8 × 8, the box and the spheres with stone0, the columns with bricks0, each texture from its own slot of one SRV heap.",
+            point_at: "Point at the code panel's DrawRenderItems: tex.Offset(ri->Mat->DiffuseSrvHeapIndex, ...) picks the slot item by item.",
+        },
+        Note {
+            shows: "The box draws with bricks0's material now: the same mesh and shader, but its table points at heap slot 0.",
+            point_at: "Point at the box and at a column: they read the same SRV now. Nothing in the heap changed, only the item's material.",
+        },
+        Note {
+            shows: "Chapter 8's colours multiply the textures: green bricks, blue-grey stone, grey tiles.",
+            point_at: "Point at the columns: the colour is texture × DiffuseAlbedo; with white (1, 1, 1, 1) the texture shows as it is.",
+        },
+    ],
+}];
+
+/// The presenter's notes, lesson for lesson.
+pub static NOTES_KO: &[LessonNotes] = &[LessonNotes {
+    id: "render-items",
+    steps: &[
+        Note {
+            shows: "TexColumns입니다: 바닥에는 tile0이 8 × 8번 반복되고, 상자와 구에는 stone0, 기둥에는 bricks0이 입혀집니다. 각 텍스처는 SRV 힙 하나의 서로 다른 슬롯에서 옵니다.",
+            point_at: "코드 패널의 DrawRenderItems를 가리키세요: tex.Offset(ri->Mat->DiffuseSrvHeapIndex, ...)가 렌더 항목마다 슬롯을 고릅니다.",
+        },
+        Note {
+            shows: "이제 상자를 bricks0의 재질로 그립니다: 메시와 셰이더는 같고, 테이블만 힙 슬롯 0을 가리킵니다.",
+            point_at: "상자와 기둥을 가리키세요: 이제 같은 SRV를 읽습니다. 힙은 그대로이고 렌더 항목의 재질만 바뀌었습니다.",
+        },
+        Note {
+            shows: "8장의 색이 텍스처에 곱해집니다: 초록 벽돌, 푸르스름한 회색 돌, 회색 타일.",
+            point_at: "기둥을 가리키세요: 색은 텍스처 × DiffuseAlbedo입니다. 흰색(1, 1, 1, 1)이면 텍스처가 그대로 보입니다.",
+        },
+    ],
+}];
+
+/// The presenter's notes in `language`.
+pub fn notes(language: Language) -> &'static [LessonNotes] {
+    match language {
+        Language::En => NOTES_EN,
+        Language::Ko => NOTES_KO,
+    }
 }

@@ -30,30 +30,54 @@ pub static KO: Words = Words {
 };
 
 /// The words of `lessons.rs`, lesson for lesson.
-pub static LESSONS_EN: &[LessonText] = &[LessonText {
-    id: "texture-coordinates",
-    title: "Texture coordinates",
-    explanation: "A texture coordinate (u, v) says where in the texture a point of a triangle reads: u runs left to right, v top to bottom, (0, 0) is the top-left corner and (1, 1) the bottom-right, whatever the texture's size. Each vertex carries one; the rasterizer interpolates them across the triangle with the point's barycentric weights, so every pixel gets its own (u, v). Multiplying by the size gives texel coordinates. Drag the point: the panel shows its weights, (u, v) and texel.",
-    formula: "texel = (u × width, v × height); (0, 0) top-left, (1, 1) bottom-right",
-    tries: &[
-        "Switch to affine interpolation: p1 is three times farther away, and the texture's spacing changes (it is no longer squeezed toward the far vertex p1).",
-        "Give p1 u = 2 and p2 v = 2: the texture repeats twice, because WRAP uses only the fraction.",
-        "Bring p1 as near as the others (w = 1): perspective and affine now agree.",
-    ],
-}];
+pub static LESSONS_EN: &[LessonText] = &[
+    LessonText {
+        id: "texture-coordinates",
+        title: "Texture coordinates",
+        explanation: "A texture coordinate (u, v) says where in the texture a point of a triangle reads: u runs left to right, v top to bottom, (0, 0) is the top-left corner and (1, 1) the bottom-right, whatever the texture's size. Each vertex carries one; the rasterizer interpolates them across the triangle with the point's barycentric weights, so every pixel gets its own (u, v). Multiplying by the size gives texel coordinates. Drag the point: the panel shows its weights, (u, v) and texel.",
+        formula: "texel = (u × width, v × height); (0, 0) top-left, (1, 1) bottom-right",
+        tries: &[
+            "Switch to affine interpolation: p1 is three times farther away, and the texture's spacing changes (it is no longer squeezed toward the far vertex p1).",
+            "Give p1 u = 2 and p2 v = 2: the texture repeats twice, because WRAP uses only the fraction.",
+            "Bring p1 as near as the others (w = 1): perspective and affine now agree.",
+        ],
+    },
+    LessonText {
+        id: "vertex-texture-coordinates",
+        title: "TexC in the vertex and the input layout",
+        explanation: "Texture coordinates reach the shaders as part of each vertex. Chapter 9's Vertex adds an XMFLOAT2 TexC after the position and the normal, so TexC starts at byte 24 (12 + 12) and a vertex is 32 bytes. The input layout gains one element, semantic TEXCOORD, format DXGI_FORMAT_R32G32_FLOAT, offset 24, and the vertex shader receives it as float2 TexC : TEXCOORD. Below are the C++ and the HLSL (the tests compile both) beside the vertex layout that runs here.",
+        formula: "{ \"TEXCOORD\", 0, DXGI_FORMAT_R32G32_FLOAT, 0, 24, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 }",
+        tries: &[
+            "Write u = 0.5 into p1's TexC: only the left half of the texture now spans p0 to p1, so it looks stretched.",
+            "Write v = 0.5 into p2's TexC as well: only the texture's top-left quarter covers the triangle.",
+        ],
+    },
+];
 
 /// The words of `lessons.rs`, lesson for lesson.
-pub static LESSONS_KO: &[LessonText] = &[LessonText {
-    id: "texture-coordinates",
-    title: "텍스처 좌표",
-    explanation: "텍스처 좌표 (u, v)는 삼각형 위의 한 점이 텍스처의 어디를 읽을지 나타냅니다. 텍스처 크기와 상관없이 u는 왼쪽에서 오른쪽으로, v는 위에서 아래로 증가하며, (0, 0)은 왼쪽 위 모서리, (1, 1)은 오른쪽 아래 모서리입니다. 정점마다 텍스처 좌표가 하나씩 있고, 래스터라이저가 점의 무게중심 가중치로 삼각형 전체에 걸쳐 보간하므로 픽셀마다 자기 (u, v)를 얻습니다. 여기에 텍스처 크기를 곱하면 텍셀 좌표가 됩니다. 점을 드래그해 보세요: 패널에 그 점의 가중치, (u, v), 텍셀이 표시됩니다.",
-    formula: "텍셀 = (u × width, v × height); (0, 0) 왼쪽 위, (1, 1) 오른쪽 아래",
-    tries: &[
-        "아핀 보간으로 바꿔 보세요: p1이 세 배 더 멀리 있어서 텍스처의 간격이 달라집니다(더는 먼 정점 p1 쪽으로 눌리지 않습니다).",
-        "p1의 u를 2로, p2의 v를 2로 바꿔 보세요: WRAP은 소수 부분만 쓰므로 텍스처가 두 번 반복됩니다.",
-        "p1을 다른 정점만큼 가깝게(w = 1) 가져와 보세요: 이제 원근 보정 보간과 아핀 보간의 결과가 같습니다.",
-    ],
-}];
+pub static LESSONS_KO: &[LessonText] = &[
+    LessonText {
+        id: "texture-coordinates",
+        title: "텍스처 좌표",
+        explanation: "텍스처 좌표 (u, v)는 삼각형 위의 한 점이 텍스처의 어디를 읽을지 나타냅니다. 텍스처 크기와 상관없이 u는 왼쪽에서 오른쪽으로, v는 위에서 아래로 증가하며, (0, 0)은 왼쪽 위 모서리, (1, 1)은 오른쪽 아래 모서리입니다. 정점마다 텍스처 좌표가 하나씩 있고, 래스터라이저가 점의 무게중심 가중치로 삼각형 전체에 걸쳐 보간하므로 픽셀마다 자기 (u, v)를 얻습니다. 여기에 텍스처 크기를 곱하면 텍셀 좌표가 됩니다. 점을 드래그해 보세요: 패널에 그 점의 가중치, (u, v), 텍셀이 표시됩니다.",
+        formula: "텍셀 = (u × width, v × height); (0, 0) 왼쪽 위, (1, 1) 오른쪽 아래",
+        tries: &[
+            "아핀 보간으로 바꿔 보세요: p1이 세 배 더 멀리 있어서 텍스처의 간격이 달라집니다(더는 먼 정점 p1 쪽으로 눌리지 않습니다).",
+            "p1의 u를 2로, p2의 v를 2로 바꿔 보세요: WRAP은 소수 부분만 쓰므로 텍스처가 두 번 반복됩니다.",
+            "p1을 다른 정점만큼 가깝게(w = 1) 가져와 보세요: 이제 원근 보정 보간과 아핀 보간의 결과가 같습니다.",
+        ],
+    },
+    LessonText {
+        id: "vertex-texture-coordinates",
+        title: "정점의 TexC와 입력 레이아웃",
+        explanation: "텍스처 좌표는 정점의 일부로 셰이더에 전달됩니다. 9장의 Vertex는 위치와 법선 다음에 XMFLOAT2 TexC를 더하므로 TexC는 24바이트(12 + 12)에서 시작하고 정점 하나는 32바이트입니다. 입력 레이아웃에는 원소가 하나 늘어납니다: 의미소(semantic) TEXCOORD, 포맷 DXGI_FORMAT_R32G32_FLOAT, 오프셋 24이고, 정점 셰이더는 이 값을 float2 TexC : TEXCOORD로 받습니다. 아래에 C++와 HLSL(테스트가 둘 다 컴파일합니다), 그리고 여기서 실행되는 정점 레이아웃이 있습니다.",
+        formula: "{ \"TEXCOORD\", 0, DXGI_FORMAT_R32G32_FLOAT, 0, 24, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 }",
+        tries: &[
+            "p1의 TexC에 u = 0.5를 써 보세요: 이제 p0에서 p1까지 텍스처의 왼쪽 절반만 펼쳐지므로 늘어나 보입니다.",
+            "p2의 TexC에도 v = 0.5를 써 보세요: 텍스처의 왼쪽 위 4분의 1만 삼각형을 덮습니다.",
+        ],
+    },
+];
 
 /// The lessons' words in `language`.
 pub fn lessons(language: Language) -> &'static [LessonText] {
@@ -119,50 +143,88 @@ pub fn exercises(language: Language) -> &'static [ExerciseText] {
 
 /// The presenter's notes on `lessons.rs`, lesson for lesson: for its start
 /// and each try step, what the audience sees and what to point at.
-pub static NOTES_EN: &[LessonNotes] = &[LessonNotes {
-    id: "texture-coordinates",
-    steps: &[
-        Note {
-            shows: "A triangle with uv (0, 0), (1, 0), (0, 1) at p0, p1, p2 showing the F; p1 is three times farther (w = 3), perspective-correct.",
-            point_at: "Point at the probe point and the panel: its barycentric weights, interpolated (u, v) and texel (u × 64, v × 64).",
-        },
-        Note {
-            shows: "Affine interpolation: (u, v) blended with the screen-space weights, so the F no longer crowds toward the far vertex p1.",
-            point_at: "Point at the probe's (u, v) in the panel: it changed though the point did not move, since nothing is divided by w.",
-        },
-        Note {
-            shows: "p1's u = 2 and p2's v = 2: (u, v) now spans 0 to 2, so the F repeats twice along each axis (WRAP uses the fraction).",
-            point_at: "Point at the copy past u = 1: WRAP reads frac(u), so texel coordinates start again from 0.",
-        },
-        Note {
-            shows: "p1 brought to w = 1 like the others: with equal w, perspective-correct and affine interpolation give the same (u, v).",
-            point_at: "Toggle the perspective switch now: nothing moves, since dividing every weight by the same w changes nothing.",
-        },
-    ],
-}];
+pub static NOTES_EN: &[LessonNotes] = &[
+    LessonNotes {
+        id: "texture-coordinates",
+        steps: &[
+            Note {
+                shows: "A triangle with uv (0, 0), (1, 0), (0, 1) at p0, p1, p2 showing the F; p1 is three times farther (w = 3), perspective-correct.",
+                point_at: "Point at the probe point and the panel: its barycentric weights, interpolated (u, v) and texel (u × 64, v × 64).",
+            },
+            Note {
+                shows: "Affine interpolation: (u, v) blended with the screen-space weights, so the F no longer crowds toward the far vertex p1.",
+                point_at: "Point at the probe's (u, v) in the panel: it changed though the point did not move, since nothing is divided by w.",
+            },
+            Note {
+                shows: "p1's u = 2 and p2's v = 2: (u, v) now spans 0 to 2, so the F repeats twice along each axis (WRAP uses the fraction).",
+                point_at: "Point at the copy past u = 1: WRAP reads frac(u), so texel coordinates start again from 0.",
+            },
+            Note {
+                shows: "p1 brought to w = 1 like the others: with equal w, perspective-correct and affine interpolation give the same (u, v).",
+                point_at: "Toggle the perspective switch now: nothing moves, since dividing every weight by the same w changes nothing.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "vertex-texture-coordinates",
+        steps: &[
+            Note {
+                shows: "The previous lesson's triangle with uv (0, 0), (1, 0), (0, 1); the lecture panel shows chapter 9's Vertex, its input layout and the VertexIn that receives TexC.",
+                point_at: "Point at the TEXCOORD row: offset 24 is where TexC starts, after 12 bytes of position and 12 of normal. The two static_assert lines check both numbers.",
+            },
+            Note {
+                shows: "p1's TexC is now (0.5, 0): the left half of the texture stretches along the triangle's top edge.",
+                point_at: "Point at the F: it is twice as wide as before, and only the two floats at byte 24 of one vertex changed.",
+            },
+            Note {
+                shows: "p2's TexC is (0, 0.5) as well: the texture's top-left quarter fills the triangle.",
+                point_at: "Point at the vertices: their positions did not move; only TexC changed, and the rasterizer interpolates it as before.",
+            },
+        ],
+    },
+];
 
 /// The presenter's notes, lesson for lesson.
-pub static NOTES_KO: &[LessonNotes] = &[LessonNotes {
-    id: "texture-coordinates",
-    steps: &[
-        Note {
-            shows: "p0, p1, p2에 uv (0, 0), (1, 0), (0, 1)을 준 삼각형에 F 텍스처가 보입니다. p1은 세 배 멀리(w = 3) 있고 원근 보정 보간을 씁니다.",
-            point_at: "측정 점과 패널을 가리키세요: 그 점의 무게중심 가중치, 보간된 (u, v), 텍셀 (u × 64, v × 64)가 나옵니다.",
-        },
-        Note {
-            shows: "아핀 보간: (u, v)를 화면 공간 가중치로 섞으므로 F가 더 이상 먼 정점 p1 쪽으로 몰리지 않습니다.",
-            point_at: "패널에서 측정 점의 (u, v)를 가리키세요: 점은 그대로인데 값이 바뀌었습니다. w로 나누지 않기 때문입니다.",
-        },
-        Note {
-            shows: "p1의 u = 2, p2의 v = 2: (u, v)가 0부터 2까지 이어지므로 F가 축마다 두 번 반복됩니다(WRAP은 소수 부분만 씁니다).",
-            point_at: "u = 1 너머의 복사본을 가리키세요: WRAP은 frac(u)를 읽으므로 텍셀 좌표가 다시 0부터 시작합니다.",
-        },
-        Note {
-            shows: "p1을 다른 정점처럼 w = 1로 가져왔습니다: w가 모두 같으면 원근 보정 보간과 아핀 보간이 같은 (u, v)를 줍니다.",
-            point_at: "이제 원근 보정 스위치를 켜고 꺼 보세요: 모든 가중치를 같은 w로 나누므로 아무것도 움직이지 않습니다.",
-        },
-    ],
-}];
+pub static NOTES_KO: &[LessonNotes] = &[
+    LessonNotes {
+        id: "texture-coordinates",
+        steps: &[
+            Note {
+                shows: "p0, p1, p2에 uv (0, 0), (1, 0), (0, 1)을 준 삼각형에 F 텍스처가 보입니다. p1은 세 배 멀리(w = 3) 있고 원근 보정 보간을 씁니다.",
+                point_at: "측정 점과 패널을 가리키세요: 그 점의 무게중심 가중치, 보간된 (u, v), 텍셀 (u × 64, v × 64)가 나옵니다.",
+            },
+            Note {
+                shows: "아핀 보간: (u, v)를 화면 공간 가중치로 섞으므로 F가 더 이상 먼 정점 p1 쪽으로 몰리지 않습니다.",
+                point_at: "패널에서 측정 점의 (u, v)를 가리키세요: 점은 그대로인데 값이 바뀌었습니다. w로 나누지 않기 때문입니다.",
+            },
+            Note {
+                shows: "p1의 u = 2, p2의 v = 2: (u, v)가 0부터 2까지 이어지므로 F가 축마다 두 번 반복됩니다(WRAP은 소수 부분만 씁니다).",
+                point_at: "u = 1 너머의 복사본을 가리키세요: WRAP은 frac(u)를 읽으므로 텍셀 좌표가 다시 0부터 시작합니다.",
+            },
+            Note {
+                shows: "p1을 다른 정점처럼 w = 1로 가져왔습니다: w가 모두 같으면 원근 보정 보간과 아핀 보간이 같은 (u, v)를 줍니다.",
+                point_at: "이제 원근 보정 스위치를 켜고 꺼 보세요: 모든 가중치를 같은 w로 나누므로 아무것도 움직이지 않습니다.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "vertex-texture-coordinates",
+        steps: &[
+            Note {
+                shows: "앞 단원의 삼각형(uv (0, 0), (1, 0), (0, 1))입니다. 강의 패널에 9장의 Vertex, 입력 레이아웃, TexC를 받는 VertexIn이 보입니다.",
+                point_at: "TEXCOORD 줄을 가리키세요: 위치 12바이트와 법선 12바이트 다음인 오프셋 24에서 TexC가 시작합니다. static_assert 두 줄이 두 숫자를 검사합니다.",
+            },
+            Note {
+                shows: "p1의 TexC가 이제 (0.5, 0)입니다: 텍스처의 왼쪽 절반이 삼각형의 위쪽 변을 따라 늘어납니다.",
+                point_at: "F를 가리키세요: 전보다 두 배 넓습니다. 바뀐 것은 정점 하나의 24바이트 위치에 있는 float 두 개뿐입니다.",
+            },
+            Note {
+                shows: "p2의 TexC도 (0, 0.5)입니다: 텍스처의 왼쪽 위 4분의 1이 삼각형을 채웁니다.",
+                point_at: "정점들을 가리키세요: 위치는 그대로이고 TexC만 바뀌었으며, 래스터라이저는 전과 같이 이 값을 보간합니다.",
+            },
+        ],
+    },
+];
 
 pub fn notes(language: Language) -> &'static [LessonNotes] {
     match language {

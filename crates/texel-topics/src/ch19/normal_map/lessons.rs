@@ -6,7 +6,7 @@ use crate::lesson::{Lesson, LessonExtra, lesson};
 
 pub static LESSONS: &[Lesson] = &[
     lesson(
-        15,
+        18,
         "normal-mapping-motivation",
         super::ID,
         &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.enabled=false"],
@@ -15,7 +15,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         extra: LessonExtra::NormalCompression,
         ..lesson(
-            16,
+            19,
             "normal-maps",
             super::ID,
             &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.view=normal_map"],
@@ -23,7 +23,7 @@ pub static LESSONS: &[Lesson] = &[
         )
     },
     lesson(
-        17,
+        20,
         "texture-space",
         super::ID,
         &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.view=tangent_normal"],
@@ -32,7 +32,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         extra: LessonExtra::TangentInputLayout,
         ..lesson(
-            18,
+            21,
             "vertex-tangent-space",
             super::ID,
             &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.show_tbn=true"],
@@ -40,11 +40,27 @@ pub static LESSONS: &[Lesson] = &[
         )
     },
     lesson(
-        19,
+        22,
         "tangent-to-object-space",
         super::ID,
         &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.view=world_normal"],
         &[&["normal_map.view=lit"], &["normal_map.light_angle=270"]],
     ),
-    lesson(20, "normal-map-shader", super::ID, &[], &[&["normal_map.two_channel=true"], &["normal_map.strength=0"]]),
+    // The stand's wall: its world normals, and in the panel one texel through TBN and back.
+    Lesson {
+        extra: LessonExtra::TangentToWorld,
+        ..lesson(
+            23,
+            "tangent-to-world",
+            super::ID,
+            &[
+                "normal_map.layout=stand",
+                "normal_map.camera=orbit",
+                "normal_map.view=tangent_normal",
+                "normal_map.show_tbn=true",
+            ],
+            &[&["normal_map.view=world_normal"], &["normal_map.enabled=false"]],
+        )
+    },
+    lesson(24, "normal-map-shader", super::ID, &[], &[&["normal_map.two_channel=true"], &["normal_map.strength=0"]]),
 ];

@@ -190,6 +190,16 @@ pub static LESSONS_EN: &[LessonText] = &[
         tries: &["Back to the lit view.", "Put the key light on the right."],
     },
     LessonText {
+        id: "tangent-to-world",
+        title: "Tangent space to world space, and back",
+        explanation: "The book does not build TBN in object space: the vertex shader takes the normal and the tangent to world space with the world matrix (NormalW = mul(NormalL, (float3x3)gWorld), TangentW = mul(TangentU, (float3x3)gWorld)). The pixel shader makes T perpendicular to the interpolated N again, sets B = cross(N, T) and turns the sample with mul(normalT, TBN). T, B and N are unit length and perpendicular, so the inverse of TBN is its transpose: mul(TBN, normalW), the dot products with T, B and N, takes a world-space vector back to tangent space. The lecture panel works one texel through every step for the stand's wall: turn the wall and check that the last row gives normalT back.",
+        formula: "normalW = mul(normalT, TBN);   normalT = mul(TBN, normalW);   inverse(TBN) = transpose(TBN)",
+        tries: &[
+            "Show the world-space normal: the same texels after mul(normalT, TBN), coloured n × 0.5 + 0.5.",
+            "Turn the normal map off: every pixel gets the vertex normal N, the third row of TBN.",
+        ],
+    },
+    LessonText {
         id: "normal-map-shader",
         title: "The normal-mapping shader",
         explanation: "The NormalMap demo's shader samples the normal map, decompresses it with 2c − 1, builds the TBN frame from the interpolated normal and tangent, and lights with the bumped normal; the map's alpha scales the shininess (a gloss mask), and the bumped normal also reflects the sky's cube map, weighted by Fresnel and shininess. This is the book's demo: walk with W/A/S/D and drag to look. The code panel shows the HLSL beside the WGSL that runs.",
@@ -240,6 +250,16 @@ pub static LESSONS_KO: &[LessonText] = &[
         explanation: "T, B, N을 행으로 하는 TBN 행렬은 접선 공간의 법선을 세계 공간으로 변환합니다: normalW = mul(normalT, TBN). 이 화면은 그 결과를 색으로 보여 줍니다. 조명은 정점 법선 대신 이 법선을 사용합니다.",
         formula: "float3x3 TBN = float3x3(T, B, N);   bumpedNormalW = mul(normalT, TBN);",
         tries: &["조명된 화면으로 돌아가 보세요.", "주 광원을 오른쪽에 두어 보세요."],
+    },
+    LessonText {
+        id: "tangent-to-world",
+        title: "접선 공간에서 세계 공간으로, 그리고 다시",
+        explanation: "교재는 TBN을 물체 공간에서 만들지 않습니다: 정점 셰이더가 세계 행렬로 법선과 접선을 세계 공간으로 옮기고(NormalW = mul(NormalL, (float3x3)gWorld), TangentW = mul(TangentU, (float3x3)gWorld)), 픽셀 셰이더가 T를 보간된 N에 다시 수직으로 만든 다음 B = cross(N, T)로 두고 mul(normalT, TBN)으로 샘플을 돌립니다. T, B, N은 길이가 1이고 서로 수직이므로 TBN의 역행렬은 전치 행렬입니다: T, B, N과의 내적인 mul(TBN, normalW)가 세계 공간의 벡터를 접선 공간으로 되돌립니다. 강의 패널에서 받침대의 벽을 예로 텍셀 하나를 모든 단계에 따라 계산합니다: 벽을 돌려 보고 마지막 행이 normalT로 돌아오는지 확인하세요.",
+        formula: "normalW = mul(normalT, TBN);   normalT = mul(TBN, normalW);   inverse(TBN) = transpose(TBN)",
+        tries: &[
+            "세계 공간 법선을 보세요: 같은 텍셀에 mul(normalT, TBN)을 적용한 결과를 n × 0.5 + 0.5의 색으로 나타냅니다.",
+            "법선 맵을 꺼 보세요: 모든 픽셀이 TBN의 세 번째 행인 정점 법선 N을 씁니다.",
+        ],
     },
     LessonText {
         id: "normal-map-shader",
@@ -352,6 +372,23 @@ pub static NOTES_EN: &[LessonNotes] = &[
         ],
     },
     LessonNotes {
+        id: "tangent-to-world",
+        steps: &[
+            Note {
+                shows: "The stand with its TBN axes drawn; the view shows the normal map's tangent-space values as colour, mostly blue, since most texels point along +z, which is N.",
+                point_at: "Point at the lecture panel's example: the wall's TangentW and NormalW from gWorld, then T, B and the sample decoded with 2c/255 − 1.",
+            },
+            Note {
+                shows: "The world-space normal as colour: the same texels after mul(normalT, TBN). The wall (facing −z) and the floor (facing +y) now differ in colour.",
+                point_at: "Point at the example's last two rows: bumpedNormalW, then mul(TBN, bumpedNormalW), which equals normalT: the transpose undoes TBN.",
+            },
+            Note {
+                shows: "Normal mapping off: each face has one flat colour, its vertex normal N.",
+                point_at: "Point at the wall: its colour is N = (0, 0, −1) as n × 0.5 + 0.5. The normal map only tilts N within the frame T, B, N.",
+            },
+        ],
+    },
+    LessonNotes {
         id: "normal-map-shader",
         steps: &[
             Note {
@@ -442,6 +479,23 @@ pub static NOTES_KO: &[LessonNotes] = &[
             Note {
                 shows: "주 광원을 수직축 둘레로 270° 돌렸습니다: 이제 빛이 오른쪽에서 오므로 벽돌의 오른쪽 가장자리가 밝아집니다.",
                 point_at: "벽돌의 오른쪽과 왼쪽 가장자리를 가리키세요: 세계 공간 법선이므로 밝은 쪽이 광원을 따라 옮겨 갔습니다.",
+            },
+        ],
+    },
+    LessonNotes {
+        id: "tangent-to-world",
+        steps: &[
+            Note {
+                shows: "TBN 축을 그린 받침대입니다. 법선 맵의 접선 공간 값을 색으로 보여 주는데, 대부분의 텍셀이 N인 +z 쪽을 가리키므로 거의 파랗습니다.",
+                point_at: "강의 패널의 예를 가리키세요: gWorld로 구한 벽의 TangentW와 NormalW, 그다음 T, B, 그리고 2c/255 − 1로 디코딩한 샘플입니다.",
+            },
+            Note {
+                shows: "세계 공간 법선을 색으로 보여 줍니다: 같은 텍셀에 mul(normalT, TBN)을 적용한 결과입니다. 이제 벽(−z 방향)과 바닥(+y 방향)의 색이 다릅니다.",
+                point_at: "예의 마지막 두 행을 가리키세요: bumpedNormalW, 그리고 normalT와 같아지는 mul(TBN, bumpedNormalW)입니다. 전치 행렬이 TBN을 되돌립니다.",
+            },
+            Note {
+                shows: "법선 매핑을 껐습니다: 면마다 정점 법선 N 하나의 단색입니다.",
+                point_at: "벽을 가리키세요: 색은 N = (0, 0, −1)을 n × 0.5 + 0.5로 나타낸 것입니다. 법선 맵은 T, B, N 틀 안에서 N을 기울일 뿐입니다.",
             },
         ],
     },
