@@ -287,7 +287,7 @@ fn a_check_by_picture_asks_for_its_pictures_and_gives_its_verdict_with_them() {
     let picture = texel_core::exercise::Finding {
         what: frames[0].what(),
         expected: "0.2 %".into(),
-        given: "31.0 %".into(),
+        given: "31.0%".into(),
         off_by: Some(0.31),
         region: None,
     };

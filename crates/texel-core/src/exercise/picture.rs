@@ -37,8 +37,8 @@ impl Comparison {
         }
         Some(Finding {
             what: what.to_owned(),
-            expected: format!("{:.1} %", MAX_DIFFERING * 100.0),
-            given: format!("{:.1} %", self.differing * 100.0),
+            expected: format!("{:.1}%", MAX_DIFFERING * 100.0),
+            given: format!("{:.1}%", self.differing * 100.0),
             off_by: Some(self.differing),
             region: self.region,
         })
@@ -104,7 +104,7 @@ mod tests {
         assert_eq!(comparison.difference.get(9, 9), [255, 0, 0, 255]);
         assert_eq!(comparison.difference.get(0, 0), [50, 50, 50, 255]);
         let finding = comparison.finding("t = 0 s").expect("a finding");
-        assert_eq!((finding.given.as_str(), finding.region), ("3.0 %", Some([7, 7, 3, 3])));
+        assert_eq!((finding.given.as_str(), finding.region), ("3.0%", Some([7, 7, 3, 3])));
     }
 
     #[test]

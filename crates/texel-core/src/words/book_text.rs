@@ -78,7 +78,7 @@ pub static EN: BookText = BookText {
     waves_dt: "time step dt",
     waves_interval: "disturbance every (s)",
     waves_magnitude: "disturbance height",
-    waves_note: "As the book's Waves::Update, the solver steps once a frame when dt has built up and then sets its timer back to zero, so at 60 FPS it steps every other frame: 30 steps a second, about 10 % slower than dt says. Off, it takes a step for every dt of time (33 a second), the rate the constants describe.",
+    waves_note: "As the book's Waves::Update, the solver steps once a frame when dt has built up and then sets its timer back to zero, so at 60 FPS it steps every other frame: 30 steps a second, about 10% slower than dt says. Off, it takes a step for every dt of time (33 a second), the rate the constants describe.",
     waves_book_stepping: "Step as the book (once a frame when dt has built up)",
     box_slide: "Box as on the slide: (3, 5, -9), texture 2 x 3",
     box_book: "Box as in the book's code: (3, 2, -9), wirefence material",

@@ -7,11 +7,11 @@ use super::dds_text::DdsText;
 pub static KO: DdsText = DdsText {
     sample_cube: "큐브 맵, 이름표를 붙인 면 6개, BC1 sRGB, 밉맵 포함",
     sample_array: "번호를 매긴 레이어 4개로 된 텍스처 배열, BC1 sRGB, 밉맵 포함",
-    sample_volume: "볼륨 텍스처, 번호를 매긴 64 x 64 x 8 슬라이스, RGBA8 sRGB",
+    sample_volume: "볼륨 텍스처, 64 x 64 x 8 (번호를 매긴 깊이 슬라이스 8개), RGBA8 sRGB",
     sample_bricks_bc7: "벽돌, BC7 sRGB, 밉맵 포함",
     generated_sample: "{0} (코드로 생성: BC1 sRGB, {1} x {2}, 밉 {3}개)",
     showing_mip: "밉 {0} ({1})",
-    showing_slice: ", 슬라이스 {0}",
+    showing_slice: ", 깊이 슬라이스 {0}",
     showing_layer: ", 레이어 {0}",
     showing_face: ", 면 {0}",
     showing_all_faces: ", 모든 면",

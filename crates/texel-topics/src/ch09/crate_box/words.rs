@@ -32,11 +32,11 @@ pub static EN: Words = Words {
 
 pub static KO: Words = Words {
     title: "상자 (Crate)",
-    summary: "교재의 Crate 데모: 조명을 받는 단위 상자와 나무 텍스처, s0(pointWrap)으로 점 필터링",
+    summary: "교재의 Crate 데모: 나무 텍스처를 입히고 조명한 1x1x1 상자, 교재처럼 s0(pointWrap)으로 점 필터링",
     texture_title: "상자의 텍스처",
-    texture_wood: "교재의 나무 (밉은 불러올 때 만듦)",
-    texture_coloured: "밉 수준마다 한 색: 빨강, 주황, 노랑, 초록, 청록, 파랑, 보라",
-    texture_note: "색 밉 체인은 수준마다 한 색이어서, 샘플러가 어디에서 어느 수준을 읽는지 그림에 보입니다. 직접 만든 DDS 파일(texconv 또는 texel dds encode)은 내 텍스처에서 엽니다.",
+    texture_wood: "교재의 나무 텍스처 (밉은 불러올 때 생성)",
+    texture_coloured: "밉 수준마다 다른 색: 빨강, 주황, 노랑, 초록, 청록, 파랑, 보라",
+    texture_note: "색 밉 체인은 수준마다 한 가지 색으로 칠해져 있어서, 샘플러가 어디서 어느 수준을 읽는지 그림으로 보입니다. 직접 만든 DDS 파일(texconv 또는 texel dds encode)은 '내 텍스처'에서 열 수 있습니다.",
 };
 
 /// The words of `lessons.rs`, lesson for lesson.
@@ -60,7 +60,7 @@ pub static LESSONS_EN: &[LessonText] = &[
     LessonText {
         id: "static-samplers",
         title: "Sampler objects and static samplers",
-        explanation: "A sampler is its own object (D3D12_SAMPLER_DESC: filter, three address modes, LOD bias and clamps, anisotropy, comparison function, border colour). The book declares six static samplers s0 to s5 in the root signature (point, linear and anisotropic, each with WRAP and CLAMP), so no sampler heap is needed; static samplers allow only three border colours. Pick presets in the sampler panel.",
+        explanation: "A sampler is its own object (D3D12_SAMPLER_DESC: filter, three address modes, LOD bias and clamps, anisotropy, comparison function, border colour). The book declares six static samplers s0 to s5 in the root signature (point, linear and anisotropic, each with WRAP and CLAMP), so no sampler heap is needed; a static sampler's border colour must be one of the five D3D12_STATIC_BORDER_COLOR values (transparent black, opaque black, opaque white, and two _UINT forms for integer textures). Pick presets in the sampler panel.",
         formula: "s0 pointWrap  s1 pointClamp  s2 linearWrap  s3 linearClamp  s4 anisotropicWrap  s5 anisotropicClamp",
         tries: &[
             "The book's crate is s0, pointWrap: single texels up close. Switch to linear filtering (s2's): they blend.",
@@ -107,34 +107,34 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "binding-to-the-pipeline",
         title: "파이프라인에 바인딩하기",
-        explanation: "루트 시그니처는 레지스터 t0에 SRV 하나를 두는 서술자 테이블을 선언합니다. 렌더 항목을 그리기 전에 SetGraphicsRootDescriptorTable로 그 테이블이 힙에 있는 해당 렌더 항목의 텍스처를 가리키게 합니다. HLSL에서 텍스처는 `Texture2D gDiffuseMap : register(t0)`, 샘플러는 `SamplerState gsamLinear : register(s0)`입니다. 렌더 항목마다 다른 힙 슬롯을 가리킬 수 있으므로 물체마다 자기 텍스처를 가집니다.",
+        explanation: "루트 서명은 레지스터 t0에 SRV 하나를 두는 서술자 테이블을 선언합니다. 렌더 항목을 그리기 전에 SetGraphicsRootDescriptorTable로 그 테이블이 힙에 있는 해당 렌더 항목의 텍스처를 가리키게 합니다. HLSL에서 텍스처는 `Texture2D gDiffuseMap : register(t0)`, 샘플러는 `SamplerState gsamLinear : register(s0)`입니다. 렌더 항목마다 다른 힙 슬롯을 가리킬 수 있으므로 물체마다 다른 텍스처를 입힐 수 있습니다.",
         formula: "tex.Offset(ri->Mat->DiffuseSrvHeapIndex, mCbvSrvDescriptorSize)",
         tries: &["텍스처를 두 번 타일링해 보세요: 같은 텍스처라도 물체마다 텍스처 변환이 다를 수 있습니다."],
     },
     LessonText {
         id: "static-samplers",
         title: "샘플러 객체와 정적 샘플러",
-        explanation: "샘플러는 별도의 객체입니다(D3D12_SAMPLER_DESC: 필터, 세 축의 주소 모드, LOD 바이어스와 범위 제한, 비등방성, 비교 함수, 테두리 색). 교재는 루트 시그니처에 정적 샘플러 여섯 개 s0부터 s5까지를 선언하므로(점, 선형, 비등방성 필터마다 WRAP과 CLAMP) 샘플러 힙이 필요 없습니다. 정적 샘플러에서는 테두리 색을 세 가지만 쓸 수 있습니다. 샘플러 패널에서 프리셋을 골라 보세요.",
+        explanation: "샘플러는 별도의 객체입니다(D3D12_SAMPLER_DESC: 필터, 세 축의 주소 모드, LOD 바이어스와 범위 제한, 비등방성, 비교 함수, 테두리 색). 교재는 루트 서명에 정적 샘플러 s0~s5 여섯 개(점, 선형, 비등방성 필터 각각에 WRAP과 CLAMP)를 선언하므로 샘플러 힙이 필요 없습니다. 정적 샘플러의 테두리 색은 D3D12_STATIC_BORDER_COLOR 다섯 가지(투명한 검정, 불투명한 검정, 불투명한 흰색, 정수 텍스처용 _UINT 두 가지) 중 하나여야 합니다. 샘플러 패널에서 프리셋을 골라 보세요.",
         formula: "s0 pointWrap  s1 pointClamp  s2 linearWrap  s3 linearClamp  s4 anisotropicWrap  s5 anisotropicClamp",
         tries: &[
             "교재의 상자는 s0, 즉 pointWrap입니다: 가까이서 보면 텍셀 하나하나가 보입니다. 선형 필터링(s2의 필터)으로 바꿔 보세요: 텍셀이 섞입니다.",
-            "텍스처를 3번 타일링한 상태에서 CLAMP를 써 보세요: 가장자리 텍셀이 가장자리까지 늘어납니다.",
+            "텍스처를 3번 타일링한 상태에서 u와 v에 CLAMP를 써 보세요: 가장자리 텍셀이 면의 끝까지 늘어납니다.",
         ],
     },
     LessonText {
         id: "sampling-in-a-shader",
         title: "셰이더에서 텍스처 샘플링하기",
-        explanation: "픽셀 셰이더는 gDiffuseMap.Sample(gsamLinear, pin.TexC)로 텍스처를 읽습니다. 샘플러의 설정, 텍스처, 보간된 좌표가 색을 결정하며, GPU는 LOD에 필요한 미분을 이웃 픽셀들로부터 계산합니다. 샘플링한 값에는 조명 계산 전에 재질의 DiffuseAlbedo를 곱합니다. (Crate 데모의 셰이더는 하나뿐인 샘플러를 gsamLinear라고 부릅니다. TexColumns부터 교재의 셰이더는 정적 샘플러 여섯 개를 모두 선언하고, 공식처럼 gsamAnisotropicWrap으로 샘플링합니다.)",
+        explanation: "픽셀 셰이더는 gDiffuseMap.Sample(gsamLinear, pin.TexC)로 텍스처를 읽습니다. 샘플러의 설정, 텍스처, 보간된 좌표가 색을 결정하며, GPU는 LOD에 필요한 미분을 이웃 픽셀들로부터 계산합니다. 샘플링한 값에는 조명 계산 전에 재질의 DiffuseAlbedo를 곱합니다. (Crate 데모의 셰이더는 하나뿐인 샘플러를 gsamLinear라고 부릅니다. TexColumns부터 교재의 셰이더는 정적 샘플러 여섯 개를 모두 선언하고, 위 식처럼 gsamAnisotropicWrap으로 샘플링합니다.)",
         formula: "float4 diffuseAlbedo = gDiffuseMap.Sample(gsamAnisotropicWrap, pin.TexC) * gDiffuseAlbedo;",
         tries: &[
             "LOD 바이어스를 +3으로 해 보세요: Sample이 세 수준 더 작은 밉을 읽어 상자가 흐려집니다.",
-            "MaxLOD 0으로 두고 멀리 물러나 보세요: 더 작은 수준이 없어서 먼 상자에 앨리어싱이 생깁니다.",
+            "MaxLOD를 0으로 두고 멀리 물러나 보세요: 더 작은 수준이 없어서 먼 상자에 앨리어싱이 생깁니다.",
         ],
     },
     LessonText {
         id: "crate-demo",
         title: "Crate 데모",
-        explanation: "교재의 Crate 데모는 지금까지의 내용을 하나로 모읍니다: 위치, 법선, 텍스처 좌표를 가진 정점들로 된 1 × 1 × 1 상자, SRV에 담긴 텍스처 하나, 정적 샘플러, 그리고 지향광 세 개를 쓰는 Blinn-Phong 조명입니다. 텍스처 샘플에 재질의 DiffuseAlbedo를 곱합니다.",
+        explanation: "교재의 Crate 데모는 지금까지의 내용을 하나로 모읍니다: 정점마다 위치, 법선, 텍스처 좌표가 있는 1 × 1 × 1 상자, SRV에 담긴 텍스처 하나, 정적 샘플러, 그리고 지향광 세 개를 쓰는 Blinn-Phong 조명입니다. 텍스처 샘플에 재질의 DiffuseAlbedo를 곱합니다.",
         formula: "litColor = ambient × albedo + Σ 광원 (diffuse + specular);  albedo = 텍스처 × DiffuseAlbedo",
         tries: &[
             "주 광원을 0.1로 어둡게 해 보세요: 텍스처는 그대로이고 조명만 바뀝니다.",
@@ -213,33 +213,33 @@ pub static EXERCISES_KO: &[ExerciseText] = &[
     ExerciseText {
         id: "mip-levels",
         title: "어느 밉 수준이 샘플링되는가 (연습문제 9.2)",
-        statement: "이제 상자에는 수준마다 색이 다른 체인이 보입니다. 상자의 텍스처에서 수준마다 색을 골라 자신만의 체인을 만드세요(이웃한 수준과 색이 달라야 합니다). 또는 직접 그린 그림으로 texel dds encode --levels를 써서 만든 것처럼 수준이 서로 다른 DDS 파일을 내 텍스처에서 여세요. 주어진 값이 목표입니다: MIP_POINT L2는 그림의 중앙이 수준 2만 읽어야 한다는 뜻이고, MIP_LINEAR L1 × 0.50 + L2 × 0.50은 수준 1과 2를 반씩 섞어야 한다는 뜻입니다. 샘플러의 필터를 고르고, 지금 값이 목표가 될 때까지 카메라를 가까이 또는 멀리 옮기세요. λ는 여러분 그림의 실제 크기에서 한 픽셀이 넘어가는 텍셀 수의 log2입니다. 확인이 이를 측정하고, 새 문제는 다음 목표를 줍니다.",
+        statement: "이제 상자에는 수준마다 색이 다른 밉 체인이 입혀져 있습니다. '상자의 텍스처'에서 수준마다 색을 골라 나만의 체인을 만드세요(이웃한 수준과는 색이 달라야 합니다). 또는 직접 그린 그림들로 texel dds encode --levels를 써서 만든 파일처럼, 수준마다 내용이 다른 DDS 파일을 '내 텍스처'에서 여세요. 주어진 값이 목표입니다: MIP_POINT L2는 그림의 중앙이 수준 2만 읽어야 한다는 뜻이고, MIP_LINEAR L1 × 0.50 + L2 × 0.50은 수준 1과 2를 반씩 섞어야 한다는 뜻입니다. 샘플러의 필터를 고르고, '지금'에 표시되는 값이 목표와 같아질 때까지 카메라를 가까이 또는 멀리 옮기세요. λ는 한 픽셀을 건너갈 때 지나가는 텍셀 수의 log2이며, 여러분 화면에 그려진 그림의 실제 크기를 기준으로 합니다. 확인을 누르면 이 값을 측정하고, 새 문제를 누르면 다음 목표가 나옵니다.",
         hints: &[
-            "상자까지의 거리가 두 배가 될 때마다 한 픽셀이 두 배의 텍셀을 덮습니다: λ가 1 커집니다.",
-            "MIP_POINT는 λ에 가장 가까운 수준을 읽고, MIP_LINEAR는 λ 양옆의 두 수준을 λ와의 거리에 따른 가중치로 읽습니다.",
-            "창이 크면 같은 상자에 픽셀이 더 많습니다: 거기서는 λ가 작습니다.",
+            "상자까지의 거리가 두 배가 될 때마다 한 픽셀이 덮는 텍셀이 두 배가 됩니다: λ가 1 커집니다.",
+            "MIP_POINT는 λ에 가장 가까운 수준을 읽고, MIP_LINEAR는 λ 양옆의 두 수준을 읽어, λ가 각 수준에서 떨어진 정도에 따른 가중치로 섞습니다.",
+            "창이 크면 같은 상자를 더 많은 픽셀로 그립니다: 그래서 λ가 작아집니다.",
         ],
-        solution: "D3D12는 λ = log2(max(|∂(u, v)/∂x|, |∂(u, v)/∂y|) × 텍스처 크기)를 구해 MipLODBias를 더하고 [MinLOD, MaxLOD]로 자릅니다. 그다음 필터의 밉 부분이 가장 가까운 수준을 고르거나 λ 양옆의 두 수준을 섞습니다. 손으로 그린 체인(texel dds encode --levels, 수준 0부터)은 아티스트와 엔진 프로그래머가 어느 수준이 어디에 보이는지 확인하는 방법입니다.",
+        solution: "D3D12는 λ = log2(max(|∂(u, v)/∂x|, |∂(u, v)/∂y|) × 텍스처 크기)를 구해 MipLODBias를 더하고 [MinLOD, MaxLOD] 범위로 제한합니다. 그다음 필터의 밉 부분이 가장 가까운 수준을 고르거나 λ 양옆의 두 수준을 섞습니다. 아티스트와 엔진 프로그래머는 이렇게 손으로 그린 체인(texel dds encode --levels, 수준 0부터)으로 어느 수준이 어디에 보이는지 확인합니다.",
         labels: &[],
     },
     ExerciseText {
         id: "address-modes",
-        title: "상자의 주소 지정 모드 (연습문제 9.1)",
-        statement: "목표 그림은 각 면에서 텍스처 좌표가 1을 넘어가는 상자와, [0, 1] 밖에서 무엇을 샘플링할지 정하는 주소 지정 모드(BORDER라면 테두리 색)를 보여 줍니다. 이 그림을 재현하세요: 텍스처 변환 섹션에서 상자의 텍스처 좌표를 확대하고(정점 셰이더가 각 정점의 좌표에 적용하는 gTexTransform), 샘플러 섹션에서 주소 지정 모드, 테두리 색, 필터를 고르세요. 확인을 누르면 같은 카메라에서 여러분의 상자와 목표를 비교합니다. 새 문제를 누르면 다섯 목표 중 다음 목표가 나옵니다.",
+        title: "상자의 주소 모드 (연습문제 9.1)",
+        statement: "목표 그림은 각 면에서 텍스처 좌표가 1을 넘어가는 상자를 보여 주며, [0, 1] 밖에서 무엇을 샘플링할지는 주소 모드(BORDER라면 테두리 색)가 정합니다. 이 그림을 재현하세요: 텍스처 변환 섹션의 gTexTransform(정점 셰이더가 각 정점의 좌표에 적용하는 행렬)으로 상자의 텍스처 좌표에 배율을 곱하고, 샘플러 섹션에서 주소 모드, 테두리 색, 필터를 고르세요. 확인을 누르면 같은 카메라 시점에서 여러분의 상자와 목표를 비교합니다. 새 문제를 누르면 다섯 목표 중 다음 목표가 나옵니다.",
         hints: &[
             "한 면에서 u 방향과 v 방향으로 텍스처가 몇 번 반복되는지 세어 보세요: 그것이 텍스처 좌표의 배율입니다.",
-            "WRAP은 텍스처를 반복하고, MIRROR는 하나 걸러 뒤집고, CLAMP는 가장자리 텍셀을 늘이고, BORDER는 테두리 색으로 채웁니다.",
+            "WRAP은 텍스처를 반복하고, MIRROR는 하나 걸러 하나씩 뒤집고, CLAMP는 가장자리 텍셀을 늘이고, BORDER는 테두리 색으로 채웁니다.",
             "부드럽게 섞인 텍셀은 선형 필터에서 나옵니다. 교재의 상자는 s0, 즉 점 필터링으로 샘플링합니다.",
         ],
-        solution: "텍스처 변환은 각 점이 어떤 좌표를 받을지 정하고, 주소 지정 모드는 [0, 1] 밖의 좌표가 무엇을 샘플링할지 정합니다. D3D12에서는 정적 샘플러(GetStaticSamplers)나 샘플러 힙에 있는 샘플러의 AddressU, AddressV, BorderColor입니다.",
+        solution: "텍스처 변환은 각 점이 어떤 좌표를 받을지 정하고, 주소 모드는 [0, 1] 밖의 좌표가 무엇을 샘플링할지 정합니다. D3D12에서 주소 모드와 테두리 색은 정적 샘플러(GetStaticSamplers)나 샘플러 힙에 있는 샘플러의 AddressU, AddressV, BorderColor입니다.",
         labels: &[],
     },
     ExerciseText {
         id: "fireball",
         title: "모든 면에 불덩이 (연습문제 9.3)",
-        statement: "다중 텍스처링: 픽셀 셰이더는 텍스처를 여러 개 읽을 수 있습니다. flare_map에는 불꽃이, flare_alpha_map에는 가운데가 흰색이고 가장자리가 검은색인 회색 마스크가 있습니다. 두 텍스처 모두 layer_sampler(선형 필터링, WRAP)로 읽습니다. 교재가 gDiffuseMap을 샘플링하는 자리에서 상자의 픽셀 셰이더가 호출하는 exercise_colour를 고쳐, 두 텍스처의 성분별 곱, 즉 각 면의 불덩이를 반환하게 하세요. 조명은 교재 그대로입니다. 코드는 입력하는 동안 컴파일됩니다. 확인을 누르면 두 시점에서 여러분의 상자와 정답의 상자를 비교합니다.",
+        statement: "다중 텍스처링: 픽셀 셰이더는 텍스처를 여러 개 읽을 수 있습니다. flare_map에는 불꽃이, flare_alpha_map에는 가운데가 흰색이고 가장자리가 검은색인 회색조 마스크가 있습니다. 두 텍스처 모두 layer_sampler(선형 필터링, WRAP)로 읽습니다. 상자의 픽셀 셰이더는 교재가 gDiffuseMap을 샘플링하는 자리에서 exercise_colour를 호출합니다. 이 함수를 고쳐 두 텍스처의 성분별 곱을 반환하게 하면 각 면에 불덩이가 나타납니다. 조명은 교재 그대로입니다. 코드는 입력하는 동안 컴파일됩니다. 확인을 누르면 두 시점에서 여러분의 상자와 정답 상자를 비교합니다.",
         hints: &[
-            "마스크도 불꽃처럼 읽으세요: textureSample(flare_alpha_map, layer_sampler, uv).",
+            "마스크도 불꽃과 같은 방법으로 읽으세요: textureSample(flare_alpha_map, layer_sampler, uv).",
             "WGSL(그리고 HLSL)에서 두 벡터를 곱하면 성분별로 곱해집니다.",
         ],
         solution: "return fire * mask; 마스크가 흰 곳에서는 불꽃이 남고 검은 곳에서는 사라집니다. HLSL로는 두 텍스처를 SRV 테이블의 t0와 t1에 두고 return gFlareMap.Sample(gsamLinearWrap, pin.TexC) * gFlareAlphaMap.Sample(gsamLinearWrap, pin.TexC);입니다.",
@@ -248,12 +248,12 @@ pub static EXERCISES_KO: &[ExerciseText] = &[
     ExerciseText {
         id: "fireball-turning",
         title: "회전하는 불덩이 (연습문제 9.4)",
-        statement: "연습문제 9.3의 불덩이를 시간에 따라 회전시키세요: 텍스처 좌표를 면의 중심 (0.5, 0.5)을 기준으로 time 라디안(time은 장면의 시계, 단위는 초)만큼 텍스처 공간에서 반시계 방향으로 회전합니다. (u', v') = (u, v) - (0.5, 0.5), c = cos(time), s = sin(time)일 때 (u, v)는 (c u' - s v', s u' + c v') + (0.5, 0.5)가 됩니다. 두 텍스처 모두 회전한 좌표에서 읽으세요. 확인을 누르면 여러 시각에서 여러분의 상자와 정답의 상자를 비교합니다.",
+        statement: "연습문제 9.3의 불덩이를 시간에 따라 회전시키세요: 텍스처 좌표를 면의 중심 (0.5, 0.5)을 기준으로 time 라디안(time은 장면의 시계, 단위는 초)만큼 텍스처 공간에서 반시계 방향으로 회전합니다. (u', v') = (u, v) - (0.5, 0.5), c = cos(time), s = sin(time)일 때 (u, v)는 (c u' - s v', s u' + c v') + (0.5, 0.5)가 됩니다. 두 텍스처 모두 회전한 좌표에서 읽으세요. 확인을 누르면 여러 시각에서 여러분의 상자와 정답 상자를 비교합니다.",
         hints: &[
-            "회전은 원점을 기준으로 돕니다: 먼저 중심을 원점으로 옮기고, 회전한 다음, 다시 되돌리세요.",
+            "회전은 원점을 중심으로 일어납니다: 먼저 면의 중심을 원점으로 옮기고, 회전한 다음, 다시 제자리로 옮기세요.",
             "텍스처의 모서리인 (0, 0)을 기준으로 회전하면 불덩이가 면 밖으로 휘돌아 나갑니다.",
         ],
-        solution: "-(0.5, 0.5)만큼 이동하고, 회전하고, (0.5, 0.5)만큼 이동합니다. 교재의 풀이가 CPU에서 gTexTransform으로 만드는 행렬 T(-0.5) R(time) T(0.5)(XMMatrixTranslation, XMMatrixRotationZ, XMMatrixTranslation)이며, 셰이더는 이 행렬을 모든 텍스처 좌표에 적용합니다.",
+        solution: "-(0.5, 0.5)만큼 이동하고, 회전하고, (0.5, 0.5)만큼 이동합니다. 이것이 교재의 풀이가 CPU에서 gTexTransform으로 만드는 행렬 T(-0.5) R(time) T(0.5)(XMMatrixTranslation, XMMatrixRotationZ, XMMatrixTranslation)이며, 셰이더는 이 행렬을 모든 텍스처 좌표에 적용합니다.",
         labels: &[],
     },
 ];
@@ -402,7 +402,7 @@ pub static NOTES_KO: &[LessonNotes] = &[
                 point_at: "코드 패널을 가리키세요: SetGraphicsRootDescriptorTable이 텍스처의 힙 슬롯을 t0에 바인딩하고, gsamLinear는 s0입니다.",
             },
             Note {
-                shows: "상자의 텍스처 변환이 uv를 2배로 확대합니다: 이제 각 면에 나무 텍스처가 2 × 2번 반복됩니다(WRAP).",
+                shows: "상자의 텍스처 변환이 uv에 2를 곱합니다: 이제 각 면에 나무 텍스처가 2 × 2번 반복됩니다(WRAP).",
                 point_at: "한 면의 네 복사본을 가리키세요: 같은 힙 슬롯의 같은 SRV이고, gTexTransform만 바뀌었습니다.",
             },
         ],
@@ -411,7 +411,7 @@ pub static NOTES_KO: &[LessonNotes] = &[
         id: "static-samplers",
         steps: &[
             Note {
-                shows: "카메라가 상자 중심에서 1.2 거리에서 앞면을 정면으로 봅니다: s0 pointWrap이라 나무의 텍셀 하나하나가 작은 사각형으로 보입니다.",
+                shows: "카메라가 상자 중심에서 1.2만큼 떨어져 앞면을 정면으로 봅니다: s0 pointWrap이라 나무의 텍셀 하나하나가 작은 사각형으로 보입니다.",
                 point_at: "텍셀의 날카로운 경계를 가리키세요: MIN_MAG_MIP_POINT는 섞지 않고 가장 가까운 텍셀 하나를 취합니다.",
             },
             Note {
@@ -419,8 +419,8 @@ pub static NOTES_KO: &[LessonNotes] = &[
                 point_at: "사각형이 보이던 곳을 가리키세요: 쌍선형 필터링은 가장 가까운 2 × 2 텍셀을 거리에 따라 섞습니다.",
             },
             Note {
-                shows: "uv에 3을 곱하고 AddressU와 AddressV를 CLAMP로 했습니다: 상자 무늬가 한 번 나온 뒤 가장자리 텍셀이 늘어납니다.",
-                point_at: "면의 3분의 1 지점인 u = 1의 오른쪽을 가리키세요: 마지막 열의 텍셀이 면의 끝까지 늘어납니다.",
+                shows: "uv에 3을 곱하고 AddressU와 AddressV를 CLAMP로 했습니다: 상자 무늬가 모서리에 한 번 나오고, 그 가장자리 텍셀이 면의 끝까지 늘어납니다.",
+                point_at: "면의 3분의 1 지점인 u = 1의 오른쪽을 가리키세요: 마지막 열의 텍셀이 면의 끝까지 번져 있습니다.",
             },
         ],
     },
@@ -428,7 +428,7 @@ pub static NOTES_KO: &[LessonNotes] = &[
         id: "sampling-in-a-shader",
         steps: &[
             Note {
-                shows: "교재가 그리는 그대로의 상자입니다: s0 pointWrap으로 Sample(gsamLinear, pin.TexC)를 읽고 DiffuseAlbedo를 곱한 다음 조명합니다.",
+                shows: "교재가 그리는 그대로의 상자입니다: s0 pointWrap을 거쳐 Sample(gsamLinear, pin.TexC)로 샘플링하고, DiffuseAlbedo를 곱한 다음 조명합니다.",
                 point_at: "코드 패널의 Sample 줄을 가리키세요: 텍스처, 샘플러, 보간된 TexC가 각 픽셀의 색을 정합니다.",
             },
             Note {
@@ -466,11 +466,11 @@ pub static NOTES_KO: &[LessonNotes] = &[
                 point_at: "한 모서리를 따라 복사본 수를 세어 보세요: 세 개입니다. 정점 셰이더가 texC = (uv, 0, 1) × gTexTransform × gMatTransform을 계산합니다.",
             },
             Note {
-                shows: "×3 확대에 이어 uv (0, 0)을 중심으로 45° 회전합니다: 모든 면의 반복 무늬가 대각선 방향으로 놓입니다.",
+                shows: "배율 ×3에 이어 uv (0, 0)을 중심으로 45° 회전합니다: 모든 면의 반복 무늬가 대각선 방향으로 놓입니다.",
                 point_at: "판자의 선을 가리키세요: 45° 돌아갔습니다. 코드 패널에 gTexTransform의 새 행들이 보입니다.",
             },
             Note {
-                shows: "흐르게 했습니다: u가 초당 0.25씩 이동하고 [0, 1) 범위로 되돌아갑니다. 45° 회전 다음에 이동하므로 무늬가 대각선으로 흘러갑니다.",
+                shows: "흐르게 했습니다: u가 초당 0.25씩 이동하며, 이동량은 소수 부분만 남겨 [0, 1) 범위에 둡니다. 45° 회전 다음에 이동하므로 무늬가 대각선으로 흘러갑니다.",
                 point_at: "판자 모서리 하나를 따라가 보세요: 4초마다 타일 하나만큼 움직입니다. 매 프레임 바뀌는 것은 정점이 아니라 행렬뿐입니다.",
             },
         ],

@@ -87,7 +87,7 @@ pub static EN: Words = Words {
 
 pub static KO: Words = Words {
     title: "DDS 보기",
-    summary: ".dds 파일 열기: 헤더, 모든 밉·배열·면·깊이 슬라이스를 텍셀 단위로",
+    summary: "DDS 파일 열기: 헤더와 모든 밉 수준, 배열 레이어, 큐브 면, 깊이 슬라이스를 텍셀 단위로",
     section_dds_file: "파일",
     section_dds_view: "보기",
     dds_dxgi_format: "DXGI 포맷",
@@ -150,21 +150,21 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "textures-and-formats",
         title: "텍스처와 포맷",
-        explanation: "텍스처는 텍셀로 이루어진 GPU 리소스이며, DXGI 포맷으로 저장됩니다. 포맷은 각 채널의 비트 수와 셰이더가 그 값을 읽는 방식을 정합니다. 버퍼와 달리 텍스처는 밉 수준과 배열 슬라이스를 가질 수 있고, 샘플러로 필터링할 수 있습니다. 포맷은 비트에 대한 약속입니다: 같은 네 바이트라도 UNORM, SNORM, UINT, _SRGB 중 무엇으로 읽느냐에 따라 다른 수가 됩니다.",
-        formula: "UNORM x / 255    SNORM max(x / 127, −1)    _SRGB: UNORM 다음에 sRGB 곡선",
+        explanation: "텍스처는 텍셀로 이루어진 GPU 리소스이며, DXGI 포맷으로 저장됩니다. 포맷은 각 채널의 비트 수와 셰이더가 그 값을 읽는 방식을 정합니다. 텍스처에는 버퍼와 달리 밉 수준과 배열 슬라이스가 있을 수 있고, 샘플러로 필터링할 수도 있습니다. 포맷은 비트에 대한 약속입니다: 같은 네 바이트라도 UNORM, SNORM, UINT, _SRGB 중 무엇으로 읽느냐에 따라 다른 수가 됩니다.",
+        formula: "UNORM x / 255    SNORM max(x / 127, −1)    _SRGB: UNORM으로 읽은 뒤 sRGB 곡선 적용",
         tries: &[
-            "빨강 채널만 표시해 보세요: 채널 하나는 회색으로 그려집니다.",
+            "빨강 채널만 표시해 보세요: 채널 하나만 표시하면 회색으로 그려집니다.",
             "밉 수준 4를 골라 보세요: 256 × 256 텍스처의 16 × 16 수준입니다.",
         ],
     },
     LessonText {
         id: "creating-and-loading",
-        title: "텍스처 생성과 로딩 (DDS, texconv)",
-        explanation: "Direct3D 프로그램은 보통 DDS 파일에서 텍스처를 읽어 옵니다. DDS 파일은 텍셀을 이미 GPU 포맷으로 저장하며, 모든 밉 수준과 배열 슬라이스, 큐브 면을 함께 담습니다. texconv는 PNG를 DDS로 변환하고(포맷, 밉맵, sRGB 여부를 고릅니다), CreateDDSTextureFromFile12는 그 파일로부터 리소스와 업로드 힙을 만듭니다. 여기서 직접 만든 DDS 파일을 열거나, 생성된 예제를 살펴보세요.",
+        title: "텍스처 만들기와 불러오기 (DDS, texconv)",
+        explanation: "Direct3D 프로그램은 보통 DDS 파일에서 텍스처를 불러옵니다. DDS 파일은 텍셀을 이미 GPU 포맷으로 저장하며, 모든 밉 수준과 배열 슬라이스, 큐브 면을 함께 담습니다. texconv는 PNG를 DDS로 변환하고(포맷, 밉맵, sRGB 여부를 고릅니다), CreateDDSTextureFromFile12는 그 파일로부터 리소스와 업로드 힙을 만듭니다. 여기서 직접 만든 DDS 파일을 열거나, 코드로 생성한 예제를 살펴보세요.",
         formula: "texconv -f BC1_UNORM_SRGB -m 0 -srgb -w 256 -h 256 -o Textures wood_crate.png   (-m 0: 전체 밉 체인, -srgb: PNG가 sRGB 색을 담음)",
         tries: &[
             "밉 3을 가까이서 보세요: 수준마다 크기가 절반으로 줄어 1 × 1까지 내려갑니다.",
-            "알파만 표시해 보세요: 이 BC1 파일의 알파는 모든 곳에서 1입니다.",
+            "알파만 표시해 보세요: 이 BC1 파일의 알파는 어디서나 1입니다.",
         ],
     },
 ];
@@ -237,14 +237,14 @@ pub static NOTES_KO: &[LessonNotes] = &[
         steps: &[
             Note {
                 shows: "생성된 wood_crate.dds(BC1_UNORM_SRGB, 256 × 256, 밉 수준 9개)와 포맷 표, 바이트 패턴 하나가 보입니다.",
-                point_at: "바이트 00 80 FF 40을 가리키세요: 0x80은 UNORM으로 0.502지만 SNORM으로는 −1.0입니다. 같은 비트, 다른 포맷입니다.",
+                point_at: "바이트 00 80 FF 40을 가리키세요: 0x80은 UNORM으로 읽으면 0.502지만 SNORM으로 읽으면 −1.0입니다. 같은 비트라도 포맷이 다르면 다른 값이 됩니다.",
             },
             Note {
                 shows: "빨강 채널만 표시합니다: 상자의 빨강 값이 회색으로 그려지며, 빨강이 많은 곳일수록 밝습니다.",
                 point_at: "밝은 판자와 어두운 판자를 가리키세요: 채널 하나에는 색상이 없으므로 회색으로 표시됩니다.",
             },
             Note {
-                shows: "밉 수준 4, 16 × 16(256 / 16)입니다. 여전히 빨강만 표시하며, 화면에 맞춰 확대되어 텍셀 하나가 큰 사각형입니다.",
+                shows: "밉 수준 4, 16 × 16(256 / 16)입니다. 여전히 빨강만 표시하며, 화면에 맞춰 확대했으므로 텍셀 하나가 큰 사각형으로 보입니다.",
                 point_at: "텍셀 격자를 가리키세요: 한 변에 16텍셀이며, BC1은 이를 4 × 4텍셀 블록 4 × 4개로 저장합니다.",
             },
         ],
@@ -253,7 +253,7 @@ pub static NOTES_KO: &[LessonNotes] = &[
         id: "creating-and-loading",
         steps: &[
             Note {
-                shows: "texconv로 만든 것과 같은 wood_crate.dds입니다: 전체 밉 체인을 가진 BC1_UNORM_SRGB이며, 256 × 256인 수준 0이 보입니다.",
+                shows: "texconv로 만든 것과 같은 wood_crate.dds입니다: 전체 밉 체인이 있는 BC1_UNORM_SRGB이며, 256 × 256인 수준 0을 화면에 맞춰 보여 줍니다.",
                 point_at: "texconv 명령을 가리키세요: -f가 포맷을, -m 0이 전체 밉 체인을 고르고, CreateDDSTextureFromFile12가 파일을 읽습니다.",
             },
             Note {

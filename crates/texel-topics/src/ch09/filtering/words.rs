@@ -42,7 +42,7 @@ pub static EN: Words = Words {
 
 pub static KO: Words = Words {
     title: "필터링",
-    summary: "멀어지는 바닥과 확대한 8 x 8: 점, 선형, 비등방성 필터링과 밉 수준",
+    summary: "멀어지는 바닥 평면과 확대한 근접 화면: 점, 선형, 비등방성 필터링, 밉 수준, LOD 바이어스와 범위 제한",
     section_filtering: "필터링",
     filtering_plane_texture: "평면 텍스처",
     filtering_checker: "체커보드",
@@ -50,8 +50,8 @@ pub static KO: Words = Words {
     filtering_your_file: "내 파일",
     filtering_mip_colours: "수준 0 빨강, 1 주황, 2 노랑, 3 초록, 4 청록, 5 파랑, 6 보라: 색을 보면 어느 수준을 읽는지 알 수 있습니다.",
     filtering_heat_map: "LOD 히트맵",
-    filtering_heat_map_hover: "MipLODBias, MinLOD, MaxLOD를 적용한 LOD로 색을 칠합니다: 확대는 흰색, 그다음은 수준별 색입니다",
-    filtering_close_up: "확대 부분 보기(8 x 8 텍셀)",
+    filtering_heat_map_hover: "MipLODBias, MinLOD, MaxLOD를 적용한 LOD로 색을 칠합니다: 확대되는 곳은 흰색, 나머지는 수준별 색입니다",
+    filtering_close_up: "확대 화면 (8 x 8 텍셀)",
     filtering_tiling: "평면 위 반복 횟수",
 };
 
@@ -94,7 +94,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "magnification",
         title: "확대: 최근접 필터링과 쌍선형 필터링",
-        explanation: "텍셀 하나가 여러 픽셀을 덮으면 텍스처가 확대된 것이고, 샘플러는 텍셀 중심들 사이에 무엇이 있는지 정해야 합니다. 점 필터링은 가장 가까운 텍셀을 취하므로 텍셀이 사각형으로 보입니다. 선형 필터링은 가장 가까운 2 × 2 텍셀을 거리에 따라 섞으므로 부드럽지만 흐릿합니다. 모서리의 확대 화면은 8 × 8 텍스처를 확대한 것이고, 아래의 1D 예제는 슬라이드의 수치를 직접 계산해 봅니다.",
+        explanation: "텍셀 하나가 여러 픽셀을 덮으면 텍스처가 확대된 것이고, 샘플러는 텍셀 중심들 사이에 무엇이 있는지 정해야 합니다. 점 필터링은 가장 가까운 텍셀을 취하므로 텍셀이 사각형으로 보입니다. 선형 필터링은 가장 가까운 2 × 2 텍셀을 거리에 따라 섞으므로 부드럽지만 흐릿합니다. 화면 구석의 확대 화면은 8 × 8 텍스처를 확대해 보여 주고, 아래의 1D 예제는 슬라이드의 수치를 직접 계산합니다.",
         formula: "256 × 0.126484375 = 32.38  ->  최근접: 텍셀 32;  선형: 31.88 -> 텍셀 31, 32를 0.12, 0.88로",
         tries: &[
             "점 필터링으로 바꿔 보세요: 확대 화면에 사각형 텍셀이 보입니다.",
@@ -108,7 +108,7 @@ pub static LESSONS_KO: &[LessonText] = &[
         formula: "LOD = log2(max(|∂(u,v)/∂x|, |∂(u,v)/∂y|) 텍셀 단위);  MIP_POINT: 수준 round(LOD);  MIP_LINEAR: 두 수준 혼합",
         tries: &[
             "MIP_POINT를 써 보세요: 수준이 바뀌는 곳에서 색이 뚜렷한 띠 모양으로 바뀝니다.",
-            "MaxLOD 0(수준 0만)으로 체커보드를 표시해 보세요: 먼 곳이 반짝거리고 앨리어싱이 생깁니다.",
+            "MaxLOD를 0으로 두고(수준 0만) 체커보드를 표시해 보세요: 먼 곳이 반짝거리고 앨리어싱이 생깁니다.",
         ],
     },
     LessonText {
@@ -212,7 +212,7 @@ pub static NOTES_KO: &[LessonNotes] = &[
             },
             Note {
                 shows: "MIN_MAG_MIP_POINT: 확대 화면이 텍셀마다 하나씩, 경계가 뚜렷한 사각형 64개로 바뀝니다.",
-                point_at: "확대 화면의 텍셀 검사기를 가리키세요: 탭은 텍셀 floor(u × 8) 하나뿐이며, 1D 예제에서는 텍셀 32입니다.",
+                point_at: "확대 화면을 검사한 텍셀 검사기를 가리키세요: 탭은 텍셀 floor(u × 8) 하나뿐이며, 1D 예제에서는 텍셀 32입니다.",
             },
             Note {
                 shows: "점 필터링에 LOD 히트맵: 확대 화면은 흰색(LOD ≤ 0, 확대)이고, 평면의 색은 그 픽셀이 읽는 밉 수준입니다.",
@@ -224,12 +224,12 @@ pub static NOTES_KO: &[LessonNotes] = &[
         id: "minification",
         steps: &[
             Note {
-                shows: "멀어지는 평면에 밉 수준별 색을 입히고 삼선형(MIN_MAG_MIP_LINEAR)으로 필터링합니다: 가까운 빨강 수준 0이 지평선 쪽 높은 수준로 부드럽게 이어집니다.",
-                point_at: "텍셀 검사기의 먼 픽셀을 가리키세요: LOD가 두 수준 사이에 있고, 두 밉을 frac(LOD)로 섞습니다.",
+                shows: "멀어지는 평면에 밉 수준별 색을 입히고 삼선형(MIN_MAG_MIP_LINEAR)으로 필터링합니다: 가까이 있는 빨강 수준 0이 지평선 쪽의 높은 수준으로 부드럽게 이어집니다.",
+                point_at: "텍셀 검사기로 본 먼 픽셀을 가리키세요: LOD가 두 수준 사이에 있고, 두 밉을 frac(LOD)로 섞습니다.",
             },
             Note {
                 shows: "MIN_MAG_LINEAR_MIP_POINT: 이제 색이 뚜렷한 띠로 바뀌며, 띠 하나가 밉 수준 하나입니다.",
-                point_at: "띠의 경계를 가리키세요: 거기서 floor(LOD + 0.5)가 다음 수준로 바뀝니다.",
+                point_at: "띠의 경계를 가리키세요: 거기서 floor(LOD + 0.5)가 다음 수준으로 바뀝니다.",
             },
             Note {
                 shows: "MaxLOD 0인 체커보드: 모든 픽셀이 수준 0만 읽으므로 먼 평면이 모아레와 잡음으로 깨집니다.",
@@ -242,7 +242,7 @@ pub static NOTES_KO: &[LessonNotes] = &[
         steps: &[
             Note {
                 shows: "체커보드에 MaxAnisotropy 16인 ANISOTROPIC 필터: 지평선 가까이까지 사각형이 또렷하게 구분됩니다.",
-                point_at: "먼 체커보드를 가리키세요: 압축된 방향을 따라 여러 번 샘플링하고, LOD는 log2(major / N)으로 N이 16보다 작을 때는 짧은 축의 LOD와 같습니다.",
+                point_at: "먼 체커보드를 가리키세요: 압축된 방향을 따라 여러 번 샘플링합니다. LOD는 log2(major / N)이며, N이 16보다 작은 동안에는 짧은 축의 LOD와 같습니다.",
             },
             Note {
                 shows: "MIN_MAG_MIP_LINEAR(삼선형): 같은 먼 체커보드가 회색으로 뭉개집니다.",

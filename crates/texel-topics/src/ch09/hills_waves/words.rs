@@ -22,7 +22,7 @@ pub static EN: Words = Words {
 
 pub static KO: Words = Words {
     title: "언덕과 파도 (TexWaves)",
-    summary: "교재의 TexWaves 데모: 풀 언덕, 파도 시뮬레이션, 재질 변환으로 흐르는 물",
+    summary: "교재의 TexWaves 데모: 잔디 텍스처를 5 × 5로 타일링한 언덕, 재질 변환으로 흐르는 물",
 };
 
 /// The words of `lessons.rs`, lesson for lesson.
@@ -43,12 +43,12 @@ pub static EXERCISES_EN: &[ExerciseText] = &[ExerciseText {
 pub static EXERCISES_KO: &[ExerciseText] = &[ExerciseText {
     id: "water-normal-maps",
     title: "흐르는 법선 맵 두 장으로 그린 물 (19장)",
-    statement: "파도 격자로는 너무 거친 세부를 물에 주세요: 서로 다른 속도와 방향으로 흐르는 법선 맵 두 장으로 물을 조명하면 물결이 서로 엇갈려 같은 모양으로 반복되지 않습니다. 픽셀 셰이더가 물에 대해 uv(물 위에서 네 번 반복)와 time(초)으로 호출하는 exercise_water_normal을 작성하세요. 이 함수는 물을 조명할 접선 공간 법선을 반환합니다(격자의 접선은 +x). water_normal_map_0은 초당 (0.05, 0.02), water_normal_map_1은 초당 (-0.03, 0.04) 텍스처 좌표만큼 흐르게 하고, 각각을 [0, 1]에서 [-1, 1]로 풀고, 더한 뒤 정규화하세요. 확인을 누르면 세 시각에서 여러분의 물과 정답의 물을 비교합니다.",
+    statement: "파도 격자가 너무 성겨서 표현하지 못하는 세부를 물에 더하세요: 서로 다른 속도와 방향으로 흐르는 법선 맵 두 장으로 물을 조명하면 물결이 서로 엇갈려 같은 모양으로 반복되지 않습니다. 픽셀 셰이더는 물을 그릴 때 uv(물 전체에서 네 번 반복됨)와 time(초)을 넘겨 exercise_water_normal을 호출합니다. 이 함수를 작성하세요. 이 함수는 물의 조명에 쓸 접선 공간 법선을 반환합니다(격자의 접선은 +x). water_normal_map_0은 초당 (0.05, 0.02), water_normal_map_1은 초당 (-0.03, 0.04) 텍스처 좌표만큼 흐르게 하고, 각각을 [0, 1]에서 [-1, 1] 범위로 되돌리고, 더한 뒤 정규화하세요. 확인을 누르면 세 시각에서 여러분의 물과 정답의 물을 비교합니다.",
     hints: &[
-        "흐르게 하는 것은 샘플링 전에 텍스처 좌표에 time × 속도를 더하는 것입니다. TexWaves 데모의 gMatTransform이 물의 색에 하는 일과 같습니다.",
+        "텍스처를 흐르게 하려면 샘플링 전에 텍스처 좌표에 time × 속도를 더하면 됩니다. TexWaves 데모의 gMatTransform이 물의 색 텍스처에 하는 일과 같습니다.",
         "한 방향으로 흐르는 법선 맵 한 장은 움직이는 그림처럼 보이고, 엇갈리는 두 장은 물처럼 보입니다.",
     ],
-    solution: "a와 b를 각자의 속도로 uv + time × 속도에서 읽은 두 맵이라 하면 normalize((2a - 1) + (2b - 1))입니다. HLSL에서는 TexWaves 데모가 물의 gMatTransform을 갱신하듯 두 오프셋이 매 프레임 CPU에서 갱신하는 두 텍스처 변환이고, 그 합이 NormalSampleToWorldSpace를 거칩니다.",
+    solution: "두 맵을 각각 uv + time × (그 맵의 속도)에서 읽은 값을 a와 b라 하면, 답은 normalize((2a - 1) + (2b - 1))입니다. HLSL에서는 두 오프셋을 텍스처 변환 두 개로 두고, TexWaves 데모가 물의 gMatTransform을 갱신하듯 CPU에서 매 프레임 갱신합니다. 두 법선의 합은 NormalSampleToWorldSpace를 거칩니다.",
     labels: &[],
 }];
 
@@ -75,7 +75,7 @@ pub static LESSONS_EN: &[LessonText] = &[LessonText {
 pub static LESSONS_KO: &[LessonText] = &[LessonText {
     id: "hills-and-waves",
     title: "텍스처를 입힌 언덕과 파도",
-    explanation: "교재의 TexWaves 데모는 잔디 텍스처를 언덕 위에 5 × 5로 타일링해 가까이서도 선명하게 보이게 하고, 물 재질의 변환으로 물 텍스처를 이동시켜 물이 흐르는 것처럼 보이게 합니다. 격자의 텍스처 좌표는 정점 인덱스에서 나옵니다: u = j / (n − 1), v = i / (m − 1).",
+    explanation: "교재의 TexWaves 데모는 잔디 텍스처를 언덕 위에 5 × 5로 타일링해 가까이서도 선명하게 보이게 하고, 물 재질의 변환으로 물 텍스처를 움직여 물이 흐르는 것처럼 보이게 합니다. 격자의 텍스처 좌표는 정점 인덱스에서 나옵니다: u = j / (n − 1), v = i / (m − 1).",
     formula: "u_ij = j / (n − 1),  v_ij = i / (m − 1);  물의 gMatTransform: 초당 (0.1, 0.02)만큼 이동",
     tries: &[
         "물의 흐름을 멈춰 보세요: 파도는 움직이지만 텍스처는 제자리에 있습니다.",
@@ -139,7 +139,7 @@ pub static NOTES_KO: &[LessonNotes] = &[LessonNotes {
         },
         Note {
             shows: "땅의 텍스처 배율을 1 × 1로 했습니다: 256텍셀 잔디 텍스처 하나가 160단위에 펼쳐져 흐릿하게 확대됩니다.",
-            point_at: "카메라 가까운 언덕을 가리키세요: 단위당 1.6텍셀이라 텍셀 하나가 여러 픽셀에 걸쳐 번집니다.",
+            point_at: "카메라 가까이의 언덕을 가리키세요: 단위당 1.6텍셀이라 텍셀 하나가 여러 픽셀에 걸쳐 번집니다.",
         },
     ],
 }];

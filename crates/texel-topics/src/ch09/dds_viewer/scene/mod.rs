@@ -467,7 +467,7 @@ mod tests {
         assert_eq!(cross.showing_in(&EN), "mip 0 (128 x 128), all faces");
         let volume = facet("sample_volume.dds", DdsViewState { mip: 1, slice: 3, ..DdsViewState::default() });
         assert_eq!(volume.showing_in(&EN), "mip 1 (32 x 32 x 4), slice 3");
-        assert_eq!(volume.showing_in(&KO), "밉 1 (32 x 32 x 4), 슬라이스 3");
+        assert_eq!(volume.showing_in(&KO), "밉 1 (32 x 32 x 4), 깊이 슬라이스 3");
         let array = facet("sample_array.dds", DdsViewState { layer: 2, ..DdsViewState::default() });
         assert_eq!(array.showing_in(&EN), "mip 0 (128 x 128), layer 2");
     }
