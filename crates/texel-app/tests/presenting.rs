@@ -11,27 +11,10 @@ use texel_app::TexelApp;
 use texel_app::i18n::Language;
 use texel_core::link::Link;
 
+mod whole;
+
 fn app(language: Language) -> Harness<'static, TexelApp> {
-    let (render_state, _gpu) = texel_app::setup::headless_render_state(None)
-        .expect("a wgpu adapter for the app's viewport (lavapipe: apt install mesa-vulkan-drivers libvulkan1)");
-    texel_app::i18n::set_language(language);
-    let app = TexelApp::with_render_state(render_state, &egui::Context::default(), None, &Link::parse("#scene=crate"))
-        .expect("the app starts");
-    let mut fonts_set = false;
-    let mut harness = Harness::builder().with_size(egui::vec2(1600.0, 1000.0)).build_ui_state(
-        move |ui, app: &mut TexelApp| {
-            texel_app::i18n::set_language(language);
-            if !fonts_set {
-                ui.ctx().set_fonts(texel_app::fonts::native_definitions(language == Language::Ko));
-                fonts_set = true;
-                return;
-            }
-            app.frame_ui(ui, None);
-        },
-        app,
-    );
-    harness.run_steps(3);
-    harness
+    whole::app("#scene=crate", language, egui::vec2(1600.0, 1000.0))
 }
 
 fn press(harness: &mut Harness<'_, TexelApp>, key: egui::Key) {

@@ -11,27 +11,11 @@ use texel_app::TexelApp;
 use texel_core::link::Link;
 use texel_model::Command;
 
+mod whole;
+
 fn app_at(link: &str) -> Harness<'static, TexelApp> {
-    let (render_state, _gpu) = texel_app::setup::headless_render_state(None)
-        .expect("a wgpu adapter for the app's viewport (lavapipe: apt install mesa-vulkan-drivers libvulkan1)");
-    texel_app::i18n::set_language(texel_app::i18n::Language::En);
-    let app = TexelApp::with_render_state(render_state, &egui::Context::default(), None, &Link::parse(link))
-        .expect("the app starts");
-    let mut fonts_set = false;
-    let mut harness = Harness::builder().with_size(egui::vec2(1280.0, 4000.0)).build_ui_state(
-        move |ui, app: &mut TexelApp| {
-            if !fonts_set {
-                // The desktop app's fonts (the language picker writes 한국어 in Hangul), from the next frame.
-                ui.ctx().set_fonts(texel_app::fonts::native_definitions(false));
-                fonts_set = true;
-                return;
-            }
-            app.frame_ui(ui, None);
-        },
-        app,
-    );
-    harness.run_steps(3);
-    harness
+    // English, and the desktop fonts (the language picker writes 한국어 in Hangul).
+    whole::app(link, texel_app::i18n::Language::En, egui::vec2(1280.0, 4000.0))
 }
 
 fn last_command(harness: &Harness<'_, TexelApp>) -> Option<Command> {

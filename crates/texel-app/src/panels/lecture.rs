@@ -20,7 +20,12 @@ pub struct LecturePanel {
 
 impl LecturePanel {
     pub fn new() -> Self {
-        Self { bytes: [0x00, 0x80, 0xff, 0x40], normal: [0.3, -0.2, 0.93], tbn: normal_lesson::TbnInput::default(), ..Self::default() }
+        Self {
+            bytes: [0x00, 0x80, 0xff, 0x40],
+            normal: [0.3, -0.2, 0.93],
+            tbn: normal_lesson::TbnInput::default(),
+            ..Self::default()
+        }
     }
 
     /// The lecture panel for lesson `current` (an index into

@@ -20,8 +20,8 @@
 
 mod chapter9;
 pub mod check;
-mod input_layout;
 mod common;
+mod input_layout;
 pub mod normal_map;
 pub mod sampler;
 pub mod sampler_code;
