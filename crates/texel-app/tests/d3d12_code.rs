@@ -91,6 +91,11 @@ fn cases() -> Vec<Case> {
     }
     let more: &[(&str, &str, &[&str])] = &[
         ("seventh static sampler", "crate", &["sampler.filter=MIN_MAG_LINEAR_MIP_POINT", "sampler.mip_lod_bias=-1"]),
+        (
+            "a view of levels 2 to 4, clamped at 2.5",
+            "filtering",
+            &["srv.most_detailed_mip=2", "srv.mip_levels=3", "srv.resource_min_lod_clamp=2.5"],
+        ),
         ("static black border", "address-modes", &["sampler.address_u=border", "sampler.border_color=[0,0,0,1]"]),
         (
             "heap border colour",

@@ -168,7 +168,10 @@ fn lessons_open_the_inspector_on_a_pixel_that_shows_their_point() {
     let gpu = texel_render::testing::gpu("the lesson test");
     let with_inspector: Vec<_> = lessons().iter().filter(|lesson| lesson.inspect.is_some()).collect();
     let ids: Vec<_> = with_inspector.iter().map(|lesson| lesson.id).collect();
-    assert_eq!(ids, ["magnification", "minification", "anisotropic-filtering", "address-modes", "sampler-heap"]);
+    assert_eq!(
+        ids,
+        ["srv-mip-range", "magnification", "minification", "anisotropic-filtering", "address-modes", "sampler-heap"]
+    );
     for lesson in with_inspector {
         let [fx, fy] = lesson.inspect.unwrap_or_default();
         for size in [(1280u32, 720u32), (960, 720), (800, 900)] {
@@ -187,7 +190,9 @@ fn lessons_open_the_inspector_on_a_pixel_that_shows_their_point() {
             let r = &report.reference.report;
             match lesson.id {
                 "magnification" => assert!(r.magnified, "{}: {report:?}", lesson.id),
-                "minification" => assert!(r.clamped_lod > 1.0, "{} at {size:?}: LOD {}", lesson.id, r.clamped_lod),
+                "minification" | "srv-mip-range" => {
+                    assert!(r.clamped_lod > 1.0, "{} at {size:?}: LOD {}", lesson.id, r.clamped_lod)
+                }
                 "anisotropic-filtering" => assert!(r.anisotropic_steps > 1, "{}: {}", lesson.id, r.anisotropic_steps),
                 _ => assert!(
                     r.taps.iter().any(|tap| tap.unaddressed[0] < 0 || tap.unaddressed[1] < 0),
@@ -197,4 +202,44 @@ fn lessons_open_the_inspector_on_a_pixel_that_shows_their_point() {
             }
         }
     }
+}
+
+/// The SRV lesson's view, sampled on the GPU as the CPU reference samples
+/// it: at each step, a near and a far pixel of the plane agree within the
+/// point filter's exactness, and the inspector names the view's levels.
+#[test]
+fn the_srv_lesson_samples_through_the_view_as_the_reference_does() {
+    let gpu = texel_render::testing::gpu("the SRV lesson test");
+    let (_, lesson) = find("srv-mip-range").expect("the lesson");
+    let entry = registry::find(lesson.scene).expect("scene");
+    let mut scene = (entry.create)(&gpu).expect("the scene starts");
+    assign(scene.as_mut(), lesson.set).expect("the lesson's state");
+    let size = (640u32, 360u32);
+    for step in 0..=lesson.tries.len() {
+        if step > 0 {
+            assign(scene.as_mut(), lesson.tries[step - 1]).expect("the try step");
+        }
+        texel_render::scene::render_to_image(&gpu, scene.as_mut(), size.0, size.1, texel_render::FrameInfo::default())
+            .expect("render");
+        for pixel in [[320u32, 340u32], [256, 169]] {
+            let pending = scene.inspect_pixel(&gpu, size, pixel, 0.0).expect("inspectable");
+            let words = pending.wait(&gpu).expect("read back");
+            let report = scene.inspection_report(&pending, &words).expect("a report").expect("the plane");
+            assert!(report.difference <= 1.0 / 255.0, "step {step} {pixel:?}: |GPU - CPU| {}", report.difference);
+            let levels: Vec<u32> = report.reference.report.levels.iter().map(|l| l.level).collect();
+            if step == 1 {
+                assert!(report.object.contains("SRV levels 2 to 4 of 9"), "{}", report.object);
+                assert!(levels.iter().all(|&l| l <= 2), "the view has three levels: {levels:?}");
+            }
+            if step >= 2 {
+                // The clamp (the view's, then the sampler's) keeps L at 2 or more.
+                assert!(
+                    report.reference.report.clamped_lod >= 2.0,
+                    "step {step}: L {}",
+                    report.reference.report.clamped_lod
+                );
+            }
+        }
+    }
+    assert!(gpu.errors.take().is_empty(), "GPU errors");
 }

@@ -24,6 +24,7 @@ pub mod procedural;
 pub mod random;
 pub mod sampler_plan;
 pub mod scenes;
+pub mod srv_view;
 pub mod sky;
 pub mod state;
 pub mod tangent;

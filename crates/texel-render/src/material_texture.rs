@@ -161,6 +161,7 @@ impl MaterialTexture {
                     heap_size,
                     dimension: texel_core::lecture::code_path::SrvDimension::Texture2D,
                     shown_layer: 0,
+                    view: Default::default(),
                 }
             }
         }

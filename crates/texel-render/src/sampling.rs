@@ -123,22 +123,51 @@ pub struct SampledTexture {
     /// The DXGI format of the file it came from, where that differs from
     /// what the GPU holds (a BC file decoded on the CPU).
     pub source_format: Option<String>,
+    /// The texture the view is of, and its own size and levels.
+    pub texture: wgpu::Texture,
+    pub resource: TextureInfo,
+    /// The view's mip range (the whole chain unless [`SampledTexture::with_view`] picked one).
+    pub srv: texel_core::srv_view::SrvView,
 }
 
 impl SampledTexture {
     /// A view made elsewhere (a DDS upload) of `texture`, labelled `label`.
     pub fn from_view(view: wgpu::TextureView, texture: &wgpu::Texture, label: &str) -> Self {
+        let info =
+            TextureInfo { width: texture.width(), height: texture.height(), mip_levels: texture.mip_level_count() };
         Self {
             view,
-            info: TextureInfo {
-                width: texture.width(),
-                height: texture.height(),
-                mip_levels: texture.mip_level_count(),
-            },
+            info,
             format: texture.format(),
             name: label.rsplit("::").next().unwrap_or(label).to_owned(),
             source_format: None,
+            texture: texture.clone(),
+            resource: info,
+            srv: texel_core::srv_view::SrvView::default(),
         }
+    }
+
+    /// The same texture seen through a view of `srv`'s levels (`D3D12_TEX2D_SRV`'s
+    /// MostDetailedMip and MipLevels): the view's level 0 is the resource's
+    /// level `srv.most_detailed_mip`, and the sampling shader sees only its
+    /// levels. Its ResourceMinLODClamp is the sampler's to apply
+    /// ([`texel_core::srv_view::SrvView::sampler_seen`]).
+    pub fn with_view(&self, srv: &texel_core::srv_view::SrvView) -> Self {
+        let levels = srv.levels(self.resource.mip_levels);
+        let view = self.texture.create_view(&wgpu::TextureViewDescriptor {
+            label: Some(&format!("{}::srv_{}_{}", self.name, levels.start, levels.end - levels.start)),
+            base_mip_level: levels.start,
+            mip_level_count: Some(levels.end - levels.start),
+            ..Default::default()
+        });
+        let info = TextureInfo {
+            width: (self.resource.width >> levels.start).max(1),
+            height: (self.resource.height >> levels.start).max(1),
+            mip_levels: levels.end - levels.start,
+        };
+        let mut srv = *srv;
+        srv.sanitize(self.resource.mip_levels);
+        Self { view, info, srv, ..self.clone() }
     }
 
     pub fn new(texture: &wgpu::Texture, label: &str) -> Self {
@@ -152,13 +181,14 @@ impl SampledTexture {
             name: self.name.clone(),
             dxgi_format: self.source_format.clone().unwrap_or_else(|| dxgi_name(self.format)),
             wgpu_format: format!("{:?}", self.format),
-            width: self.info.width,
-            height: self.info.height,
-            mip_levels: self.info.mip_levels,
+            width: self.resource.width,
+            height: self.resource.height,
+            mip_levels: self.resource.mip_levels,
             heap_index,
             heap_size,
             dimension: texel_core::lecture::code_path::SrvDimension::Texture2D,
             shown_layer: 0,
+            view: self.srv,
         }
     }
 }

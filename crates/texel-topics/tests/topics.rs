@@ -288,6 +288,7 @@ fn the_lessons_texconv_line_is_the_code_panels() {
         heap_size: 1,
         dimension: SrvDimension::Texture2D,
         shown_layer: 0,
+        view: Default::default(),
     };
     let sampler = SamplerDesc::default();
     let support = BackendSupport { clamp_to_border: false, anisotropic_filtering: true };

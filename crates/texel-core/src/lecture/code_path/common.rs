@@ -142,8 +142,21 @@ pub(super) fn legacy_load_comment(t: &TextureFacts) -> String {
 pub(super) fn srv_dimension_lines(t: &TextureFacts, indent: &str) -> String {
     let m = t.dimension.union_member();
     let mut text = format!("srvDesc.ViewDimension = {};\n", t.dimension.d3d12_name());
-    let _ = writeln!(text, "srvDesc.{m}.MostDetailedMip = 0;");
-    let _ = writeln!(text, "srvDesc.{m}.MipLevels = {};", t.mip_levels);
+    let view = &t.view;
+    let _ = writeln!(text, "srvDesc.{m}.MostDetailedMip = {};", view.most_detailed_mip);
+    if view.is_whole() {
+        let _ = writeln!(text, "srvDesc.{m}.MipLevels = {};", t.mip_levels);
+    } else {
+        let levels = view.levels(t.mip_levels);
+        let _ = writeln!(
+            text,
+            "srvDesc.{m}.MipLevels = {}; // the shader sees levels {} to {} of {}",
+            view.mip_levels,
+            levels.start,
+            levels.end - 1,
+            t.mip_levels
+        );
+    }
     match t.dimension {
         SrvDimension::Texture2DArray { array_size } => {
             let _ = writeln!(text, "srvDesc.{m}.FirstArraySlice = 0;");
@@ -156,7 +169,7 @@ pub(super) fn srv_dimension_lines(t: &TextureFacts, indent: &str) -> String {
         }
         _ => {}
     }
-    let _ = writeln!(text, "srvDesc.{m}.ResourceMinLODClamp = 0.0f;");
+    let _ = writeln!(text, "srvDesc.{m}.ResourceMinLODClamp = {:?}f;", view.resource_min_lod_clamp);
     indent_lines(&text, indent)
 }
 
@@ -168,6 +181,7 @@ pub(super) fn wgpu_texture(t: &TextureFacts) -> String {
         _ => "D2",
     };
     let layers = t.dimension.layers();
+    let levels = t.view.levels(t.mip_levels);
     let mut text = format!(
         "let texture = device.create_texture(&wgpu::TextureDescriptor {{\n\
          \x20   label: Some(\"{stem}\"),\n\
@@ -191,14 +205,23 @@ pub(super) fn wgpu_texture(t: &TextureFacts) -> String {
         "let view = texture.create_view(&wgpu::TextureViewDescriptor {{\n\
          \x20   format: Some(wgpu::TextureFormat::{wf}),\n\
          \x20   dimension: Some(wgpu::TextureViewDimension::{view}),\n\
-         \x20   base_mip_level: 0,             // MostDetailedMip\n\
-         \x20   mip_level_count: Some({m}),     // MipLevels\n\
+         \x20   base_mip_level: {first},             // MostDetailedMip\n\
+         \x20   mip_level_count: Some({count}),     // MipLevels\n\
          \x20   ..Default::default()\n\
          }});\n",
         wf = t.wgpu_format,
         view = t.dimension.wgpu_view(),
-        m = t.mip_levels,
+        first = levels.start,
+        count = levels.end - levels.start,
     );
+    let clamp = t.view.min_lod_in_view();
+    if clamp > 0.0 {
+        let _ = writeln!(
+            text,
+            "// ResourceMinLODClamp has no wgpu field: the sampler's lod_min_clamp is raised to {clamp:?} instead\n\
+             // (both are lower bounds of the same LOD)."
+        );
+    }
     text
 }
 

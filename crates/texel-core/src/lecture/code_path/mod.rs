@@ -144,7 +144,7 @@ impl SrvDimension {
 }
 
 /// What the code needs to know of one texture.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct TextureFacts {
     /// The texture's name (a file's name, or the generated texture's): `wood_crate`.
     pub name: String,
@@ -163,6 +163,8 @@ pub struct TextureFacts {
     pub dimension: SrvDimension,
     /// The array slice, cube or depth slice on screen (0 for a plain 2D texture).
     pub shown_layer: u32,
+    /// The view's mip range and clamp (`D3D12_TEX2D_SRV`); the book's is the whole chain.
+    pub view: crate::srv_view::SrvView,
 }
 
 /// The normal-map scene's resources in the book's NormalMap layout: the 2D

@@ -21,6 +21,7 @@ pub(super) fn texture(name: &str, dimension: SrvDimension) -> TextureFacts {
         heap_size: 1,
         dimension,
         shown_layer: 0,
+        view: Default::default(),
     }
 }
 
@@ -281,4 +282,25 @@ fn defect_11_titles_come_from_the_catalogue() {
         assert_ne!(en.title, ko.title);
     }
     assert_eq!(ko[0].title, KO.load);
+}
+
+/// The SRV's mip fields are the view's, in C++ and in wgpu; the book's view keeps the book's lines.
+#[test]
+fn the_srv_desc_shows_the_views_range_and_clamp() {
+    let whole = steps(&crate_facts(), &SamplerDesc::default());
+    let srv = step(&whole, "srv");
+    assert!(srv.contains("MostDetailedMip = 0;") && srv.contains("ResourceMinLODClamp = 0.0f;"), "{srv}");
+    let view = crate::srv_view::SrvView { most_detailed_mip: 2, mip_levels: 3, resource_min_lod_clamp: 2.5 };
+    let facts = CodeFacts {
+        texture: TextureFacts { view, ..texture("wood_crate.dds", SrvDimension::Texture2D) },
+        ..crate_facts()
+    };
+    let steps = steps(&facts, &SamplerDesc::default());
+    let srv = step(&steps, "srv");
+    assert!(srv.contains("MostDetailedMip = 2;"), "{srv}");
+    assert!(srv.contains("MipLevels = 3; // the shader sees levels 2 to 4 of 10"), "{srv}");
+    assert!(srv.contains("ResourceMinLODClamp = 2.5f;"), "{srv}");
+    let load = steps.iter().find(|s| s.id == "load").map(|s| s.wgpu.clone()).unwrap_or_default();
+    assert!(load.contains("base_mip_level: 2,") && load.contains("mip_level_count: Some(3),"), "{load}");
+    assert!(load.contains("lod_min_clamp is raised to 0.5"), "{load}");
 }

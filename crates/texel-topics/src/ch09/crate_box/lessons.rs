@@ -6,9 +6,9 @@ use crate::lesson::{Lesson, lesson};
 
 pub static LESSONS: &[Lesson] = &[
     lesson(5, "srv-descriptor-heap", super::ID, &[], &[&["sampler.filter=MIN_MAG_MIP_LINEAR"]]),
-    lesson(6, "binding-to-the-pipeline", super::ID, &[], &[&["texture_transforms.objects.box.scale=[2,2]"]]),
+    lesson(7, "binding-to-the-pipeline", super::ID, &[], &[&["texture_transforms.objects.box.scale=[2,2]"]]),
     lesson(
-        11,
+        12,
         "static-samplers",
         super::ID,
         &["camera.radius=1.2", "camera.phi=1.5708", "camera.theta=4.7124"],
@@ -18,15 +18,15 @@ pub static LESSONS: &[Lesson] = &[
         ],
     ),
     lesson(
-        13,
+        14,
         "sampling-in-a-shader",
         super::ID,
         &[],
         &[&["sampler.mip_lod_bias=3"], &["sampler.max_lod=0", "camera.radius=6"]],
     ),
-    lesson(14, "crate-demo", super::ID, &[], &[&["light_strengths.0=0.1"], &["camera.radius=1.5"]]),
+    lesson(15, "crate-demo", super::ID, &[], &[&["light_strengths.0=0.1"], &["camera.radius=1.5"]]),
     lesson(
-        16,
+        17,
         "texture-transforms",
         super::ID,
         &["texture_transforms.objects.box.scale=[3,3]"],

@@ -5,12 +5,27 @@
 use crate::lesson::{Lesson, LessonExtra, lesson};
 
 pub static LESSONS: &[Lesson] = &[
+    // The coloured chain through a view: the colours say which of the resource's levels each pixel reads.
+    Lesson {
+        inspect: Some([0.4, 0.47]),
+        ..lesson(
+            6,
+            "srv-mip-range",
+            super::ID,
+            &["texture=coloured_mips", "sampler.filter=MIN_MAG_MIP_POINT"],
+            &[
+                &["srv.most_detailed_mip=2", "srv.mip_levels=3"],
+                &["srv.most_detailed_mip=0", "srv.mip_levels=-1", "srv.resource_min_lod_clamp=2"],
+                &["srv.resource_min_lod_clamp=0", "sampler.min_lod=2"],
+            ],
+        )
+    },
     Lesson {
         extra: LessonExtra::Magnification1d,
         // A pixel of the magnified close-up in the corner.
         inspect: Some([0.9, 0.85]),
         ..lesson(
-            7,
+            8,
             "magnification",
             super::ID,
             &[],
@@ -21,7 +36,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         inspect: Some([0.4, 0.47]),
         ..lesson(
-            8,
+            9,
             "minification",
             super::ID,
             &["texture=coloured_mips", "sampler.filter=MIN_MAG_MIP_LINEAR"],
@@ -31,7 +46,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         inspect: Some([0.4, 0.47]),
         ..lesson(
-            9,
+            10,
             "anisotropic-filtering",
             super::ID,
             &["sampler.filter=ANISOTROPIC", "sampler.max_anisotropy=16"],

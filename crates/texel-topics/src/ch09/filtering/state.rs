@@ -4,6 +4,10 @@ use serde::{Deserialize, Serialize};
 use texel_core::camera::OrbitCamera;
 use texel_core::d3d12_sampler::{SamplerDesc, StaticSamplerPreset};
 use texel_core::scenes::SceneState;
+use texel_core::srv_view::SrvView;
+
+/// The levels of the plane's 256 x 256 textures: the view's fields are kept within them.
+pub const PLANE_MIP_LEVELS: u32 = 9;
 
 /// Which texture the Filtering scene's ground plane shows.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -32,6 +36,9 @@ pub struct FilteringState {
     pub close_up: bool,
     /// Copies of the texture across the ground plane's side.
     pub tiling: f32,
+    /// The plane's shader resource view: which mip levels the shader sees,
+    /// and its ResourceMinLODClamp (the book's view: all of them, no clamp).
+    pub srv: SrvView,
 }
 
 impl Default for FilteringState {
@@ -49,6 +56,7 @@ impl Default for FilteringState {
             lod_heat_map: false,
             close_up: true,
             tiling: 100.0,
+            srv: SrvView::default(),
         }
     }
 }
@@ -56,6 +64,7 @@ impl Default for FilteringState {
 impl SceneState for FilteringState {
     fn sanitize(&mut self) {
         self.camera.clamp();
+        self.srv.sanitize(PLANE_MIP_LEVELS);
     }
     fn camera_mut(&mut self) -> Option<&mut OrbitCamera> {
         Some(&mut self.camera)

@@ -23,6 +23,15 @@ pub struct Words {
     pub filtering_heat_map_hover: &'static str,
     pub filtering_close_up: &'static str,
     pub filtering_tiling: &'static str,
+    /// The plane's view (`D3D12_TEX2D_SRV`): its section, fields and readouts.
+    pub srv_title: &'static str,
+    pub srv_mip_levels: &'static str,
+    /// {0} first level, {1} last level, {2} the texture's levels, {3} the first level's side.
+    pub srv_sees: &'static str,
+    /// {0} the lowest LOD of the view.
+    pub srv_clamp: &'static str,
+    pub srv_note: &'static str,
+    pub srv_reset: &'static str,
 }
 
 pub static EN: Words = Words {
@@ -38,6 +47,12 @@ pub static EN: Words = Words {
     filtering_heat_map_hover: "Colour by the LOD after MipLODBias, MinLOD and MaxLOD: white magnified, then the level colours",
     filtering_close_up: "Magnification close-up (8 x 8 texels)",
     filtering_tiling: "copies across the plane",
+    srv_title: "The plane's view (D3D12_TEX2D_SRV)",
+    srv_mip_levels: "MipLevels (-1: all the rest)",
+    srv_sees: "The shader sees the resource's levels {0} to {1} of {2}: level {0} ({3} x {3}) is the view's level 0, which L = 0 reads.",
+    srv_clamp: "No sample reads below LOD {0} of the view: ResourceMinLODClamp counts from the resource's level 0.",
+    srv_note: "A view's range belongs to the view: every sampler that reads through it sees only these levels, and the LOD is computed from its first level's size. The sampler's MinLOD and MaxLOD (the sampler panel) belong to the sampler: they clamp L for every texture it reads, in that texture's view's levels.",
+    srv_reset: "The book's view: every level, no clamp",
 };
 
 pub static KO: Words = Words {
@@ -53,10 +68,27 @@ pub static KO: Words = Words {
     filtering_heat_map_hover: "MipLODBias, MinLOD, MaxLOD를 적용한 LOD로 색을 칠합니다: 확대되는 곳은 흰색, 나머지는 수준별 색입니다",
     filtering_close_up: "확대 화면 (8 x 8 텍셀)",
     filtering_tiling: "평면 위 반복 횟수",
+    srv_title: "평면의 뷰 (D3D12_TEX2D_SRV)",
+    srv_mip_levels: "MipLevels (-1: 나머지 전부)",
+    srv_sees: "셰이더는 리소스의 수준 {2}개 중 {0}부터 {1}까지를 봅니다: 수준 {0}({3} x {3})이 뷰의 수준 0이고, L = 0이면 이 수준을 읽습니다.",
+    srv_clamp: "어떤 샘플도 뷰의 LOD {0}보다 낮은 수준을 읽지 않습니다: ResourceMinLODClamp는 리소스의 수준 0부터 셉니다.",
+    srv_note: "뷰의 범위는 뷰에 속합니다: 이 뷰로 읽는 모든 샘플러가 이 수준들만 보며, LOD는 뷰의 첫 수준 크기로 계산됩니다. 샘플러의 MinLOD와 MaxLOD(샘플러 패널)는 샘플러에 속합니다: 그 샘플러가 읽는 모든 텍스처의 L을, 그 텍스처 뷰의 수준 안에서 제한합니다.",
+    srv_reset: "교재의 뷰: 모든 수준, 제한 없음",
 };
 
 /// The words of `lessons.rs`, lesson for lesson.
 pub static LESSONS_EN: &[LessonText] = &[
+    LessonText {
+        id: "srv-mip-range",
+        title: "The SRV description: which mips the shader sees",
+        explanation: "D3D12_SHADER_RESOURCE_VIEW_DESC's Texture2D fields choose the levels a shader sees: MostDetailedMip is the view's level 0, MipLevels how many follow (-1: all the rest), and ResourceMinLODClamp the lowest LOD any sample may use, counted from the resource's level 0. They belong to the view, not the sampler: the sampler's MinLOD and MaxLOD clamp L for whatever it samples. The plane shows the coloured chain (level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan), so each colour names the resource's level a pixel reads; the panel's view section edits the three fields and the inspector names the levels the view exposes.",
+        formula: "srvDesc.Texture2D.MostDetailedMip = 0;  srvDesc.Texture2D.MipLevels = -1;  srvDesc.Texture2D.ResourceMinLODClamp = 0.0f;",
+        tries: &[
+            "View levels 2 to 4 only (MostDetailedMip 2, MipLevels 3): the near ground turns yellow, level 2, and the far ground stops at cyan, level 4.",
+            "All levels again, with ResourceMinLODClamp 2: the near ground reads level 2 again, but the far ground goes on to the last levels.",
+            "Move the clamp to the sampler (MinLOD 2, the view's clamp 0): the same picture, from another object: the sampler's clamp would hold for every texture it samples.",
+        ],
+    },
     LessonText {
         id: "magnification",
         title: "Magnification: nearest and bilinear",
@@ -91,6 +123,17 @@ pub static LESSONS_EN: &[LessonText] = &[
 
 /// The words of `lessons.rs`, lesson for lesson.
 pub static LESSONS_KO: &[LessonText] = &[
+    LessonText {
+        id: "srv-mip-range",
+        title: "SRV 서술: 셰이더가 보는 밉",
+        explanation: "D3D12_SHADER_RESOURCE_VIEW_DESC의 Texture2D 필드가 셰이더가 볼 수준을 고릅니다: MostDetailedMip는 뷰의 수준 0, MipLevels는 거기서부터의 수준 개수(-1: 나머지 전부), ResourceMinLODClamp는 어떤 샘플도 내려가지 못하는 가장 낮은 LOD로, 리소스의 수준 0부터 셉니다. 이 필드들은 샘플러가 아니라 뷰에 속합니다: 샘플러의 MinLOD와 MaxLOD는 그 샘플러가 읽는 모든 것의 L을 제한합니다. 평면에는 색 밉 체인(수준 0 빨강, 1 주황, 2 노랑, 3 초록, 4 청록)이 있어서 색이 곧 픽셀이 읽는 리소스의 수준입니다. 패널의 ‘평면의 뷰’에서 세 필드를 바꾸고, 텍셀 검사기가 뷰가 보여 주는 수준을 알려 줍니다.",
+        formula: "srvDesc.Texture2D.MostDetailedMip = 0;  srvDesc.Texture2D.MipLevels = -1;  srvDesc.Texture2D.ResourceMinLODClamp = 0.0f;",
+        tries: &[
+            "수준 2부터 4까지만 보이게 해 보세요(MostDetailedMip 2, MipLevels 3): 가까운 바닥이 수준 2인 노랑이 되고, 먼 바닥은 수준 4인 청록에서 멈춥니다.",
+            "다시 모든 수준을 보이게 하고 ResourceMinLODClamp를 2로 해 보세요: 가까운 바닥은 다시 수준 2를 읽지만, 먼 바닥은 마지막 수준까지 내려갑니다.",
+            "제한을 샘플러로 옮겨 보세요(MinLOD 2, 뷰의 제한 0): 그림은 같지만 다른 객체의 설정입니다. 샘플러의 제한은 그 샘플러가 읽는 모든 텍스처에 적용됩니다.",
+        ],
+    },
     LessonText {
         id: "magnification",
         title: "확대: 최근접 필터링과 쌍선형 필터링",
@@ -149,6 +192,27 @@ pub fn ui() -> &'static Words {
 /// and each try step, what the audience sees and what to point at.
 pub static NOTES_EN: &[LessonNotes] = &[
     LessonNotes {
+        id: "srv-mip-range",
+        steps: &[
+            Note {
+                shows: "The coloured chain on the receding plane with point filtering: red near (level 0), then orange, yellow, green and cyan bands towards the horizon. The view holds every level.",
+                point_at: "Point at the code panel's SRV: MostDetailedMip = 0, MipLevels = the chain's count, ResourceMinLODClamp = 0.0f. The inspector's object row names the view.",
+            },
+            Note {
+                shows: "MostDetailedMip 2, MipLevels 3: the near ground is yellow (the resource's level 2 is the view's level 0) and the far ground stops at cyan (level 4, the view's last).",
+                point_at: "Point at the inspector: its levels count from the view (level 0 is 64 x 64), and the object row says SRV levels 2 to 4 of 9. The code shows base_mip_level 2 and mip_level_count 3 in wgpu.",
+            },
+            Note {
+                shows: "Every level again, ResourceMinLODClamp 2: near pixels are clamped up to yellow, level 2, while the far bands go on to the smallest levels.",
+                point_at: "Point at the far bands: the clamp is a lower bound only. The LOD is again computed from level 0's size, unlike with MostDetailedMip.",
+            },
+            Note {
+                shows: "The same picture with the view's clamp back at 0 and the sampler's MinLOD 2: both are lower bounds of the same L.",
+                point_at: "Point at the sampler panel's MinLOD and the code's SRV: the clamp moved from the view, which every sampler of this texture obeys, to the sampler, which every texture it reads obeys.",
+            },
+        ],
+    },
+    LessonNotes {
         id: "magnification",
         steps: &[
             Note {
@@ -203,6 +267,27 @@ pub static NOTES_EN: &[LessonNotes] = &[
 
 /// The presenter's notes, lesson for lesson.
 pub static NOTES_KO: &[LessonNotes] = &[
+    LessonNotes {
+        id: "srv-mip-range",
+        steps: &[
+            Note {
+                shows: "멀어지는 평면에 색 밉 체인을 점 필터링으로 입혔습니다: 가까운 곳은 빨강(수준 0), 지평선 쪽으로 주황, 노랑, 초록, 청록 띠가 이어집니다. 뷰에는 모든 수준이 들어 있습니다.",
+                point_at: "코드 패널의 SRV를 가리키세요: MostDetailedMip = 0, MipLevels = 체인의 수준 개수, ResourceMinLODClamp = 0.0f입니다. 텍셀 검사기의 물체 줄에 뷰가 나옵니다.",
+            },
+            Note {
+                shows: "MostDetailedMip 2, MipLevels 3: 가까운 바닥은 노랑(리소스의 수준 2가 뷰의 수준 0)이고, 먼 바닥은 청록(수준 4, 뷰의 마지막 수준)에서 멈춥니다.",
+                point_at: "텍셀 검사기를 가리키세요: 수준 번호는 뷰 기준이고(수준 0이 64 x 64), 물체 줄에 SRV 수준 9개 중 2부터 4까지라고 나옵니다. wgpu 코드에는 base_mip_level 2, mip_level_count 3이 보입니다.",
+            },
+            Note {
+                shows: "다시 모든 수준, ResourceMinLODClamp 2: 가까운 픽셀은 수준 2인 노랑까지 올라가 제한되고, 먼 띠는 가장 작은 수준까지 이어집니다.",
+                point_at: "먼 띠를 가리키세요: 이 제한은 하한일 뿐입니다. MostDetailedMip와 달리 LOD는 다시 수준 0의 크기로 계산됩니다.",
+            },
+            Note {
+                shows: "뷰의 제한을 0으로 되돌리고 샘플러의 MinLOD를 2로 했더니 같은 그림입니다: 둘 다 같은 L의 하한입니다.",
+                point_at: "샘플러 패널의 MinLOD와 코드의 SRV를 가리키세요: 제한이 뷰(이 텍스처를 읽는 모든 샘플러가 따름)에서 샘플러(그 샘플러가 읽는 모든 텍스처가 따름)로 옮겨 갔습니다.",
+            },
+        ],
+    },
     LessonNotes {
         id: "magnification",
         steps: &[

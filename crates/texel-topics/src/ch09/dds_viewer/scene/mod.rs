@@ -388,6 +388,7 @@ impl Code for DdsViewerScene {
             heap_size: 1,
             dimension,
             shown_layer,
+            view: Default::default(),
         }))
     }
 }

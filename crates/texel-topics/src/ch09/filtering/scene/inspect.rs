@@ -7,11 +7,11 @@ use crate::ch09::filtering::FilteringTexture;
 use glam::Vec4;
 use std::borrow::Cow;
 use texel_core::inspect::{INSPECT_MODES, Report};
+use texel_core::mip::MipChain;
 use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
 use texel_render::gpu;
 use texel_render::inspect_pass::{PendingPixel, opened_file_has_no_cpu_copy};
-use texel_render::sampling::plan_for;
 use texel_render::unlit;
 use texel_render::unlit_inspect::{InspectDraw, Sampled, UnlitInspector, cpu_texture, report};
 
@@ -39,9 +39,9 @@ impl FilteringScene {
             self.inspector = Some(UnlitInspector::new(gpu, SCENE, pipelines, &self.frame_layout));
         }
         let frame = self.frame_uniform(size);
-        let plan = plan_for(&gpu.caps, &self.state.sampler);
+        let (plane_plan, plan) = self.plans(gpu);
         let mut draws = Vec::new();
-        if let Some(textures) = self.plane.bind_group(&plan.native) {
+        if let Some(textures) = self.plane.bind_group(&plane_plan.native) {
             draws.push(InspectDraw { pipeline: PLANE, textures, vertices: 0..6 });
         }
         if self.state.close_up
@@ -78,13 +78,33 @@ impl FilteringScene {
                     FilteringTexture::Opened => return Err(opened_file_has_no_cpu_copy()),
                 }
             };
-            let (object, material) =
-                if object == 1 { ("close-up", "magnification") } else { ("ground plane", "plane") };
+            if object == 1 {
+                return Ok(Sampled {
+                    object: Cow::Borrowed("close-up"),
+                    material: "magnification",
+                    texture: Cow::Owned(cpu_texture(chain)?),
+                    sampler: self.state.sampler,
+                });
+            }
+            // The plane is sampled through its view: only the view's levels, and its clamp as a MinLOD.
+            let srv = &self.state.srv;
+            let levels = srv.levels(chain.levels.len() as u32);
+            let object = if srv.is_whole() {
+                Cow::Borrowed("ground plane")
+            } else {
+                Cow::Owned(format!(
+                    "ground plane, SRV levels {} to {} of {}",
+                    levels.start,
+                    levels.end - 1,
+                    chain.levels.len()
+                ))
+            };
+            let seen = MipChain { levels: chain.levels[levels.start as usize..levels.end as usize].to_vec() };
             Ok(Sampled {
-                object: Cow::Borrowed(object),
-                material,
-                texture: Cow::Owned(cpu_texture(chain)?),
-                sampler: self.state.sampler,
+                object,
+                material: "plane",
+                texture: Cow::Owned(cpu_texture(&seen)?),
+                sampler: srv.sampler_seen(&self.state.sampler),
             })
         })
     }

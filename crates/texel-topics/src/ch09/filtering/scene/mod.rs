@@ -11,6 +11,7 @@ use bytemuck::{Pod, Zeroable};
 use texel_core::lab::{checker_chain, coloured_mips, magnification_texture};
 use texel_core::lecture::code_path::{CodeFacts, Demo};
 use texel_core::mip::{ColorSpace, MipChain};
+use texel_core::srv_view::SrvView;
 use texel_render::caps::{Code, IMAGE_FILES, OpenFiles};
 use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
@@ -86,8 +87,8 @@ pub struct FilteringScene {
     module: wgpu::ShaderModule,
     frame_layout: wgpu::BindGroupLayout,
     inspector: Option<inspect::Inspector>,
-    /// What the plane's binding holds; `None` forces a rebind.
-    shown_texture: Option<FilteringTexture>,
+    /// What the plane's binding holds (its texture and view); `None` forces a rebind.
+    shown_texture: Option<(FilteringTexture, SrvView)>,
     checker: SampledTexture,
     coloured: SampledTexture,
     opened: Option<SampledTexture>,
@@ -137,7 +138,7 @@ impl FilteringScene {
             module,
             frame_layout,
             inspector: None,
-            shown_texture: Some(FilteringTexture::Checker),
+            shown_texture: Some((FilteringTexture::Checker, SrvView::default())),
             checker,
             coloured,
             opened: None,
@@ -154,6 +155,32 @@ impl FilteringScene {
 }
 
 impl FilteringScene {
+    /// The plane's texture as the state says, seen through the state's view.
+    fn follow_texture(&mut self) {
+        let wanted = (self.state.texture, self.state.srv);
+        if self.shown_texture == Some(wanted) {
+            return;
+        }
+        let texture = match self.state.texture {
+            FilteringTexture::Checker => &self.checker,
+            FilteringTexture::ColouredMips => &self.coloured,
+            FilteringTexture::Opened => self.opened.as_ref().unwrap_or(&self.checker),
+        };
+        let texture = if self.state.srv.is_whole() { texture.clone() } else { texture.with_view(&self.state.srv) };
+        self.plane.set_texture(texture);
+        self.shown_texture = Some(wanted);
+    }
+
+    /// The plane's sampling plan (the sampler as seen through the plane's
+    /// view, its ResourceMinLODClamp a MinLOD) and the close-up's (the state's sampler).
+    fn plans(
+        &self,
+        gpu: &GpuContext,
+    ) -> (texel_core::sampler_plan::SamplerPlan, texel_core::sampler_plan::SamplerPlan) {
+        let seen = self.state.srv.sampler_seen(&self.state.sampler);
+        (plan_for(&gpu.caps, &seen), plan_for(&gpu.caps, &self.state.sampler))
+    }
+
     /// The frame uniform for a picture of `size`: the camera, the plane, the
     /// close-up's corner rectangle, the heat map switch.
     fn frame_uniform(&self, (width, height): (u32, u32)) -> FrameUniform {
@@ -187,24 +214,16 @@ impl Scene for FilteringScene {
         target: &RenderTarget,
         _frame: FrameInfo,
     ) {
-        if self.shown_texture != Some(self.state.texture) {
-            let texture = match self.state.texture {
-                FilteringTexture::Checker => self.checker.clone(),
-                FilteringTexture::ColouredMips => self.coloured.clone(),
-                FilteringTexture::Opened => self.opened.clone().unwrap_or_else(|| self.checker.clone()),
-            };
-            self.plane.set_texture(texture);
-            self.shown_texture = Some(self.state.texture);
-        }
+        self.follow_texture();
         let uniform = self.frame_uniform(target.size());
         gpu.queue.write_buffer(&self.frame, 0, bytemuck::bytes_of(&uniform));
-        let plan = plan_for(&gpu.caps, &self.state.sampler);
-        self.plane.prepare(gpu, &mut self.samplers, &self.texture_layout, &plan);
+        let (plane_plan, plan) = self.plans(gpu);
+        self.plane.prepare(gpu, &mut self.samplers, &self.texture_layout, &plane_plan);
         self.close_up.prepare(gpu, &mut self.samplers, &self.texture_layout, &plan);
 
         let mut pass = target.begin_clear_pass(encoder, &gpu::label(SCENE, "pass"), texel_render::lit::clear_color());
         pass.set_bind_group(0, &self.frame_bind_group, &[]);
-        if let Some(textures) = self.plane.bind_group(&plan.native) {
+        if let Some(textures) = self.plane.bind_group(&plane_plan.native) {
             pass.set_pipeline(&self.plane_pipeline);
             pass.set_bind_group(1, textures, &[]);
             pass.draw(0..6, 0..1);

@@ -67,6 +67,7 @@ pub fn cubes(gpu: &GpuContext) -> Result<SkyCubes, RenderError> {
             heap_size: 1,
             dimension: texel_core::lecture::code_path::SrvDimension::TextureCube,
             shown_layer: 0,
+            view: Default::default(),
         });
         views.push(uploaded.view());
     }
