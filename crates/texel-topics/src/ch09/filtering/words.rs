@@ -32,6 +32,8 @@ pub struct Words {
     pub srv_clamp: &'static str,
     pub srv_note: &'static str,
     pub srv_reset: &'static str,
+    /// The inspector's object row for the plane seen through a view: {0} first level, {1} last, {2} the texture's levels.
+    pub srv_object: &'static str,
 }
 
 pub static EN: Words = Words {
@@ -53,6 +55,7 @@ pub static EN: Words = Words {
     srv_clamp: "No sample reads below LOD {0} of the view: ResourceMinLODClamp counts from the resource's level 0.",
     srv_note: "A view's range belongs to the view: every sampler that reads through it sees only these levels, and the LOD is computed from its first level's size. The sampler's MinLOD and MaxLOD (the sampler panel) belong to the sampler: they clamp L for every texture it reads, in that texture's view's levels.",
     srv_reset: "The book's view: every level, no clamp",
+    srv_object: "ground plane, SRV levels {0} to {1} of {2}",
 };
 
 pub static KO: Words = Words {
@@ -74,6 +77,7 @@ pub static KO: Words = Words {
     srv_clamp: "어떤 샘플도 뷰의 LOD {0}보다 낮은 수준을 읽지 않습니다: ResourceMinLODClamp는 리소스의 수준 0부터 셉니다.",
     srv_note: "뷰의 범위는 뷰에 속합니다: 이 뷰로 읽는 모든 샘플러가 이 수준들만 보며, LOD는 뷰의 첫 수준 크기로 계산됩니다. 샘플러의 MinLOD와 MaxLOD(샘플러 패널)는 샘플러에 속합니다: 그 샘플러가 읽는 모든 텍스처의 L을, 그 텍스처 뷰의 수준 안에서 제한합니다.",
     srv_reset: "교재의 뷰: 모든 수준, 제한 없음",
+    srv_object: "바닥 평면, SRV 수준 {2}개 중 {0}~{1}",
 };
 
 /// The words of `lessons.rs`, lesson for lesson.

@@ -92,11 +92,10 @@ impl FilteringScene {
             let object = if srv.is_whole() {
                 Cow::Borrowed("ground plane")
             } else {
-                Cow::Owned(format!(
-                    "ground plane, SRV levels {} to {} of {}",
-                    levels.start,
-                    levels.end - 1,
-                    chain.levels.len()
+                let words = crate::ch09::filtering::words::ui();
+                Cow::Owned(texel_core::words::template::fill(
+                    words.srv_object,
+                    &[&levels.start, &(levels.end - 1), &chain.levels.len()],
                 ))
             };
             let seen = MipChain { levels: chain.levels[levels.start as usize..levels.end as usize].to_vec() };
