@@ -11,13 +11,34 @@ pub struct RgbaImage {
     pub pixels: Vec<u8>,
 }
 
-#[derive(Debug, thiserror::Error, PartialEq, Eq)]
+/// Why an image could not be made: [`ImageError::message`] words it in a
+/// language; `Display` is the English.
+#[derive(Debug, PartialEq, Eq)]
 pub enum ImageError {
-    #[error("an image of {width} x {height} texels needs {expected} bytes, got {actual}")]
     WrongLength { width: u32, height: u32, expected: usize, actual: usize },
-    #[error("an image of {width} x {height} texels is too large for this machine's memory")]
     TooLarge { width: u32, height: u32 },
 }
+
+impl ImageError {
+    /// The refusal in the words of `text` (the UI language's [`FileText`](crate::words::file_text::FileText)).
+    pub fn message(&self, text: &crate::words::file_text::FileText) -> String {
+        use crate::words::template::fill;
+        match self {
+            ImageError::WrongLength { width, height, expected, actual } => {
+                fill(text.image_wrong_length, &[width, height, expected, actual])
+            }
+            ImageError::TooLarge { width, height } => fill(text.image_too_large, &[width, height]),
+        }
+    }
+}
+
+impl std::fmt::Display for ImageError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message(&crate::words::file_text::EN))
+    }
+}
+
+impl std::error::Error for ImageError {}
 
 impl RgbaImage {
     /// Byte length of a `width x height` RGBA8 image, or `None` where it

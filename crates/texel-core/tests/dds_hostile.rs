@@ -7,7 +7,8 @@ use std::time::{Duration, Instant};
 
 use texel_core::RgbaImage;
 use texel_core::dds::{
-    DdsError, DdsFile, DdsLimits, EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind, encode_dds,
+    DdsError, DdsFile, DdsLimits, EncodeFormat, EncodeOptions, EncodeQuality, HeaderKind, HeaderProblem, NotDdsHint,
+    Part, SurfaceName, encode_dds,
 };
 
 const DXT1: u32 = u32::from_le_bytes(*b"DXT1");
@@ -116,7 +117,7 @@ fn empty_short_and_foreign_files() {
     let png = refuse(b"\x89PNG\r\n\x1a\n\0\0\0\rIHDR");
     assert!(matches!(png, DdsError::NotDds { .. }));
     assert_eq!(png.to_string(), "not a DDS file: it starts with 'PNG' instead of 'DDS ' (it looks like a PNG image)");
-    assert!(matches!(refuse(b"\xFF\xD8\xFF\xE0 JFIF"), DdsError::NotDds { ref hint, .. } if hint.contains("JPEG")));
+    assert!(matches!(refuse(b"\xFF\xD8\xFF\xE0 JFIF"), DdsError::NotDds { hint: NotDdsHint::Jpeg, .. }));
     assert!(matches!(refuse(b"dds "), DdsError::NotDds { .. }));
     assert!(matches!(refuse(b"X"), DdsError::NotDds { .. }));
     for len in [1, 3, 4, 100, 127] {
@@ -187,7 +188,10 @@ fn too_many_array_layers() {
     assert!(matches!(error, DdsError::TooManyLayers { layers: 16_777_216, max: 2048, .. }), "{error}");
     // A cube array counts faces: 400 cubes are 2400 slices.
     raw.dx10 = Some([71, 3, 0x4, 400, 0]);
-    assert!(matches!(refuse(&raw.with_data(64)), DdsError::TooManyLayers { layers: 2400, .. }));
+    assert!(matches!(
+        refuse(&raw.with_data(64)),
+        DdsError::TooManyLayers { layers: 2400, array_size: 400, cube_faces: Some(6), .. }
+    ));
     // Caps lifted: 2^24 layers of 8 bytes are 128 MiB the file does not have.
     let no_caps = DdsLimits { max_array_layers: u32::MAX, ..DdsLimits::default() };
     raw.dx10 = Some([71, 3, 0, 1 << 24, 0]);
@@ -205,7 +209,12 @@ fn truncated_data_names_the_level() {
     let error = refuse(&raw.with_data(65536 + 16384 + 4096 + 512));
     assert_eq!(
         error,
-        DdsError::Truncated { format: "BC7_UNORM".into(), surface: "level 3".into(), needed: 1024, left: 512 }
+        DdsError::Truncated {
+            format: "BC7_UNORM".into(),
+            surface: SurfaceName::Level { level: 3 },
+            needed: 1024,
+            left: 512
+        }
     );
     assert_eq!(error.to_string(), "BC7_UNORM data is truncated: level 3 needs 1024 bytes, the file has 512 left");
     // A cube map missing its last face.
@@ -257,7 +266,7 @@ fn overflowing_or_lying_pitch_is_ignored() {
 fn malformed_headers() {
     let mut bytes = Raw::bc1(4, 4).with_data(8);
     bytes[4] = 100; // header size
-    assert!(matches!(refuse(&bytes), DdsError::InvalidHeader { ref reason } if reason.contains("124")));
+    assert!(matches!(refuse(&bytes), DdsError::InvalidHeader { reason: HeaderProblem::HeaderSize(100) }));
     assert!(matches!(refuse(&Raw::dx10(4, 4, 250).with_data(16)), DdsError::InvalidHeader { .. }));
     let mut raw = Raw::dx10(4, 4, 98);
     raw.dx10 = Some([98, 7, 0, 1, 0]); // resource dimension 7
@@ -288,10 +297,10 @@ fn unsupported_formats_say_which() {
 #[test]
 fn out_of_range_requests_are_errors() {
     let file = DdsFile::parse(&Raw { mips: 3, ..Raw::bc1(4, 4) }.with_data(24), &DdsLimits::default()).expect("parses");
-    assert!(matches!(file.decode(0, 0, 3, 0), Err(DdsError::OutOfRange { what: "mip level", index: 3, count: 3 })));
-    assert!(matches!(file.decode(1, 0, 0, 0), Err(DdsError::OutOfRange { what: "array layer", .. })));
-    assert!(matches!(file.decode(0, 1, 0, 0), Err(DdsError::OutOfRange { what: "cube face", .. })));
-    assert!(matches!(file.decode(0, 0, 0, 1), Err(DdsError::OutOfRange { what: "depth slice", .. })));
+    assert!(matches!(file.decode(0, 0, 3, 0), Err(DdsError::OutOfRange { what: Part::MipLevel, index: 3, count: 3 })));
+    assert!(matches!(file.decode(1, 0, 0, 0), Err(DdsError::OutOfRange { what: Part::ArrayLayer, .. })));
+    assert!(matches!(file.decode(0, 1, 0, 0), Err(DdsError::OutOfRange { what: Part::CubeFace, .. })));
+    assert!(matches!(file.decode(0, 0, 0, 1), Err(DdsError::OutOfRange { what: Part::DepthSlice, .. })));
     assert!(matches!(file.surface_bytes(0, 0, u32::MAX), Err(DdsError::OutOfRange { .. })));
 }
 

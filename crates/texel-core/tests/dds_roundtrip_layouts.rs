@@ -7,7 +7,7 @@ mod common;
 use common::{bcdec_reference, errors, options, pattern, rgba8, with_header};
 use texel_core::RgbaImage;
 use texel_core::dds::{
-    DdsError, DdsFile, DdsLimits, DecodedPixels, EncodeFormat, EncodeOptions, HeaderKind, TextureKind, encode_dds,
+    DdsError, DdsFile, DdsLimits, DecodedPixels, EncodeFormat, EncodeOptions, HeaderKind, Part, TextureKind, encode_dds,
 };
 use texel_core::mip::{ColorSpace, MipChain};
 
@@ -26,7 +26,7 @@ fn arrays_cubes_and_cube_arrays_round_trip() {
         let closest = (0..3).min_by(|&a, &b| means[a].total_cmp(&means[b])).expect("three layers");
         assert_eq!(closest, layer as usize, "layer {layer} decodes to its own image (mean errors {means:?})");
     }
-    assert!(matches!(file.decode(3, 0, 0, 0), Err(DdsError::OutOfRange { what: "array layer", .. })));
+    assert!(matches!(file.decode(3, 0, 0, 0), Err(DdsError::OutOfRange { what: Part::ArrayLayer, .. })));
 
     let faces: Vec<RgbaImage> = (0..6).map(|seed| pattern(8, 8, seed * 7)).collect();
     for (header, format) in [
@@ -87,7 +87,7 @@ fn volumes_store_level_by_level_with_halving_depth() {
         assert_eq!(rgba8_slice(&file, 0, slice), level0[slice as usize * 32..slice as usize * 32 + 32]);
     }
     assert_eq!(rgba8_slice(&file, 1, 0), level1);
-    assert!(matches!(file.decode(0, 0, 1, 1), Err(DdsError::OutOfRange { what: "depth slice", .. })));
+    assert!(matches!(file.decode(0, 0, 1, 1), Err(DdsError::OutOfRange { what: Part::DepthSlice, .. })));
     assert!(file.to_texture2d(0, 0).is_err(), "a volume has no 2D mip chain");
 
     // The same volume in a legacy header.

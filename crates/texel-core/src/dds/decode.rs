@@ -23,7 +23,7 @@
 use crate::d3d12_sampler::{Level, Texture2d};
 use crate::image::{RgbaImage, srgb};
 
-use super::error::DdsError;
+use super::error::{DdsError, Part};
 use super::format::{BcFormat, Codec, Mask};
 use super::limits::{div_ceil, mul, to_usize};
 use super::read::{DdsFile, TextureKind};
@@ -77,14 +77,14 @@ impl DdsFile {
         let level = self.surface_bytes(layer, face, mip)?;
         let (width, height, depth) = layout.mip_size(mip);
         if slice >= depth {
-            return Err(DdsError::OutOfRange { what: "depth slice", index: slice, count: depth });
+            return Err(DdsError::OutOfRange { what: Part::DepthSlice, index: slice, count: depth });
         }
         let slice_bytes = format.storage.surface_bytes(width, height)?;
         let start = to_usize(mul(slice_bytes, u64::from(slice), "a slice offset")?)?;
         let end =
             start.checked_add(to_usize(slice_bytes)?).ok_or(DdsError::TooLargeForMemory { bytes: slice_bytes })?;
         let data =
-            level.get(start..end).ok_or(DdsError::OutOfRange { what: "depth slice", index: slice, count: depth })?;
+            level.get(start..end).ok_or(DdsError::OutOfRange { what: Part::DepthSlice, index: slice, count: depth })?;
         let texels = to_usize(mul(u64::from(width), u64::from(height), "the texels of a surface")?)?;
         let values = texels.checked_mul(4).ok_or(DdsError::TooLargeForMemory { bytes: u64::MAX })?;
 

@@ -1,72 +1,185 @@
-//! Every way reading or writing a DDS file can fail, each with a message a
-//! student can act on.
+//! Every way reading or writing a DDS file can fail, as typed facts; each
+//! is worded, in any language, by `DdsError::message` (the `message`
+//! module) into a message a student can act on.
 
-/// Why a DDS file was refused, or why writing one failed.
+/// Why a DDS file was refused, or why writing one failed: the facts, which
+/// [`DdsError::message`] words in a language (one template a refusal, in the
+/// catalogue's [`DdsErrorText`](crate::words::dds_error_text::DdsErrorText)).
 ///
-/// The `Display` text is meant to be shown as it is, in the viewer's panel or
+/// The `Display` text is the English message, meant to be shown as it is,
 /// as the CLI's one-line error.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum DdsError {
-    #[error("the file is empty")]
     Empty,
-
-    #[error("not a DDS file: it starts with '{found}' instead of 'DDS '{hint}")]
     NotDds {
         /// The first bytes, printable characters only.
         found: String,
-        /// What the file looks like instead, e.g. " (it looks like a PNG image)", or "".
-        hint: String,
+        /// What the file looks like instead.
+        hint: NotDdsHint,
     },
+    TruncatedHeader {
+        len: u64,
+    },
+    MissingDx10Header {
+        len: u64,
+    },
+    InvalidHeader {
+        reason: HeaderProblem,
+    },
+    ZeroSize {
+        width: u32,
+        height: u32,
+        depth: u32,
+        depth_text: String,
+    },
+    TooLarge {
+        width: u32,
+        height: u32,
+        depth: u32,
+        depth_text: String,
+        max: u32,
+    },
+    TooManyMips {
+        mips: u32,
+        size: String,
+        max: u32,
+    },
+    /// `layers` slices: `array_size` layers, or as many cubes of `cube_faces` faces.
+    TooManyLayers {
+        layers: u64,
+        array_size: u32,
+        cube_faces: Option<u32>,
+        max: u32,
+    },
+    UnsupportedFormat {
+        what: Unsupported,
+    },
+    Truncated {
+        format: String,
+        surface: SurfaceName,
+        needed: u64,
+        left: u64,
+    },
+    /// `what`: which size overflowed, in the reader's own (English) words.
+    SizeOverflow {
+        what: String,
+    },
+    DecodedTooLarge {
+        bytes: u64,
+        max: u64,
+    },
+    TooLargeForMemory {
+        bytes: u64,
+    },
+    OutOfRange {
+        what: Part,
+        index: u32,
+        count: u32,
+    },
+    /// `reason`: the decoder's own words.
+    Decode {
+        format: String,
+        reason: String,
+    },
+    /// `reason`: the writer's own words.
+    Encode {
+        reason: String,
+    },
+}
 
-    #[error(
-        "the file is too short to be a DDS file: it has {len} bytes, but the magic 'DDS ' and the header alone take 128"
-    )]
-    TruncatedHeader { len: u64 },
+impl std::error::Error for DdsError {}
 
-    #[error(
-        "the header says a DX10 header follows (FourCC 'DX10'), but the file ends after {len} bytes; a DDS file with a DX10 header has at least 148"
-    )]
-    MissingDx10Header { len: u64 },
+/// What a file that is not a DDS file looks like instead, by its first bytes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NotDdsHint {
+    Nothing,
+    Png,
+    Jpeg,
+    Ktx,
+    Gif,
+    Bmp,
+    Radiance,
+    /// `dds ` or `DDS` without the space: the magic's case or its space.
+    MagicCase,
+}
 
-    #[error("the DDS header is invalid: {reason}")]
-    InvalidHeader { reason: String },
+/// What is wrong with a DDS header.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum HeaderProblem {
+    /// The size field (always 124).
+    HeaderSize(u32),
+    /// The pixel format's size field (always 32).
+    PixelFormatSize(u32),
+    /// The legacy pixel format's bits per texel.
+    RgbBitCount(u32),
+    /// A DXGI format number that does not exist.
+    DxgiFormat(u32),
+    ResourceDimension(u32),
+    AlphaMode(u32),
+    /// A volume's array size (must be 1).
+    VolumeArraySize(u32),
+    /// The file ends inside its header.
+    Ends,
+    /// A cube map that is not a 2D texture.
+    CubeNot2d,
+    CubeAndVolume,
+    /// A legacy cube map naming none of its faces.
+    CubeNoFaces,
+    /// The header reader's own words.
+    Other(String),
+}
 
-    #[error("this file says it is {width} x {height}{depth_text}: every side must be at least 1 texel")]
-    ZeroSize { width: u32, height: u32, depth: u32, depth_text: String },
+/// Why a format cannot be decoded.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Unsupported {
+    /// A signed (bump map) or YUV legacy format, `bits` a texel, with its bit `masks`.
+    LegacySigned { bits: u32, masks: String },
+    /// Legacy bit `masks` that name no usable channel.
+    LegacyMasks { bits: u32, masks: String },
+    /// A DXGI format Texel Lab does not decode.
+    Dxgi { name: String, why: DxgiWhy },
+    /// A legacy FourCC Texel Lab does not decode.
+    FourCc { code: String, why: FourCcWhy },
+}
 
-    #[error("this file says it is {width} x {height}{depth_text}, but the largest side allowed is {max} texels")]
-    TooLarge { width: u32, height: u32, depth: u32, depth_text: String, max: u32 },
+/// What kind of DXGI format an undecodable one is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DxgiWhy {
+    Nothing,
+    Integer,
+    DepthStencil,
+    Typeless,
+}
 
-    #[error("this file says it has {mips} mip levels, but a {size} texture can have at most {max}")]
-    TooManyMips { mips: u32, size: String, max: u32 },
+/// What family an undecodable FourCC belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FourCcWhy {
+    Nothing,
+    Atc,
+    Astc,
+    Etc,
+    Pvrtc,
+}
 
-    #[error("this file says it has {layers} texture slices ({what}), but at most {max} are allowed")]
-    TooManyLayers { layers: u64, what: String, max: u32 },
+/// Which surface of a file: "level 3", "layer 2, level 3", "face 4 (+Z),
+/// level 0", "cube 1 face 0 (+X), level 2", or all the data.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum SurfaceName {
+    Level { level: u32 },
+    Layer { layer: u64, level: u32 },
+    Face { face: u64, name: &'static str, level: u32 },
+    CubeFace { cube: u64, face: u64, name: &'static str, level: u32 },
+    Data,
+}
 
-    #[error("{what}")]
-    UnsupportedFormat { what: String },
-
-    #[error("{format} data is truncated: {surface} needs {needed} bytes, the file has {left} left")]
-    Truncated { format: String, surface: String, needed: u64, left: u64 },
-
-    #[error("the sizes in this header do not fit in 64-bit arithmetic: {what}")]
-    SizeOverflow { what: String },
-
-    #[error("decoding every surface of this file would take {bytes} bytes, more than the limit of {max}")]
-    DecodedTooLarge { bytes: u64, max: u64 },
-
-    #[error("this needs {bytes} bytes in one piece, more than this machine can address")]
-    TooLargeForMemory { bytes: u64 },
-
-    #[error("there is no {what} {index}: this file has {count}")]
-    OutOfRange { what: &'static str, index: u32, count: u32 },
-
-    #[error("could not decode {format}: {reason}")]
-    Decode { format: String, reason: String },
-
-    #[error("cannot write this DDS file: {reason}")]
-    Encode { reason: String },
+/// The part of a file a request named that the file does not have.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    ArrayLayer,
+    CubeFace,
+    MipLevel,
+    DepthSlice,
 }
 
 impl DdsError {
@@ -98,8 +211,8 @@ impl DdsError {
         DdsError::Encode { reason: reason.into() }
     }
 
-    pub(crate) fn invalid_header(reason: impl Into<String>) -> DdsError {
-        DdsError::InvalidHeader { reason: reason.into() }
+    pub(crate) fn invalid_header(reason: HeaderProblem) -> DdsError {
+        DdsError::InvalidHeader { reason }
     }
 }
 
@@ -113,29 +226,15 @@ pub(crate) fn from_header_error(error: &dds::HeaderError) -> DdsError {
     use dds::HeaderError as H;
     let reason = match error {
         H::InvalidMagicBytes(bytes) => return not_dds(bytes),
-        H::InvalidHeaderSize(size) => {
-            format!("its size field says {size} bytes, but a DDS header is always 124")
-        }
-        H::InvalidPixelFormatSize(size) => {
-            format!("its pixel-format size field says {size} bytes, but it must be 32")
-        }
-        H::InvalidRgbBitCount(bits) => {
-            format!("the legacy pixel format says {bits} bits per texel; only 8, 16, 24 and 32 exist")
-        }
-        H::InvalidDxgiFormat(format) => {
-            format!("the DX10 header names DXGI format {format}, which does not exist")
-        }
-        H::InvalidResourceDimension(dimension) => {
-            format!("the DX10 header's resource dimension is {dimension}; a texture must be 2 (1D), 3 (2D) or 4 (3D)")
-        }
-        H::InvalidAlphaMode(mode) => {
-            format!("the DX10 header's alpha mode is {mode}; only 0 to 4 exist")
-        }
-        H::InvalidArraySizeForTexture3D(size) => {
-            format!("a volume (3D) texture must have array size 1, this one says {size}")
-        }
-        H::Io(_) => "the file ends inside its header".to_owned(),
-        other => other.to_string(),
+        H::InvalidHeaderSize(size) => HeaderProblem::HeaderSize(*size),
+        H::InvalidPixelFormatSize(size) => HeaderProblem::PixelFormatSize(*size),
+        H::InvalidRgbBitCount(bits) => HeaderProblem::RgbBitCount(*bits),
+        H::InvalidDxgiFormat(format) => HeaderProblem::DxgiFormat(*format),
+        H::InvalidResourceDimension(dimension) => HeaderProblem::ResourceDimension(*dimension),
+        H::InvalidAlphaMode(mode) => HeaderProblem::AlphaMode(*mode),
+        H::InvalidArraySizeForTexture3D(size) => HeaderProblem::VolumeArraySize(*size),
+        H::Io(_) => HeaderProblem::Ends,
+        other => HeaderProblem::Other(other.to_string()),
     };
     DdsError::InvalidHeader { reason }
 }
@@ -145,23 +244,23 @@ pub(crate) fn not_dds(start: &[u8]) -> DdsError {
     let found: String =
         start.iter().take(4).filter(|b| b.is_ascii_graphic() || **b == b' ').map(|&b| char::from(b)).collect();
     let hint = if start.starts_with(b"\x89PNG") {
-        " (it looks like a PNG image)"
+        NotDdsHint::Png
     } else if start.starts_with(&[0xFF, 0xD8, 0xFF]) {
-        " (it looks like a JPEG image)"
+        NotDdsHint::Jpeg
     } else if start.starts_with(b"\xABKTX") {
-        " (it looks like a KTX texture)"
+        NotDdsHint::Ktx
     } else if start.starts_with(b"GIF8") {
-        " (it looks like a GIF image)"
+        NotDdsHint::Gif
     } else if start.starts_with(b"BM") {
-        " (it looks like a BMP image)"
+        NotDdsHint::Bmp
     } else if start.starts_with(b"#?RADIANCE") || start.starts_with(b"#?RGBE") {
-        " (it looks like a Radiance HDR image)"
+        NotDdsHint::Radiance
     } else if start.starts_with(b"dds ") || start.starts_with(b"DDS") {
-        " (the magic must be exactly 'DDS ' with a capital DDS and a space)"
+        NotDdsHint::MagicCase
     } else {
-        ""
+        NotDdsHint::Nothing
     };
-    DdsError::NotDds { found, hint: hint.to_owned() }
+    DdsError::NotDds { found, hint }
 }
 
 #[cfg(test)]
@@ -174,7 +273,12 @@ mod tests {
             not_dds(b"\x89PNG\r\n").to_string(),
             "not a DDS file: it starts with 'PNG' instead of 'DDS ' (it looks like a PNG image)"
         );
-        let error = DdsError::Truncated { format: "BC7".into(), surface: "level 3".into(), needed: 1024, left: 512 };
+        let error = DdsError::Truncated {
+            format: "BC7".into(),
+            surface: SurfaceName::Level { level: 3 },
+            needed: 1024,
+            left: 512,
+        };
         assert_eq!(error.to_string(), "BC7 data is truncated: level 3 needs 1024 bytes, the file has 512 left");
         let error = DdsError::TooManyMips { mips: 255, size: "256 x 256".into(), max: 9 };
         assert_eq!(

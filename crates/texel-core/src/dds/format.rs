@@ -4,7 +4,7 @@
 use dds::header::{Dx9PixelFormat, FourCC, Header, MaskPixelFormat, PixelFormatFlags};
 use serde::{Deserialize, Serialize};
 
-use super::error::DdsError;
+use super::error::{DdsError, DxgiWhy, FourCcWhy, Unsupported};
 use super::limits::{div_ceil, mul};
 
 /// A `DXGI_FORMAT` value, the number D3D and the DX10 header use.
@@ -383,12 +383,7 @@ fn describe_mask(header: &Header, mask: &MaskPixelFormat) -> Result<FormatDesc, 
         return Ok(crate_desc(format, dxgi, name, false, None));
     }
     if flags.intersects(PixelFormatFlags::BUMP_DUDV | PixelFormatFlags::BUMP_LUMINANCE | PixelFormatFlags::YUV) {
-        return Err(DdsError::UnsupportedFormat {
-            what: format!(
-                "this legacy {bits}-bit format is signed (bump map) or YUV with masks {}, which Texel Lab cannot decode",
-                mask_text(mask)
-            ),
-        });
+        return Err(DdsError::UnsupportedFormat { what: Unsupported::LegacySigned { bits, masks: mask_text(mask) } });
     }
     let has_alpha = flags.intersects(PixelFormatFlags::ALPHAPIXELS | PixelFormatFlags::ALPHA);
     let colour = luminance || flags.contains(PixelFormatFlags::RGB);
@@ -400,12 +395,7 @@ fn describe_mask(header: &Header, mask: &MaskPixelFormat) -> Result<FormatDesc, 
     ];
     let fits = bits >= 32 || masks.iter().all(|m| m >> bits == 0);
     if masks.iter().all(|&m| m == 0) || !fits {
-        return Err(DdsError::UnsupportedFormat {
-            what: format!(
-                "this legacy {bits}-bit pixel format has bit masks {} that describe no usable channel",
-                mask_text(mask)
-            ),
-        });
+        return Err(DdsError::UnsupportedFormat { what: Unsupported::LegacyMasks { bits, masks: mask_text(mask) } });
     }
     let layout = Mask { bytes_per_texel: bits / 8, masks, luminance };
     Ok(FormatDesc {
@@ -452,30 +442,26 @@ fn mask_name(mask: &Mask, bits: u32) -> String {
 
 fn unsupported_dxgi(name: &str) -> DdsError {
     let why = if name.ends_with("_UINT") || name.ends_with("_SINT") {
-        " (integer formats hold numbers, not colours)"
+        DxgiWhy::Integer
     } else if name.starts_with('D') && (name.contains("_S8") || name.starts_with("D16") || name.starts_with("D32")) {
-        " (a depth-stencil format)"
+        DxgiWhy::DepthStencil
     } else if name.ends_with("_TYPELESS") {
-        " (a typeless format: the file does not say how to read its bits)"
+        DxgiWhy::Typeless
     } else {
-        ""
+        DxgiWhy::Nothing
     };
-    DdsError::UnsupportedFormat { what: format!("this file's format, {name}, is not one Texel Lab can decode{why}") }
+    DdsError::UnsupportedFormat { what: Unsupported::Dxgi { name: name.to_owned(), why } }
 }
 
 fn unsupported_four_cc(text: &str) -> DdsError {
     let why = match text {
-        "ATC " | "ATCA" | "ATCI" => " (ATC, a Qualcomm mobile format)",
-        "AS44" | "AS55" | "AS66" | "AS88" | "ASTC" => {
-            " (ASTC in a legacy FourCC, which no D3D tool writes; DX10 ASTC files are read)"
-        }
-        "ETC " | "ETC1" | "ETC2" | "ETCA" => " (ETC, a mobile format)",
-        "PTC2" | "PTC4" => " (PVRTC, a PowerVR mobile format)",
-        _ => "",
+        "ATC " | "ATCA" | "ATCI" => FourCcWhy::Atc,
+        "AS44" | "AS55" | "AS66" | "AS88" | "ASTC" => FourCcWhy::Astc,
+        "ETC " | "ETC1" | "ETC2" | "ETCA" => FourCcWhy::Etc,
+        "PTC2" | "PTC4" => FourCcWhy::Pvrtc,
+        _ => FourCcWhy::Nothing,
     };
-    DdsError::UnsupportedFormat {
-        what: format!("the legacy FourCC '{text}' names a format Texel Lab cannot decode{why}"),
-    }
+    DdsError::UnsupportedFormat { what: Unsupported::FourCc { code: text.to_owned(), why } }
 }
 
 #[cfg(test)]

@@ -4,7 +4,8 @@
 //! - [`DdsFile::parse`] validates the header, the format, every [`DdsLimits`]
 //!   cap and the data length up front, with checked `u64` arithmetic and
 //!   nothing allocated before the sizes are known to fit. Every refusal is a
-//!   [`DdsError`] whose message a student can act on.
+//!   [`DdsError`] whose message (in any language, [`DdsError::message`]) a
+//!   student can act on.
 //! - [`DdsFile::info`] is the header table ([`DdsInfo`], serde-serializable).
 //! - [`DdsFile::surface_bytes`] gives the stored bytes of a surface for a
 //!   native GPU upload; [`DdsFile::bc_format`], [`DdsFile::dxgi_format`] and
@@ -24,12 +25,13 @@ pub mod decode;
 mod error;
 mod format;
 mod limits;
+mod message;
 mod read;
 pub mod samples;
 mod write;
 
 pub use decode::{DecodedImage, DecodedPixels};
-pub use error::DdsError;
+pub use error::{DdsError, DxgiWhy, FourCcWhy, HeaderProblem, NotDdsHint, Part, SurfaceName, Unsupported};
 pub use format::{BcFormat, BlockInfo, DxgiFormat};
 pub use limits::{DdsLimits, max_mip_levels, mip_dimension};
 pub use read::{CUBE_FACE_NAMES, DdsFile, DdsInfo, HeaderKind, TextureKind};

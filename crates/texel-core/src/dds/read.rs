@@ -4,7 +4,7 @@
 use dds::header::{Caps2, Header, MiscFlags, ParseOptions, ResourceDimension};
 use serde::{Deserialize, Serialize};
 
-use super::error::{DdsError, depth_text, from_header_error, not_dds};
+use super::error::{DdsError, HeaderProblem, Part, SurfaceName, depth_text, from_header_error, not_dds};
 use super::format::{BcFormat, BlockInfo, DxgiFormat, FormatDesc, Storage, describe};
 use super::limits::{DdsLimits, add, max_mip_levels, mip_dimension, mul, to_usize};
 
@@ -166,9 +166,7 @@ impl Layout {
                 let kind = match (dx10.resource_dimension, cube) {
                     (ResourceDimension::Texture2D, true) => TextureKind::Cube,
                     (_, true) => {
-                        return Err(DdsError::invalid_header(
-                            "the DX10 header says cube map, but only a 2D texture can be one",
-                        ));
+                        return Err(DdsError::invalid_header(HeaderProblem::CubeNot2d));
                     }
                     (ResourceDimension::Texture1D, false) => TextureKind::Texture1d,
                     (ResourceDimension::Texture2D, false) => TextureKind::Texture2d,
@@ -183,7 +181,7 @@ impl Layout {
                 let cube = dx9.caps2.contains(Caps2::CUBE_MAP);
                 let volume = dx9.caps2.contains(Caps2::VOLUME);
                 if cube && volume {
-                    return Err(DdsError::invalid_header("the header says both cube map and volume"));
+                    return Err(DdsError::invalid_header(HeaderProblem::CubeAndVolume));
                 }
                 let faces: Vec<u8> = if cube {
                     (0..6u8).filter(|face| dx9.caps2.bits() & (0x400 << face) != 0).collect()
@@ -191,7 +189,7 @@ impl Layout {
                     vec![0]
                 };
                 if faces.is_empty() {
-                    return Err(DdsError::invalid_header("the header says cube map, but names none of its six faces"));
+                    return Err(DdsError::invalid_header(HeaderProblem::CubeNoFaces));
                 }
                 let kind = if cube {
                     TextureKind::Cube
@@ -227,11 +225,13 @@ impl Layout {
         }
         let elements = u64::from(array_size) * face_list.len() as u64;
         if elements > u64::from(limits.max_array_layers) {
-            let what = match kind {
-                TextureKind::Cube => format!("{array_size} cube(s) of {} faces", face_list.len()),
-                _ => format!("{array_size} array layers"),
-            };
-            return Err(DdsError::TooManyLayers { layers: elements, what, max: limits.max_array_layers });
+            let cube_faces = (kind == TextureKind::Cube).then_some(face_list.len() as u32);
+            return Err(DdsError::TooManyLayers {
+                layers: elements,
+                array_size,
+                cube_faces,
+                max: limits.max_array_layers,
+            });
         }
 
         let format = describe(&header)?;
@@ -304,27 +304,27 @@ impl Layout {
         }
         DdsError::Truncated {
             format: self.format.name.clone(),
-            surface: "the data".into(),
+            surface: SurfaceName::Data,
             needed: self.total_bytes,
             left: available,
         }
     }
 
     /// "level 3", "layer 2, level 3", "face 4 (+Z), level 0", "cube 1 face 0 (+X), level 2".
-    pub(crate) fn surface_name(&self, element: u64, level: u32) -> String {
+    pub(crate) fn surface_name(&self, element: u64, level: u32) -> SurfaceName {
         let faces = self.face_list.len().max(1) as u64;
         match self.kind {
             TextureKind::Cube => {
                 let face = self.face_list.get((element % faces) as usize).copied().unwrap_or(0);
-                let face_name = CUBE_FACE_NAMES.get(usize::from(face)).copied().unwrap_or("?");
+                let name = CUBE_FACE_NAMES.get(usize::from(face)).copied().unwrap_or("?");
                 if self.array_size > 1 {
-                    format!("cube {} face {} ({face_name}), level {level}", element / faces, element % faces)
+                    SurfaceName::CubeFace { cube: element / faces, face: element % faces, name, level }
                 } else {
-                    format!("face {} ({face_name}), level {level}", element % faces)
+                    SurfaceName::Face { face: element % faces, name, level }
                 }
             }
-            _ if self.array_size > 1 => format!("layer {element}, level {level}"),
-            _ => format!("level {level}"),
+            _ if self.array_size > 1 => SurfaceName::Layer { layer: element, level },
+            _ => SurfaceName::Level { level },
         }
     }
 
@@ -340,18 +340,18 @@ impl Layout {
     /// Byte range (inside the data section) of one element's mip level.
     pub(crate) fn level_range(&self, layer: u32, face: u32, mip: u32) -> Result<(u64, u64), DdsError> {
         if layer >= self.array_size {
-            return Err(DdsError::OutOfRange { what: "array layer", index: layer, count: self.array_size });
+            return Err(DdsError::OutOfRange { what: Part::ArrayLayer, index: layer, count: self.array_size });
         }
         if face >= self.faces() {
-            return Err(DdsError::OutOfRange { what: "cube face", index: face, count: self.faces() });
+            return Err(DdsError::OutOfRange { what: Part::CubeFace, index: face, count: self.faces() });
         }
         if mip >= self.mip_levels {
-            return Err(DdsError::OutOfRange { what: "mip level", index: mip, count: self.mip_levels });
+            return Err(DdsError::OutOfRange { what: Part::MipLevel, index: mip, count: self.mip_levels });
         }
         let element = u64::from(layer) * u64::from(self.faces()) + u64::from(face);
         let level = mip as usize;
         let (Some(&offset), Some(&len)) = (self.level_offsets.get(level), self.level_bytes.get(level)) else {
-            return Err(DdsError::OutOfRange { what: "mip level", index: mip, count: self.mip_levels });
+            return Err(DdsError::OutOfRange { what: Part::MipLevel, index: mip, count: self.mip_levels });
         };
         // Cannot overflow: element * element_bytes + offset + len <= total_bytes.
         let start = element * self.element_bytes + offset;
@@ -459,7 +459,7 @@ impl DdsFile {
         let start = to_usize(self.layout.data_offset + start)?;
         let end = start.checked_add(to_usize(len)?).ok_or(DdsError::TooLargeForMemory { bytes: len })?;
         self.bytes.get(start..end).ok_or(DdsError::OutOfRange {
-            what: "mip level",
+            what: Part::MipLevel,
             index: mip,
             count: self.layout.mip_levels,
         })

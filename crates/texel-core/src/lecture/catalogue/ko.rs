@@ -97,6 +97,8 @@ pub static KO: Catalogue = Catalogue {
     code: &crate::words::code_text_ko::KO,
     inspect: &crate::words::inspect_text_ko::KO,
     dds: &crate::words::dds_text_ko::KO,
+    dds_errors: &crate::words::dds_error_text_ko::KO,
+    files: &crate::words::file_text_ko::KO,
 };
 
 #[cfg(test)]
@@ -105,7 +107,9 @@ mod tests {
     use super::*;
     use crate::words::book_text::{self, BookText};
     use crate::words::code_text::CodeText;
+    use crate::words::dds_error_text::{self, DdsErrorText};
     use crate::words::dds_text::{self, DdsText};
+    use crate::words::file_text::{self, FileText};
     use crate::words::inspect_text::{self, InspectText};
     use crate::words::language::Language;
     use crate::words::sampler_text::{self, SamplerText};
@@ -121,7 +125,7 @@ mod tests {
         }};
     }
 
-    /// Every string of a catalogue and its book, sampler, code, inspector and DDS texts, as
+    /// Every string of a catalogue and its book, sampler, code, inspector, DDS, DDS error and file texts, as
     /// (field, text): all of them words for people, to be translated.
     fn all_strings(catalogue: &'static Catalogue) -> Vec<(String, &'static str)> {
         let mut all: Vec<(String, &'static str)> = Vec::new();
@@ -137,7 +141,7 @@ mod tests {
             layout_title, texc_layout_title, texc_layout_here, tbn_title, tbn_yaw, tbn_stored, tbn_normal_w,
             tbn_tangent_w, tbn_t, tbn_b, tbn_normal_t, tbn_bumped, tbn_back, tbn_note, code_sampler_tab, code_live_values, code_d3d12, code_wgpu, transform_code,
             sample_files, grid_title, grid_show, grid_rule, waves_seed, waves_disturbances,
-        } skip { channel_types, book, sampler, code, inspect, dds });
+        } skip { channel_types, book, sampler, code, inspect, dds, dds_errors, files });
         all.extend(top.into_iter().map(|(field, text)| (field.to_owned(), text)));
         let channel_types = strings!(&catalogue.channel_types, ChannelTypeText {
             float, unorm, snorm, uint, sint, typeless, unorm_srgb, block_compressed,
@@ -184,6 +188,29 @@ mod tests {
             reason_no_bc_volumes, reason_no_bgra_on_gl, reason_float32_not_filterable, reason_no_native_format,
         } skip {});
         all.extend(dds.into_iter().map(|(field, text)| (format!("dds.{field}"), text)));
+        let dds_errors: &'static DdsErrorText = catalogue.dds_errors;
+        let dds_errors = strings!(dds_errors, DdsErrorText {
+            empty, not_dds, looks_png, looks_jpeg, looks_ktx, looks_gif, looks_bmp, looks_radiance,
+            looks_magic_case, truncated_header, missing_dx10_header, invalid_header, header_size,
+            header_pixel_format_size, header_rgb_bit_count, header_dxgi_format, header_resource_dimension,
+            header_alpha_mode, header_volume_array_size, header_ends, header_cube_not_2d, header_cube_and_volume,
+            header_cube_no_faces, header_other, zero_size, too_large, too_many_mips, too_many_layers, layers_array,
+            layers_cubes, unsupported_legacy_signed, unsupported_legacy_masks, unsupported_dxgi, dxgi_integer,
+            dxgi_depth_stencil, dxgi_typeless, unsupported_four_cc, four_cc_atc, four_cc_astc, four_cc_etc,
+            four_cc_pvrtc, truncated, surface_level, surface_layer, surface_face, surface_cube_face, surface_data,
+            size_overflow, decoded_too_large, too_large_for_memory, out_of_range, part_array_layer, part_cube_face,
+            part_mip_level, part_depth_slice, decode, encode,
+        } skip {});
+        all.extend(dds_errors.into_iter().map(|(field, text)| (format!("dds_errors.{field}"), text)));
+        let files: &'static FileText = catalogue.files;
+        let files = strings!(files, FileText {
+            file, file_uploaded, dds_file, image_file, image_levels, image_as_colour_space, now_material,
+            now_ground_plane, now_triangle, now_quads, now_bricks_colour, now_bricks_normal,
+            now_bricks_normal_two_channel, opened_in_viewer, not_an_image, not_decoded, no_image, not_scaled,
+            wrong_byte_count, not_here, not_opened, not_shown, target_too_large, upload_too_large,
+            upload_too_many_layers, upload_no_block_layout, image_wrong_length, image_too_large,
+        } skip {});
+        all.extend(files.into_iter().map(|(field, text)| (format!("files.{field}"), text)));
         all
     }
 
@@ -219,6 +246,10 @@ mod tests {
         assert!(std::ptr::eq(Language::En.catalogue().sampler, &sampler_text::EN));
         assert!(std::ptr::eq(Language::En.catalogue().inspect, &inspect_text::EN));
         assert!(std::ptr::eq(Language::En.catalogue().dds, &dds_text::EN));
+        assert!(std::ptr::eq(catalogue::KO.dds_errors, &crate::words::dds_error_text_ko::KO));
+        assert!(std::ptr::eq(Language::En.catalogue().dds_errors, &dds_error_text::EN));
+        assert!(std::ptr::eq(catalogue::KO.files, &crate::words::file_text_ko::KO));
+        assert!(std::ptr::eq(Language::En.catalogue().files, &file_text::EN));
         assert_eq!(KO.language, "한국어");
     }
 

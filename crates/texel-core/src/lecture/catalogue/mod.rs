@@ -116,6 +116,10 @@ pub struct Catalogue {
     pub inspect: &'static crate::words::inspect_text::InspectText,
     /// The DDS viewer's descriptions.
     pub dds: &'static crate::words::dds_text::DdsText,
+    /// Why the DDS reader refused a file.
+    pub dds_errors: &'static crate::words::dds_error_text::DdsErrorText,
+    /// Opening a file: what it is, where it went, why it was refused.
+    pub files: &'static crate::words::file_text::FileText,
 }
 
 impl crate::words::language::Language {
@@ -237,4 +241,6 @@ pub static EN: Catalogue = Catalogue {
     code: &crate::words::code_text::EN,
     inspect: &crate::words::inspect_text::EN,
     dds: &crate::words::dds_text::EN,
+    dds_errors: &crate::words::dds_error_text::EN,
+    files: &crate::words::file_text::EN,
 };
