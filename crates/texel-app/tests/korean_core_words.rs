@@ -103,7 +103,7 @@ fn the_inspectors_rows_are_korean_and_the_report_keeps_its_names() {
 
 #[test]
 fn the_dds_viewers_descriptions_follow_the_language() {
-    use texel_core::dds::{DdsFile, DdsLimits, EncodeFormat, EncodeOptions, encode_dds};
+    use texel_core::dds::{DdsError, DdsFile, DdsLimits, EncodeFormat, EncodeOptions, encode_dds};
     use texel_render::dds_upload::UploadPath;
     use texel_topics::ch09::dds_viewer::DdsViewState;
     use texel_topics::ch09::dds_viewer::scene::{DdsViewerFacet, DdsViewerOptions, UploadNote};
@@ -117,7 +117,7 @@ fn the_dds_viewers_descriptions_follow_the_language() {
             name: "wood_crate.dds".to_owned(),
             info,
             showing: "mip 0 (64 x 64)".to_owned(),
-            error: None,
+            error: Some("bad.dds could not be opened: the file is empty".to_owned()),
             upload: "BC1_UNORM_SRGB uploaded natively".to_owned(),
             gpu_format: wgpu::TextureFormat::Bc1RgbaUnormSrgb,
         },
@@ -126,6 +126,10 @@ fn the_dds_viewers_descriptions_follow_the_language() {
             path: UploadPath::NativeBc { format: wgpu::TextureFormat::Bc1RgbaUnormSrgb },
         },
         generated: true,
+        trouble: Some(texel_render::RenderError::from(texel_render::error::FileError::NotOpened {
+            name: "bad.dds".to_owned(),
+            error: DdsError::Empty,
+        })),
     };
     let show = |ui: &mut egui::Ui, viewer: &mut DdsViewerOptions| {
         let inbox = texel_app::file_open::Inbox::default();
@@ -141,7 +145,9 @@ fn the_dds_viewers_descriptions_follow_the_language() {
     harness.get_by_label("BC1_UNORM_SRGB: 저장된 그대로 업로드합니다");
     harness.get_by_label("표시 중: 밉 0 (64 x 64)");
     harness.get_by_label("DXGI_FORMAT_BC1_UNORM_SRGB");
+    harness.get_by_label("bad.dds 파일을 열 수 없습니다: 파일이 비어 있습니다");
     assert!(harness.query_by_label("BC1_UNORM_SRGB uploaded natively").is_none(), "no English left");
+    assert!(harness.query_by_label_contains("could not be opened").is_none(), "no English refusal");
     harness.get_by_label("4x").click();
     harness.run();
     assert_eq!(harness.state().facet.state.zoom, 4.0, "the panel edits the scene's view state");
@@ -150,4 +156,5 @@ fn the_dds_viewers_descriptions_follow_the_language() {
     harness.get_by_label("wood_crate.dds (generated: BC1 sRGB, 64 x 64, 7 mips)");
     harness.get_by_label("BC1_UNORM_SRGB uploaded natively");
     harness.get_by_label("Showing mip 0 (64 x 64)");
+    harness.get_by_label("bad.dds could not be opened: the file is empty");
 }

@@ -149,3 +149,89 @@ fn no_english_reaches_the_korean_ui_in_any_topic_or_lesson() {
     findings.dedup();
     assert!(findings.is_empty(), "{} English texts in the Korean UI:\n{}", findings.len(), findings.join("\n"));
 }
+
+/// A file dropped on the window, as the native shell hands it over: its
+/// path, read when the app asks.
+#[derive(Debug)]
+struct Dropped(std::path::PathBuf);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|err| err.to_string())
+    }
+}
+
+fn has_hangul(text: &str) -> bool {
+    text.chars().any(|c| ('\u{AC00}'..='\u{D7A3}').contains(&c))
+}
+
+/// English prose: four or more lowercase English words (two letters or more) and no Hangul.
+fn is_english_prose(text: &str) -> bool {
+    let words = text
+        .split(|c: char| !c.is_ascii_alphabetic())
+        .filter(|word| word.len() >= 2 && word.chars().all(|c| c.is_ascii_lowercase()))
+        .count();
+    words >= 4 && !has_hangul(text)
+}
+
+/// Drops each file on the app at `link` in Korean; after each, what is on
+/// screen is checked: no English catalogue phrase, no English prose, and
+/// the file's message shown (a text naming it, in Korean).
+fn findings_after_drops(link: &str, folder: &std::path::Path, files: &[(&str, Vec<u8>)]) -> Vec<String> {
+    let phrases = english_phrases();
+    let mut harness = whole::app(link, Language::Ko, egui::vec2(1280.0, 900.0));
+    harness.run_steps(4);
+    let before: BTreeSet<String> = texts_on_screen(&harness).into_iter().collect();
+    let mut findings = Vec::new();
+    for (name, bytes) in files {
+        let path = folder.join(name);
+        std::fs::write(&path, bytes).expect("write the file to drop");
+        harness.input_mut().dropped_files.push(std::sync::Arc::new(Dropped(path)));
+        harness.run_steps(4);
+        let texts = texts_on_screen(&harness);
+        let at = format!("{link} after dropping {name}");
+        for text in &texts {
+            for phrase in phrases.iter().filter(|phrase| text.contains(phrase.as_str())) {
+                findings.push(format!("{at}: \"{phrase}\" in \"{text}\""));
+            }
+            // The panels' code listings are the same in every language: only new texts are prose to
+            // check, and a message wrapped over rows as the whole message (a third-party detail after
+            // a Korean sentence may fill a row of its own).
+            let row_of_longer = texts.iter().any(|other| other.len() > text.len() && other.contains(text.as_str()));
+            if !before.contains(text) && !row_of_longer && is_english_prose(text) {
+                findings.push(format!("{at}: English \"{text}\""));
+            }
+        }
+        match texts.iter().find(|text| text.contains(name) && has_hangul(text)) {
+            Some(message) => eprintln!("{at}: {message}"),
+            None => findings.push(format!("{at}: no Korean message names {name}: {texts:?}")),
+        }
+    }
+    findings
+}
+
+#[test]
+fn opening_files_is_worded_in_korean() {
+    assert!(is_english_prose("the file is too short to be a DDS file"));
+    assert!(!is_english_prose("파일이 너무 짧습니다: the file is short"));
+    assert!(!is_english_prose("BC7_UNORM_SRGB 256 x 256"));
+    let folder = std::env::temp_dir().join(format!("texel-korean-drops-{}", std::process::id()));
+    std::fs::create_dir_all(&folder).expect("a temporary folder");
+    let good = texel_core::dds::samples::generate("sample_bricks_bc7.dds").expect("the sample");
+    let broken_dds = b"DDS not really a header".to_vec();
+    let mut broken_png = b"\x89PNG\r\n\x1a\n".to_vec();
+    broken_png.extend_from_slice(b"this is no chunk at all, only garbage");
+    let notes = b"Notes for the lecture, not an image.".to_vec();
+    let mut findings = findings_after_drops(
+        "#scene=crate",
+        &folder,
+        &[("good.dds", good), ("broken.dds", broken_dds.clone()), ("broken.png", broken_png), ("notes.txt", notes)],
+    );
+    findings.extend(findings_after_drops("#scene=dds-viewer", &folder, &[("broken.dds", broken_dds)]));
+    let _ = std::fs::remove_dir_all(&folder);
+    assert!(findings.is_empty(), "{} English texts while opening files:\n{}", findings.len(), findings.join("\n"));
+}

@@ -124,7 +124,7 @@ fn sample_files_of_every_kind_open_in_the_dds_viewer() {
         let mut scene = (entry.create)(&gpu).expect("scene");
         let bytes = texel_core::dds::samples::generate(name).expect("made");
         let done = scene.open_file(&gpu, name, bytes).unwrap_or_else(|err| panic!("{name}: {err}"));
-        assert!(done.contains(name), "{done}");
+        assert!(done.to_string().contains(name), "{done}");
         let image =
             texel_render::scene::render_to_image(&gpu, scene.as_mut(), 160, 120, FrameInfo::default()).expect("render");
         assert!(gpu.errors.take().is_empty(), "{name}: GPU errors");

@@ -21,6 +21,7 @@ use crate::context::GpuContext;
 use crate::error::RenderError;
 use crate::inspect_pass::{InspectFrame, PendingPixel};
 use crate::lit_world::LitWorld;
+use crate::opened::Opened;
 use texel_core::state::LitView;
 
 /// A text the app draws over the picture (the five-up view's mode names).
@@ -63,8 +64,9 @@ pub trait OpenFiles {
     /// The file dialog's `accept` list (".dds" or [`IMAGE_FILES`]).
     fn accepted_files(&self) -> &'static str;
     /// Opens a file (`name` for messages and to tell the format); returns
-    /// what was done, in words. On an error the scene keeps what it had.
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError>;
+    /// what was done, as facts the app words in its language. On an error
+    /// the scene keeps what it had.
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<Opened, RenderError>;
 }
 
 /// The pointer and keys in the picture, where the scene takes them instead of the orbit camera.
@@ -193,7 +195,7 @@ macro_rules! lit_files {
                 gpu: &$crate::context::GpuContext,
                 name: &str,
                 bytes: Vec<u8>,
-            ) -> Result<String, $crate::error::RenderError> {
+            ) -> Result<$crate::opened::Opened, $crate::error::RenderError> {
                 $crate::caps::Lit::world_mut(self).open_colour_file(0, name, bytes, gpu)
             }
         }

@@ -19,20 +19,28 @@
 
 use crate::context::GpuContext;
 use texel_core::dds::{BcFormat, DdsError, DdsFile, DecodedPixels, DxgiFormat, TextureKind};
+use texel_core::words::dds_text::{self, DdsText};
+use texel_core::words::template::fill;
 
-/// Why a DDS file could not be put on the GPU.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+/// Why a DDS file could not be put on the GPU: a
+/// [`RenderError`](crate::error::RenderError) (which words it in any
+/// language) by `From`, and `Display` its English (both in `crate::opened`).
+#[derive(Debug, Clone, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum DdsUploadError {
-    #[error("this {width} x {height}{depth} texture is larger than this device allows: at most {max} texels a side")]
     TooLarge { width: u32, height: u32, depth: String, max: u32 },
-    #[error("this texture has {layers} layers (array layers times cube faces), more than this device allows ({max})")]
     TooManyLayers { layers: u32, max: u32 },
-    #[error("{format} cannot be shown: there is no block layout to upload (bi-planar video formats are not supported)")]
     NoBlockLayout { format: String },
-    #[error(transparent)]
-    Dds(#[from] DdsError),
+    Dds(DdsError),
 }
+
+impl From<DdsError> for DdsUploadError {
+    fn from(error: DdsError) -> Self {
+        DdsUploadError::Dds(error)
+    }
+}
+
+impl std::error::Error for DdsUploadError {}
 
 /// Why the CPU decoded a file instead of uploading it as stored.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -54,22 +62,22 @@ pub enum CpuReason {
 }
 
 impl CpuReason {
-    /// The "because ..." half of [`UploadedDds::describe`].
+    /// The "because ..." half of [`UploadedDds::describe`], in English.
     pub fn text(&self) -> String {
+        self.text_in(&dds_text::EN)
+    }
+
+    /// The "because ..." half of [`UploadPath::describe_in`], in the words
+    /// of `text` (the UI language's [`DdsText`]).
+    pub fn text_in(&self, text: &DdsText) -> String {
         match self {
-            CpuReason::Forced => "because the CPU path was asked for".to_owned(),
-            CpuReason::NoBcSupport => "because this device has no BC support".to_owned(),
-            CpuReason::NotBlockAligned { width, height } => format!(
-                "because level 0 is {width} x {height}, and WebGPU uploads BC data only when both sides are multiples of 4"
-            ),
-            CpuReason::NoBcVolumes => "because this device cannot keep BC data in a 3D texture".to_owned(),
-            CpuReason::NoBgraOnGl => "because OpenGL ES / WebGL2 cannot upload BGRA texels".to_owned(),
-            CpuReason::Float32NotFilterable => {
-                "because this device cannot filter RGBA32F textures (it can filter RGBA16F)".to_owned()
-            }
-            CpuReason::NoNativeFormat { format } => {
-                format!("because the GPU has no format that stores {format} as it is")
-            }
+            CpuReason::Forced => text.reason_forced.to_owned(),
+            CpuReason::NoBcSupport => text.reason_no_bc.to_owned(),
+            CpuReason::NotBlockAligned { width, height } => fill(text.reason_not_block_aligned, &[width, height]),
+            CpuReason::NoBcVolumes => text.reason_no_bc_volumes.to_owned(),
+            CpuReason::NoBgraOnGl => text.reason_no_bgra_on_gl.to_owned(),
+            CpuReason::Float32NotFilterable => text.reason_float32_not_filterable.to_owned(),
+            CpuReason::NoNativeFormat { format } => fill(text.reason_no_native_format, &[format]),
         }
     }
 }
@@ -94,12 +102,20 @@ impl UploadPath {
         }
     }
 
-    /// One line for the UI about a file of `source_format` taking this path.
+    /// One line for the UI about a file of `source_format` taking this
+    /// path, in English.
     pub fn describe(&self, source_format: &str) -> String {
+        self.describe_in(source_format, &dds_text::EN)
+    }
+
+    /// One line about a file of `source_format` taking this path, in the
+    /// words of `text` (the UI language's [`DdsText`]): "BC7_UNORM uploaded
+    /// natively", or what the CPU decodes it to and why.
+    pub fn describe_in(&self, source_format: &str, text: &DdsText) -> String {
         match self {
-            UploadPath::NativeBc { .. } | UploadPath::Native { .. } => format!("{source_format} uploaded natively"),
+            UploadPath::NativeBc { .. } | UploadPath::Native { .. } => fill(text.upload_native, &[&source_format]),
             UploadPath::CpuDecoded { format, reason } => {
-                format!("{source_format} decoded on the CPU to {} {}", short_format_name(*format), reason.text())
+                fill(text.upload_cpu, &[&source_format, &short_format_name(*format), &reason.text_in(text)])
             }
         }
     }
@@ -172,7 +188,7 @@ impl UploadedDds {
 }
 
 /// "RGBA8", "RGBA8 sRGB", "RGBA16F" for the UI.
-fn short_format_name(format: wgpu::TextureFormat) -> String {
+pub fn short_format_name(format: wgpu::TextureFormat) -> String {
     match format {
         wgpu::TextureFormat::Rgba8Unorm => "RGBA8".to_owned(),
         wgpu::TextureFormat::Rgba8UnormSrgb => "RGBA8 sRGB".to_owned(),

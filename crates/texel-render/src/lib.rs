@@ -22,6 +22,7 @@ pub mod inspect_pass;
 pub mod lit;
 pub mod lit_world;
 pub mod material_texture;
+pub mod opened;
 /// Native only: the tests and `texel sample` read samples back.
 #[cfg(not(target_arch = "wasm32"))]
 pub mod probe;

@@ -3,7 +3,8 @@
 //! chain, as stored), normal maps in UNORM with renormalised mips.
 
 use crate::context::GpuContext;
-use crate::error::RenderError;
+use crate::error::{FileError, RenderError};
+use crate::opened::{FileFacts, OpenedFile, UploadFacts};
 use crate::sampling::SampledTexture;
 use texel_core::RgbaImage;
 use texel_core::dds::{DdsFile, DdsLimits};
@@ -17,14 +18,21 @@ const MAX_IMAGE_SIDE: u32 = 16384;
 pub struct TextureFile {
     pub levels: Vec<RgbaImage>,
     pub srgb: bool,
-    /// "PNG 512 x 512" / "DDS BC1_UNORM_SRGB 256 x 256, 9 mips".
-    pub description: String,
+    /// What it is ("PNG 512 x 512" / "DDS BC1_UNORM_SRGB 256 x 256, 9 mips").
+    pub description: FileFacts,
     /// Only red and green are stored (BC5, R8G8): a normal map's z must be
     /// reconstructed.
     pub two_channel: bool,
     /// A plain 2D DDS file, uploaded as stored (natively where it can) when
     /// used as a colour map.
     dds: Option<DdsFile>,
+    /// The file's name, for refusals.
+    name: String,
+}
+
+/// The refusal for a file that holds no image.
+fn no_image(name: &str) -> RenderError {
+    FileError::NoImage { name: name.to_owned() }.into()
 }
 
 /// Whether a file name says it holds a normal map (`*_n.png`, `*normal*`, `*_nrm*`).
@@ -39,18 +47,18 @@ pub fn looks_like_normal_map(name: &str) -> bool {
 }
 
 /// A PNG, JPEG or DDS file the user opened in `scene`, decoded and uploaded
-/// as a colour map. Returns the texture and `name (what it is; how it went
-/// up)` for the scene's message.
+/// as a colour map. Returns the texture and what the file is and how it
+/// went up, for the scene's message.
 pub fn open_colour(
     gpu: &GpuContext,
     scene: &str,
     name: &str,
     bytes: Vec<u8>,
-) -> Result<(SampledTexture, String), RenderError> {
+) -> Result<(SampledTexture, OpenedFile), RenderError> {
     let file = decode(name, bytes)?;
-    let description = file.description.clone();
+    let facts = file.description.clone();
     let (texture, upload) = file.upload_colour(gpu, &crate::gpu::label(scene, &format!("opened::{name}")))?;
-    Ok((texture, format!("{name} ({description}; {upload})")))
+    Ok((texture, OpenedFile { name: name.to_owned(), facts, upload: Some(upload) }))
 }
 
 /// A PNG, JPEG or DDS file the user opened, as a lit material's diffuse
@@ -63,24 +71,21 @@ pub fn open_colour_source(
     scene: &str,
     name: &str,
     bytes: Vec<u8>,
-) -> Result<(crate::material_texture::TextureSource, String), RenderError> {
+) -> Result<(crate::material_texture::TextureSource, OpenedFile), RenderError> {
     use crate::material_texture::TextureSource;
     let file = decode(name, bytes)?;
-    let description = file.description.clone();
+    let facts = file.description.clone();
+    let opened = |upload| OpenedFile { name: name.to_owned(), facts, upload: Some(upload) };
     if file.dds.is_some() {
         let (texture, upload) = file.upload_colour(gpu, &crate::gpu::label(scene, &format!("opened::{name}")))?;
-        return Ok((TextureSource::Stored(texture), format!("{name} ({description}; {upload})")));
+        return Ok((TextureSource::Stored(texture), opened(upload)));
     }
-    let base =
-        file.levels.into_iter().next().ok_or_else(|| RenderError::FileNotAccepted(format!("{name} has no image")))?;
+    let base = file.levels.into_iter().next().ok_or_else(|| no_image(name))?;
     let max = gpu.caps.max_texture_side;
     if base.width > max || base.height > max {
         return Err(RenderError::TargetTooLarge { width: base.width, height: base.height, max });
     }
-    Ok((
-        TextureSource::Image(std::sync::Arc::new(base)),
-        format!("{name} ({description}; RGBA8, UNORM as the book or _SRGB as the colour space says)"),
-    ))
+    Ok((TextureSource::Image(std::sync::Arc::new(base)), opened(UploadFacts::AsColourSpace)))
 }
 
 /// A PNG or JPEG file's size from its header, without decoding it (`None`
@@ -97,13 +102,12 @@ pub fn image_size(bytes: &[u8]) -> Option<(u32, u32)> {
 /// offer for an image larger than the device allows.
 pub fn fit_within(name: &str, bytes: Vec<u8>, max_side: u32) -> Result<(String, Vec<u8>), RenderError> {
     let file = decode(name, bytes)?;
-    let base =
-        file.levels.into_iter().next().ok_or_else(|| RenderError::FileNotAccepted(format!("{name} has no image")))?;
+    let base = file.levels.into_iter().next().ok_or_else(|| no_image(name))?;
     let scale = f64::from(max_side.max(1)) / f64::from(base.width.max(base.height));
     let width = ((f64::from(base.width) * scale).floor() as u32).clamp(1, max_side);
     let height = ((f64::from(base.height) * scale).floor() as u32).clamp(1, max_side);
     let source = image::RgbaImage::from_raw(base.width, base.height, base.pixels)
-        .ok_or_else(|| RenderError::FileNotAccepted(format!("{name} has the wrong number of bytes")))?;
+        .ok_or_else(|| FileError::WrongByteCount { name: name.to_owned() })?;
     let scaled = image::imageops::resize(&source, width, height, image::imageops::FilterType::Triangle);
     let mut png = Vec::new();
     image::ImageEncoder::write_image(
@@ -113,37 +117,44 @@ pub fn fit_within(name: &str, bytes: Vec<u8>, max_side: u32) -> Result<(String, 
         height,
         image::ExtendedColorType::Rgba8,
     )
-    .map_err(|e| RenderError::FileNotAccepted(format!("{name} could not be scaled: {e}")))?;
+    .map_err(|e| FileError::NotScaled { name: name.to_owned(), detail: e.to_string() })?;
     let stem = name.rsplit_once('.').map_or(name, |(stem, _)| stem);
     Ok((format!("{stem}-{width}x{height}.png"), png))
 }
 
+/// A PNG, JPEG or DDS file decoded; refused with its `name` when it is none of them or broken.
 pub fn decode(name: &str, bytes: Vec<u8>) -> Result<TextureFile, RenderError> {
+    let not_opened = |error| FileError::NotOpened { name: name.to_owned(), error };
     if bytes.starts_with(b"DDS ") {
-        let file = DdsFile::parse_owned(bytes, &DdsLimits::default())?;
+        let file = DdsFile::parse_owned(bytes, &DdsLimits::default()).map_err(not_opened)?;
         let mut levels = Vec::new();
         for mip in 0..file.mip_levels() {
-            levels.push(file.decode(0, 0, mip, 0)?.to_rgba_image(0.0)?);
+            levels.push(file.decode(0, 0, mip, 0).and_then(|image| image.to_rgba_image(0.0)).map_err(not_opened)?);
         }
         let format = file.format_name();
-        let description = format!("DDS {format} {} x {}, {} mips", file.width(), file.height(), file.mip_levels());
+        let description = FileFacts::Dds {
+            format: format.to_owned(),
+            width: file.width(),
+            height: file.height(),
+            depth: file.depth(),
+            mips: file.mip_levels(),
+            array_size: file.array_size(),
+        };
         let two_channel = format.starts_with("BC5") || format.starts_with("R8G8_") || format.starts_with("R16G16_");
         let plain_2d = !file.is_cube() && !file.is_volume() && file.array_size() == 1;
         let srgb = file.is_srgb();
-        return Ok(TextureFile { levels, srgb, description, two_channel, dds: plain_2d.then_some(file) });
+        let dds = plain_2d.then_some(file);
+        return Ok(TextureFile { levels, srgb, description, two_channel, dds, name: name.to_owned() });
     }
-    let format = image::guess_format(&bytes)
-        .map_err(|_| RenderError::FileNotAccepted(format!("{name} is not a PNG, JPEG or DDS file")))?;
+    let format = image::guess_format(&bytes).map_err(|_| FileError::NotAnImage { name: name.to_owned() })?;
     let reader = image::ImageReader::with_format(std::io::Cursor::new(&bytes), format);
     let mut limits = image::Limits::default();
     limits.max_image_width = Some(MAX_IMAGE_SIDE);
     limits.max_image_height = Some(MAX_IMAGE_SIDE);
     let mut reader = reader;
     reader.limits(limits);
-    let decoded = reader
-        .decode()
-        .map_err(|e| RenderError::FileNotAccepted(format!("{name} could not be decoded: {e}")))?
-        .to_rgba8();
+    let decoded =
+        reader.decode().map_err(|e| FileError::NotDecoded { name: name.to_owned(), detail: e.to_string() })?.to_rgba8();
     let (width, height) = decoded.dimensions();
     let image = RgbaImage::from_pixels(width, height, decoded.into_raw())?;
     // On the web a JPEG arrives as the PNG the browser decoded it to (texel_ui::files::web).
@@ -153,27 +164,27 @@ pub fn decode(name: &str, bytes: Vec<u8>) -> Result<TextureFile, RenderError> {
     Ok(TextureFile {
         levels: vec![image],
         srgb: true,
-        description: format!("{kind} {width} x {height}"),
+        description: FileFacts::Image { kind, width, height },
         two_channel: false,
         dds: None,
+        name: name.to_owned(),
     })
 }
 
 impl TextureFile {
     /// A colour map: the file's own mips if it has a full chain, else a
     /// chain filtered in linear light.
-    /// Returns the texture and how it was uploaded, in words.
-    pub fn upload_colour(self, gpu: &GpuContext, label: &str) -> Result<(SampledTexture, String), RenderError> {
+    /// Returns the texture and how it was uploaded.
+    pub fn upload_colour(self, gpu: &GpuContext, label: &str) -> Result<(SampledTexture, UploadFacts), RenderError> {
         if let Some(dds) = &self.dds {
-            let uploaded = crate::dds_upload::upload_dds(gpu, label, dds)
-                .map_err(|e| RenderError::FileNotAccepted(e.to_string()))?;
+            let uploaded = crate::dds_upload::upload_dds(gpu, label, dds)?;
             let mut texture = SampledTexture::from_view(uploaded.view(), &uploaded.texture, label);
             texture.source_format = Some(uploaded.source_format.clone());
-            return Ok((texture, uploaded.describe()));
+            let upload = UploadFacts::Dds { source_format: uploaded.source_format.clone(), path: uploaded.path };
+            return Ok((texture, upload));
         }
         let space = if self.srgb { ColorSpace::Srgb } else { ColorSpace::Linear };
-        let base =
-            self.levels.first().ok_or_else(|| RenderError::FileNotAccepted("the file has no image".to_owned()))?;
+        let base = self.levels.first().ok_or_else(|| no_image(&self.name))?;
         let full = texel_core::mip::full_mip_count(base.width, base.height) as usize;
         let srgb = self.srgb;
         let chain = if self.levels.len() == full {
@@ -184,8 +195,7 @@ impl TextureFile {
         };
         check_side(gpu, &chain)?;
         let texture = crate::texture::upload_mip_chain(gpu, label, &chain, space)?;
-        let note = format!("{} levels in {}", chain.levels.len(), if srgb { "RGBA8 sRGB" } else { "RGBA8" });
-        Ok((texture, note))
+        Ok((texture, UploadFacts::Chain { levels: chain.levels.len(), srgb }))
     }
 }
 
@@ -214,9 +224,17 @@ mod tests {
 
     #[test]
     fn bad_files_are_refused_with_their_name() {
-        let err = decode("notes.txt", b"hello".to_vec()).err().map(|e| e.to_string()).unwrap_or_default();
-        assert!(err.contains("notes.txt"), "{err}");
-        assert!(decode("empty.dds", b"DDS ".to_vec()).is_err());
+        use texel_core::lecture::catalogue::{EN, KO};
+        let refusal = |name: &str, bytes: &[u8]| decode(name, bytes.to_vec()).err().expect("refused");
+        let notes = refusal("notes.txt", b"hello");
+        assert_eq!(notes.to_string(), "notes.txt is not a PNG, JPEG or DDS file");
+        assert_eq!(notes.message(&KO), "notes.txt 파일은 PNG, JPEG, DDS 파일이 아닙니다");
+        let empty = refusal("empty.dds", b"DDS ");
+        assert!(empty.message(&EN).starts_with("empty.dds could not be opened: the file is too short"), "{empty}");
+        assert!(empty.message(&KO).starts_with("empty.dds 파일을 열 수 없습니다: "), "{}", empty.message(&KO));
+        let png = refusal("broken.png", b"\x89PNG\r\n\x1a\ngarbage");
+        assert!(png.to_string().starts_with("broken.png could not be decoded: "), "{png}");
+        assert!(png.message(&KO).starts_with("broken.png 파일을 디코딩할 수 없습니다: "), "{}", png.message(&KO));
     }
 
     /// Natively the app decodes a JPEG itself (on the web the browser does, `texel_ui::files::web`).

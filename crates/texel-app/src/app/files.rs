@@ -1,9 +1,11 @@
 //! Files the user opens (picked, dropped, fetched samples): handed to the
-//! scene, a refusal shown as a message. A PNG or JPEG larger than the
-//! device allows is not refused outright: the app offers to scale it down.
+//! scene, what it did or why it refused shown as a message in the UI's
+//! language (the scene answers with facts, worded here from the catalogue).
+//! A PNG or JPEG larger than the device allows is not refused outright: the
+//! app offers to scale it down.
 
 use super::TexelApp;
-use crate::i18n::{fill, ui as words};
+use crate::i18n::{fill, lecture, ui as words};
 
 /// An image waiting for the user's answer.
 pub(super) struct Oversized {
@@ -37,8 +39,8 @@ impl TexelApp {
 
     fn open(&mut self, name: &str, bytes: Vec<u8>) {
         match self.scene.open_file(&self.gpu, name, bytes) {
-            Ok(done) => self.message = Some(done),
-            Err(err) => self.show_message(err.to_string()),
+            Ok(done) => self.message = Some(done.message(lecture())),
+            Err(err) => self.show_message(err.message(lecture())),
         }
     }
 
@@ -68,7 +70,7 @@ impl TexelApp {
                 if let Some(Oversized { name, bytes, .. }) = self.oversized.take() {
                     match texel_render::texture_file::fit_within(&name, bytes, max) {
                         Ok((scaled, png)) => self.open(&scaled, png),
-                        Err(err) => self.show_message(err.to_string()),
+                        Err(err) => self.show_message(err.message(lecture())),
                     }
                 }
             }

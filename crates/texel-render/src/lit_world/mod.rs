@@ -365,11 +365,11 @@ impl LitWorld {
         name: &str,
         bytes: Vec<u8>,
         gpu: &GpuContext,
-    ) -> Result<String, crate::RenderError> {
+    ) -> Result<crate::opened::Opened, crate::RenderError> {
         let (texture, what) = crate::texture_file::open_colour_source(gpu, self.scene, name, bytes)?;
-        let material = self.material_name(index).unwrap_or("?");
+        let material = self.material_name(index).unwrap_or("?").to_owned();
         self.set_texture(index, texture);
-        Ok(format!("{what} is now the {material} material's diffuse map"))
+        Ok(what.now(crate::opened::Now::Material(material)))
     }
 
     /// Draws every visible item, in each half of the frame's colour spaces;

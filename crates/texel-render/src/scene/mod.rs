@@ -230,12 +230,15 @@ impl dyn Scene {
     }
 
     /// Opens a file the user picked or dropped; on an error the scene keeps what it had.
-    pub fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+    pub fn open_file(
+        &mut self,
+        gpu: &GpuContext,
+        name: &str,
+        bytes: Vec<u8>,
+    ) -> Result<crate::opened::Opened, RenderError> {
         match self.caps().files() {
             Some(files) => files.open_file(gpu, name, bytes),
-            None => Err(RenderError::FileNotAccepted(format!(
-                "this scene does not open files (not opening {name}); the DDS viewer does"
-            ))),
+            None => Err(crate::error::FileError::NotHere { name: name.to_owned() }.into()),
         }
     }
 

@@ -68,14 +68,15 @@ impl Inbox {
 #[cfg(not(target_arch = "wasm32"))]
 pub fn read_path(path: &std::path::Path) -> Result<(String, Vec<u8>), String> {
     let name = path.file_name().map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned());
-    let size = std::fs::metadata(path).map_err(|e| format!("{}: {e}", path.display()))?.len();
+    let failed = |e: std::io::Error| crate::i18n::fill(crate::i18n::ui().file_read_failed, &[&path.display(), &e]);
+    let size = std::fs::metadata(path).map_err(failed)?.len();
     if size > MAX_FILE_BYTES {
         return Err(crate::i18n::fill(
             crate::i18n::ui().file_too_large,
             &[&name, &(size >> 20), &(MAX_FILE_BYTES >> 20)],
         ));
     }
-    std::fs::read(path).map(|bytes| (name, bytes)).map_err(|e| format!("{}: {e}", path.display()))
+    std::fs::read(path).map(|bytes| (name, bytes)).map_err(failed)
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
@@ -125,10 +126,11 @@ impl FileOpener<'_> {
         #[cfg(target_arch = "wasm32")]
         web::fetch_sample(self.inbox.clone(), name);
         #[cfg(not(target_arch = "wasm32"))]
-        self.inbox.push(
-            texel_core::dds::samples::generate(name)
-                .map(|bytes| (name.to_owned(), bytes))
-                .map_err(|err| crate::i18n::fill(crate::i18n::ui().file_sample_failed, &[&name, &err])),
-        );
+        self.inbox.push(texel_core::dds::samples::generate(name).map(|bytes| (name.to_owned(), bytes)).map_err(
+            |err| {
+                let why = err.message(crate::i18n::lecture().dds_errors);
+                crate::i18n::fill(crate::i18n::ui().file_sample_failed, &[&name, &why])
+            },
+        ));
     }
 }

@@ -34,7 +34,9 @@ pub fn fetch_sample(inbox: Inbox, name: &str) {
     let promise = window.fetch_with_str(&url);
     let name = name.to_owned();
     wasm_bindgen_futures::spawn_local(async move {
-        let result = fetch_bytes(promise, &url).await.map_err(|e| format!("{name} could not be fetched: {e}"));
+        let result = fetch_bytes(promise, &url)
+            .await
+            .map_err(|e| crate::i18n::fill(crate::i18n::ui().file_fetch_failed, &[&name, &e]));
         inbox.push(result.map(|bytes| (name, bytes)));
     });
 }
@@ -52,10 +54,8 @@ pub async fn as_opened(name: String, bytes: Vec<u8>) -> Result<(String, Vec<u8>)
         return Ok((name, bytes));
     }
     let png = jpeg_to_png(&bytes).await.map_err(|e| {
-        crate::i18n::fill(
-            crate::i18n::ui().file_read_failed,
-            &[&name, &format!("the browser could not decode it: {e}")],
-        )
+        let text = crate::i18n::ui();
+        crate::i18n::fill(text.file_read_failed, &[&name, &crate::i18n::fill(text.file_browser_decode_failed, &[&e])])
     })?;
     Ok((name, png))
 }
@@ -105,14 +105,16 @@ pub fn pick_file(inbox: Inbox, accept: &str) {
         };
         let name = file.name();
         if file.size() > MAX_FILE_BYTES as f64 {
-            inbox.push(Err(format!("{name} is too large to open ({} MB)", (file.size() / 1_048_576.0) as u64)));
+            let size = (file.size() / 1_048_576.0) as u64;
+            let text = crate::i18n::fill(crate::i18n::ui().file_too_large, &[&name, &size, &(MAX_FILE_BYTES >> 20)]);
+            inbox.push(Err(text));
             return;
         }
         wasm_bindgen_futures::spawn_local(async move {
             let result = JsFuture::from(file.array_buffer())
                 .await
                 .map(|buffer| js_sys::Uint8Array::new(&buffer).to_vec())
-                .map_err(|e| format!("{name} could not be read: {}", js_error(e)));
+                .map_err(|e| crate::i18n::fill(crate::i18n::ui().file_read_failed, &[&name, &js_error(e)]));
             let result = match result {
                 Ok(bytes) => as_opened(name, bytes).await,
                 Err(err) => Err(err),

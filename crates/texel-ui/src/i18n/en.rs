@@ -158,6 +158,8 @@ pub static EN: UiText = UiText {
     file_open: "Open",
     file_drop_hint: "Or drop a file on the window.",
     file_sample_failed: "{0} could not be made: {1}",
+    file_fetch_failed: "{0} could not be fetched: {1}",
+    file_browser_decode_failed: "the browser could not decode it: {0}",
 
     // The site's own controls, the overlay, notices.
     language: "Language",

@@ -158,6 +158,8 @@ pub static KO: UiText = UiText {
     file_open: "열기",
     file_drop_hint: "파일을 창에 끌어다 놓아도 됩니다.",
     file_sample_failed: "{0} 파일을 만들 수 없습니다: {1}",
+    file_fetch_failed: "{0} 파일을 가져올 수 없습니다: {1}",
+    file_browser_decode_failed: "브라우저가 이 파일을 디코딩하지 못했습니다: {0}",
 
     // The site's own controls, the overlay, notices.
     language: "언어",

@@ -212,6 +212,10 @@ pub struct UiText {
     pub file_drop_hint: &'static str,
     /// {0}: the sample file; {1}: the error.
     pub file_sample_failed: &'static str,
+    /// The web: {0} the site's file; {1}: the error.
+    pub file_fetch_failed: &'static str,
+    /// The web: why a JPEG did not open; {0}: the browser's error.
+    pub file_browser_decode_failed: &'static str,
 
     /// The site's own controls (`app.rs`: language, link, screenshot, overlay, reset everything).
     pub language: &'static str,

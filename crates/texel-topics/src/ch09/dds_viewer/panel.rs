@@ -1,7 +1,8 @@
 //! The DDS viewer's panel: the header table of the open file, which surface
 //! to show (mip, layer, face, slice) and how (zoom, channels, exposure, grid).
 //! The scene's descriptions (the sample files, what the picture shows, the
-//! upload) are worded here in the UI language's `DdsText`.
+//! upload, why a file was refused) are worded here in the UI language's
+//! catalogue.
 
 use super::scene::{DdsViewerFacet, DdsViewerOptions};
 use crate::ch09::dds_viewer::MAX_ZOOM;
@@ -23,12 +24,13 @@ pub const PANEL: texel_ui::panel::OptionsPanel = texel_ui::panel::OptionsPanel {
     show: |ui, options, files| {
         let words = texel_ui::lecture_text().dds;
         // The scene hands its options (with the facts worded here); a test may hand a bare facet.
-        let (facet, name, upload) = if let Some(options) = options.downcast_mut::<DdsViewerOptions>() {
+        let (facet, name, upload, error) = if let Some(options) = options.downcast_mut::<DdsViewerOptions>() {
             let (name, upload) = (options.name_in(words), options.upload.text(words));
-            (&mut options.facet, name, upload)
+            let error = options.trouble.as_ref().map(|trouble| trouble.message(texel_ui::lecture_text()));
+            (&mut options.facet, name, upload, error)
         } else if let Some(facet) = options.downcast_mut::<DdsViewerFacet>() {
-            let (name, upload) = (facet.name.clone(), facet.upload.clone());
-            (facet, name, upload)
+            let (name, upload, error) = (facet.name.clone(), facet.upload.clone(), facet.error.clone());
+            (facet, name, upload, error)
         } else {
             return false;
         };
@@ -43,7 +45,7 @@ pub const PANEL: texel_ui::panel::OptionsPanel = texel_ui::panel::OptionsPanel {
                     }
                 }
             });
-            header_ui(ui, facet, &name, &upload);
+            header_ui(ui, facet, &name, &upload, error.as_deref());
         });
         texel_ui::widgets::section(ui, super::words::ui().section_dds_view, |ui| view_ui(ui, facet));
         true
@@ -52,12 +54,12 @@ pub const PANEL: texel_ui::panel::OptionsPanel = texel_ui::panel::OptionsPanel {
 };
 
 /// The file's `name` and header table, with `upload` (how this device
-/// uploads it) in the UI's language.
-pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet, name: &str, upload: &str) {
+/// uploads it) and `error` (why the last file was refused) in the UI's language.
+pub fn header_ui(ui: &mut egui::Ui, facet: &DdsViewerFacet, name: &str, upload: &str, error: Option<&str>) {
     let words = texel_ui::lecture_text().dds;
     let info = &facet.info;
     ui.strong(name);
-    if let Some(error) = &facet.error {
+    if let Some(error) = error {
         ui.colored_label(ui.visuals().error_fg_color, error);
     }
     egui::Grid::new("dds_header").num_columns(2).striped(true).show(ui, |ui| {

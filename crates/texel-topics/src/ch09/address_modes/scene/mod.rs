@@ -15,6 +15,7 @@ use texel_render::caps::{Code, IMAGE_FILES, OpenFiles, Overlay};
 use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
 use texel_render::gpu;
+use texel_render::opened::Opened;
 use texel_render::sampling::{SampledBinding, SamplerCache, plan_for};
 use texel_render::scene::{Caps, FlipLimits, FrameInfo, GoldenState, Goldens, Label, Scene, SceneEntry};
 use texel_render::target::RenderTarget;
@@ -229,13 +230,13 @@ impl OpenFiles for AddressModesScene {
     }
 
     /// A PNG, JPEG or DDS file replaces the letter texture on every quad.
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<Opened, RenderError> {
         let (texture, what) = texel_render::texture_file::open_colour(gpu, SCENE, name, bytes)?;
         for panel in &mut self.panels {
             panel.texture.set_texture(texture.clone());
         }
         self.cpu_chain = None;
-        Ok(format!("{what} is now the quads' texture"))
+        Ok(what.placed(|text| text.now_quads))
     }
 }
 

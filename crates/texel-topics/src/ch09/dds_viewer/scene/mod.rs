@@ -13,9 +13,10 @@ use texel_core::words::dds_text::{self, DdsText};
 use texel_core::words::template::fill;
 use texel_render::caps::{Code, FitState, OpenFiles, Options};
 use texel_render::context::GpuContext;
-use texel_render::dds_upload::{CpuReason, UploadPath};
-use texel_render::error::RenderError;
+use texel_render::dds_upload::UploadPath;
+use texel_render::error::{FileError, RenderError};
 use texel_render::gpu;
+use texel_render::opened::{FileFacts, Now, Opened, OpenedFile};
 use texel_render::scene::{Caps, FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use texel_render::target::RenderTarget;
 use texel_render::unlit;
@@ -57,8 +58,8 @@ pub struct DdsViewerFacet {
     /// What the picture shows, in English ([`DdsViewerFacet::showing_in`]
     /// words it in any language).
     pub showing: String,
-    /// The last file that could not be opened or shown, and why (English,
-    /// as the DDS reader's errors are).
+    /// The last file that could not be opened or shown, and why, in
+    /// English ([`DdsViewerOptions::trouble`] words it in any language).
     pub error: Option<String>,
     /// How this device uploads the file when a scene binds it ("BC7_UNORM
     /// uploaded natively", or why it is decoded on the CPU), in English
@@ -109,37 +110,9 @@ impl UploadNote {
     /// uploaded natively", or what the CPU decodes it to and why.
     pub fn text(&self, text: &DdsText) -> String {
         match self {
-            UploadNote::Path { source_format, path: UploadPath::NativeBc { .. } | UploadPath::Native { .. } } => {
-                fill(text.upload_native, &[source_format])
-            }
-            UploadNote::Path { source_format, path: UploadPath::CpuDecoded { format, reason } } => {
-                fill(text.upload_cpu, &[source_format, &short_format_name(*format), &reason_text(reason, text)])
-            }
+            UploadNote::Path { source_format, path } => path.describe_in(source_format, text),
             UploadNote::TooLarge { width, height, max } => fill(text.not_uploadable, &[width, height, max]),
         }
-    }
-}
-
-/// Why the CPU decodes the file, in the words of `text`.
-fn reason_text(reason: &CpuReason, text: &DdsText) -> String {
-    match reason {
-        CpuReason::Forced => text.reason_forced.to_owned(),
-        CpuReason::NoBcSupport => text.reason_no_bc.to_owned(),
-        CpuReason::NotBlockAligned { width, height } => fill(text.reason_not_block_aligned, &[width, height]),
-        CpuReason::NoBcVolumes => text.reason_no_bc_volumes.to_owned(),
-        CpuReason::NoBgraOnGl => text.reason_no_bgra_on_gl.to_owned(),
-        CpuReason::Float32NotFilterable => text.reason_float32_not_filterable.to_owned(),
-        CpuReason::NoNativeFormat { format } => fill(text.reason_no_native_format, &[format]),
-    }
-}
-
-/// "RGBA8", "RGBA8 sRGB", "RGBA16F": the formats the CPU path lands in.
-fn short_format_name(format: wgpu::TextureFormat) -> String {
-    match format {
-        wgpu::TextureFormat::Rgba8Unorm => "RGBA8".to_owned(),
-        wgpu::TextureFormat::Rgba8UnormSrgb => "RGBA8 sRGB".to_owned(),
-        wgpu::TextureFormat::Rgba16Float => "RGBA16F".to_owned(),
-        other => format!("{other:?}"),
     }
 }
 
@@ -153,6 +126,9 @@ pub struct DdsViewerOptions {
     pub upload: UploadNote,
     /// The open file is the viewer's generated sample, not one the user opened.
     pub generated: bool,
+    /// Why the last file could not be opened or shown, as the facts the
+    /// panel words in the UI's language (`RenderError::message`).
+    pub trouble: Option<RenderError>,
 }
 
 impl DdsViewerOptions {
@@ -233,7 +209,7 @@ impl DdsViewerOptions {
             gpu_format,
         };
         facet.showing = facet.showing_in(english);
-        let mut options = Self { facet, upload, generated };
+        let mut options = Self { facet, upload, generated, trouble: None };
         if generated {
             options.facet.name = options.name_in(english);
         }
@@ -328,7 +304,10 @@ impl Scene for DdsViewerScene {
     ) {
         if let Err(err) = self.ensure_shown(gpu) {
             // Shown in the panel; the last good picture stays.
-            self.options.facet.error = Some(format!("{} could not be shown: {err}", self.options.facet.name));
+            let trouble =
+                RenderError::from(FileError::NotShown { name: self.options.facet.name.clone(), why: err.into() });
+            self.options.facet.error = Some(trouble.to_string());
+            self.options.trouble = Some(trouble);
         }
         let Some(shown) = &self.shown else { return };
         let (width, height) = target.size();
@@ -398,14 +377,18 @@ impl OpenFiles for DdsViewerScene {
         ".dds"
     }
 
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<Opened, RenderError> {
         match DdsFile::parse_owned(bytes, &DdsLimits::default()) {
             Ok(file) => {
                 let info = file.info();
-                let summary = format!(
-                    "opened {name}: {} {} x {} x {}, {} mips, {} layer(s)",
-                    info.format, info.width, info.height, info.depth, info.mip_levels, info.array_size
-                );
+                let facts = FileFacts::Dds {
+                    format: info.format,
+                    width: info.width,
+                    height: info.height,
+                    depth: info.depth,
+                    mips: info.mip_levels,
+                    array_size: info.array_size,
+                };
                 let state = DdsViewState {
                     channels: self.options.facet.state.channels,
                     texel_grid: self.options.facet.state.texel_grid,
@@ -414,12 +397,13 @@ impl OpenFiles for DdsViewerScene {
                 self.options = DdsViewerOptions::new(gpu, name, &file, state, false);
                 self.file = file;
                 self.generation += 1;
-                Ok(summary)
+                Ok(OpenedFile { name: name.to_owned(), facts, upload: None }.now(Now::Viewer))
             }
-            Err(err) => {
-                let message = format!("{name} could not be opened: {err}");
-                self.options.facet.error = Some(message.clone());
-                Err(RenderError::FileNotAccepted(message))
+            Err(error) => {
+                let refusal = |error| RenderError::from(FileError::NotOpened { name: name.to_owned(), error });
+                self.options.facet.error = Some(refusal(error.clone()).to_string());
+                self.options.trouble = Some(refusal(error.clone()));
+                Err(refusal(error))
             }
         }
     }
@@ -443,6 +427,7 @@ mod tests {
     use super::*;
     use texel_core::words::dds_text::EN;
     use texel_core::words::dds_text_ko::KO;
+    use texel_render::dds_upload::CpuReason;
 
     fn facet(sample: &str, state: DdsViewState) -> DdsViewerFacet {
         let bytes = texel_core::dds::samples::generate(sample).expect("sample");
@@ -508,7 +493,8 @@ mod tests {
             CpuReason::NoNativeFormat { format: "B5G6R5_UNORM".to_owned() },
         ];
         for reason in reasons {
-            assert_eq!(reason_text(&reason, &EN), reason.text(), "{reason:?}");
+            assert_eq!(reason.text_in(&EN), reason.text(), "{reason:?}");
+            assert_ne!(reason.text_in(&KO), reason.text(), "{reason:?}");
         }
         let large = UploadNote::TooLarge { width: 16384, height: 8, max: 8192 };
         assert_eq!(large.text(&EN), "not uploadable here: 16384 x 8 is over this device's 8192 texels a side");

@@ -16,6 +16,7 @@ use texel_render::caps::{Code, IMAGE_FILES, OpenFiles};
 use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
 use texel_render::gpu;
+use texel_render::opened::Opened;
 use texel_render::sampling::{SampledBinding, SampledTexture, SamplerCache, plan_for};
 use texel_render::scene::{Caps, FlipLimits, FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use texel_render::target::RenderTarget;
@@ -251,13 +252,13 @@ impl OpenFiles for FilteringScene {
     }
 
     /// A PNG, JPEG or DDS file on the ground plane.
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<Opened, RenderError> {
         let (texture, what) = texel_render::texture_file::open_colour(gpu, SCENE, name, bytes)?;
         self.opened = Some(texture);
         self.state.texture = FilteringTexture::Opened;
         // Shown afresh even if an opened file was already on the plane.
         self.shown_texture = None;
-        Ok(format!("{what} is now on the ground plane"))
+        Ok(what.placed(|text| text.now_ground_plane))
     }
 }
 

@@ -16,6 +16,7 @@ use texel_render::caps::{Code, Hover, IMAGE_FILES, OpenFiles, Overlay, Pointer};
 use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
 use texel_render::gpu;
+use texel_render::opened::Opened;
 use texel_render::sampling::{SampledBinding, SamplerCache, plan_for};
 use texel_render::scene::{Caps, FrameInfo, GoldenState, Goldens, Label, Scene, SceneEntry};
 use texel_render::target::RenderTarget;
@@ -193,11 +194,11 @@ impl OpenFiles for TextureCoordinatesScene {
     }
 
     /// A PNG, JPEG or DDS file on the triangle (the probe's CPU samples keep the built-in texture).
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<Opened, RenderError> {
         let (texture, what) = texel_render::texture_file::open_colour(gpu, SCENE, name, bytes)?;
         self.texture.set_texture(texture);
         self.opened = true;
-        Ok(format!("{what} is now on the triangle"))
+        Ok(what.placed(|text| text.now_triangle))
     }
 }
 

@@ -36,6 +36,7 @@ use texel_render::gpu;
 use texel_render::lit::{GpuMesh, LitShader, UniformBuffer};
 use texel_render::lit_world::{LitWorld, WorldFrame, WorldMaterial};
 use texel_render::material_texture::TextureSource;
+use texel_render::opened::{Opened, OpenedFile, Place};
 use texel_render::sampling::SampledTexture;
 use texel_render::scene::{Caps, FlipLimits, FrameInfo, GoldenState, Goldens, Scene, SceneEntry};
 use texel_render::target::RenderTarget;
@@ -465,7 +466,7 @@ impl OpenFiles for NormalMapScene {
 
     /// A PNG, JPEG or DDS file for the bricks: a normal map when its name
     /// says so (`*_n.png`, `*normal*`, `*_nrm*`), otherwise its colour map.
-    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<String, RenderError> {
+    fn open_file(&mut self, gpu: &GpuContext, name: &str, bytes: Vec<u8>) -> Result<Opened, RenderError> {
         if texel_render::texture_file::looks_like_normal_map(name) {
             let file = texel_render::texture_file::decode(name, bytes)?;
             let description = file.description.clone();
@@ -475,19 +476,19 @@ impl OpenFiles for NormalMapScene {
                 .levels
                 .into_iter()
                 .next()
-                .ok_or_else(|| RenderError::FileNotAccepted(format!("{name} has no image")))?;
+                .ok_or_else(|| texel_render::error::FileError::NoImage { name: name.to_owned() })?;
             let texture = normal_map_texture(gpu, &label, base.clone())?;
             self.set_normal_map(gpu, BRICKS, &texture);
             if let Some(image) = self.normal_images.get_mut(BRICKS) {
                 *image = base;
             }
             self.state.normal_map.two_channel = two_channel;
-            let note = if two_channel { "; two-channel (z reconstructed) switched on" } else { "" };
-            Ok(format!("{name} ({description}) is now the bricks' normal map{note}"))
+            let place: Place = if two_channel { |t| t.now_bricks_normal_two_channel } else { |t| t.now_bricks_normal };
+            Ok(OpenedFile { name: name.to_owned(), facts: description, upload: None }.placed(place))
         } else {
             let (texture, what) = texel_render::texture_file::open_colour_source(gpu, SCENE, name, bytes)?;
             self.set_colour_map(BRICKS, texture);
-            Ok(format!("{what} is now the bricks' colour map (name a file *_n.png or *normal* to load a normal map)"))
+            Ok(what.placed(|text| text.now_bricks_colour))
         }
     }
 }
