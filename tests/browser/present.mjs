@@ -91,10 +91,10 @@ export async function checkPresenting(config, tools, baseUrl) {
     summary.lesson = `${here?.lesson} step ${here?.step}`;
     if (!here?.lesson) problems.push('PageDown opened no lesson');
 
-    // 1, 0 and Enter: lesson 10 (address modes).
+    // 1, 0 and Enter: lesson 10 (minification).
     const jumped = Date.now();
     for (const key of ['1', '0', 'Enter']) await presenter.keyboard.press(key);
-    await presenter.waitForFunction(() => window.texelPresent?.lesson === 'address-modes', null, { timeout: 5000 })
+    await presenter.waitForFunction(() => window.texelPresent?.lesson === 'minification', null, { timeout: 5000 })
       .catch(() => problems.push('1, 0, Enter did not open lesson 10'));
     await inSync(presenter, audience, jumped).catch(() => problems.push('the audience did not follow to lesson 10'));
 

@@ -208,6 +208,10 @@ macro_rules! lit_files {
 #[macro_export]
 macro_rules! lit_scene {
     ($scene:ty, $links:expr, $demo:expr) => {
+        $crate::lit_scene!($scene, $links, $demo, code: $crate::caps::lit_code_facts);
+    };
+    // A scene whose code facts are its own function's (which may start from `lit_code_facts`).
+    ($scene:ty, $links:expr, $demo:expr, code: $code:path) => {
         impl $crate::caps::Lit for $scene {
             fn view(&self) -> &texel_core::state::LitView {
                 &self.state.view
@@ -232,7 +236,7 @@ macro_rules! lit_scene {
 
         impl $crate::caps::Code for $scene {
             fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
-                $crate::caps::lit_code_facts(self)
+                $code(self)
             }
         }
     };
@@ -247,6 +251,7 @@ pub fn lit_code_facts<S: Lit + ?Sized>(scene: &S) -> Option<CodeFacts> {
         texture: world.texture_facts(0, view)?,
         materials: world.material_names(),
         normal_map: None,
+        first_pass: None,
     })
 }
 

@@ -128,6 +128,8 @@ pub struct SampledTexture {
     pub resource: TextureInfo,
     /// The view's mip range (the whole chain unless [`SampledTexture::with_view`] picked one).
     pub srv: texel_core::srv_view::SrvView,
+    /// Drawn into before it is sampled (render to texture), not loaded.
+    pub render_target: bool,
 }
 
 impl SampledTexture {
@@ -144,6 +146,7 @@ impl SampledTexture {
             texture: texture.clone(),
             resource: info,
             srv: texel_core::srv_view::SrvView::default(),
+            render_target: false,
         }
     }
 
@@ -189,6 +192,7 @@ impl SampledTexture {
             dimension: texel_core::lecture::code_path::SrvDimension::Texture2D,
             shown_layer: 0,
             view: self.srv,
+            render_target: self.render_target,
         }
     }
 }

@@ -256,7 +256,13 @@ protected:
     Microsoft::WRL::ComPtr<ID3D12GraphicsCommandList> mCommandList;
     Microsoft::WRL::ComPtr<ID3D12Resource> mSwapChainBuffer[SwapChainBufferCount];
     Microsoft::WRL::ComPtr<ID3D12DescriptorHeap> mRtvHeap;
+    Microsoft::WRL::ComPtr<ID3D12DescriptorHeap> mDsvHeap;
     UINT mRtvDescriptorSize = 0;
+    UINT mDsvDescriptorSize = 0;
+    D3D12_VIEWPORT mScreenViewport;
+    D3D12_RECT mScissorRect;
+    D3D12_CPU_DESCRIPTOR_HANDLE CurrentBackBufferView() const;
+    D3D12_CPU_DESCRIPTOR_HANDLE DepthStencilView() const;
 #ifndef TEXEL_HAS_mBackBufferFormat
     DXGI_FORMAT mBackBufferFormat = DXGI_FORMAT_R8G8B8A8_UNORM;
 #endif

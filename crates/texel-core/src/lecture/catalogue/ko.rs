@@ -168,7 +168,7 @@ mod tests {
         all.extend(sampler.into_iter().map(|(field, text)| (format!("sampler.{field}"), text)));
         let code: &'static CodeText = catalogue.code;
         let code = strings!(code, CodeText {
-            load, srv, materials, root_signature, back_buffer, draw, shader, texconv, binding_book, binding_seventh,
+            load, srv, materials, root_signature, back_buffer, draw, shader, texconv, render_target, binding_book, binding_seventh,
             binding_heap, out_of_range,
         } skip {});
         all.extend(code.into_iter().map(|(field, text)| (format!("code.{field}"), text)));

@@ -6,7 +6,7 @@
 
 use super::common::{code_format, file_stem, legacy_load_comment, srv_dimension_lines, variable, wgpu_texture};
 use super::sampler::{self, SAMPLER_HEAP_MEMBER, book_preset_declaration, indent_lines, seventh_static_declaration};
-use super::{CodeStep, Demo, Language, Listing, Placement, StepInput, TextureFacts};
+use super::{CodeFacts, CodeStep, Demo, Language, Listing, Placement, StepInput, TextureFacts};
 use crate::d3d12_sampler::{SamplerBinding, SamplerDesc, StaticSamplerPreset};
 use std::fmt::Write as _;
 
@@ -14,6 +14,49 @@ use std::fmt::Write as _;
 pub const SAMPLER_TABLE_PARAMETER: u32 = 4;
 
 pub(super) fn steps(input: &StepInput<'_>) -> Vec<CodeStep> {
+    let facts = input.facts;
+    let Some(loaded) = facts.first_pass.as_ref().filter(|_| facts.texture.render_target) else {
+        return book_steps(input);
+    };
+    // Render to texture: the book's steps for the file the first pass samples
+    // (its SRV at slot 0 of a heap of 2), then the texture drawn into with its
+    // two views, and Draw's two passes.
+    let book = CodeFacts { texture: loaded.clone(), ..facts.clone() };
+    let mut steps = book_steps(&StepInput { facts: &book, ..*input });
+    {
+        let t = &facts.texture;
+        let at = steps.iter().position(|step| step.id == "srv").map_or(steps.len(), |i| i + 1);
+        steps.insert(
+            at,
+            CodeStep {
+                id: "render-target",
+                title: input.text.render_target,
+                d3d12: super::render_target::creation(facts.demo, t),
+                wgpu: super::render_target::wgpu(t),
+            },
+        );
+        if let Some(draw) = steps.iter_mut().find(|step| step.id == "draw") {
+            // Draw's one DrawRenderItems becomes the two passes.
+            for part in &mut draw.d3d12.parts {
+                if matches!(part.placement, Placement::In { function: "Draw", .. }) {
+                    part.code = part.code.replace(
+                        &format!("DrawRenderItems(mCommandList.Get(), {});\n", facts.demo.opaque_items()),
+                        &super::render_target::passes(t),
+                    );
+                }
+            }
+            draw.wgpu = "// Two render passes in one encoder: pass 1's colour attachment is target_view,\n\
+                         // pass 2 binds sampled_view in the box's bind group.\n\
+                         rendered.draw(gpu, &mut encoder, &view, time);\n\
+                         world.render(gpu, &mut encoder, &screen, &frame);\n"
+                .to_owned();
+        }
+    }
+    steps
+}
+
+/// The book's steps for a texture loaded from a DDS file.
+fn book_steps(input: &StepInput<'_>) -> Vec<CodeStep> {
     let facts = input.facts;
     vec![
         CodeStep {

@@ -22,6 +22,7 @@ mod chapter9;
 pub mod check;
 mod common;
 mod input_layout;
+mod render_target;
 pub mod normal_map;
 pub mod sampler;
 pub mod sampler_code;
@@ -34,6 +35,7 @@ use std::fmt::Write as _;
 
 pub use common::{LegacyFormat, back_buffer_step, code_format, legacy_format, variable};
 pub use input_layout::{TEXC_OFFSET, VERTEX_SIZE, texcoord_input_layout};
+pub use render_target::OFFSCREEN_SLOT;
 
 /// The book's demo a listing goes into (its app class and shaders).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -165,6 +167,9 @@ pub struct TextureFacts {
     pub shown_layer: u32,
     /// The view's mip range and clamp (`D3D12_TEX2D_SRV`); the book's is the whole chain.
     pub view: crate::srv_view::SrvView,
+    /// The texture is drawn into first (render to texture): made with
+    /// ALLOW_RENDER_TARGET, with an RTV beside its SRV, not loaded from a file.
+    pub render_target: bool,
 }
 
 /// The normal-map scene's resources in the book's NormalMap layout: the 2D
@@ -216,12 +221,15 @@ pub struct CodeFacts {
     pub materials: Vec<String>,
     /// The NormalMap layout, for the normal-map scene.
     pub normal_map: Option<NormalMapFacts>,
+    /// Render to texture: the texture the first pass samples (loaded from
+    /// its file, heap slot 0), where `texture` is the one drawn into.
+    pub first_pass: Option<TextureFacts>,
 }
 
 impl CodeFacts {
     /// A texture shown through the Crate demo's code (the sampler-lab scenes, the DDS viewer).
     pub fn crate_demo(texture: TextureFacts) -> Self {
-        Self { demo: Demo::Crate, texture, materials: Vec::new(), normal_map: None }
+        Self { demo: Demo::Crate, texture, materials: Vec::new(), normal_map: None, first_pass: None }
     }
 }
 
@@ -348,7 +356,12 @@ pub fn code_path(
         let at = steps.iter().position(|s| s.id == "root-signature").map_or(steps.len(), |i| i + 1);
         steps.insert(at, back_buffer_step(colour_space, facts.demo, text));
     }
-    steps.push(common::texconv_step(&facts.texture, text));
+    // A texture drawn into is no file: texconv makes the file the first pass samples, if any.
+    match (&facts.first_pass, facts.texture.render_target) {
+        (Some(loaded), _) => steps.push(common::texconv_step(loaded, text)),
+        (None, false) => steps.push(common::texconv_step(&facts.texture, text)),
+        (None, true) => {}
+    }
     steps
 }
 

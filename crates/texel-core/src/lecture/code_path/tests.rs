@@ -22,6 +22,7 @@ pub(super) fn texture(name: &str, dimension: SrvDimension) -> TextureFacts {
         dimension,
         shown_layer: 0,
         view: Default::default(),
+        render_target: false,
     }
 }
 
@@ -55,6 +56,7 @@ fn normal_map_facts() -> CodeFacts {
             shown: 0,
             shader: NormalMapShader::default(),
         }),
+        first_pass: None,
     }
 }
 

@@ -9,7 +9,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         inspect: Some([0.35, 0.3]),
         ..lesson(
-            11,
+            12,
             "address-modes",
             super::ID,
             &[],
@@ -24,7 +24,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         inspect: Some([0.35, 0.3]),
         ..lesson(
-            13,
+            14,
             "sampler-heap",
             super::ID,
             &["sampler.address_u=border", "sampler.address_v=border", "sampler.border_color=[0,0,0,1]"],

@@ -5,10 +5,17 @@
 use crate::lesson::{Lesson, lesson};
 
 pub static LESSONS: &[Lesson] = &[
-    lesson(5, "srv-descriptor-heap", super::ID, &[], &[&["sampler.filter=MIN_MAG_MIP_LINEAR"]]),
-    lesson(7, "binding-to-the-pipeline", super::ID, &[], &[&["texture_transforms.objects.box.scale=[2,2]"]]),
     lesson(
-        12,
+        5,
+        "texture-resources",
+        super::ID,
+        &["render_to_texture=true"],
+        &[&["camera.radius=1.2", "camera.phi=1.5708", "camera.theta=4.7124"], &["render_to_texture=false"]],
+    ),
+    lesson(6, "srv-descriptor-heap", super::ID, &[], &[&["sampler.filter=MIN_MAG_MIP_LINEAR"]]),
+    lesson(8, "binding-to-the-pipeline", super::ID, &[], &[&["texture_transforms.objects.box.scale=[2,2]"]]),
+    lesson(
+        13,
         "static-samplers",
         super::ID,
         &["camera.radius=1.2", "camera.phi=1.5708", "camera.theta=4.7124"],
@@ -18,15 +25,15 @@ pub static LESSONS: &[Lesson] = &[
         ],
     ),
     lesson(
-        14,
+        15,
         "sampling-in-a-shader",
         super::ID,
         &[],
         &[&["sampler.mip_lod_bias=3"], &["sampler.max_lod=0", "camera.radius=6"]],
     ),
-    lesson(15, "crate-demo", super::ID, &[], &[&["light_strengths.0=0.1"], &["camera.radius=1.5"]]),
+    lesson(16, "crate-demo", super::ID, &[], &[&["light_strengths.0=0.1"], &["camera.radius=1.5"]]),
     lesson(
-        17,
+        18,
         "texture-transforms",
         super::ID,
         &["texture_transforms.objects.box.scale=[3,3]"],

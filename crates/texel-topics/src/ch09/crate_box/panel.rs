@@ -18,6 +18,7 @@ pub const PANEL: texel_ui::panel::OptionsPanel = texel_ui::panel::OptionsPanel {
                     }
                 });
             }
+            ui.checkbox(&mut state.render_to_texture, words.texture_rendered);
             ui.weak(words.texture_note);
         });
         true

@@ -28,6 +28,10 @@ pub struct CrateState {
     /// The coloured chain's colour of each level, level 0 first: the
     /// student's chain, made by hand in the panel.
     pub mip_colours: Vec<[u8; 3]>,
+    /// Render to texture: the box's texture is a picture of the book's
+    /// Crate drawn into a texture first (one texture, an RTV and an SRV);
+    /// it wins over the coloured chain.
+    pub render_to_texture: bool,
 }
 
 impl Default for CrateState {
@@ -49,6 +53,7 @@ impl Default for CrateState {
             shader: String::new(),
             coloured_mips: false,
             mip_colours: texel_core::lab::MIP_COLOURS[..7].to_vec(),
+            render_to_texture: false,
         }
     }
 }

@@ -19,6 +19,8 @@ pub struct Words {
     pub texture_coloured: &'static str,
     /// Under them.
     pub texture_note: &'static str,
+    /// The render-to-texture switch.
+    pub texture_rendered: &'static str,
 }
 
 pub static EN: Words = Words {
@@ -28,6 +30,7 @@ pub static EN: Words = Words {
     texture_wood: "The book's wood (its mips made when it is loaded)",
     texture_coloured: "A colour per mip level: red, orange, yellow, green, cyan, blue, purple",
     texture_note: "Each level of the coloured chain is one colour, so the picture shows which level the sampler reads where. A DDS file of your own (texconv, or texel dds encode) opens in Your texture.",
+    texture_rendered: "Render to texture: the box samples the book's Crate drawn into a 512 x 512 texture first (its RTV, then its SRV)",
 };
 
 pub static KO: Words = Words {
@@ -37,10 +40,21 @@ pub static KO: Words = Words {
     texture_wood: "교재의 나무 텍스처 (밉은 불러올 때 생성)",
     texture_coloured: "밉 수준마다 다른 색: 빨강, 주황, 노랑, 초록, 청록, 파랑, 보라",
     texture_note: "색 밉 체인은 수준마다 한 가지 색으로 칠해져 있어서, 샘플러가 어디서 어느 수준을 읽는지 그림으로 보입니다. 직접 만든 DDS 파일(texconv 또는 texel dds encode)은 '내 텍스처'에서 열 수 있습니다.",
+    texture_rendered: "텍스처에 렌더링: 교재의 Crate를 먼저 512 x 512 텍스처에 그리고(RTV) 상자가 그 텍스처를 샘플링합니다(SRV)",
 };
 
 /// The words of `lessons.rs`, lesson for lesson.
 pub static LESSONS_EN: &[LessonText] = &[
+    LessonText {
+        id: "texture-resources",
+        title: "Texture resources: one texture, two descriptors",
+        explanation: "A texture is a resource the pipeline can both write and read, through different views. Made with D3D12_RESOURCE_FLAG_ALLOW_RENDER_TARGET, one texture gets a render-target view (RTV) in the RTV heap, which OMSetRenderTargets binds so a pass draws into it, and a shader resource view (SRV) in the shader-visible heap, which SetGraphicsRootDescriptorTable binds so a later pass samples it. Between the two passes a resource barrier moves it from RENDER_TARGET to PIXEL_SHADER_RESOURCE. Here the first pass draws the book's Crate into a 512 x 512 texture, and the box on screen samples that picture; the code panel shows the resource, both views and both passes.",
+        formula: "OMSetRenderTargets(1, &offscreenRtv, true, &dsv);  ...  SetGraphicsRootDescriptorTable(0, offscreenSrv);",
+        tries: &[
+            "Come close: the rendered picture has 512 x 512 texels and one mip level, and s0's point filter shows them.",
+            "Turn render to texture off: the box samples the wood loaded from its file, which needs only its SRV.",
+        ],
+    },
     LessonText {
         id: "srv-descriptor-heap",
         title: "SRVs and the descriptor heap",
@@ -95,6 +109,16 @@ pub static LESSONS_EN: &[LessonText] = &[
 
 /// The words of `lessons.rs`, lesson for lesson.
 pub static LESSONS_KO: &[LessonText] = &[
+    LessonText {
+        id: "texture-resources",
+        title: "텍스처 리소스: 텍스처 하나, 서술자 둘",
+        explanation: "텍스처는 파이프라인이 서로 다른 뷰를 통해 쓰기도 하고 읽기도 하는 리소스입니다. D3D12_RESOURCE_FLAG_ALLOW_RENDER_TARGET으로 만든 텍스처 하나에 RTV 힙의 렌더 대상 뷰(RTV)와 셰이더에 보이는 힙의 셰이더 리소스 뷰(SRV)를 만듭니다. OMSetRenderTargets가 RTV를 바인딩하면 한 패스가 텍스처에 그리고, SetGraphicsRootDescriptorTable이 SRV를 바인딩하면 다음 패스가 그 텍스처를 샘플링합니다. 두 패스 사이에서는 리소스 장벽이 상태를 RENDER_TARGET에서 PIXEL_SHADER_RESOURCE로 바꿉니다. 여기서는 첫 패스가 교재의 Crate를 512 x 512 텍스처에 그리고, 화면의 상자가 그 그림을 샘플링합니다. 코드 패널에 리소스, 두 뷰, 두 패스가 나옵니다.",
+        formula: "OMSetRenderTargets(1, &offscreenRtv, true, &dsv);  ...  SetGraphicsRootDescriptorTable(0, offscreenSrv);",
+        tries: &[
+            "가까이 다가가 보세요: 렌더링된 그림은 512 x 512 텍셀에 밉 수준이 하나이고, s0의 점 필터가 텍셀을 그대로 보여 줍니다.",
+            "텍스처에 렌더링을 꺼 보세요: 상자가 파일에서 불러온 나무를 샘플링하며, 이 텍스처에는 SRV만 있으면 됩니다.",
+        ],
+    },
     LessonText {
         id: "srv-descriptor-heap",
         title: "SRV와 서술자 힙",
@@ -284,6 +308,23 @@ pub fn ui() -> &'static Words {
 /// and each try step, what the audience sees and what to point at.
 pub static NOTES_EN: &[LessonNotes] = &[
     LessonNotes {
+        id: "texture-resources",
+        steps: &[
+            Note {
+                shows: "The box is covered with a picture of the book's Crate: pass 1 drew the crate into a 512 x 512 texture, pass 2 samples that texture on every face.",
+                point_at: "Point at the code panel's first step: one CreateCommittedResource with ALLOW_RENDER_TARGET, then CreateRenderTargetView and CreateShaderResourceView of the same resource.",
+            },
+            Note {
+                shows: "The camera close to a face: the rendered picture's texels show as squares (one mip level, point-filtered through s0).",
+                point_at: "Point at the Draw step: the two barriers, RENDER_TARGET before pass 1 and PIXEL_SHADER_RESOURCE before pass 2.",
+            },
+            Note {
+                shows: "Render to texture off: the box shows the wood again, a texture loaded from its DDS file.",
+                point_at: "Point at the code panel: LoadTextures and one SRV are back; a texture that is only read needs no RTV.",
+            },
+        ],
+    },
+    LessonNotes {
         id: "srv-descriptor-heap",
         steps: &[
             Note {
@@ -381,6 +422,23 @@ pub static NOTES_EN: &[LessonNotes] = &[
 
 /// The presenter's notes, lesson for lesson.
 pub static NOTES_KO: &[LessonNotes] = &[
+    LessonNotes {
+        id: "texture-resources",
+        steps: &[
+            Note {
+                shows: "상자가 교재의 Crate 그림으로 덮여 있습니다: 패스 1이 상자를 512 x 512 텍스처에 그렸고, 패스 2가 모든 면에 그 텍스처를 샘플링합니다.",
+                point_at: "코드 패널의 첫 단계를 가리키세요: ALLOW_RENDER_TARGET을 준 CreateCommittedResource 하나, 그리고 같은 리소스에 대한 CreateRenderTargetView와 CreateShaderResourceView입니다.",
+            },
+            Note {
+                shows: "카메라가 한 면에 가까이 있습니다: 렌더링된 그림의 텍셀이 사각형으로 보입니다(밉 수준 하나, s0으로 점 필터링).",
+                point_at: "Draw 단계를 가리키세요: 두 장벽, 패스 1 전의 RENDER_TARGET과 패스 2 전의 PIXEL_SHADER_RESOURCE입니다.",
+            },
+            Note {
+                shows: "텍스처에 렌더링을 껐습니다: 상자에 다시 나무가 보입니다. DDS 파일에서 불러온 텍스처입니다.",
+                point_at: "코드 패널을 가리키세요: LoadTextures와 SRV 하나가 돌아왔습니다. 읽기만 하는 텍스처에는 RTV가 필요 없습니다.",
+            },
+        ],
+    },
     LessonNotes {
         id: "srv-descriptor-heap",
         steps: &[

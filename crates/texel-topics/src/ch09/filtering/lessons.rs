@@ -9,7 +9,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         inspect: Some([0.4, 0.47]),
         ..lesson(
-            6,
+            7,
             "srv-mip-range",
             super::ID,
             &["texture=coloured_mips", "sampler.filter=MIN_MAG_MIP_POINT"],
@@ -25,7 +25,7 @@ pub static LESSONS: &[Lesson] = &[
         // A pixel of the magnified close-up in the corner.
         inspect: Some([0.9, 0.85]),
         ..lesson(
-            8,
+            9,
             "magnification",
             super::ID,
             &[],
@@ -36,7 +36,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         inspect: Some([0.4, 0.47]),
         ..lesson(
-            9,
+            10,
             "minification",
             super::ID,
             &["texture=coloured_mips", "sampler.filter=MIN_MAG_MIP_LINEAR"],
@@ -46,7 +46,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         inspect: Some([0.4, 0.47]),
         ..lesson(
-            10,
+            11,
             "anisotropic-filtering",
             super::ID,
             &["sampler.filter=ANISOTROPIC", "sampler.max_anisotropy=16"],

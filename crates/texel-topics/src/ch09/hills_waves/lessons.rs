@@ -5,7 +5,7 @@
 use crate::lesson::{Lesson, lesson};
 
 pub static LESSONS: &[Lesson] = &[lesson(
-    18,
+    19,
     "hills-and-waves",
     super::ID,
     &[],

@@ -13,4 +13,4 @@ const CHAPTER_8_ALBEDOS: [&str; 3] = [
 ];
 
 pub static LESSONS: &[Lesson] =
-    &[lesson(16, "render-items", super::ID, &[], &[&["textures.box=bricks0"], &CHAPTER_8_ALBEDOS])];
+    &[lesson(17, "render-items", super::ID, &[], &[&["textures.box=bricks0"], &CHAPTER_8_ALBEDOS])];

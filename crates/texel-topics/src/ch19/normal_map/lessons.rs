@@ -6,7 +6,7 @@ use crate::lesson::{Lesson, LessonExtra, lesson};
 
 pub static LESSONS: &[Lesson] = &[
     lesson(
-        19,
+        20,
         "normal-mapping-motivation",
         super::ID,
         &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.enabled=false"],
@@ -15,7 +15,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         extra: LessonExtra::NormalCompression,
         ..lesson(
-            20,
+            21,
             "normal-maps",
             super::ID,
             &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.view=normal_map"],
@@ -23,7 +23,7 @@ pub static LESSONS: &[Lesson] = &[
         )
     },
     lesson(
-        21,
+        22,
         "texture-space",
         super::ID,
         &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.view=tangent_normal"],
@@ -32,7 +32,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         extra: LessonExtra::TangentInputLayout,
         ..lesson(
-            22,
+            23,
             "vertex-tangent-space",
             super::ID,
             &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.show_tbn=true"],
@@ -40,7 +40,7 @@ pub static LESSONS: &[Lesson] = &[
         )
     },
     lesson(
-        23,
+        24,
         "tangent-to-object-space",
         super::ID,
         &["normal_map.layout=stand", "normal_map.camera=orbit", "normal_map.view=world_normal"],
@@ -50,7 +50,7 @@ pub static LESSONS: &[Lesson] = &[
     Lesson {
         extra: LessonExtra::TangentToWorld,
         ..lesson(
-            24,
+            25,
             "tangent-to-world",
             super::ID,
             &[
@@ -62,5 +62,5 @@ pub static LESSONS: &[Lesson] = &[
             &[&["normal_map.view=world_normal"], &["normal_map.enabled=false"]],
         )
     },
-    lesson(25, "normal-map-shader", super::ID, &[], &[&["normal_map.two_channel=true"], &["normal_map.strength=0"]]),
+    lesson(26, "normal-map-shader", super::ID, &[], &[&["normal_map.two_channel=true"], &["normal_map.strength=0"]]),
 ];

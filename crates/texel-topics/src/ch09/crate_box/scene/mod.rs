@@ -2,6 +2,7 @@
 //! with a student's code in the state, the shader exercises' Crate (`fireball`).
 
 pub mod fireball;
+pub mod rendered;
 
 use crate::ch09::crate_box::CrateState;
 use glam::Mat4;
@@ -53,6 +54,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
             "tiled-clamp",
             &["texture_transforms.objects.box.scale=[3,3]", "sampler.address_u=clamp", "sampler.address_v=clamp"],
         ),
+        GoldenState::new("render-to-texture", &["render_to_texture=true"]),
         GoldenState::new(
             "tiled-wrap-linear",
             &["texture_transforms.objects.box.scale=[3,3]", "sampler.filter=MIN_MAG_MIP_LINEAR"],
@@ -68,6 +70,10 @@ pub struct CrateScene {
     coloured: Option<TextureSource>,
     /// The colours the world's coloured chain has, while it shows it.
     showing_coloured: Option<Vec<[u8; 3]>>,
+    /// The render-to-texture pass, made when first asked for.
+    rendered: Option<rendered::RenderedTexture>,
+    /// The box shows the rendered texture, read in this colour space (sRGB-correct or not).
+    showing_rendered: Option<bool>,
     /// Made when the state first holds a student's code.
     fireball: Option<fireball::Fireball>,
     /// `world` is the shader exercises' Crate (the book's is parked in `fireball`).
@@ -90,7 +96,17 @@ impl CrateScene {
             vec![WorldMaterial { name: "wood_crate", texture: wood.clone(), normal_map: None }],
             vec![WorldObject { name: "box", mesh: 0, material: 0, world_from_object: Mat4::IDENTITY }],
         );
-        Ok(Self { state, world, wood, coloured: None, showing_coloured: None, fireball: None, showing_fireball: false })
+        Ok(Self {
+            state,
+            world,
+            wood,
+            coloured: None,
+            showing_coloured: None,
+            rendered: None,
+            showing_rendered: None,
+            fireball: None,
+            showing_fireball: false,
+        })
     }
 }
 
@@ -98,6 +114,9 @@ impl CrateScene {
     /// The box's texture as the state says: the wood, or the coloured chain
     /// (exercise 9.2). A file the user opened stays until the switch changes.
     fn follow_texture(&mut self, gpu: &GpuContext) {
+        if self.follow_rendered(gpu) {
+            return;
+        }
         let same = match &self.showing_coloured {
             Some(colours) => self.state.coloured_mips && *colours == self.state.mip_colours,
             None => !self.state.coloured_mips,
@@ -114,12 +133,47 @@ impl CrateScene {
         self.showing_coloured = wanted;
         let texture = if self.showing_coloured.is_some() { self.coloured.clone() } else { Some(self.wood.clone()) };
         if let Some(texture) = texture {
-            // Both Crates, the one on screen and the one parked.
-            if let Some(fireball) = &mut self.fireball {
-                fireball.parked.set_texture(0, texture.clone());
-            }
-            self.world.set_texture(0, texture);
+            self.set_box_texture(texture);
         }
+    }
+
+    /// The box's texture on both Crates, the one on screen and the one parked.
+    fn set_box_texture(&mut self, texture: TextureSource) {
+        if let Some(fireball) = &mut self.fireball {
+            fireball.parked.set_texture(0, texture.clone());
+        }
+        self.world.set_texture(0, texture);
+    }
+
+    /// The rendered texture on the box while the state asks for it (made
+    /// the first time); true while it is shown. Turned off, the coloured
+    /// chain's or the wood's rule puts the box's texture back.
+    fn follow_rendered(&mut self, gpu: &GpuContext) -> bool {
+        if !self.state.render_to_texture {
+            if self.showing_rendered.take().is_some() {
+                // Something the coloured-chain rule did not show, so that it puts its texture back.
+                self.showing_coloured = if self.state.coloured_mips { None } else { Some(Vec::new()) };
+            }
+            return false;
+        }
+        if self.rendered.is_none() {
+            match rendered::RenderedTexture::new(gpu, self.wood.clone()) {
+                Ok(made) => self.rendered = Some(made),
+                Err(err) => {
+                    log::error!("the render-to-texture pass could not be made: {err}");
+                    return false;
+                }
+            }
+        }
+        let srgb = self.state.view.colour_space.is_srgb();
+        if self.showing_rendered != Some(srgb)
+            && let Some(rendered) = &self.rendered
+        {
+            let source = rendered.source(&self.state.view);
+            self.set_box_texture(source);
+            self.showing_rendered = Some(srgb);
+        }
+        true
     }
 
     /// The world on screen: the shader exercises' Crate while the state
@@ -168,6 +222,12 @@ impl Scene for CrateScene {
     ) {
         self.follow_code(gpu);
         self.follow_texture(gpu);
+        if self.showing_rendered.is_some()
+            && let Some(rendered) = &mut self.rendered
+        {
+            // Pass 1 into the texture; pass 2, the screen, samples it.
+            rendered.draw(gpu, encoder, &self.state.view, frame.time);
+        }
         self.world.render(gpu, encoder, target, &WorldFrame::new(&self.state.view, frame.time));
     }
 }
@@ -188,7 +248,20 @@ impl StudentCode for CrateScene {
     }
 }
 
-texel_render::lit_scene!(CrateScene, LINKS, ENTRY.demo);
+texel_render::lit_scene!(CrateScene, LINKS, ENTRY.demo, code: code_facts);
+
+/// The Crate's code facts: the box's texture, or with render to texture
+/// on, the texture the first pass draws into (as the state says, drawn yet or not).
+fn code_facts(scene: &CrateScene) -> Option<texel_core::lecture::code_path::CodeFacts> {
+    let mut facts = texel_render::caps::lit_code_facts(scene)?;
+    if scene.state.render_to_texture {
+        // The wood the first pass samples (heap slot 0 of 2), and the texture it draws into.
+        let wood = texel_core::lecture::code_path::TextureFacts { heap_size: 2, ..facts.texture.clone() };
+        facts.first_pass = Some(wood);
+        facts.texture = rendered::facts(scene.state.view.colour_space.is_srgb());
+    }
+    Some(facts)
+}
 
 texel_render::lit_files!(CrateScene);
 

@@ -368,6 +368,7 @@ impl Code for DdsViewerScene {
             dimension,
             shown_layer,
             view: Default::default(),
+            render_target: false,
         }))
     }
 }

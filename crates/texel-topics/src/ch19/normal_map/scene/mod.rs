@@ -348,6 +348,7 @@ impl NormalMapScene {
             texture,
             materials: materials.iter().map(|m| m.name.clone()).collect(),
             normal_map: Some(NormalMapFacts { textures, sky, materials, shown: 0, shader }),
+            first_pass: None,
         })
     }
 
