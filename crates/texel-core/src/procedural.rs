@@ -355,17 +355,51 @@ fn normal_map_from(
     encode_image(&normals, &height_field(size, gloss)?, size, size)
 }
 
+/// How glossy the normal maps' alpha (the gloss mask) is.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Gloss {
+    /// As the book's bricks2_nmap.dds and tile_nmap.dds: about 0.5 on the
+    /// bricks and tiles ([`BOOK_GLOSS_SCALE`] of the glazed values).
+    #[default]
+    Book,
+    /// The site's glazed maps: about 0.8 on the bricks and 0.95 on the tiles.
+    Glazed,
+}
+
+/// The book's gloss as a share of the glazed maps': tiles 0.9..1.0 become
+/// 0.50..0.55, bricks 0.65..0.95 become 0.36..0.52, mortar and grout stay dull.
+pub const BOOK_GLOSS_SCALE: f32 = 0.55;
+
+impl Gloss {
+    fn scale(self) -> f32 {
+        match self {
+            Gloss::Book => BOOK_GLOSS_SCALE,
+            Gloss::Glazed => 1.0,
+        }
+    }
+}
+
 /// The normal map of [`bricks`] (`bricks0`'s `_nmap`): mortar grooves with
-/// bevelled brick edges, gloss in alpha. Upload as UNORM (not sRGB) and make
-/// its mips with [`crate::normal_map::mip_chain`].
+/// bevelled brick edges, glazed gloss in alpha. Upload as UNORM (not sRGB)
+/// and make its mips with [`crate::normal_map::mip_chain`].
 pub fn bricks_normal_map(size: u32) -> Result<RgbaImage, crate::normal_map::NormalMapError> {
-    normal_map_from(size, BRICKS_DEPTH, bricks_height, bricks_gloss)
+    bricks_normal_map_with(size, Gloss::Glazed)
+}
+
+/// [`bricks_normal_map`] with the gloss of `gloss`.
+pub fn bricks_normal_map_with(size: u32, gloss: Gloss) -> Result<RgbaImage, crate::normal_map::NormalMapError> {
+    normal_map_from(size, BRICKS_DEPTH, bricks_height, |uv| gloss.scale() * bricks_gloss(uv))
 }
 
 /// The normal map of [`tile`] (`tile0`'s `_nmap`): grout lines and rounded
-/// tile edges, gloss in alpha.
+/// tile edges, glazed gloss in alpha.
 pub fn tile_normal_map(size: u32) -> Result<RgbaImage, crate::normal_map::NormalMapError> {
-    normal_map_from(size, TILE_DEPTH, tile_height, tile_gloss)
+    tile_normal_map_with(size, Gloss::Glazed)
+}
+
+/// [`tile_normal_map`] with the gloss of `gloss`.
+pub fn tile_normal_map_with(size: u32, gloss: Gloss) -> Result<RgbaImage, crate::normal_map::NormalMapError> {
+    normal_map_from(size, TILE_DEPTH, tile_height, |uv| gloss.scale() * tile_gloss(uv))
 }
 
 /// The water's two normal maps (chapter 19's water exercise): ripples

@@ -4,7 +4,8 @@
 //! transforms are in the shared panels.)
 
 use crate::ch19::normal_map::{
-    CameraMode, NormalMapLayout, NormalMapOptions, NormalMapState, NormalMapView, STRENGTH_RANGE, TBN_LENGTH_RANGE,
+    CameraMode, NormalMapFiles, NormalMapLayout, NormalMapOptions, NormalMapState, NormalMapView, STRENGTH_RANGE,
+    TBN_LENGTH_RANGE,
 };
 use texel_core::camera::FirstPersonCamera;
 
@@ -71,6 +72,10 @@ pub fn layout_ui(ui: &mut egui::Ui, state: &mut NormalMapState, text: &texel_cor
         texel_ui::widgets::lens_ui(ui, &mut camera.lens, &FirstPersonCamera::default().lens, text);
     }
     ui.checkbox(&mut options.reflections, text.reflections);
+    let words = super::words::ui();
+    ui.radio_value(&mut options.maps, NormalMapFiles::Book, words.normal_maps_book);
+    ui.radio_value(&mut options.maps, NormalMapFiles::Glazed, words.normal_maps_glazed);
+    ui.weak(words.normal_maps_why);
 }
 
 pub fn ui(ui: &mut egui::Ui, options: &mut NormalMapOptions) {

@@ -70,6 +70,27 @@ pub enum NormalMapLayout {
     Stand,
 }
 
+/// Which normal maps the bricks and the tiles have.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NormalMapFiles {
+    /// As the book's bricks2_nmap.dds and tile_nmap.dds: one mip level, gloss (alpha) about 0.5.
+    #[default]
+    Book,
+    /// The site's: full chains renormalised per level, glazed gloss about 0.9
+    /// (the floor's reflection about 1.75 times the book's).
+    Glazed,
+}
+
+impl NormalMapFiles {
+    pub fn gloss(self) -> texel_core::procedural::Gloss {
+        match self {
+            NormalMapFiles::Book => texel_core::procedural::Gloss::Book,
+            NormalMapFiles::Glazed => texel_core::procedural::Gloss::Glazed,
+        }
+    }
+}
+
 /// Which camera the scene is seen through.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -109,6 +130,8 @@ pub struct NormalMapOptions {
     pub camera: CameraMode,
     /// The book's reflection of the sky's cube map, weighted by Fresnel and shininess.
     pub reflections: bool,
+    /// The bricks' and tiles' normal maps: the book's (one level, gloss 0.5) or the site's glazed chains.
+    pub maps: NormalMapFiles,
 }
 
 impl Default for NormalMapOptions {
@@ -127,6 +150,7 @@ impl Default for NormalMapOptions {
             layout: NormalMapLayout::Book,
             camera: CameraMode::FirstPerson,
             reflections: true,
+            maps: NormalMapFiles::Book,
         }
     }
 }

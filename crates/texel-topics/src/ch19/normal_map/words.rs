@@ -44,6 +44,10 @@ pub struct Words {
     pub normal_code_hlsl: &'static str,
     pub normal_code_wgsl: &'static str,
     pub normal_code_column_major: &'static str,
+    /// The maps switch: the book's files or the site's glazed maps, and why they differ.
+    pub normal_maps_book: &'static str,
+    pub normal_maps_glazed: &'static str,
+    pub normal_maps_why: &'static str,
 }
 
 pub static EN: Words = Words {
@@ -79,6 +83,9 @@ pub static EN: Words = Words {
     normal_code_hlsl: "HLSL (the NormalMap demo's Default.hlsl)",
     normal_code_wgsl: "WGSL (what runs here)",
     normal_code_column_major: "WGSL matrices are column-major: mat3x3(T, B, N) * normal_t is HLSL's mul(normalT, float3x3(T, B, N)).",
+    normal_maps_book: "The book's normal maps: one mip level, gloss (alpha) about 0.5",
+    normal_maps_glazed: "Glazed maps: full mip chains renormalised per level, gloss about 0.9",
+    normal_maps_why: "The book's bricks2_nmap.dds and tile_nmap.dds have a single level and a gloss near 0.5, so far bricks shimmer and the floor reflects the sky softly. Mips keep distant bumps from aliasing, and a higher gloss makes glazed tiles reflect about 1.75 times as strongly: the gloss mask scales the shininess.",
 };
 
 pub static KO: Words = Words {
@@ -114,6 +121,9 @@ pub static KO: Words = Words {
     normal_code_hlsl: "HLSL (NormalMap 예제의 Default.hlsl)",
     normal_code_wgsl: "WGSL (여기서 실행되는 코드)",
     normal_code_column_major: "WGSL 행렬은 열 우선입니다: mat3x3(T, B, N) * normal_t는 HLSL의 mul(normalT, float3x3(T, B, N))과 같습니다.",
+    normal_maps_book: "교재의 법선 맵: 밉 수준 하나, 광택(알파) 약 0.5",
+    normal_maps_glazed: "유약 바른 맵: 수준마다 다시 정규화한 전체 밉 체인, 광택 약 0.9",
+    normal_maps_why: "교재의 bricks2_nmap.dds와 tile_nmap.dds는 수준이 하나이고 광택이 0.5 근처여서, 먼 벽돌이 반짝이고 바닥은 하늘을 은은하게 비춥니다. 밉은 먼 요철의 앨리어싱을 막고, 광택을 높이면 유약 바른 타일이 약 1.75배 강하게 비춥니다: 광택 마스크가 광택도(shininess)에 곱해지기 때문입니다.",
 };
 
 /// The words of `lessons.rs`, lesson for lesson.

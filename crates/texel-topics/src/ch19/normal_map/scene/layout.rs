@@ -13,9 +13,9 @@ use texel_render::lit_world::WorldObject;
 /// stand's stone sphere (TexColumns' stone0 with the bricks' normal map).
 pub const MATERIALS: [&str; 4] = ["bricks0", "tile0", "mirror0", "stone0"];
 pub const BRICKS: usize = 0;
-const TILE: usize = 1;
+pub const TILE: usize = 1;
 const MIRROR: usize = 2;
-const STONE: usize = 3;
+pub const STONE: usize = 3;
 
 /// World units one repeat of the bricks covers on every face of the stand's
 /// wall, so bricks keep their shape on its narrow sides and top.

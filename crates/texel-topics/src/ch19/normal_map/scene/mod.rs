@@ -19,10 +19,10 @@ mod student;
 
 pub use student::student_prelude;
 
-use crate::ch19::normal_map::{CameraMode, NormalMapLayout, NormalMapOptions, NormalMapState};
+use crate::ch19::normal_map::{CameraMode, NormalMapFiles, NormalMapLayout, NormalMapOptions, NormalMapState};
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
-use layout::{BRICKS, MATERIALS, layout_of};
+use layout::{BRICKS, MATERIALS, STONE, TILE, layout_of};
 use texel_core::lecture::code_path::{CodeFacts, Demo};
 use texel_core::mesh::MeshData;
 use texel_core::mip::ColorSpace;
@@ -72,6 +72,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
         GoldenState::new("srgb-correct", &["colour_space=srgb_correct"]),
         GoldenState::new("no-reflections", &["normal_map.reflections=false"]),
         GoldenState::new("stand", &STAND),
+        GoldenState::new("glazed-maps", &[STAND[0], STAND[1], "normal_map.maps=glazed"]),
         GoldenState::new("flat", &[STAND[0], STAND[1], "normal_map.enabled=false"]),
         GoldenState::new("close-up", &CLOSE_UP),
         GoldenState::new(
@@ -128,6 +129,30 @@ impl NormalMapParams {
 const TBN_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32];
 const _: () = assert!(size_of::<TbnVertex>() == 40);
+
+/// The bricks' and the tiles' normal maps of `maps`: the book's (one level,
+/// gloss about 0.5) or the site's glazed ones (full renormalised chains),
+/// with their CPU copies.
+fn procedural_maps(
+    gpu: &GpuContext,
+    maps: NormalMapFiles,
+) -> Result<[(SampledTexture, texel_core::RgbaImage); 2], RenderError> {
+    use texel_core::procedural;
+    let gloss = maps.gloss();
+    let bricks = procedural_normal_map("bricks", procedural::bricks_normal_map_with(TEXTURE_SIZE, gloss))?;
+    let tile = procedural_normal_map("tile", procedural::tile_normal_map_with(TEXTURE_SIZE, gloss))?;
+    let upload = |name: &str, image: texel_core::RgbaImage| -> Result<_, RenderError> {
+        let texture = match maps {
+            NormalMapFiles::Glazed => normal_map_texture(gpu, &label(name), image.clone())?,
+            NormalMapFiles::Book => {
+                let single = texel_core::mip::MipChain { levels: vec![image.clone()] };
+                texel_render::texture::upload_mip_chain(gpu, &label(name), &single, ColorSpace::Linear)?
+            }
+        };
+        Ok((texture, image))
+    };
+    Ok([upload("bricks_nmap", bricks)?, upload("tile_nmap", tile)?])
+}
 
 /// A normal map on the GPU: UNORM (the values are data, not colours) with
 /// its mips renormalised per level (`texel_core::normal_map::mip_chain`).
@@ -209,6 +234,10 @@ pub struct NormalMapScene {
     /// item mesh index) and each material's level-0 normal map.
     cpu_meshes: Vec<MeshData>,
     normal_images: Vec<texel_core::RgbaImage>,
+    /// The bricks' and tiles' maps on the GPU now (the state's `normal_map.maps`).
+    shown_maps: NormalMapFiles,
+    /// The user opened a normal map for the bricks: switching maps leaves it.
+    opened_bricks_normal: bool,
     /// The student's decoding, when the state holds some.
     student: texel_render::lit_world::student::StudentSlot,
 }
@@ -218,14 +247,10 @@ impl NormalMapScene {
         use texel_core::procedural;
         let state = NormalMapState::default();
         let params = UniformBuffer::new(gpu, &label("normal_map_params"), NormalMapParams::new(&state.normal_map));
-        let bricks_normal = procedural_normal_map("bricks", procedural::bricks_normal_map(TEXTURE_SIZE))?;
-        let tile_normal = procedural_normal_map("tile", procedural::tile_normal_map(TEXTURE_SIZE))?;
+        let [(bricks_normal, bricks_image), (tile_normal, tile_image)] = procedural_maps(gpu, state.normal_map.maps)?;
         // The book's default_nmap.dds for the mirrors: (128, 128, 255), gloss 1.
         let flat_normal = texel_core::RgbaImage::from_pixels(1, 1, vec![128, 128, 255, 255])?;
-        let normal_images =
-            vec![bricks_normal.clone(), tile_normal.clone(), flat_normal.clone(), bricks_normal.clone()];
-        let bricks_normal = normal_map_texture(gpu, &label("bricks_nmap"), bricks_normal)?;
-        let tile_normal = normal_map_texture(gpu, &label("tile_nmap"), tile_normal)?;
+        let normal_images = vec![bricks_image.clone(), tile_image, flat_normal.clone(), bricks_image];
         let flat_normal = normal_map_texture(gpu, &label("default_nmap"), flat_normal)?;
         let normal_facts = [&bricks_normal, &tile_normal, &flat_normal, &bricks_normal].map(|t| t.facts(0, 1)).to_vec();
         let white = texel_core::RgbaImage::from_pixels(1, 1, vec![255; 4])?;
@@ -278,8 +303,38 @@ impl NormalMapScene {
             tbn_ranges,
             cpu_meshes: layouts.meshes,
             normal_images,
+            shown_maps: NormalMapFiles::default(),
+            opened_bricks_normal: false,
             student: texel_render::lit_world::student::StudentSlot::new(shader_source(), student_prelude()),
         })
+    }
+
+    /// The bricks' and tiles' maps as the state's switch says (a normal map
+    /// the user opened for the bricks stays); on failure the old maps stay.
+    fn follow_maps(&mut self, gpu: &GpuContext) {
+        let wanted = self.state.normal_map.maps;
+        if wanted == self.shown_maps {
+            return;
+        }
+        self.shown_maps = wanted;
+        let [(bricks, bricks_image), (tile, tile_image)] = match procedural_maps(gpu, wanted) {
+            Ok(maps) => maps,
+            Err(err) => {
+                log::error!("the normal maps could not be made: {err}");
+                return;
+            }
+        };
+        let set = |scene: &mut Self, material: usize, texture: &SampledTexture, image: &texel_core::RgbaImage| {
+            scene.set_normal_map(gpu, material, texture);
+            if let Some(slot) = scene.normal_images.get_mut(material) {
+                *slot = image.clone();
+            }
+        };
+        if !self.opened_bricks_normal {
+            set(self, BRICKS, &bricks, &bricks_image);
+            set(self, STONE, &bricks, &bricks_image);
+        }
+        set(self, TILE, &tile, &tile_image);
     }
 
     /// Replaces a material's colour map (index into [`MATERIALS`]), e.g. a loaded file.
@@ -394,6 +449,7 @@ impl Scene for NormalMapScene {
         frame: FrameInfo,
     ) {
         let options = self.sane_options();
+        self.follow_maps(gpu);
         self.student.follow(gpu, &mut self.world, &self.state.shader);
         self.params.set(gpu, NormalMapParams::new(&options));
         let layout = options.layout;
@@ -483,6 +539,7 @@ impl OpenFiles for NormalMapScene {
             if let Some(image) = self.normal_images.get_mut(BRICKS) {
                 *image = base;
             }
+            self.opened_bricks_normal = true;
             self.state.normal_map.two_channel = two_channel;
             let place: Place = if two_channel { |t| t.now_bricks_normal_two_channel } else { |t| t.now_bricks_normal };
             Ok(OpenedFile { name: name.to_owned(), facts: description, upload: None }.placed(place))
