@@ -9,7 +9,6 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use texel_app::TexelApp;
 use texel_app::i18n::Language;
-use texel_core::link::Link;
 
 mod whole;
 

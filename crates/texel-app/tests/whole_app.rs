@@ -8,7 +8,6 @@
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use texel_app::TexelApp;
-use texel_core::link::Link;
 use texel_model::Command;
 
 mod whole;

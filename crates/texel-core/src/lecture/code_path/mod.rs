@@ -22,8 +22,8 @@ mod chapter9;
 pub mod check;
 mod common;
 mod input_layout;
-mod render_target;
 pub mod normal_map;
+mod render_target;
 pub mod sampler;
 pub mod sampler_code;
 
