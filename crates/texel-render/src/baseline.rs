@@ -9,7 +9,7 @@ use crate::gpu;
 use crate::target::RenderTarget;
 
 /// The WGSL the baseline compiles (the naga test checks it with the rest).
-pub const SHADER: &str = include_str!("baseline.wgsl");
+pub const SHADER: &str = crate::wgsl!("baseline.wgsl");
 const SIDE: u32 = 1024;
 
 pub struct BaselineQuad {

@@ -15,7 +15,7 @@ use wgpu::util::DeviceExt;
 
 /// The overlay's shader: the lit scenes' Pass, then `shaders/grid_overlay.wgsl`.
 pub fn shader_source() -> String {
-    format!("{}\n{}", crate::shaders::LIGHTING, include_str!("shaders/grid_overlay.wgsl"))
+    format!("{}\n{}", crate::shaders::LIGHTING, crate::wgsl!("shaders/grid_overlay.wgsl"))
 }
 
 #[repr(C)]

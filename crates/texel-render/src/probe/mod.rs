@@ -19,7 +19,7 @@ const PROBE_BYTES_PER_PIXEL: u32 = 16;
 pub const MAX_PROBE_LODS: usize = 4;
 
 pub fn shader_source() -> String {
-    crate::shaders::sampled(include_str!("shader.wgsl"))
+    crate::shaders::sampled(crate::wgsl!("probe/shader.wgsl"))
 }
 
 /// How each pixel's LOD is found.

@@ -62,7 +62,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
 };
 
 fn shader_source() -> String {
-    texel_render::shaders::sampled(include_str!("shader.wgsl"))
+    texel_render::shaders::sampled(texel_render::wgsl!("ch09/address_modes/scene/shader.wgsl"))
 }
 
 /// Mirrors `Panel` in shader.wgsl.

@@ -16,7 +16,7 @@ use texel_render::lit_world::{LitWorld, WorldMaterial, WorldObject};
 use texel_render::material_texture::TextureSource;
 use texel_render::student_shader;
 
-const DECLARATIONS: &str = include_str!("fireball.wgsl");
+const DECLARATIONS: &str = texel_render::wgsl!("ch09/crate_box/scene/fireball.wgsl");
 /// The book's texture lookup in chapter 9's shader, and the student's in its place.
 const BOOK_LOOKUP: &str = "let sample = d3d12_sample(pin.uv);";
 const STUDENT_LOOKUP: &str = "let sample = exercise_colour(pin.uv, pass_data.time);";

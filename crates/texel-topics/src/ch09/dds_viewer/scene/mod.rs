@@ -44,7 +44,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
 
 /// The complete WGSL the viewer compiles.
 pub fn shader_source() -> String {
-    include_str!("shader.wgsl").to_owned()
+    texel_render::wgsl!("ch09/dds_viewer/scene/shader.wgsl").to_owned()
 }
 
 /// What the panel reads and edits: the view state and what the panel shows

@@ -65,7 +65,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
 };
 
 fn shader_source() -> String {
-    texel_render::shaders::sampled(include_str!("shader.wgsl"))
+    texel_render::shaders::sampled(texel_render::wgsl!("ch09/filtering/scene/shader.wgsl"))
 }
 
 /// Mirrors `Frame` in shader.wgsl.

@@ -9,7 +9,7 @@ use texel_render::context::GpuContext;
 use texel_render::error::RenderError;
 use texel_render::lit::Layers;
 
-const DECLARATIONS: &str = include_str!("water.wgsl");
+const DECLARATIONS: &str = texel_render::wgsl!("ch09/hills_waves/scene/water.wgsl");
 /// Chapter 9's shader's normal, and the water's in its place.
 const BOOK_NORMAL: &str = "let normal = normalize(pin.world_normal);";
 const STUDENT_NORMAL: &str = "let normal = water_normal(pin.world_normal, pin.mesh_uv);";

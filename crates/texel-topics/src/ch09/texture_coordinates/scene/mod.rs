@@ -44,7 +44,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
 };
 
 pub fn shader_source() -> String {
-    texel_render::shaders::sampled(include_str!("shader.wgsl"))
+    texel_render::shaders::sampled(texel_render::wgsl!("ch09/texture_coordinates/scene/shader.wgsl"))
 }
 
 /// Mirrors `Frame` in shader.wgsl.

@@ -93,7 +93,7 @@ pub const ENTRY: SceneEntry = SceneEntry {
 };
 
 /// The scene's own shader (the NormalMap demo's Default.hlsl), without the shared code.
-pub const SHADER: &str = include_str!("shader.wgsl");
+pub const SHADER: &str = texel_render::wgsl!("ch19/normal_map/scene/shader.wgsl");
 
 /// The complete WGSL the scene compiles: the shared lighting and sampling code, then [`SHADER`].
 pub fn shader_source() -> String {

@@ -18,7 +18,7 @@ const SCENE: &str = "normal-map";
 const CUBE_SIZE: u32 = 256;
 
 /// The sky's own shader (Sky.hlsl), without the shared code.
-pub const SHADER: &str = include_str!("sky.wgsl");
+pub const SHADER: &str = texel_render::wgsl!("ch19/normal_map/scene/sky.wgsl");
 
 /// The complete WGSL of the sky pipeline.
 pub fn shader_source() -> String {

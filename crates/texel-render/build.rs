@@ -1,0 +1,1 @@
+include!("wgsl_copies.rs");

@@ -1,0 +1,1 @@
+include!("../texel-render/wgsl_copies.rs");
