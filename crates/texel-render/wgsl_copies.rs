@@ -7,16 +7,7 @@
 
 use std::path::Path;
 
-/// `source` without `//` comments (WGSL has no string literals, so every `//` starts one), trailing spaces trimmed.
-fn strip_comments(source: &str) -> String {
-    let mut out = String::with_capacity(source.len());
-    for line in source.lines() {
-        let code = line.split("//").next().unwrap_or("");
-        out.push_str(code.trim_end());
-        out.push('\n');
-    }
-    out
-}
+include!("wgsl_strip.rs");
 
 fn copy_wgsl(from: &Path, to: &Path) -> std::io::Result<()> {
     for entry in std::fs::read_dir(from)? {

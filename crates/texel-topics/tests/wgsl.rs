@@ -4,6 +4,9 @@
 
 use std::path::Path;
 
+// The shaders are compiled from copies without comments (texel-render's build script).
+include!("../../texel-render/wgsl_strip.rs");
+
 fn validate(name: &str, source: &str) -> Result<(), String> {
     let module = naga::front::wgsl::parse_str(source).map_err(|e| format!("{name}: {}", e.emit_to_string(source)))?;
     naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
@@ -43,7 +46,7 @@ fn every_wgsl_file_is_compiled_somewhere() {
         "expected the topics' and the shared shaders, found {files:?}"
     );
     for file in files {
-        let text = std::fs::read_to_string(&file).expect("readable shader");
+        let text = strip_comments(&std::fs::read_to_string(&file).expect("readable shader"));
         assert!(
             shaders.iter().any(|(_, source)| source.contains(text.trim())),
             "{} is not part of any shader in texel_topics::registry::all_shaders(), so nothing validates it",
