@@ -162,7 +162,6 @@ impl MaterialTexture {
                     dimension: texel_core::lecture::code_path::SrvDimension::Texture2D,
                     shown_layer: 0,
                     view: Default::default(),
-                    render_target: false,
                 }
             }
         }

@@ -128,8 +128,6 @@ pub struct SampledTexture {
     pub resource: TextureInfo,
     /// The view's mip range (the whole chain unless [`SampledTexture::with_view`] picked one).
     pub srv: texel_core::srv_view::SrvView,
-    /// Drawn into before it is sampled (render to texture), not loaded.
-    pub render_target: bool,
 }
 
 impl SampledTexture {
@@ -146,7 +144,6 @@ impl SampledTexture {
             texture: texture.clone(),
             resource: info,
             srv: texel_core::srv_view::SrvView::default(),
-            render_target: false,
         }
     }
 
@@ -192,7 +189,6 @@ impl SampledTexture {
             dimension: texel_core::lecture::code_path::SrvDimension::Texture2D,
             shown_layer: 0,
             view: self.srv,
-            render_target: self.render_target,
         }
     }
 }

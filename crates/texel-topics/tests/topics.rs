@@ -289,7 +289,6 @@ fn the_lessons_texconv_line_is_the_code_panels() {
         dimension: SrvDimension::Texture2D,
         shown_layer: 0,
         view: Default::default(),
-        render_target: false,
     };
     let sampler = SamplerDesc::default();
     let support = BackendSupport { clamp_to_border: false, anisotropic_filtering: true };

@@ -15,7 +15,7 @@ pub const SAMPLER_TABLE_PARAMETER: u32 = 4;
 
 pub(super) fn steps(input: &StepInput<'_>) -> Vec<CodeStep> {
     let facts = input.facts;
-    let Some(loaded) = facts.first_pass.as_ref().filter(|_| facts.texture.render_target) else {
+    let Some(loaded) = &facts.first_pass else {
         return book_steps(input);
     };
     // Render to texture: the book's steps for the file the first pass samples

@@ -167,9 +167,6 @@ pub struct TextureFacts {
     pub shown_layer: u32,
     /// The view's mip range and clamp (`D3D12_TEX2D_SRV`); the book's is the whole chain.
     pub view: crate::srv_view::SrvView,
-    /// The texture is drawn into first (render to texture): made with
-    /// ALLOW_RENDER_TARGET, with an RTV beside its SRV, not loaded from a file.
-    pub render_target: bool,
 }
 
 /// The normal-map scene's resources in the book's NormalMap layout: the 2D
@@ -222,7 +219,8 @@ pub struct CodeFacts {
     /// The NormalMap layout, for the normal-map scene.
     pub normal_map: Option<NormalMapFacts>,
     /// Render to texture: the texture the first pass samples (loaded from
-    /// its file, heap slot 0), where `texture` is the one drawn into.
+    /// its file, heap slot 0), where `texture` is the one drawn into (made
+    /// with ALLOW_RENDER_TARGET, an RTV beside its SRV, not loaded).
     pub first_pass: Option<TextureFacts>,
 }
 
@@ -356,12 +354,8 @@ pub fn code_path(
         let at = steps.iter().position(|s| s.id == "root-signature").map_or(steps.len(), |i| i + 1);
         steps.insert(at, back_buffer_step(colour_space, facts.demo, text));
     }
-    // A texture drawn into is no file: texconv makes the file the first pass samples, if any.
-    match (&facts.first_pass, facts.texture.render_target) {
-        (Some(loaded), _) => steps.push(common::texconv_step(loaded, text)),
-        (None, false) => steps.push(common::texconv_step(&facts.texture, text)),
-        (None, true) => {}
-    }
+    // With render to texture the texture drawn into is no file: texconv makes the one the first pass samples.
+    steps.push(common::texconv_step(facts.first_pass.as_ref().unwrap_or(&facts.texture), text));
     steps
 }
 

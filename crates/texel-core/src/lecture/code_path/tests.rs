@@ -22,7 +22,6 @@ pub(super) fn texture(name: &str, dimension: SrvDimension) -> TextureFacts {
         dimension,
         shown_layer: 0,
         view: Default::default(),
-        render_target: false,
     }
 }
 

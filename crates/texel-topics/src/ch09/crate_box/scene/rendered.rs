@@ -37,7 +37,6 @@ pub fn facts(srgb: bool) -> texel_core::lecture::code_path::TextureFacts {
         dimension: texel_core::lecture::code_path::SrvDimension::Texture2D,
         shown_layer: 0,
         view: Default::default(),
-        render_target: true,
     }
 }
 
@@ -69,8 +68,7 @@ impl RenderedTexture {
         let blit = (!gpu.caps.view_formats).then(|| DisplayBlit::new(gpu));
         let target = RenderTarget::new(gpu, SIDE, SIDE, blit.as_ref())?;
         let label = texel_render::gpu::label(scene, "rendered_texture");
-        let mut srgb = SampledTexture::from_view(target.color_view().clone(), target.color_texture(), &label);
-        srgb.render_target = true;
+        let srgb = SampledTexture::from_view(target.color_view().clone(), target.color_texture(), &label);
         let mut unorm = SampledTexture { format: DISPLAY_FORMAT, ..srgb.clone() };
         unorm.view = target.display_view().clone();
         Ok(Self { world, target, blit, unorm, srgb })

@@ -368,7 +368,6 @@ impl Code for DdsViewerScene {
             dimension,
             shown_layer,
             view: Default::default(),
-            render_target: false,
         }))
     }
 }

@@ -68,7 +68,6 @@ pub fn cubes(gpu: &GpuContext) -> Result<SkyCubes, RenderError> {
             dimension: texel_core::lecture::code_path::SrvDimension::TextureCube,
             shown_layer: 0,
             view: Default::default(),
-            render_target: false,
         });
         views.push(uploaded.view());
     }
