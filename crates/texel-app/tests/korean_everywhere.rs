@@ -105,10 +105,27 @@ fn texts_on_screen(harness: &Harness<'_, TexelApp>) -> Vec<String> {
         .collect()
 }
 
+/// The app at `link` in a window taller than its side panel, the picture
+/// framed 4:3 as a user would tick it: the side panel lays out only what is
+/// in view, and here all of it is.
+fn whole_panel(link: &str, language: Language) -> Harness<'static, TexelApp> {
+    let mut harness = whole::app(link, language, egui::vec2(1280.0, 6000.0));
+    harness.get_by_label(texel_app::i18n::ui().book_frame).click();
+    harness.run_steps(2);
+    harness
+}
+
+/// The side panel's last row is on screen, so every section above it was laid out.
+fn assert_whole_panel(harness: &Harness<'_, TexelApp>, at: &str) {
+    let last = texel_app::i18n::ui().reset_everything;
+    assert!(texts_on_screen(harness).iter().any(|text| text == last), "{at}: the side panel's end is out of view");
+}
+
 fn findings_at(link: &str, language: Language, phrases: &BTreeSet<String>, tries: &[&str]) -> Vec<String> {
-    let mut harness = whole::app(link, language, egui::vec2(1280.0, 900.0));
+    let mut harness = whole_panel(link, language);
     let mut findings = Vec::new();
     let mut look = |harness: &Harness<'_, TexelApp>, at: &str| {
+        assert_whole_panel(harness, at);
         for text in texts_on_screen(harness) {
             for phrase in phrases.iter().filter(|phrase| text.contains(phrase.as_str())) {
                 findings.push(format!("{at}: \"{phrase}\" in \"{text}\""));
@@ -132,7 +149,7 @@ fn no_english_reaches_the_korean_ui_in_any_topic_or_lesson() {
     let phrases = english_phrases();
     assert!(phrases.len() > 200, "the English catalogues give {} phrases", phrases.len());
     // The check can fail: in English it finds the lesson's words and many
-    // more phrases, in the whole side panel (most of it scrolled out of view).
+    // more phrases, in the whole side panel.
     let english = findings_at("#lesson=static-samplers", Language::En, &phrases, &[]);
     let title = texel_topics::lesson::text("static-samplers", Language::En).expect("words").title;
     assert!(english.iter().any(|f| f.contains(title)), "the English UI shows no English? {english:?}");
@@ -183,8 +200,9 @@ fn is_english_prose(text: &str) -> bool {
 /// the file's message shown (a text naming it, in Korean).
 fn findings_after_drops(link: &str, folder: &std::path::Path, files: &[(&str, Vec<u8>)]) -> Vec<String> {
     let phrases = english_phrases();
-    let mut harness = whole::app(link, Language::Ko, egui::vec2(1280.0, 900.0));
+    let mut harness = whole_panel(link, Language::Ko);
     harness.run_steps(4);
+    assert_whole_panel(&harness, link);
     let before: BTreeSet<String> = texts_on_screen(&harness).into_iter().collect();
     let mut findings = Vec::new();
     for (name, bytes) in files {

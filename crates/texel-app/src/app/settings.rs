@@ -60,8 +60,10 @@ impl TexelApp {
         egui::CollapsingHeader::new(crate::i18n::ui().section_exercises)
             .default_open(self.model.exercise().is_some())
             .show(ui, |ui| {
-                let state = Some(self.model.state());
-                asked = self.exercises.ui(ui, self.model.exercise(), state, student.as_ref());
+                panels::in_view(ui, |ui| {
+                    let state = Some(self.model.state());
+                    asked = self.exercises.ui(ui, self.model.exercise(), state, student.as_ref());
+                });
             });
         self.send(asked, Source::Panel);
         self.lap("exercises");
@@ -97,8 +99,10 @@ impl TexelApp {
         let (scene, caps) = (&mut self.scene, &self.gpu.caps);
         // Made only while the section is open: it is text for the eye, not per-frame state.
         egui::CollapsingHeader::new(words.section_code).default_open(false).show(ui, |ui| {
-            let code = texel_render::code::scene_code(scene.as_mut(), caps, crate::lecture_text().code);
-            panels::code::path_ui(ui, selected, code.as_ref(), &desc, &plan);
+            panels::in_view(ui, |ui| {
+                let code = texel_render::code::scene_code(scene.as_mut(), caps, crate::lecture_text().code);
+                panels::code::path_ui(ui, selected, code.as_ref(), &desc, &plan);
+            });
         });
         self.lap("code path");
     }

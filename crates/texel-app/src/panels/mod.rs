@@ -22,7 +22,7 @@ pub mod texture;
 
 /// The shared widgets and the format table are texel-ui's.
 pub use texel_ui::formats;
-pub use texel_ui::widgets::{section, value_row};
+pub use texel_ui::widgets::{in_view, section, value_row};
 
 /// What a topic's own options panel is (texel-ui's).
 pub use texel_ui::panel::OptionsPanel;

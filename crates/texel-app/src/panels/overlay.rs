@@ -9,15 +9,16 @@ use texel_render::Capabilities;
 /// The overlay's rows.
 pub fn rows(caps: &Capabilities, stats: &FrameStats, has_timer: bool) -> Vec<(&'static str, String)> {
     let text = crate::i18n::ui();
-    let fps = if stats.interval_ms > 0.0 { format!("{:.0}", 1000.0 / stats.interval_ms) } else { "—".to_owned() };
-    let gpu = match (has_timer, stats.gpu_ms) {
+    let shown = &stats.shown;
+    let fps = if shown.interval_ms > 0.0 { format!("{:.0}", 1000.0 / shown.interval_ms) } else { "—".to_owned() };
+    let gpu = match (has_timer, shown.gpu_ms) {
         (true, Some(ms)) => format!("{ms:.2} ms"),
         (true, None) => "…".to_owned(),
         (false, _) => text.overlay_not_available.to_owned(),
     };
     vec![
         ("FPS", fps),
-        (text.overlay_cpu, format!("{:.2} ms", stats.cpu_ms)),
+        (text.overlay_cpu, format!("{:.2} ms", shown.cpu_ms)),
         (text.overlay_gpu, gpu),
         (text.overlay_backend, caps.backend_label().to_owned()),
         (text.overlay_adapter, caps.adapter_label()),

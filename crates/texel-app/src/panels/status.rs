@@ -11,7 +11,24 @@ pub struct FrameStats {
     pub target_size: (u32, u32),
     /// The scene's GPU time from timestamp queries, a few frames late (none without them).
     pub gpu_ms: Option<f64>,
+    /// The figures the status line and the overlay show, taken from the
+    /// ones above twice a second: a figure that changed every frame would
+    /// be laid out as new text every frame (docs/benchmark-causes.md).
+    pub shown: ShownFigures,
+    /// Frame time (ms) since `shown` was last taken.
+    since_shown_ms: f64,
 }
+
+/// What [`FrameStats::shown`] holds: the figures of a moment.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ShownFigures {
+    pub cpu_ms: f64,
+    pub interval_ms: f64,
+    pub gpu_ms: Option<f64>,
+}
+
+/// How often the shown figures change, in ms.
+const SHOWN_EVERY_MS: f64 = 500.0;
 
 /// CPU ms spent in `ui` since the start, and where (the browser benchmark's
 /// per-frame means and their breakdown).
@@ -71,17 +88,24 @@ impl FrameStats {
         };
         self.cpu_ms = smooth(self.cpu_ms, cpu_ms);
         self.interval_ms = smooth(self.interval_ms, interval_ms.min(1000.0));
+        // A frame without an interval (the first, or one after a pause) counts its own time.
+        self.since_shown_ms += interval_ms.max(cpu_ms);
+        if self.shown == ShownFigures::default() || self.since_shown_ms >= SHOWN_EVERY_MS {
+            self.shown = ShownFigures { cpu_ms: self.cpu_ms, interval_ms: self.interval_ms, gpu_ms: self.gpu_ms };
+            self.since_shown_ms = 0.0;
+        }
     }
 }
 
 pub fn ui(ui: &mut egui::Ui, caps: &Capabilities, stats: &FrameStats, message: Option<&str>) {
+    let shown = &stats.shown;
     // Wraps on a narrow screen (a phone) instead of running off its edge.
     ui.horizontal_wrapped(|ui| {
         ui.label(format!("{} · {}", caps.backend_label(), caps.adapter_label()));
         ui.separator();
-        ui.label(crate::i18n::fill(crate::i18n::ui().status_frame, &[&format!("{:.1}", stats.cpu_ms)]));
-        if stats.interval_ms > 0.0 {
-            ui.label(format!("({:.0} FPS)", 1000.0 / stats.interval_ms));
+        ui.label(crate::i18n::fill(crate::i18n::ui().status_frame, &[&format!("{:.1}", shown.cpu_ms)]));
+        if shown.interval_ms > 0.0 {
+            ui.label(format!("({:.0} FPS)", 1000.0 / shown.interval_ms));
         }
         ui.separator();
         ui.label(format!("{} × {}", stats.target_size.0, stats.target_size.1));
@@ -95,6 +119,23 @@ pub fn ui(ui: &mut egui::Ui, caps: &Capabilities, stats: &FrameStats, message: O
 #[cfg(test)]
 mod tests {
     use super::CpuTotals;
+
+    #[test]
+    fn shown_figures_change_twice_a_second() {
+        let mut stats = super::FrameStats::default();
+        stats.record(2.0, 16.0);
+        let first = stats.shown;
+        assert_eq!(first.cpu_ms, 2.0);
+        for _ in 0..31 {
+            stats.record(4.0, 16.0);
+        }
+        assert_eq!(stats.shown, first, "496 ms later the same figures are shown");
+        stats.record(4.0, 16.0);
+        assert!(stats.shown.cpu_ms > 2.0, "after 512 ms: {:?}", stats.shown);
+        let second = stats.shown;
+        stats.record(4.0, 16.0);
+        assert_eq!(stats.shown, second);
+    }
 
     #[test]
     fn cpu_totals_add_each_part_in_ms() {
