@@ -24,6 +24,10 @@ pub struct SceneViewport {
     pub interactive: bool,
     /// The arrow keys walk a first-person camera (a presenter's remote sends them to the lecture instead).
     pub arrows_walk: bool,
+    /// Times the scene on the GPU: only while the overlay shows the figure
+    /// (two passes, a resolve, a copy and a read-back a frame, for nothing
+    /// when nobody looks; docs/benchmark-causes.md).
+    pub times_gpu: bool,
 }
 
 impl SceneViewport {
@@ -39,6 +43,7 @@ impl SceneViewport {
             aspect: None,
             interactive: true,
             arrows_walk: true,
+            times_gpu: false,
         }
     }
 
@@ -107,7 +112,7 @@ impl SceneViewport {
         let mut encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("texel_app::viewport::encoder") });
-        let span = self.timer.as_mut().and_then(|timer| timer.begin(&mut encoder));
+        let span = self.timer.as_mut().filter(|_| self.times_gpu).and_then(|timer| timer.begin(&mut encoder));
         scene.render(gpu, &mut encoder, target, frame);
         if let (Some(timer), Some(span)) = (self.timer.as_mut(), span.as_ref()) {
             timer.end(&mut encoder, span);

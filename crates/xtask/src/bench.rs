@@ -21,8 +21,9 @@ use serde_json::Value;
 use std::fmt::Write as _;
 use std::process::Command;
 
-/// Budgets from the project's goals (issue "speed and size").
-const FIRST_VISIT_BUDGET_MB: f64 = 2.5;
+/// Budgets from the project's goals (issue "speed and size"; issue 26 for
+/// the four of the first table). A first visit downloads at most 1.2x the bare page.
+const FIRST_VISIT_RATIO_BUDGET: f64 = 1.2;
 const CPU_FRAME_BUDGET_MS: f64 = 1.0;
 const GPU_RATIO_BUDGET: f64 = 2.0;
 /// Frames per scene on lavapipe: a software rasteriser (Shapes takes ~0.4 s a
@@ -228,6 +229,65 @@ fn criterion_table(out: &mut String) {
     out.push('\n');
 }
 
+/// The four goals of issue 26, each with its figure from this run and whether it is met.
+fn goals(ui_scenes: &[Value], browser: &Value, first_visit: [usize; 2], bare_gzip: usize) -> String {
+    use crate::bench_browser::{CPU_RATIO_BUDGET, FIRST_FRAME_RATIO_BUDGET};
+    use crate::bench_ui::{APP_FRAME_BUDGET_MS, WIDGET_BUDGET_US};
+    let verdict = |met: bool| if met { "met" } else { "**missed**" };
+    let mut out = String::from("## The goals (issue 26), from this run\n\n| goal | measured | |\n|---|---|---|\n");
+    if let Some((frame, slowest, per_widget, costliest)) = crate::bench_ui::worst(ui_scenes) {
+        let _ = writeln!(
+            out,
+            "| the app's frame natively ≤ {APP_FRAME_BUDGET_MS} ms for every scene at 1280 x 800 (lavapipe's machine) | slowest: {slowest} {frame:.3} ms | {} |",
+            verdict(frame <= APP_FRAME_BUDGET_MS)
+        );
+        let _ = writeln!(
+            out,
+            "| ≤ {WIDGET_BUDGET_US} µs per widget in the side panel | highest: {costliest} {per_widget:.1} µs | {} |",
+            verdict(per_widget <= WIDGET_BUDGET_US)
+        );
+    }
+    for config in browser["configs"].as_array().into_iter().flatten() {
+        let name = config["name"].as_str().unwrap_or("?");
+        let bare_small = config["bare"]["smallWindow"]["cpuMs"].as_f64().unwrap_or(f64::NAN);
+        let worst = config["scenes"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .map(|scene| {
+                let ratio = scene["smallWindow"]["cpuMs"].as_f64().unwrap_or(f64::NAN) / bare_small;
+                (ratio, scene["scene"].as_str().unwrap_or("?"))
+            })
+            .max_by(|a, b| a.0.total_cmp(&b.0));
+        if let Some((ratio, scene)) = worst {
+            let _ = writeln!(
+                out,
+                "| browser CPU per frame in the 640 x 360 window ≤ {CPU_RATIO_BUDGET}x the bare shell's ({name}) | highest: {scene} {ratio:.2}x | {} |",
+                verdict(ratio <= CPU_RATIO_BUDGET)
+            );
+        }
+        let first = &config["scenes"][0];
+        let ratio = first["firstFrameMs"].as_f64().unwrap_or(f64::NAN)
+            / config["bare"]["firstFrameMs"].as_f64().unwrap_or(f64::NAN);
+        let _ = writeln!(
+            out,
+            "| first frame ≤ {FIRST_FRAME_RATIO_BUDGET}x the bare shell's, median of five fresh visits ({name}) | {} {ratio:.2}x | {} |",
+            first["scene"].as_str().unwrap_or("?"),
+            verdict(ratio <= FIRST_FRAME_RATIO_BUDGET)
+        );
+    }
+    for (language, bytes) in ["English", "Korean"].into_iter().zip(first_visit) {
+        let ratio = bytes as f64 / bare_gzip.max(1) as f64;
+        let _ = writeln!(
+            out,
+            "| first visit download ≤ {FIRST_VISIT_RATIO_BUDGET}x the bare shell's ({language}) | {ratio:.3}x | {} |",
+            verdict(ratio <= FIRST_VISIT_RATIO_BUDGET)
+        );
+    }
+    out.push_str("\nWhat a missed goal costs and why: `docs/benchmark-causes.md`, appended at the end.\n\n");
+    out
+}
+
 pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     let mut nvidia = None;
     let mut pass_on = Vec::new();
@@ -298,11 +358,26 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
         out,
         "# Benchmarks\n\nWritten by `cargo xtask bench` on {date}, commit {commit}, on {cpu} ({cores} cores). Every figure is beside its baseline from the same run; the budgets are the project's goals.\n"
     );
+    let (_, ui_scenes) = crate::bench_ui::parse(&ui);
+    out.push_str(&goals(
+        &ui_scenes,
+        &browser,
+        [size.app_gzip + size.fonts_gzip, size.app_gzip + size.korean_fonts_gzip],
+        bare_gzip,
+    ));
     let _ = writeln!(out, "## Size (release site, `web` profile)\n\n| figure | value | budget |\n|---|---|---|");
     let mb = |b: usize| b as f64 / 1e6;
     let english = mb(size.app_gzip + size.fonts_gzip);
     let korean = mb(size.app_gzip + size.korean_fonts_gzip);
-    let mark = |v: f64| if v <= FIRST_VISIT_BUDGET_MB { format!("{v:.2} MB") } else { format!("**{v:.2} MB** (over)") };
+    let bare_mb = mb(bare_gzip);
+    let mark = |v: f64| {
+        let ratio = v / bare_mb;
+        if ratio <= FIRST_VISIT_RATIO_BUDGET {
+            format!("{v:.3} MB, {ratio:.3}x the bare page")
+        } else {
+            format!("**{v:.3} MB, {ratio:.3}x the bare page** (over)")
+        }
+    };
     let _ = writeln!(
         out,
         "| wasm | {:.2} MB raw, {:.2} MB gzip, {:.2} MB brotli | |",
@@ -313,7 +388,7 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     let _ = writeln!(out, "| app (wasm + js + html), gzip | {:.2} MB | |", mb(size.app_gzip));
     let _ = writeln!(
         out,
-        "| baseline: the bare eframe + wgpu page (wasm + js + html, fonts built in), gzip | {:.2} MB | |",
+        "| baseline: the bare eframe + wgpu page (wasm + js + html, fonts built in), gzip | {:.3} MB | |",
         mb(bare_gzip)
     );
     let _ = writeln!(
@@ -334,12 +409,12 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     );
     let _ = writeln!(
         out,
-        "| first visit in English (app + fonts fetched before the first frame), gzip | {} | ≤ {FIRST_VISIT_BUDGET_MB} MB |",
+        "| first visit in English (app + fonts fetched before the first frame), gzip | {} | ≤ {FIRST_VISIT_RATIO_BUDGET}x |",
         mark(english)
     );
     let _ = writeln!(
         out,
-        "| first visit in Korean (app + fonts fetched before the first frame), gzip | {} | ≤ {FIRST_VISIT_BUDGET_MB} MB |\n",
+        "| first visit in Korean (app + fonts fetched before the first frame), gzip | {} | ≤ {FIRST_VISIT_RATIO_BUDGET}x |\n",
         mark(korean)
     );
     let _ = writeln!(out, "## Frames (native)\n");
@@ -362,10 +437,10 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     out.push('\n');
     let _ = writeln!(out, "## The app's frame (native, `texel bench --ui`)\n");
     let (header, scenes) = crate::bench_ui::parse(&ui);
-    crate::bench_ui::table(&mut out, "lavapipe's machine", &header, &scenes, CPU_FRAME_BUDGET_MS);
+    crate::bench_ui::table(&mut out, "lavapipe's machine", &header, &scenes);
     if let Some(text) = &nvidia {
         let (header, scenes) = crate::bench_ui::parse(text);
-        crate::bench_ui::table(&mut out, "the device machine (NVIDIA)", &header, &scenes, CPU_FRAME_BUDGET_MS);
+        crate::bench_ui::table(&mut out, "the device machine (NVIDIA)", &header, &scenes);
     }
     crate::bench_browser::tables(&mut out, &browser);
     criterion_table(&mut out);

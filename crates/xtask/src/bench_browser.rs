@@ -9,12 +9,38 @@ use serde_json::Value;
 use std::fmt::Write as _;
 use std::process::Command;
 
-/// First frame within 1.2x of the bare shell on each backend (the scene a first visit opens).
+/// First frame within 1.2x of the bare shell on each backend (the scene a
+/// first visit opens; median of five fresh visits).
 pub const FIRST_FRAME_RATIO_BUDGET: f64 = 1.2;
-/// The app's CPU per frame within 1.3x of the bare shell's.
-pub const CPU_RATIO_BUDGET: f64 = 1.3;
+/// The app's CPU per frame in the 640 x 360 window within 3x of the bare shell's there.
+pub const CPU_RATIO_BUDGET: f64 = 3.0;
 /// Where the bare page is built (inside target/: never committed).
 const BARE_DIST: &str = "target/dist-bare";
+/// The site built again with its function names kept, for Chrome's profiler.
+const PROFILE_DIST: &str = "target/dist-profile";
+/// Its page: web/index.html with the names kept (written by [`build_profiling_site`]).
+const PROFILE_PAGE: &str = "target/web-profile/index.html";
+
+/// The release site again, with the same cargo profile (nothing is
+/// compiled again), its function names kept through wasm-bindgen and
+/// wasm-opt (`-g`), so the profiler names what runs. Never the site a
+/// user gets: the names are about 1.7 MB.
+fn build_profiling_site() -> anyhow::Result<()> {
+    let page = std::fs::read_to_string(root().join("web/index.html"))?;
+    let rust_link = r#"data-cargo-profile-release="web""#;
+    anyhow::ensure!(page.contains(rust_link), "web/index.html has no `{rust_link}` to build the profiling site from");
+    // One folder deeper than web/: its links go one more level up.
+    let profiling = page
+        .replace(r#"href="../"#, r#"href="../../"#)
+        .replace(r#"href="favicon.svg""#, r#"href="../../web/favicon.svg""#)
+        .replace(rust_link, &format!(r#"{rust_link} data-keep-debug data-wasm-opt-params="-g""#));
+    let path = root().join(PROFILE_PAGE);
+    std::fs::create_dir_all(path.parent().expect("a folder"))?;
+    std::fs::write(&path, profiling)?;
+    run(Command::new("trunk")
+        .args(["build", PROFILE_PAGE, "--release", "--dist", PROFILE_DIST, "--offline"])
+        .current_dir(root()))
+}
 const REPORT: &str = "target/browser-bench.json";
 /// The scenes to measure, as `texel scenes --json` lists them.
 const SCENES: &str = "target/browser-bench-scenes.json";
@@ -39,7 +65,10 @@ pub fn run_bench() -> anyhow::Result<Value> {
         String::from_utf8_lossy(&scenes.stderr)
     );
     std::fs::write(root().join(SCENES), &scenes.stdout)?;
-    run(Command::new("node").args(["tests/browser/bench.mjs", "dist", BARE_DIST, REPORT, SCENES]).current_dir(root()))?;
+    build_profiling_site()?;
+    run(Command::new("node")
+        .args(["tests/browser/bench.mjs", "dist", BARE_DIST, REPORT, SCENES, PROFILE_DIST])
+        .current_dir(root()))?;
     let text = std::fs::read_to_string(root().join(REPORT))?;
     Ok(serde_json::from_str(&text)?)
 }
@@ -85,9 +114,10 @@ pub fn tables(out: &mut String, report: &Value) {
         let again = &config["bareAgain"];
         let bare_first = bare["firstFrameMs"].as_f64();
         let bare_cpu = bare["cpuMs"].as_f64();
+        let bare_small = bare["smallWindow"]["cpuMs"].as_f64();
         let _ = writeln!(
             out,
-            "### {} ({})\n\nBare shell: first frame {} ms (runs {}; again after the scenes: {} ms), {} FPS, {} ms CPU per frame.\n",
+            "### {} ({})\n\nBare shell: first frame {} ms (runs {}; again after the scenes: {} ms), {} FPS, {} ms CPU per frame; in the 640 x 360 window {} ms.\n",
             config["name"].as_str().unwrap_or("?"),
             config["adapter"].as_str().unwrap_or("?"),
             number(bare_first, 0),
@@ -95,26 +125,30 @@ pub fn tables(out: &mut String, report: &Value) {
             number(again["firstFrameMs"].as_f64(), 0),
             number(bare["fps"].as_f64(), 1),
             number(bare_cpu, 3),
+            number(bare_small, 3),
         );
         let _ = writeln!(
             out,
-            "| scene | first frame ms (runs) | ratio to bare (budget ≤ {FIRST_FRAME_RATIO_BUDGET}x for the first visit's scene) | FPS | CPU ms per frame | CPU ratio to bare (budget ≤ {CPU_RATIO_BUDGET}x) |\n|---|---|---|---|---|---|"
+            "| scene | first frame ms (runs) | ratio to bare (budget ≤ {FIRST_FRAME_RATIO_BUDGET}x for the first visit's scene) | FPS | CPU ms per frame | ratio to bare | CPU ms per frame, 640 x 360 | ratio to bare there (budget ≤ {CPU_RATIO_BUDGET}x) |\n|---|---|---|---|---|---|---|---|"
         );
         // The first is the scene a first visit opens (the Crate).
         for (index, figures) in config["scenes"].as_array().into_iter().flatten().enumerate() {
             let scene = figures["scene"].as_str().unwrap_or("?");
             let first = figures["firstFrameMs"].as_f64();
             let cpu = figures["cpuMs"].as_f64();
+            let small = figures["smallWindow"]["cpuMs"].as_f64();
             let first_budget = (index == 0).then_some(FIRST_FRAME_RATIO_BUDGET);
             let _ = writeln!(
                 out,
-                "| {scene} | {} ({}) | {} | {} | {} | {} |",
+                "| {scene} | {} ({}) | {} | {} | {} | {} | {} | {} |",
                 number(first, 0),
                 figures["firstFrameRunsMs"],
                 marked(ratio(first, bare_first), first_budget),
                 number(figures["fps"].as_f64(), 1),
                 number(cpu, 3),
-                marked(ratio(cpu, bare_cpu), Some(CPU_RATIO_BUDGET)),
+                marked(ratio(cpu, bare_cpu), None),
+                number(small, 3),
+                marked(ratio(small, bare_small), Some(CPU_RATIO_BUDGET)),
             );
         }
         let _ = writeln!(
@@ -136,6 +170,7 @@ pub fn tables(out: &mut String, report: &Value) {
             );
         }
         small_window_table(out, config);
+        profile_tables(out, config);
         out.push('\n');
         let first_scene = &config["scenes"][0];
         for (name, figures) in [("bare shell", bare), (first_scene["scene"].as_str().unwrap_or("?"), first_scene)] {
@@ -202,4 +237,63 @@ fn small_window_table(out: &mut String, config: &Value) {
             pair("", Some("viewport"), 2),
         );
     }
+}
+
+/// Chrome's CPU profile of each scene (the profiling build, the small
+/// window): where the first visit's time goes until its first frame, and
+/// where a frame's goes after.
+fn profile_tables(out: &mut String, config: &Value) {
+    let scenes: Vec<&Value> =
+        config["scenes"].as_array().into_iter().flatten().filter(|figures| figures["profile"].is_object()).collect();
+    if scenes.is_empty() {
+        return;
+    }
+    let list = |spots: &Value, n: usize| -> String {
+        let shown: Vec<String> = spots
+            .as_array()
+            .into_iter()
+            .flatten()
+            .take(n)
+            .filter_map(|pair| Some(format!("`{}` {:.1}%", short_name(pair[0].as_str()?), pair[1].as_f64()?)))
+            .collect();
+        if shown.is_empty() { "n/a".to_owned() } else { shown.join(", ") }
+    };
+    for (phase, title) in
+        [("steady", "after start-up, 5 s of frames"), ("startup", "from navigation to the first frame (a first visit)")]
+    {
+        let _ = writeln!(
+            out,
+            "\nChrome's CPU profiler (DevTools protocol, 200 µs sampling) on the site built with its function names kept, \
+             in the 640 x 360 window, {title}: shares of the samples that were not idle (busy: of all samples).\n\n\
+             | scene | busy | inside (the app's and egui's functions) | self (the hottest functions) |\n|---|---|---|---|"
+        );
+        for figures in &scenes {
+            let profile = &figures["profile"][phase];
+            let _ = writeln!(
+                out,
+                "| {} | {}% | {} | {} |",
+                figures["scene"].as_str().unwrap_or("?"),
+                number(profile["busyShare"].as_f64(), 0),
+                list(&profile["inside"], 8),
+                list(&profile["self"], 6),
+            );
+        }
+    }
+}
+
+/// A Rust path without its generic arguments and crate-internal middle: `egui::context::Context::run`.
+fn short_name(name: &str) -> String {
+    let mut depth = 0;
+    let plain: String = name
+        .chars()
+        .filter(|&c| {
+            match c {
+                '<' => depth += 1,
+                '>' => depth -= 1,
+                _ => return depth == 0,
+            }
+            false
+        })
+        .collect();
+    plain.replace('|', "/")
 }

@@ -18,9 +18,31 @@ fn ms(value: &Value) -> String {
 }
 
 /// One table: every scene's app frame beside the bare shell's.
-pub fn table(out: &mut String, title: &str, header: &Value, scenes: &[Value], budget_ms: f64) {
+/// The app's frame natively at 1280 x 800, every scene (issue 26's goal).
+pub const APP_FRAME_BUDGET_MS: f64 = 0.5;
+/// The side panel's time per widget.
+pub const WIDGET_BUDGET_US: f64 = 1.5;
+
+/// The slowest scene's app frame and the highest µs per widget of a run: the goals' figures.
+pub fn worst(scenes: &[Value]) -> Option<(f64, &str, f64, &str)> {
+    let per_widget = |scene: &Value| {
+        let t = &scene["timings"];
+        t["panels_ms"].as_f64().zip(t["widgets"].as_f64()).map_or(f64::NAN, |(ms, n)| ms * 1000.0 / n.max(1.0))
+    };
+    fn name(scene: &Value) -> &str {
+        scene["ui_scene"].as_str().unwrap_or("?")
+    }
+    let frame = |scene: &Value| scene["timings"]["ui_ms"].as_f64().unwrap_or(f64::NAN);
+    let slowest = scenes.iter().max_by(|a, b| frame(a).total_cmp(&frame(b)))?;
+    let costliest = scenes.iter().max_by(|a, b| per_widget(a).total_cmp(&per_widget(b)))?;
+    Some((frame(slowest), name(slowest), per_widget(costliest), name(costliest)))
+}
+
+pub fn table(out: &mut String, title: &str, header: &Value, scenes: &[Value]) {
+    let budget_ms = APP_FRAME_BUDGET_MS;
     let Some(first) = scenes.first() else { return };
     let bare = &first["baseline"];
+    let egui_widgets = &first["egui_widgets"];
     let _ = writeln!(
         out,
         "### {title}\n\n{} ({}), a {} x {} window, `{}` build; medians of {} frames. The app's `ui` (what the browser \
@@ -38,7 +60,7 @@ pub fn table(out: &mut String, title: &str, header: &Value, scenes: &[Value], bu
     );
     let _ = writeln!(
         out,
-        "| scene | app frame ms (≤ {budget_ms} ms) | ratio to the bare shell | panels | viewport | the panel's slowest sections (ms) | widgets | µs per widget (panels) | tessellation ms | first frame ms (its panels) |\n|---|---|---|---|---|---|---|---|---|---|"
+        "| scene | app frame ms (≤ {budget_ms} ms) | ratio to the bare shell | panels | viewport | the panel's slowest sections (ms) | widgets | µs per widget (panels; ≤ {WIDGET_BUDGET_US}) | tessellation ms | first frame ms (its panels) |\n|---|---|---|---|---|---|---|---|---|---|"
     );
     let bare_per_widget = bare["ui_ms"].as_f64().zip(bare["widgets"].as_f64()).map(|(ms, n)| ms * 1000.0 / n.max(1.0));
     for scene in scenes {
@@ -55,7 +77,8 @@ pub fn table(out: &mut String, title: &str, header: &Value, scenes: &[Value], bu
         let per_widget = t["panels_ms"]
             .as_f64()
             .zip(t["widgets"].as_f64())
-            .map(|(ms, n)| format!("{:.1}", ms * 1000.0 / n.max(1.0)));
+            .map(|(ms, n)| ms * 1000.0 / n.max(1.0))
+            .map(|us| if us <= WIDGET_BUDGET_US { format!("{us:.1}") } else { format!("**{us:.1}** (over)") });
         let _ = writeln!(
             out,
             "| {} | {frame_mark} | {:.1}x | {} | {} | {} | {} | {} | {} | {} ({}) |",
@@ -76,6 +99,15 @@ pub fn table(out: &mut String, title: &str, header: &Value, scenes: &[Value], bu
             out,
             "\nThe bare shell: {per_widget:.1} µs per widget; its first frame {} ms.",
             ms(&bare["first_frame_ms"])
+        );
+    }
+    if let Some((ms_, n)) = egui_widgets["ui_ms"].as_f64().zip(egui_widgets["widgets"].as_f64()) {
+        let _ = writeln!(
+            out,
+            "\negui's own widgets of the side panel's kinds (four open collapsing sections of weak wrapped labels, sliders, \
+             checkboxes, combo boxes, buttons, selectable labels with hover texts and drag values, in plain egui, all in view; \
+             `texel bench --ui`'s second baseline): {ms_:.3} ms for {n} widgets, {:.1} µs per widget.",
+            ms_ * 1000.0 / n.max(1.0)
         );
     }
     out.push('\n');

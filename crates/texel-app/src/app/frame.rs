@@ -153,6 +153,7 @@ impl TexelApp {
         if !self.presenting() {
             self.viewport.aspect = self.book_frame.then_some(BOOK_FRAME_ASPECT);
         }
+        self.viewport.times_gpu = self.overlay;
         let frame_info = FrameInfo { time: self.model.clock().time, interactive: true };
         let shown = egui::CentralPanel::default().frame(egui::Frame::NONE).show(ui, |ui| {
             self.viewport.show(
@@ -169,7 +170,9 @@ impl TexelApp {
             Ok(size) => self.stats.target_size = size,
             Err(err) => self.show_message(err.to_string()),
         }
-        self.stats.gpu_ms = self.viewport.gpu_ms(&self.gpu);
+        if self.overlay {
+            self.stats.gpu_ms = self.viewport.gpu_ms(&self.gpu);
+        }
         if self.overlay {
             panels::overlay::show(
                 ui.ctx(),

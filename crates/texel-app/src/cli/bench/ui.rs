@@ -47,6 +47,8 @@ struct UiReport<'a> {
     ui_scene: &'a str,
     timings: UiTimings,
     baseline: UiTimings,
+    /// egui's own widgets of the kinds the side panel has, in plain egui.
+    egui_widgets: UiTimings,
     /// scene / bare shell, for `ui_ms`.
     ui_ratio: f64,
 }
@@ -72,7 +74,66 @@ fn bare_shell_ui(ui: &mut egui::Ui) {
     });
 }
 
+/// The second baseline: the kinds of widget the side panel is made of
+/// (collapsing sections, wrapped and weak labels, sliders, checkboxes, combo
+/// boxes, buttons, selectable labels with hover texts, drag values), in
+/// plain egui, all in view: what egui itself costs per widget of that mix.
+#[derive(Default)]
+struct EguiWidgets {
+    value: f32,
+    checked: bool,
+    choice: usize,
+    drag: f32,
+}
+
+impl EguiWidgets {
+    fn ui(&mut self, ui: &mut egui::Ui) {
+        egui::Panel::left("egui_widgets::side").default_size(300.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                ui.heading("egui's widgets");
+                for section in 0..4 {
+                    egui::CollapsingHeader::new(format!("Section {section}")).default_open(true).show(ui, |ui| {
+                        ui.weak("A weak label that wraps onto a second line in a narrow side panel.");
+                        ui.add(egui::Slider::new(&mut self.value, 0.0..=16.0).text("value"));
+                        ui.checkbox(&mut self.checked, "a checkbox");
+                        ui.horizontal(|ui| {
+                            egui::ComboBox::from_id_salt(("choice", section))
+                                .selected_text(["one", "two", "three"][self.choice])
+                                .show_ui(ui, |ui| {
+                                    for (n, name) in ["one", "two", "three"].into_iter().enumerate() {
+                                        ui.selectable_value(&mut self.choice, n, name);
+                                    }
+                                });
+                            let _ = ui.button("Reset");
+                        });
+                        for name in ["first", "second"] {
+                            let _ = ui.selectable_label(self.choice == 0, name).on_hover_text("what it is");
+                        }
+                        ui.horizontal_wrapped(|ui| {
+                            ui.label("drag:");
+                            ui.add(egui::DragValue::new(&mut self.drag).speed(0.1));
+                        });
+                    });
+                }
+            });
+        });
+        egui::CentralPanel::default().show(ui, |ui| {
+            ui.label("the picture");
+        });
+    }
+}
+
+fn measure_egui_widgets(args: &BenchArgs) -> UiTimings {
+    let mut widgets = EguiWidgets::default();
+    measure_plain(args, |ui| widgets.ui(ui))
+}
+
 fn measure_bare_shell(args: &BenchArgs) -> UiTimings {
+    measure_plain(args, bare_shell_ui)
+}
+
+/// Frames of plain egui code (no app), as [`measure_app`] measures the app's.
+fn measure_plain(args: &BenchArgs, mut draw: impl FnMut(&mut egui::Ui)) -> UiTimings {
     let ctx = egui::Context::default();
     let (mut ui_times, mut tessellate) = (Vec::new(), Vec::new());
     let warm_up = (args.frames / 10).max(1);
@@ -81,7 +142,7 @@ fn measure_bare_shell(args: &BenchArgs) -> UiTimings {
         let mut ui_ms = 0.0;
         let mut output = ctx.run_ui(input(args, frame), |ui| {
             let start = Instant::now();
-            bare_shell_ui(ui);
+            draw(ui);
             ui_ms = start.elapsed().as_secs_f64() * 1000.0;
         });
         shapes = output.shapes.len();
@@ -200,7 +261,15 @@ pub fn bench_ui(args: &BenchArgs, entries: &[&SceneEntry]) -> anyhow::Result<()>
         );
     }
     let baseline = measure_bare_shell(args);
+    let egui_widgets = measure_egui_widgets(args);
     if !args.json {
+        println!(
+            "bench --ui: {:<14} ui {:.3} ms; {} widgets ({:.2} µs per widget)",
+            "egui's widgets",
+            egui_widgets.ui_ms,
+            egui_widgets.widgets,
+            egui_widgets.ui_ms * 1000.0 / egui_widgets.widgets.max(1) as f64
+        );
         println!(
             "bench --ui: {:<14} ui {:.3} ms (first frame {:.1} ms); {} widgets, {} shapes; tessellation {:.3} ms",
             "bare shell",
@@ -215,19 +284,26 @@ pub fn bench_ui(args: &BenchArgs, entries: &[&SceneEntry]) -> anyhow::Result<()>
         let timings = measure_app(args, &render_state, &gpu, entry)?;
         let ui_ratio = timings.ui_ms / baseline.ui_ms.max(1e-6);
         if args.json {
-            let line = UiReport { ui_scene: entry.name, timings, baseline: baseline.clone(), ui_ratio };
+            let line = UiReport {
+                ui_scene: entry.name,
+                timings,
+                baseline: baseline.clone(),
+                egui_widgets: egui_widgets.clone(),
+                ui_ratio,
+            };
             println!("{}", serde_json::to_string(&line).unwrap_or_default());
             continue;
         }
         let slowest: Vec<String> = timings.sections.iter().take(3).map(|(id, ms)| format!("{id} {ms:.3}")).collect();
         println!(
-            "bench --ui: {:<14} ui {:.3} ms ({ui_ratio:.1}x the bare shell): panels {:.3}, viewport {:.3}; slowest sections (ms): {}; {} widgets, {} shapes; tessellation {:.3} ms; first frame {:.1} ms (panels {:.1} ms: {})",
+            "bench --ui: {:<14} ui {:.3} ms ({ui_ratio:.1}x the bare shell): panels {:.3}, viewport {:.3}; slowest sections (ms): {}; {} widgets ({:.2} µs each in the panels), {} shapes; tessellation {:.3} ms; first frame {:.1} ms (panels {:.1} ms: {})",
             entry.name,
             timings.ui_ms,
             timings.panels_ms,
             timings.viewport_ms,
             slowest.join(", "),
             timings.widgets,
+            timings.panels_ms * 1000.0 / timings.widgets.max(1) as f64,
             timings.shapes,
             timings.tessellate_ms,
             timings.first_frame_ms,
