@@ -16,7 +16,12 @@ pub fn value_row(ui: &mut egui::Ui, name: &str, value: String) {
 /// A collapsible section of the side panel: the shell around a panel's
 /// `ui`, its body laid out only near the panel's view ([`in_view`]).
 pub fn section(ui: &mut egui::Ui, title: &str, add_contents: impl FnOnce(&mut egui::Ui)) {
-    egui::CollapsingHeader::new(title).default_open(true).show(ui, |ui| in_view(ui, add_contents));
+    section_dyn(ui, title, Box::new(add_contents));
+}
+
+/// One copy of the section's code for all its callers (the site's download).
+fn section_dyn(ui: &mut egui::Ui, title: &str, add_contents: Box<dyn FnOnce(&mut egui::Ui) + '_>) {
+    egui::CollapsingHeader::new(title).default_open(true).show(ui, |ui| in_view_dyn(ui, add_contents));
 }
 
 /// How far beyond the view (points) a body is still laid out: Tab moves
@@ -24,57 +29,46 @@ pub fn section(ui: &mut egui::Ui, title: &str, add_contents: impl FnOnce(&mut eg
 /// into view.
 const CULL_MARGIN: f32 = 150.0;
 
-/// What [`in_view`] knows of a body from the frames before.
+/// What [`in_view`] knows of a body from the frame before: the size it took
+/// when last laid out at this width.
 #[derive(Clone, Copy, Debug)]
-enum Body {
-    /// Not yet laid out: it was out of view in its first frame.
-    Deferred,
-    /// The size it took when last laid out at this width.
-    Laid { width: f32, size: egui::Vec2 },
+struct Laid {
+    width: f32,
+    size: egui::Vec2,
 }
 
 /// Lays out `add_contents` only when some of it is in view (or within
 /// [`CULL_MARGIN`] of it); out of view, it takes the space it took the last
-/// time it was laid out at this width, so the scroll bar and everything
-/// below stay where they were. egui lays out every widget of a scroll area
-/// each frame, seen or not: the side panel's sections below the fold were
-/// most of its cost (docs/benchmark-causes.md, "What was done"). A body out
-/// of view in its first frame is laid out in the next (the first frame
-/// draws only what is seen).
+/// time it was laid out at this width, so the scroll bar, the panel's width
+/// and everything below stay where they were. egui lays out every widget of
+/// a scroll area each frame, seen or not: the side panel's sections below
+/// the fold were most of its cost (docs/benchmark-causes.md, issue 26). A
+/// body is laid out in its first frame wherever it is: its size is not known
+/// before, and the panel would widen under the user's eyes a frame later.
 pub fn in_view(ui: &mut egui::Ui, add_contents: impl FnOnce(&mut egui::Ui)) {
+    in_view_dyn(ui, Box::new(add_contents));
+}
+
+fn in_view_dyn(ui: &mut egui::Ui, add_contents: Box<dyn FnOnce(&mut egui::Ui) + '_>) {
     let id = ui.scope_id().with("texel_ui::in_view");
     let width = ui.available_width();
     let top_left = ui.cursor().min;
-    let known = ui.data(|data| data.get_temp::<Body>(id));
     // A sizing pass (a panel's first frame) measures everything; nothing is seen in it.
-    if ui.is_visible() {
-        let view = ui.clip_rect().expand(CULL_MARGIN);
-        match known {
-            Some(Body::Laid { width: laid, size }) if (laid - width).abs() < 0.5 => {
-                if !view.intersects(egui::Rect::from_min_size(top_left, size)) {
-                    ui.allocate_space(size);
-                    return;
-                }
-            }
-            None if !view.intersects(egui::Rect::from_min_size(top_left, egui::vec2(width, 1.0))) => {
-                ui.data_mut(|data| data.insert_temp(id, Body::Deferred));
-                ui.ctx().request_repaint();
-                return;
-            }
-            _ => {}
-        }
+    if let Some(Laid { width: laid, size }) = ui.data(|data| data.get_temp::<Laid>(id))
+        && ui.is_visible()
+        && (laid - width).abs() < 0.5
+        && !ui.clip_rect().expand(CULL_MARGIN).intersects(egui::Rect::from_min_size(top_left, size))
+    {
+        ui.allocate_space(size);
+        return;
     }
     let laid = ui.scope(add_contents).response.rect;
-    ui.data_mut(|data| data.insert_temp(id, Body::Laid { width, size: laid.size() }));
+    ui.data_mut(|data| data.insert_temp(id, Laid { width, size: laid.size() }));
 }
 
 /// A reset button when `value` is not the book's; shows the book's value on hover.
 pub fn reset_button<T: PartialEq + Copy + std::fmt::Debug>(ui: &mut egui::Ui, value: &mut T, book: T, text: &BookText) {
-    // The hover text is made only while hovered.
-    let hover = |ui: &mut egui::Ui| {
-        ui.label(format!("{}: {book:?}", text.book_value));
-    };
-    if *value != book && ui.small_button(text.reset).on_hover_ui(hover).clicked() {
+    if *value != book && ui.small_button(text.reset).on_hover_text(format!("{}: {book:?}", text.book_value)).clicked() {
         *value = book;
     }
 }
@@ -146,10 +140,9 @@ mod tests {
     fn sections_out_of_view_are_not_laid_out_but_keep_their_space() {
         let (counts, height) = run(4, 0.0);
         // Forty headers and 400 labels, with the scroll area's own.
-        let all = counts[1];
-        assert!(all > 440, "the second frame lays out the rest once, to learn its size: {counts:?}");
-        assert!(counts[0] < all / 2, "the first frame lays out only what is seen: {counts:?}");
-        assert!(counts[3] < all / 2, "then only what is seen: {counts:?}");
+        let all = counts[0];
+        assert!(all > 440, "the first frame lays out every section, to learn its size: {counts:?}");
+        assert!(counts[1] < all / 2 && counts[3] < all / 2, "then only what is seen: {counts:?}");
         assert!(height > 40.0 * 10.0 * 14.0, "the space of every section is kept: {height}");
         // Scrolled to the end, the last sections are laid out.
         let (end, end_height) = run(4, height - 400.0);

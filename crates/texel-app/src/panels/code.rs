@@ -15,13 +15,7 @@ fn listing(ui: &mut egui::Ui, title: &str, text: &str) {
     ui.horizontal(|ui| {
         ui.strong(title);
         let words = crate::i18n::ui();
-        if ui
-            .small_button(words.copy)
-            .on_hover_ui(|ui| {
-                ui.label(crate::i18n::fill(words.copy_hover, &[&title]));
-            })
-            .clicked()
-        {
+        if ui.small_button(words.copy).on_hover_text(crate::i18n::fill(words.copy_hover, &[&title])).clicked() {
             ui.ctx().copy_text(text.to_owned());
         }
     });
