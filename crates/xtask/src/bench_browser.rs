@@ -281,19 +281,57 @@ fn profile_tables(out: &mut String, config: &Value) {
     }
 }
 
-/// A Rust path without its generic arguments and crate-internal middle: `egui::context::Context::run`.
+/// A Rust path as a reader names it: `<A as B>::f` is `A::f`,
+/// `m::<impl A>::f` is `A::f`, and generic arguments are dropped.
 fn short_name(name: &str) -> String {
-    let mut depth = 0;
-    let plain: String = name
-        .chars()
-        .filter(|&c| {
-            match c {
-                '<' => depth += 1,
-                '>' => depth -= 1,
-                _ => return depth == 0,
+    let name = name.replace("<impl ", "\u{1}");
+    let mut out = String::new();
+    // Per open `<`: whether its text is kept.
+    let mut open: Vec<bool> = Vec::new();
+    let mut rest = name.as_str();
+    while let Some(c) = rest.chars().next() {
+        let kept = open.iter().all(|&keep| keep);
+        match c {
+            '\u{1}' => {
+                // The module an impl block is in says less than the type it is for.
+                if open.is_empty() {
+                    out.clear();
+                }
+                open.push(true);
             }
-            false
-        })
-        .collect();
-    plain.replace('|', "/")
+            // `<A as B>` at the start names A.
+            '<' => open.push(out.is_empty() && open.is_empty()),
+            '>' => {
+                open.pop();
+            }
+            ' ' if rest.starts_with(" as ") && open.len() == 1 && kept => {
+                if let Some(keep) = open.last_mut() {
+                    *keep = false;
+                }
+            }
+            _ if kept => out.push(c),
+            _ => {}
+        }
+        rest = &rest[c.len_utf8()..];
+    }
+    out.replace('|', "/")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::short_name;
+
+    #[test]
+    fn rust_paths_are_named_as_a_reader_names_them() {
+        assert_eq!(short_name("<texel_app::app::TexelApp as eframe::epi::App>::ui"), "texel_app::app::TexelApp::ui");
+        assert_eq!(
+            short_name("texel_app::app::settings::<impl texel_app::app::TexelApp>::settings_ui"),
+            "texel_app::app::TexelApp::settings_ui"
+        );
+        assert_eq!(
+            short_name("vello_cpu::fine::Fine<S,T>::run_cmd::{{closure}}"),
+            "vello_cpu::fine::Fine::run_cmd::{{closure}}"
+        );
+        assert_eq!(short_name("submit"), "submit");
+    }
 }
