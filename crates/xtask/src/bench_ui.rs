@@ -17,18 +17,19 @@ fn ms(value: &Value) -> String {
     value.as_f64().map_or_else(|| "n/a".to_owned(), |v| format!("{v:.3}"))
 }
 
-/// One table: every scene's app frame beside the bare shell's.
 /// The app's frame natively at 1280 x 800, every scene (issue 26's goal).
 pub const APP_FRAME_BUDGET_MS: f64 = 0.5;
 /// The side panel's time per widget.
 pub const WIDGET_BUDGET_US: f64 = 1.5;
 
+/// µs per widget of a run's timings: its `ms_key` time over the widgets it laid out.
+fn us_per_widget(timings: &Value, ms_key: &str) -> Option<f64> {
+    timings[ms_key].as_f64().zip(timings["widgets"].as_f64()).map(|(ms, n)| ms * 1000.0 / n.max(1.0))
+}
+
 /// The slowest scene's app frame and the highest µs per widget of a run: the goals' figures.
 pub fn worst(scenes: &[Value]) -> Option<(f64, &str, f64, &str)> {
-    let per_widget = |scene: &Value| {
-        let t = &scene["timings"];
-        t["panels_ms"].as_f64().zip(t["widgets"].as_f64()).map_or(f64::NAN, |(ms, n)| ms * 1000.0 / n.max(1.0))
-    };
+    let per_widget = |scene: &Value| us_per_widget(&scene["timings"], "panels_ms").unwrap_or(f64::NAN);
     fn name(scene: &Value) -> &str {
         scene["ui_scene"].as_str().unwrap_or("?")
     }
@@ -38,6 +39,7 @@ pub fn worst(scenes: &[Value]) -> Option<(f64, &str, f64, &str)> {
     Some((frame(slowest), name(slowest), per_widget(costliest), name(costliest)))
 }
 
+/// One table: every scene's app frame beside the bare shell's.
 pub fn table(out: &mut String, title: &str, header: &Value, scenes: &[Value]) {
     let budget_ms = APP_FRAME_BUDGET_MS;
     let Some(first) = scenes.first() else { return };
@@ -62,7 +64,7 @@ pub fn table(out: &mut String, title: &str, header: &Value, scenes: &[Value]) {
         out,
         "| scene | app frame ms (≤ {budget_ms} ms) | ratio to the bare shell | panels | viewport | the panel's slowest sections (ms) | widgets | µs per widget (panels; ≤ {WIDGET_BUDGET_US}) | tessellation ms | first frame ms (its panels) |\n|---|---|---|---|---|---|---|---|---|---|"
     );
-    let bare_per_widget = bare["ui_ms"].as_f64().zip(bare["widgets"].as_f64()).map(|(ms, n)| ms * 1000.0 / n.max(1.0));
+    let bare_per_widget = us_per_widget(bare, "ui_ms");
     for scene in scenes {
         let t = &scene["timings"];
         let frame = t["ui_ms"].as_f64().unwrap_or(f64::NAN);
@@ -74,10 +76,7 @@ pub fn table(out: &mut String, title: &str, header: &Value, scenes: &[Value]) {
             .take(3)
             .filter_map(|pair| Some(format!("{} {:.3}", pair[0].as_str()?, pair[1].as_f64()?)))
             .collect();
-        let per_widget = t["panels_ms"]
-            .as_f64()
-            .zip(t["widgets"].as_f64())
-            .map(|(ms, n)| ms * 1000.0 / n.max(1.0))
+        let per_widget = us_per_widget(t, "panels_ms")
             .map(|us| if us <= WIDGET_BUDGET_US { format!("{us:.1}") } else { format!("**{us:.1}** (over)") });
         let _ = writeln!(
             out,
@@ -101,13 +100,14 @@ pub fn table(out: &mut String, title: &str, header: &Value, scenes: &[Value]) {
             ms(&bare["first_frame_ms"])
         );
     }
-    if let Some((ms_, n)) = egui_widgets["ui_ms"].as_f64().zip(egui_widgets["widgets"].as_f64()) {
+    if let Some(per_widget) = us_per_widget(egui_widgets, "ui_ms") {
         let _ = writeln!(
             out,
             "\negui's own widgets of the side panel's kinds (four open collapsing sections of weak wrapped labels, sliders, \
              checkboxes, combo boxes, buttons, selectable labels with hover texts and drag values, in plain egui, all in view; \
-             `texel bench --ui`'s second baseline): {ms_:.3} ms for {n} widgets, {:.1} µs per widget.",
-            ms_ * 1000.0 / n.max(1.0)
+             `texel bench --ui`'s second baseline): {} ms for {} widgets, {per_widget:.1} µs per widget.",
+            ms(&egui_widgets["ui_ms"]),
+            egui_widgets["widgets"]
         );
     }
     out.push('\n');

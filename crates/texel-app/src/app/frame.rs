@@ -172,8 +172,6 @@ impl TexelApp {
         }
         if self.overlay {
             self.stats.gpu_ms = self.viewport.gpu_ms(&self.gpu);
-        }
-        if self.overlay {
             panels::overlay::show(
                 ui.ctx(),
                 self.viewport_rect,
