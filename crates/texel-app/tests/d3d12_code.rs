@@ -203,6 +203,29 @@ fn listings(scene: &mut dyn Scene, code: &SceneCode, demo: Demo) -> Vec<Listing>
     all
 }
 
+/// What the listings of a case do in the book's project (`d3d12::run_checks`):
+/// the C++ steps together and each alone, every HLSL listing, the texconv step,
+/// and the panels' C++ beside them.
+fn run_in_the_book(demo: Demo, code: &SceneCode, all: &[Listing]) -> Vec<String> {
+    use texel_core::lecture::code_path::Language;
+    let program = all
+        .iter()
+        .rfind(|l| {
+            l.language == Language::Cpp
+                && l.parts.len() > 1
+                && code
+                    .steps
+                    .iter()
+                    .all(|s| s.d3d12.language != Language::Cpp || s.d3d12.parts.iter().all(|p| l.parts.contains(p)))
+        })
+        .expect("the case's C++ steps together");
+    let steps: Vec<&Listing> = code.steps.iter().map(|s| &s.d3d12).filter(|l| l.language == Language::Cpp).collect();
+    let hlsl: Vec<&Listing> = all.iter().filter(|l| l.language == Language::Hlsl).collect();
+    let command = code.steps.iter().find(|s| s.id == "texconv").map(|s| &s.d3d12);
+    let others: Vec<&Listing> = all.iter().filter(|l| l.language == Language::Cpp).collect();
+    d3d12::run_checks::problems(demo, &code.facts, program, &steps, &hlsl, command, &others)
+}
+
 #[test]
 fn the_d3d12_code_compiles_and_means_what_the_state_says() {
     let toolchain = d3d12::Toolchain::new();
@@ -227,7 +250,11 @@ fn the_d3d12_code_compiles_and_means_what_the_state_says() {
         }
         let demo = registry::find(case.scene).expect("scene").demo;
         assert_eq!(code.facts.demo, demo, "{}: the code's demo is the scene's", case.label);
-        for listing in listings(scene.as_mut(), &code, demo) {
+        let all = listings(scene.as_mut(), &code, demo);
+        for problem in run_in_the_book(demo, &code, &all) {
+            problems.push(format!("{}: {problem}", case.label));
+        }
+        for listing in all {
             for unit in d3d12::units(&listing) {
                 units.push((case.label.clone(), unit));
             }

@@ -249,6 +249,7 @@ class D3DApp
 {
 protected:
     virtual void OnResize();
+    virtual void CreateRtvAndDsvDescriptorHeaps();
 
     static const int SwapChainBufferCount = 2;
     Microsoft::WRL::ComPtr<ID3D12Device> md3dDevice;
@@ -263,9 +264,9 @@ protected:
     D3D12_RECT mScissorRect;
     D3D12_CPU_DESCRIPTOR_HANDLE CurrentBackBufferView() const;
     D3D12_CPU_DESCRIPTOR_HANDLE DepthStencilView() const;
-#ifndef TEXEL_HAS_mBackBufferFormat
     DXGI_FORMAT mBackBufferFormat = DXGI_FORMAT_R8G8B8A8_UNORM;
-#endif
+    DXGI_FORMAT mDepthStencilFormat = DXGI_FORMAT_D24_UNORM_S8_UINT;
+    UINT mCbvSrvUavDescriptorSize = 0;
     /*TEXEL_MEMBERS(D3DApp)*/
 };
 

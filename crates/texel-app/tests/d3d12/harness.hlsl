@@ -1,8 +1,13 @@
-// Texel Lab's stand-in for what the book's Default.hlsl has besides the code
-// panel's listing: LightingUtil.hlsl's declarations (with bodies that only
-// type-check), the constant buffers, the vertex structs. The test defines
-// TEXEL_NORMAL_MAP for the NormalMap demo (Common.hlsl), TEXEL_HAS_<name>
-// for what the listing declares itself, and appends the listing.
+// Texel Lab's stand-in for the book's shader files besides the code panel's
+// listing: LightingUtil.hlsl's declarations (with bodies that only
+// type-check); for chapter 9 the rest of Default.hlsl (the Crate's declares
+// one sampler, gsamLinear at s0; TexColumns' and TexWaves' the six); for the
+// NormalMap demo Common.hlsl (materials' data, the cube map, gTextureMaps[10],
+// the six samplers, the constant buffers, NormalSampleToWorldSpace) and
+// Default.hlsl's vertex structs. The test defines TEXEL_NORMAL_MAP or
+// TEXEL_CRATE for the demo, TEXEL_HAS_<name> for what the listing declares
+// in place of the book's item, and appends the listing (its Common.hlsl
+// part first, then its Default.hlsl part).
 
 #define MaxLights 16
 
@@ -37,6 +42,7 @@ float4 ComputeLighting(Light gLights[MaxLights], Material mat, float3 pos, float
 
 #ifdef TEXEL_NORMAL_MAP
 
+// Common.hlsl
 #ifndef TEXEL_HAS_MaterialData
 struct MaterialData
 {
@@ -49,6 +55,12 @@ struct MaterialData
     uint     MatPad1;
     uint     MatPad2;
 };
+#endif
+#ifndef TEXEL_HAS_gCubeMap
+TextureCube gCubeMap : register(t0);
+#endif
+#ifndef TEXEL_HAS_gTextureMaps
+Texture2D gTextureMaps[10] : register(t1);
 #endif
 #ifndef TEXEL_HAS_gMaterialData
 StructuredBuffer<MaterialData> gMaterialData : register(t0, space1);
@@ -66,6 +78,16 @@ cbuffer cbPerObject : register(b0)
 
 #else
 
+// Default.hlsl of chapter 9
+#ifndef TEXEL_HAS_gDiffuseMap
+Texture2D gDiffuseMap : register(t0);
+#endif
+#ifdef TEXEL_CRATE
+#ifndef TEXEL_HAS_gsamLinear
+SamplerState gsamLinear : register(s0);
+#endif
+#endif
+
 cbuffer cbPerObject : register(b0)
 {
     float4x4 gWorld;
@@ -80,6 +102,27 @@ cbuffer cbMaterial : register(b2)
     float4x4 gMatTransform;
 };
 
+#endif
+
+#ifndef TEXEL_CRATE
+#ifndef TEXEL_HAS_gsamPointWrap
+SamplerState gsamPointWrap : register(s0);
+#endif
+#ifndef TEXEL_HAS_gsamPointClamp
+SamplerState gsamPointClamp : register(s1);
+#endif
+#ifndef TEXEL_HAS_gsamLinearWrap
+SamplerState gsamLinearWrap : register(s2);
+#endif
+#ifndef TEXEL_HAS_gsamLinearClamp
+SamplerState gsamLinearClamp : register(s3);
+#endif
+#ifndef TEXEL_HAS_gsamAnisotropicWrap
+SamplerState gsamAnisotropicWrap : register(s4);
+#endif
+#ifndef TEXEL_HAS_gsamAnisotropicClamp
+SamplerState gsamAnisotropicClamp : register(s5);
+#endif
 #endif
 
 cbuffer cbPass : register(b1)
@@ -101,6 +144,16 @@ cbuffer cbPass : register(b1)
     float4 gAmbientLight;
     Light gLights[MaxLights];
 };
+
+#if defined(TEXEL_NORMAL_MAP) && !defined(TEXEL_HAS_NormalSampleToWorldSpace)
+float3 NormalSampleToWorldSpace(float3 normalMapSample, float3 unitNormalW, float3 tangentW)
+{
+    float3 normalT = 2.0f * normalMapSample - 1.0f;
+    float3 N = unitNormalW;
+    float3 T = normalize(tangentW - dot(tangentW, N) * N);
+    return mul(normalT, float3x3(T, cross(N, T), N));
+}
+#endif
 
 #ifndef TEXEL_HAS_VertexIn
 struct VertexIn

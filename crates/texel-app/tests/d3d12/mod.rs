@@ -4,6 +4,9 @@
 //! Default.hlsl (`harness.hlsl`, with glslang's HLSL front end). Each
 //! listing becomes one translation unit; identical units compile once.
 
+pub mod book;
+pub mod run_checks;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -152,13 +155,21 @@ fn parameters(function: &str) -> &'static str {
 /// `struct Name`, a member `Type name = ...;`, an HLSL `Type name : register(...)`.
 fn declared_names(part: &str) -> Vec<String> {
     let mut names = Vec::new();
-    for line in part.lines().map(|l| l.split("//").next().unwrap_or("").trim()) {
+    for raw in part.lines() {
+        let line = raw.split("//").next().unwrap_or("").trim();
+        let top_level = !raw.starts_with([' ', '\t']);
         if let Some(rest) = line.strip_prefix("struct ") {
             names.push(rest.split_whitespace().next().unwrap_or("").trim_end_matches([';', '{']).to_owned());
         } else if let Some((left, _)) = line.split_once(" : register(") {
             if let Some(name) = left.split_whitespace().last() {
                 names.push(name.split('[').next().unwrap_or(name).to_owned());
             }
+        } else if top_level
+            && line.contains('(')
+            && !line.ends_with(';')
+            && let Some(name) = line.split('(').next().and_then(|head| head.split_whitespace().nth(1))
+        {
+            names.push(name.to_owned());
         } else if let Some((left, _)) = line.split_once(" = ").or_else(|| line.strip_suffix(';').map(|l| (l, ""))) {
             let words: Vec<&str> = left.split_whitespace().collect();
             if words.len() == 2 && words[1].starts_with('m') {
@@ -189,21 +200,21 @@ pub fn cpp_unit(listing: &Listing) -> Unit {
     for (index, part) in listing.parts.iter().enumerate() {
         match part.placement {
             Placement::File => add_file_part(&part.code, &mut defines, &mut file),
-            Placement::Member { class: owner } => {
-                for name in declared_names(&part.code) {
-                    defines.push_str(&format!("#define TEXEL_HAS_{name}\n"));
-                }
-                members.entry(owner).or_default().push_str(&part.code);
-            }
+            // A member the framework already has is declared twice: that does not compile, as in the book.
+            Placement::Member { class: owner } => members.entry(owner).or_default().push_str(&part.code),
             Placement::In { class: owner, function } => {
                 let params = parameters(function);
                 members.entry(owner).or_default().push_str(&format!("void texel_excerpt_{index}({params});\n"));
+                // The lines go where the book's are: its locals there come first.
                 excerpts.push_str(&format!(
-                    "// {owner}::{function}\nvoid {owner}::texel_excerpt_{index}({params})\n{{\n{}\n}}\n",
+                    "// {owner}::{function}\nvoid {owner}::texel_excerpt_{index}({params})\n{{\n{}{}\n}}\n",
+                    book::locals(listing.demo, function, &part.code),
                     part.code
                 ));
             }
-            Placement::PixelShader | Placement::VertexShader => panic!("a C++ listing has a shader part: {listing:?}"),
+            Placement::PixelShader | Placement::VertexShader | Placement::ShaderFile { .. } => {
+                panic!("a C++ listing has a shader part: {listing:?}")
+            }
         }
     }
     let mut framework = FRAMEWORK.to_owned();
@@ -222,20 +233,24 @@ pub fn cpp_unit(listing: &Listing) -> Unit {
 /// The HLSL units of `listing`: one per stage it has code for.
 pub fn hlsl_units(listing: &Listing) -> Vec<Unit> {
     let mut defines = String::new();
-    if listing.demo == Demo::NormalMap {
-        defines.push_str("#define TEXEL_NORMAL_MAP\n");
+    match listing.demo {
+        Demo::NormalMap => defines.push_str("#define TEXEL_NORMAL_MAP\n"),
+        Demo::Crate => defines.push_str("#define TEXEL_CRATE\n"),
+        Demo::TexColumns | Demo::TexWaves => {}
     }
-    let mut file = String::new();
+    // Common.hlsl comes before Default.hlsl's own items, as its #include puts it.
+    let (mut common, mut file) = (String::new(), String::new());
     let (mut pixel, mut vertex) = (String::new(), String::new());
     for part in &listing.parts {
         match part.placement {
-            Placement::File => add_file_part(&part.code, &mut defines, &mut file),
+            Placement::ShaderFile { file: "Common.hlsl" } => add_file_part(&part.code, &mut defines, &mut common),
+            Placement::File | Placement::ShaderFile { .. } => add_file_part(&part.code, &mut defines, &mut file),
             Placement::PixelShader => pixel.push_str(&part.code),
             Placement::VertexShader => vertex.push_str(&part.code),
             Placement::Member { .. } | Placement::In { .. } => panic!("an HLSL listing has a C++ part: {listing:?}"),
         }
     }
-    let head = format!("{defines}{HARNESS_HLSL}{file}");
+    let head = format!("{defines}{HARNESS_HLSL}{common}{file}");
     let mut units = Vec::new();
     if !pixel.is_empty() {
         units.push(Unit {

@@ -105,25 +105,35 @@ fn build_part(kind: TransformKind, name: &str, t: &TextureTransform) -> String {
 /// The constant buffer update, which uploads the matrix transposed.
 fn update_part(kind: TransformKind, demo: Demo) -> (&'static str, String) {
     match (kind, demo) {
-        (TransformKind::Object, _) => (
-            "UpdateObjectCBs",
-            "auto currObjectCB = mCurrFrameResource->ObjectCB.get();\n\
-             for (auto& e : mAllRitems)\n\
-             {\n\
-             \x20   if (e->NumFramesDirty > 0)\n\
-             \x20   {\n\
-             \x20       XMMATRIX world = XMLoadFloat4x4(&e->World);\n\
-             \x20       XMMATRIX texTransform = XMLoadFloat4x4(&e->TexTransform);\n\
-             \x20       ObjectConstants objConstants;\n\
-             \x20       XMStoreFloat4x4(&objConstants.World, XMMatrixTranspose(world));\n\
-             \x20       // HLSL reads constant buffers column-major, so the matrices go up transposed.\n\
-             \x20       XMStoreFloat4x4(&objConstants.TexTransform, XMMatrixTranspose(texTransform));\n\
-             \x20       currObjectCB->CopyData(e->ObjCBIndex, objConstants);\n\
-             \x20       e->NumFramesDirty--;\n\
-             \x20   }\n\
-             }\n"
-            .to_owned(),
-        ),
+        (TransformKind::Object, _) => {
+            // NormalMap's cbPerObject also carries the item's material index (gMaterialIndex).
+            let material_index = if demo == Demo::NormalMap {
+                "\x20       objConstants.MaterialIndex = e->Mat->MatCBIndex; // gMaterialIndex picks the MaterialData\n"
+            } else {
+                ""
+            };
+            (
+                "UpdateObjectCBs",
+                format!(
+                    "auto currObjectCB = mCurrFrameResource->ObjectCB.get();\n\
+                     for (auto& e : mAllRitems)\n\
+                     {{\n\
+                     \x20   if (e->NumFramesDirty > 0)\n\
+                     \x20   {{\n\
+                     \x20       XMMATRIX world = XMLoadFloat4x4(&e->World);\n\
+                     \x20       XMMATRIX texTransform = XMLoadFloat4x4(&e->TexTransform);\n\
+                     \x20       ObjectConstants objConstants;\n\
+                     \x20       XMStoreFloat4x4(&objConstants.World, XMMatrixTranspose(world));\n\
+                     \x20       // HLSL reads constant buffers column-major, so the matrices go up transposed.\n\
+                     \x20       XMStoreFloat4x4(&objConstants.TexTransform, XMMatrixTranspose(texTransform));\n\
+                     {material_index}\
+                     \x20       currObjectCB->CopyData(e->ObjCBIndex, objConstants);\n\
+                     \x20       e->NumFramesDirty--;\n\
+                     \x20   }}\n\
+                     }}\n"
+                ),
+            )
+        }
         (TransformKind::Material, Demo::NormalMap) => ("UpdateMaterialBuffer", material_update(true)),
         (TransformKind::Material, _) => ("UpdateMaterialCBs", material_update(false)),
     }

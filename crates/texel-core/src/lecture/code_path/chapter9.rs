@@ -4,7 +4,8 @@
 //! sampler on screen adds (a seventh static sampler, or a sampler heap with
 //! its table as root parameter 4).
 
-use super::common::{code_format, file_stem, legacy_load_comment, srv_dimension_lines, variable, wgpu_texture};
+use super::book_files::{BookTexture, book_textures, stand_in_for};
+use super::common::{code_format, file_stem, legacy_load_comment, srv_lines, variable, wgpu_texture};
 use super::sampler::{self, SAMPLER_HEAP_MEMBER, book_preset_declaration, indent_lines, seventh_static_declaration};
 use super::{CodeFacts, CodeStep, Demo, Language, Listing, Placement, StepInput, TextureFacts};
 use crate::d3d12_sampler::{SamplerBinding, SamplerDesc, StaticSamplerPreset};
@@ -62,7 +63,7 @@ fn book_steps(input: &StepInput<'_>) -> Vec<CodeStep> {
         CodeStep {
             id: "load",
             title: input.text.load,
-            d3d12: load_listing(facts.demo, std::slice::from_ref(&facts.texture)),
+            d3d12: load_listing(facts.demo, &loaded(facts.demo, &facts.texture, &facts.materials)),
             wgpu: wgpu_texture(&facts.texture),
         },
         CodeStep {
@@ -108,28 +109,96 @@ fn book_steps(input: &StepInput<'_>) -> Vec<CodeStep> {
     ]
 }
 
-/// `LoadTextures`, loading `textures` (the book's loop for several).
-pub(super) fn load_listing(demo: Demo, textures: &[TextureFacts]) -> Listing {
+/// One texture LoadTextures loads and BuildDescriptorHeaps views: the
+/// texture on screen (its facts), or one of the book's the demo needs beside it.
+pub(super) struct Loaded<'a> {
+    /// The key in `mTextures` and the listing's variable: `woodCrateTex`.
+    pub key: String,
+    /// The file in `../../Textures/`, without `.dds`.
+    pub file: String,
+    /// The texture on screen, or `None` for a book texture loaded as the book does.
+    pub shown: Option<&'a TextureFacts>,
+    /// The book's texture this one takes the place of (for a texture on screen that is not the book's own).
+    pub replaces: Option<BookTexture>,
+}
+
+/// What `demo`'s LoadTextures loads for `shown` (the texture on screen) in
+/// heap order: the book's textures of `materials` (a lit scene's, in heap
+/// order), with `shown` in its slot under the book's key and file where it
+/// is the book's own texture, under its own name in the book's key's place
+/// otherwise; only `shown` where the scene has no materials (the sampler
+/// labs, the DDS viewer: the Crate's one texture).
+pub(super) fn loaded<'a>(demo: Demo, shown: &'a TextureFacts, materials: &[String]) -> Vec<Loaded<'a>> {
+    let own = |replaces: Option<BookTexture>| match stand_in_for(demo, &shown.name) {
+        Some(book) => {
+            Loaded { key: book.key.to_owned(), file: book.file.to_owned(), shown: Some(shown), replaces: None }
+        }
+        None => Loaded { key: variable(&shown.name), file: file_stem(&shown.name), shown: Some(shown), replaces },
+    };
+    if materials.is_empty() {
+        return vec![own(book_textures(demo).first().copied())];
+    }
+    materials
+        .iter()
+        .enumerate()
+        .map(|(slot, material)| {
+            let book = stand_in_for(demo, material);
+            if slot as u32 == shown.heap_index {
+                own(book)
+            } else {
+                match book {
+                    Some(book) => {
+                        Loaded { key: book.key.to_owned(), file: book.file.to_owned(), shown: None, replaces: None }
+                    }
+                    None => Loaded { key: variable(material), file: file_stem(material), shown: None, replaces: None },
+                }
+            }
+        })
+        .collect()
+}
+
+/// `LoadTextures` of `textures`, each under its key and from its file.
+pub(super) fn load_listing(demo: Demo, textures: &[Loaded<'_>]) -> Listing {
     let mut body = String::new();
-    for t in textures {
-        let var = variable(&t.name);
-        let (format, _) = code_format(&t.dxgi_format);
-        body.push_str(&indent_lines(&legacy_load_comment(t), "    "));
+    for (index, t) in textures.iter().enumerate() {
+        let var = &t.key;
+        if index > 0 {
+            body.push('\n');
+        }
+        match t.shown {
+            Some(shown) => {
+                let (format, _) = code_format(&shown.dxgi_format);
+                body.push_str(&indent_lines(&legacy_load_comment(shown), "    "));
+                if let Some(book) = t.replaces {
+                    let _ = writeln!(
+                        body,
+                        "    // The texture on screen, in the place of the book's {} ({}.dds): the texconv step makes {}.dds.",
+                        book.key, book.file, t.file
+                    );
+                }
+                let _ = writeln!(
+                    body,
+                    "    // On screen: DXGI_FORMAT_{format}, {w} x {h}{layers}, {m} mip level(s)",
+                    w = shown.width,
+                    h = shown.height,
+                    layers = layers_note(shown),
+                    m = shown.mip_levels,
+                );
+            }
+            None => {
+                let _ = writeln!(body, "    // As the book loads it: BuildDescriptorHeaps views it too.");
+            }
+        }
         let _ = write!(
             body,
-            "    // DXGI_FORMAT_{format}, {w} x {h}{layers}, {m} mip level(s)\n\
-             \x20   auto {var} = std::make_unique<Texture>();\n\
+            "    auto {var} = std::make_unique<Texture>();\n\
              \x20   {var}->Name = \"{var}\";\n\
-             \x20   {var}->Filename = L\"../../Textures/{stem}.dds\";\n\
+             \x20   {var}->Filename = L\"../../Textures/{file}.dds\";\n\
              \x20   ThrowIfFailed(DirectX::CreateDDSTextureFromFile12(md3dDevice.Get(),\n\
              \x20       mCommandList.Get(), {var}->Filename.c_str(),\n\
              \x20       {var}->Resource, {var}->UploadHeap));\n\
              \x20   mTextures[{var}->Name] = std::move({var});\n",
-            w = t.width,
-            h = t.height,
-            layers = layers_note(t),
-            m = t.mip_levels,
-            stem = file_stem(&t.name),
+            file = t.file,
         );
     }
     let code = format!(
@@ -152,39 +221,54 @@ fn layers_note(t: &TextureFacts) -> String {
     }
 }
 
-/// `BuildDescriptorHeaps`: the SRV heap, the SRV of the texture on screen, and a heap sampler where one is needed.
+/// `BuildDescriptorHeaps`: the SRV heap, an SRV of every texture in its
+/// slot (the texture on screen with its view, the others as the book makes
+/// them), and a heap sampler where one is needed.
 fn descriptor_heaps(demo: Demo, t: &TextureFacts, materials: &[String], desc: &SamplerDesc) -> Listing {
     let class = demo.class();
-    let var = variable(&t.name);
-    let (format, _) = code_format(&t.dxgi_format);
-    let heap_size = t.heap_size.max(t.heap_index + 1).max(1);
+    let textures = loaded(demo, t, materials);
+    let heap_size = t.heap_size.max(t.heap_index + 1).max(textures.len() as u32).max(1);
     let mut body = srv_heap_lines("one SRV per material's texture", heap_size);
-    if t.heap_index > 0 {
+    for l in &textures {
+        let _ = writeln!(body, "    auto {key} = mTextures[\"{key}\"]->Resource;", key = l.key);
+    }
+    body.push_str(
+        "\n    D3D12_SHADER_RESOURCE_VIEW_DESC srvDesc = {};\n\
+         \x20   srvDesc.Shader4ComponentMapping = D3D12_DEFAULT_SHADER_4_COMPONENT_MAPPING;\n",
+    );
+    let book_view = TextureFacts {
+        dimension: super::SrvDimension::Texture2D,
+        view: crate::srv_view::SrvView::default(),
+        ..t.clone()
+    };
+    // The slot each texture goes to: the one on screen at its heap index, the others in order.
+    let mut at = 0u32;
+    for (index, l) in textures.iter().enumerate() {
+        let slot = match l.shown {
+            Some(shown) => shown.heap_index,
+            None => index as u32,
+        };
+        if slot > at {
+            let _ =
+                writeln!(body, "\n    hDescriptor.Offset({}, mCbvSrvDescriptorSize); // heap slot {slot}", slot - at);
+            at = slot;
+        } else if index > 0 {
+            body.push('\n');
+        }
+        let lines = match l.shown {
+            Some(shown) => srv_lines(shown, &l.key, "    "),
+            // The book's own texture: the whole resource, as the book views it.
+            None => srv_lines(&book_view, &l.key, "    ")
+                .lines()
+                .map(|line| format!("{}\n", line.split(" // here").next().unwrap_or(line)))
+                .collect(),
+        };
+        body.push_str(&lines);
         let _ = writeln!(
             body,
-            "    hDescriptor.Offset({}, mCbvSrvDescriptorSize); // heap slot {}",
-            t.heap_index, t.heap_index
+            "    md3dDevice->CreateShaderResourceView({key}.Get(), &srvDesc, hDescriptor);",
+            key = l.key
         );
-    }
-    let _ = write!(
-        body,
-        "    auto {var} = mTextures[\"{var}\"]->Resource;\n\n\
-         \x20   D3D12_SHADER_RESOURCE_VIEW_DESC srvDesc = {{}};\n\
-         \x20   srvDesc.Shader4ComponentMapping = D3D12_DEFAULT_SHADER_4_COMPONENT_MAPPING;\n\
-         \x20   srvDesc.Format = DXGI_FORMAT_{format}; // {var}->GetDesc().Format\n\
-         {dimension}\
-         \x20   md3dDevice->CreateShaderResourceView({var}.Get(), &srvDesc, hDescriptor);\n",
-        dimension = srv_dimension_lines(t, "    "),
-    );
-    let others: Vec<String> = materials
-        .iter()
-        .enumerate()
-        .filter(|(i, _)| *i as u32 != t.heap_index)
-        .map(|(i, name)| format!("{name} at slot {i}"))
-        .collect();
-    if !others.is_empty() {
-        let _ =
-            writeln!(body, "    // The other materials' textures get their SRVs the same way: {}.", others.join(", "));
     }
     let heap = desc.binding() == SamplerBinding::Heap;
     if heap {
@@ -398,17 +482,23 @@ fn draw(demo: Demo, t: &TextureFacts, materials: &[String], desc: &SamplerDesc) 
 fn shader(demo: Demo, t: &TextureFacts, desc: &SamplerDesc) -> Listing {
     let mut declarations = format!("{}    gDiffuseMap : register(t0);\n", t.dimension.hlsl_type());
     let binding = desc.binding();
-    if matches!(binding, SamplerBinding::Book(_)) {
-        declarations
-            .push_str("// The book's Default.hlsl declares all six static samplers (s0-s5); the one on screen:\n");
+    match (demo, binding) {
+        (Demo::Crate, SamplerBinding::Book(preset)) if preset.register == 0 => declarations.push_str(
+            "// The Crate's Default.hlsl declares one sampler, gsamLinear at s0; the root signature's s0 is\n\
+             // pointWrap, so the book's crate is point-filtered:\n",
+        ),
+        (Demo::Crate, SamplerBinding::Book(_)) => declarations.push_str(
+            "// The Crate's Default.hlsl declares only gsamLinear (s0); the sampler on screen is added beside it:\n",
+        ),
+        (_, SamplerBinding::Book(_)) => declarations
+            .push_str("// The book's Default.hlsl declares all six static samplers (s0-s5); the one on screen:\n"),
+        _ => {}
     }
-    declarations.push_str(&sampler::hlsl_declaration(desc));
-    if demo == Demo::Crate && binding == SamplerBinding::Book(StaticSamplerPreset::all()[0]) {
-        declarations
-            .push_str("// (The Crate's Default.hlsl calls it gsamLinear, but s0 is pointWrap: the book's crate is point-filtered.)\n");
-    }
-    let sample =
-        indent_lines(&sampler::sample_lines("gDiffuseMap", t.dimension, t.shown_layer, desc, "gDiffuseAlbedo"), "    ");
+    declarations.push_str(&sampler::hlsl_declaration(demo, desc));
+    let sample = indent_lines(
+        &sampler::sample_lines(demo, "gDiffuseMap", t.dimension, t.shown_layer, desc, "gDiffuseAlbedo"),
+        "    ",
+    );
     let ps = format!(
         "\nfloat4 PS(VertexOut pin) : SV_Target\n\
          {{\n\
@@ -426,5 +516,6 @@ fn shader(demo: Demo, t: &TextureFacts, desc: &SamplerDesc) -> Listing {
          \x20   return litColor;\n\
          }}\n"
     );
-    Listing::new(Language::Hlsl, demo).part(Placement::File, format!("{declarations}{ps}"))
+    Listing::new(Language::Hlsl, demo)
+        .part(Placement::ShaderFile { file: "Default.hlsl" }, format!("{declarations}{ps}"))
 }

@@ -120,10 +120,20 @@ pub(super) fn legacy_load_comment(t: &TextureFacts) -> String {
     let Some(legacy) = legacy_format(&t.dxgi_format) else { return String::new() };
     let stem = file_stem(&t.name);
     match (legacy.loader, legacy.texconv) {
-        (Some(loader), _) => format!(
-            "// {stem}.dds holds D3DFMT_{file}, which has no DXGI name: CreateDDSTextureFromFile12 creates it as DXGI_FORMAT_{loader}.\n",
-            file = legacy.file
-        ),
+        (Some(loader), _) => {
+            let mut text = format!(
+                "// {stem}.dds holds D3DFMT_{file}, which has no DXGI name: CreateDDSTextureFromFile12 creates it as DXGI_FORMAT_{loader}.\n",
+                file = legacy.file
+            );
+            if let Some(reads) = luminance_reads(&legacy.file) {
+                let _ = writeln!(
+                    text,
+                    "// The shader then reads {reads}: the luminance in red. For grey, convert the file with\n\
+                     // texconv -xlum -f R8G8B8A8_UNORM, which expands it to (L, L, L, A)."
+                );
+            }
+            text
+        }
         (None, Some(texconv)) => format!(
             "// {stem}.dds holds D3DFMT_{file}, which has no DXGI name and CreateDDSTextureFromFile12 refuses\n\
              // (ERROR_NOT_SUPPORTED): convert it first (the texconv step: -f {texconv}) and load that file.\n",
@@ -137,20 +147,26 @@ pub(super) fn legacy_load_comment(t: &TextureFacts) -> String {
     }
 }
 
-/// The `D3D12_SHADER_RESOURCE_VIEW_DESC` lines after Format for `t`, each
-/// line after `indent`.
-pub(super) fn srv_dimension_lines(t: &TextureFacts, indent: &str) -> String {
+/// The `D3D12_SHADER_RESOURCE_VIEW_DESC` lines of `t`, the view of the
+/// resource `resource` (a variable of the listing): the format, the
+/// dimension, and the mip range, as the book writes them, from the
+/// resource's own description (`GetDesc()`, the live value in a comment)
+/// for a view of the whole resource; the state's numbers for a view of part
+/// of the chain. Each line after `indent`.
+pub(super) fn srv_lines(t: &TextureFacts, resource: &str, indent: &str) -> String {
     let m = t.dimension.union_member();
-    let mut text = format!("srvDesc.ViewDimension = {};\n", t.dimension.d3d12_name());
+    let (format, _) = code_format(&t.dxgi_format);
+    let mut text = format!("srvDesc.Format = {resource}->GetDesc().Format; // here DXGI_FORMAT_{format}\n");
+    let _ = writeln!(text, "srvDesc.ViewDimension = {};", t.dimension.d3d12_name());
     let view = &t.view;
     let _ = writeln!(text, "srvDesc.{m}.MostDetailedMip = {};", view.most_detailed_mip);
     if view.is_whole() {
-        let _ = writeln!(text, "srvDesc.{m}.MipLevels = {};", t.mip_levels);
+        let _ = writeln!(text, "srvDesc.{m}.MipLevels = {resource}->GetDesc().MipLevels; // here {}", t.mip_levels);
     } else {
         let levels = view.levels(t.mip_levels);
         let _ = writeln!(
             text,
-            "srvDesc.{m}.MipLevels = {}; // the shader sees levels {} to {} of {}",
+            "srvDesc.{m}.MipLevels = {}; // levels {} to {} of the {} the resource has",
             view.mip_levels,
             levels.start,
             levels.end - 1,
@@ -160,12 +176,15 @@ pub(super) fn srv_dimension_lines(t: &TextureFacts, indent: &str) -> String {
     match t.dimension {
         SrvDimension::Texture2DArray { array_size } => {
             let _ = writeln!(text, "srvDesc.{m}.FirstArraySlice = 0;");
-            let _ = writeln!(text, "srvDesc.{m}.ArraySize = {array_size};");
-            let _ = writeln!(text, "srvDesc.{m}.PlaneSlice = 0;");
+            let _ =
+                writeln!(text, "srvDesc.{m}.ArraySize = {resource}->GetDesc().DepthOrArraySize; // here {array_size}");
+            let _ =
+                writeln!(text, "srvDesc.{m}.PlaneSlice = 0; // the plane of a planar format; colour formats have one");
         }
         SrvDimension::TextureCubeArray { cubes } => {
             let _ = writeln!(text, "srvDesc.{m}.First2DArrayFace = 0;");
-            let _ = writeln!(text, "srvDesc.{m}.NumCubes = {cubes};");
+            let _ =
+                writeln!(text, "srvDesc.{m}.NumCubes = {resource}->GetDesc().DepthOrArraySize / 6; // here {cubes}");
         }
         _ => {}
     }
@@ -233,12 +252,14 @@ pub fn back_buffer_step(colour_space: ColourSpace, demo: Demo, text: &CodeText) 
     let (d3d12, wgpu) = match colour_space {
         ColourSpace::Book => (
             Listing::new(Language::Cpp, demo).part(
-                Placement::Member { class: "D3DApp" },
+                Placement::In { class: demo.class(), function: "BuildPSOs" },
                 lines(&[
-                    "// D3DApp.h: one format for the swap chain's buffers (CreateSwapChain) and for every",
-                    "// PSO's render target (BuildPSOs: RTVFormats[0] = mBackBufferFormat), without _SRGB:",
-                    "// the pixel shader's result is the stored byte, so lighting runs on the texels' stored values.",
-                    "DXGI_FORMAT mBackBufferFormat = DXGI_FORMAT_R8G8B8A8_UNORM;",
+                    "// D3DApp.h already has the member DXGI_FORMAT mBackBufferFormat = DXGI_FORMAT_R8G8B8A8_UNORM:",
+                    "// one format for the swap chain's buffers (CreateSwapChain) and every PSO's render target,",
+                    "// without _SRGB, so the pixel shader's result is the stored byte and lighting runs on the",
+                    "// texels' stored values. BuildPSOs gives it to the opaque PSO's one render target:",
+                    "opaquePsoDesc.NumRenderTargets = 1;",
+                    "opaquePsoDesc.RTVFormats[0] = mBackBufferFormat;",
                 ]),
             ),
             lines(&[
@@ -289,16 +310,62 @@ fn encode_name(dxgi: &str) -> &'static str {
     }
 }
 
+/// The images a cube map, an array or a volume is assembled from, in
+/// texassemble's order (six faces +X, -X, +Y, -Y, +Z, -Z per cube), and the
+/// texassemble command that takes them; `None` for a 1D or 2D texture.
+pub fn assembled_from(dimension: SrvDimension) -> Option<(&'static str, Vec<String>)> {
+    let faces = |cubes: u32| -> Vec<String> {
+        (0..cubes)
+            .flat_map(|cube| {
+                let n = if cubes > 1 { cube.to_string() } else { String::new() };
+                ["posx", "negx", "posy", "negy", "posz", "negz"].map(|face| format!("{face}{n}.png"))
+            })
+            .collect()
+    };
+    let numbered = |what: &str, count: u32| (0..count).map(|i| format!("{what}{i}.png")).collect::<Vec<_>>();
+    match dimension {
+        SrvDimension::TextureCube => Some(("cube", faces(1))),
+        SrvDimension::TextureCubeArray { cubes } => Some(("cubearray", faces(cubes))),
+        SrvDimension::Texture2DArray { array_size } => Some(("array", numbered("layer", array_size))),
+        SrvDimension::Texture3D { depth } => Some(("volume", numbered("slice", depth))),
+        SrvDimension::Texture1D | SrvDimension::Texture2D => None,
+    }
+}
+
+/// What a shader reads from a legacy luminance file loaded without
+/// expanding it (L8 as R8_UNORM, A8L8 as R8G8_UNORM, L16 as R16_UNORM):
+/// the luminance in red, the alpha in green. `None` for other formats.
+pub(super) fn luminance_reads(file: &str) -> Option<&'static str> {
+    match file {
+        "L8" | "L16" => Some("(L, 0, 0, 1)"),
+        "A8L8" | "L8A8" => Some("(L, A, 0, 1)"),
+        _ => None,
+    }
+}
+
 /// How `t`'s file is made: texconv from a PNG (texassemble first for cube
 /// maps, arrays and volumes), or the conversion of a legacy file; each flag
-/// passed is explained on a `rem` line, and only those.
-pub(super) fn texconv_step(t: &TextureFacts, text: &CodeText) -> CodeStep {
+/// passed is explained on a `rem` line, and only those. The file texconv
+/// writes is `Textures\<stem>.dds`, the one the load step loads: `-o` is a
+/// folder and the output keeps the input's name.
+pub(super) fn texconv_step(t: &TextureFacts, demo: Demo, text: &CodeText) -> CodeStep {
     let (format, legacy) = code_format(&t.dxgi_format);
     let full = crate::mip::full_mip_count(t.width, t.height);
     let mips = if t.mip_levels == full { "0".to_owned() } else { t.mip_levels.to_string() };
     let srgb = format.ends_with("_SRGB");
-    let stem = file_stem(&t.name);
+    // The scene's stand-in for a book texture is written under the book's file name, which LoadTextures loads.
+    let book = super::book_files::stand_in_for(demo, &t.name);
+    let stem = book.map_or_else(|| file_stem(&t.name), |b| b.file.to_owned());
     let mut lines = String::new();
+    if let Some(book) = book {
+        let _ = writeln!(
+            lines,
+            "rem The book ships Textures\\{stem}.dds; this writes the texture on screen under its name\n\
+             rem (keep a copy of the book's file), so the book's LoadTextures ({}) loads it.",
+            book.key
+        );
+    }
+    let assembled = if legacy.is_none() { assembled_from(t.dimension) } else { None };
     let input = if let Some(legacy) = &legacy {
         let _ = writeln!(
             lines,
@@ -306,31 +373,17 @@ pub(super) fn texconv_step(t: &TextureFacts, text: &CodeText) -> CodeStep {
             legacy.file
         );
         format!("{stem}.dds")
+    } else if let Some((kind, files)) = &assembled {
+        // texassemble writes the file -o names; texconv then writes Textures\<that name>.
+        let _ = writeln!(lines, "texassemble {kind} -w {} -h {} -o {stem}.dds {}", t.width, t.height, files.join(" "));
+        let _ = writeln!(
+            lines,
+            "rem texassemble {kind}: one DDS file of the {} images, in this order (-o: the file it writes);",
+            files.len()
+        );
+        format!("{stem}.dds")
     } else {
-        let assemble = match t.dimension {
-            SrvDimension::TextureCube => {
-                Some(("cube", "posx.png negx.png posy.png negy.png posz.png negz.png".to_owned()))
-            }
-            SrvDimension::TextureCubeArray { cubes } => Some((
-                "cubearray",
-                format!("(6 x {cubes} faces: posx0.png negx0.png ... negz{}.png)", cubes.saturating_sub(1)),
-            )),
-            SrvDimension::Texture2DArray { array_size } => {
-                Some(("array", (0..array_size.min(4)).map(|i| format!("layer{i}.png")).collect::<Vec<_>>().join(" ")))
-            }
-            SrvDimension::Texture3D { depth } => {
-                Some(("volume", (0..depth.min(4)).map(|i| format!("slice{i}.png")).collect::<Vec<_>>().join(" ")))
-            }
-            SrvDimension::Texture1D | SrvDimension::Texture2D => None,
-        };
-        match assemble {
-            Some((kind, files)) => {
-                let _ = writeln!(lines, "texassemble {kind} -o {stem}_rgba.dds {files}");
-                let _ = writeln!(lines, "rem texassemble {kind}: one DDS file from the {kind}'s images, in order.");
-                format!("{stem}_rgba.dds")
-            }
-            None => format!("{stem}.png"),
-        }
+        format!("{stem}.png")
     };
     let resize = legacy.is_none() && matches!(t.dimension, SrvDimension::Texture2D);
     let size = if resize { format!(" -w {} -h {}", t.width, t.height) } else { String::new() };
@@ -342,19 +395,47 @@ pub(super) fn texconv_step(t: &TextureFacts, text: &CodeText) -> CodeStep {
     let levels = if mips == "0" { "the full mip chain".to_owned() } else { format!("{mips} mip level(s)") };
     let _ = writeln!(lines, "rem -f {format}: the DXGI format written; -m {mips}: {levels};");
     if srgb {
-        let _ = writeln!(lines, "rem -srgb: the input and the output are sRGB (the _SRGB format stores sRGB bytes);");
+        let _ = writeln!(
+            lines,
+            "rem -srgb: -srgbi and -srgbo, the input and the output are sRGB (the _SRGB format stores sRGB bytes);"
+        );
     }
     if resize {
         let _ = writeln!(lines, "rem -w {} -h {}: the size in texels;", t.width, t.height);
     }
-    let _ =
-        writeln!(lines, "rem -o Textures: the folder the .dds file goes to (../../Textures in the book's projects).");
-    let wgpu = format!(
-        "texel dds encode {stem}.png --format {enc}{srgb_flag}{mips_flag} --out {stem}.dds\n",
-        enc = encode_name(&format),
-        srgb_flag = if srgb { " --srgb" } else { "" },
-        mips_flag = if t.mip_levels > 1 { " --mips" } else { "" },
+    if let Some(reads) = legacy.as_ref().and_then(|l| luminance_reads(&l.file)) {
+        let _ = writeln!(
+            lines,
+            "rem As {format} the shader reads {reads}; texconv -xlum -f R8G8B8A8_UNORM would expand the\n\
+             rem luminance to grey instead (the view's format then R8G8B8A8_UNORM too);"
+        );
+    }
+    let _ = writeln!(
+        lines,
+        "rem -o Textures: the folder it writes to (../../Textures in the book's projects), under the input's\n\
+         rem name: Textures\\{stem}.dds, the file LoadTextures loads."
     );
+    let inputs = match &assembled {
+        Some((_, files)) => files.join(" "),
+        None => format!("{stem}.png"),
+    };
+    let wgpu = match t.dimension {
+        SrvDimension::Texture3D { .. } => {
+            "# texel dds encode makes 2D textures, arrays and cube maps; a volume comes from the DDS viewer's samples or texconv.\n"
+                .to_owned()
+        }
+        dimension => format!(
+            "texel dds encode {inputs} --format {enc}{srgb_flag}{mips_flag}{cube_flag} --out {stem}.dds\n",
+            enc = encode_name(&format),
+            srgb_flag = if srgb { " --srgb" } else { "" },
+            mips_flag = if t.mip_levels > 1 { " --mips" } else { "" },
+            cube_flag = if matches!(dimension, SrvDimension::TextureCube | SrvDimension::TextureCubeArray { .. }) {
+                " --cube"
+            } else {
+                ""
+            },
+        ),
+    };
     CodeStep {
         id: "texconv",
         title: text.texconv,

@@ -36,6 +36,8 @@ vout.TexC = mul(texC, gMatTransform).xy;\n";
         Listing::new(Language::Cpp, Demo::Crate)
             .part(Placement::File, cpp)
             .part(Placement::In { class: Demo::Crate.class(), function: "BuildShadersAndInputLayout" }, layout),
-        Listing::new(Language::Hlsl, Demo::Crate).part(Placement::File, hlsl).part(Placement::VertexShader, vs),
+        Listing::new(Language::Hlsl, Demo::Crate)
+            .part(Placement::ShaderFile { file: "Default.hlsl" }, hlsl)
+            .part(Placement::VertexShader, vs),
     )
 }

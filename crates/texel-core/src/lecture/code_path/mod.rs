@@ -18,6 +18,7 @@
 //! - `common`: names, formats (legacy ones too), the SRV dimension's C++,
 //!   the back buffer and texconv steps.
 
+mod book_files;
 mod chapter9;
 pub mod check;
 mod common;
@@ -33,7 +34,8 @@ use crate::state::ColourSpace;
 use crate::words::code_text::CodeText;
 use std::fmt::Write as _;
 
-pub use common::{LegacyFormat, back_buffer_step, code_format, legacy_format, variable};
+pub use book_files::{BookTexture, book_textures, stand_in_for};
+pub use common::{LegacyFormat, assembled_from, back_buffer_step, code_format, legacy_format, variable};
 pub use input_layout::{TEXC_OFFSET, VERTEX_SIZE, texcoord_input_layout};
 pub use render_target::OFFSCREEN_SLOT;
 
@@ -249,6 +251,10 @@ pub enum Placement {
     Member { class: &'static str },
     /// Statements inside a member function (C++): `CrateApp::Draw`.
     In { class: &'static str, function: &'static str },
+    /// Whole HLSL declarations and functions in one of the demo's shader
+    /// files (`Default.hlsl`, or NormalMap's `Common.hlsl`), each in place of
+    /// the book's item of the same name there; a new name is added beside them.
+    ShaderFile { file: &'static str },
     /// Statements inside the pixel shader `PS` (HLSL).
     PixelShader,
     /// Statements inside the vertex shader `VS` (HLSL).
@@ -300,6 +306,12 @@ impl Listing {
                 }
                 Placement::In { class, function } => {
                     let _ = writeln!(text, "{comment} In {class}::{function}:");
+                }
+                Placement::ShaderFile { file } => {
+                    let _ = writeln!(
+                        text,
+                        "{comment} In Shaders/{file}, each in place of the book's item of the same name:"
+                    );
                 }
                 Placement::PixelShader => {
                     let _ = writeln!(text, "{comment} In the pixel shader (PS):");
@@ -355,7 +367,7 @@ pub fn code_path(
         steps.insert(at, back_buffer_step(colour_space, facts.demo, text));
     }
     // With render to texture the texture drawn into is no file: texconv makes the one the first pass samples.
-    steps.push(common::texconv_step(facts.first_pass.as_ref().unwrap_or(&facts.texture), text));
+    steps.push(common::texconv_step(facts.first_pass.as_ref().unwrap_or(&facts.texture), facts.demo, text));
     steps
 }
 

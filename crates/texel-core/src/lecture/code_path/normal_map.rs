@@ -5,11 +5,12 @@
 //! the material's index (0) and cbPass b1 (1): five root parameters. Each
 //! material names its diffuse and normal map by heap index.
 
-use super::chapter9::{draw_head, load_listing, root_signature_listing, sampler_table_binding, srv_heap_lines};
-use super::common::{code_format, srv_dimension_lines, variable, wgpu_texture};
+use super::book_files::{book_textures, stand_in_for};
+use super::chapter9::{Loaded, draw_head, load_listing, root_signature_listing, sampler_table_binding, srv_heap_lines};
+use super::common::{code_format, srv_lines, variable, wgpu_texture};
 use super::sampler::{self, SAMPLER_HEAP_MEMBER};
 use super::{CodeStep, Demo, Language, Listing, NormalMapFacts, Placement, StepInput};
-use crate::d3d12_sampler::{SamplerBinding, StaticSamplerPreset};
+use crate::d3d12_sampler::SamplerBinding;
 use std::fmt::Write as _;
 
 const CLASS: &str = "NormalMapApp";
@@ -17,19 +18,18 @@ const CLASS: &str = "NormalMapApp";
 pub const SAMPLER_TABLE_PARAMETER: u32 = 5;
 
 pub(super) fn steps(input: &StepInput<'_>, nm: &NormalMapFacts) -> Vec<CodeStep> {
-    let mut all = nm.textures.clone();
-    all.push(nm.sky.clone());
+    let layout = BookLayout::of(nm);
     vec![
         CodeStep {
             id: "load",
             title: input.text.load,
-            d3d12: load_listing(Demo::NormalMap, &all),
+            d3d12: load_listing(Demo::NormalMap, &layout.loaded()),
             wgpu: wgpu_texture(&input.facts.texture),
         },
         CodeStep {
             id: "srv",
             title: input.text.srv,
-            d3d12: descriptor_heaps(nm, input),
+            d3d12: descriptor_heaps(&layout, input),
             wgpu: "// WebGPU has no descriptor heaps or texture tables: each material's bind group holds its\n\
                    // diffuse and normal map views, and group 3 the sky's cube view.\n"
                 .to_owned(),
@@ -37,13 +37,13 @@ pub(super) fn steps(input: &StepInput<'_>, nm: &NormalMapFacts) -> Vec<CodeStep>
         CodeStep {
             id: "materials",
             title: input.text.materials,
-            d3d12: materials(nm),
+            d3d12: materials(nm, &layout),
             wgpu: "// Each material's bind group takes its own two texture views; no indices are needed.\n".to_owned(),
         },
         CodeStep {
             id: "root-signature",
             title: input.text.root_signature,
-            d3d12: root_signature(nm, input),
+            d3d12: root_signature(input),
             wgpu: "// Group 0: pass constants, group 1: object + material constants, group 2: the material's\n\
                    // diffuse map, sampler and normal map, group 3: the sky's cube map.\n"
                 .to_owned(),
@@ -68,29 +68,127 @@ pub(super) fn steps(input: &StepInput<'_>, nm: &NormalMapFacts) -> Vec<CodeStep>
     ]
 }
 
-fn descriptor_heaps(nm: &NormalMapFacts, input: &StepInput<'_>) -> Listing {
-    let n = nm.textures.len();
-    let heap_size = n + 1;
+/// The number of descriptors in the book's SRV heap and its gTextureMaps
+/// table (`Texture2D gTextureMaps[10]`, `texTable1.Init(SRV, 10, 1, 0)`):
+/// six 2D maps, the sky's cube map at slot 6, three slots free.
+pub const TEXTURE_MAPS: u32 = 10;
+/// The sky's cube map's slot (`mSkyTexHeapIndex`), after the book's six 2D maps.
+const SKY_SLOT: u32 = 6;
+/// The book's materials: name, MatCBIndex, diffuse and normal map slots.
+/// The book gives the sky MatCBIndex 4, one past the end of its material
+/// buffer of mMaterials.size() = 4 elements; here it takes 1, which the book
+/// leaves unused (its 6 and 7 are the cube map and a free slot).
+const BOOK_MATERIALS: [(&str, u32, u32, u32); 4] =
+    [("bricks0", 0, 0, 1), ("tile0", 2, 2, 3), ("mirror0", 3, 4, 5), ("sky", 1, 6, 7)];
+
+/// The scene's textures in the book's NormalMap layout: each in the slot of
+/// the book's texture it stands in for (an opened file in the slot of the
+/// map it replaces), others in the free slots after the sky; the book's
+/// textures the scene does not show loaded as the book loads them.
+struct BookLayout<'a> {
+    /// Slot 0 ..: the texture (a book one where `None` facts).
+    slots: Vec<Loaded<'a>>,
+    /// Each scene material's diffuse and normal map slots.
+    materials: Vec<(String, u32, u32)>,
+}
+
+impl<'a> BookLayout<'a> {
+    fn of(nm: &'a NormalMapFacts) -> Self {
+        let book = book_textures(Demo::NormalMap);
+        let mut slots: Vec<Loaded<'a>> = book
+            .iter()
+            .map(|b| Loaded { key: b.key.to_owned(), file: b.file.to_owned(), shown: None, replaces: None })
+            .collect();
+        slots[SKY_SLOT as usize].shown = Some(&nm.sky);
+        if let Some(b) = stand_in_for(Demo::NormalMap, &nm.sky.name).filter(|b| b.key == book[SKY_SLOT as usize].key) {
+            slots[SKY_SLOT as usize].file = b.file.to_owned();
+        } else {
+            slots[SKY_SLOT as usize].key = variable(&nm.sky.name);
+            slots[SKY_SLOT as usize].file = super::common::file_stem(&nm.sky.name);
+            slots[SKY_SLOT as usize].replaces = Some(book[SKY_SLOT as usize]);
+        }
+        let mut placed: Vec<(usize, u32)> = Vec::new(); // (facts texture index, slot)
+        let mut place = |slots: &mut Vec<Loaded<'a>>, index: u32, book_slot: Option<u32>| -> u32 {
+            let index = index as usize;
+            if let Some((_, slot)) = placed.iter().find(|(i, _)| *i == index) {
+                return *slot;
+            }
+            let Some(t) = nm.textures.get(index) else { return 0 };
+            let slot = match stand_in_for(Demo::NormalMap, &t.name)
+                .and_then(|b| book.iter().position(|x| x.key == b.key))
+                .map(|s| s as u32)
+                .filter(|s| *s != SKY_SLOT && slots[*s as usize].shown.is_none())
+            {
+                Some(own) => {
+                    slots[own as usize].shown = Some(t);
+                    own
+                }
+                None => match book_slot.filter(|s| slots[*s as usize].shown.is_none()) {
+                    Some(s) => {
+                        slots[s as usize] = Loaded {
+                            key: variable(&t.name),
+                            file: super::common::file_stem(&t.name),
+                            shown: Some(t),
+                            replaces: Some(book[s as usize]),
+                        };
+                        s
+                    }
+                    None => {
+                        slots.push(Loaded {
+                            key: variable(&t.name),
+                            file: super::common::file_stem(&t.name),
+                            shown: Some(t),
+                            replaces: None,
+                        });
+                        slots.len() as u32 - 1
+                    }
+                },
+            };
+            placed.push((index, slot));
+            slot
+        };
+        let mut materials = Vec::new();
+        for m in &nm.materials {
+            let book_material = BOOK_MATERIALS.iter().find(|(name, ..)| *name == m.name);
+            let diffuse = place(&mut slots, m.diffuse, book_material.map(|b| b.2));
+            let normal = place(&mut slots, m.normal, book_material.map(|b| b.3));
+            materials.push((m.name.clone(), diffuse, normal));
+        }
+        BookLayout { slots, materials }
+    }
+
+    /// What LoadTextures loads, slot by slot.
+    fn loaded(&self) -> Vec<Loaded<'a>> {
+        self.slots
+            .iter()
+            .map(|l| Loaded { key: l.key.clone(), file: l.file.clone(), shown: l.shown, replaces: l.replaces })
+            .collect()
+    }
+}
+
+fn descriptor_heaps(layout: &BookLayout<'_>, input: &StepInput<'_>) -> Listing {
     let mut body = srv_heap_lines(
-        &format!("the {n} 2D maps, then the sky's cube map (the book makes room for 10)"),
-        heap_size as u32,
+        "the book's six 2D maps (slots 0-5), the sky's cube map (6), three slots free; the root\n\
+         \x20   // signature's gTextureMaps table covers all 10",
+        TEXTURE_MAPS,
     );
     body.push_str("\n    std::vector<Microsoft::WRL::ComPtr<ID3D12Resource>> tex2DList =\n    {\n");
-    for (i, t) in nm.textures.iter().enumerate() {
-        let comma = if i + 1 < n { "," } else { "" };
-        let (format, _) = code_format(&t.dxgi_format);
-        let _ = writeln!(
-            body,
-            "        mTextures[\"{}\"]->Resource{comma} // slot {i}: DXGI_FORMAT_{format}, {} mips",
-            variable(&t.name),
-            t.mip_levels
-        );
+    for (i, l) in layout.slots.iter().take(SKY_SLOT as usize).enumerate() {
+        let comma = if i + 1 < SKY_SLOT as usize { "," } else { "" };
+        let here = match l.shown {
+            Some(t) => {
+                format!(" // slot {i}, on screen: DXGI_FORMAT_{}, {} mips", code_format(&t.dxgi_format).0, t.mip_levels)
+            }
+            None => format!(" // slot {i}"),
+        };
+        let _ = writeln!(body, "        mTextures[\"{}\"]->Resource{comma}{here}", l.key);
     }
-    let sky = variable(&nm.sky.name);
+    let sky = &layout.slots[SKY_SLOT as usize];
+    let sky_facts = sky.shown.map(|t| srv_lines(t, &sky.key, "    ")).unwrap_or_default();
     let _ = write!(
         body,
         "    }};\n\
-         \x20   auto {sky} = mTextures[\"{sky}\"]->Resource;\n\n\
+         \x20   auto {key} = mTextures[\"{key}\"]->Resource;\n\n\
          \x20   D3D12_SHADER_RESOURCE_VIEW_DESC srvDesc = {{}};\n\
          \x20   srvDesc.Shader4ComponentMapping = D3D12_DEFAULT_SHADER_4_COMPONENT_MAPPING;\n\
          \x20   srvDesc.ViewDimension = D3D12_SRV_DIMENSION_TEXTURE2D;\n\
@@ -103,14 +201,26 @@ fn descriptor_heaps(nm: &NormalMapFacts, input: &StepInput<'_>) -> Listing {
          \x20       md3dDevice->CreateShaderResourceView(tex2DList[i].Get(), &srvDesc, hDescriptor);\n\
          \x20       hDescriptor.Offset(1, mCbvSrvDescriptorSize); // the next slot\n\
          \x20   }}\n\n\
-         \x20   // The sky at slot {n}: a cube view, which samples with a direction.\n\
-         \x20   srvDesc.Format = DXGI_FORMAT_{sky_format};\n\
-         {sky_lines}\
-         \x20   md3dDevice->CreateShaderResourceView({sky}.Get(), &srvDesc, hDescriptor);\n\
+         \x20   // The sky at slot {SKY_SLOT}: a cube view, which samples with a direction.\n\
+         {sky_facts}\
+         \x20   md3dDevice->CreateShaderResourceView({key}.Get(), &srvDesc, hDescriptor);\n\
          \x20   mSkyTexHeapIndex = (UINT)tex2DList.size();\n",
-        sky_format = code_format(&nm.sky.dxgi_format).0,
-        sky_lines = srv_dimension_lines(&nm.sky, "    "),
+        key = sky.key,
     );
+    for (slot, extra) in layout.slots.iter().enumerate().skip(SKY_SLOT as usize + 1) {
+        let Some(t) = extra.shown else { continue };
+        let _ = write!(
+            body,
+            "\n    // Slot {slot}, free in the book's heap: the scene's {name}.\n\
+             \x20   auto {key} = mTextures[\"{key}\"]->Resource;\n\
+             \x20   hDescriptor.Offset(1, mCbvSrvDescriptorSize);\n\
+             {lines}\
+             \x20   md3dDevice->CreateShaderResourceView({key}.Get(), &srvDesc, hDescriptor);\n",
+            name = extra.file,
+            key = extra.key,
+            lines = srv_lines(t, &extra.key, "    "),
+        );
+    }
     let heap = input.sampler.binding() == SamplerBinding::Heap;
     if heap {
         body.push('\n');
@@ -124,25 +234,49 @@ fn descriptor_heaps(nm: &NormalMapFacts, input: &StepInput<'_>) -> Listing {
     listing.part(Placement::File, format!("void {CLASS}::BuildDescriptorHeaps()\n{{\n{body}}}\n"))
 }
 
-/// `BuildMaterials`' lines for the material on screen: its heap indices.
-fn materials(nm: &NormalMapFacts) -> Listing {
+/// `BuildMaterials`' lines that give each material its heap slots: the
+/// book's four keep their MatCBIndex (the sky's too: its item needs it), a
+/// material of the scene's own is made beside them.
+fn materials(nm: &NormalMapFacts, layout: &BookLayout<'_>) -> Listing {
     let mut code = String::from(
-        "// Each material names its maps by their slot in the SRV heap (the shader's gTextureMaps index).\n",
+        "// Each material names its maps by their slot in the SRV heap (the shader's gTextureMaps index);\n\
+         // DiffuseAlbedo, FresnelR0 and Roughness stay as the book sets them.\n",
     );
-    for (index, m) in nm.materials.iter().enumerate() {
+    let mut free_cb = BOOK_MATERIALS.len() as u32; // after the book's four
+    for (name, cb, d, n) in BOOK_MATERIALS {
+        let shown = layout.materials.iter().position(|(m, ..)| m == name);
+        let (d, n) = shown.map_or((d, n), |i| (layout.materials[i].1, layout.materials[i].2));
+        let mark = match shown {
+            Some(i) if i == nm.shown => " // <- on screen",
+            Some(_) => "",
+            None if name == "sky" => {
+                " // the book's 4 is one past its material buffer of mMaterials.size() = 4; 1 is free"
+            }
+            None => " // as the book: the scene does not show it",
+        };
+        let _ = write!(
+            code,
+            "{name}->MatCBIndex = {cb};{mark}\n\
+             {name}->DiffuseSrvHeapIndex = {d};\n\
+             {name}->NormalSrvHeapIndex = {n};\n",
+        );
+    }
+    for (index, (name, d, n)) in layout.materials.iter().enumerate() {
+        if BOOK_MATERIALS.iter().any(|(b, ..)| b == name) {
+            continue;
+        }
         let shown = if index == nm.shown { " // <- on screen" } else { "" };
         let _ = write!(
             code,
-            "auto {name} = std::make_unique<Material>();{shown}\n\
+            "// The scene's own material, beside the book's (point a render item's Mat at it):\n\
+             auto {name} = std::make_unique<Material>();{shown}\n\
              {name}->Name = \"{name}\";\n\
-             {name}->MatCBIndex = {index};\n\
+             {name}->MatCBIndex = {free_cb};\n\
              {name}->DiffuseSrvHeapIndex = {d};\n\
              {name}->NormalSrvHeapIndex = {n};\n\
              mMaterials[\"{name}\"] = std::move({name});\n",
-            name = m.name,
-            d = m.diffuse,
-            n = m.normal,
         );
+        free_cb += 1;
     }
     code.push_str(
         "// UpdateMaterialBuffer copies DiffuseSrvHeapIndex and NormalSrvHeapIndex into the structured buffer's\n\
@@ -151,8 +285,8 @@ fn materials(nm: &NormalMapFacts) -> Listing {
     Listing::new(Language::Cpp, Demo::NormalMap).part(Placement::In { class: CLASS, function: "BuildMaterials" }, code)
 }
 
-fn root_signature(nm: &NormalMapFacts, input: &StepInput<'_>) -> Listing {
-    let n = nm.textures.len();
+fn root_signature(input: &StepInput<'_>) -> Listing {
+    let n = TEXTURE_MAPS;
     let ranges = format!(
         "    CD3DX12_DESCRIPTOR_RANGE texTable0;\n\
          \x20   texTable0.Init(D3D12_DESCRIPTOR_RANGE_TYPE_SRV, 1, 0, 0); // the cube map at t0\n\
@@ -235,22 +369,20 @@ pub fn normal_sample_to_world_space(options: &super::NormalMapShader) -> String 
     text
 }
 
-/// The normal-map panel's HLSL: the vertex input with TangentU, the normal
-/// map's decoding and the pixel shader's lines that bump the normal.
+/// The normal-map panel's HLSL: the vertex input with TangentU (Default.hlsl),
+/// the normal map's decoding (Common.hlsl's `NormalSampleToWorldSpace`) and the
+/// pixel shader's lines that bump the normal.
 pub fn lecture_listing(options: &super::NormalMapShader) -> Listing {
-    let declarations = format!(
-        "// The NormalMap demo's Default.hlsl (with Common.hlsl):\n\
-         struct VertexIn\n\
-         {{\n\
+    let vertex_in = "struct VertexIn\n\
+         {\n\
          \x20   float3 PosL     : POSITION;\n\
          \x20   float3 NormalL  : NORMAL;\n\
          \x20   float2 TexC     : TEXCOORD;\n\
          \x20   float3 TangentU : TANGENT;\n\
-         }};\n\n\
-         // The book's array of 10 texture maps (the SRV step says how many this scene uses).\n\
-         Texture2D gTextureMaps[10] : register(t1);\n\
-         SamplerState gsamAnisotropicWrap : register(s4);\n\
-         {}",
+         };\n";
+    let common = format!(
+        "// Common.hlsl also declares Texture2D gTextureMaps[{TEXTURE_MAPS}] : register(t1) and the six samplers\n\
+         // (gsamAnisotropicWrap at s4); the SRV step says which slots this scene fills.\n{}",
         normal_sample_to_world_space(options)
     );
     let bumped = if options.enabled {
@@ -269,43 +401,25 @@ pub fn lecture_listing(options: &super::NormalMapShader) -> Listing {
          const float shininess = (1.0f - matData.Roughness) * normalMapSample.a;\n"
     );
     Listing::new(Language::Hlsl, Demo::NormalMap)
-        .part(Placement::File, declarations)
+        .part(Placement::ShaderFile { file: "Common.hlsl" }, common)
+        .part(Placement::ShaderFile { file: "Default.hlsl" }, vertex_in)
         .part(Placement::PixelShader, lines)
 }
 
-/// The NormalMap demo's Default.hlsl (with Common.hlsl's declarations): the
-/// texture maps, the sampler, `NormalSampleToWorldSpace` and the pixel shader,
-/// with the options on screen.
-pub fn shader_text(n: usize, desc: &crate::d3d12_sampler::SamplerDesc, options: &super::NormalMapShader) -> String {
+/// The NormalMap demo's shaders for the options on screen, split as the
+/// book splits them: in Common.hlsl `NormalSampleToWorldSpace` (and a
+/// sampler that is none of the six Common.hlsl declares), in Default.hlsl
+/// the pixel shader. Common.hlsl's MaterialData, gCubeMap,
+/// `gTextureMaps[10]`, gMaterialData and six samplers stay as they are.
+pub fn shader_listing(desc: &crate::d3d12_sampler::SamplerDesc, options: &super::NormalMapShader) -> Listing {
     let binding = desc.binding();
-    let name = sampler::hlsl_name(binding);
-    let linear_wrap = StaticSamplerPreset::all()[2];
-    let mut text = format!(
-        "struct MaterialData\n\
-         {{\n\
-         \x20   float4   DiffuseAlbedo;\n\
-         \x20   float3   FresnelR0;\n\
-         \x20   float    Roughness;\n\
-         \x20   float4x4 MatTransform;\n\
-         \x20   uint     DiffuseMapIndex;\n\
-         \x20   uint     NormalMapIndex;\n\
-         \x20   uint     MatPad1;\n\
-         \x20   uint     MatPad2;\n\
-         }};\n\n\
-         TextureCube gCubeMap : register(t0);\n\
-         // An array of {n} textures (shader model 5.1): unlike a Texture2DArray, each may have its own size and format.\n\
-         Texture2D gTextureMaps[{n}] : register(t1);\n\
-         StructuredBuffer<MaterialData> gMaterialData : register(t0, space1);\n\n"
-    );
-    text.push_str(&sampler::hlsl_declaration(desc));
-    if binding != SamplerBinding::Book(linear_wrap) {
-        text.push_str("SamplerState gsamLinearWrap : register(s2); // the sky's reflection\n");
+    let name = sampler::hlsl_name(Demo::NormalMap, binding);
+    let mut common = String::new();
+    if !matches!(binding, SamplerBinding::Book(_)) {
+        // Common.hlsl declares the book's six; a seventh or a heap sampler is new beside them.
+        common.push_str(&sampler::hlsl_declaration(Demo::NormalMap, desc));
     }
-    let anisotropic_wrap = StaticSamplerPreset::all()[4];
-    if desc.compares().is_some() && binding != SamplerBinding::Book(anisotropic_wrap) {
-        text.push_str("SamplerState gsamAnisotropicWrap : register(s4); // the normal map's\n");
-    }
-    text.push_str(&normal_sample_to_world_space(options));
+    common.push_str(normal_sample_to_world_space(options).trim_start_matches('\n'));
     let bumped = if options.enabled {
         "    float3 bumpedNormalW = NormalSampleToWorldSpace(normalMapSample.rgb, pin.NormalW, pin.TangentW);\n"
     } else {
@@ -334,9 +448,8 @@ pub fn shader_text(n: usize, desc: &crate::d3d12_sampler::SamplerDesc, options: 
     } else {
         format!("    float4 normalMapSample = gTextureMaps[normalMapIndex].Sample({name}, pin.TexC);\n")
     };
-    let _ = write!(
-        text,
-        "\nfloat4 PS(VertexOut pin) : SV_Target\n\
+    let ps = format!(
+        "float4 PS(VertexOut pin) : SV_Target\n\
          {{\n\
          \x20   MaterialData matData = gMaterialData[gMaterialIndex];\n\
          \x20   float4 diffuseAlbedo = matData.DiffuseAlbedo;\n\
@@ -361,12 +474,13 @@ pub fn shader_text(n: usize, desc: &crate::d3d12_sampler::SamplerDesc, options: 
          \x20   return litColor;\n\
          }}\n"
     );
-    text
+    Listing::new(Language::Hlsl, Demo::NormalMap)
+        .part(Placement::ShaderFile { file: "Common.hlsl" }, common)
+        .part(Placement::ShaderFile { file: "Default.hlsl" }, ps)
 }
 
 fn shader(nm: &NormalMapFacts, input: &StepInput<'_>) -> Listing {
-    Listing::new(Language::Hlsl, Demo::NormalMap)
-        .part(Placement::File, shader_text(nm.textures.len(), input.sampler, &nm.shader))
+    shader_listing(input.sampler, &nm.shader)
 }
 
 /// The lecture's input layout for a normal-mapped vertex (TangentU) in C++ and HLSL.
@@ -379,7 +493,7 @@ struct Vertex\n{\n    DirectX::XMFLOAT3 Pos;\n    DirectX::XMFLOAT3 Normal;\n   
 \x20   { \"TEXCOORD\", 0, DXGI_FORMAT_R32G32_FLOAT, 0, 24, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 },\n\
 \x20   { \"TANGENT\", 0, DXGI_FORMAT_R32G32B32_FLOAT, 0, 32, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 },\n\
 };\n";
-    let hlsl = "// The NormalMap demo's Default.hlsl: the vertex shader's input, TangentU beside the normal.\n\
+    let hlsl = "// The vertex shader's input, TangentU beside the normal.\n\
 struct VertexIn\n{\n    float3 PosL     : POSITION;\n    float3 NormalL  : NORMAL;\n    float2 TexC     : TEXCOORD;\n    float3 TangentU : TANGENT;\n};\n";
     let vs = "// The tangent goes to world space as the normal does.\n\
 vout.TangentW = mul(vin.TangentU, (float3x3)gWorld);\n";
@@ -387,6 +501,8 @@ vout.TangentW = mul(vin.TangentU, (float3x3)gWorld);\n";
         Listing::new(Language::Cpp, Demo::NormalMap)
             .part(Placement::File, cpp)
             .part(Placement::In { class: CLASS, function: "BuildShadersAndInputLayout" }, layout),
-        Listing::new(Language::Hlsl, Demo::NormalMap).part(Placement::File, hlsl).part(Placement::VertexShader, vs),
+        Listing::new(Language::Hlsl, Demo::NormalMap)
+            .part(Placement::ShaderFile { file: "Default.hlsl" }, hlsl)
+            .part(Placement::VertexShader, vs),
     )
 }

@@ -18,12 +18,40 @@ Microsoft::WRL::ComPtr<ID3D12Resource> mOffscreen;\n\
 Microsoft::WRL::ComPtr<ID3D12Resource> mOffscreenDepth;\n\
 CD3DX12_CPU_DESCRIPTOR_HANDLE mOffscreenDsv;\n";
 
-/// The resource and its two views (OnResize, after the swap chain's).
+/// The override of `D3DApp::CreateRtvAndDsvDescriptorHeaps`: one RTV and
+/// one DSV more than the book's heaps hold (`SwapChainBufferCount` and 1).
+fn heaps(class: &str) -> String {
+    format!(
+        "// D3DApp::InitDirect3D calls this virtual function, before OnResize. The book's makes an RTV\n\
+         // heap of SwapChainBufferCount descriptors and a DSV heap of 1: one more of each here.\n\
+         void {class}::CreateRtvAndDsvDescriptorHeaps()\n\
+         {{\n\
+         \x20   D3D12_DESCRIPTOR_HEAP_DESC rtvHeapDesc = {{}};\n\
+         \x20   rtvHeapDesc.NumDescriptors = SwapChainBufferCount + 1; // the swap chain's buffers, then the offscreen texture\n\
+         \x20   rtvHeapDesc.Type = D3D12_DESCRIPTOR_HEAP_TYPE_RTV;\n\
+         \x20   rtvHeapDesc.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_NONE;\n\
+         \x20   rtvHeapDesc.NodeMask = 0;\n\
+         \x20   ThrowIfFailed(md3dDevice->CreateDescriptorHeap(&rtvHeapDesc, IID_PPV_ARGS(mRtvHeap.GetAddressOf())));\n\n\
+         \x20   D3D12_DESCRIPTOR_HEAP_DESC dsvHeapDesc = {{}};\n\
+         \x20   dsvHeapDesc.NumDescriptors = 2; // the screen's depth buffer, then the offscreen one\n\
+         \x20   dsvHeapDesc.Type = D3D12_DESCRIPTOR_HEAP_TYPE_DSV;\n\
+         \x20   dsvHeapDesc.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_NONE;\n\
+         \x20   dsvHeapDesc.NodeMask = 0;\n\
+         \x20   ThrowIfFailed(md3dDevice->CreateDescriptorHeap(&dsvHeapDesc, IID_PPV_ARGS(mDsvHeap.GetAddressOf())));\n\
+         }}\n"
+    )
+}
+
+/// The resource and its two views, at the end of BuildDescriptorHeaps (after
+/// the SRV heap they are written into), and the heaps' override.
 pub(super) fn creation(demo: Demo, t: &TextureFacts) -> Listing {
     let (format, _) = code_format(&t.dxgi_format);
     let (w, h) = (t.width, t.height);
     let code = format!(
-        "// One texture, two descriptors. The resource may be drawn into (ALLOW_RENDER_TARGET)\n\
+        "// At the end of BuildDescriptorHeaps, after the wood's SRV, not in OnResize: D3DApp::Initialize\n\
+         // calls OnResize before {class}::Initialize sets mCbvSrvDescriptorSize and makes the SRV heap,\n\
+         // and this texture's {w} x {h} does not follow the window: nothing of it is made again on a resize.\n\
+         // One texture, two descriptors. The resource may be drawn into (ALLOW_RENDER_TARGET)\n\
          // and is sampled like any texture; it has one mip level, as the book's RTT textures do.\n\
          D3D12_RESOURCE_DESC texDesc = {{}};\n\
          texDesc.Dimension = D3D12_RESOURCE_DIMENSION_TEXTURE2D;\n\
@@ -41,7 +69,7 @@ pub(super) fn creation(demo: Demo, t: &TextureFacts) -> Listing {
          ThrowIfFailed(md3dDevice->CreateCommittedResource(&defaultHeap, D3D12_HEAP_FLAG_NONE, &texDesc,\n\
          \x20   D3D12_RESOURCE_STATE_PIXEL_SHADER_RESOURCE, &optClear, IID_PPV_ARGS(&mOffscreen)));\n\n\
          // Descriptor 1, the render-target view: in the RTV heap after the swap chain's buffers\n\
-         // (BuildRtvAndDsvDescriptorHeaps makes that heap SwapChainBufferCount + 1 large).\n\
+         // (the CreateRtvAndDsvDescriptorHeaps override makes that heap SwapChainBufferCount + 1 large).\n\
          CD3DX12_CPU_DESCRIPTOR_HANDLE offscreenRtv(mRtvHeap->GetCPUDescriptorHandleForHeapStart(),\n\
          \x20   SwapChainBufferCount, mRtvDescriptorSize);\n\
          md3dDevice->CreateRenderTargetView(mOffscreen.Get(), nullptr, offscreenRtv);\n\n\
@@ -57,18 +85,23 @@ pub(super) fn creation(demo: Demo, t: &TextureFacts) -> Listing {
          CD3DX12_CPU_DESCRIPTOR_HANDLE offscreenSrv(mSrvDescriptorHeap->GetCPUDescriptorHandleForHeapStart(),\n\
          \x20   {OFFSCREEN_SLOT}, mCbvSrvDescriptorSize);\n\
          md3dDevice->CreateShaderResourceView(mOffscreen.Get(), &srvDesc, offscreenSrv);\n\n\
-         // The first pass's own depth buffer ({w} x {h}) and its view, after the screen's in the DSV heap.\n\
+         // The first pass's own depth buffer ({w} x {h}) and its view, after the screen's in the DSV heap (of 2).\n\
          CD3DX12_RESOURCE_DESC depthDesc = CD3DX12_RESOURCE_DESC::Tex2D(DXGI_FORMAT_D24_UNORM_S8_UINT, {w}, {h}, 1, 1);\n\
          depthDesc.Flags = D3D12_RESOURCE_FLAG_ALLOW_DEPTH_STENCIL;\n\
          CD3DX12_CLEAR_VALUE depthClear(DXGI_FORMAT_D24_UNORM_S8_UINT, 1.0f, 0);\n\
          ThrowIfFailed(md3dDevice->CreateCommittedResource(&defaultHeap, D3D12_HEAP_FLAG_NONE, &depthDesc,\n\
          \x20   D3D12_RESOURCE_STATE_DEPTH_WRITE, &depthClear, IID_PPV_ARGS(&mOffscreenDepth)));\n\
          mOffscreenDsv = CD3DX12_CPU_DESCRIPTOR_HANDLE(mDsvHeap->GetCPUDescriptorHandleForHeapStart(), 1, mDsvDescriptorSize);\n\
-         md3dDevice->CreateDepthStencilView(mOffscreenDepth.Get(), nullptr, mOffscreenDsv);\n"
+         md3dDevice->CreateDepthStencilView(mOffscreenDepth.Get(), nullptr, mOffscreenDsv);\n",
+        class = demo.class(),
     );
     Listing::new(Language::Cpp, demo)
-        .part(Placement::Member { class: demo.class() }, MEMBERS)
-        .part(Placement::In { class: demo.class(), function: "OnResize" }, code)
+        .part(
+            Placement::Member { class: demo.class() },
+            format!("{MEMBERS}void CreateRtvAndDsvDescriptorHeaps() override;\n"),
+        )
+        .part(Placement::File, heaps(demo.class()))
+        .part(Placement::In { class: demo.class(), function: "BuildDescriptorHeaps" }, code)
         .part(Placement::In { class: demo.class(), function: "BuildMaterials" }, material())
 }
 

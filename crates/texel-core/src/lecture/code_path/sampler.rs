@@ -28,16 +28,18 @@ pub fn book_hlsl_name(preset: StaticSamplerPreset) -> String {
     format!("gsam{capitalised}")
 }
 
-/// The HLSL name of the sampler on screen.
-pub fn hlsl_name(binding: SamplerBinding) -> String {
+/// The HLSL name of the sampler on screen in `demo`'s shaders: the book's
+/// names, except the Crate's, whose Default.hlsl calls s0 (pointWrap) `gsamLinear`.
+pub fn hlsl_name(demo: Demo, binding: SamplerBinding) -> String {
     match binding {
+        SamplerBinding::Book(preset) if demo == Demo::Crate && preset.register == 0 => "gsamLinear".to_owned(),
         SamplerBinding::Book(preset) => book_hlsl_name(preset),
         SamplerBinding::SeventhStatic { .. } | SamplerBinding::Heap => "gsamCustom".to_owned(),
     }
 }
 
 /// `SamplerState gsamAnisotropicWrap : register(s4);` (a `SamplerComparisonState` for COMPARISON_ filters).
-pub fn hlsl_declaration(desc: &SamplerDesc) -> String {
+pub fn hlsl_declaration(demo: Demo, desc: &SamplerDesc) -> String {
     let binding = desc.binding();
     let kind = if desc.compares().is_some() { "SamplerComparisonState" } else { "SamplerState" };
     let comment = match binding {
@@ -45,7 +47,7 @@ pub fn hlsl_declaration(desc: &SamplerDesc) -> String {
         SamplerBinding::SeventhStatic { .. } => " // the seventh static sampler",
         SamplerBinding::Heap => " // the sampler heap's sampler (the root signature's sampler table)",
     };
-    format!("{kind} {} : register(s{});{comment}\n", hlsl_name(binding), binding.register())
+    format!("{kind} {} : register(s{});{comment}\n", hlsl_name(demo, binding), binding.register())
 }
 
 /// The texture coordinate HLSL passes for `dimension`: (u, v) for 2D, with
@@ -68,13 +70,14 @@ fn coordinate(dimension: SrvDimension, shown_layer: u32) -> String {
 /// (times the material's `albedo`): `Sample`, or `SampleCmp` for a
 /// COMPARISON_ filter, with a comment where the coordinate is not plain (u, v).
 pub fn sample_lines(
+    demo: Demo,
     texture: &str,
     dimension: SrvDimension,
     shown_layer: u32,
     desc: &SamplerDesc,
     albedo: &str,
 ) -> String {
-    let sampler = hlsl_name(desc.binding());
+    let sampler = hlsl_name(demo, desc.binding());
     let coordinate = coordinate(dimension, shown_layer);
     let mut text = String::new();
     if matches!(dimension, SrvDimension::TextureCube | SrvDimension::TextureCubeArray { .. }) {
@@ -92,7 +95,8 @@ pub fn sample_lines(
         (Some(func), _) => {
             let _ = writeln!(
                 text,
-                "// A COMPARISON_ filter works only through SampleCmp: every tap is compared with the\n\
+                "// A COMPARISON_ filter works only through the comparing reads: SampleCmp (pixel shader only),\n\
+                 // SampleCmpLevelZero (any stage, level 0) and GatherCmp. Every tap is compared with the\n\
                  // reference ({}: 1 where reference {} texel), and the 0/1 results are filtered.\n\
                  // D3D12 allows it only for formats that support comparison (R32_FLOAT, R16_UNORM,\n\
                  // R24_UNORM_X8_TYPELESS, ...): a depth or shadow map, not a colour texture.",
@@ -286,16 +290,34 @@ pub fn cpp_listing(demo: Demo, desc: &SamplerDesc) -> Listing {
     }
 }
 
-/// The sampler tab's HLSL: the texture and sampler declarations, and the sampling line.
+/// The sampler tab's HLSL: the texture and sampler declarations, and the
+/// sampling line. In the NormalMap demo the textures are Common.hlsl's
+/// `gTextureMaps` (t0 is the sky's cube map): the sampler alone is declared
+/// there where it is none of the six, and the pixel shader reads the diffuse map through it.
 pub fn hlsl_listing(demo: Demo, dimension: SrvDimension, shown_layer: u32, desc: &SamplerDesc) -> Listing {
+    if demo == Demo::NormalMap {
+        let name = hlsl_name(demo, desc.binding());
+        let read = match desc.compares() {
+            Some(_) => format!(
+                "float4 diffuseAlbedo = matData.DiffuseAlbedo * gTextureMaps[matData.DiffuseMapIndex].SampleCmp({name}, pin.TexC, pin.PosH.z);\n"
+            ),
+            None => format!(
+                "float4 diffuseAlbedo = matData.DiffuseAlbedo * gTextureMaps[matData.DiffuseMapIndex].Sample({name}, pin.TexC);\n"
+            ),
+        };
+        let declaration = match desc.binding() {
+            SamplerBinding::Book(_) if desc.compares().is_none() => String::new(),
+            _ => hlsl_declaration(demo, desc),
+        };
+        return Listing::new(super::Language::Hlsl, demo)
+            .part(Placement::ShaderFile { file: "Common.hlsl" }, declaration)
+            .part(Placement::PixelShader, format!("MaterialData matData = gMaterialData[gMaterialIndex];\n{read}"));
+    }
     let mut declarations = format!("{} gDiffuseMap : register(t0);\n", dimension.hlsl_type());
-    declarations.push_str(&hlsl_declaration(desc));
-    // The normal-map demo's own texture array is its shader step's; the sampler
-    // alone reads as in chapter 9's Default.hlsl.
-    let demo = if demo == Demo::NormalMap { Demo::Crate } else { demo };
+    declarations.push_str(&hlsl_declaration(demo, desc));
     Listing::new(super::Language::Hlsl, demo)
-        .part(Placement::File, declarations)
-        .part(Placement::PixelShader, sample_lines("gDiffuseMap", dimension, shown_layer, desc, "gDiffuseAlbedo"))
+        .part(Placement::ShaderFile { file: "Default.hlsl" }, declarations)
+        .part(Placement::PixelShader, sample_lines(demo, "gDiffuseMap", dimension, shown_layer, desc, "gDiffuseAlbedo"))
 }
 
 /// Why the sampler goes where it goes, in the words of `text` (the panel's note).

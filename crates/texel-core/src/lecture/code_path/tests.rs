@@ -183,7 +183,11 @@ fn defect_5_the_srv_fits_the_texture() {
         ),
         "srv",
     );
-    assert!(array.contains("srvDesc.Texture2DArray.ArraySize = 4;") && array.contains("FirstArraySlice = 0;"));
+    assert!(
+        array.contains("srvDesc.Texture2DArray.ArraySize = aTex->GetDesc().DepthOrArraySize; // here 4")
+            && array.contains("FirstArraySlice = 0;"),
+        "{array}"
+    );
     let legacy = CodeFacts::crate_demo(TextureFacts {
         dxgi_format: "A8L8 (legacy)".into(),
         ..texture("lum.dds", SrvDimension::Texture2D)
@@ -197,14 +201,16 @@ fn defect_5_the_srv_fits_the_texture() {
 fn defect_6_the_normal_map_scene_has_the_books_layout() {
     let steps = assert_checks(&normal_map_facts(), &StaticSamplerPreset::all()[4].desc);
     let shader = step(&steps, "shader");
-    assert!(shader.contains("TextureCube gCubeMap : register(t0);"));
-    assert!(shader.contains("Texture2D gTextureMaps[4] : register(t1);"));
+    // Common.hlsl keeps gCubeMap (t0) and gTextureMaps[10]: the listing declares neither again.
+    assert!(!shader.contains("gCubeMap : register(") && !shader.contains(" : register(t1)"), "{shader}");
+    assert!(shader.contains("In Shaders/Common.hlsl") && shader.contains("In Shaders/Default.hlsl"));
+    assert!(step(&steps, "root-signature").contains("texTable1.Init(D3D12_DESCRIPTOR_RANGE_TYPE_SRV, 10, 1, 0);"));
     let normalize = shader.find("pin.NormalW = normalize(pin.NormalW);").expect("normalize");
     assert!(normalize < shader.find("NormalSampleToWorldSpace(normalMapSample.rgb, pin.NormalW").expect("call"));
     assert!(step(&steps, "root-signature").contains("CD3DX12_ROOT_PARAMETER slotRootParameter[5];"));
     assert!(step(&steps, "materials").contains("bricks0->NormalSrvHeapIndex = 1;"));
     let two = NormalMapShader { two_channel: true, flip_green: true, ..NormalMapShader::default() };
-    let text = normal_map::shader_text(4, &SamplerDesc::default(), &two);
+    let text = normal_map::shader_listing(&SamplerDesc::default(), &two).text();
     assert!(text.contains("sqrt(saturate(1.0f - dot(xy, xy)))") && text.contains("normalT.y = -normalT.y;"));
 }
 
@@ -264,7 +270,7 @@ fn defect_10_the_words_beside_the_code() {
     let (cpp, hlsl) = normal_map::input_layout();
     assert!(cpp.text().contains("TangentU") && hlsl.text().contains("float3 TangentU : TANGENT;"));
     assert!(!cpp.text().contains("TangentL") && !hlsl.text().contains("TangentL"));
-    assert!(hlsl.text().contains("NormalMap demo's Default.hlsl"));
+    assert!(hlsl.text().contains("In Shaders/Default.hlsl"));
 }
 
 #[test]
@@ -299,7 +305,7 @@ fn the_srv_desc_shows_the_views_range_and_clamp() {
     let steps = steps(&facts, &SamplerDesc::default());
     let srv = step(&steps, "srv");
     assert!(srv.contains("MostDetailedMip = 2;"), "{srv}");
-    assert!(srv.contains("MipLevels = 3; // the shader sees levels 2 to 4 of 10"), "{srv}");
+    assert!(srv.contains("MipLevels = 3; // levels 2 to 4 of the 10 the resource has"), "{srv}");
     assert!(srv.contains("ResourceMinLODClamp = 2.5f;"), "{srv}");
     let load = steps.iter().find(|s| s.id == "load").map(|s| s.wgpu.clone()).unwrap_or_default();
     assert!(load.contains("base_mip_level: 2,") && load.contains("mip_level_count: Some(3),"), "{load}");

@@ -49,7 +49,7 @@ pub static LESSONS_EN: &[LessonText] = &[
         id: "texture-resources",
         title: "Texture resources: one texture, two descriptors",
         explanation: "A texture is a resource the pipeline can both write and read, through different views. Made with D3D12_RESOURCE_FLAG_ALLOW_RENDER_TARGET, one texture gets a render-target view (RTV) in the RTV heap, which OMSetRenderTargets binds so a pass draws into it, and a shader resource view (SRV) in the shader-visible heap, which SetGraphicsRootDescriptorTable binds so a later pass samples it. Between the two passes a resource barrier moves it from RENDER_TARGET to PIXEL_SHADER_RESOURCE. Here the first pass draws the book's Crate into a 512 x 512 texture, and the box on screen samples that picture; the code panel shows the resource, both views and both passes.",
-        formula: "OMSetRenderTargets(1, &offscreenRtv, true, &dsv);  ...  SetGraphicsRootDescriptorTable(0, offscreenSrv);",
+        formula: "OMSetRenderTargets(1, &offscreenRtv, true, &mOffscreenDsv);  ...  SetGraphicsRootDescriptorTable(0, CD3DX12_GPU_DESCRIPTOR_HANDLE(mSrvDescriptorHeap->GetGPUDescriptorHandleForHeapStart(), 1, mCbvSrvDescriptorSize));",
         tries: &[
             "Come close: the rendered picture has 512 x 512 texels and one mip level, and s0's point filter shows them.",
             "Turn render to texture off: the box samples the wood loaded from its file, which needs only its SRV.",
@@ -113,7 +113,7 @@ pub static LESSONS_KO: &[LessonText] = &[
         id: "texture-resources",
         title: "텍스처 리소스: 텍스처 하나, 서술자 둘",
         explanation: "텍스처는 파이프라인이 서로 다른 뷰를 통해 쓰기도 하고 읽기도 하는 리소스입니다. D3D12_RESOURCE_FLAG_ALLOW_RENDER_TARGET으로 만든 텍스처 하나에 RTV 힙의 렌더 대상 뷰(RTV)와 셰이더에 보이는 힙의 셰이더 리소스 뷰(SRV)를 만듭니다. OMSetRenderTargets가 RTV를 바인딩하면 한 패스가 텍스처에 그리고, SetGraphicsRootDescriptorTable이 SRV를 바인딩하면 다음 패스가 그 텍스처를 샘플링합니다. 두 패스 사이에서는 리소스 장벽이 상태를 RENDER_TARGET에서 PIXEL_SHADER_RESOURCE로 바꿉니다. 여기서는 첫 패스가 교재의 Crate를 512 x 512 텍스처에 그리고, 화면의 상자가 그 그림을 샘플링합니다. 코드 패널에 리소스, 두 뷰, 두 패스가 나옵니다.",
-        formula: "OMSetRenderTargets(1, &offscreenRtv, true, &dsv);  ...  SetGraphicsRootDescriptorTable(0, offscreenSrv);",
+        formula: "OMSetRenderTargets(1, &offscreenRtv, true, &mOffscreenDsv);  ...  SetGraphicsRootDescriptorTable(0, CD3DX12_GPU_DESCRIPTOR_HANDLE(mSrvDescriptorHeap->GetGPUDescriptorHandleForHeapStart(), 1, mCbvSrvDescriptorSize));",
         tries: &[
             "가까이 다가가 보세요: 렌더링된 그림은 512 x 512 텍셀에 밉 수준이 하나이고, s0의 점 필터가 텍셀을 그대로 보여 줍니다.",
             "텍스처에 렌더링을 꺼 보세요: 상자가 파일에서 불러온 나무를 샘플링하며, 이 텍스처에는 SRV만 있으면 됩니다.",

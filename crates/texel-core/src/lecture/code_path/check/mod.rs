@@ -33,11 +33,11 @@ pub fn check(steps: &[CodeStep], facts: &CodeFacts, sampler: &SamplerDesc) -> Ve
     }
     let declarations = hlsl_registers(&hlsl, &mut problems);
     let signature = RootSignature::parse(&root, &mut problems);
-    check_registers(&declarations, &signature, &mut problems);
+    check_registers(facts.demo, &declarations, &signature, &mut problems);
     check_parameters(&signature, &draw, &mut problems);
     check_heap(&heap, &draw, &materials, &signature, &mut problems);
     check_dimension(steps, facts, &heap, &hlsl, &mut problems);
-    check_sampler(&root, &heap, &hlsl, &declarations, sampler, &mut problems);
+    check_sampler(facts.demo, &root, &heap, &hlsl, &declarations, sampler, &mut problems);
     problems
 }
 
@@ -219,7 +219,12 @@ impl RootSignature {
     }
 }
 
-fn check_registers(declarations: &[Declaration], signature: &RootSignature, problems: &mut Vec<String>) {
+fn check_registers(
+    demo: super::Demo,
+    declarations: &[Declaration],
+    signature: &RootSignature,
+    problems: &mut Vec<String>,
+) {
     for d in declarations {
         for register in d.first..d.first + d.count {
             let bound: Vec<String> = match d.class {
@@ -230,7 +235,8 @@ fn check_registers(declarations: &[Declaration], signature: &RootSignature, prob
                             by.push(format!("the static sampler {name}"));
                             let book = StaticSamplerPreset::all().into_iter().find(|p| p.name == name);
                             if let Some(book) = book
-                                && super::sampler::book_hlsl_name(book) != d.name
+                                && super::sampler::hlsl_name(demo, crate::d3d12_sampler::SamplerBinding::Book(book))
+                                    != d.name
                             {
                                 problems.push(format!(
                                     "HLSL declares {} at s{register}, where the root signature has the static sampler {name}",
@@ -401,6 +407,7 @@ fn check_dimension(steps: &[CodeStep], facts: &CodeFacts, heap: &str, hlsl: &str
         for line in code_lines(heap) {
             if let Some(rest) = line.strip_prefix("srvDesc.")
                 && let Some((field, _)) = rest.split_once('.')
+                && field.chars().all(|c| c.is_ascii_alphanumeric())
                 && field != member
             {
                 problems.push(format!("the SRV sets srvDesc.{field}, but its dimension is {member}"));
@@ -414,8 +421,9 @@ fn check_dimension(steps: &[CodeStep], facts: &CodeFacts, heap: &str, hlsl: &str
         if !code_lines(heap).any(|l| l == "srvDesc.ViewDimension = D3D12_SRV_DIMENSION_TEXTURECUBE;") {
             problems.push("the sky's SRV is not TEXTURECUBE".to_owned());
         }
-        if !hlsl.contains("TextureCube gCubeMap : register(t0);") {
-            problems.push("HLSL does not declare TextureCube gCubeMap at t0".to_owned());
+        // gCubeMap (t0) is Common.hlsl's: no listing declares it again.
+        if hlsl.contains(" gCubeMap : register(") {
+            problems.push("HLSL declares Common.hlsl's gCubeMap again".to_owned());
         }
     }
     let view = format!("dimension: Some(wgpu::TextureViewDimension::{}),", t.dimension.wgpu_view());

@@ -104,6 +104,7 @@ fn sampler_shown(root: &str, heap: &str) -> Result<(SamplerBinding, SamplerDesc)
 }
 
 pub(super) fn check_sampler(
+    demo: crate::lecture::code_path::Demo,
     root: &str,
     heap: &str,
     hlsl: &str,
@@ -129,7 +130,7 @@ pub(super) fn check_sampler(
             if binding != sampler.binding() {
                 problems.push(format!("the code puts the sampler in {binding:?}; D3D12 needs {:?}", sampler.binding()));
             }
-            let name = crate::lecture::code_path::sampler::hlsl_name(binding);
+            let name = crate::lecture::code_path::sampler::hlsl_name(demo, binding);
             let register = binding.register();
             match declarations.iter().find(|d| d.name == name) {
                 Some(d) if d.class == 's' && d.first == register => {
@@ -138,7 +139,11 @@ pub(super) fn check_sampler(
                         problems.push(format!("{name} is a {} but the filter needs a {wants}", d.kind));
                     }
                 }
-                _ => problems.push(format!("HLSL does not declare {name} at s{register}")),
+                Some(_) => problems.push(format!("HLSL declares {name} elsewhere than s{register}")),
+                // One of the book's six: the demo's own shader file may declare it (the compile checks
+                // against the book's files whether it does).
+                None if matches!(binding, SamplerBinding::Book(_)) => {}
+                None => problems.push(format!("HLSL does not declare {name} at s{register}")),
             }
             let call = if sampler.compares().is_some() { ".SampleCmp(" } else { ".Sample(" };
             if !hlsl.contains(&format!("{call}{name},")) {
