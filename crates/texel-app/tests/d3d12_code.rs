@@ -479,3 +479,90 @@ fn the_shader_exercises_hlsl_compiles() {
     }
     assert!(failures.is_empty(), "{} of the exercises' HLSL do not compile", failures.len());
 }
+
+/// A member the framework has (D3DApp.h's mBackBufferFormat) declared again
+/// does not compile, as in the book's project; the back-buffer step uses it
+/// where BuildPSOs does instead.
+#[test]
+fn the_back_buffer_format_is_d3dapps_own_member() {
+    use texel_core::lecture::code_path::{Language, Placement, back_buffer_step};
+    use texel_core::state::ColourSpace;
+    let again = Listing::new(Language::Cpp, Demo::Crate)
+        .part(Placement::Member { class: "D3DApp" }, "DXGI_FORMAT mBackBufferFormat = DXGI_FORMAT_R8G8B8A8_UNORM;\n");
+    let step = back_buffer_step(ColourSpace::Book, Demo::Crate, &code_text::EN);
+    assert!(step.d3d12.parts.iter().all(|p| !matches!(p.placement, Placement::Member { .. })), "{}", step.d3d12.text());
+    assert!(step.d3d12.text().contains("opaquePsoDesc.RTVFormats[0] = mBackBufferFormat;"));
+    let toolchain = d3d12::Toolchain::new();
+    let units = [("declared again", &again), ("the step", &step.d3d12)]
+        .into_iter()
+        .flat_map(|(label, l)| d3d12::units(l).into_iter().map(move |u| (label.to_owned(), u)))
+        .collect();
+    let (_, failures) = toolchain.compile(units);
+    assert_eq!(failures.len(), 1, "only the member declared again fails: {failures:?}");
+    assert_eq!(failures[0].cases, ["declared again"]);
+}
+
+/// Every SetGraphicsRootDescriptorTable a lesson's words show (both
+/// languages) passes a GPU descriptor handle, as the call takes.
+#[test]
+fn the_lessons_bind_tables_with_gpu_handles() {
+    use texel_core::words::language::Language;
+    let mut checked = 0;
+    for topic in texel_topics::ids().into_iter().filter_map(texel_topics::find) {
+        for language in [Language::En, Language::Ko] {
+            for words in topic.lesson_words(language) {
+                for text in [words.explanation, words.formula].into_iter().chain(words.tries.iter().copied()) {
+                    for call in text.split("SetGraphicsRootDescriptorTable(").skip(1) {
+                        let argument = call.split_once(',').map(|(_, rest)| rest.trim()).unwrap_or("");
+                        if argument.is_empty() || !argument.contains(')') {
+                            continue; // the name in prose, not a call
+                        }
+                        checked += 1;
+                        let gpu = argument.starts_with("CD3DX12_GPU_DESCRIPTOR_HANDLE(")
+                            || argument.contains("GetGPUDescriptorHandleForHeapStart()")
+                            || argument.starts_with("tex)")
+                            || argument.starts_with("skyTexDescriptor)");
+                        assert!(
+                            gpu,
+                            "lesson {} ({language:?}) binds a table with {argument:?}, not a GPU handle",
+                            words.id
+                        );
+                    }
+                }
+            }
+        }
+    }
+    assert!(checked >= 2, "the lessons show {checked} table bindings");
+}
+
+/// The comparison note names every comparing read, and the legacy
+/// luminance notes say what the shader reads and how to get grey.
+#[test]
+fn the_notes_beside_the_code_say_what_d3d12_does() {
+    use texel_core::d3d12_sampler::{ComparisonFunc, Filter, SamplerDesc};
+    use texel_core::lecture::code_path::{SrvDimension, sampler};
+    let compare = SamplerDesc {
+        filter: Filter::ComparisonMinMagMipLinear,
+        comparison_func: ComparisonFunc::Less,
+        ..SamplerDesc::default()
+    };
+    let lines =
+        sampler::sample_lines(Demo::Crate, "gDiffuseMap", SrvDimension::Texture2D, 0, &compare, "gDiffuseAlbedo");
+    for words in ["SampleCmp (pixel shader only)", "SampleCmpLevelZero (any stage", "GatherCmp"] {
+        assert!(lines.contains(words), "{lines}");
+    }
+    let gpu = texel_render::testing::gpu("the legacy notes test");
+    for (name, bytes, reads) in [
+        ("l8.dds", legacy_luminance(8, 0xff, 0), "(L, 0, 0, 1)"),
+        ("a8l8.dds", legacy_luminance(16, 0xff, 0xff00), "(L, A, 0, 1)"),
+    ] {
+        let case = Case { open: Some((name.to_owned(), bytes)), ..case(name, "dds-viewer", &[]) };
+        let mut scene = open(&gpu, &case);
+        let code = scene_code(scene.as_mut(), &gpu.caps, &code_text::EN).expect("code");
+        let all = texel_core::lecture::code_path::as_text(&code.steps);
+        assert!(
+            all.contains(&format!("The shader then reads {reads}")) && all.contains("texconv -xlum -f R8G8B8A8_UNORM"),
+            "{all}"
+        );
+    }
+}

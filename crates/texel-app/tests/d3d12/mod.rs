@@ -5,6 +5,8 @@
 //! listing becomes one translation unit; identical units compile once.
 
 pub mod book;
+#[cfg(test)]
+mod planted;
 pub mod run_checks;
 
 use std::collections::BTreeMap;

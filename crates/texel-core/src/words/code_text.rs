@@ -37,7 +37,7 @@ pub static EN: CodeText = CodeText {
     draw: "Binding when drawing (Draw, DrawRenderItems)",
     shader: "Sampling in the shader (HLSL)",
     texconv: "Making the DDS (texconv)",
-    render_target: "One texture, two views: its RTV and its SRV (render to texture, OnResize)",
+    render_target: "One texture, two views: its RTV and its SRV (render to texture, BuildDescriptorHeaps)",
     binding_book: "{0}: one of the book's six static samplers, declared in the root signature by GetStaticSamplers.",
     binding_seventh: "None of the book's six, but a static sampler can hold it: a seventh static sampler at s6 (border {0}). Static samplers take any filter, address mode, bias and LOD range; only their border colour is limited to the five D3D12_STATIC_BORDER_COLOR values.",
     binding_heap: "A BORDER sampler whose BorderColor ({0}) is none of the static border colours: only a sampler heap holds it (CreateSampler into a shader-visible sampler heap, a sampler table at s6 as one more root parameter, both heaps in SetDescriptorHeaps).",

@@ -11,7 +11,7 @@ pub static KO: CodeText = CodeText {
     draw: "그릴 때의 바인딩 (Draw, DrawRenderItems)",
     shader: "셰이더에서 샘플링 (HLSL)",
     texconv: "DDS 만들기 (texconv)",
-    render_target: "텍스처 하나, 뷰 둘: RTV와 SRV (텍스처에 렌더링, OnResize)",
+    render_target: "텍스처 하나, 뷰 둘: RTV와 SRV (텍스처에 렌더링, BuildDescriptorHeaps)",
     binding_book: "{0}: 교재의 정적 샘플러 여섯 개 중 하나이며, GetStaticSamplers가 루트 서명에 선언합니다.",
     binding_seventh: "교재의 여섯 개에는 없지만 정적 샘플러로 만들 수 있습니다: s6에 일곱 번째 정적 샘플러를 둡니다(테두리 색 {0}). 정적 샘플러에는 어떤 필터, 주소 모드, 바이어스, LOD 범위든 지정할 수 있고, 테두리 색만 D3D12_STATIC_BORDER_COLOR의 다섯 값으로 제한됩니다.",
     binding_heap: "BorderColor({0})가 정적 테두리 색 중 어느 것과도 다른 BORDER 샘플러이므로 샘플러 힙에만 담을 수 있습니다(셰이더에 보이는 샘플러 힙에 CreateSampler로 만들고, 루트 매개변수를 하나 더 두어 s6에 샘플러 테이블을 연결하고, SetDescriptorHeaps에 두 힙을 모두 지정합니다).",
