@@ -235,12 +235,11 @@ fn the_d3d12_code_compiles_and_means_what_the_state_says() {
     let cases = cases();
     for case in &cases {
         let mut scene = open(&gpu, case);
-        let Some(code) = scene_code(scene.as_mut(), &gpu.caps, &code_text::EN) else {
+        let Some(code) = scene_code(scene.as_mut(), &gpu, &code_text::EN) else {
             // A scene without a texture shows no code path: none of ours.
             panic!("{}: the scene shows no code", case.label);
         };
-        let korean =
-            scene_code(scene.as_mut(), &gpu.caps, &texel_core::words::code_text_ko::KO).expect("the same scene");
+        let korean = scene_code(scene.as_mut(), &gpu, &texel_core::words::code_text_ko::KO).expect("the same scene");
         let pairs = code.steps.iter().zip(&korean.steps);
         for (en, ko) in pairs {
             assert_eq!(en.d3d12, ko.d3d12, "{}: step {} differs between the languages", case.label, en.id);
@@ -381,7 +380,7 @@ fn the_panel_and_texel_code_show_the_same_text_in_both_languages() {
         let entry = registry::find(lesson.scene).expect("scene");
         let mut scene = (entry.create)(&gpu).expect("scene");
         texel_render::scene::assign(scene.as_mut(), &sets).expect("the try step");
-        let code = scene_code(scene.as_mut(), &gpu.caps, catalogue.code).expect("code");
+        let code = scene_code(scene.as_mut(), &gpu, catalogue.code).expect("code");
         let printed = std::process::Command::new(env!("CARGO_BIN_EXE_texel"))
             .args(["code", "--lesson", lesson.id, "--try", "2", "--lang", language.code()])
             .args(["--adapter", &texel_render::testing::adapter_name()])
@@ -558,11 +557,81 @@ fn the_notes_beside_the_code_say_what_d3d12_does() {
     ] {
         let case = Case { open: Some((name.to_owned(), bytes)), ..case(name, "dds-viewer", &[]) };
         let mut scene = open(&gpu, &case);
-        let code = scene_code(scene.as_mut(), &gpu.caps, &code_text::EN).expect("code");
+        let code = scene_code(scene.as_mut(), &gpu, &code_text::EN).expect("code");
         let all = texel_core::lecture::code_path::as_text(&code.steps);
         assert!(
             all.contains(&format!("The shader then reads {reads}")) && all.contains("texconv -xlum -f R8G8B8A8_UNORM"),
             "{all}"
         );
+    }
+}
+
+/// The code shows the state asked for before any frame is drawn: `texel
+/// code` (which draws none), the panel before its first frame and after one
+/// show the same text, for a view of part of the chain, the coloured chains,
+/// render to texture and opened files.
+#[test]
+fn the_code_shows_the_state_without_a_frame_drawn() {
+    let gpu = texel_render::testing::gpu("the state's code test");
+    let png = {
+        let image = texel_core::lab::checker(64, 8).expect("a checker");
+        let mut bytes = Vec::new();
+        image::write_buffer_with_format(
+            &mut std::io::Cursor::new(&mut bytes),
+            &image.pixels,
+            image.width,
+            image.height,
+            image::ExtendedColorType::Rgba8,
+            image::ImageFormat::Png,
+        )
+        .expect("a PNG");
+        bytes
+    };
+    let cases = [
+        case("an SRV range", "filtering", &["srv.most_detailed_mip=2", "srv.mip_levels=3"]),
+        case("the coloured chain on the plane", "filtering", &["texture=coloured_mips"]),
+        case("the coloured chain on the crate", "crate", &["coloured_mips=true"]),
+        case("render to texture", "crate", &["render_to_texture=true"]),
+        case("full chains on the columns", "shapes", &["mip_levels.bricks0=full"]),
+        case("the stand's glazed maps", "normal-map", &["normal_map.layout=stand", "normal_map.maps=glazed"]),
+        case("a DDS array's layer", "dds-viewer", &["layer=1"]),
+        Case { open: Some(("opened.png".to_owned(), png.clone())), ..case("a PNG on the plane", "filtering", &[]) },
+        Case { open: Some(("opened.png".to_owned(), png)), ..case("a PNG on the crate", "crate", &[]) },
+    ];
+    for case in &cases {
+        let mut scene = open(&gpu, case);
+        let before = scene_code(scene.as_mut(), &gpu, &code_text::EN).expect("code");
+        texel_render::scene::render_to_image(&gpu, scene.as_mut(), 64, 64, Default::default()).expect("a frame");
+        let after = scene_code(scene.as_mut(), &gpu, &code_text::EN).expect("code");
+        let (before, after_text) = (
+            texel_core::lecture::code_path::as_text(&before.steps),
+            texel_core::lecture::code_path::as_text(&after.steps),
+        );
+        assert_eq!(before, after_text, "{}: the code before the first frame is not the code after it", case.label);
+        // `texel code`, which draws no frame, prints the same.
+        let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_texel"));
+        command.args(["code", "--scene", case.scene, "--adapter", &texel_render::testing::adapter_name()]);
+        for set in &case.sets {
+            command.args(["--set", set]);
+        }
+        let file = case.open.as_ref().map(|(name, bytes)| {
+            let folder = std::env::temp_dir().join(format!("texel-state-code-{}", std::process::id()));
+            std::fs::create_dir_all(&folder).expect("a temporary folder");
+            let path = folder.join(name);
+            std::fs::write(&path, bytes).expect("the file to open");
+            path
+        });
+        if let Some(path) = &file {
+            command.arg("--open").arg(path);
+        }
+        let printed = command.output().expect("texel runs");
+        if let Some(path) = &file {
+            let _ = std::fs::remove_file(path);
+        }
+        assert!(printed.status.success(), "{}: {}", case.label, String::from_utf8_lossy(&printed.stderr));
+        let printed = String::from_utf8(printed.stdout).expect("UTF-8");
+        let catalogue = texel_core::words::language::Language::En.catalogue();
+        let expected = format!("{}{after_text}", after.sampler_text(catalogue.code_sampler_tab, catalogue.code));
+        assert_eq!(printed, expected, "{}: texel code prints what the panel shows after a frame", case.label);
     }
 }

@@ -114,6 +114,11 @@ pub trait StudentCode {
 
 /// What the lecture's D3D12 code path shows with live values.
 pub trait Code {
+    /// Makes what the scene shows follow its state (the textures and views a
+    /// frame would take up first), so that the facts are the state's before
+    /// any frame is drawn: `texel code`, the panel and the checks all call it.
+    fn follow_state(&mut self, _gpu: &crate::context::GpuContext) {}
+
     fn code_facts(&self) -> Option<CodeFacts>;
 }
 
@@ -212,6 +217,10 @@ macro_rules! lit_scene {
     };
     // A scene whose code facts are its own function's (which may start from `lit_code_facts`).
     ($scene:ty, $links:expr, $demo:expr, code: $code:path) => {
+        $crate::lit_scene!($scene, $links, $demo, code: $code, follow: $crate::caps::follows_already);
+    };
+    // ... and which takes up its state's textures with `$follow(self, gpu)` before the facts are read.
+    ($scene:ty, $links:expr, $demo:expr, code: $code:path, follow: $follow:path) => {
         impl $crate::caps::Lit for $scene {
             fn view(&self) -> &texel_core::state::LitView {
                 &self.state.view
@@ -235,12 +244,19 @@ macro_rules! lit_scene {
         }
 
         impl $crate::caps::Code for $scene {
+            fn follow_state(&mut self, gpu: &$crate::context::GpuContext) {
+                $follow(self, gpu)
+            }
+
             fn code_facts(&self) -> Option<texel_core::lecture::code_path::CodeFacts> {
                 $code(self)
             }
         }
     };
 }
+
+/// For a scene whose textures follow its state as soon as it changes: nothing to take up.
+pub fn follows_already<S: ?Sized>(_scene: &mut S, _gpu: &crate::context::GpuContext) {}
 
 /// A [`Lit`] scene's code facts: its first material's texture, its materials in heap order.
 pub fn lit_code_facts<S: Lit + ?Sized>(scene: &S) -> Option<CodeFacts> {

@@ -2,7 +2,7 @@
 //! panel, `texel code` and the compile tests all call, so they show the same
 //! text (docs/ARCHITECTURE.md, "The code a student pastes").
 
-use crate::context::Capabilities;
+use crate::context::GpuContext;
 use crate::scene::Scene;
 use texel_core::d3d12_sampler::SamplerDesc;
 use texel_core::lecture::code_path::sampler_code::{SamplerCode, sampler_code};
@@ -25,11 +25,15 @@ pub struct SceneCode {
     pub steps: Vec<CodeStep>,
 }
 
-/// The code of `scene` on a device of `caps`; `None` for a scene that shows no texture.
-pub fn scene_code(scene: &mut dyn Scene, caps: &Capabilities, text: &CodeText) -> Option<SceneCode> {
-    let facts = scene.caps().code()?.code_facts()?;
+/// The code of `scene` on `gpu`, of the state the scene holds (what it
+/// shows follows the state first, drawn yet or not); `None` for a scene that
+/// shows no texture.
+pub fn scene_code(scene: &mut dyn Scene, gpu: &GpuContext, text: &CodeText) -> Option<SceneCode> {
+    let code = scene.caps().code()?;
+    code.follow_state(gpu);
+    let facts = code.code_facts()?;
     let sampler = scene.state_mut().sampler_mut().map(|s| *s).unwrap_or_else(texel_core::state::book_default_sampler);
-    let plan = crate::sampling::plan_for(caps, &sampler);
+    let plan = crate::sampling::plan_for(&gpu.caps, &sampler);
     let back_buffer = scene.state().lit_view().map(|view| view.colour_space);
     let steps = code_path(&facts, &sampler, &plan, back_buffer, text);
     let sampler_code = sampler_code(&sampler, &plan, Some(&facts));

@@ -138,8 +138,16 @@ impl MaterialTexture {
         heap_index: u32,
         heap_size: u32,
     ) -> texel_core::lecture::code_path::TextureFacts {
+        let name = || match &self.source {
+            TextureSource::Stored(texture) => texture.name.clone(),
+            TextureSource::Image(_) => self.label.rsplit("::").next().unwrap_or(&self.label).to_owned(),
+        };
         if let Some(binding) = self.binding(variant) {
-            return binding.texture().facts(heap_index, heap_size);
+            // The upload's own label names the variant (`unorm`): the texture keeps its name.
+            return texel_core::lecture::code_path::TextureFacts {
+                name: name(),
+                ..binding.texture().facts(heap_index, heap_size)
+            };
         }
         match &self.source {
             TextureSource::Stored(texture) => texture.facts(heap_index, heap_size),
@@ -147,7 +155,7 @@ impl MaterialTexture {
                 let format =
                     if variant.srgb { wgpu::TextureFormat::Rgba8UnormSrgb } else { wgpu::TextureFormat::Rgba8Unorm };
                 texel_core::lecture::code_path::TextureFacts {
-                    name: self.label.rsplit("::").next().unwrap_or(&self.label).to_owned(),
+                    name: name(),
                     dxgi_format: crate::sampling::dxgi_name(format),
                     wgpu_format: format!("{format:?}"),
                     width: image.width,

@@ -96,11 +96,11 @@ impl TexelApp {
         let plan = texel_render::sampling::plan_for(&self.gpu.caps, sampler);
         let desc = *sampler;
         let selected = &mut self.code_tab;
-        let (scene, caps) = (&mut self.scene, &self.gpu.caps);
+        let (scene, gpu) = (&mut self.scene, &self.gpu);
         // Made only while the section is open: it is text for the eye, not per-frame state.
         egui::CollapsingHeader::new(words.section_code).default_open(false).show(ui, |ui| {
             panels::in_view(ui, |ui| {
-                let code = texel_render::code::scene_code(scene.as_mut(), caps, crate::lecture_text().code);
+                let code = texel_render::code::scene_code(scene.as_mut(), gpu, crate::lecture_text().code);
                 panels::code::path_ui(ui, selected, code.as_ref(), &desc, &plan);
             });
         });

@@ -59,7 +59,7 @@ pub fn code(args: &CodeArgs) -> anyhow::Result<()> {
     }
     let gpu = pollster::block_on(GpuContext::headless(args.adapter.as_deref()))?;
     let mut scene = super::frame::scene_for(&gpu, &model, args.open.as_deref())?;
-    let code = texel_render::code::scene_code(scene.as_mut(), &gpu.caps, catalogue.code)
+    let code = texel_render::code::scene_code(scene.as_mut(), &gpu, catalogue.code)
         .with_context(|| format!("the {} scene shows no texture", model.topic().id()))?;
     let sampler = code.sampler_text(catalogue.code_sampler_tab, catalogue.code);
     match args.step.as_deref() {

@@ -138,11 +138,19 @@ pub fn scene_for(
     open: Option<&std::path::Path>,
 ) -> anyhow::Result<Box<dyn texel_render::Scene>> {
     let mut scene = (model.topic().scene().create)(gpu)?;
-    if let Some(path) = open {
-        let (name, bytes) = crate::file_open::read_path(path).map_err(anyhow::Error::msg)?;
-        eprintln!("{}", scene.open_file(gpu, &name, bytes)?);
-    }
+    let Some(path) = open else {
+        scene.set_state(model.state());
+        return Ok(scene);
+    };
+    // As in the app: what opening the file changes in the scene's state (the
+    // filtering plane's `texture=opened`) is taken up, on top of the model's state.
+    let (name, bytes) = crate::file_open::read_path(path).map_err(anyhow::Error::msg)?;
+    let before = scene.state().to_json();
+    eprintln!("{}", scene.open_file(gpu, &name, bytes)?);
+    let opened = texel_core::state::diff_assignments(&before, &scene.state().to_json());
     scene.set_state(model.state());
+    let opened: Vec<&str> = opened.iter().map(String::as_str).collect();
+    texel_render::scene::assign(scene.as_mut(), &opened)?;
     Ok(scene)
 }
 

@@ -248,7 +248,13 @@ impl StudentCode for CrateScene {
     }
 }
 
-texel_render::lit_scene!(CrateScene, LINKS, ENTRY.demo, code: code_facts);
+texel_render::lit_scene!(CrateScene, LINKS, ENTRY.demo, code: code_facts, follow: follow_state);
+
+/// The world and the box's texture as the state says (what a frame takes up first).
+fn follow_state(scene: &mut CrateScene, gpu: &GpuContext) {
+    scene.follow_code(gpu);
+    scene.follow_texture(gpu);
+}
 
 /// The Crate's code facts: the box's texture, or with render to texture
 /// on, the texture the first pass draws into (as the state says, drawn yet or not).

@@ -302,13 +302,7 @@ impl Scene for DdsViewerScene {
         target: &RenderTarget,
         _frame: FrameInfo,
     ) {
-        if let Err(err) = self.ensure_shown(gpu) {
-            // Shown in the panel; the last good picture stays.
-            let trouble =
-                RenderError::from(FileError::NotShown { name: self.options.facet.name.clone(), why: err.into() });
-            self.options.facet.error = Some(trouble.to_string());
-            self.options.trouble = Some(trouble);
-        }
+        self.follow_file(gpu);
         let Some(shown) = &self.shown else { return };
         let (width, height) = target.size();
         let [w, h] = shown.size.map(|v| v as f32);
@@ -336,7 +330,24 @@ impl Scene for DdsViewerScene {
     }
 }
 
+impl DdsViewerScene {
+    /// The file's surface the state asks for, made ready to show; where it
+    /// cannot be, the panel says why and the last good picture stays.
+    fn follow_file(&mut self, gpu: &GpuContext) {
+        if let Err(err) = self.ensure_shown(gpu) {
+            let trouble =
+                RenderError::from(FileError::NotShown { name: self.options.facet.name.clone(), why: err.into() });
+            self.options.facet.error = Some(trouble.to_string());
+            self.options.trouble = Some(trouble);
+        }
+    }
+}
+
 impl Code for DdsViewerScene {
+    fn follow_state(&mut self, gpu: &GpuContext) {
+        self.follow_file(gpu);
+    }
+
     /// The open file, as the book would load it (the viewer itself shows a CPU decode).
     fn code_facts(&self) -> Option<CodeFacts> {
         use texel_core::lecture::code_path::{SrvDimension, TextureFacts};

@@ -240,6 +240,10 @@ impl Scene for FilteringScene {
 }
 
 impl Code for FilteringScene {
+    fn follow_state(&mut self, _gpu: &GpuContext) {
+        self.follow_texture();
+    }
+
     /// The ground plane's texture (the close-up's is the second SRV).
     fn code_facts(&self) -> Option<CodeFacts> {
         Some(CodeFacts::crate_demo(self.plane.texture().facts(0, 2)))

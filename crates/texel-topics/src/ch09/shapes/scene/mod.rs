@@ -159,7 +159,12 @@ impl Scene for ShapesScene {
     }
 }
 
-texel_render::lit_scene!(ShapesScene, LINKS, ENTRY.demo);
+texel_render::lit_scene!(ShapesScene, LINKS, ENTRY.demo, code: texel_render::caps::lit_code_facts, follow: follow_state);
+
+/// Each item's material as the state says (what a frame takes up first).
+fn follow_state(scene: &mut ShapesScene, _gpu: &GpuContext) {
+    scene.follow_textures();
+}
 
 impl BookNotes for ShapesScene {
     fn book_notes(&self, text: &'static BookText) -> Vec<&'static str> {

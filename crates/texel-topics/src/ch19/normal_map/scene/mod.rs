@@ -511,6 +511,10 @@ impl Lit for NormalMapScene {
 }
 
 impl Code for NormalMapScene {
+    fn follow_state(&mut self, gpu: &GpuContext) {
+        self.follow_maps(gpu);
+    }
+
     fn code_facts(&self) -> Option<CodeFacts> {
         self.normal_map_code_facts()
     }
