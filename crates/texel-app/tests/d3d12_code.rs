@@ -91,6 +91,8 @@ fn cases() -> Vec<Case> {
     }
     let more: &[(&str, &str, &[&str])] = &[
         ("seventh static sampler", "crate", &["sampler.filter=MIN_MAG_LINEAR_MIP_POINT", "sampler.mip_lod_bias=-1"]),
+        ("clamp on u and v, w left wrapping", "crate", &["sampler.address_u=clamp", "sampler.address_v=clamp"]),
+        ("a border on w alone", "crate", &["sampler.address_w=border", "sampler.border_color=[0.25,0.5,0.75,1]"]),
         (
             "a view of levels 2 to 4, clamped at 2.5",
             "filtering",

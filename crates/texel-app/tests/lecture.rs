@@ -68,8 +68,9 @@ fn texel_sample_gives_the_1d_examples_numbers() {
 }
 
 /// `texel code` for a generated DDS with 10 mips opened in the Crate: the SRV
-/// names MipLevels = 10 and the file's DXGI format, and the root signature
-/// lists the six static samplers with the one on screen marked.
+/// reads MipLevels and the format from the resource (10 and the file's DXGI
+/// format here), and the root signature lists the six static samplers with
+/// the one on screen marked.
 #[test]
 fn texel_code_fills_the_srv_with_the_opened_files_values() {
     use texel_core::dds::{EncodeFormat, EncodeOptions, encode_dds};
@@ -86,8 +87,11 @@ fn texel_code_fills_the_srv_with_the_opened_files_values() {
         .expect("texel runs");
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     let text = String::from_utf8_lossy(&output.stdout);
-    assert!(text.contains("srvDesc.Texture2D.MipLevels = 10;"), "{text}");
-    assert!(text.contains("srvDesc.Format = DXGI_FORMAT_BC1_UNORM_SRGB;"), "{text}");
+    assert!(text.contains("srvDesc.Texture2D.MipLevels = bricksTex->GetDesc().MipLevels; // here 10"), "{text}");
+    assert!(
+        text.contains("srvDesc.Format = bricksTex->GetDesc().Format; // here DXGI_FORMAT_BC1_UNORM_SRGB"),
+        "{text}"
+    );
     assert!(text.contains("Filename = L\"../../Textures/bricks.dds\""), "{text}");
     assert!(text.contains("texconv -f BC1_UNORM_SRGB -m 0 -srgb"), "{text}");
     assert_eq!(text.matches("<- the sampler on screen").count(), 1, "{text}");

@@ -117,7 +117,7 @@ pub trait Code {
     /// Makes what the scene shows follow its state (the textures and views a
     /// frame would take up first), so that the facts are the state's before
     /// any frame is drawn: `texel code`, the panel and the checks all call it.
-    fn follow_state(&mut self, _gpu: &crate::context::GpuContext) {}
+    fn follow_state(&mut self, _gpu: &GpuContext) {}
 
     fn code_facts(&self) -> Option<CodeFacts>;
 }
@@ -256,7 +256,7 @@ macro_rules! lit_scene {
 }
 
 /// For a scene whose textures follow its state as soon as it changes: nothing to take up.
-pub fn follows_already<S: ?Sized>(_scene: &mut S, _gpu: &crate::context::GpuContext) {}
+pub fn follows_already<S: ?Sized>(_scene: &mut S, _gpu: &GpuContext) {}
 
 /// A [`Lit`] scene's code facts: its first material's texture, its materials in heap order.
 pub fn lit_code_facts<S: Lit + ?Sized>(scene: &S) -> Option<CodeFacts> {

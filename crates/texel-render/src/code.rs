@@ -15,7 +15,11 @@ use texel_core::words::code_text::CodeText;
 #[derive(Clone, Debug)]
 pub struct SceneCode {
     pub facts: CodeFacts,
+    /// The sampler the code builds: the state's, as the texture sees it
+    /// (`code_path::sampler::seen_by`: AddressW does not count for a 2D texture).
     pub sampler: SamplerDesc,
+    /// The state's own sampler.
+    pub state_sampler: SamplerDesc,
     pub plan: SamplerPlan,
     /// The lit scenes' colour space (their back buffer step).
     pub back_buffer: Option<ColourSpace>,
@@ -32,20 +36,25 @@ pub fn scene_code(scene: &mut dyn Scene, gpu: &GpuContext, text: &CodeText) -> O
     let code = scene.caps().code()?;
     code.follow_state(gpu);
     let facts = code.code_facts()?;
-    let sampler = scene.state_mut().sampler_mut().map(|s| *s).unwrap_or_else(texel_core::state::book_default_sampler);
+    let state_sampler =
+        scene.state_mut().sampler_mut().map(|s| *s).unwrap_or_else(texel_core::state::book_default_sampler);
+    let sampler = texel_core::lecture::code_path::sampler::seen_by(&state_sampler, facts.texture.dimension);
     let plan = crate::sampling::plan_for(&gpu.caps, &sampler);
     let back_buffer = scene.state().lit_view().map(|view| view.colour_space);
     let steps = code_path(&facts, &sampler, &plan, back_buffer, text);
     let sampler_code = sampler_code(&sampler, &plan, Some(&facts));
-    Some(SceneCode { facts, sampler, plan, back_buffer, sampler_code, steps })
+    Some(SceneCode { facts, sampler, state_sampler, plan, back_buffer, sampler_code, steps })
 }
 
 impl SceneCode {
     /// The sampler tab as `texel code` prints it: where the sampler goes and
     /// why (in the words of `text`), then its four listings.
     pub fn sampler_text(&self, title: &str, text: &CodeText) -> String {
-        use texel_core::lecture::code_path::sampler::{binding_note, range_notes};
+        use texel_core::lecture::code_path::sampler::{binding_note, range_notes, w_note};
         let mut out = format!("// ===== {title} =====\n// {}\n", binding_note(&self.sampler, text));
+        if let Some(note) = w_note(&self.state_sampler, &self.sampler, text) {
+            out.push_str(&format!("// {note}\n"));
+        }
         for note in range_notes(&self.sampler, text) {
             out.push_str(&format!("// {note}\n"));
         }

@@ -6,7 +6,7 @@
 //! `texel code` prints and the test suite compiles.
 
 use texel_core::d3d12_sampler::SamplerDesc;
-use texel_core::lecture::code_path::sampler::{binding_note, range_notes};
+use texel_core::lecture::code_path::sampler::{binding_note, range_notes, w_note};
 use texel_core::lecture::code_path::sampler_code::{SamplerCode, code_notes, sampler_code};
 use texel_core::sampler_plan::SamplerPlan;
 use texel_render::code::SceneCode;
@@ -25,14 +25,19 @@ fn listing(ui: &mut egui::Ui, title: &str, text: &str) {
 
 /// The sampler tab for a sampler alone (the Crate's 2D texture).
 pub fn ui(ui: &mut egui::Ui, desc: &SamplerDesc, plan: &SamplerPlan) {
-    sampler_tab(ui, desc, plan, &sampler_code(desc, plan, None));
+    sampler_tab(ui, desc, desc, plan, &sampler_code(desc, plan, None));
 }
 
-/// The sampler tab: where the sampler goes and why, its four listings, and what the web emulates.
-fn sampler_tab(ui: &mut egui::Ui, desc: &SamplerDesc, plan: &SamplerPlan, code: &SamplerCode) {
+/// The sampler tab: where the sampler goes and why (the code's sampler,
+/// `desc`, with a note where the state's AddressW does not count), its four
+/// listings, and what the web emulates.
+fn sampler_tab(ui: &mut egui::Ui, state: &SamplerDesc, desc: &SamplerDesc, plan: &SamplerPlan, code: &SamplerCode) {
     let text = crate::i18n::ui();
     let words = crate::lecture_text().code;
     ui.label(binding_note(desc, words));
+    if let Some(note) = w_note(state, desc, words) {
+        ui.label(note);
+    }
     for note in range_notes(desc, words) {
         ui.colored_label(ui.visuals().warn_fg_color, note);
     }
@@ -93,7 +98,7 @@ pub fn path_ui(
         None => {
             *selected = 0;
             match code {
-                Some(code) => sampler_tab(ui, desc, plan, &code.sampler_code),
+                Some(code) => sampler_tab(ui, &code.state_sampler, &code.sampler, &code.plan, &code.sampler_code),
                 None => self::ui(ui, desc, plan),
             }
         }

@@ -56,46 +56,29 @@ md3dDevice->CreateDepthStencilView(mOffscreenDepth.Get(), nullptr, mOffscreenDsv
 const MEMBERS: &str =
     "Microsoft::WRL::ComPtr<ID3D12Resource> mOffscreen;\nCD3DX12_CPU_DESCRIPTOR_HANDLE mOffscreenDsv;\n";
 
-#[test]
-fn render_to_texture_in_on_resize_is_used_before_the_heap_exists() {
+/// The earlier render-to-texture lines, in `function` of the Crate, and what the Crate's checks find in them.
+fn offscreen_in(function: &'static str) -> Vec<String> {
     let program = cpp(
         Demo::Crate,
         &[
             (Placement::Member { class: CRATE }, MEMBERS),
-            (Placement::In { class: CRATE, function: "OnResize" }, OFFSCREEN_IN_ON_RESIZE),
+            (Placement::In { class: CRATE, function }, OFFSCREEN_IN_ON_RESIZE),
         ],
     );
-    let found = problems(
-        Demo::Crate,
-        &facts(Demo::Crate, texture("wood_crate", SrvDimension::Texture2D)),
-        &program,
-        &[],
-        &[],
-        None,
-        &[],
-    );
+    let facts = facts(Demo::Crate, texture("wood_crate", SrvDimension::Texture2D));
+    problems(Demo::Crate, &facts, &program, &[], &[], None, &[])
+}
+
+#[test]
+fn render_to_texture_in_on_resize_is_used_before_the_heap_exists() {
+    let found = offscreen_in("OnResize");
     assert_found(&found, "OnResize uses mSrvDescriptorHeap before the book's start-up makes it");
     assert_found(&found, "OnResize uses mCbvSrvDescriptorSize before");
 }
 
 #[test]
 fn an_rtv_and_a_dsv_past_the_books_heaps_are_found() {
-    let program = cpp(
-        Demo::Crate,
-        &[
-            (Placement::Member { class: CRATE }, MEMBERS),
-            (Placement::In { class: CRATE, function: "BuildDescriptorHeaps" }, OFFSCREEN_IN_ON_RESIZE),
-        ],
-    );
-    let found = problems(
-        Demo::Crate,
-        &facts(Demo::Crate, texture("wood_crate", SrvDimension::Texture2D)),
-        &program,
-        &[],
-        &[],
-        None,
-        &[],
-    );
+    let found = offscreen_in("BuildDescriptorHeaps");
     assert_found(&found, "an RTV is written at slot 2 of mRtvHeap, which holds 2 descriptors");
     assert_found(&found, "a DSV is written at slot 1 of mDsvHeap, which holds 1 descriptors");
     assert_found(&found, "an SRV is written at slot 1 of mSrvDescriptorHeap, which holds 1 descriptors");

@@ -879,6 +879,9 @@ pub fn problems(
     for listing in std::iter::once(program).chain(others.iter().copied()) {
         if listing.language == Language::Cpp {
             check_object_constants(demo, listing, &mut problems);
+            // A panel's lines (the texture transforms') in their functions, in the book's order too.
+            let members: Vec<String> = declared.clone();
+            check_order(demo, &functions(listing), &members, &mut problems);
         }
     }
     problems.sort();

@@ -111,7 +111,7 @@ impl OutOfRange {
                 "// MaxAnisotropy {value} is outside 1-16 (D3D12_MAX_MAXANISOTROPY) for an ANISOTROPIC filter: the debug layer reports it; written as {clamped}"
             ),
             Self::MinAboveMax { min_lod, max_lod } => format!(
-                "// MinLOD {min_lod} > MaxLOD {max_lod}: the debug layer reports it; the LOD clamp then always gives MinLOD"
+                "// MinLOD {min_lod} > MaxLOD {max_lod} is invalid: the debug layer reports it; where it runs, the clamp order makes MinLOD win"
             ),
             Self::BorderColor { component, value, clamped } => format!(
                 "// BorderColor[{component}] = {value} is outside [0, 1], the range D3D12 accepts: written as {clamped}"

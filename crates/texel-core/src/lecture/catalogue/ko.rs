@@ -169,7 +169,8 @@ mod tests {
         let code: &'static CodeText = catalogue.code;
         let code = strings!(code, CodeText {
             load, srv, materials, root_signature, back_buffer, draw, shader, texconv, render_target, binding_book, binding_seventh,
-            binding_heap, out_of_range,
+            binding_heap, binding_w_ignored, out_of_range, range_mip_lod_bias, range_max_anisotropy, range_min_above_max,
+            range_border_color, range_nan,
         } skip {});
         all.extend(code.into_iter().map(|(field, text)| (format!("code.{field}"), text)));
         let inspect: &'static InspectText = catalogue.inspect;

@@ -104,7 +104,12 @@ fn book_steps(input: &StepInput<'_>) -> Vec<CodeStep> {
             id: "shader",
             title: input.text.shader,
             d3d12: shader(facts.demo, &facts.texture, input.sampler),
-            wgpu: crate::lecture::code_path::sampler_code::wgsl(input.sampler, input.plan),
+            wgpu: crate::lecture::code_path::sampler_code::wgsl(
+                input.sampler,
+                input.plan,
+                facts.texture.dimension,
+                facts.texture.shown_layer,
+            ),
         },
     ]
 }

@@ -63,7 +63,12 @@ pub(super) fn steps(input: &StepInput<'_>, nm: &NormalMapFacts) -> Vec<CodeStep>
             id: "shader",
             title: input.text.shader,
             d3d12: shader(nm, input),
-            wgpu: crate::lecture::code_path::sampler_code::wgsl(input.sampler, input.plan),
+            wgpu: crate::lecture::code_path::sampler_code::wgsl(
+                input.sampler,
+                input.plan,
+                super::SrvDimension::Texture2D,
+                0,
+            ),
         },
     ]
 }

@@ -175,12 +175,17 @@ pub(super) fn wgpu(t: &TextureFacts) -> String {
          }});\n\
          let target_view = texture.create_view(&Default::default()); // pass 1's colour attachment (the RTV)\n\
          let sampled_view = texture.create_view(&wgpu::TextureViewDescriptor {{\n\
-         \x20   format: Some(wgpu::TextureFormat::{wf}), // the bytes as stored, as the book's UNORM\n\
+         \x20   format: Some(wgpu::TextureFormat::{wf}), // {read}\n\
          \x20   ..Default::default()\n\
          }}); // pass 2's bind group (the SRV)\n\
          // No barrier to write: wgpu sees both uses in one command encoder and orders them.\n",
         w = t.width,
         h = t.height,
         wf = t.wgpu_format,
+        read = if t.wgpu_format.ends_with("Srgb") {
+            "_SRGB, as the SRV: decoded to linear when read"
+        } else {
+            "the bytes as stored, as the book's UNORM SRV"
+        },
     )
 }

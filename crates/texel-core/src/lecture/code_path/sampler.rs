@@ -320,6 +320,28 @@ pub fn hlsl_listing(demo: Demo, dimension: SrvDimension, shown_layer: u32, desc:
         .part(Placement::PixelShader, sample_lines(demo, "gDiffuseMap", dimension, shown_layer, desc, "gDiffuseAlbedo"))
 }
 
+/// The sampler as a texture of `dimension` sees it: a 1D or 2D texture (or a
+/// 2D array, whose slice is an index) has no w to address, so AddressW does
+/// not count; where taking AddressW = AddressU puts the sampler elsewhere
+/// (pointClamp for CLAMP on u and v, no heap for a border on w alone), that
+/// is the sampler the code builds. A volume's w counts; a cube map keeps its desc.
+pub fn seen_by(desc: &SamplerDesc, dimension: SrvDimension) -> SamplerDesc {
+    if matches!(
+        dimension,
+        SrvDimension::Texture3D { .. } | SrvDimension::TextureCube | SrvDimension::TextureCubeArray { .. }
+    ) {
+        return *desc;
+    }
+    let without_w = SamplerDesc { address_w: desc.address_u, ..*desc };
+    if without_w.binding() != desc.binding() { without_w } else { *desc }
+}
+
+/// Why the code's sampler has another AddressW than the state's (see [`seen_by`]), in the words of `text`.
+pub fn w_note(state: &SamplerDesc, code: &SamplerDesc, text: &CodeText) -> Option<String> {
+    (state.address_w != code.address_w)
+        .then(|| fill(text.binding_w_ignored, &[&state.address_w.d3d12_name(), &code.address_w.d3d12_name()]))
+}
+
 /// Why the sampler goes where it goes, in the words of `text` (the panel's note).
 pub fn binding_note(desc: &SamplerDesc, text: &CodeText) -> String {
     match desc.binding() {
@@ -334,12 +356,24 @@ pub fn binding_note(desc: &SamplerDesc, text: &CodeText) -> String {
 
 /// The out-of-range values, in the words of `text` (the panel's warnings).
 pub fn range_notes(desc: &SamplerDesc, text: &CodeText) -> Vec<String> {
-    desc.d3d12_accepts()
-        .1
-        .iter()
-        .map(|o| {
-            let what = o.comment();
-            fill(text.out_of_range, &[&what.trim_start_matches("// ")])
-        })
-        .collect()
+    desc.d3d12_accepts().1.iter().map(|o| fill(text.out_of_range, &[&range_words(o, text)])).collect()
+}
+
+/// One out-of-range value in the words of `text` (the code's own comment is [`OutOfRange::comment`]).
+fn range_words(out: &OutOfRange, text: &CodeText) -> String {
+    match *out {
+        OutOfRange::MipLodBias { value, clamped } => {
+            fill(text.range_mip_lod_bias, &[&value.to_string(), &clamped.to_string()])
+        }
+        OutOfRange::MaxAnisotropy { value, clamped } => {
+            fill(text.range_max_anisotropy, &[&value.to_string(), &clamped.to_string()])
+        }
+        OutOfRange::MinAboveMax { min_lod, max_lod } => {
+            fill(text.range_min_above_max, &[&min_lod.to_string(), &max_lod.to_string()])
+        }
+        OutOfRange::BorderColor { component, value, clamped } => {
+            fill(text.range_border_color, &[&component.to_string(), &value.to_string(), &clamped.to_string()])
+        }
+        OutOfRange::NotANumber { field } => fill(text.range_nan, &[&field.to_string()]),
+    }
 }

@@ -84,7 +84,29 @@ fn wgpu_rust(plan: &SamplerPlan) -> String {
 }
 
 /// The WGSL that samples the diffuse map here.
-pub fn wgsl(desc: &SamplerDesc, plan: &SamplerPlan) -> String {
+pub fn wgsl(desc: &SamplerDesc, plan: &SamplerPlan, dimension: SrvDimension, shown_layer: u32) -> String {
+    let (kind, coordinate) = match dimension {
+        SrvDimension::Texture1D => ("texture_1d<f32>", "pin.uv.x".to_owned()),
+        SrvDimension::Texture2D => ("texture_2d<f32>", "pin.uv".to_owned()),
+        SrvDimension::Texture2DArray { .. } => ("texture_2d_array<f32>", format!("pin.uv, {shown_layer}")),
+        SrvDimension::TextureCube => ("texture_cube<f32>", "normalize(pin.normal)".to_owned()),
+        SrvDimension::TextureCubeArray { .. } => {
+            ("texture_cube_array<f32>", format!("normalize(pin.normal), {shown_layer}"))
+        }
+        SrvDimension::Texture3D { depth } => {
+            ("texture_3d<f32>", format!("vec3(pin.uv, {:?})", (shown_layer as f32 + 0.5) / depth.max(1) as f32))
+        }
+    };
+    if dimension != SrvDimension::Texture2D {
+        // The emulations (manual path, mirror once, bias) are written for 2D textures; the view's own type samples here.
+        return format!(
+            "@group(2) @binding(0) var diffuse_map: {kind}; // the view's dimension: {}\n\
+             @group(2) @binding(1) var diffuse_sampler: sampler;\n\n\
+             // In fs_main:\n\
+             let diffuse_albedo = textureSample(diffuse_map, diffuse_sampler, {coordinate}) * material.diffuse_albedo;\n",
+            dimension.wgpu_view()
+        );
+    }
     let declarations = "@group(2) @binding(0) var diffuse_map: texture_2d<f32>;\n\
                         @group(2) @binding(1) var diffuse_sampler: sampler;\n\
                         @group(2) @binding(2) var<uniform> sampling: SamplingParams; // see sampling.wgsl\n\n";
@@ -126,7 +148,7 @@ pub fn sampler_code(desc: &SamplerDesc, plan: &SamplerPlan, facts: Option<&CodeF
         d3d12_cpp: sampler::cpp_listing(demo, desc),
         hlsl: sampler::hlsl_listing(demo, dimension, layer, desc),
         wgpu_rust: wgpu_rust(plan),
-        wgsl: wgsl(desc, plan),
+        wgsl: wgsl(desc, plan, dimension, layer),
     }
 }
 

@@ -311,3 +311,68 @@ fn the_srv_desc_shows_the_views_range_and_clamp() {
     assert!(load.contains("base_mip_level: 2,") && load.contains("mip_level_count: Some(3),"), "{load}");
     assert!(load.contains("lod_min_clamp is raised to 0.5"), "{load}");
 }
+
+/// AddressW does not count for a 2D texture: CLAMP on u and v is pointClamp
+/// (s1) whatever w says, and a border on w alone needs no sampler heap; a
+/// volume's w counts.
+#[test]
+fn address_w_counts_only_where_the_texture_has_a_w() {
+    use crate::d3d12_sampler::SamplerBinding;
+    let clamp_uv = SamplerDesc {
+        address_u: AddressMode::Clamp,
+        address_v: AddressMode::Clamp,
+        ..StaticSamplerPreset::all()[0].desc
+    };
+    assert_eq!(
+        sampler::seen_by(&clamp_uv, SrvDimension::Texture2D).binding(),
+        SamplerBinding::Book(StaticSamplerPreset::all()[1])
+    );
+    assert!(matches!(
+        sampler::seen_by(&clamp_uv, SrvDimension::Texture3D { depth: 4 }).binding(),
+        SamplerBinding::SeventhStatic { .. }
+    ));
+    let w_border =
+        SamplerDesc { address_w: AddressMode::Border, border_color: [0.25, 0.5, 0.75, 1.0], ..SamplerDesc::default() };
+    assert_eq!(w_border.binding(), SamplerBinding::Heap);
+    assert_ne!(sampler::seen_by(&w_border, SrvDimension::Texture2D).binding(), SamplerBinding::Heap);
+    assert_eq!(sampler::seen_by(&w_border, SrvDimension::Texture3D { depth: 4 }).binding(), SamplerBinding::Heap);
+    let seen = sampler::seen_by(&clamp_uv, SrvDimension::Texture2D);
+    let note = sampler::w_note(&clamp_uv, &seen, &EN).expect("a note");
+    assert!(
+        note.contains("D3D12_TEXTURE_ADDRESS_MODE_WRAP") && note.contains("D3D12_TEXTURE_ADDRESS_MODE_CLAMP"),
+        "{note}"
+    );
+    assert!(sampler::w_note(&clamp_uv, &clamp_uv, &KO).is_none());
+}
+
+/// The Korean notes beside the code are Korean; the wgpu of an _SRGB view
+/// says so; a cube map's WGSL samples a texture_cube and its encode line
+/// makes a cube.
+#[test]
+fn the_notes_and_the_wgpu_say_what_is_shown() {
+    let wild = SamplerDesc {
+        filter: Filter::Anisotropic,
+        max_anisotropy: 40,
+        mip_lod_bias: -30.0,
+        min_lod: 5.0,
+        max_lod: 1.0,
+        ..SamplerDesc::default()
+    };
+    let notes = sampler::range_notes(&wild, &KO);
+    assert_eq!(notes.len(), 3, "{notes:?}");
+    for note in &notes {
+        for english in ["is outside", "debug layer", "written as", "the clamp"] {
+            assert!(!note.contains(english), "a Korean note in English: {note}");
+        }
+    }
+    assert!(sampler::range_notes(&wild, &EN).iter().any(|n| n.contains("MinLOD win")));
+    let srgb = TextureFacts { wgpu_format: "Rgba8UnormSrgb".into(), ..texture("rendered", SrvDimension::Texture2D) };
+    let wgpu = super::render_target::wgpu(&srgb);
+    assert!(wgpu.contains("Rgba8UnormSrgb), // _SRGB") && !wgpu.contains("UNORM SRV"), "{wgpu}");
+    let cube = CodeFacts::crate_demo(texture("sky.dds", SrvDimension::TextureCube));
+    let steps = steps(&cube, &SamplerDesc::default());
+    let shader = steps.iter().find(|s| s.id == "shader").map(|s| s.wgpu.clone()).unwrap_or_default();
+    assert!(shader.contains("texture_cube<f32>") && shader.contains("normalize(pin.normal)"), "{shader}");
+    let texconv = steps.iter().find(|s| s.id == "texconv").map(|s| s.wgpu.clone()).unwrap_or_default();
+    assert!(texconv.contains("--cube") && texconv.contains("posx.png negx.png"), "{texconv}");
+}
