@@ -261,3 +261,24 @@ fn a_literal_rgba8_view_of_the_books_bc3_crate_is_found() {
     );
     assert_found(&found, "names 9 mip levels, but the book's WoodCrate01.dds has its own count");
 }
+
+#[test]
+fn a_view_into_a_heap_of_another_kind_is_found() {
+    let program = cpp(
+        Demo::Crate,
+        &[(
+            Placement::In { class: CRATE, function: "BuildDescriptorHeaps" },
+            "CD3DX12_CPU_DESCRIPTOR_HANDLE wrong(mSrvDescriptorHeap->GetCPUDescriptorHandleForHeapStart());\nmd3dDevice->CreateRenderTargetView(mOffscreen.Get(), nullptr, wrong);\n",
+        )],
+    );
+    let found = problems(
+        Demo::Crate,
+        &facts(Demo::Crate, texture("wood_crate", SrvDimension::Texture2D)),
+        &program,
+        &[],
+        &[],
+        None,
+        &[],
+    );
+    assert_found(&found, "BuildDescriptorHeaps writes an RTV into mSrvDescriptorHeap");
+}
