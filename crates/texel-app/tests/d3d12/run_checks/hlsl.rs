@@ -4,7 +4,10 @@ use crate::d3d12::book;
 use texel_core::lecture::code_path::{Demo, Listing, Placement};
 
 /// One HLSL item a listing declares: name, register (class, first, count, space).
-fn hlsl_items(code: &str) -> Vec<(String, Option<(char, u32, u32, u32)>)> {
+/// A register range: class (`t`, `s`, `b`), first register, count, space.
+type Register = (char, u32, u32, u32);
+
+fn hlsl_items(code: &str) -> Vec<(String, Option<Register>)> {
     let mut items = Vec::new();
     for line in code.lines() {
         if line.starts_with(' ') || line.starts_with('\t') || line.starts_with('}') || line.starts_with('{') {
@@ -31,7 +34,7 @@ fn hlsl_items(code: &str) -> Vec<(String, Option<(char, u32, u32, u32)>)> {
     items
 }
 
-fn register(text: &str) -> Option<(char, u32, u32, u32)> {
+fn register(text: &str) -> Option<Register> {
     let inside = text.split("register(").nth(1)?.split(')').next()?;
     let mut parts = inside.split(',').map(str::trim);
     let r = parts.next()?;
@@ -46,7 +49,7 @@ fn register(text: &str) -> Option<(char, u32, u32, u32)> {
 pub(super) fn check_hlsl(demo: Demo, listing: &Listing, table: u32, problems: &mut Vec<String>) {
     let book_items = book::shader_items(demo);
     let files = book::shader_files(demo);
-    let mut declared: Vec<(String, &str, Option<(char, u32, u32, u32)>)> = Vec::new();
+    let mut declared: Vec<(String, &str, Option<Register>)> = Vec::new();
     for part in &listing.parts {
         let file = match part.placement {
             Placement::ShaderFile { file } => file,

@@ -25,23 +25,21 @@ pub(super) fn check_materials(
             made.push(left.trim_start_matches("auto ").trim().to_owned());
         }
         for field in ["MatCBIndex", "DiffuseSrvHeapIndex", "NormalSrvHeapIndex"] {
-            if let Some((name, value)) = line.split_once(&format!("->{field} = ")) {
-                if let Ok(v) = value.trim_end_matches(';').parse() {
-                    fields.entry(name.trim().to_owned()).or_default().insert(field.to_owned(), v);
-                }
+            if let Some((name, value)) = line.split_once(&format!("->{field} = "))
+                && let Ok(v) = value.trim_end_matches(';').parse()
+            {
+                fields.entry(name.trim().to_owned()).or_default().insert(field.to_owned(), v);
             }
         }
     }
     // A material the listing makes under a book name takes the place of the book's lines for it.
     let mut all: BTreeMap<String, BTreeMap<String, i64>> = BTreeMap::new();
-    {
-        for (name, cb, diffuse, normal) in book {
-            let entry = all.entry((*name).to_owned()).or_default();
-            entry.insert("MatCBIndex".to_owned(), i64::from(*cb));
-            entry.insert("DiffuseSrvHeapIndex".to_owned(), i64::from(*diffuse));
-            if let Some(n) = normal {
-                entry.insert("NormalSrvHeapIndex".to_owned(), i64::from(*n));
-            }
+    for (name, cb, diffuse, normal) in book {
+        let entry = all.entry((*name).to_owned()).or_default();
+        entry.insert("MatCBIndex".to_owned(), i64::from(*cb));
+        entry.insert("DiffuseSrvHeapIndex".to_owned(), i64::from(*diffuse));
+        if let Some(n) = normal {
+            entry.insert("NormalSrvHeapIndex".to_owned(), i64::from(*n));
         }
     }
     for (name, values) in &fields {

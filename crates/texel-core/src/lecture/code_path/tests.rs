@@ -367,7 +367,7 @@ fn the_notes_and_the_wgpu_say_what_is_shown() {
     }
     assert!(sampler::range_notes(&wild, &EN).iter().any(|n| n.contains("MinLOD win")));
     let srgb = TextureFacts { wgpu_format: "Rgba8UnormSrgb".into(), ..texture("rendered", SrvDimension::Texture2D) };
-    let wgpu = super::render_target::wgpu(&srgb);
+    let wgpu = render_target::wgpu(&srgb);
     assert!(wgpu.contains("Rgba8UnormSrgb), // _SRGB") && !wgpu.contains("UNORM SRV"), "{wgpu}");
     let cube = CodeFacts::crate_demo(texture("sky.dds", SrvDimension::TextureCube));
     let steps = steps(&cube, &SamplerDesc::default());
