@@ -154,3 +154,28 @@ fn code_held_back_after_a_device_loss_is_kept_and_run_by_hand() {
     assert!(harness.query_by_label_contains("The GPU was lost").is_none());
     harness.get_by_label("It compiles: the Crate draws it.");
 }
+
+/// A numbered exercise of the book says its number; one set on a chapter's
+/// material (chapter 19's) says the chapter, in both languages.
+#[test]
+fn the_exercises_say_the_books_number_or_its_chapter() {
+    for (language, exercises, chapter) in [
+        (Language::En, "Exercises", "An exercise on the book's chapter 19"),
+        (Language::Ko, "연습문제", "교재 19장의 연습문제"),
+    ] {
+        let mut harness = harness(language);
+        harness.run_steps(2);
+        harness.get_by_label(exercises).click();
+        harness.run();
+        let title = texel_topics::ch19::normal_map::words::EXERCISES_EN[0].title;
+        let title =
+            if language == Language::En { title } else { texel_topics::ch19::normal_map::words::EXERCISES_KO[0].title };
+        harness.get_by_label(title).click();
+        harness.run();
+        harness.get_by_label(chapter);
+        assert!(
+            harness.query_by_label("Book exercise 19").is_none()
+                && harness.query_by_label("교재 연습문제 19").is_none()
+        );
+    }
+}

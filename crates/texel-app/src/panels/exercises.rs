@@ -59,7 +59,10 @@ impl ExercisesPanel {
             return asked;
         };
         let Some(text) = exercise::text(work.exercise().id, language) else { return asked };
-        ui.weak(fill(words.exercise_book, &[&work.exercise().book]));
+        // "9.5" is a numbered exercise of the book; "19" one on the chapter's material.
+        let book = work.exercise().book;
+        let template = if book.contains('.') { words.exercise_book } else { words.exercise_chapter };
+        ui.weak(fill(template, &[&book]));
         ui.label(text.statement);
         if work.exercise().check.shows_target() {
             self.code.target_ui(ui);

@@ -26,6 +26,7 @@ pub static EN: UiText = UiText {
     section_exercises: "Exercises",
     exercise_none: "Choose an exercise",
     exercise_book: "Book exercise {0}",
+    exercise_chapter: "An exercise on the book's chapter {0}",
     exercise_given: "Given",
     exercise_answers: "Your answers",
     exercise_hint: "Hint",

@@ -26,6 +26,7 @@ pub static KO: UiText = UiText {
     section_exercises: "연습문제",
     exercise_none: "연습문제 선택",
     exercise_book: "교재 연습문제 {0}",
+    exercise_chapter: "교재 {0}장의 연습문제",
     exercise_given: "주어진 값",
     exercise_answers: "내 답",
     exercise_hint: "힌트",

@@ -34,6 +34,8 @@ pub struct UiText {
     pub exercise_none: &'static str,
     /// {0}: the book's number (9.5).
     pub exercise_book: &'static str,
+    /// An exercise set in a chapter's words rather than one of its numbered exercises; {0}: the chapter (19).
+    pub exercise_chapter: &'static str,
     /// The problem's data.
     pub exercise_given: &'static str,
     /// The student's answers.

@@ -87,7 +87,7 @@ pub static LESSONS_EN: &[LessonText] = &[
         explanation: "The pixel shader reads the texture with gDiffuseMap.Sample(gsamLinear, pin.TexC): the sampler's settings, the texture and the interpolated coordinate decide the colour, and the GPU computes the derivatives for the LOD from neighbouring pixels. The sample then multiplies the material's DiffuseAlbedo before lighting. (The Crate demo's shader names its one sampler gsamLinear; from TexColumns on, the book's shaders declare all six static samplers and sample with gsamAnisotropicWrap, as in the formula.)",
         formula: "float4 diffuseAlbedo = gDiffuseMap.Sample(gsamAnisotropicWrap, pin.TexC) * gDiffuseAlbedo;",
         tries: &[
-            "Bias the LOD by +3: Sample reads three levels smaller, and the crate blurs.",
+            "Bias the LOD by +3: Sample reads a level about three steps smaller, and with s0's point filtering the crate turns blocky rather than blurred: each texel now covers about 8 x 8 texels of level 0.",
             "Move away with MaxLOD 0: without smaller levels the far crate aliases.",
         ],
     },
@@ -151,7 +151,7 @@ pub static LESSONS_KO: &[LessonText] = &[
         explanation: "픽셀 셰이더는 gDiffuseMap.Sample(gsamLinear, pin.TexC)로 텍스처를 읽습니다. 샘플러의 설정, 텍스처, 보간된 좌표가 색을 결정하며, GPU는 LOD에 필요한 미분을 이웃 픽셀들로부터 계산합니다. 샘플링한 값에는 조명 계산 전에 재질의 DiffuseAlbedo를 곱합니다. (Crate 데모의 셰이더는 하나뿐인 샘플러를 gsamLinear라고 부릅니다. TexColumns부터 교재의 셰이더는 정적 샘플러 여섯 개를 모두 선언하고, 위 식처럼 gsamAnisotropicWrap으로 샘플링합니다.)",
         formula: "float4 diffuseAlbedo = gDiffuseMap.Sample(gsamAnisotropicWrap, pin.TexC) * gDiffuseAlbedo;",
         tries: &[
-            "LOD 바이어스를 +3으로 해 보세요: Sample이 세 수준 더 작은 밉을 읽어 상자가 흐려집니다.",
+            "LOD 바이어스를 +3으로 해 보세요: Sample이 세 단계쯤 작은 수준을 읽고, s0이 점 필터링이라 상자가 흐려지지 않고 큼직한 블록으로 보입니다. 이제 텍셀 하나가 수준 0의 텍셀 약 8 x 8개를 덮습니다.",
             "MaxLOD를 0으로 두고 멀리 물러나 보세요: 더 작은 수준이 없어서 먼 상자에 앨리어싱이 생깁니다.",
         ],
     },
@@ -193,7 +193,7 @@ pub static EXERCISES_EN: &[ExerciseText] = &[
             "MIP_POINT reads the level nearest to λ; MIP_LINEAR reads the two levels around it, weighted by how far λ is from each.",
             "A bigger window has more pixels for the same box: λ is smaller there.",
         ],
-        solution: "D3D12 takes λ = log2(max(|∂(u, v)/∂x|, |∂(u, v)/∂y|) × the texture's size), adds MipLODBias and clamps it to [MinLOD, MaxLOD]; the filter's mip part then picks the nearest level or blends the two around λ. A chain drawn by hand (texel dds encode --levels, level 0 first) is how artists and engine programmers see which level shows where.",
+        solution: "D3D12 takes λ = log2(max(‖(W·∂u/∂x, H·∂v/∂x)‖, ‖(W·∂u/∂y, H·∂v/∂y)‖)) for a W × H texture (the derivatives scaled to texels before the lengths are taken), adds MipLODBias and clamps it to [MinLOD, MaxLOD]; the filter's mip part then picks the nearest level or blends the two around λ. A chain drawn by hand (texel dds encode --levels, level 0 first) is how artists and engine programmers see which level shows where.",
         labels: &[],
     },
     ExerciseText {
@@ -222,7 +222,7 @@ pub static EXERCISES_EN: &[ExerciseText] = &[
     ExerciseText {
         id: "fireball-turning",
         title: "The fireball turning (exercise 9.4)",
-        statement: "Turn the fireball of exercise 9.3 with time: rotate the texture coordinates about the face's centre (0.5, 0.5) by time radians (time is the scene's clock in seconds), counter-clockwise in texture space: (u, v) goes to (c u' - s v', s u' + c v') + (0.5, 0.5), where (u', v') = (u, v) - (0.5, 0.5), c = cos(time) and s = sin(time). Read both textures at the turned coordinates. Press Check to compare your Crate with the solution's at several times.",
+        statement: "Turn the fireball of exercise 9.3 with time: rotate the texture coordinates about the face's centre (0.5, 0.5) by time radians (time is the scene's clock in seconds), turning +u toward +v, which is clockwise on the texture's image, since v points down it: (u, v) goes to (c u' - s v', s u' + c v') + (0.5, 0.5), where (u', v') = (u, v) - (0.5, 0.5), c = cos(time) and s = sin(time). Read both textures at the turned coordinates. Press Check to compare your Crate with the solution's at several times.",
         hints: &[
             "A rotation turns about the origin: move the centre to the origin first, rotate, then move it back.",
             "Rotating about (0, 0), the texture's corner, makes the fireball swing off the face.",
@@ -243,7 +243,7 @@ pub static EXERCISES_KO: &[ExerciseText] = &[
             "MIP_POINT는 λ에 가장 가까운 수준을 읽고, MIP_LINEAR는 λ 양옆의 두 수준을 읽어, λ가 각 수준에서 떨어진 정도에 따른 가중치로 섞습니다.",
             "창이 크면 같은 상자를 더 많은 픽셀로 그립니다: 그래서 λ가 작아집니다.",
         ],
-        solution: "D3D12는 λ = log2(max(|∂(u, v)/∂x|, |∂(u, v)/∂y|) × 텍스처 크기)를 구해 MipLODBias를 더하고 [MinLOD, MaxLOD] 범위로 제한합니다. 그다음 필터의 밉 부분이 가장 가까운 수준을 고르거나 λ 양옆의 두 수준을 섞습니다. 아티스트와 엔진 프로그래머는 이렇게 손으로 그린 체인(texel dds encode --levels, 수준 0부터)으로 어느 수준이 어디에 보이는지 확인합니다.",
+        solution: "D3D12는 W × H 텍스처에서 λ = log2(max(‖(W·∂u/∂x, H·∂v/∂x)‖, ‖(W·∂u/∂y, H·∂v/∂y)‖))를 구해(길이를 재기 전에 미분을 텍셀 단위로 늘립니다) MipLODBias를 더하고 [MinLOD, MaxLOD] 범위로 제한합니다. 그다음 필터의 밉 부분이 가장 가까운 수준을 고르거나 λ 양옆의 두 수준을 섞습니다. 아티스트와 엔진 프로그래머는 이렇게 손으로 그린 체인(texel dds encode --levels, 수준 0부터)으로 어느 수준이 어디에 보이는지 확인합니다.",
         labels: &[],
     },
     ExerciseText {
@@ -272,7 +272,7 @@ pub static EXERCISES_KO: &[ExerciseText] = &[
     ExerciseText {
         id: "fireball-turning",
         title: "회전하는 불덩이 (연습문제 9.4)",
-        statement: "연습문제 9.3의 불덩이를 시간에 따라 회전시키세요: 텍스처 좌표를 면의 중심 (0.5, 0.5)을 기준으로 time 라디안(time은 장면의 시계, 단위는 초)만큼 텍스처 공간에서 반시계 방향으로 회전합니다. (u', v') = (u, v) - (0.5, 0.5), c = cos(time), s = sin(time)일 때 (u, v)는 (c u' - s v', s u' + c v') + (0.5, 0.5)가 됩니다. 두 텍스처 모두 회전한 좌표에서 읽으세요. 확인을 누르면 여러 시각에서 여러분의 상자와 정답 상자를 비교합니다.",
+        statement: "연습문제 9.3의 불덩이를 시간에 따라 회전시키세요: 텍스처 좌표를 면의 중심 (0.5, 0.5)을 기준으로 time 라디안(time은 장면의 시계, 단위는 초)만큼 +u를 +v 쪽으로 회전합니다. v가 텍스처 이미지의 아래쪽을 향하므로 이미지에서는 시계 방향입니다. (u', v') = (u, v) - (0.5, 0.5), c = cos(time), s = sin(time)일 때 (u, v)는 (c u' - s v', s u' + c v') + (0.5, 0.5)가 됩니다. 두 텍스처 모두 회전한 좌표에서 읽으세요. 확인을 누르면 여러 시각에서 여러분의 상자와 정답 상자를 비교합니다.",
         hints: &[
             "회전은 원점을 중심으로 일어납니다: 먼저 면의 중심을 원점으로 옮기고, 회전한 다음, 다시 제자리로 옮기세요.",
             "텍스처의 모서리인 (0, 0)을 기준으로 회전하면 불덩이가 면 밖으로 휘돌아 나갑니다.",

@@ -127,7 +127,7 @@ pub static LESSONS_EN: &[LessonText] = &[
         id: "textures-and-formats",
         title: "Textures and formats",
         explanation: "A texture is a GPU resource made of texels, stored in a DXGI format that fixes how many bits each channel has and how a shader reads them. Unlike a buffer it can have mip levels and array slices, and the sampler can filter it. The format is a promise about bits: the same four bytes mean different numbers as UNORM, SNORM, UINT or _SRGB.",
-        formula: "UNORM x / 255    SNORM max(x / 127, −1)    _SRGB: UNORM then the sRGB curve",
+        formula: "UNORM x / 255    SNORM max(x / 127, −1)    _SRGB: x / 255 decoded to linear when read (the sRGB curve undone)",
         tries: &[
             "Show red only: a single channel is drawn as grey.",
             "Pick mip level 4: a 16 × 16 level of the 256 × 256 texture.",
@@ -137,7 +137,7 @@ pub static LESSONS_EN: &[LessonText] = &[
         id: "creating-and-loading",
         title: "Creating and loading textures (DDS, texconv)",
         explanation: "Direct3D programs usually load textures from DDS files, which store the texels already in a GPU format, with every mip level, array slice or cube face. texconv converts a PNG into one (choosing the format, the mips and sRGB); CreateDDSTextureFromFile12 creates the resource and the upload heap from it. Open your own DDS file here, or look at the generated sample.",
-        formula: "texconv -f BC1_UNORM_SRGB -m 0 -srgb -w 256 -h 256 -o Textures wood_crate.png   (-m 0: the full mip chain; -srgb: the PNG holds sRGB colour)",
+        formula: "texconv -f BC1_UNORM_SRGB -m 0 -srgb -w 256 -h 256 -o Textures wood_crate.png   (-m 0: the full mip chain; -srgb: -srgbi and -srgbo, the input and the output are both sRGB)",
         tries: &[
             "Look at mip 3 up close: every level halves the size until 1 × 1.",
             "Show alpha only: this BC1 file's alpha is 1 everywhere.",
@@ -151,7 +151,7 @@ pub static LESSONS_KO: &[LessonText] = &[
         id: "textures-and-formats",
         title: "텍스처와 포맷",
         explanation: "텍스처는 텍셀로 이루어진 GPU 리소스이며, DXGI 포맷으로 저장됩니다. 포맷은 각 채널의 비트 수와 셰이더가 그 값을 읽는 방식을 정합니다. 텍스처에는 버퍼와 달리 밉 수준과 배열 슬라이스가 있을 수 있고, 샘플러로 필터링할 수도 있습니다. 포맷은 비트에 대한 약속입니다: 같은 네 바이트라도 UNORM, SNORM, UINT, _SRGB 중 무엇으로 읽느냐에 따라 다른 수가 됩니다.",
-        formula: "UNORM x / 255    SNORM max(x / 127, −1)    _SRGB: UNORM으로 읽은 뒤 sRGB 곡선 적용",
+        formula: "UNORM x / 255    SNORM max(x / 127, −1)    _SRGB: 읽을 때 x / 255를 선형으로 디코딩(sRGB 곡선을 되돌림)",
         tries: &[
             "빨강 채널만 표시해 보세요: 채널 하나만 표시하면 회색으로 그려집니다.",
             "밉 수준 4를 골라 보세요: 256 × 256 텍스처의 16 × 16 수준입니다.",
@@ -161,7 +161,7 @@ pub static LESSONS_KO: &[LessonText] = &[
         id: "creating-and-loading",
         title: "텍스처 만들기와 불러오기 (DDS, texconv)",
         explanation: "Direct3D 프로그램은 보통 DDS 파일에서 텍스처를 불러옵니다. DDS 파일은 텍셀을 이미 GPU 포맷으로 저장하며, 모든 밉 수준과 배열 슬라이스, 큐브 면을 함께 담습니다. texconv는 PNG를 DDS로 변환하고(포맷, 밉맵, sRGB 여부를 고릅니다), CreateDDSTextureFromFile12는 그 파일로부터 리소스와 업로드 힙을 만듭니다. 여기서 직접 만든 DDS 파일을 열거나, 코드로 생성한 예제를 살펴보세요.",
-        formula: "texconv -f BC1_UNORM_SRGB -m 0 -srgb -w 256 -h 256 -o Textures wood_crate.png   (-m 0: 전체 밉 체인, -srgb: PNG가 sRGB 색을 담음)",
+        formula: "texconv -f BC1_UNORM_SRGB -m 0 -srgb -w 256 -h 256 -o Textures wood_crate.png   (-m 0: 전체 밉 체인, -srgb: -srgbi와 -srgbo, 입력과 출력이 모두 sRGB)",
         tries: &[
             "밉 3을 가까이서 보세요: 수준마다 크기가 절반으로 줄어 1 × 1까지 내려갑니다.",
             "알파만 표시해 보세요: 이 BC1 파일의 알파는 어디서나 1입니다.",

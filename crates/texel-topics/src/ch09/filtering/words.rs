@@ -85,7 +85,7 @@ pub static LESSONS_EN: &[LessonText] = &[
     LessonText {
         id: "srv-mip-range",
         title: "The SRV description: which mips the shader sees",
-        explanation: "D3D12_SHADER_RESOURCE_VIEW_DESC's Texture2D fields choose the levels a shader sees: MostDetailedMip is the view's level 0, MipLevels how many follow (-1: all the rest), and ResourceMinLODClamp the lowest LOD any sample may use, counted from the resource's level 0. They belong to the view, not the sampler: the sampler's MinLOD and MaxLOD clamp L for whatever it samples. The plane shows the coloured chain (level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan), so each colour names the resource's level a pixel reads; the panel's view section edits the three fields and the inspector names the levels the view exposes.",
+        explanation: "D3D12_SHADER_RESOURCE_VIEW_DESC's Texture2D fields choose the levels a shader sees: MostDetailedMip is the view's level 0, MipLevels how many levels the view has, starting at MostDetailedMip (-1: all the rest), and ResourceMinLODClamp the lowest LOD any sample may use, counted from the resource's level 0. They belong to the view, not the sampler: the sampler's MinLOD and MaxLOD clamp L for whatever it samples. The plane shows the coloured chain (level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan), so each colour names the resource's level a pixel reads; the panel's view section edits the three fields and the inspector names the levels the view exposes.",
         formula: "srvDesc.Texture2D.MostDetailedMip = 0;  srvDesc.Texture2D.MipLevels = -1;  srvDesc.Texture2D.ResourceMinLODClamp = 0.0f;",
         tries: &[
             "View levels 2 to 4 only (MostDetailedMip 2, MipLevels 3): the near ground turns yellow, level 2, and the far ground stops at cyan, level 4.",
@@ -130,7 +130,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "srv-mip-range",
         title: "SRV 서술: 셰이더가 보는 밉",
-        explanation: "D3D12_SHADER_RESOURCE_VIEW_DESC의 Texture2D 필드가 셰이더가 볼 수준을 고릅니다: MostDetailedMip는 뷰의 수준 0, MipLevels는 거기서부터의 수준 개수(-1: 나머지 전부), ResourceMinLODClamp는 어떤 샘플도 내려가지 못하는 가장 낮은 LOD로, 리소스의 수준 0부터 셉니다. 이 필드들은 샘플러가 아니라 뷰에 속합니다: 샘플러의 MinLOD와 MaxLOD는 그 샘플러가 읽는 모든 것의 L을 제한합니다. 평면에는 색 밉 체인(수준 0 빨강, 1 주황, 2 노랑, 3 초록, 4 청록)이 있어서 색이 곧 픽셀이 읽는 리소스의 수준입니다. 패널의 ‘평면의 뷰’에서 세 필드를 바꾸고, 텍셀 검사기가 뷰가 보여 주는 수준을 알려 줍니다.",
+        explanation: "D3D12_SHADER_RESOURCE_VIEW_DESC의 Texture2D 필드가 셰이더가 볼 수준을 고릅니다: MostDetailedMip는 뷰의 수준 0, MipLevels는 MostDetailedMip부터 세어 뷰에 드는 수준의 개수(-1: 나머지 전부), ResourceMinLODClamp는 어떤 샘플이든 쓸 수 있는 가장 낮은 LOD로, 리소스의 수준 0부터 셉니다. 이 필드들은 샘플러가 아니라 뷰에 속합니다: 샘플러의 MinLOD와 MaxLOD는 그 샘플러가 읽는 모든 것의 L을 제한합니다. 평면에는 색 밉 체인(수준 0 빨강, 1 주황, 2 노랑, 3 초록, 4 청록)이 있어서 색이 곧 픽셀이 읽는 리소스의 수준입니다. 패널의 ‘평면의 뷰’에서 세 필드를 바꾸고, 텍셀 검사기가 뷰가 보여 주는 수준을 알려 줍니다.",
         formula: "srvDesc.Texture2D.MostDetailedMip = 0;  srvDesc.Texture2D.MipLevels = -1;  srvDesc.Texture2D.ResourceMinLODClamp = 0.0f;",
         tries: &[
             "수준 2부터 4까지만 보이게 해 보세요(MostDetailedMip 2, MipLevels 3): 가까운 바닥이 수준 2인 노랑이 되고, 먼 바닥은 수준 4인 청록에서 멈춥니다.",
@@ -200,7 +200,7 @@ pub static NOTES_EN: &[LessonNotes] = &[
         steps: &[
             Note {
                 shows: "The coloured chain on the receding plane with point filtering: red near (level 0), then orange, yellow, green and cyan bands towards the horizon. The view holds every level.",
-                point_at: "Point at the code panel's SRV: MostDetailedMip = 0, MipLevels = the chain's count, ResourceMinLODClamp = 0.0f. The inspector's object row names the view.",
+                point_at: "Point at the code panel's SRV: MostDetailedMip = 0, MipLevels = the resource's own count (GetDesc().MipLevels; the formula's -1, every level from MostDetailedMip on, means the same, and both are valid), ResourceMinLODClamp = 0.0f. The inspector's object row names the view.",
             },
             Note {
                 shows: "MostDetailedMip 2, MipLevels 3: the near ground is yellow (the resource's level 2 is the view's level 0) and the far ground stops at cyan (level 4, the view's last).",
@@ -276,7 +276,7 @@ pub static NOTES_KO: &[LessonNotes] = &[
         steps: &[
             Note {
                 shows: "멀어지는 평면에 색 밉 체인을 점 필터링으로 입혔습니다: 가까운 곳은 빨강(수준 0), 지평선 쪽으로 주황, 노랑, 초록, 청록 띠가 이어집니다. 뷰에는 모든 수준이 들어 있습니다.",
-                point_at: "코드 패널의 SRV를 가리키세요: MostDetailedMip = 0, MipLevels = 체인의 수준 개수, ResourceMinLODClamp = 0.0f입니다. 텍셀 검사기의 물체 줄에 뷰가 나옵니다.",
+                point_at: "코드 패널의 SRV를 가리키세요: MostDetailedMip = 0, MipLevels = 리소스 자신의 수준 개수(GetDesc().MipLevels. 공식의 -1은 MostDetailedMip부터 모든 수준이라는 뜻으로 결과가 같고, 둘 다 올바릅니다), ResourceMinLODClamp = 0.0f입니다. 텍셀 검사기의 물체 줄에 뷰가 나옵니다.",
             },
             Note {
                 shows: "MostDetailedMip 2, MipLevels 3: 가까운 바닥은 노랑(리소스의 수준 2가 뷰의 수준 0)이고, 먼 바닥은 청록(수준 4, 뷰의 마지막 수준)에서 멈춥니다.",

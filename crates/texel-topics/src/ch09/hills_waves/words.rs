@@ -35,7 +35,7 @@ pub static EXERCISES_EN: &[ExerciseText] = &[ExerciseText {
         "Scrolling is adding time × velocity to the texture coordinates before sampling, as the TexWaves demo's gMatTransform does to the water's colour.",
         "One normal map scrolling in one direction looks like a moving picture; two crossing ones look like water.",
     ],
-    solution: "normalize((2a - 1) + (2b - 1)) with a and b the two maps read at uv + time × their velocities. In HLSL the two offsets are two texture transforms updated each frame on the CPU, as the TexWaves demo updates the water's gMatTransform, and the sum goes through NormalSampleToWorldSpace.",
+    solution: "normalize((2a - 1) + (2b - 1)) with a and b the two maps read at uv + time × their velocities. In HLSL the two offsets are two texture transforms updated each frame on the CPU, as the TexWaves demo updates the water's gMatTransform: NormalSampleToWorldSpace unpacks its sample again (2x - 1), so it is given the sum packed back, 0.5 n + 0.5 with n = normalize((2a - 1) + (2b - 1)); or n goes straight into the TBN product, mul(n, TBN).",
     labels: &[],
 }];
 
@@ -48,7 +48,7 @@ pub static EXERCISES_KO: &[ExerciseText] = &[ExerciseText {
         "텍스처를 흐르게 하려면 샘플링 전에 텍스처 좌표에 time × 속도를 더하면 됩니다. TexWaves 데모의 gMatTransform이 물의 색 텍스처에 하는 일과 같습니다.",
         "한 방향으로 흐르는 법선 맵 한 장은 움직이는 그림처럼 보이고, 엇갈리는 두 장은 물처럼 보입니다.",
     ],
-    solution: "두 맵을 각각 uv + time × (그 맵의 속도)에서 읽은 값을 a와 b라 하면, 답은 normalize((2a - 1) + (2b - 1))입니다. HLSL에서는 두 오프셋을 텍스처 변환 두 개로 두고, TexWaves 데모가 물의 gMatTransform을 갱신하듯 CPU에서 매 프레임 갱신합니다. 두 법선의 합은 NormalSampleToWorldSpace를 거칩니다.",
+    solution: "두 맵을 각각 uv + time × (그 맵의 속도)에서 읽은 값을 a와 b라 하면, 답은 normalize((2a - 1) + (2b - 1))입니다. HLSL에서는 두 오프셋을 텍스처 변환 두 개로 두고, TexWaves 데모가 물의 gMatTransform을 갱신하듯 CPU에서 매 프레임 갱신합니다. NormalSampleToWorldSpace는 받은 샘플을 다시 풀기(2x - 1) 때문에, n = normalize((2a - 1) + (2b - 1))을 다시 담은 0.5 n + 0.5를 넘기거나, n을 곧바로 TBN 곱 mul(n, TBN)에 넣습니다.",
     labels: &[],
 }];
 

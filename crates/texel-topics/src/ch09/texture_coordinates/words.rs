@@ -49,7 +49,7 @@ pub static LESSONS_EN: &[LessonText] = &[
         formula: "{ \"TEXCOORD\", 0, DXGI_FORMAT_R32G32_FLOAT, 0, 24, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 }",
         tries: &[
             "Write u = 0.5 into p1's TexC: only the left half of the texture now spans p0 to p1, so it looks stretched.",
-            "Write v = 0.5 into p2's TexC as well: only the texture's top-left quarter covers the triangle.",
+            "Write v = 0.5 into p2's TexC as well: the triangle's TexC are (0, 0), (0.5, 0) and (0, 0.5), the half of the texture's top-left quarter above its diagonal.",
         ],
     },
 ];
@@ -74,7 +74,7 @@ pub static LESSONS_KO: &[LessonText] = &[
         formula: "{ \"TEXCOORD\", 0, DXGI_FORMAT_R32G32_FLOAT, 0, 24, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 }",
         tries: &[
             "p1의 TexC에 u = 0.5를 써 보세요: 이제 p0에서 p1까지 텍스처의 왼쪽 절반만 펼쳐지므로 늘어나 보입니다.",
-            "p2의 TexC에도 v = 0.5를 써 보세요: 텍스처의 왼쪽 위 4분의 1만 삼각형을 덮습니다.",
+            "p2의 TexC에도 v = 0.5를 써 보세요: 삼각형의 TexC가 (0, 0), (0.5, 0), (0, 0.5)가 되어, 텍스처의 왼쪽 위 4분의 1 중 대각선 위쪽 절반이 삼각형을 덮습니다.",
         ],
     },
 ];
@@ -177,7 +177,7 @@ pub static NOTES_EN: &[LessonNotes] = &[
                 point_at: "Point at the F: it is twice as wide as before, and only the two floats at byte 24 of one vertex changed.",
             },
             Note {
-                shows: "p2's TexC is (0, 0.5) as well: the texture's top-left quarter fills the triangle.",
+                shows: "p2's TexC is (0, 0.5) as well: the triangle shows half of the texture's top-left quarter, the half above the diagonal from (0.5, 0) to (0, 0.5).",
                 point_at: "Point at the vertices: their positions did not move; only TexC changed, and the rasterizer interpolates it as before.",
             },
         ],
@@ -219,7 +219,7 @@ pub static NOTES_KO: &[LessonNotes] = &[
                 point_at: "F를 가리키세요: 전보다 두 배 넓습니다. 바뀐 것은 정점 하나의 24바이트 위치에 있는 float 두 개뿐입니다.",
             },
             Note {
-                shows: "p2의 TexC도 (0, 0.5)입니다: 텍스처의 왼쪽 위 4분의 1이 삼각형을 채웁니다.",
+                shows: "p2의 TexC도 (0, 0.5)입니다: 삼각형에는 텍스처의 왼쪽 위 4분의 1 중 (0.5, 0)에서 (0, 0.5)까지의 대각선 위쪽 절반이 보입니다.",
                 point_at: "정점들을 가리키세요: 위치는 그대로이고 TexC만 바뀌었으며, 래스터라이저는 전과 같이 이 값을 보간합니다.",
             },
         ],

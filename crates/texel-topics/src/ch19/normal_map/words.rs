@@ -195,8 +195,8 @@ pub static LESSONS_EN: &[LessonText] = &[
     LessonText {
         id: "tangent-to-object-space",
         title: "From tangent space to object and world space",
-        explanation: "The TBN matrix, with T, B and N as its rows, turns a tangent-space normal into world space: normalW = mul(normalT, TBN). This view shows the result as colour; the lighting uses this normal instead of the vertex normal.",
-        formula: "float3x3 TBN = float3x3(T, B, N);   bumpedNormalW = mul(normalT, TBN);",
+        explanation: "With T, B and N given in object space as the rows of M_object, n_object = n_tangent M_object, and the world matrix takes it on: n_world = n_tangent (M_object M_world), the slide's form. The book's vertex shader takes T and N to world space first (TangentW = TangentU (float3x3)gWorld, NormalW likewise), so its TBN holds the rows of M_object M_world, made orthonormal again (Gram-Schmidt, B = N × T), and normalW = mul(normalT, TBN) is that product. This view shows the result as colour; the lighting uses this normal instead of the vertex normal.",
+        formula: "n_world = n_tangent (M_object M_world);   float3x3 TBN = float3x3(T, B, N);   bumpedNormalW = mul(normalT, TBN);",
         tries: &["Back to the lit view.", "Put the key light on the right."],
     },
     LessonText {
@@ -257,8 +257,8 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "tangent-to-object-space",
         title: "접선 공간에서 물체 공간과 세계 공간으로",
-        explanation: "T, B, N을 행으로 하는 TBN 행렬은 접선 공간의 법선을 세계 공간으로 변환합니다: normalW = mul(normalT, TBN). 이 화면은 그 결과를 색으로 보여 줍니다. 조명은 정점 법선 대신 이 법선을 사용합니다.",
-        formula: "float3x3 TBN = float3x3(T, B, N);   bumpedNormalW = mul(normalT, TBN);",
+        explanation: "물체 공간의 T, B, N을 행으로 하는 M_object가 있으면 n_object = n_tangent M_object이고, 세계 행렬을 곱하면 n_world = n_tangent (M_object M_world)로 슬라이드의 형태가 됩니다. 교재의 정점 셰이더는 T와 N을 먼저 세계 공간으로 옮기므로(TangentW = TangentU (float3x3)gWorld, NormalW도 같습니다) TBN은 M_object M_world의 행을 다시 정규 직교로 만든 것(Gram-Schmidt, B = N × T)이고, normalW = mul(normalT, TBN)이 바로 그 곱입니다. 이 화면은 그 결과를 색으로 보여 줍니다. 조명은 정점 법선 대신 이 법선을 사용합니다.",
+        formula: "n_world = n_tangent (M_object M_world);   float3x3 TBN = float3x3(T, B, N);   bumpedNormalW = mul(normalT, TBN);",
         tries: &["조명된 화면으로 돌아가 보세요.", "주 광원을 오른쪽에 두어 보세요."],
     },
     LessonText {
