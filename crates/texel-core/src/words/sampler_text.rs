@@ -66,7 +66,7 @@ pub static EN: SamplerText = SamplerText {
     instead_mirror_once: "the shader samples |coordinate| through a CLAMP sampler (mirror once about 0, then clamp), flipping the derivative's sign where the coordinate is negative",
     instead_manual_border: "the shader filters by hand: LOD from the uv derivatives, every tap read with textureLoad, taps outside the texture take the border colour (linear space) and are weighted like texels",
     instead_bias: "WebGPU samplers have no LOD bias: the shader adds it (textureSampleBias, or to SampleLevel's LOD)",
-    instead_inverted_lod: "WebGPU refuses lodMinClamp > lodMaxClamp; D3D12 then always uses MinLOD, so both clamps get MinLOD",
+    instead_inverted_lod: "WebGPU refuses lodMinClamp > lodMaxClamp; D3D12 calls MinLOD > MaxLOD invalid, and where it runs its clamp order makes MinLOD win, so both clamps get MinLOD",
     note_native_border: "{0} = BORDER uses the native ClampToBorder (cross-check)",
     note_no_anisotropic_filtering: "this device has no anisotropic filtering: ANISOTROPIC samples trilinearly here",
     note_max_anisotropy_range: "MaxAnisotropy {0} is outside 1-16; D3D12 would refuse it with ANISOTROPIC",

@@ -22,7 +22,7 @@ pub static KO: SamplerText = SamplerText {
     instead_mirror_once: "셰이더가 CLAMP 샘플러로 |좌표|를 샘플링하고(0을 기준으로 한 번 뒤집은 다음 클램프), 좌표가 음수인 곳에서는 미분의 부호를 뒤집습니다",
     instead_manual_border: "셰이더가 직접 필터링합니다: uv 미분으로 LOD를 구하고, 모든 탭을 textureLoad로 읽으며, 텍스처 바깥의 탭은 테두리 색(선형 공간 값)을 읽은 것으로 보고 텍셀과 똑같이 가중치를 줍니다",
     instead_bias: "WebGPU 샘플러에는 LOD 바이어스가 없으므로 셰이더가 더합니다(textureSampleBias로, 또는 SampleLevel의 LOD에)",
-    instead_inverted_lod: "WebGPU는 lodMinClamp > lodMaxClamp를 거부합니다. 이때 D3D12는 항상 MinLOD를 쓰므로 두 범위 제한 값을 모두 MinLOD로 둡니다",
+    instead_inverted_lod: "WebGPU는 lodMinClamp > lodMaxClamp를 거부합니다. D3D12는 MinLOD > MaxLOD를 잘못된 값으로 보지만, 실행되는 곳에서는 제한 순서 때문에 MinLOD가 이기므로 두 범위 제한 값을 모두 MinLOD로 둡니다",
     note_native_border: "{0} = BORDER: wgpu의 네이티브 ClampToBorder를 씁니다(교차 검증용)",
     note_no_anisotropic_filtering: "이 장치는 비등방성 필터링을 지원하지 않으므로 여기서는 ANISOTROPIC이 삼선형으로 샘플링합니다",
     note_max_anisotropy_range: "MaxAnisotropy {0}: 1-16 범위를 벗어납니다. ANISOTROPIC 필터라면 D3D12가 거부합니다",

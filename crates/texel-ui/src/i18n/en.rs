@@ -128,7 +128,7 @@ pub static EN: UiText = UiText {
     sampler_border_opaque_black: "opaque black",
     sampler_border_opaque_white: "opaque white",
     sampler_border_unused: "The border colour is used only where an address mode is BORDER.",
-    sampler_min_above_max: "MinLOD > MaxLOD: D3D12 then always samples at MinLOD.",
+    sampler_min_above_max: "MinLOD > MaxLOD is invalid: the debug layer reports it. Where it runs, the spec clamps to MinLOD last, so MinLOD wins and every sample uses it.",
     sampler_no_anisotropy: "This device has no anisotropic filtering: it samples trilinearly.",
     sampler_plain_webgpu: "A plain WebGPU sampler does all of this.",
     sampler_emulated: "Emulated in the shader (WebGPU lacks it):",

@@ -128,7 +128,7 @@ pub static KO: UiText = UiText {
     sampler_border_opaque_black: "불투명한 검정",
     sampler_border_opaque_white: "불투명한 흰색",
     sampler_border_unused: "테두리 색은 주소 모드가 BORDER인 축에서만 쓰입니다.",
-    sampler_min_above_max: "MinLOD > MaxLOD: 이때 D3D12는 항상 MinLOD에서 샘플링합니다.",
+    sampler_min_above_max: "MinLOD > MaxLOD는 잘못된 값이라 디버그 레이어가 보고합니다. 실행되는 곳에서는 명세가 MinLOD로 마지막에 제한하므로 MinLOD가 이겨 모든 샘플이 그 값을 씁니다.",
     sampler_no_anisotropy: "이 장치는 비등방성 필터링을 지원하지 않으므로 삼선형으로 샘플링합니다.",
     sampler_plain_webgpu: "일반 WebGPU 샘플러로 이 모두를 처리할 수 있습니다.",
     sampler_emulated: "셰이더에서 에뮬레이션하는 기능(WebGPU에 없음):",
