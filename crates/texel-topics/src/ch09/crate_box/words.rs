@@ -94,7 +94,7 @@ pub static LESSONS_EN: &[LessonText] = &[
     LessonText {
         id: "crate-demo",
         title: "The Crate demo",
-        explanation: "The book's Crate demo puts it together: a 1 × 1 × 1 box whose vertices carry positions, normals and texture coordinates, one texture in an SRV, the static samplers, and Blinn-Phong lighting with three directional lights. The material's DiffuseAlbedo multiplies the texture sample.",
+        explanation: "The book's Crate demo puts it together: a 1 × 1 × 1 box whose vertices carry positions, normals and texture coordinates, one texture in an SRV, the static samplers, and Blinn-Phong lighting with three directional lights. CreateBox gives each face's four corners the whole texture: seen from outside, (0, 0) at the top left, (1, 0) top right, (1, 1) bottom right and (0, 1) bottom left. The material's DiffuseAlbedo multiplies the texture sample.",
         formula: "litColor = ambient × albedo + Σ lights (diffuse + specular);  albedo = texture × DiffuseAlbedo",
         tries: &["Dim the key light to 0.1: the texture stays, only the lighting changes.", "Move the camera close."],
     },
@@ -158,7 +158,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "crate-demo",
         title: "Crate 데모",
-        explanation: "교재의 Crate 데모는 지금까지의 내용을 하나로 모읍니다: 정점마다 위치, 법선, 텍스처 좌표가 있는 1 × 1 × 1 상자, SRV에 담긴 텍스처 하나, 정적 샘플러, 그리고 지향광 세 개를 쓰는 Blinn-Phong 조명입니다. 텍스처 샘플에 재질의 DiffuseAlbedo를 곱합니다.",
+        explanation: "교재의 Crate 데모는 지금까지의 내용을 하나로 모읍니다: 정점마다 위치, 법선, 텍스처 좌표가 있는 1 × 1 × 1 상자, SRV에 담긴 텍스처 하나, 정적 샘플러, 그리고 지향광 세 개를 쓰는 Blinn-Phong 조명입니다. CreateBox는 각 면의 네 모서리에 텍스처 전체를 줍니다: 바깥에서 볼 때 왼쪽 위 (0, 0), 오른쪽 위 (1, 0), 오른쪽 아래 (1, 1), 왼쪽 아래 (0, 1)입니다. 텍스처 샘플에 재질의 DiffuseAlbedo를 곱합니다.",
         formula: "litColor = ambient × albedo + Σ 광원 (diffuse + specular);  albedo = 텍스처 × DiffuseAlbedo",
         tries: &[
             "주 광원을 0.1로 어둡게 해 보세요: 텍스처는 그대로이고 조명만 바뀝니다.",

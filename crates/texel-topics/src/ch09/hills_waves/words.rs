@@ -63,7 +63,7 @@ pub fn exercises(language: Language) -> &'static [ExerciseText] {
 pub static LESSONS_EN: &[LessonText] = &[LessonText {
     id: "hills-and-waves",
     title: "Textured hills and waves",
-    explanation: "The book's TexWaves demo tiles the grass texture 5 × 5 over the hills, so it stays sharp up close, and scrolls the water texture through the water material's transform, so the water seems to flow. The grid's texture coordinates come from the vertex indices: u = j / (n − 1), v = i / (m − 1).",
+    explanation: "The book's TexWaves demo tiles the grass texture 5 × 5 over the hills, so it stays sharp up close, tiles the water 5 × 5 as well (both items' gTexTransform), and scrolls the water texture through the water material's transform, so the water seems to flow. The grid's texture coordinates come from the vertex indices: u = j / (n − 1), v = i / (m − 1).",
     formula: "u_ij = j / (n − 1),  v_ij = i / (m − 1);  gMatTransform of water: translate (0.1, 0.02) per second",
     tries: &[
         "Stop the water's scrolling: the waves move, the texture stays put.",
@@ -75,7 +75,7 @@ pub static LESSONS_EN: &[LessonText] = &[LessonText {
 pub static LESSONS_KO: &[LessonText] = &[LessonText {
     id: "hills-and-waves",
     title: "텍스처를 입힌 언덕과 파도",
-    explanation: "교재의 TexWaves 데모는 잔디 텍스처를 언덕 위에 5 × 5로 타일링해 가까이서도 선명하게 보이게 하고, 물 재질의 변환으로 물 텍스처를 움직여 물이 흐르는 것처럼 보이게 합니다. 격자의 텍스처 좌표는 정점 인덱스에서 나옵니다: u = j / (n − 1), v = i / (m − 1).",
+    explanation: "교재의 TexWaves 데모는 잔디 텍스처를 언덕 위에 5 × 5로 타일링해 가까이서도 선명하게 보이게 하고, 물도 5 × 5로 타일링하며(두 렌더 항목의 gTexTransform), 물 재질의 변환으로 물 텍스처를 움직여 물이 흐르는 것처럼 보이게 합니다. 격자의 텍스처 좌표는 정점 인덱스에서 나옵니다: u = j / (n − 1), v = i / (m − 1).",
     formula: "u_ij = j / (n − 1),  v_ij = i / (m − 1);  물의 gMatTransform: 초당 (0.1, 0.02)만큼 이동",
     tries: &[
         "물의 흐름을 멈춰 보세요: 파도는 움직이지만 텍스처는 제자리에 있습니다.",
