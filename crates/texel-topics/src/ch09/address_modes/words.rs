@@ -39,7 +39,7 @@ pub static EN: Words = Words {
 
 pub static KO: Words = Words {
     title: "주소 모드",
-    summary: "uv가 -1에서 2까지인 사각형: WRAP, MIRROR, CLAMP, BORDER, MIRROR_ONCE",
+    summary: "텍스처 좌표가 -1에서 2까지인 사각형: WRAP, MIRROR, CLAMP, BORDER, MIRROR_ONCE를 축마다 또는 나란히",
     section_address_modes: "주소 모드",
     address_single: "사각형 하나(샘플러의 AddressU/V)",
     address_five_up: "다섯 가지 모두 나란히",

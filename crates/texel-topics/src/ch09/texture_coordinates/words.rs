@@ -25,7 +25,7 @@ pub static EN: Words = Words {
 
 pub static KO: Words = Words {
     title: "텍스처 좌표",
-    summary: "정점마다 (u, v)가 있는 삼각형: 정점과 측정 점을 끌어 보간과 텍셀을 봅니다",
+    summary: "정점마다 (u, v)가 있는 삼각형: 정점과 측정 점을 끌어 봅니다. 무게중심 가중치, 원근 보정 보간과 아핀 보간",
     texel_at: "({0}, {1}) -> 텍셀 ({2}, {3})",
 };
 

@@ -90,7 +90,7 @@ pub static EN: Words = Words {
 
 pub static KO: Words = Words {
     title: "법선 매핑 (NormalMap)",
-    summary: "교재의 NormalMap 데모 또는 가까이 보는 받침대: 법선 매핑 켜기/끄기, 세기, 보기 모드",
+    summary: "교재의 NormalMap 데모(상자, 거울 구, 기둥, 하늘 큐브 맵)와 가까이 보는 받침대: 법선 매핑 켜기/끄기, TBN 벡터",
     section_normal_mapping: "법선 매핑",
     section_normal_map_code: "코드: HLSL과 WGSL",
     normal_view_lit: "조명 적용",
