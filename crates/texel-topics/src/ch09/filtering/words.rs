@@ -44,7 +44,7 @@ pub static EN: Words = Words {
     filtering_checker: "Checkerboard",
     filtering_coloured_mips: "Coloured mips",
     filtering_your_file: "Your file",
-    filtering_mip_colours: "Level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan, 5 blue, 6 purple: the colour says which level is read.",
+    filtering_mip_colours: "Level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan, 5 blue, 6 purple, 7 and smaller grey: the colour says which level is read.",
     filtering_heat_map: "LOD heat map",
     filtering_heat_map_hover: "Colour by the LOD after MipLODBias, MinLOD and MaxLOD: white magnified, then the level colours",
     filtering_close_up: "Magnification close-up (8 x 8 texels)",
@@ -66,7 +66,7 @@ pub static KO: Words = Words {
     filtering_checker: "체커보드",
     filtering_coloured_mips: "밉 수준별 색",
     filtering_your_file: "내 파일",
-    filtering_mip_colours: "수준 0 빨강, 1 주황, 2 노랑, 3 초록, 4 청록, 5 파랑, 6 보라: 색을 보면 어느 수준을 읽는지 알 수 있습니다.",
+    filtering_mip_colours: "수준 0 빨강, 1 주황, 2 노랑, 3 초록, 4 청록, 5 파랑, 6 보라, 7부터 더 작은 수준은 회색: 색을 보면 어느 수준을 읽는지 알 수 있습니다.",
     filtering_heat_map: "LOD 히트맵",
     filtering_heat_map_hover: "MipLODBias, MinLOD, MaxLOD를 적용한 LOD로 색을 칠합니다: 확대되는 곳은 흰색, 나머지는 수준별 색입니다",
     filtering_close_up: "확대 화면 (8 x 8 텍셀)",
@@ -349,5 +349,20 @@ pub fn notes(language: Language) -> &'static [LessonNotes] {
     match language {
         Language::En => NOTES_EN,
         Language::Ko => NOTES_KO,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// The plane's colour list names every colour of texel_core::lab::MIP_COLOURS:
+    /// its last, grey, from level 7 on (the chain has more levels than colours).
+    #[test]
+    fn the_colour_list_covers_the_chain() {
+        let grey_from = texel_core::lab::MIP_COLOURS.len() - 1;
+        let size = super::super::scene::PLANE_TEXTURE_SIZE;
+        let chain = texel_core::mip::full_mip_count(size, size) as usize;
+        assert!(chain > grey_from);
+        assert!(super::EN.filtering_mip_colours.contains(&format!("{grey_from} and smaller grey")));
+        assert!(super::KO.filtering_mip_colours.contains(&format!("{grey_from}부터 더 작은 수준은 회색")));
     }
 }

@@ -24,7 +24,7 @@ use texel_render::unlit;
 use wgpu::util::DeviceExt;
 
 /// 256 texels: nine mip levels, enough for the horizon to reach the last ones.
-const PLANE_TEXTURE_SIZE: u32 = 256;
+pub(crate) const PLANE_TEXTURE_SIZE: u32 = 256;
 /// Half the plane's side in world units: far enough that it meets the far
 /// plane's haze of tiny texels well before its edge shows.
 const PLANE_HALF_SIDE: f32 = 200.0;
