@@ -239,6 +239,7 @@ fn descriptor_heaps(demo: Demo, t: &TextureFacts, materials: &[String], desc: &S
     }
     body.push_str(
         "\n    D3D12_SHADER_RESOURCE_VIEW_DESC srvDesc = {};\n\
+         \x20   // The default mapping reads r, g, b and a as they are (D3D12_ENCODE_SHADER_4_COMPONENT_MAPPING(0, 1, 2, 3)).\n\
          \x20   srvDesc.Shader4ComponentMapping = D3D12_DEFAULT_SHADER_4_COMPONENT_MAPPING;\n",
     );
     let book_view = TextureFacts {
@@ -367,7 +368,9 @@ pub(super) fn root_signature_listing(demo: Demo, ranges: &str, parameters: &[&st
     let mut body = ranges.to_owned();
     if heap {
         body.push_str(
-            "    // The sampler on screen lives in a sampler heap: a table of one sampler at s6.\n\
+            "    // The sampler on screen lives in a sampler heap: a table of one sampler at s6. (The slide's root\n\
+             \x20   // signature puts its sampler table at index 1; here the book's parameters keep their indices and\n\
+             \x20   // the table comes after them, so DrawRenderItems' SetGraphicsRoot* calls stay as the book has them.)\n\
              \x20   CD3DX12_DESCRIPTOR_RANGE samplerTable;\n\
              \x20   samplerTable.Init(D3D12_DESCRIPTOR_RANGE_TYPE_SAMPLER, 1, 6); // one sampler at register s6\n",
         );
