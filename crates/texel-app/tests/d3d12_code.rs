@@ -224,7 +224,9 @@ fn run_in_the_book(demo: Demo, code: &SceneCode, all: &[Listing]) -> Vec<String>
     let steps: Vec<&Listing> = code.steps.iter().map(|s| &s.d3d12).filter(|l| l.language == Language::Cpp).collect();
     let hlsl: Vec<&Listing> = all.iter().filter(|l| l.language == Language::Hlsl).collect();
     let command = code.steps.iter().find(|s| s.id == "texconv").map(|s| &s.d3d12);
-    let others: Vec<&Listing> = all.iter().filter(|l| l.language == Language::Cpp).collect();
+    // The panels' C++ beside the steps (the program itself is checked as the program).
+    let others: Vec<&Listing> =
+        all.iter().filter(|l| l.language == Language::Cpp && !std::ptr::eq(*l, program)).collect();
     d3d12::run_checks::problems(demo, &code.facts, program, &steps, &hlsl, command, &others)
 }
 

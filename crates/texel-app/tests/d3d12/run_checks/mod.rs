@@ -241,13 +241,11 @@ pub fn problems(
         sizes.get("mSrvDescriptorHeap").copied().flatten(),
         &mut problems,
     );
-    for listing in std::iter::once(program).chain(others.iter().copied()) {
-        if listing.language == Language::Cpp {
-            check_object_constants(demo, listing, &mut problems);
-            // A panel's lines (the texture transforms') in their functions, in the book's order too.
-            let members: Vec<String> = declared.clone();
-            check_order(demo, &functions(listing), &members, &mut problems);
-        }
+    check_object_constants(demo, program, &mut problems);
+    for listing in others.iter().filter(|l| l.language == Language::Cpp) {
+        check_object_constants(demo, listing, &mut problems);
+        // A panel's lines (the texture transforms') in their functions, in the book's order too.
+        check_order(demo, &functions(listing), &declared, &mut problems);
     }
     problems.sort();
     problems.dedup();

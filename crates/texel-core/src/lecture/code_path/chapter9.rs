@@ -127,6 +127,18 @@ pub(super) struct Loaded<'a> {
     pub replaces: Option<BookTexture>,
 }
 
+impl<'a> Loaded<'a> {
+    /// One of the book's textures, loaded as the book does.
+    pub fn book(book: BookTexture) -> Self {
+        Loaded { key: book.key.to_owned(), file: book.file.to_owned(), shown: None, replaces: None }
+    }
+
+    /// The texture on screen under its own name, in the place of `replaces`.
+    pub fn own(shown: &'a TextureFacts, replaces: Option<BookTexture>) -> Self {
+        Loaded { key: variable(&shown.name), file: file_stem(&shown.name), shown: Some(shown), replaces }
+    }
+}
+
 /// What `demo`'s LoadTextures loads for `shown` (the texture on screen) in
 /// heap order: the book's textures of `materials` (a lit scene's, in heap
 /// order), with `shown` in its slot under the book's key and file where it
@@ -135,10 +147,8 @@ pub(super) struct Loaded<'a> {
 /// labs, the DDS viewer: the Crate's one texture).
 pub(super) fn loaded<'a>(demo: Demo, shown: &'a TextureFacts, materials: &[String]) -> Vec<Loaded<'a>> {
     let own = |replaces: Option<BookTexture>| match stand_in_for(demo, &shown.name) {
-        Some(book) => {
-            Loaded { key: book.key.to_owned(), file: book.file.to_owned(), shown: Some(shown), replaces: None }
-        }
-        None => Loaded { key: variable(&shown.name), file: file_stem(&shown.name), shown: Some(shown), replaces },
+        Some(book) => Loaded { shown: Some(shown), ..Loaded::book(book) },
+        None => Loaded::own(shown, replaces),
     };
     if materials.is_empty() {
         return vec![own(book_textures(demo).first().copied())];
@@ -152,9 +162,7 @@ pub(super) fn loaded<'a>(demo: Demo, shown: &'a TextureFacts, materials: &[Strin
                 own(book)
             } else {
                 match book {
-                    Some(book) => {
-                        Loaded { key: book.key.to_owned(), file: book.file.to_owned(), shown: None, replaces: None }
-                    }
+                    Some(book) => Loaded::book(book),
                     None => Loaded { key: variable(material), file: file_stem(material), shown: None, replaces: None },
                 }
             }

@@ -7,7 +7,7 @@
 
 use super::book_files::{book_textures, stand_in_for};
 use super::chapter9::{Loaded, draw_head, load_listing, root_signature_listing, sampler_table_binding, srv_heap_lines};
-use super::common::{code_format, srv_lines, variable, wgpu_texture};
+use super::common::{code_format, srv_lines, wgpu_texture};
 use super::sampler::{self, SAMPLER_HEAP_MEMBER};
 use super::{CodeStep, Demo, Language, Listing, NormalMapFacts, Placement, StepInput};
 use crate::d3d12_sampler::SamplerBinding;
@@ -23,7 +23,7 @@ pub(super) fn steps(input: &StepInput<'_>, nm: &NormalMapFacts) -> Vec<CodeStep>
         CodeStep {
             id: "load",
             title: input.text.load,
-            d3d12: load_listing(Demo::NormalMap, &layout.loaded()),
+            d3d12: load_listing(Demo::NormalMap, &layout.slots),
             wgpu: wgpu_texture(&input.facts.texture),
         },
         CodeStep {
@@ -100,18 +100,13 @@ struct BookLayout<'a> {
 impl<'a> BookLayout<'a> {
     fn of(nm: &'a NormalMapFacts) -> Self {
         let book = book_textures(Demo::NormalMap);
-        let mut slots: Vec<Loaded<'a>> = book
-            .iter()
-            .map(|b| Loaded { key: b.key.to_owned(), file: b.file.to_owned(), shown: None, replaces: None })
-            .collect();
-        slots[SKY_SLOT as usize].shown = Some(&nm.sky);
-        if let Some(b) = stand_in_for(Demo::NormalMap, &nm.sky.name).filter(|b| b.key == book[SKY_SLOT as usize].key) {
-            slots[SKY_SLOT as usize].file = b.file.to_owned();
+        let mut slots: Vec<Loaded<'a>> = book.iter().copied().map(Loaded::book).collect();
+        let sky_book = book[SKY_SLOT as usize];
+        slots[SKY_SLOT as usize] = if stand_in_for(Demo::NormalMap, &nm.sky.name) == Some(sky_book) {
+            Loaded { shown: Some(&nm.sky), ..Loaded::book(sky_book) }
         } else {
-            slots[SKY_SLOT as usize].key = variable(&nm.sky.name);
-            slots[SKY_SLOT as usize].file = super::common::file_stem(&nm.sky.name);
-            slots[SKY_SLOT as usize].replaces = Some(book[SKY_SLOT as usize]);
-        }
+            Loaded::own(&nm.sky, Some(sky_book))
+        };
         let mut placed: Vec<(usize, u32)> = Vec::new(); // (facts texture index, slot)
         let mut place = |slots: &mut Vec<Loaded<'a>>, index: u32, book_slot: Option<u32>| -> u32 {
             let index = index as usize;
@@ -130,21 +125,11 @@ impl<'a> BookLayout<'a> {
                 }
                 None => match book_slot.filter(|s| slots[*s as usize].shown.is_none()) {
                     Some(s) => {
-                        slots[s as usize] = Loaded {
-                            key: variable(&t.name),
-                            file: super::common::file_stem(&t.name),
-                            shown: Some(t),
-                            replaces: Some(book[s as usize]),
-                        };
+                        slots[s as usize] = Loaded::own(t, Some(book[s as usize]));
                         s
                     }
                     None => {
-                        slots.push(Loaded {
-                            key: variable(&t.name),
-                            file: super::common::file_stem(&t.name),
-                            shown: Some(t),
-                            replaces: None,
-                        });
+                        slots.push(Loaded::own(t, None));
                         slots.len() as u32 - 1
                     }
                 },
@@ -160,14 +145,6 @@ impl<'a> BookLayout<'a> {
             materials.push((m.name.clone(), diffuse, normal));
         }
         BookLayout { slots, materials }
-    }
-
-    /// What LoadTextures loads, slot by slot.
-    fn loaded(&self) -> Vec<Loaded<'a>> {
-        self.slots
-            .iter()
-            .map(|l| Loaded { key: l.key.clone(), file: l.file.clone(), shown: l.shown, replaces: l.replaces })
-            .collect()
     }
 }
 
