@@ -65,7 +65,7 @@ impl Model {
                 let work = self.exercise.as_mut().ok_or(Refusal::NoExercise)?;
                 let check = work.exercise().check;
                 let verdict = check.check(&work.work, self.state.as_ref());
-                let frames = check.pictures(&work.work, self.state.as_ref());
+                let frames = work.exercise().pictures(&work.work, self.state.as_ref());
                 if frames.is_empty() {
                     work.verdict = Some(verdict.clone());
                     events.push(Event::Checked(verdict));

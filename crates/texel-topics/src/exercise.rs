@@ -35,9 +35,23 @@ pub trait Check: Sync {
     }
     /// The pictures the verdict compares besides what [`Check::check`]
     /// finds, drawn by the exercise's topic on the student's GPU (none for
-    /// a check by numbers).
-    fn pictures(&self, _work: &Value, _state: &dyn AnyState) -> Vec<PictureFrame> {
+    /// a check by numbers). `start` is the exercise's own frame (its
+    /// topic's book state after [`Exercise::set`] and [`Check::state_start`]):
+    /// the reference is drawn from it, and the student's picture from it
+    /// with only what the exercise lets the student change taken from
+    /// `state` ([`pinned`]), so no other setting can hide the work.
+    fn pictures(&self, _work: &Value, _state: &dyn AnyState, _start: &dyn AnyState) -> Vec<PictureFrame> {
         Vec::new()
+    }
+    /// How many parts the verdict weighs, for a score out of 1 (each
+    /// finding costs one part; code that does not compile costs all).
+    fn parts(&self, _work: &Value) -> u32 {
+        1
+    }
+    /// How many problems the exercise has (`None`: one; its attempts
+    /// cycle through them): a student id picks one ([`student_attempt`]).
+    fn problems(&self) -> Option<u32> {
+        None
     }
     /// The state path of the code a shader exercise's editor edits.
     fn shader_path(&self) -> Option<&'static str> {
@@ -79,6 +93,47 @@ pub const PICTURE: &str = "picture";
 /// The finding for a student's code that does not compile (`given` says where).
 pub const SHADER: &str = "shader";
 
+/// The times a picture check samples, in seconds: steps of √2, e and √11,
+/// which no speed a student would pick turns into whole periods at once.
+pub const TIMES: [f32; 3] = [std::f32::consts::SQRT_2, std::f32::consts::E, 3.316_625];
+
+/// The exercise's own state (`start`) with the fields at `kept` (dotted
+/// paths of the state's JSON) taken from the student's `state`: what the
+/// student's picture is drawn from. A field the student's state lacks is
+/// left out, as the student's scene would draw it.
+pub fn pinned(start: &dyn AnyState, state: &dyn AnyState, kept: &[&str]) -> Box<dyn AnyState> {
+    let mut json = start.to_json();
+    let theirs = state.to_json();
+    for path in kept {
+        let pointer = format!("/{}", path.replace('.', "/"));
+        let (parent, key) = pointer.rsplit_once('/').unwrap_or(("", &pointer));
+        let value = theirs.pointer(&pointer).cloned();
+        let Some(Value::Object(map)) = (if parent.is_empty() { Some(&mut json) } else { json.pointer_mut(parent) })
+        else {
+            continue;
+        };
+        match value {
+            Some(value) => map.insert(key.to_owned(), value),
+            None => map.remove(key),
+        };
+    }
+    let mut pinned = start.clone_box();
+    // The student's fields came from a state of the same kind: they fit.
+    let _ = pinned.set_json(json);
+    pinned
+}
+
+/// The problem a student id gives an exercise with `problems` problems
+/// (an FNV-1a hash of the exercise and the id, so classmates get different ones).
+pub fn student_attempt(exercise: &str, student: &str, problems: u32) -> u32 {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for byte in exercise.bytes().chain([0]).chain(student.trim().bytes()) {
+        hash ^= u64::from(byte);
+        hash = hash.wrapping_mul(0x0100_0000_01b3);
+    }
+    (hash % u64::from(problems.max(1))) as u32
+}
+
 /// One exercise.
 pub struct Exercise {
     /// Stable: `#exercise=` links, `texel check --exercise`.
@@ -90,6 +145,25 @@ pub struct Exercise {
     /// The topic's state at the start (`path=value` on its book state).
     pub set: &'static [&'static str],
     pub check: &'static dyn Check,
+}
+
+impl Exercise {
+    /// The exercise's own frame: its topic's book state, changed by its
+    /// start ([`Exercise::set`], [`Check::state_start`]); `None` for a
+    /// topic that is not one (the topics' tests prove each is).
+    pub fn start_state(&self) -> Option<Box<dyn AnyState>> {
+        let mut state = crate::find(self.topic)?.new_state();
+        let more = self.check.state_start();
+        let set: Vec<&str> = self.set.iter().copied().chain(more.iter().map(String::as_str)).collect();
+        // The exercise's own assignments: the topics' tests apply each.
+        state.assign(&set).ok()?;
+        Some(state)
+    }
+
+    /// The pictures its check compares for `work` and `state` ([`Check::pictures`]).
+    pub fn pictures(&self, work: &Value, state: &dyn AnyState) -> Vec<PictureFrame> {
+        self.start_state().map_or_else(Vec::new, |start| self.check.pictures(work, state, start.as_ref()))
+    }
 }
 
 /// An exercise's words in one language.

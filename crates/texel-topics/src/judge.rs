@@ -25,7 +25,7 @@ pub fn verdict(
     state: &dyn texel_core::scenes::AnyState,
 ) -> Result<(texel_core::exercise::Verdict, Option<RgbaImage>), RenderError> {
     let mut verdict = exercise.check.check(work, state);
-    let frames = exercise.check.pictures(work, state);
+    let frames = exercise.pictures(work, state);
     if frames.is_empty() {
         return Ok((verdict, None));
     }
@@ -137,13 +137,19 @@ impl PictureJudge {
         }
     }
 
+    /// The findings: code that does not compile is the only one (its
+    /// pictures show the last code that did, not the student's).
     fn judge(&mut self) -> Result<Judged, RenderError> {
         let mut findings: Vec<Finding> = self.shader.take().into_iter().collect();
+        let compiles = findings.is_empty();
         let (mut difference, mut first) = (None, None);
         for (frame, student, reference) in std::mem::take(&mut self.frames) {
             let reference = reference.take()?;
             let comparison = picture::compare(&student.take()?, &reference);
             first.get_or_insert(reference);
+            if !compiles {
+                continue;
+            }
             if let Some(finding) = comparison.finding(&frame.what()) {
                 findings.push(finding);
                 difference.get_or_insert(comparison.difference);

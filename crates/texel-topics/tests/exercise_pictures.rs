@@ -157,7 +157,7 @@ fn every_exercise_checked_by_picture_fails_its_start_and_near_misses_and_passes_
         .iter()
         .filter(|exercise| {
             let state = state_with(exercise, &[]);
-            !exercise.check.pictures(&exercise.check.start(0), state.as_ref()).is_empty()
+            !exercise.pictures(&exercise.check.start(0), state.as_ref()).is_empty()
         })
         .collect();
     assert!(by_picture.len() >= 5, "9.1, 9.3, 9.4, the two-channel normal map and the water are checked by picture");
@@ -200,6 +200,8 @@ fn every_exercise_checked_by_picture_fails_its_start_and_near_misses_and_passes_
         let verdict = judge(&gpu, exercise, state_with(exercise, &code(broken)).as_ref());
         let shader = verdict.findings.iter().find(|f| f.what == SHADER).expect("a finding for the code");
         assert!(shader.given.starts_with("3:"), "{}: {}", exercise.id, shader.given);
+        // Alone: the pictures show the last code that compiled, not the student's.
+        assert_eq!(verdict.findings.len(), 1, "{}: {:?}", exercise.id, verdict.findings);
     }
 }
 
@@ -217,4 +219,85 @@ fn every_target_of_the_address_mode_exercise_passes_its_solution_and_not_the_fir
             assert_eq!(verdict.passed, passes, "target {attempt}: {verdict:?}");
         }
     }
+}
+
+/// Settings a student reaches with the panels' own controls, each of which
+/// once hid what the student's code does, so that the untouched start passed:
+/// the check draws both pictures from the exercise's own frame.
+const HIDING_SETTINGS: &[(&str, &[&str])] = &[
+    ("two-channel-normals", &["normal_map.enabled=false"]),
+    ("two-channel-normals", &["normal_map.view=albedo"]),
+    ("two-channel-normals", &["normal_map.view=normal_map"]),
+    ("fireball", &["light_strengths=[0,0,0]", "ambient_light=[0,0,0,1]"]),
+    ("fireball", &["materials.wood_crate.diffuse_albedo=[0,0,0,1]"]),
+    ("water-normal-maps", &["light_strengths=[0,0,0]", "ambient_light=[0,0,0,1]"]),
+];
+
+fn with(mut set: Vec<String>, more: &[&str]) -> Vec<String> {
+    set.extend(more.iter().map(|s| (*s).to_owned()));
+    set
+}
+
+fn exercise(id: &str) -> &'static texel_topics::Exercise {
+    texel_topics::exercise::find(id).unwrap_or_else(|| panic!("exercise {id}")).1
+}
+
+#[test]
+fn no_setting_of_the_students_hides_the_code_from_the_check() {
+    let gpu = texel_render::testing::gpu("the exercise picture checks");
+    for (id, set) in HIDING_SETTINGS {
+        let exercise = exercise(id);
+        let start = state_with(exercise, &with(Vec::new(), set));
+        let verdict = judge(&gpu, exercise, start.as_ref());
+        assert!(!verdict.passed, "{id}: the start passes with {set:?}");
+        // And the solution still passes with them: the student is not punished for a view.
+        let solution = exercise.check.solution(&exercise.check.start(0)).1;
+        let solved = judge(&gpu, exercise, state_with(exercise, &with(solution, set)).as_ref());
+        assert!(solved.passed, "{id}: the solution fails with {set:?}: {solved:?}");
+    }
+    // 9.1: code in the state (from another exercise's link) does not make WRAP pass BORDER or CLAMP.
+    let address = exercise("address-modes");
+    let wrap = address.check.solution(&address.check.start(0)).1;
+    let shader = format!("shader={}", Value::String(texel_topics::ch09::crate_box::exercises::FIREBALL.to_owned()));
+    for attempt in [1, 2] {
+        let work = address.check.start(attempt);
+        let state = state_with(address, &with(wrap.clone(), &[&shader]));
+        let (verdict, _) = texel_topics::judge::verdict(&gpu, address, &work, state.as_ref()).expect("judged");
+        assert!(!verdict.passed, "target {attempt} passes WRAP with code in the state");
+    }
+}
+
+#[test]
+fn times_no_speed_aliases_with_and_the_books_own_method() {
+    use texel_topics::ch09::crate_box::exercises::{FIREBALL, TURNING};
+    let gpu = texel_render::testing::gpu("the exercise picture checks");
+    let fails = |id: &str, what: &str, set: Vec<String>| {
+        let exercise = exercise(id);
+        let verdict = judge(&gpu, exercise, state_with(exercise, &set).as_ref());
+        assert!(!verdict.passed, "{id}: {what} passes");
+    };
+    // 9.3 is a still fireball: scrolling, flickering or turning fail.
+    let scrolling = FIREBALL.replace("uv)", "uv + vec2<f32>(time * 0.25, 0.0))");
+    fails("fireball", "a scrolling fireball", code(&scrolling));
+    let flickering =
+        FIREBALL.replace("return fire * mask;", "return fire * mask * (0.75 + 0.25 * cos(time * 6.2831853 * 10.0));");
+    fails("fireball", "a flickering fireball", code(&flickering));
+    fails("fireball", "9.4's turning code", code(TURNING));
+    // 9.4: the solution turned again through gTexTransform turns twice as fast.
+    let turn_box = [
+        "texture_transforms.objects.box.pivot=\"center\"",
+        "texture_transforms.objects.box.rotation_degrees_per_second=57.29578",
+    ];
+    fails("fireball-turning", "the solution turned twice", with(code(TURNING), &turn_box));
+    // A speed that turns whole turns between the times once checked (1 + 20π rad/s at multiples of 0.1 s).
+    let aliasing = TURNING.replace("cos(time)", "cos(time * 63.83185)").replace("sin(time)", "sin(time * 63.83185)");
+    fails("fireball-turning", "a speed aliasing at steps of 0.1 s", code(&aliasing));
+    // The water: a map scrolling 2 more texture widths a second looks the same at multiples of 0.5 s.
+    let water =
+        texel_topics::ch09::hills_waves::exercises::TWO_MAPS.replace("vec2<f32>(0.05, 0.02)", "vec2<f32>(2.05, 0.02)");
+    fails("water-normal-maps", "a speed aliasing at steps of 0.5 s", code(&water));
+    // The book's own method for 9.4: 9.3's code, the texture turned by gTexTransform about its centre.
+    let turning = exercise("fireball-turning");
+    let book = judge(&gpu, turning, state_with(turning, &with(code(FIREBALL), &turn_box)).as_ref());
+    assert!(book.passed, "the book's method (a gTexTransform rotation) fails 9.4: {book:?}");
 }

@@ -147,7 +147,7 @@ fn every_exercise_fails_at_its_start_passes_its_solution_and_has_its_words() {
             let work = exercise.check.start(attempt);
             exercise.check.accepts(&work).unwrap_or_else(|err| panic!("{}'s start: {err}", exercise.id));
             // A check by picture is judged on the GPU (tests/exercise_pictures.rs).
-            let by_picture = !exercise.check.pictures(&work, state.as_ref()).is_empty();
+            let by_picture = !exercise.pictures(&work, state.as_ref()).is_empty();
             let at_start = exercise.check.check(&work, state.as_ref()).passed;
             assert!(by_picture || !at_start, "{} passes at its start", exercise.id);
             let (solved, set) = exercise.check.solution(&work);

@@ -16,8 +16,12 @@ impl TexelApp {
     pub(super) fn start_judging(&mut self, events: &[Event]) {
         let new_problem = events.iter().any(|e| matches!(e, Event::ExerciseOpened(_) | Event::WorkChanged));
         if new_problem && let Some(work) = self.model.exercise() {
-            let check = work.exercise().check;
-            let frames = if check.shows_target() { check.pictures(&work.work, self.model.state()) } else { Vec::new() };
+            let exercise = work.exercise();
+            let frames = if exercise.check.shows_target() {
+                exercise.pictures(&work.work, self.model.state())
+            } else {
+                Vec::new()
+            };
             self.target = frames
                 .into_iter()
                 .next()

@@ -62,6 +62,7 @@ pub fn check(prelude: &str, student: &str) -> Result<Checked, ShaderError> {
                 message.push_str(&cause.to_string());
                 source_error = cause.source();
             }
+            let message = plain(&message);
             // The innermost span (the statement, not the function around it).
             let innermost = err.spans().map(|(span, _)| span.location(&source)).max_by_key(|at| at.offset);
             place(innermost, message)
@@ -69,6 +70,108 @@ pub fn check(prelude: &str, student: &str) -> Result<Checked, ShaderError> {
     let names = defined_functions(student);
     let hlsl = hlsl_of(&module, &info, &names);
     Ok(Checked { source, hlsl })
+}
+
+/// naga's validation message in a student's words: without its arena
+/// handles (`Function [0]`, `Expression [4]`, `Some([3])`) and with types
+/// written as WGSL (`vec4<f32>`, not `Vector { size: Quad, .. }`).
+fn plain(message: &str) -> String {
+    if message.contains("does not match the declared return type") {
+        let function = message.split('\'').nth(1).unwrap_or("the function");
+        return format!("{function} returns a value whose type is not its declared return type");
+    }
+    if message.contains("Image coordinate type") {
+        return "the texture coordinates' type does not fit the texture (a 2D texture takes a vec2<f32>)".to_owned();
+    }
+    let mut text = message.to_owned();
+    // `Function [0] 'colour' is invalid: ` → `colour: `.
+    while let Some(at) = text.find("Function [") {
+        let Some(close) = text[at..].find("] '").map(|i| at + i + 3) else { break };
+        let Some(end) = text[close..].find("' is invalid: ").map(|i| close + i) else { break };
+        let name = text[close..end].to_owned();
+        text.replace_range(at..end + "' is invalid: ".len(), &format!("{name}: "));
+    }
+    for wrapper in ["Expression [", "Statement ["] {
+        while let Some(at) = text.find(wrapper) {
+            let Some(end) = text[at..].find("] is invalid: ").map(|i| at + i + "] is invalid: ".len()) else { break };
+            text.replace_range(at..end, "");
+        }
+    }
+    // `[3] (of type X)` → `X`, types in WGSL.
+    while let Some(at) = text.find(" (of type ") {
+        let start = text[..at]
+            .rfind('[')
+            .filter(|&open| text[open + 1..at].trim_end_matches(']').bytes().all(|b| b.is_ascii_digit()));
+        let inner = at + " (of type ".len();
+        let Some(end) = closing(&text, inner) else { break };
+        let ty = wgsl_type(&text[inner..end]);
+        text.replace_range(start.unwrap_or(at)..=end, &ty);
+    }
+    text = text.replace("Some(", "(");
+    // Any handle left: `[12]` and `([12])`.
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text.as_str();
+    while let Some(open) = rest.find('[') {
+        let close = rest[open..].find(']').map(|i| open + i);
+        match close.filter(|&close| close > open + 1 && rest[open + 1..close].bytes().all(|b| b.is_ascii_digit())) {
+            Some(close) => {
+                out.push_str(rest[..open].trim_end_matches(['(', ' ']));
+                rest = rest[close + 1..].trim_start_matches(')');
+            }
+            None => {
+                out.push_str(&rest[..=open]);
+                rest = &rest[open + 1..];
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// Where the parenthesis opened just before `from` closes.
+fn closing(text: &str, from: usize) -> Option<usize> {
+    let mut depth = 1;
+    for (i, c) in text[from..].char_indices() {
+        match c {
+            '(' | '{' => depth += 1,
+            ')' | '}' => {
+                depth -= 1;
+                if depth == 0 {
+                    return Some(from + i);
+                }
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
+/// naga's `Debug` of a type (`Vector { size: Quad, scalar: Scalar { kind: Float, width: 4 } }`) as WGSL.
+fn wgsl_type(debug: &str) -> String {
+    let scalar = if debug.contains("Float") {
+        "f32"
+    } else if debug.contains("Uint") {
+        "u32"
+    } else if debug.contains("Sint") {
+        "i32"
+    } else if debug.contains("Bool") {
+        "bool"
+    } else {
+        return debug.split_whitespace().next().unwrap_or(debug).to_lowercase();
+    };
+    let size = |word: &str| match word.trim_matches(|c: char| !c.is_alphabetic()) {
+        "Bi" => "2",
+        "Tri" => "3",
+        _ => "4",
+    };
+    let field = |name: &str| debug.split(name).nth(1).and_then(|rest| rest.split([',', ' ']).find(|w| !w.is_empty()));
+    if debug.starts_with("Vector") {
+        format!("vec{}<{scalar}>", field("size:").map_or("4", size))
+    } else if debug.starts_with("Matrix") {
+        format!("mat{}x{}<{scalar}>", field("columns:").map_or("4", size), field("rows:").map_or("4", size))
+    } else {
+        scalar.to_owned()
+    }
 }
 
 /// The names of the functions `code` defines (`fn name(`), in order.
@@ -159,6 +262,13 @@ mod tests {
         // naga places a wrong return type at the function (its signature).
         assert_eq!(err.line, Some(1), "{err}");
         assert!(err.message.contains("return"), "{err}");
+        assert!(!err.message.contains('[') && !err.message.contains("Some"), "naga's handles: {err}");
+        // An operation on two types: the types in WGSL, no handles.
+        let student =
+            "fn colour(uv: vec2<f32>) -> vec4<f32> {\n    return vec4<f32>(uv, 0.0, 1.0) * vec3<f32>(1.0);\n}";
+        let err = check(PRELUDE, student).expect_err("a vec4 times a vec3");
+        assert_eq!(err.line, Some(2), "{err}");
+        assert!(err.message.contains("vec4<f32> and vec3<f32>") && !err.message.contains('['), "{err}");
         // A missing function is the scene's call that fails: outside the student's lines.
         let err = check(PRELUDE, "fn other() {}").expect_err("no colour function");
         assert_eq!(err.line, None, "{err}");

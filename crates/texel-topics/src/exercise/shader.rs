@@ -2,7 +2,9 @@
 //! topic's state (at `shader`); the verdict compares pictures of the
 //! topic drawn with it and with the solution (each view at its time), and
 //! notes a state with no code at all. The topic says how its state is
-//! framed for each view and where its code is.
+//! framed for each view and where its code is. Both pictures are drawn
+//! from the exercise's own frame: the student's keeps only the code and
+//! the fields the exercise lets the student change ([`ShaderCheck::kept`]).
 
 use super::{Check, PictureFrame, SHADER};
 use serde_json::Value;
@@ -17,7 +19,11 @@ pub struct ShaderCheck {
     pub solution: &'static str,
     /// Each picture: its view (from 1) and time.
     pub frames: &'static [(u32, f32)],
-    /// The student's state as drawn for a view, with a code (`None`: not the topic's state).
+    /// What besides the code the student's picture takes from the
+    /// student's state (dotted paths of its JSON: 9.4's texture transforms,
+    /// the book's way of turning the texture); the rest is the exercise's.
+    pub kept: &'static [&'static str],
+    /// A state as drawn for a view, with a code (`None`: not the topic's state).
     pub framed: fn(&dyn AnyState, u32, &str) -> Option<Value>,
     /// The code in the state.
     pub code_of: fn(&dyn AnyState) -> Option<&str>,
@@ -69,19 +75,24 @@ impl Check for ShaderCheck {
         vec![shader_assignment(self.start)]
     }
 
-    fn pictures(&self, _work: &Value, state: &dyn AnyState) -> Vec<PictureFrame> {
+    fn pictures(&self, _work: &Value, state: &dyn AnyState, start: &dyn AnyState) -> Vec<PictureFrame> {
         let code = (self.code_of)(state).unwrap_or_default();
+        let student = super::pinned(start, state, self.kept);
         self.frames
             .iter()
             .filter_map(|&(view, time)| {
                 Some(PictureFrame {
                     view,
-                    student: (self.framed)(state, view, code)?,
-                    reference: (self.framed)(state, view, self.solution)?,
+                    student: (self.framed)(student.as_ref(), view, code)?,
+                    reference: (self.framed)(start, view, self.solution)?,
                     time,
                 })
             })
             .collect()
+    }
+
+    fn parts(&self, _work: &Value) -> u32 {
+        self.frames.len() as u32
     }
 
     fn shader_path(&self) -> Option<&'static str> {

@@ -11,7 +11,7 @@
 
 use super::CrateState;
 use crate::exercise::shader::ShaderCheck;
-use crate::exercise::{Check, Exercise, PictureFrame};
+use crate::exercise::{Check, Exercise, PictureFrame, TIMES};
 use serde_json::Value;
 use texel_core::exercise::Verdict;
 use texel_core::scenes::AnyState;
@@ -60,22 +60,21 @@ fn attempt_of(work: &Value) -> u32 {
 }
 
 impl AddressTargets {
-    /// The target of `attempt` for the student's `state`: the same Crate
-    /// (lights, colour space, ...), seen by the book's camera, with the
-    /// book's sampler and tiling changed by the target's assignments.
-    fn target(attempt: u32, state: &CrateState) -> CrateState {
-        let book = CrateState::default();
-        let mut target = state.clone();
-        target.view.camera = book.view.camera;
-        target.view.sampler = book.view.sampler;
-        target.view.texture_transforms = book.view.texture_transforms;
-        let mut json = serde_json::to_value(&target).unwrap_or(Value::Null);
+    /// The target of `attempt`: the exercise's own Crate (`start`: the
+    /// book's, seen by the book's camera) with the book's sampler and
+    /// tiling changed by the target's assignments.
+    fn target(attempt: u32, start: &CrateState) -> CrateState {
+        let mut json = serde_json::to_value(start).unwrap_or(Value::Null);
         for assignment in TARGETS[attempt as usize % TARGETS.len()] {
             let _ = texel_core::state::assign(&mut json, assignment);
         }
-        serde_json::from_value(json).unwrap_or(target)
+        serde_json::from_value(json).unwrap_or_else(|_| start.clone())
     }
 }
+
+/// What 9.1 lets the student change: the sampler and the texture
+/// transforms (gTexTransform, and gMatTransform, which tiles as well).
+const ADDRESS_KEPT: &[&str] = &["sampler", "texture_transforms"];
 
 impl Check for AddressTargets {
     fn start(&self, attempt: u32) -> Value {
@@ -112,17 +111,27 @@ impl Check for AddressTargets {
         &[]
     }
 
-    fn pictures(&self, work: &Value, state: &dyn AnyState) -> Vec<PictureFrame> {
-        let Some(state) = state.as_any().downcast_ref::<CrateState>() else { return Vec::new() };
-        let target = Self::target(attempt_of(work), state);
-        let mut student = state.clone();
-        student.view.camera = target.view.camera;
-        vec![PictureFrame {
-            view: 1,
-            student: serde_json::to_value(student).unwrap_or(Value::Null),
-            reference: serde_json::to_value(target).unwrap_or(Value::Null),
-            time: 0.0,
-        }]
+    /// The target and the student's Crate, both from the exercise's own
+    /// frame, at time 0 and at a time no scrolling speed aliases with.
+    fn pictures(&self, work: &Value, state: &dyn AnyState, start: &dyn AnyState) -> Vec<PictureFrame> {
+        if state.as_any().downcast_ref::<CrateState>().is_none() {
+            return Vec::new();
+        }
+        let Some(start) = start.as_any().downcast_ref::<CrateState>() else { return Vec::new() };
+        let reference = serde_json::to_value(Self::target(attempt_of(work), start)).unwrap_or(Value::Null);
+        let student = crate::exercise::pinned(start, state, ADDRESS_KEPT).to_json();
+        [0.0, TIMES[0]]
+            .into_iter()
+            .map(|time| PictureFrame { view: 1, student: student.clone(), reference: reference.clone(), time })
+            .collect()
+    }
+
+    fn parts(&self, _work: &Value) -> u32 {
+        2
+    }
+
+    fn problems(&self) -> Option<u32> {
+        Some(TARGETS.len() as u32)
     }
 
     fn shows_target(&self) -> bool {
@@ -158,13 +167,16 @@ pub const TURNING: &str = "fn exercise_colour(uv: vec2<f32>, time: f32) -> vec4<
 }
 ";
 
-/// The multitexturing exercises: two views at time 0 (9.3), the front at
-/// three times and the back at another (9.4).
+/// The multitexturing exercises, each view at time 0 and at times no
+/// simple speed aliases with ([`TIMES`]). 9.3 keeps nothing but the code;
+/// 9.4 keeps the texture transforms too: the book turns the texture with a
+/// gTexTransform rotation about the centre, with 9.3's code unchanged.
 static MULTIPLY: ShaderCheck = ShaderCheck {
     function: "exercise_colour",
     start: FIRE_ONLY,
     solution: FIREBALL,
-    frames: &[(1, 0.0), (2, 0.0)],
+    frames: &[(1, 0.0), (2, 0.0), (1, TIMES[0]), (2, TIMES[1])],
+    kept: &[],
     framed,
     code_of,
 };
@@ -172,7 +184,8 @@ static TURN: ShaderCheck = ShaderCheck {
     function: "exercise_colour",
     start: FIREBALL,
     solution: TURNING,
-    frames: &[(1, 0.0), (1, 0.9), (1, 2.3), (2, 1.7)],
+    frames: &[(1, 0.0), (1, TIMES[0]), (1, TIMES[1]), (2, TIMES[2])],
+    kept: &["texture_transforms"],
     framed,
     code_of,
 };
@@ -181,8 +194,8 @@ fn code_of(state: &dyn AnyState) -> Option<&str> {
     state.as_any().downcast_ref::<CrateState>().map(|state| state.shader.as_str())
 }
 
-/// The state drawn for view `view`: the student's, seen by the book's
-/// camera (view 1) or from behind (view 2, the other three faces), with `code`.
+/// The state drawn for view `view`, seen by the book's camera (view 1) or
+/// from behind (view 2, the other three faces), with `code`.
 fn framed(state: &dyn AnyState, view: u32, code: &str) -> Option<Value> {
     let mut framed = state.as_any().downcast_ref::<CrateState>()?.clone();
     framed.view.camera = CrateState::default().view.camera;

@@ -74,6 +74,25 @@ fn footprint(work: &Work, state: &CrateState) -> Option<Footprint> {
     )
 }
 
+/// The finding on λ at the picture's centre (`given` empty: no box there).
+pub const LAMBDA: &str = "λ";
+/// The finding on a chain that is not the coloured one (switched off, or
+/// hidden by render to texture).
+pub const CHAIN: &str = "coloured_mips";
+
+/// Whether `lod` meets the task: MIP_POINT reads level ⌊λ + 0.5⌋, so its
+/// range is half open (λ = 3.5 reads level 4); MIP_LINEAR's weights may be
+/// off by `within` either way.
+fn in_range(lod: f32, wanted: f32, within: f32, blends: bool) -> bool {
+    if blends { (lod - wanted).abs() <= within } else { lod - wanted >= -within && lod - wanted < within }
+}
+
+/// The task's range of λ, as the finding gives it: `[2.50, 3.50)`.
+fn range_text(wanted: f32, within: f32, blends: bool) -> String {
+    let close = if blends { ']' } else { ')' };
+    format!("[{:.2}, {:.2}{close}", wanted - within, wanted + within)
+}
+
 /// `L2` or `L1 × 0.50 + L2 × 0.50`: the levels a footprint reads.
 fn levels_text(lod: f32, blends: bool) -> String {
     if !blends {
@@ -104,6 +123,11 @@ impl Check for MipLevels {
         let (wanted, within, blends) = task(work.attempt);
         let filter = state.view.sampler.filter;
         let mut findings = Vec::new();
+        // The check measures the coloured chain's 512 × 512 levels: a
+        // picture of another texture says nothing of which level shows.
+        if !state.coloured_mips || state.render_to_texture {
+            findings.push(finding(CHAIN, "true".to_owned(), "false".to_owned(), None));
+        }
         if filter.is_anisotropic() || mip_level::blends_levels(&state.view.sampler) != blends {
             let expected = if blends { Filter::MinMagMipLinear } else { Filter::MinMagMipPoint };
             findings.push(finding(
@@ -122,14 +146,14 @@ impl Check for MipLevels {
             }
         }
         match footprint(&work, state) {
-            Some(at) if (at.lod - wanted).abs() <= within => {}
+            Some(at) if in_range(at.lod, wanted, within, blends) => {}
             Some(at) => findings.push(finding(
-                "λ",
-                format!("{wanted:.2}"),
+                LAMBDA,
+                range_text(wanted, within, blends),
                 format!("{:.2}", at.lod),
                 Some(f64::from(at.lod - wanted)),
             )),
-            None => findings.push(finding("λ", format!("{wanted:.2}"), String::new(), None)),
+            None => findings.push(finding(LAMBDA, range_text(wanted, within, blends), String::new(), None)),
         }
         Verdict::from_findings(findings)
     }
@@ -157,6 +181,7 @@ impl Check for MipLevels {
             format!("camera={}", serde_json::to_value(CrateState::default().view.camera).unwrap_or(Value::Null)),
             format!("camera.radius={radius}"),
             "coloured_mips=true".to_owned(),
+            "render_to_texture=false".to_owned(),
         ];
         (work.clone(), set)
     }
@@ -169,6 +194,15 @@ impl Check for MipLevels {
 
     fn answers(&self) -> &'static [&'static str] {
         &[]
+    }
+
+    /// The chain, the filter and λ.
+    fn parts(&self, _work: &Value) -> u32 {
+        3
+    }
+
+    fn problems(&self) -> Option<u32> {
+        Some(TASKS.len() as u32)
     }
 
     fn readout(&self, work: &Value, state: &dyn AnyState) -> Vec<(String, String)> {
@@ -219,6 +253,17 @@ mod tests {
         alike.assign(&["mip_colours.2=[60,200,60]"]).expect("a colour");
         let verdict = MipLevels.check(&MipLevels.start(0), alike.as_ref());
         assert!(verdict.findings.iter().any(|f| f.what == "levels" && f.given == "2,3"), "{verdict:?}");
+        // The chain switched off, or hidden by render to texture: named.
+        for off in ["coloured_mips=false", "render_to_texture=true"] {
+            let mut hidden = state_after(&MipLevels.solution(&MipLevels.start(0)).1);
+            hidden.assign(&[off]).expect("a switch");
+            let verdict = MipLevels.check(&MipLevels.start(0), hidden.as_ref());
+            assert!(verdict.findings.iter().any(|f| f.what == CHAIN), "{off}: {verdict:?}");
+        }
+        // MIP_POINT at λ = 3.5 reads level 4 (⌊λ + 0.5⌋): task 2 (L3) is not met; 2.5 reads L3.
+        assert!(!in_range(3.5, 3.0, 0.5, false) && in_range(2.5, 3.0, 0.5, false));
+        assert_eq!(levels_text(3.5, false), "L4");
+        assert!(in_range(1.59, 1.5, 0.1, true) && !in_range(1.62, 1.5, 0.1, true));
         // The book's Crate up close samples level 0 or so: not level 2.
         assert!(!MipLevels.check(&MipLevels.start(0), &CrateState::default()).passed);
         let rows = MipLevels.readout(&MipLevels.start(2), &CrateState::default());

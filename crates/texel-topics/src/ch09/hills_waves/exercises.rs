@@ -30,12 +30,14 @@ pub const TWO_MAPS: &str = "fn exercise_water_normal(uv: vec2<f32>, time: f32) -
 }
 ";
 
-/// The book's camera over the water, at three times.
+/// The book's camera over the water, at three times no simple speed
+/// aliases with; nothing but the code is the student's.
 static WATER: ShaderCheck = ShaderCheck {
     function: "exercise_water_normal",
     start: ONE_MAP,
     solution: TWO_MAPS,
-    frames: &[(1, 0.5), (1, 1.5), (1, 3.0)],
+    frames: &[(1, crate::exercise::TIMES[0]), (1, crate::exercise::TIMES[1]), (1, crate::exercise::TIMES[2])],
+    kept: &[],
     framed,
     code_of,
 };
@@ -44,7 +46,7 @@ fn code_of(state: &dyn AnyState) -> Option<&str> {
     state.as_any().downcast_ref::<HillsWavesState>().map(|state| state.shader.as_str())
 }
 
-/// The student's state through the book's camera, with `code`.
+/// A state through the book's camera, with `code`.
 fn framed(state: &dyn AnyState, _view: u32, code: &str) -> Option<Value> {
     let mut framed = state.as_any().downcast_ref::<HillsWavesState>()?.clone();
     framed.view.camera = HillsWavesState::default().view.camera;

@@ -62,4 +62,14 @@ impl Check for SurfaceMaths {
     fn answers(&self) -> &'static [&'static str] {
         &surface_maths::FIELDS
     }
+
+    /// One part an answer.
+    fn parts(&self, _work: &Value) -> u32 {
+        surface_maths::FIELDS.len() as u32
+    }
+
+    /// A new triangle each attempt.
+    fn problems(&self) -> Option<u32> {
+        Some(u32::MAX)
+    }
 }

@@ -35,12 +35,15 @@ pub const REBUILT_Z: &str = "fn exercise_normal(stored: vec4<f32>) -> vec3<f32> 
 }
 ";
 
-/// The stand (view 1) and the book's layout (view 2), at time 0.
+/// The stand (view 1) and the book's layout (view 2), at time 0 and once
+/// later; nothing but the code is the student's (normal mapping on, the lit
+/// view, the book's lights).
 static TWO_CHANNEL: ShaderCheck = ShaderCheck {
     function: "exercise_normal",
     start: THREE_CHANNELS,
     solution: REBUILT_Z,
-    frames: &[(1, 0.0), (2, 0.0)],
+    frames: &[(1, 0.0), (2, 0.0), (1, crate::exercise::TIMES[0])],
+    kept: &[],
     framed,
     code_of,
 };
