@@ -16,6 +16,12 @@ pub struct Link {
     pub exercise: Option<String>,
     /// `work=PATH=VALUE`: the exercise's work (what the student typed), percent-decoded.
     pub work: Vec<String>,
+    /// `student=ID`: whose work it is; the id picks the student's own problem.
+    pub student: Option<String>,
+    /// `hints=N`: how many of the exercise's hints were shown.
+    pub hints: u32,
+    /// `solution=shown`: the exercise's solution was shown.
+    pub solution_shown: bool,
     /// Parts that are none of the above.
     pub ignored: Vec<String>,
 }
@@ -72,6 +78,9 @@ impl Link {
             && self.inspect.is_none()
             && self.exercise.is_none()
             && self.work.is_empty()
+            && self.student.is_none()
+            && self.hints == 0
+            && !self.solution_shown
             && self.ignored.is_empty()
     }
 
@@ -91,6 +100,12 @@ impl Link {
                 link.exercise = Some(percent_decode(exercise));
             } else if let Some(work) = part.strip_prefix("work=") {
                 link.work.push(percent_decode(work));
+            } else if let Some(student) = part.strip_prefix("student=") {
+                link.student = Some(percent_decode(student)).filter(|id| !id.trim().is_empty());
+            } else if let Some(hints) = part.strip_prefix("hints=").and_then(|n| n.parse().ok()) {
+                link.hints = hints;
+            } else if part == "solution=shown" {
+                link.solution_shown = true;
             } else {
                 link.ignored.push(percent_decode(part));
             }
@@ -111,6 +126,13 @@ impl Link {
         parts.extend(self.inspect.iter().map(|at| format!("inspect={}", percent_encode(at))));
         parts.extend(self.exercise.iter().map(|id| format!("exercise={}", percent_encode(id))));
         parts.extend(self.work.iter().map(|work| format!("work={}", percent_encode(work))));
+        parts.extend(self.student.iter().map(|id| format!("student={}", percent_encode(id))));
+        if self.hints > 0 {
+            parts.push(format!("hints={}", self.hints));
+        }
+        if self.solution_shown {
+            parts.push("solution=shown".to_owned());
+        }
         format!("#{}", parts.join("&"))
     }
 
@@ -135,6 +157,9 @@ mod tests {
             inspect: Some("0.5,0.25".into()),
             exercise: Some("surface-maths".into()),
             work: vec!["attempt=2".into(), "s=0.125".into()],
+            student: Some("2024-1234 김".into()),
+            hints: 2,
+            solution_shown: true,
             ignored: Vec::new(),
         };
         assert_eq!(Link::parse(&link.to_fragment()), link);

@@ -45,6 +45,15 @@ pub enum Command {
     Work(Vec<String>),
     /// The exercise's next problem (a new triangle), the answers cleared.
     NewProblem,
+    /// Whose work it is (`student=` in a link): the id picks the student's
+    /// own problem, the work starting again there; none: the first problem.
+    Student(Option<String>),
+    /// What a link of the work recorded (`hints=`, `solution=shown`): at
+    /// least this many hints were shown, and whether the solution was.
+    Recorded {
+        hints: usize,
+        solution_shown: bool,
+    },
     /// Show one more hint.
     Hint,
     /// Check the work and the state: [`Event::Checked`] with the verdict.
@@ -134,6 +143,8 @@ pub enum Refusal {
     UnknownExercise(String),
     #[error("no exercise is being done")]
     NoExercise,
+    #[error("the student id gives this problem: clear the id to practise others")]
+    StudentsProblem,
     #[error("no check is waiting for its pictures")]
     NoPicturesWanted,
     /// An answer that does not fit the exercise's work.

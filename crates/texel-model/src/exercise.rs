@@ -23,11 +23,29 @@ pub struct ExerciseWork {
     pub verdict: Option<Verdict>,
     /// A check waiting for its pictures: what it found without them.
     pub pending: Option<Vec<texel_core::exercise::Finding>>,
+    /// Whose work it is (the id picks the student's problem).
+    pub student: Option<String>,
+    /// Whether the solution was shown (a link carries it; `texel check` reports it).
+    pub solution_shown: bool,
 }
+
+/// A finding on a work whose problem is not the one its student id gives.
+pub const STUDENT: &str = "student";
 
 impl ExerciseWork {
     pub fn exercise(&self) -> &'static Exercise {
         texel_topics::exercises()[self.index]
+    }
+
+    /// The problem the student id gives, where the exercise has several.
+    pub fn students_attempt(&self) -> Option<u32> {
+        let problems = self.exercise().check.problems()?;
+        Some(texel_topics::exercise::student_attempt(self.exercise().id, self.student.as_deref()?, problems))
+    }
+
+    /// The work's problem.
+    pub fn attempt(&self) -> u32 {
+        self.work.get("attempt").and_then(Value::as_u64).unwrap_or(0) as u32
     }
 }
 
@@ -52,9 +70,32 @@ impl Model {
             }
             Command::NewProblem => {
                 let work = self.exercise.as_ref().ok_or(Refusal::NoExercise)?;
-                let attempt = work.work.get("attempt").and_then(Value::as_u64).unwrap_or(0) as u32;
-                let next = work.exercise().check.start(attempt.wrapping_add(1));
+                if work.students_attempt().is_some() {
+                    return Err(Refusal::StudentsProblem);
+                }
+                let next = work.exercise().check.start(work.attempt().wrapping_add(1));
                 self.take_work(next, events);
+            }
+            Command::Student(id) => {
+                let work = self.exercise.as_mut().ok_or(Refusal::NoExercise)?;
+                let id = id.as_deref().map(str::trim).filter(|id| !id.is_empty()).map(str::to_owned);
+                if work.student == id {
+                    return Ok(true);
+                }
+                work.student = id;
+                let attempt = work.students_attempt().unwrap_or(0);
+                let start = work.exercise().check.start(attempt);
+                // A new start even where the work is the same (the student changed).
+                work.work = Value::Null;
+                self.take_work(start, events);
+            }
+            Command::Recorded { hints, solution_shown } => {
+                let work = self.exercise.as_mut().ok_or(Refusal::NoExercise)?;
+                if *hints > work.hints {
+                    work.hints = *hints;
+                    events.push(Event::HintShown(work.hints));
+                }
+                work.solution_shown |= *solution_shown;
             }
             Command::Hint => {
                 let work = self.exercise.as_mut().ok_or(Refusal::NoExercise)?;
@@ -64,6 +105,19 @@ impl Model {
             Command::Check => {
                 let work = self.exercise.as_mut().ok_or(Refusal::NoExercise)?;
                 let check = work.exercise().check;
+                if let Some(theirs) = work.students_attempt().filter(|&theirs| theirs != work.attempt()) {
+                    // Another problem than the student's (a classmate's link): nothing else matters.
+                    let verdict = Verdict::from_findings(vec![texel_core::exercise::Finding {
+                        what: STUDENT.to_owned(),
+                        expected: theirs.to_string(),
+                        given: work.attempt().to_string(),
+                        off_by: None,
+                        region: None,
+                    }]);
+                    work.verdict = Some(verdict.clone());
+                    events.push(Event::Checked(verdict));
+                    return Ok(true);
+                }
                 let verdict = check.check(&work.work, self.state.as_ref());
                 let frames = work.exercise().pictures(&work.work, self.state.as_ref());
                 if frames.is_empty() {
@@ -83,7 +137,8 @@ impl Model {
                 events.push(Event::Checked(verdict));
             }
             Command::ShowSolution => {
-                let work = self.exercise.as_ref().ok_or(Refusal::NoExercise)?;
+                let work = self.exercise.as_mut().ok_or(Refusal::NoExercise)?;
+                work.solution_shown = true;
                 let (solved, set) = work.exercise().check.solution(&work.work);
                 let set: Vec<&str> = set.iter().map(String::as_str).collect();
                 self.assign(&set, events).map_err(Refusal::State)?;
@@ -114,8 +169,15 @@ impl Model {
         } else {
             self.switch(topic, events);
         }
-        self.exercise =
-            Some(ExerciseWork { index, work: exercise.check.start(0), hints: 0, verdict: None, pending: None });
+        self.exercise = Some(ExerciseWork {
+            index,
+            work: exercise.check.start(0),
+            hints: 0,
+            verdict: None,
+            pending: None,
+            student: None,
+            solution_shown: false,
+        });
         events.push(Event::ExerciseOpened(exercise.id));
         self.assign(exercise.set, events).map_err(Refusal::State)?;
         let more = exercise.check.state_start();

@@ -7,7 +7,7 @@
 
 pub mod clock;
 mod command;
-mod exercise;
+pub mod exercise;
 mod link;
 pub mod present;
 
@@ -193,6 +193,8 @@ impl Model {
             | Command::LeaveExercise
             | Command::Work(_)
             | Command::NewProblem
+            | Command::Student(_)
+            | Command::Recorded { .. }
             | Command::Hint
             | Command::Check
             | Command::ShowSolution
@@ -380,6 +382,9 @@ impl Model {
             inspect: self.inspect.map(|[x, y]| format!("{x:.4},{y:.4}")),
             exercise: self.exercise().map(|work| work.exercise().id.to_owned()),
             work: self.work_assignments(),
+            student: self.exercise().and_then(|work| work.student.clone()),
+            hints: self.exercise().map_or(0, |work| work.hints as u32),
+            solution_shown: self.exercise().is_some_and(|work| work.solution_shown),
             ignored: Vec::new(),
         }
     }

@@ -14,11 +14,17 @@ pub fn link_commands(link: &Link) -> Vec<Command> {
     if let Some(id) = link.exercise.as_deref().filter(|id| texel_topics::exercise::find(id).is_some()) {
         commands.push(Command::OpenExercise(id.to_owned()));
         commands.push(Command::Inspect(None));
+        if link.student.is_some() {
+            commands.push(Command::Student(link.student.clone()));
+        }
         if !link.set.is_empty() {
             commands.push(Command::Assign(link.set.clone()));
         }
         if !link.work.is_empty() {
             commands.push(Command::Work(link.work.clone()));
+        }
+        if link.hints > 0 || link.solution_shown {
+            commands.push(Command::Recorded { hints: link.hints as usize, solution_shown: link.solution_shown });
         }
         commands.extend(link.inspect_point().map(|point| Command::Inspect(Some(point))));
         return commands;

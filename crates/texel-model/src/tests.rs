@@ -348,3 +348,47 @@ fn the_clicker_steps_through_try_steps_then_lessons() {
     assert_eq!(refused(&model.apply(too_far)), vec![format!("the lecture has lessons 1 to {}", lessons.len())]);
     assert_eq!(refused(&model.apply(Command::Slide(SlideMove::Lesson(0)))).len(), 1);
 }
+
+#[test]
+fn a_student_id_picks_the_problem_and_the_link_carries_it_with_the_hints_and_the_solution_shown() {
+    let verdict_of = |events: &[Event]| {
+        events.iter().find_map(|e| match e {
+            Event::Checked(verdict) => Some(verdict.clone()),
+            _ => None,
+        })
+    };
+    let solved_link = |student: &str| {
+        let mut model = Model::default();
+        model.apply_all([
+            Command::OpenExercise("surface-maths".into()),
+            Command::Student(Some(student.into())),
+            Command::Hint,
+            Command::ShowSolution,
+        ]);
+        model.link()
+    };
+    // Two ids, two problems; each id's solved link passes for that id.
+    let (a, b) = (solved_link("2024-0001"), solved_link("2024-0002"));
+    assert_ne!(a.work, b.work, "the same problem for two students");
+    assert_eq!((a.student.as_deref(), a.hints, a.solution_shown), (Some("2024-0001"), 1, true));
+    let mut opened = Model::default();
+    let done = opened.apply_all(link_commands(&Link::parse(&a.to_fragment())));
+    assert!(refused(&done).is_empty(), "{done:?}");
+    let work = opened.exercise().expect("the exercise");
+    assert_eq!((work.hints, work.solution_shown, work.student.as_deref()), (1, true, Some("2024-0001")));
+    assert!(verdict_of(&opened.apply(Command::Check)).is_some_and(|v| v.passed));
+    // A classmate's link with the id changed fails, naming the problem.
+    let mut borrowed = Link::parse(&a.to_fragment());
+    borrowed.student = b.student.clone();
+    let mut copied = Model::default();
+    copied.apply_all(link_commands(&borrowed));
+    let verdict = verdict_of(&copied.apply(Command::Check)).expect("a verdict");
+    assert!(!verdict.passed && verdict.findings.iter().any(|f| f.what == crate::exercise::STUDENT), "{verdict:?}");
+    // With an id, the problem is the id's: no other one.
+    assert_eq!(refused(&copied.apply(Command::NewProblem)), [Refusal::StudentsProblem.to_string()]);
+    // No id, no record: the link says nothing of either.
+    let mut plain = Model::default();
+    plain.apply(Command::OpenExercise("surface-maths".into()));
+    let link = plain.link();
+    assert_eq!((link.student, link.hints, link.solution_shown), (None, 0, false));
+}

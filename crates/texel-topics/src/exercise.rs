@@ -179,6 +179,9 @@ pub struct ExerciseText {
     pub solution: &'static str,
     /// The answers' labels, as [`Check::answers`] orders them.
     pub labels: &'static [&'static str],
+    /// What each view of a check by picture shows, from view 1, as a
+    /// finding says it ("from behind the box").
+    pub views: &'static [&'static str],
 }
 
 /// Every exercise, in the book's order (chapter, then number).

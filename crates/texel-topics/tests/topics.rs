@@ -143,7 +143,10 @@ fn every_exercise_fails_at_its_start_passes_its_solution_and_has_its_words() {
         state.assign(exercise.set).unwrap_or_else(|err| panic!("{}'s start: {err}", exercise.id));
         let more = exercise.check.state_start();
         state.assign(&more.iter().map(String::as_str).collect::<Vec<_>>()).unwrap_or_else(|err| panic!("{err}"));
-        for attempt in 0..5 {
+        // Every problem a student id may give, or the first few.
+        let views =
+            exercise.pictures(&exercise.check.start(0), state.as_ref()).iter().map(|f| f.view).max().unwrap_or(0);
+        for attempt in 0..exercise.check.problems().unwrap_or(5).min(40) {
             let work = exercise.check.start(attempt);
             exercise.check.accepts(&work).unwrap_or_else(|err| panic!("{}'s start: {err}", exercise.id));
             // A check by picture is judged on the GPU (tests/exercise_pictures.rs).
@@ -163,6 +166,7 @@ fn every_exercise_fails_at_its_start_passes_its_solution_and_has_its_words() {
                 .unwrap_or_else(|| panic!("{} has no words in {language:?}", exercise.id));
             assert!(!text.title.is_empty() && !text.statement.is_empty() && !text.hints.is_empty(), "{}", exercise.id);
             assert_eq!(text.labels.len(), exercise.check.answers().len(), "{}: a label per answer", exercise.id);
+            assert_eq!(text.views.len(), views as usize, "{}: a name per view", exercise.id);
         }
     }
 }

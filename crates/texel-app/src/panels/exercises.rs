@@ -7,7 +7,10 @@
 use crate::i18n::{self, fill};
 use serde_json::Value;
 use texel_core::exercise::{Finding, Verdict};
+use texel_model::exercise::STUDENT;
 use texel_model::{Command, ExerciseWork};
+use texel_topics::ch09::crate_box::mip_exercise::{CHAIN, LAMBDA};
+use texel_topics::ch09::shapes::exercises::TILING;
 use texel_topics::exercise::{self, ExerciseText};
 
 /// The text in each answer field: the model holds the number, the field
@@ -22,6 +25,9 @@ pub struct ExercisesPanel {
     typed: std::collections::BTreeMap<&'static str, String>,
     /// Field -> the model's number when the panel last looked.
     seen: std::collections::BTreeMap<&'static str, Option<f64>>,
+    /// The student id being typed, and the model's when the panel last looked.
+    student: String,
+    seen_student: Option<String>,
 }
 
 impl ExercisesPanel {
@@ -63,6 +69,7 @@ impl ExercisesPanel {
         let book = work.exercise().book;
         let template = if book.contains('.') { words.exercise_book } else { words.exercise_chapter };
         ui.weak(fill(template, &[&book]));
+        asked.extend(self.student_ui(ui, work));
         ui.label(text.statement);
         if work.exercise().check.shows_target() {
             self.code.target_ui(ui);
@@ -79,6 +86,9 @@ impl ExercisesPanel {
         for (n, hint) in text.hints.iter().take(work.hints).enumerate() {
             ui.label(format!("{} {}: {hint}", words.exercise_hint, n + 1));
         }
+        if work.solution_shown {
+            ui.weak(words.exercise_solution_was_shown);
+        }
         if self.checking {
             ui.horizontal(|ui| {
                 ui.spinner();
@@ -91,6 +101,29 @@ impl ExercisesPanel {
             }
         }
         asked
+    }
+
+    /// The student id (sent on Enter or when the field loses focus), for
+    /// exercises with problems of their own.
+    fn student_ui(&mut self, ui: &mut egui::Ui, work: &ExerciseWork) -> Option<Command> {
+        work.exercise().check.problems()?;
+        if self.seen_student != work.student {
+            self.seen_student.clone_from(&work.student);
+            self.student = work.student.clone().unwrap_or_default();
+        }
+        let words = i18n::ui();
+        let edit = ui
+            .horizontal(|ui| {
+                let name = ui.label(words.exercise_student);
+                let edit =
+                    ui.add(egui::TextEdit::singleline(&mut self.student).desired_width(120.0)).labelled_by(name.id);
+                crate::panels::layout::mark(ui, "exerciseStudent", &edit);
+                edit
+            })
+            .inner
+            .on_hover_text(words.exercise_student_note);
+        let typed = Some(self.student.trim().to_owned()).filter(|id| !id.is_empty());
+        (edit.lost_focus() && typed != work.student).then(|| Command::Student(typed))
     }
 
     fn givens_ui(&self, ui: &mut egui::Ui, work: &ExerciseWork) {
@@ -193,7 +226,10 @@ fn buttons_ui(ui: &mut egui::Ui, work: &ExerciseWork, text: &ExerciseText) -> Ve
             asked.extend([Command::ShowSolution, Command::Check]);
         }
         // Exercises with problems of their own number them (`attempt`).
-        if work.work.get("attempt").is_some() && ui.button(words.exercise_new_problem).clicked() {
+        let own = work.students_attempt().is_none();
+        if work.work.get("attempt").is_some()
+            && ui.add_enabled(own, egui::Button::new(words.exercise_new_problem)).clicked()
+        {
             asked.push(Command::NewProblem);
         }
         if ui.button(words.exercise_leave).clicked() {
@@ -208,27 +244,41 @@ pub fn finding_text(finding: &Finding, work: &ExerciseWork, text: &ExerciseText)
     let words = i18n::ui();
     if let Some(picture) = finding.what.strip_prefix(exercise::PICTURE).and_then(|p| p.strip_prefix(':')) {
         let (time, view) = picture.split_once(':').unwrap_or((picture, "1"));
+        let time = time.parse::<f32>().map_or_else(|_| time.to_owned(), |t| format!("{t:.2}"));
+        let named = view.parse::<usize>().ok().and_then(|n| text.views.get(n.wrapping_sub(1))).copied();
+        let view = named.map_or_else(|| view.to_owned(), str::to_owned);
         let region = finding
             .region
             .map_or_else(String::new, |[x, y, w, h]| fill(words.exercise_picture_region, &[&w, &h, &x, &y]));
         return fill(words.exercise_picture_differs, &[&time, &view, &finding.given, &finding.expected, &region]);
     }
-    if finding.what == "levels" {
-        let (a, b) = finding.given.split_once(',').unwrap_or((&finding.given, ""));
-        return fill(words.exercise_levels_alike, &[&a, &b]);
+    if let Some(group) = finding.what.strip_prefix(TILING).and_then(|g| g.strip_prefix('.')) {
+        return fill(words.exercise_tiling, &[&group, &finding.given, &finding.expected]);
     }
-    if finding.what == exercise::SHADER {
-        return if finding.given.is_empty() {
-            words.exercise_no_code.to_owned()
-        } else {
-            fill(words.exercise_code_fails, &[&finding.given])
-        };
+    match finding.what.as_str() {
+        "levels" => {
+            let (a, b) = finding.given.split_once(',').unwrap_or((&finding.given, ""));
+            return fill(words.exercise_levels_alike, &[&a, &b]);
+        }
+        exercise::SHADER if finding.given.is_empty() => return fill(words.exercise_no_code, &[&finding.expected]),
+        exercise::SHADER => return fill(words.exercise_code_fails, &[&finding.given]),
+        STUDENT => {
+            let id = work.student.as_deref().unwrap_or_default();
+            return fill(words.exercise_students_problem, &[&finding.given, &id, &finding.expected]);
+        }
+        CHAIN => return words.exercise_chain_off.to_owned(),
+        LAMBDA if finding.given.is_empty() => return words.exercise_lambda_no_box.to_owned(),
+        LAMBDA => return fill(words.exercise_lambda_off, &[&finding.given, &finding.expected]),
+        "sampler.filter" => return fill(words.exercise_filter_wanted, &[&finding.given, &finding.expected]),
+        _ => {}
     }
     let fields = work.exercise().check.answers();
     let label = fields.iter().position(|f| *f == finding.what).and_then(|i| text.labels.get(i)).copied();
     let label = label.unwrap_or(finding.what.as_str());
+    // Which way it is off, not by how much (that would give the answer away).
     match finding.off_by {
-        Some(off) => fill(words.exercise_off_by, &[&label, &finding.given, &format!("{off:+.4}")]),
+        Some(off) if off < 0.0 => fill(words.exercise_too_small, &[&label, &finding.given]),
+        Some(_) => fill(words.exercise_off_by, &[&label, &finding.given]),
         None if finding.given.is_empty() => fill(words.exercise_unanswered, &[&label]),
         None => fill(words.exercise_not_yet, &[&label, &finding.given]),
     }

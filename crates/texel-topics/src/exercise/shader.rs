@@ -27,6 +27,40 @@ pub struct ShaderCheck {
     pub framed: fn(&dyn AnyState, u32, &str) -> Option<Value>,
     /// The code in the state.
     pub code_of: fn(&dyn AnyState) -> Option<&str>,
+    /// The exercise's problems, where a student id picks one of several.
+    pub variants: Option<&'static Variants>,
+}
+
+/// A shader exercise's problems: each its own numbers (9.4's speed, the
+/// water's velocities, the fireball's tint), shown under Given. Problem 0
+/// has the statement's own numbers; the work's `attempt` says which.
+pub struct Variants {
+    pub count: u32,
+    /// The solution's code for problem `n`.
+    pub solution: fn(u32) -> String,
+    /// What problem `n` gives the student, as rows (label, value).
+    pub givens: fn(u32) -> Vec<(String, String)>,
+}
+
+impl ShaderCheck {
+    fn attempt(&self, work: &Value) -> u32 {
+        let attempt = work.get("attempt").and_then(Value::as_u64).unwrap_or(0) as u32;
+        self.variants.map_or(0, |variants| attempt % variants.count.max(1))
+    }
+
+    /// The solution's code for `work`'s problem.
+    pub fn solution_code(&self, work: &Value) -> String {
+        match self.variants {
+            Some(variants) => (variants.solution)(self.attempt(work)),
+            None => self.solution.to_owned(),
+        }
+    }
+}
+
+/// A number as WGSL writes a float (`1.0`, `0.05`).
+pub fn wgsl_float(value: f32) -> String {
+    let text = format!("{value}");
+    if text.contains('.') { text } else { format!("{text}.0") }
 }
 
 /// `shader=<code>`, as an assignment.
@@ -37,8 +71,11 @@ pub fn shader_assignment(code: &str) -> String {
 impl Check for ShaderCheck {
     /// `held`: code kept back after the GPU was lost while it ran (the app
     /// shows it with Run instead of drawing it); none at the start.
-    fn start(&self, _attempt: u32) -> Value {
-        serde_json::json!({ "held": null })
+    fn start(&self, attempt: u32) -> Value {
+        match self.variants {
+            Some(variants) => serde_json::json!({ "held": null, "attempt": attempt % variants.count.max(1) }),
+            None => serde_json::json!({ "held": null }),
+        }
     }
 
     fn accepts(&self, _work: &Value) -> Result<(), String> {
@@ -59,12 +96,16 @@ impl Check for ShaderCheck {
         }])
     }
 
-    fn solution(&self, _work: &Value) -> (Value, Vec<String>) {
-        (self.start(0), vec![shader_assignment(self.solution)])
+    fn solution(&self, work: &Value) -> (Value, Vec<String>) {
+        (self.start(self.attempt(work)), vec![shader_assignment(&self.solution_code(work))])
     }
 
-    fn givens(&self, _work: &Value) -> Vec<(String, String)> {
-        Vec::new()
+    fn givens(&self, work: &Value) -> Vec<(String, String)> {
+        self.variants.map_or_else(Vec::new, |variants| (variants.givens)(self.attempt(work)))
+    }
+
+    fn problems(&self) -> Option<u32> {
+        self.variants.map(|variants| variants.count)
     }
 
     fn answers(&self) -> &'static [&'static str] {
@@ -75,8 +116,9 @@ impl Check for ShaderCheck {
         vec![shader_assignment(self.start)]
     }
 
-    fn pictures(&self, _work: &Value, state: &dyn AnyState, start: &dyn AnyState) -> Vec<PictureFrame> {
+    fn pictures(&self, work: &Value, state: &dyn AnyState, start: &dyn AnyState) -> Vec<PictureFrame> {
         let code = (self.code_of)(state).unwrap_or_default();
+        let solution = self.solution_code(work);
         let student = super::pinned(start, state, self.kept);
         self.frames
             .iter()
@@ -84,7 +126,7 @@ impl Check for ShaderCheck {
                 Some(PictureFrame {
                     view,
                     student: (self.framed)(student.as_ref(), view, code)?,
-                    reference: (self.framed)(start, view, self.solution)?,
+                    reference: (self.framed)(start, view, &solution)?,
                     time,
                 })
             })

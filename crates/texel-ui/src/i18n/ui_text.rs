@@ -86,7 +86,7 @@ pub struct UiText {
     pub exercise_hlsl: &'static str,
     /// While the check's pictures are drawn and compared.
     pub exercise_checking: &'static str,
-    /// {0}: the time, {1}: the view, {2}: the share of pixels that differ, {3}: the share allowed, {4}: where ([`Self::exercise_picture_region`]).
+    /// {0}: the time, {1}: the view (the exercise's name for it), {2}: the share of pixels that differ, {3}: the share allowed, {4}: where ([`Self::exercise_picture_region`]).
     pub exercise_picture_differs: &'static str,
     /// {0}, {1}: the differing pixels' box's width and height, {2}, {3}: its top left corner.
     pub exercise_picture_region: &'static str,
@@ -96,6 +96,24 @@ pub struct UiText {
     pub exercise_no_code: &'static str,
     /// Over the difference picture.
     pub exercise_difference: &'static str,
+    /// The student id's field and what it does.
+    pub exercise_student: &'static str,
+    pub exercise_student_note: &'static str,
+    /// Said once the solution was shown.
+    pub exercise_solution_was_shown: &'static str,
+    /// {0}: the link's problem, {1}: the student id, {2}: the id's problem.
+    pub exercise_students_problem: &'static str,
+    /// {0}: the group of render items, {1}: what its coordinates become, {2}: what the book's become.
+    pub exercise_tiling: &'static str,
+    /// The coloured chain switched off (9.2).
+    pub exercise_chain_off: &'static str,
+    /// {0}: λ at the centre, {1}: the range asked for.
+    pub exercise_lambda_off: &'static str,
+    pub exercise_lambda_no_box: &'static str,
+    /// {0}: the filter set, {1}: a filter with the mip part asked for.
+    pub exercise_filter_wanted: &'static str,
+    /// {0}: the answer's label, {1}: the answer.
+    pub exercise_too_small: &'static str,
     /// {0}: the id a link or the picker named.
     pub msg_unknown_exercise: &'static str,
     /// {0}: the error.

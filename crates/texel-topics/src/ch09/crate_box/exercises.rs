@@ -10,7 +10,7 @@
 //! docs/ARCHITECTURE.md, "Exercises"). The words are in `words.rs`.
 
 use super::CrateState;
-use crate::exercise::shader::ShaderCheck;
+use crate::exercise::shader::{ShaderCheck, Variants, wgsl_float};
 use crate::exercise::{Check, Exercise, PictureFrame, TIMES};
 use serde_json::Value;
 use texel_core::exercise::Verdict;
@@ -50,6 +50,25 @@ pub const TARGETS: &[&[&str]] = &[
     ],
 ];
 
+/// The tilings a student id may give 9.1's targets (first: each target's own).
+pub const TILINGS: [Option<[f32; 2]>; 4] = [None, Some([2.0, 2.0]), Some([4.0, 4.0]), Some([2.0, 4.0])];
+
+/// Problem `attempt` of 9.1: its target (`attempt` mod 5) and its tiling
+/// (the target's own for the first five, then each of [`TILINGS`]).
+pub fn target_set(attempt: u32) -> Vec<String> {
+    let target = TARGETS[attempt as usize % TARGETS.len()];
+    let tiling = TILINGS[attempt as usize / TARGETS.len() % TILINGS.len()];
+    target
+        .iter()
+        .map(|assignment| match tiling {
+            Some([u, v]) if assignment.starts_with("texture_transforms.objects.box.scale=") => {
+                format!("texture_transforms.objects.box.scale=[{u},{v}]")
+            }
+            _ => (*assignment).to_owned(),
+        })
+        .collect()
+}
+
 /// Exercise 9.1: reproduce a target picture of the Crate by choosing its
 /// texture coordinates' scale, the address modes and the filter.
 struct AddressTargets;
@@ -65,8 +84,8 @@ impl AddressTargets {
     /// tiling changed by the target's assignments.
     fn target(attempt: u32, start: &CrateState) -> CrateState {
         let mut json = serde_json::to_value(start).unwrap_or(Value::Null);
-        for assignment in TARGETS[attempt as usize % TARGETS.len()] {
-            let _ = texel_core::state::assign(&mut json, assignment);
+        for assignment in target_set(attempt) {
+            let _ = texel_core::state::assign(&mut json, &assignment);
         }
         serde_json::from_value(json).unwrap_or_else(|_| start.clone())
     }
@@ -93,13 +112,13 @@ impl Check for AddressTargets {
     }
 
     fn solution(&self, work: &Value) -> (Value, Vec<String>) {
-        let set = TARGETS[attempt_of(work) as usize % TARGETS.len()];
+        let set = target_set(attempt_of(work));
         // From the book's sampler and tiling, then the target's.
         let mut all = vec![
             "texture_transforms.objects.box.scale=[1,1]".to_owned(),
             format!("sampler={}", serde_json::to_value(CrateState::default().view.sampler).unwrap_or(Value::Null)),
         ];
-        all.extend(set.iter().map(|s| (*s).to_owned()));
+        all.extend(set);
         (work.clone(), all)
     }
 
@@ -131,7 +150,7 @@ impl Check for AddressTargets {
     }
 
     fn problems(&self) -> Option<u32> {
-        Some(TARGETS.len() as u32)
+        Some((TARGETS.len() * TILINGS.len()) as u32)
     }
 
     fn shows_target(&self) -> bool {
@@ -179,6 +198,7 @@ static MULTIPLY: ShaderCheck = ShaderCheck {
     kept: &[],
     framed,
     code_of,
+    variants: Some(&TINTED),
 };
 static TURN: ShaderCheck = ShaderCheck {
     function: "exercise_colour",
@@ -188,7 +208,53 @@ static TURN: ShaderCheck = ShaderCheck {
     kept: &["texture_transforms"],
     framed,
     code_of,
+    variants: Some(&SPEEDS),
 };
+
+/// 9.3's problems: the fireball times a tint `c` (problem 0: white, the book's).
+pub const TINTS: [[f32; 3]; 6] =
+    [[1.0, 1.0, 1.0], [1.0, 0.8, 0.5], [0.6, 0.8, 1.0], [1.0, 0.6, 0.6], [0.7, 1.0, 0.7], [1.0, 1.0, 0.5]];
+/// 9.4's problems: the turning speed ω in radians a second (problem 0: 1, the book's).
+/// The centre stays (0.5, 0.5): the book turns the texture with gTexTransform's
+/// rotation about the centre, which a centre elsewhere would rule out.
+pub const OMEGAS: [f32; 8] = [1.0, 0.6, 0.8, 1.2, 1.4, 1.6, 1.8, 2.0];
+
+static TINTED: Variants = Variants { count: TINTS.len() as u32, solution: tinted, givens: tint_givens };
+static SPEEDS: Variants = Variants { count: OMEGAS.len() as u32, solution: turning_at, givens: speed_givens };
+
+fn tint(n: u32) -> [f32; 3] {
+    TINTS[n as usize % TINTS.len()]
+}
+
+fn tinted(n: u32) -> String {
+    let [r, g, b] = tint(n);
+    if n == 0 {
+        return FIREBALL.to_owned();
+    }
+    let c = format!("vec4<f32>({}, {}, {}, 1.0)", wgsl_float(r), wgsl_float(g), wgsl_float(b));
+    FIREBALL.replace("return fire * mask;", &format!("return fire * mask * {c};"))
+}
+
+fn tint_givens(n: u32) -> Vec<(String, String)> {
+    let [r, g, b] = tint(n);
+    vec![("c".to_owned(), format!("({r}, {g}, {b}, 1)"))]
+}
+
+fn omega(n: u32) -> f32 {
+    OMEGAS[n as usize % OMEGAS.len()]
+}
+
+fn turning_at(n: u32) -> String {
+    if n == 0 {
+        return TURNING.to_owned();
+    }
+    let angle = format!("{} * time", wgsl_float(omega(n)));
+    TURNING.replace("cos(time)", &format!("cos({angle})")).replace("sin(time)", &format!("sin({angle})"))
+}
+
+fn speed_givens(n: u32) -> Vec<(String, String)> {
+    vec![("ω".to_owned(), format!("{} rad/s", omega(n)))]
+}
 
 fn code_of(state: &dyn AnyState) -> Option<&str> {
     state.as_any().downcast_ref::<CrateState>().map(|state| state.shader.as_str())

@@ -46,8 +46,20 @@ fn work_of(work: &Value) -> Result<Work, String> {
     serde_json::from_value(work.clone()).map_err(|err| err.to_string())
 }
 
+/// λ of the tasks after the first four, which a student id may give:
+/// MIP_POINT's whole levels and MIP_LINEAR's blends, in turn.
+const POINT_LEVELS: [f32; 4] = [1.0, 2.0, 3.0, 4.0];
+const BLENDS: [f32; 6] = [1.25, 1.75, 2.5, 2.75, 3.25, 3.5];
+/// How many tasks there are.
+const PROBLEMS: u32 = (TASKS.len() + POINT_LEVELS.len() + BLENDS.len()) as u32;
+
 fn task(attempt: u32) -> (f32, f32, bool) {
-    TASKS[attempt as usize % TASKS.len()]
+    let n = (attempt % PROBLEMS) as usize;
+    match n.checked_sub(TASKS.len()) {
+        None => TASKS[n],
+        Some(k) if k < POINT_LEVELS.len() => (POINT_LEVELS[k], 0.5, false),
+        Some(k) => (BLENDS[k - POINT_LEVELS.len()], 0.1, true),
+    }
 }
 
 /// The Crate's box (CreateBox(1, 1, 1, 3)), made once.
@@ -202,7 +214,7 @@ impl Check for MipLevels {
     }
 
     fn problems(&self) -> Option<u32> {
-        Some(TASKS.len() as u32)
+        Some(PROBLEMS)
     }
 
     fn readout(&self, work: &Value, state: &dyn AnyState) -> Vec<(String, String)> {
@@ -231,7 +243,7 @@ mod tests {
 
     #[test]
     fn each_task_passes_its_solution_and_not_the_near_misses() {
-        for attempt in 0..4 {
+        for attempt in 0..PROBLEMS {
             let work = MipLevels.start(attempt);
             let (_, set) = MipLevels.solution(&work);
             let solved = state_after(&set);

@@ -7,7 +7,7 @@ mod state;
 pub use state::*;
 pub mod exercises;
 pub mod lessons;
-mod mip_exercise;
+pub mod mip_exercise;
 pub mod words;
 
 #[cfg(feature = "ui")]

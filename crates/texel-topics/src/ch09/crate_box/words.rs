@@ -187,7 +187,7 @@ pub static EXERCISES_EN: &[ExerciseText] = &[
     ExerciseText {
         id: "mip-levels",
         title: "Which mip level is sampled (exercise 9.2)",
-        statement: "The box now shows a chain whose every level is its own colour: make it yours by picking each level's colour in The box's texture (each must differ from its neighbours), or open a DDS of your own whose levels differ, such as one made with texel dds encode --levels from your own pictures, in Your texture. Given names the target: MIP_POINT L2 means that the centre of your picture must read level 2 alone, MIP_LINEAR L1 × 0.50 + L2 × 0.50 that it must blend levels 1 and 2 half and half. Choose the sampler's filter and move the camera nearer or further until Now shows the target; λ is log2 of how many texels one pixel steps over, at your picture's own size. Check measures it; New problem gives the next target.",
+        statement: "The box now shows a chain whose every level is its own colour: make it yours by picking each level's colour in The box's texture (each must differ from its neighbours), or open a DDS of your own whose levels differ, such as one made with texel dds encode --levels from your own pictures, in Your texture to see the levels in your own pictures (Check measures λ on the coloured chain, so switch back to it before you press Check). Given names the target: MIP_POINT L2 means that the centre of your picture must read level 2 alone, MIP_LINEAR L1 × 0.50 + L2 × 0.50 that it must blend levels 1 and 2 half and half. Choose the sampler's filter and move the camera nearer or further until Now shows the target; λ is log2 of how many texels one pixel steps over, at your picture's own size. Check measures it; New problem gives the next target.",
         hints: &[
             "Each time the distance to the box doubles, a pixel covers twice as many texels: λ grows by 1.",
             "MIP_POINT reads the level nearest to λ; MIP_LINEAR reads the two levels around it, weighted by how far λ is from each.",
@@ -195,6 +195,7 @@ pub static EXERCISES_EN: &[ExerciseText] = &[
         ],
         solution: "D3D12 takes λ = log2(max(‖(W·∂u/∂x, H·∂v/∂x)‖, ‖(W·∂u/∂y, H·∂v/∂y)‖)) for a W × H texture (the derivatives scaled to texels before the lengths are taken), adds MipLODBias and clamps it to [MinLOD, MaxLOD]; the filter's mip part then picks the nearest level or blends the two around λ. A chain drawn by hand (texel dds encode --levels, level 0 first) is how artists and engine programmers see which level shows where.",
         labels: &[],
+        views: &[],
     },
     ExerciseText {
         id: "address-modes",
@@ -207,28 +208,31 @@ pub static EXERCISES_EN: &[ExerciseText] = &[
         ],
         solution: "The texture transform decides which coordinates each point gets; the address modes decide what a coordinate outside [0, 1] samples. In D3D12 they are the sampler's AddressU, AddressV and BorderColor, in a static sampler (GetStaticSamplers) or a sampler heap.",
         labels: &[],
+        views: &["from the book's camera"],
     },
     ExerciseText {
         id: "fireball",
         title: "A fireball on every face (exercise 9.3)",
-        statement: "Multitexturing: the pixel shader may read more than one texture. flare_map holds a fire and flare_alpha_map a grey mask, white in the middle and black at the edges; both are read through layer_sampler (linear filtering, WRAP). Edit exercise_colour, which the Crate's pixel shader calls where the book samples gDiffuseMap, so that it returns the component-wise product of the two, a fireball on each face. The lighting stays the book's. Your code is compiled as you type; press Check to compare your Crate with the solution's from two views.",
+        statement: "Multitexturing: the pixel shader may read more than one texture. flare_map holds a fire and flare_alpha_map a grey mask, white in the middle and black at the edges; both are read through layer_sampler (linear filtering, WRAP). Edit exercise_colour, which the Crate's pixel shader calls where the book samples gDiffuseMap, so that it returns the component-wise product of the two, a fireball on each face. The lighting stays the book's. With a student id, Given may name a tint c: multiply the product by it as well. Your code is compiled as you type; press Check to compare your Crate with the solution's from two views.",
         hints: &[
             "Read the mask the way the fire is read: textureSample(flare_alpha_map, layer_sampler, uv).",
             "In WGSL (and HLSL), multiplying two vectors multiplies them component by component.",
         ],
         solution: "return fire * mask; the mask keeps the fire where it is white and removes it where it is black. In HLSL: return gFlareMap.Sample(gsamLinearWrap, pin.TexC) * gFlareAlphaMap.Sample(gsamLinearWrap, pin.TexC); with the two textures at t0 and t1 of the SRV table.",
         labels: &[],
+        views: &["from the book's camera", "from behind the box"],
     },
     ExerciseText {
         id: "fireball-turning",
         title: "The fireball turning (exercise 9.4)",
-        statement: "Turn the fireball of exercise 9.3 with time: rotate the texture coordinates about the face's centre (0.5, 0.5) by time radians (time is the scene's clock in seconds), turning +u toward +v, which is clockwise on the texture's image, since v points down it: (u, v) goes to (c u' - s v', s u' + c v') + (0.5, 0.5), where (u', v') = (u, v) - (0.5, 0.5), c = cos(time) and s = sin(time). Read both textures at the turned coordinates. Press Check to compare your Crate with the solution's at several times.",
+        statement: "Turn the fireball of exercise 9.3 with time: rotate the texture coordinates about the face's centre (0.5, 0.5) by time radians (time is the scene's clock in seconds), turning +u toward +v, which is clockwise on the texture's image, since v points down it: (u, v) goes to (c u' - s v', s u' + c v') + (0.5, 0.5), where (u', v') = (u, v) - (0.5, 0.5), c = cos(time) and s = sin(time). Read both textures at the turned coordinates. With a student id, Given names your speed ω: turn by ω · time radians instead. Press Check to compare your Crate with the solution's at several times.",
         hints: &[
             "A rotation turns about the origin: move the centre to the origin first, rotate, then move it back.",
             "Rotating about (0, 0), the texture's corner, makes the fireball swing off the face.",
         ],
         solution: "Translate by -(0.5, 0.5), rotate, translate by (0.5, 0.5): the matrix T(-0.5) R(time) T(0.5) that the book's own solution builds on the CPU as gTexTransform (XMMatrixTranslation, XMMatrixRotationZ, XMMatrixTranslation) and the shader applies to every texture coordinate.",
         labels: &[],
+        views: &["from the book's camera", "from behind the box"],
     },
 ];
 
@@ -237,7 +241,7 @@ pub static EXERCISES_KO: &[ExerciseText] = &[
     ExerciseText {
         id: "mip-levels",
         title: "어느 밉 수준이 샘플링되는가 (연습문제 9.2)",
-        statement: "이제 상자에는 수준마다 색이 다른 밉 체인이 입혀져 있습니다. '상자의 텍스처'에서 수준마다 색을 골라 나만의 체인을 만드세요(이웃한 수준과는 색이 달라야 합니다). 또는 직접 그린 그림들로 texel dds encode --levels를 써서 만든 파일처럼, 수준마다 내용이 다른 DDS 파일을 '내 텍스처'에서 여세요. 주어진 값이 목표입니다: MIP_POINT L2는 그림의 중앙이 수준 2만 읽어야 한다는 뜻이고, MIP_LINEAR L1 × 0.50 + L2 × 0.50은 수준 1과 2를 반씩 섞어야 한다는 뜻입니다. 샘플러의 필터를 고르고, '지금'에 표시되는 값이 목표와 같아질 때까지 카메라를 가까이 또는 멀리 옮기세요. λ는 한 픽셀을 건너갈 때 지나가는 텍셀 수의 log2이며, 여러분 화면에 그려진 그림의 실제 크기를 기준으로 합니다. 확인을 누르면 이 값을 측정하고, 새 문제를 누르면 다음 목표가 나옵니다.",
+        statement: "이제 상자에는 수준마다 색이 다른 밉 체인이 입혀져 있습니다. '상자의 텍스처'에서 수준마다 색을 골라 나만의 체인을 만드세요(이웃한 수준과는 색이 달라야 합니다). 또는 직접 그린 그림들로 texel dds encode --levels를 써서 만든 파일처럼, 수준마다 내용이 다른 DDS 파일을 '내 텍스처'에서 열어 여러분의 그림으로 수준을 확인하세요(확인은 색 밉 체인으로 λ를 측정하므로, 확인을 누르기 전에 색 밉 체인으로 돌아가세요). 주어진 값이 목표입니다: MIP_POINT L2는 그림의 중앙이 수준 2만 읽어야 한다는 뜻이고, MIP_LINEAR L1 × 0.50 + L2 × 0.50은 수준 1과 2를 반씩 섞어야 한다는 뜻입니다. 샘플러의 필터를 고르고, '지금'에 표시되는 값이 목표와 같아질 때까지 카메라를 가까이 또는 멀리 옮기세요. λ는 한 픽셀을 건너갈 때 지나가는 텍셀 수의 log2이며, 여러분 화면에 그려진 그림의 실제 크기를 기준으로 합니다. 확인을 누르면 이 값을 측정하고, 새 문제를 누르면 다음 목표가 나옵니다.",
         hints: &[
             "상자까지의 거리가 두 배가 될 때마다 한 픽셀이 덮는 텍셀이 두 배가 됩니다: λ가 1 커집니다.",
             "MIP_POINT는 λ에 가장 가까운 수준을 읽고, MIP_LINEAR는 λ 양옆의 두 수준을 읽어, λ가 각 수준에서 떨어진 정도에 따른 가중치로 섞습니다.",
@@ -245,6 +249,7 @@ pub static EXERCISES_KO: &[ExerciseText] = &[
         ],
         solution: "D3D12는 W × H 텍스처에서 λ = log2(max(‖(W·∂u/∂x, H·∂v/∂x)‖, ‖(W·∂u/∂y, H·∂v/∂y)‖))를 구해(길이를 재기 전에 미분을 텍셀 단위로 늘립니다) MipLODBias를 더하고 [MinLOD, MaxLOD] 범위로 제한합니다. 그다음 필터의 밉 부분이 가장 가까운 수준을 고르거나 λ 양옆의 두 수준을 섞습니다. 아티스트와 엔진 프로그래머는 이렇게 손으로 그린 체인(texel dds encode --levels, 수준 0부터)으로 어느 수준이 어디에 보이는지 확인합니다.",
         labels: &[],
+        views: &[],
     },
     ExerciseText {
         id: "address-modes",
@@ -257,28 +262,31 @@ pub static EXERCISES_KO: &[ExerciseText] = &[
         ],
         solution: "텍스처 변환은 각 점이 어떤 좌표를 받을지 정하고, 주소 모드는 [0, 1] 밖의 좌표가 무엇을 샘플링할지 정합니다. D3D12에서 주소 모드와 테두리 색은 정적 샘플러(GetStaticSamplers)나 샘플러 힙에 있는 샘플러의 AddressU, AddressV, BorderColor입니다.",
         labels: &[],
+        views: &["교재 카메라 시점"],
     },
     ExerciseText {
         id: "fireball",
         title: "모든 면에 불덩이 (연습문제 9.3)",
-        statement: "다중 텍스처링: 픽셀 셰이더는 텍스처를 여러 개 읽을 수 있습니다. flare_map에는 불꽃이, flare_alpha_map에는 가운데가 흰색이고 가장자리가 검은색인 회색조 마스크가 있습니다. 두 텍스처 모두 layer_sampler(선형 필터링, WRAP)로 읽습니다. 상자의 픽셀 셰이더는 교재가 gDiffuseMap을 샘플링하는 자리에서 exercise_colour를 호출합니다. 이 함수를 고쳐 두 텍스처의 성분별 곱을 반환하게 하면 각 면에 불덩이가 나타납니다. 조명은 교재 그대로입니다. 코드는 입력하는 동안 컴파일됩니다. 확인을 누르면 두 시점에서 여러분의 상자와 정답 상자를 비교합니다.",
+        statement: "다중 텍스처링: 픽셀 셰이더는 텍스처를 여러 개 읽을 수 있습니다. flare_map에는 불꽃이, flare_alpha_map에는 가운데가 흰색이고 가장자리가 검은색인 회색조 마스크가 있습니다. 두 텍스처 모두 layer_sampler(선형 필터링, WRAP)로 읽습니다. 상자의 픽셀 셰이더는 교재가 gDiffuseMap을 샘플링하는 자리에서 exercise_colour를 호출합니다. 이 함수를 고쳐 두 텍스처의 성분별 곱을 반환하게 하면 각 면에 불덩이가 나타납니다. 조명은 교재 그대로입니다. 학번을 넣었다면 '주어진 값'에 색 c가 나올 수 있습니다: 그때는 곱에 c도 곱하세요. 코드는 입력하는 동안 컴파일됩니다. 확인을 누르면 두 시점에서 여러분의 상자와 정답 상자를 비교합니다.",
         hints: &[
             "마스크도 불꽃과 같은 방법으로 읽으세요: textureSample(flare_alpha_map, layer_sampler, uv).",
             "WGSL(그리고 HLSL)에서 두 벡터를 곱하면 성분별로 곱해집니다.",
         ],
         solution: "return fire * mask; 마스크가 흰 곳에서는 불꽃이 남고 검은 곳에서는 사라집니다. HLSL로는 두 텍스처를 SRV 테이블의 t0와 t1에 두고 return gFlareMap.Sample(gsamLinearWrap, pin.TexC) * gFlareAlphaMap.Sample(gsamLinearWrap, pin.TexC);입니다.",
         labels: &[],
+        views: &["교재 카메라 시점", "상자 뒤쪽 시점"],
     },
     ExerciseText {
         id: "fireball-turning",
         title: "회전하는 불덩이 (연습문제 9.4)",
-        statement: "연습문제 9.3의 불덩이를 시간에 따라 회전시키세요: 텍스처 좌표를 면의 중심 (0.5, 0.5)을 기준으로 time 라디안(time은 장면의 시계, 단위는 초)만큼 +u를 +v 쪽으로 회전합니다. v가 텍스처 이미지의 아래쪽을 향하므로 이미지에서는 시계 방향입니다. (u', v') = (u, v) - (0.5, 0.5), c = cos(time), s = sin(time)일 때 (u, v)는 (c u' - s v', s u' + c v') + (0.5, 0.5)가 됩니다. 두 텍스처 모두 회전한 좌표에서 읽으세요. 확인을 누르면 여러 시각에서 여러분의 상자와 정답 상자를 비교합니다.",
+        statement: "연습문제 9.3의 불덩이를 시간에 따라 회전시키세요: 텍스처 좌표를 면의 중심 (0.5, 0.5)을 기준으로 time 라디안(time은 장면의 시계, 단위는 초)만큼 +u를 +v 쪽으로 회전합니다. v가 텍스처 이미지의 아래쪽을 향하므로 이미지에서는 시계 방향입니다. (u', v') = (u, v) - (0.5, 0.5), c = cos(time), s = sin(time)일 때 (u, v)는 (c u' - s v', s u' + c v') + (0.5, 0.5)가 됩니다. 두 텍스처 모두 회전한 좌표에서 읽으세요. 학번을 넣었다면 '주어진 값'에 여러분의 속도 ω가 나옵니다: 그때는 ω · time 라디안만큼 회전하세요. 확인을 누르면 여러 시각에서 여러분의 상자와 정답 상자를 비교합니다.",
         hints: &[
             "회전은 원점을 중심으로 일어납니다: 먼저 면의 중심을 원점으로 옮기고, 회전한 다음, 다시 제자리로 옮기세요.",
             "텍스처의 모서리인 (0, 0)을 기준으로 회전하면 불덩이가 면 밖으로 휘돌아 나갑니다.",
         ],
         solution: "-(0.5, 0.5)만큼 이동하고, 회전하고, (0.5, 0.5)만큼 이동합니다. 이것이 교재의 풀이가 CPU에서 gTexTransform으로 만드는 행렬 T(-0.5) R(time) T(0.5)(XMMatrixTranslation, XMMatrixRotationZ, XMMatrixTranslation)이며, 셰이더는 이 행렬을 모든 텍스처 좌표에 적용합니다.",
         labels: &[],
+        views: &["교재 카메라 시점", "상자 뒤쪽 시점"],
     },
 ];
 

@@ -7,7 +7,7 @@
 
 use super::HillsWavesState;
 use crate::exercise::Exercise;
-use crate::exercise::shader::ShaderCheck;
+use crate::exercise::shader::{ShaderCheck, Variants, wgsl_float};
 use serde_json::Value;
 use texel_core::scenes::AnyState;
 
@@ -40,7 +40,41 @@ static WATER: ShaderCheck = ShaderCheck {
     kept: &[],
     framed,
     code_of,
+    variants: Some(&VELOCITIES),
 };
+
+/// The problems: map 0's and map 1's velocities in texture widths a second
+/// (problem 0: the statement's (0.05, 0.02) and (-0.03, 0.04)).
+pub const VELOCITY_PAIRS: [[[f32; 2]; 2]; 8] = [
+    [[0.05, 0.02], [-0.03, 0.04]],
+    [[0.04, 0.03], [-0.04, -0.02]],
+    [[0.06, -0.02], [0.02, 0.05]],
+    [[0.03, 0.05], [-0.05, 0.01]],
+    [[-0.05, 0.02], [0.03, 0.04]],
+    [[0.05, 0.05], [-0.02, -0.05]],
+    [[0.02, -0.04], [-0.06, 0.02]],
+    [[0.07, 0.01], [0.01, 0.06]],
+];
+
+static VELOCITIES: Variants = Variants { count: VELOCITY_PAIRS.len() as u32, solution: two_maps_at, givens };
+
+fn pair(n: u32) -> [[f32; 2]; 2] {
+    VELOCITY_PAIRS[n as usize % VELOCITY_PAIRS.len()]
+}
+
+fn wgsl_vec2([x, y]: [f32; 2]) -> String {
+    format!("vec2<f32>({}, {})", wgsl_float(x), wgsl_float(y))
+}
+
+fn two_maps_at(n: u32) -> String {
+    let [a, b] = pair(n);
+    TWO_MAPS.replace("vec2<f32>(0.05, 0.02)", &wgsl_vec2(a)).replace("vec2<f32>(-0.03, 0.04)", &wgsl_vec2(b))
+}
+
+fn givens(n: u32) -> Vec<(String, String)> {
+    let [[ax, ay], [bx, by]] = pair(n);
+    vec![("v0".to_owned(), format!("({ax}, {ay}) /s")), ("v1".to_owned(), format!("({bx}, {by}) /s"))]
+}
 
 fn code_of(state: &dyn AnyState) -> Option<&str> {
     state.as_any().downcast_ref::<HillsWavesState>().map(|state| state.shader.as_str())

@@ -30,26 +30,28 @@ pub static KO: Words = Words {
 pub static EXERCISES_EN: &[ExerciseText] = &[ExerciseText {
     id: "water-normal-maps",
     title: "Water with two scrolling normal maps (chapter 19)",
-    statement: "Give the water detail the wave grid is too coarse for: light it through two normal maps scrolling at different speeds and directions, so their ripples cross and never repeat the same way. Write exercise_water_normal, which the pixel shader calls for the water with uv (repeating 4 times across it) and time (seconds); it returns the tangent-space normal the water is lit with (the grid's tangent is +x). Scroll water_normal_map_0 by (0.05, 0.02) and water_normal_map_1 by (-0.03, 0.04) texture coordinates a second, unpack each from [0, 1] to [-1, 1], add them and normalise. Check compares your water with the solution's at three times.",
+    statement: "Give the water detail the wave grid is too coarse for: light it through two normal maps scrolling at different speeds and directions, so their ripples cross and never repeat the same way. Write exercise_water_normal, which the pixel shader calls for the water with uv (repeating 4 times across it) and time (seconds); it returns the tangent-space normal the water is lit with (the grid's tangent is +x). Scroll water_normal_map_0 by (0.05, 0.02) and water_normal_map_1 by (-0.03, 0.04) texture coordinates a second, unpack each from [0, 1] to [-1, 1], add them and normalise. With a student id, Given names your two velocities v0 and v1: scroll the maps by those instead. Check compares your water with the solution's at three times.",
     hints: &[
         "Scrolling is adding time × velocity to the texture coordinates before sampling, as the TexWaves demo's gMatTransform does to the water's colour.",
         "One normal map scrolling in one direction looks like a moving picture; two crossing ones look like water.",
     ],
     solution: "normalize((2a - 1) + (2b - 1)) with a and b the two maps read at uv + time × their velocities. In HLSL the two offsets are two texture transforms updated each frame on the CPU, as the TexWaves demo updates the water's gMatTransform: NormalSampleToWorldSpace unpacks its sample again (2x - 1), so it is given the sum packed back, 0.5 n + 0.5 with n = normalize((2a - 1) + (2b - 1)); or n goes straight into the TBN product, mul(n, TBN).",
     labels: &[],
+    views: &["from the book's camera"],
 }];
 
 /// The words of `exercises.rs`, exercise for exercise.
 pub static EXERCISES_KO: &[ExerciseText] = &[ExerciseText {
     id: "water-normal-maps",
     title: "흐르는 법선 맵 두 장으로 그린 물 (19장)",
-    statement: "파도 격자가 너무 성겨서 표현하지 못하는 세부를 물에 더하세요: 서로 다른 속도와 방향으로 흐르는 법선 맵 두 장으로 물을 조명하면 물결이 서로 엇갈려 같은 모양으로 반복되지 않습니다. 픽셀 셰이더는 물을 그릴 때 uv(물 전체에서 네 번 반복됨)와 time(초)을 넘겨 exercise_water_normal을 호출합니다. 이 함수를 작성하세요. 이 함수는 물의 조명에 쓸 접선 공간 법선을 반환합니다(격자의 접선은 +x). water_normal_map_0은 초당 (0.05, 0.02), water_normal_map_1은 초당 (-0.03, 0.04) 텍스처 좌표만큼 흐르게 하고, 각각을 [0, 1]에서 [-1, 1] 범위로 되돌리고, 더한 뒤 정규화하세요. 확인을 누르면 세 시각에서 여러분의 물과 정답의 물을 비교합니다.",
+    statement: "파도 격자가 너무 성겨서 표현하지 못하는 세부를 물에 더하세요: 서로 다른 속도와 방향으로 흐르는 법선 맵 두 장으로 물을 조명하면 물결이 서로 엇갈려 같은 모양으로 반복되지 않습니다. 픽셀 셰이더는 물을 그릴 때 uv(물 전체에서 네 번 반복됨)와 time(초)을 넘겨 exercise_water_normal을 호출합니다. 이 함수를 작성하세요. 이 함수는 물의 조명에 쓸 접선 공간 법선을 반환합니다(격자의 접선은 +x). water_normal_map_0은 초당 (0.05, 0.02), water_normal_map_1은 초당 (-0.03, 0.04) 텍스처 좌표만큼 흐르게 하고, 각각을 [0, 1]에서 [-1, 1] 범위로 되돌리고, 더한 뒤 정규화하세요. 학번을 넣었다면 '주어진 값'에 여러분의 두 속도 v0과 v1이 나옵니다: 그때는 그 속도로 흐르게 하세요. 확인을 누르면 세 시각에서 여러분의 물과 정답의 물을 비교합니다.",
     hints: &[
         "텍스처를 흐르게 하려면 샘플링 전에 텍스처 좌표에 time × 속도를 더하면 됩니다. TexWaves 데모의 gMatTransform이 물의 색 텍스처에 하는 일과 같습니다.",
         "한 방향으로 흐르는 법선 맵 한 장은 움직이는 그림처럼 보이고, 엇갈리는 두 장은 물처럼 보입니다.",
     ],
     solution: "두 맵을 각각 uv + time × (그 맵의 속도)에서 읽은 값을 a와 b라 하면, 답은 normalize((2a - 1) + (2b - 1))입니다. HLSL에서는 두 오프셋을 텍스처 변환 두 개로 두고, TexWaves 데모가 물의 gMatTransform을 갱신하듯 CPU에서 매 프레임 갱신합니다. NormalSampleToWorldSpace는 받은 샘플을 다시 풀기(2x - 1) 때문에, n = normalize((2a - 1) + (2b - 1))을 다시 담은 0.5 n + 0.5를 넘기거나, n을 곧바로 TBN 곱 mul(n, TBN)에 넣습니다.",
     labels: &[],
+    views: &["교재 카메라 시점"],
 }];
 
 /// The words of `exercises.rs` in `language`.

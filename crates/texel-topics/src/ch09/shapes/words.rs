@@ -48,6 +48,7 @@ pub static EXERCISES_EN: &[ExerciseText] = &[ExerciseText {
     ],
     solution: "TexColumns gives the grid tile0 with gTexTransform = XMMatrixScaling(8, 8, 1), the box and the spheres stone0, the columns bricks0. Each render item's Mat points at its material, whose DiffuseSrvHeapIndex picks the SRV that DrawRenderItems binds with SetGraphicsRootDescriptorTable before the draw.",
     labels: &[],
+    views: &[],
 }];
 
 /// The words of `exercises.rs`, exercise for exercise.
@@ -61,6 +62,7 @@ pub static EXERCISES_KO: &[ExerciseText] = &[ExerciseText {
     ],
     solution: "TexColumns는 격자에 tile0과 gTexTransform = XMMatrixScaling(8, 8, 1)을, 상자와 구에 stone0을, 기둥에 bricks0을 줍니다. 각 렌더 아이템의 Mat이 재질을 가리키고, 재질의 DiffuseSrvHeapIndex가 DrawRenderItems가 그리기 전에 SetGraphicsRootDescriptorTable로 바인딩하는 SRV를 고릅니다.",
     labels: &[],
+    views: &[],
 }];
 
 /// The words of `exercises.rs` in `language`.

@@ -117,6 +117,7 @@ pub static EXERCISES_EN: &[ExerciseText] = &[ExerciseText {
     ],
     solution: "∂p/∂u and ∂p/∂v are the directions in which u and v grow across the surface: the tangent T and bitangent B of normal mapping (chapter 19), before they are normalised. The same 2 × 2 inverse is what texel_core::tangent::triangle_uv_frame computes for every triangle of a normal-mapped mesh.",
     labels: LABELS,
+    views: &[],
 }];
 
 /// The words of `exercises.rs`, exercise for exercise.
@@ -131,6 +132,7 @@ pub static EXERCISES_KO: &[ExerciseText] = &[ExerciseText {
     ],
     solution: "∂p/∂u와 ∂p/∂v는 표면 위에서 u와 v가 증가하는 방향입니다. 즉 법선 매핑(19장)의 접선 T와 종접선 B를 정규화하기 전의 값입니다. 법선 매핑된 메시의 모든 삼각형에 대해 texel_core::tangent::triangle_uv_frame이 계산하는 것도 바로 이 2 × 2 역행렬입니다.",
     labels: LABELS,
+    views: &[],
 }];
 
 /// The words of `exercises.rs` in `language`.

@@ -46,6 +46,7 @@ static TWO_CHANNEL: ShaderCheck = ShaderCheck {
     kept: &[],
     framed,
     code_of,
+    variants: None,
 };
 
 fn code_of(state: &dyn AnyState) -> Option<&str> {

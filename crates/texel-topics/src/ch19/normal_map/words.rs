@@ -139,6 +139,7 @@ pub static EXERCISES_EN: &[ExerciseText] = &[ExerciseText {
     ],
     solution: "z = sqrt(1 - x² - y²), clamped at 0. In HLSL: float2 xy = 2.0f * normalMapSample.rg - 1.0f; float3 normalT = float3(xy, sqrt(saturate(1.0f - dot(xy, xy)))); BC5 spends its 16 bytes a block on two channels, so x and y keep more precision than in BC1 or BC3.",
     labels: &[],
+    views: &["of the close-up stand", "of the book's layout"],
 }];
 
 /// The words of `exercises.rs`, exercise for exercise.
@@ -153,6 +154,7 @@ pub static EXERCISES_KO: &[ExerciseText] = &[ExerciseText {
     ],
     solution: "z = sqrt(1 - x² - y²)이고 0에서 자릅니다. HLSL로는 float2 xy = 2.0f * normalMapSample.rg - 1.0f; float3 normalT = float3(xy, sqrt(saturate(1.0f - dot(xy, xy))));입니다. BC5는 블록마다 16바이트를 두 채널에 쓰므로 x와 y의 정밀도가 BC1이나 BC3보다 높습니다.",
     labels: &[],
+    views: &["가까이 보는 받침대", "교재의 배치"],
 }];
 
 /// The words of `exercises.rs` in `language`.
