@@ -43,6 +43,23 @@ impl ExerciseWork {
         Some(texel_topics::exercise::student_attempt(self.exercise().id, self.student.as_deref()?, problems))
     }
 
+    /// `verdict` as a score out of 1: each finding costs one of the
+    /// check's parts ([`texel_topics::exercise::Check::parts`]: 9.5's
+    /// answers, 9.6's groups and floor, a picture check's pictures); code
+    /// that does not compile, or another student's problem, costs all.
+    pub fn score(&self, verdict: &Verdict) -> f64 {
+        if verdict.passed {
+            return 1.0;
+        }
+        let fatal = [texel_topics::exercise::SHADER, STUDENT];
+        if verdict.findings.iter().any(|f| fatal.contains(&f.what.as_str())) {
+            return 0.0;
+        }
+        let parts = self.exercise().check.parts(&self.work).max(1) as usize;
+        let lost = verdict.findings.len().clamp(1, parts);
+        (parts - lost) as f64 / parts as f64
+    }
+
     /// The work's problem.
     pub fn attempt(&self) -> u32 {
         self.work.get("attempt").and_then(Value::as_u64).unwrap_or(0) as u32

@@ -301,3 +301,25 @@ fn times_no_speed_aliases_with_and_the_books_own_method() {
     let book = judge(&gpu, turning, state_with(turning, &with(code(FIREBALL), &turn_box)).as_ref());
     assert!(book.passed, "the book's method (a gTexTransform rotation) fails 9.4: {book:?}");
 }
+
+#[test]
+fn each_problem_a_student_id_gives_passes_its_own_solution_and_not_another_problems() {
+    let gpu = texel_render::testing::gpu("the exercise picture checks");
+    for exercise in texel_topics::exercises() {
+        let Some(problems) = exercise.check.problems() else { continue };
+        if exercise.pictures(&exercise.check.start(0), state_with(exercise, &[]).as_ref()).is_empty() {
+            continue;
+        }
+        // Problem 0 and two others (all of 9.1's tilings are covered by its targets' test).
+        for attempt in [1, problems / 2, problems - 1] {
+            let work = exercise.check.start(attempt);
+            let own = exercise.check.solution(&work).1;
+            let first = exercise.check.solution(&exercise.check.start(0)).1;
+            for (set, passes) in [(own, true), (first, false)] {
+                let state = state_with(exercise, &set);
+                let (verdict, _) = texel_topics::judge::verdict(&gpu, exercise, &work, state.as_ref()).expect("judged");
+                assert_eq!(verdict.passed, passes, "{} problem {attempt}: {verdict:?}", exercise.id);
+            }
+        }
+    }
+}

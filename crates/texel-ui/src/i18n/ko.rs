@@ -59,7 +59,7 @@ pub static KO: UiText = UiText {
     exercise_student: "학번",
     exercise_student_note: "학번을 넣고 Enter를 누르면 여러분만의 문제가 나옵니다. 복사한 링크에는 학번, 본 힌트 수, 풀이를 봤는지가 함께 담기며, 다른 학생의 링크는 여러분의 학번으로 확인하면 통과하지 못합니다.",
     exercise_solution_was_shown: "풀이를 봤습니다: 복사한 링크에도 그렇게 기록됩니다.",
-    exercise_students_problem: "이 링크는 문제 {0}인데, 학번 {1}의 문제는 {2}입니다: 자기 학번으로 연습문제를 여세요",
+    exercise_students_problem: "이 링크의 문제는 학번 {1}의 문제가 아닙니다: 자기 학번으로 연습문제를 여세요",
     exercise_tiling: "{0}의 텍스처 좌표가 {1}이(가) 됩니다(gTexTransform × gMatTransform). 교재의 TexColumns에서는 {2}입니다",
     exercise_chain_off: "확인은 색 밉 체인으로 측정합니다: '상자의 텍스처'를 다시 색 밉 체인으로 바꾸세요(텍스처에 렌더링은 끄세요)",
     exercise_lambda_off: "그림 중앙의 λ는 {0}입니다. 이 문제는 λ가 {1} 범위에 있어야 합니다",
