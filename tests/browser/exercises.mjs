@@ -63,6 +63,17 @@ export async function checkExercise(config, tools, baseUrl) {
       .catch(() => problems.push('Show solution did not pass'));
     summary.link = (await page.evaluate(() => window.texelLink ?? '')).slice(0, 80);
     if (!/exercise=surface-maths/.test(summary.link)) problems.push(`the link does not carry the exercise: ${summary.link}`);
+    const shownLink = await page.evaluate(() => window.texelLink ?? '');
+    if (!/solution=shown/.test(shownLink)) problems.push(`the link does not say the solution was shown: ${shownLink}`);
+    // A student id, typed and Enter: the student's own problem, carried by the link.
+    await press(page, 'exerciseStudent');
+    await page.keyboard.type('2024-0001');
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => window.texelExercise?.student === '2024-0001', null, { timeout: 5000 })
+      .catch(() => problems.push('the typed student id did not reach the exercise'));
+    const ownLink = await page.evaluate(() => window.texelLink ?? '');
+    if (!/student=2024-0001/.test(ownLink)) problems.push(`the link does not carry the student id: ${ownLink}`);
+    summary.studentAttempt = (await exercise(page))?.work?.attempt;
     if (consoleErrors.length) problems.push(`console errors: ${consoleErrors.join(' | ')}`);
     await page.close();
   } finally {

@@ -397,7 +397,7 @@ fn the_new_verdicts_are_korean_in_korean() {
     let mine = surface_link(Some("2024-0007"), true, 0, false);
     let borrowed = mine.replace("student=2024-0007", "student=2024-0008");
     let output = texel_in("ko_KR.UTF-8", &["check", "--link", &borrowed]);
-    assert!(stdout(&output).contains("학번 2024-0008의 문제가 아닙니다"), "{}", stdout(&output));
+    assert!(stdout(&output).contains("수강생 번호 2024-0008의 문제가 아닙니다"), "{}", stdout(&output));
     let columns = Link { exercise: Some("texture-the-columns".into()), ..Link::default() };
     let output = texel_in("ko_KR.UTF-8", &["check", "--link", &columns.to_fragment()]);
     assert!(stdout(&output).contains("교재의 TexColumns에서는"), "{}", stdout(&output));

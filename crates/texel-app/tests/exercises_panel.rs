@@ -55,15 +55,16 @@ fn a_student_answers_checks_and_sees_the_solution() {
     harness.get_by_label("p0");
     harness.get_by_label("(u, v)");
     // Type s: a number goes to the model, text that is no number does not.
+    // The student id first, then a field per answer.
     let fields: Vec<_> = harness.get_all_by_role(egui::accesskit::Role::TextInput).collect();
-    assert_eq!(fields.len(), 11, "a field per answer");
-    fields[0].click();
+    assert_eq!(fields.len(), 12, "the student id and a field per answer");
+    fields[1].click();
     harness.run();
-    harness.get_all_by_role(egui::accesskit::Role::TextInput).next().expect("s").type_text("0.5");
+    harness.get_all_by_role(egui::accesskit::Role::TextInput).nth(1).expect("s").type_text("0.5");
     harness.run();
     let s = |h: &Harness<'_, Student>| h.state().model.exercise().and_then(|w| w.work.get("s").cloned());
     assert_eq!(s(&harness), Some(serde_json::json!(0.5)));
-    harness.get_all_by_role(egui::accesskit::Role::TextInput).next().expect("s").type_text("x");
+    harness.get_all_by_role(egui::accesskit::Role::TextInput).nth(1).expect("s").type_text("x");
     harness.run();
     assert_eq!(s(&harness), Some(serde_json::json!(0.5)), "0.5x is not taken");
     harness.get_by_label_contains("is not a number");
@@ -78,9 +79,22 @@ fn a_student_answers_checks_and_sees_the_solution() {
     harness.run();
     harness.get_by_label("Right: every answer checks out.");
     harness.get_by_label_contains("tangent T and bitangent B");
+    harness.get_by_label("The solution was shown: the link you copy says so.");
+    assert!(harness.state().model.link().solution_shown);
     harness.get_by_label("New problem").click();
     harness.run();
     assert_eq!(harness.state().model.work_assignments(), ["attempt=1"]);
+    // A student id, typed and Enter: the id's own problem, and no other.
+    harness.get_by_label("Student id").click();
+    harness.run();
+    harness.get_by_label("Student id").type_text("2024-0001");
+    harness.key_press(egui::Key::Enter);
+    harness.run();
+    let work = harness.state().model.exercise().expect("the exercise");
+    assert_eq!(work.student.as_deref(), Some("2024-0001"));
+    assert_eq!(Some(work.attempt()), work.students_attempt());
+    use egui_kittest::kittest::NodeT;
+    assert!(harness.get_by_label("New problem").accesskit_node().is_disabled(), "the id gives the problem");
     harness.get_by_label("Leave exercise").click();
     harness.run();
     assert!(harness.state().model.exercise().is_none());
@@ -107,7 +121,7 @@ fn a_shader_exercise_edits_the_code_and_shows_where_it_fails() {
     harness.state_mut().model.apply(Command::OpenExercise("fireball".into()));
     harness.run_steps(2);
     harness.get_by_label("Book exercise 9.3");
-    harness.get_by_label("It compiles: the Crate draws it.");
+    harness.get_by_label("It compiles: the scene draws it.");
     harness.get_by_label("The same functions in HLSL").click();
     harness.run();
     harness.get_by_label_contains("float4 exercise_colour(float2");
@@ -129,7 +143,7 @@ fn a_shader_exercise_edits_the_code_and_shows_where_it_fails() {
     harness.get_by_label("Show solution").click();
     harness.run_steps(2);
     assert!(shader(&harness).unwrap_or_default().contains("fire * mask"));
-    harness.get_by_label("It compiles: the Crate draws it.");
+    harness.get_by_label("It compiles: the scene draws it.");
 }
 
 #[test]
@@ -152,7 +166,7 @@ fn code_held_back_after_a_device_loss_is_kept_and_run_by_hand() {
     harness.run_steps(2);
     assert_eq!(shader(&harness).as_deref(), Some(code));
     assert!(harness.query_by_label_contains("The GPU was lost").is_none());
-    harness.get_by_label("It compiles: the Crate draws it.");
+    harness.get_by_label("It compiles: the scene draws it.");
 }
 
 /// A numbered exercise of the book says its number; one set on a chapter's

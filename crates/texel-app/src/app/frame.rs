@@ -243,7 +243,16 @@ impl TexelApp {
         let checking = self.exercises.checking;
         let exercise = self.model.exercise().map(|work| {
             let id = work.exercise().id;
-            serde_json::json!({ "id": id, "work": work.work, "verdict": work.verdict, "code": code, "checking": checking })
+            serde_json::json!({
+                "id": id,
+                "work": work.work,
+                "verdict": work.verdict,
+                "code": code,
+                "checking": checking,
+                "student": work.student,
+                "hints": work.hints,
+                "solutionShown": work.solution_shown,
+            })
                 .to_string()
         });
         report::report_exercise(exercise);

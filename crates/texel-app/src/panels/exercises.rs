@@ -264,7 +264,7 @@ pub fn finding_text(finding: &Finding, work: &ExerciseWork, text: &ExerciseText)
         exercise::SHADER => return fill(words.exercise_code_fails, &[&finding.given]),
         STUDENT => {
             let id = work.student.as_deref().unwrap_or_default();
-            return fill(words.exercise_students_problem, &[&finding.given, &id, &finding.expected]);
+            return fill(words.exercise_students_problem, &[&id]);
         }
         CHAIN => return words.exercise_chain_off.to_owned(),
         LAMBDA if finding.given.is_empty() => return words.exercise_lambda_no_box.to_owned(),

@@ -59,7 +59,7 @@ pub static EN: UiText = UiText {
     exercise_student: "Student id",
     exercise_student_note: "Your student id picks your own problem (press Enter). The link you copy carries it, the hints you used and whether the solution was shown; a classmate's link fails for your id.",
     exercise_solution_was_shown: "The solution was shown: the link you copy says so.",
-    exercise_students_problem: "this link's problem is not the one student id {1} gets: open the exercise with your own id",
+    exercise_students_problem: "this link's problem is not the one student id {0} gets: open the exercise with your own id",
     exercise_tiling: "the {0}'s texture coordinates become {1} (gTexTransform × gMatTransform); the book's TexColumns makes them {2}",
     exercise_chain_off: "the check measures the coloured chain: switch The box's texture back to it (and render to texture off)",
     exercise_lambda_off: "λ at the centre of your picture is {0}; this problem asks for λ in {1}",

@@ -101,7 +101,7 @@ pub struct UiText {
     pub exercise_student_note: &'static str,
     /// Said once the solution was shown.
     pub exercise_solution_was_shown: &'static str,
-    /// {0}: the link's problem, {1}: the student id, {2}: the id's problem (the words may leave the numbers out).
+    /// {0}: the student id.
     pub exercise_students_problem: &'static str,
     /// {0}: the group of render items, {1}: what its coordinates become, {2}: what the book's become.
     pub exercise_tiling: &'static str,
