@@ -443,7 +443,33 @@ fn the_shader_exercises_hlsl_compiles() {
     let normal_ps = "float4 PS(float4 stored : TEXCOORD) : SV_Target { return float4(exercise_normal(stored), 1.0); }";
     let water_ps =
         "float4 PS(float2 uv : TEXCOORD) : SV_Target { return float4(exercise_water_normal(uv, 1.5), 1.0); }";
+    // A student id's own problem: the solution's code with its tint, speed or velocities.
+    let variant = |id: &str| -> &'static str {
+        let exercise = texel_topics::exercise::find(id).expect("the exercise").1;
+        let set = exercise.check.solution(&exercise.check.start(1)).1;
+        let json = set[0].strip_prefix("shader=").expect("the code");
+        let code: String = serde_json::from_str(json).expect("a JSON string");
+        Box::leak(code.into_boxed_str())
+    };
     let cases: Vec<(String, String, &str, &str)> = vec![
+        (
+            "9.3 tinted".into(),
+            texel_topics::ch09::crate_box::scene::fireball::prelude(),
+            variant("fireball"),
+            crate_globals,
+        ),
+        (
+            "9.4 ω".into(),
+            texel_topics::ch09::crate_box::scene::fireball::prelude(),
+            variant("fireball-turning"),
+            crate_globals,
+        ),
+        (
+            "water v0, v1".into(),
+            texel_topics::ch09::hills_waves::scene::water::prelude(),
+            variant("water-normal-maps"),
+            water_globals,
+        ),
         ("9.3 start".into(), texel_topics::ch09::crate_box::scene::fireball::prelude(), FIRE_ONLY, crate_globals),
         ("9.3 solution".into(), texel_topics::ch09::crate_box::scene::fireball::prelude(), FIREBALL, crate_globals),
         ("9.4 solution".into(), texel_topics::ch09::crate_box::scene::fireball::prelude(), TURNING, crate_globals),
@@ -476,7 +502,7 @@ fn the_shader_exercises_hlsl_compiles() {
         .collect();
     let toolchain = d3d12::Toolchain::new();
     let (counts, failures) = toolchain.compile(units);
-    assert_eq!(counts.hlsl, 8);
+    assert_eq!(counts.hlsl, 11);
     for failure in &failures {
         eprintln!("{:?}:\n{}\n{}", failure.cases, failure.output, failure.text);
     }

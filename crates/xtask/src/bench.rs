@@ -42,7 +42,7 @@ fn output(command: &mut Command) -> anyhow::Result<String> {
     Ok(String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
-fn first_line(command: &mut Command) -> String {
+pub(crate) fn first_line(command: &mut Command) -> String {
     command
         .output()
         .ok()
@@ -444,6 +444,10 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
     }
     crate::bench_browser::tables(&mut out, &browser);
     criterion_table(&mut out);
+    // The grading benchmark (`cargo xtask bench-grading`), as it last ran.
+    if let Ok(text) = std::fs::read_to_string(root().join("docs/benchmark-grading.md")) {
+        out.push_str(&text);
+    }
     // Why a budget is missed, with the measurement that shows it: written by
     // hand (profiling is not a table), kept beside the code, appended here.
     let causes = root().join("docs/benchmark-causes.md");

@@ -7,6 +7,8 @@
 //! - `size`: the release wasm's size, raw, gzip and brotli.
 //! - `bench`: every benchmark beside its baseline, written to BENCHMARKS.md
 //!   (`--nvidia FILE` adds a `texel bench --json` run from another GPU).
+//! - `bench-grading`: how many links a minute `texel check` grades, and its
+//!   memory, in process, in one worker and in two (BENCHMARKS.md's section).
 //! - `assets`: regenerate `assets/`: the UI fonts the web build fetches, the
 //!   Korean font subset, and `assets/textures/*.dds`, the lecture's
 //!   textures made by our own code.
@@ -14,6 +16,7 @@
 //!   Korean catalogues change).
 
 mod bench;
+mod bench_grading;
 mod bench_browser;
 mod bench_ui;
 mod install;
@@ -32,6 +35,7 @@ fn main() -> std::process::ExitCode {
         Some("bless") => tasks::bless(),
         Some("size") => size::report().map(|_| ()),
         Some("bench") => tasks::bench(&args[1..]),
+        Some("bench-grading") => bench_grading::run_alone(),
         Some("assets") => tasks::assets(),
         Some("korean-font") => korean_font::korean_font(),
         other => usage(other),
@@ -46,7 +50,7 @@ fn main() -> std::process::ExitCode {
 }
 
 fn usage(task: Option<&str>) -> anyhow::Result<()> {
-    eprintln!("usage: cargo xtask serve | test | bless | size | bench | assets | korean-font");
+    eprintln!("usage: cargo xtask serve | test | bless | size | bench | bench-grading | assets | korean-font");
     match task {
         Some(task) => bail!("unknown task `{task}`"),
         None => bail!("no task given"),

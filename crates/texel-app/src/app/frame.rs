@@ -253,7 +253,7 @@ impl TexelApp {
                 "hints": work.hints,
                 "solutionShown": work.solution_shown,
             })
-                .to_string()
+            .to_string()
         });
         report::report_exercise(exercise);
         report::report_bench(&report::CpuFigures {

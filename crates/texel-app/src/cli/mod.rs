@@ -60,9 +60,14 @@ enum Action {
     /// List the lecture's lessons in the slides' order: id, scene, title.
     Lessons,
     /// List the book's exercises: id, the book's number, scene, title.
-    Exercises,
-    /// Grade students' links for an exercise (the browser's check): one line a link, pass or fail
-    /// with the reason; exit status 0 when all pass.
+    Exercises {
+        /// Instead, each exercise's start and solution as links (`id<TAB>start|solution<TAB>link`):
+        /// a grader's smoke test, and what `cargo xtask bench-grading` grades.
+        #[arg(long)]
+        links: bool,
+    },
+    /// Grade students' links (the browser's check): a verdict a link as text, JSON Lines,
+    /// Gradescope's results.json or CSV; exit status 0 when all pass.
     Check(check::CheckArgs),
     /// The texel inspector for one pixel: uv, texC, derivatives, LOD, mips, taps and weights, the CPU
     /// reference against what the GPU sampled, and in the lit scenes the lighting.
@@ -99,7 +104,15 @@ pub fn main() -> ExitCode {
             Ok(())
         }
         Some(Action::Scenes { json }) => print_scenes(json),
-        Some(Action::Exercises) => {
+        Some(Action::Exercises { links: true }) => {
+            for exercise in texel_topics::exercises() {
+                for (name, link) in check::reference_links(exercise.id) {
+                    println!("{}\t{name}\t{link}", exercise.id);
+                }
+            }
+            Ok(())
+        }
+        Some(Action::Exercises { links: false }) => {
             let language = crate::i18n::language();
             for exercise in texel_topics::exercises() {
                 let title = texel_topics::exercise::text(exercise.id, language).map_or("", |t| t.title);

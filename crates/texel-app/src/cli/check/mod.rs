@@ -69,6 +69,18 @@ pub struct CheckArgs {
     pub worker: bool,
 }
 
+/// Exercise `id`'s start and its solution as links (the solution's as the
+/// exercise's own reference, not marked as shown to anyone).
+pub fn reference_links(id: &str) -> Vec<(&'static str, String)> {
+    use texel_model::{Command, Model};
+    let mut model = Model::default();
+    model.apply(Command::OpenExercise(id.to_owned()));
+    let start = model.link().to_fragment();
+    model.apply(Command::ShowSolution);
+    let solution = texel_core::link::Link { solution_shown: false, ..model.link() }.to_fragment();
+    vec![("start", start), ("solution", solution)]
+}
+
 fn read_links(path: &PathBuf) -> anyhow::Result<Vec<(usize, String)>> {
     let file = std::fs::File::open(path).with_context(|| format!("opening {}", path.display()))?;
     let mut text = String::new();
