@@ -74,6 +74,13 @@ export async function checkExercise(config, tools, baseUrl) {
     const ownLink = await page.evaluate(() => window.texelLink ?? '');
     if (!/student=2024-0001/.test(ownLink)) problems.push(`the link does not carry the student id: ${ownLink}`);
     summary.studentAttempt = (await exercise(page))?.work?.attempt;
+    // A reload keeps the id and that the solution was shown (a reload must not wipe the record).
+    await page.waitForTimeout(2600);
+    await page.reload();
+    await page.waitForFunction(() => window.texelStatus?.firstFrameMs !== undefined, null, { timeout: 120_000 });
+    await page.waitForFunction(() => window.texelExercise?.student === '2024-0001', null, { timeout: 10_000 })
+      .catch(() => problems.push('after a reload the student id is gone'));
+    if ((await exercise(page))?.solutionShown !== true) problems.push('after a reload the solution is no longer recorded as shown');
     if (consoleErrors.length) problems.push(`console errors: ${consoleErrors.join(' | ')}`);
     await page.close();
   } finally {

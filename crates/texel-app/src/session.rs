@@ -36,6 +36,14 @@ pub struct Saved {
     pub exercise: Option<String>,
     #[serde(default)]
     pub work: Vec<String>,
+    /// Whose work it is, the hints shown and whether the solution was (a
+    /// reload must not clear what a link would carry).
+    #[serde(default)]
+    pub student: Option<String>,
+    #[serde(default)]
+    pub hints: u32,
+    #[serde(default)]
+    pub solution_shown: bool,
     /// The picture framed 4:3, as the book's 800 x 600 window.
     #[serde(default)]
     pub book_frame: bool,
@@ -103,8 +111,11 @@ mod tests {
             state: serde_json::json!({}),
             time: 1.5,
             address: "#scene=crate".into(),
-            exercise: None,
-            work: Vec::new(),
+            exercise: Some("surface-maths".into()),
+            work: vec!["attempt=3".into()],
+            student: Some("2024-0001".into()),
+            hints: 2,
+            solution_shown: true,
             book_frame: false,
         }
     }

@@ -346,8 +346,7 @@ fn the_gradescope_bundle_grades_a_submission() {
         &bundle.to_string_lossy(),
         "--exercise",
         "surface-maths",
-        "--student-from",
-        "x",
+        "--require-submitter",
     ]);
     assert!(made.status.success(), "{}", String::from_utf8_lossy(&made.stderr));
     for name in ["setup.sh", "run_autograder", "texel"] {

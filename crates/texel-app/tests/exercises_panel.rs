@@ -72,6 +72,8 @@ fn a_student_answers_checks_and_sees_the_solution() {
     harness.run();
     harness.get_by_label("Not yet:");
     harness.get_by_label_contains("t is not answered yet");
+    // The score `texel check` would give, and how it is weighed.
+    harness.get_by_label_contains("the check weighs 11 parts");
     harness.get_by_label("Hint").click();
     harness.run();
     harness.get_by_label_contains("2 × 2 matrix");

@@ -49,6 +49,9 @@ fn round_trip(model: &mut Model, what: &str) {
         address: session::address_of(&link).to_fragment(),
         exercise: None,
         work: Vec::new(),
+        student: None,
+        hints: 0,
+        solution_shown: false,
         book_frame: true,
     };
     let read = Saved::from_text(&saved.to_text()).unwrap_or_else(|err| panic!("{what}: the saved form: {err}"));

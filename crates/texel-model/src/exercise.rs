@@ -113,6 +113,9 @@ impl Model {
                     events.push(Event::HintShown(work.hints));
                 }
                 work.solution_shown |= *solution_shown;
+                if work.solution_shown {
+                    self.solutions_shown.insert(work.exercise().id);
+                }
             }
             Command::Hint => {
                 let work = self.exercise.as_mut().ok_or(Refusal::NoExercise)?;
@@ -156,6 +159,7 @@ impl Model {
             Command::ShowSolution => {
                 let work = self.exercise.as_mut().ok_or(Refusal::NoExercise)?;
                 work.solution_shown = true;
+                self.solutions_shown.insert(work.exercise().id);
                 let (solved, set) = work.exercise().check.solution(&work.work);
                 let set: Vec<&str> = set.iter().map(String::as_str).collect();
                 self.assign(&set, events).map_err(Refusal::State)?;
@@ -193,7 +197,7 @@ impl Model {
             verdict: None,
             pending: None,
             student: None,
-            solution_shown: false,
+            solution_shown: self.solutions_shown.contains(exercise.id),
         });
         events.push(Event::ExerciseOpened(exercise.id));
         self.assign(exercise.set, events).map_err(Refusal::State)?;

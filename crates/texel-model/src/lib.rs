@@ -34,6 +34,9 @@ pub struct Model {
     clock: Clock,
     /// The exercise being done (none: free, or following a lesson).
     exercise: Option<ExerciseWork>,
+    /// The exercises whose solution was shown since the model began:
+    /// leaving an exercise and opening it again keeps the record.
+    solutions_shown: std::collections::BTreeSet<&'static str>,
     /// The latest commands done (not the clock's per-frame advances), oldest first.
     journal: std::collections::VecDeque<Command>,
 }
@@ -51,6 +54,7 @@ impl Clone for Model {
             inspect: self.inspect,
             clock: self.clock.clone(),
             exercise: self.exercise.clone(),
+            solutions_shown: self.solutions_shown.clone(),
             journal: self.journal.clone(),
         }
     }
@@ -90,6 +94,7 @@ impl Model {
             inspect: None,
             clock: Clock::default(),
             exercise: None,
+            solutions_shown: Default::default(),
             journal: Default::default(),
         }
     }

@@ -386,6 +386,11 @@ fn a_student_id_picks_the_problem_and_the_link_carries_it_with_the_hints_and_the
     assert!(!verdict.passed && verdict.findings.iter().any(|f| f.what == crate::exercise::STUDENT), "{verdict:?}");
     // With an id, the problem is the id's: no other one.
     assert_eq!(refused(&copied.apply(Command::NewProblem)), [Refusal::StudentsProblem.to_string()]);
+    // Leaving the exercise and opening it again keeps the record.
+    let mut again = Model::default();
+    again.apply_all([Command::OpenExercise("surface-maths".into()), Command::ShowSolution, Command::LeaveExercise]);
+    again.apply(Command::OpenExercise("surface-maths".into()));
+    assert!(again.link().solution_shown, "opening the exercise again cleared that its solution was shown");
     // No id, no record: the link says nothing of either.
     let mut plain = Model::default();
     plain.apply(Command::OpenExercise("surface-maths".into()));

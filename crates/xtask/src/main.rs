@@ -16,8 +16,8 @@
 //!   Korean catalogues change).
 
 mod bench;
-mod bench_grading;
 mod bench_browser;
+mod bench_grading;
 mod bench_ui;
 mod install;
 mod korean_font;

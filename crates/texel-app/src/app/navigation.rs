@@ -28,6 +28,9 @@ pub(super) fn starting_point(link: &Link, stored: Option<String>) -> (Link, Opti
                 lesson: saved.lesson.clone(),
                 exercise: saved.exercise.clone(),
                 work: saved.work.clone(),
+                student: saved.student.clone(),
+                hints: saved.hints,
+                solution_shown: saved.solution_shown,
                 ..Link::default()
             };
             (link, Some(saved), None)
@@ -101,6 +104,9 @@ impl TexelApp {
             address: self.shown_address.clone(),
             exercise: self.model.exercise().map(|work| work.exercise().id.to_owned()),
             work: self.model.work_assignments(),
+            student: self.model.exercise().and_then(|work| work.student.clone()),
+            hints: self.model.exercise().map_or(0, |work| work.hints as u32),
+            solution_shown: self.model.exercise().is_some_and(|work| work.solution_shown),
             book_frame: self.book_frame,
         }
     }
@@ -134,6 +140,9 @@ mod tests {
             address: address.into(),
             exercise: None,
             work: Vec::new(),
+            student: None,
+            hints: 0,
+            solution_shown: false,
             book_frame: false,
         }
         .to_text()

@@ -298,4 +298,8 @@ fn verdict_ui(ui: &mut egui::Ui, verdict: &Verdict, work: &ExerciseWork, text: &
     for finding in &verdict.findings {
         ui.label(format!("- {}", finding_text(finding, work, text)));
     }
+    // What `texel check` gives this work.
+    let score = (work.score(verdict) * 100.0).round() / 100.0;
+    let parts = work.exercise().check.parts(&work.work);
+    ui.weak(fill(words.exercise_score, &[&score, &parts]));
 }

@@ -66,6 +66,7 @@ pub static EN: UiText = UiText {
     exercise_lambda_no_box: "the centre of your picture does not show the box: move the camera until it does, since λ is measured there",
     exercise_filter_wanted: "the sampler's filter is {0}; this problem's mip filtering is that of {1}",
     exercise_too_small: "{0} = {1} is too small",
+    exercise_score: "Score {0} of 1: the check weighs {1} parts, and each thing not yet right costs one (code that does not compile costs all).",
     exercise_difference: "Where the first differing picture differs (red), over the solution's picture in grey:",
     msg_unknown_exercise: "there is no exercise `{0}`",
     msg_link_state: "the link's state: {0}",

@@ -66,6 +66,7 @@ pub static KO: UiText = UiText {
     exercise_lambda_no_box: "그림 중앙에 상자가 보이지 않습니다: λ는 중앙에서 측정하므로 상자가 보일 때까지 카메라를 옮기세요",
     exercise_filter_wanted: "샘플러의 필터가 {0}입니다. 이 문제의 밉 필터링은 {1}의 것입니다",
     exercise_too_small: "{0} = {1}: 정답보다 작습니다",
+    exercise_score: "점수 {0} / 1: 확인은 {1}개 부분을 보며, 아직 맞지 않은 것 하나마다 한 부분만큼 점수가 내려갑니다(컴파일되지 않는 코드는 0점입니다).",
     exercise_difference: "정답과 다른 첫 그림에서, 다른 곳(빨간색)을 회색으로 그린 정답 그림 위에 표시했습니다:",
     msg_unknown_exercise: "`{0}` 연습문제는 없습니다",
     msg_link_state: "링크에 담긴 상태를 적용하지 못했습니다: {0}",

@@ -114,6 +114,8 @@ pub struct UiText {
     pub exercise_filter_wanted: &'static str,
     /// {0}: the answer's label, {1}: the answer.
     pub exercise_too_small: &'static str,
+    /// {0}: the score out of 1, {1}: how many parts the check weighs.
+    pub exercise_score: &'static str,
     /// {0}: the id a link or the picker named.
     pub msg_unknown_exercise: &'static str,
     /// {0}: the error.

@@ -64,6 +64,9 @@ pub struct CheckArgs {
     /// Write a Gradescope autograder (setup.sh, run_autograder, this binary) into this folder and stop.
     #[arg(long)]
     pub gradescope_bundle: Option<PathBuf>,
+    /// With `--gradescope-bundle`: each link's student id must be the submitter's (Gradescope's `sid`).
+    #[arg(long, requires = "gradescope_bundle")]
+    pub require_submitter: bool,
     /// Read links on stdin and answer each with a line of JSON (what `--jobs` and `--timeout` start).
     #[arg(long, hide = true)]
     pub worker: bool,
@@ -123,7 +126,7 @@ pub fn run(args: &CheckArgs) -> anyhow::Result<()> {
         let options = bundle::BundleOptions {
             exercise: args.exercise.as_deref(),
             reject_shown: args.reject_shown,
-            student_from_metadata: args.student_from.is_some(),
+            student_from_metadata: args.require_submitter,
             timeout: args.timeout,
         };
         bundle::write(dir, &options)?;
