@@ -10,8 +10,8 @@ import { loseGpu, trackGpu } from './product.mjs';
 
 const exercise = (page) => page.evaluate(() => window.texelExercise ?? null);
 
-// Presses control `name`, scrolling the side panel down to it as a user
-// would (the app reports only the controls in view).
+// Presses control `name`, scrolling the side panel to it as a user would
+// (the app reports only the controls in view): down first, then up.
 async function press(page, name) {
   const [x, y, width, height] = await find(page, name);
   await page.mouse.click(x + width / 2, y + height / 2);
@@ -19,13 +19,13 @@ async function press(page, name) {
 
 // The rectangle of control `name`, scrolled into view.
 async function find(page, name) {
-  for (let tries = 0; tries < 25; tries++) {
+  for (let tries = 0; tries < 40; tries++) {
     const rect = await page.evaluate((n) => window.texelLayout?.controls?.[n], name);
     if (rect && rect[3] >= 8) return rect;
     const settings = await page.evaluate(() => window.texelLayout?.settings);
     if (!settings) break;
     await page.mouse.move(settings[0] + settings[2] / 2, settings[1] + settings[3] / 2);
-    await page.mouse.wheel(0, 150);
+    await page.mouse.wheel(0, tries < 20 ? 150 : -150);
     await page.waitForTimeout(250);
   }
   throw new Error(`the app reports no control "${name}", even scrolled to`);
