@@ -217,7 +217,7 @@ mod tests {
         let error = DdsUploadError::TooManyLayers { layers: 4096, max: 2048 };
         assert_eq!(
             error.to_string(),
-            "this texture has 4096 layers (array layers times cube faces), more than this device allows (2048)"
+            "this texture has 4096 layers (array slices times cube faces), more than this device allows (2048)"
         );
         assert!(RenderError::from(error).message(&KO).contains("4096개"));
     }

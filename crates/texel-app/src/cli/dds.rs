@@ -25,7 +25,7 @@ enum DdsCommand {
         #[arg(long)]
         json: bool,
     },
-    /// Decode one surface (mip, array layer, cube face, depth slice) to a PNG file.
+    /// Decode one surface (mip, array slice, cube face, depth slice) to a PNG file.
     Decode(DecodeArgs),
     /// Encode PNG/JPEG images to a DDS file (BC1/BC3/BC5/BC7 or RGBA8/BGRA8), like texconv.
     Encode(EncodeArgs),

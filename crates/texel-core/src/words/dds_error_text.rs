@@ -76,7 +76,7 @@ pub struct DdsErrorText {
     pub truncated: &'static str,
     /// {0}: the mip level.
     pub surface_level: &'static str,
-    /// {0} the array layer, {1} the mip level.
+    /// {0} the array slice, {1} the mip level.
     pub surface_layer: &'static str,
     /// {0} the face, {1} its name (+X ... -Z), {2} the mip level.
     pub surface_face: &'static str,
@@ -130,7 +130,7 @@ pub static EN: DdsErrorText = DdsErrorText {
     too_large: "this file says it is {0} x {1}{2}, but the largest side allowed is {3} texels",
     too_many_mips: "this file says it has {0} mip levels, but a {1} texture can have at most {2}",
     too_many_layers: "this file says it has {0} texture slices ({1}), but at most {2} are allowed",
-    layers_array: "{0} array layers",
+    layers_array: "{0} array slices",
     layers_cubes: "{0} cube(s) of {1} faces",
     unsupported_legacy_signed: "this legacy {0}-bit format is signed (bump map) or YUV with masks {1}, which Texel Lab cannot decode",
     unsupported_legacy_masks: "this legacy {0}-bit pixel format has bit masks {1} that describe no usable channel",
@@ -153,7 +153,7 @@ pub static EN: DdsErrorText = DdsErrorText {
     decoded_too_large: "decoding every surface of this file would take {0} bytes, more than the limit of {1}",
     too_large_for_memory: "this needs {0} bytes in one piece, more than this machine can address",
     out_of_range: "there is no {0} {1}: this file has {2}",
-    part_array_layer: "array layer",
+    part_array_layer: "array slice",
     part_cube_face: "cube face",
     part_mip_level: "mip level",
     part_depth_slice: "depth slice",

@@ -92,7 +92,7 @@ pub static EN: FileText = FileText {
     not_shown: "{0} could not be shown: {1}",
     target_too_large: "a {0} x {1} target is outside this device's limit of {2} texels a side",
     upload_too_large: "this {0} x {1}{2} texture is larger than this device allows: at most {3} texels a side",
-    upload_too_many_layers: "this texture has {0} layers (array layers times cube faces), more than this device allows ({1})",
+    upload_too_many_layers: "this texture has {0} layers (array slices times cube faces), more than this device allows ({1})",
     upload_no_block_layout: "{0} cannot be shown: there is no block layout to upload (bi-planar video formats are not supported)",
     image_wrong_length: "an image of {0} x {1} texels needs {2} bytes, got {3}",
     image_too_large: "an image of {0} x {1} texels is too large for this machine's memory",

@@ -51,7 +51,7 @@ pub struct Words {
 
 pub static EN: Words = Words {
     title: "DDS viewer",
-    summary: "Open a DDS file: its header, every mip level, array layer, cube face and volume slice, texel by texel",
+    summary: "Open a DDS file: its header, every mip level, array slice, cube face and volume slice, texel by texel",
     section_dds_file: "File",
     section_dds_view: "View",
     dds_dxgi_format: "DXGI format",
@@ -71,7 +71,7 @@ pub static EN: Words = Words {
     dds_mip_bytes: "mip {0}: {1}",
     dds_showing: "Showing {0}",
     dds_mip_level: "mip level",
-    dds_array_layer: "array layer",
+    dds_array_layer: "array slice",
     dds_cube_cross: "All faces as a cross",
     dds_depth_slice: "depth slice",
     dds_zoom: "Zoom",
@@ -87,7 +87,7 @@ pub static EN: Words = Words {
 
 pub static KO: Words = Words {
     title: "DDS 보기",
-    summary: "DDS 파일 열기: 헤더와 모든 밉 수준, 배열 레이어, 큐브 면, 깊이 슬라이스를 텍셀 단위로",
+    summary: "DDS 파일 열기: 헤더와 모든 밉 수준, 배열 슬라이스, 큐브 면, 깊이 슬라이스를 텍셀 단위로",
     section_dds_file: "파일",
     section_dds_view: "보기",
     dds_dxgi_format: "DXGI 포맷",
@@ -107,10 +107,10 @@ pub static KO: Words = Words {
     dds_mip_bytes: "밉 {0}: {1}",
     dds_showing: "표시 중: {0}",
     dds_mip_level: "밉 수준",
-    dds_array_layer: "배열 레이어",
+    dds_array_layer: "배열 슬라이스",
     dds_cube_cross: "모든 면을 십자형으로 펼치기",
     dds_depth_slice: "깊이 슬라이스",
-    dds_zoom: "확대",
+    dds_zoom: "확대/축소",
     dds_zoom_fit: "맞춤",
     dds_pixels_per_texel: "텍셀당 픽셀 수",
     dds_centre_u: "중심 u",
@@ -257,7 +257,7 @@ pub static NOTES_KO: &[LessonNotes] = &[
                 point_at: "texconv 명령을 가리키세요: -f가 포맷을, -m 0이 전체 밉 체인을 고르고, CreateDDSTextureFromFile12가 파일을 읽습니다.",
             },
             Note {
-                shows: "밉 3, 즉 32 × 32 수준을 8배 확대했습니다: 텍셀 하나가 8 × 8픽셀이고 텍셀 사이에 격자가 그려집니다.",
+                shows: "밉 3, 즉 32 × 32 수준을 확대/축소 8배로 봅니다: 텍셀 하나가 8 × 8픽셀이고 텍셀 사이에 격자가 그려집니다.",
                 point_at: "4 × 4 텍셀 묶음을 가리키세요: BC1은 이런 블록 하나를 8바이트, 즉 색 두 개와 2비트 인덱스로 저장합니다.",
             },
             Note {

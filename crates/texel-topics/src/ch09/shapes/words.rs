@@ -32,8 +32,8 @@ pub static EN: Words = Words {
 pub static KO: Words = Words {
     title: "도형 (TexColumns)",
     summary: "교재의 TexColumns 데모: 8배 타일링한 바닥, 돌 상자, 벽돌 기둥, 돌 구",
-    textures_title: "렌더 아이템의 텍스처",
-    textures_note: "렌더 아이템의 각 묶음은 재질 하나로 그려집니다: 그 텍스처(그리기 호출이 바인딩하는 SRV)와 상수입니다. 바닥의 타일링은 격자의 텍스처 변환입니다.",
+    textures_title: "렌더 항목의 텍스처",
+    textures_note: "렌더 항목의 각 묶음은 재질 하나로 그려집니다: 그 텍스처(그리기 호출이 바인딩하는 SRV)와 상수입니다. 바닥의 타일링은 격자의 텍스처 변환입니다.",
     untextured: "없음 (회색)",
 };
 
@@ -55,12 +55,12 @@ pub static EXERCISES_EN: &[ExerciseText] = &[ExerciseText {
 pub static EXERCISES_KO: &[ExerciseText] = &[ExerciseText {
     id: "texture-the-columns",
     title: "조명된 기둥에 텍스처 입히기 (연습문제 9.6)",
-    statement: "이 장면은 9장 이전의 조명된 기둥 장면입니다: 모든 렌더 아이템이 회색이고 바닥의 텍스처는 타일링되지 않았습니다. TexColumns 데모처럼 텍스처를 입히세요: 렌더 아이템의 텍스처에서 바닥, 상자, 기둥, 구에 각각 재질(그리기 호출이 바인딩하는 텍스처)을 주고, 텍스처 변환 섹션에서 바닥의 텍스처를 타일링하세요(격자의 gTexTransform). 확인을 누르면 텍스처가 아직 교재와 다른 묶음과, 타일링이 틀렸다면 그 값을 알려 줍니다.",
+    statement: "이 장면은 9장 이전의 조명된 기둥 장면입니다: 모든 렌더 항목이 회색이고 바닥의 텍스처는 타일링되지 않았습니다. TexColumns 데모처럼 텍스처를 입히세요: 렌더 항목의 텍스처에서 바닥, 상자, 기둥, 구에 각각 재질(그리기 호출이 바인딩하는 텍스처)을 주고, 텍스처 변환 섹션에서 바닥의 텍스처를 타일링하세요(격자의 gTexTransform). 확인을 누르면 텍스처가 아직 교재와 다른 묶음과, 타일링이 틀렸다면 그 값을 알려 줍니다.",
     hints: &[
         "각 물체가 무엇으로 만들어졌는지 보세요: 타일을 깐 바닥, 벽돌, 돌.",
         "바닥은 20 × 30 단위입니다. tile0 하나를 바닥 전체에 펼치면 타일이 아주 커집니다. 교재는 격자의 텍스처 좌표를 두 축 모두 8배로 늘립니다.",
     ],
-    solution: "TexColumns는 격자에 tile0과 gTexTransform = XMMatrixScaling(8, 8, 1)을, 상자와 구에 stone0을, 기둥에 bricks0을 줍니다. 각 렌더 아이템의 Mat이 재질을 가리키고, 재질의 DiffuseSrvHeapIndex가 DrawRenderItems가 그리기 전에 SetGraphicsRootDescriptorTable로 바인딩하는 SRV를 고릅니다.",
+    solution: "TexColumns는 격자에 tile0과 gTexTransform = XMMatrixScaling(8, 8, 1)을, 상자와 구에 stone0을, 기둥에 bricks0을 줍니다. 각 렌더 항목의 Mat이 재질을 가리키고, 재질의 DiffuseSrvHeapIndex가 DrawRenderItems가 그리기 전에 SetGraphicsRootDescriptorTable로 바인딩하는 SRV를 고릅니다.",
     labels: &[],
     views: &[],
 }];

@@ -145,14 +145,14 @@ pub static EXERCISES_EN: &[ExerciseText] = &[ExerciseText {
 /// The words of `exercises.rs`, exercise for exercise.
 pub static EXERCISES_KO: &[ExerciseText] = &[ExerciseText {
     id: "two-channel-normals",
-    title: "두 채널 법선 맵 (19장)",
-    statement: "단위 법선의 z는 x와 y로 정해지므로 법선 맵은 두 채널만 가질 수 있습니다: BC5(DXGI_FORMAT_BC5_UNORM)는 빨강과 초록만 저장하고, BC5 텍스처를 샘플링하면 (r, g, 0, 1)이 됩니다. 이제 장면이 법선 맵을 그렇게 읽습니다. NormalMap 데모의 NormalSampleToWorldSpace가 저장된 텍셀을 풀어내는 자리에서 픽셀 셰이더가 호출하는 exercise_normal을 작성하세요: r과 g에서 x와 y를 만들고([0, 1]에서 [-1, 1]로) z를 다시 계산해 접선 공간 법선을 반환합니다. 확인을 누르면 가까이 보는 받침대와 교재의 배치를 정답과 비교합니다.",
+    title: "2채널 법선 맵 (19장)",
+    statement: "단위 법선의 z는 x와 y로 정해지므로 법선 맵은 2채널이면 충분합니다: BC5(DXGI_FORMAT_BC5_UNORM)는 빨강과 초록만 저장하고, BC5 텍스처를 샘플링하면 (r, g, 0, 1)이 됩니다. 이제 장면이 법선 맵을 그렇게 읽습니다. NormalMap 데모의 NormalSampleToWorldSpace가 저장된 텍셀을 풀어내는 자리에서 픽셀 셰이더가 호출하는 exercise_normal을 작성하세요: r과 g에서 x와 y를 만들고([0, 1]에서 [-1, 1]로) z를 다시 계산해 접선 공간 법선을 반환합니다. 확인을 누르면 가까이 보는 받침대와 교재의 배치를 정답과 비교합니다.",
     hints: &[
         "세 채널 디코딩 2 × stored.rgb - 1은 여기서 z = -1을 만듭니다: 법선이 벽 안쪽을 향해 어두워집니다.",
         "단위 벡터는 x² + y² + z² = 1이고, 접선 공간 법선은 표면 바깥을 향합니다: z ≥ 0.",
         "필터링과 반올림 때문에 x² + y²가 1을 조금 넘을 수 있습니다: 제곱근 안의 값이 음수가 되지 않게 하세요.",
     ],
-    solution: "z = sqrt(1 - x² - y²)이고 0에서 자릅니다. HLSL로는 float2 xy = 2.0f * normalMapSample.rg - 1.0f; float3 normalT = float3(xy, sqrt(saturate(1.0f - dot(xy, xy))));입니다. BC5는 블록마다 16바이트를 두 채널에 쓰므로 x와 y의 정밀도가 BC1이나 BC3보다 높습니다.",
+    solution: "z = sqrt(1 - x² - y²)이고 0에서 자릅니다. HLSL로는 float2 xy = 2.0f * normalMapSample.rg - 1.0f; float3 normalT = float3(xy, sqrt(saturate(1.0f - dot(xy, xy))));입니다. BC5는 블록마다 16바이트를 2채널에 쓰므로 x와 y의 정밀도가 BC1이나 BC3보다 높습니다.",
     labels: &[],
     views: &["가까이 보는 받침대", "교재의 배치"],
 }];
@@ -327,7 +327,7 @@ pub static NOTES_EN: &[LessonNotes] = &[
         id: "normal-maps",
         steps: &[
             Note {
-                shows: "The normal map's stored RGB on wall, floor and sphere: mostly light blue, since a flat normal (0, 0, 1) is stored as (128, 128, 255).",
+                shows: "The normal map's stored RGB on wall, floor and sphere: mostly lavender, since a flat normal (0, 0, 1) is stored as (128, 128, 255).",
                 point_at: "Point at the compression panel: f(x) = 255(0.5x + 0.5) maps −1..1 to bytes; the shader's 2c − 1 undoes it.",
             },
             Note {
