@@ -85,7 +85,7 @@ pub static LESSONS_EN: &[LessonText] = &[
     LessonText {
         id: "srv-mip-range",
         title: "The SRV description: which mips the shader sees",
-        explanation: "D3D12_SHADER_RESOURCE_VIEW_DESC's Texture2D fields choose the levels a shader sees: MostDetailedMip is the view's level 0, MipLevels how many levels the view has, starting at MostDetailedMip (-1: all the rest), and ResourceMinLODClamp the lowest LOD any sample may use, counted from the resource's level 0. They belong to the view, not the sampler: the sampler's MinLOD and MaxLOD clamp L for whatever it samples. The plane shows the coloured chain (level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan), so each colour names the resource's level a pixel reads; the panel's view section edits the three fields and the inspector names the levels the view exposes.",
+        explanation: "D3D12_SHADER_RESOURCE_VIEW_DESC's Texture2D fields choose the levels a shader sees: MostDetailedMip is the view's level 0, MipLevels how many levels the view has, starting at MostDetailedMip (-1: all the rest), and ResourceMinLODClamp the lowest LOD any sample may use, counted from the resource's level 0; PlaneSlice picks the plane of a planar format (a depth-stencil format's depth or stencil, NV12's Y or UV), and a colour format has one, so 0. They belong to the view, not the sampler: the sampler's MinLOD and MaxLOD clamp L for whatever it samples. The plane shows the coloured chain (level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan), so each colour names the resource's level a pixel reads; the panel's view section edits the three fields and the inspector names the levels the view exposes.",
         formula: "srvDesc.Texture2D.MostDetailedMip = 0;  srvDesc.Texture2D.MipLevels = -1;  srvDesc.Texture2D.ResourceMinLODClamp = 0.0f;",
         tries: &[
             "View levels 2 to 4 only (MostDetailedMip 2, MipLevels 3): the near ground turns yellow, level 2, and the far ground stops at cyan, level 4.",
@@ -130,7 +130,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "srv-mip-range",
         title: "SRV 서술: 셰이더가 보는 밉",
-        explanation: "D3D12_SHADER_RESOURCE_VIEW_DESC의 Texture2D 필드가 셰이더가 볼 수준을 고릅니다: MostDetailedMip는 뷰의 수준 0, MipLevels는 MostDetailedMip부터 세어 뷰에 드는 수준의 개수(-1: 나머지 전부), ResourceMinLODClamp는 어떤 샘플이든 쓸 수 있는 가장 낮은 LOD로, 리소스의 수준 0부터 셉니다. 이 필드들은 샘플러가 아니라 뷰에 속합니다: 샘플러의 MinLOD와 MaxLOD는 그 샘플러가 읽는 모든 것의 L을 제한합니다. 평면에는 색 밉 체인(수준 0 빨강, 1 주황, 2 노랑, 3 초록, 4 청록)이 있어서 색이 곧 픽셀이 읽는 리소스의 수준입니다. 패널의 ‘평면의 뷰’에서 세 필드를 바꾸고, 텍셀 검사기가 뷰가 보여 주는 수준을 알려 줍니다.",
+        explanation: "D3D12_SHADER_RESOURCE_VIEW_DESC의 Texture2D 필드가 셰이더가 볼 수준을 고릅니다: MostDetailedMip는 뷰의 수준 0, MipLevels는 MostDetailedMip부터 세어 뷰에 드는 수준의 개수(-1: 나머지 전부), ResourceMinLODClamp는 어떤 샘플이든 쓸 수 있는 가장 낮은 LOD로, 리소스의 수준 0부터 셉니다. PlaneSlice는 평면 포맷(planar format)의 평면(plane: 깊이-스텐실 포맷의 깊이나 스텐실, NV12의 Y나 UV)을 고르며, 색 포맷은 평면이 하나이므로 0입니다. 이 필드들은 샘플러가 아니라 뷰에 속합니다: 샘플러의 MinLOD와 MaxLOD는 그 샘플러가 읽는 모든 것의 L을 제한합니다. 평면에는 색 밉 체인(수준 0 빨강, 1 주황, 2 노랑, 3 초록, 4 청록)이 있어서 색이 곧 픽셀이 읽는 리소스의 수준입니다. 패널의 ‘평면의 뷰’에서 세 필드를 바꾸고, 텍셀 검사기가 뷰가 보여 주는 수준을 알려 줍니다.",
         formula: "srvDesc.Texture2D.MostDetailedMip = 0;  srvDesc.Texture2D.MipLevels = -1;  srvDesc.Texture2D.ResourceMinLODClamp = 0.0f;",
         tries: &[
             "수준 2부터 4까지만 보이게 해 보세요(MostDetailedMip 2, MipLevels 3): 가까운 바닥이 수준 2인 노랑이 되고, 먼 바닥은 수준 4인 청록에서 멈춥니다.",
