@@ -280,3 +280,34 @@ fn english_strings_use_one_term_per_idea() {
     let findings = english_variants(&rows, &parallel());
     assert!(findings.is_empty(), "{} English strings use a rejected term:\n{}", findings.len(), findings.join("\n"));
 }
+
+/// The first lesson (in the slides' order) that uses a glossary term in
+/// Korean gives the English in parentheses right after it, as the
+/// glossary's preface asks: `렌더 항목(render item)`.
+#[test]
+fn a_terms_first_use_in_the_lessons_gives_the_english() {
+    let rows = glossary();
+    let mut findings = Vec::new();
+    for row in rows.iter().filter(|row| !row.forms.is_empty()) {
+        let first = texel_topics::lessons().iter().find_map(|lesson| {
+            let text = texel_topics::lesson::text(lesson.id, Language::Ko)?;
+            let all = format!("{} {} {}", text.title, text.explanation, text.tries.join(" "));
+            all.contains(row.accepted.as_str()).then_some((lesson.id, all))
+        });
+        let Some((id, text)) = first else { continue };
+        let glossed = row.forms.iter().any(|form| {
+            [format!("{}({form}", row.accepted), format!("{} ({form}", row.accepted)]
+                .iter()
+                .any(|with| text.to_lowercase().contains(&with.to_lowercase()))
+        });
+        if !glossed {
+            findings.push(format!("{id}: the first {} gives no ({})", row.accepted, row.forms[0]));
+        }
+    }
+    assert!(
+        findings.is_empty(),
+        "{} terms are first used without their English:\n{}",
+        findings.len(),
+        findings.join("\n")
+    );
+}

@@ -79,8 +79,8 @@ pub static LESSONS_EN: &[LessonText] = &[
 pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "address-modes",
-        title: "주소 모드",
-        explanation: "[0, 1]을 벗어난 텍스처 좌표는 축마다 주소 모드에 따라 다시 범위 안으로 대응됩니다. WRAP은 반복하고, MIRROR는 한 번씩 뒤집으며 반복하고, CLAMP는 가장자리 텍셀을 계속 이어 쓰고, BORDER는 정해진 테두리 색을 쓰며, MIRROR_ONCE는 0을 기준으로 한 번 뒤집은 다음 클램프합니다. 여기 사각형은 −1부터 2까지이므로 텍스처와 주변 여덟 칸에서 모드의 효과를 볼 수 있습니다.",
+        title: "주소 모드(address mode)",
+        explanation: "[0, 1]을 벗어난 텍스처 좌표는 축마다 주소 모드에 따라 다시 범위 안으로 대응됩니다. WRAP은 반복하고, MIRROR는 한 번씩 뒤집으며 반복하고, CLAMP는 가장자리 텍셀을 계속 이어 쓰고, BORDER는 정해진 테두리 색(border colour)을 쓰며, MIRROR_ONCE는 0을 기준으로 한 번 뒤집은 다음 클램프합니다. 여기 사각형은 −1부터 2까지이므로 텍스처와 주변 여덟 칸에서 모드의 효과를 볼 수 있습니다.",
         formula: "WRAP: frac(u)   MIRROR: 1마다 반사   CLAMP: saturate(u)   BORDER: [0, 1] 밖은 테두리 색",
         tries: &[
             "AddressU를 MIRROR로 설정해 보세요: 정수 u마다 F가 뒤집힙니다.",

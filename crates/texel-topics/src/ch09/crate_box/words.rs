@@ -131,7 +131,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "binding-to-the-pipeline",
         title: "파이프라인에 바인딩하기",
-        explanation: "루트 서명은 레지스터 t0에 SRV 하나를 두는 서술자 테이블을 선언합니다. 렌더 항목을 그리기 전에 SetGraphicsRootDescriptorTable로 그 테이블이 힙에 있는 해당 렌더 항목의 텍스처를 가리키게 합니다. HLSL에서 텍스처는 `Texture2D gDiffuseMap : register(t0)`, 샘플러는 `SamplerState gsamLinear : register(s0)`입니다. 렌더 항목마다 다른 힙 슬롯을 가리킬 수 있으므로 물체마다 다른 텍스처를 입힐 수 있습니다.",
+        explanation: "루트 서명(root signature)은 레지스터 t0에 SRV 하나를 두는 서술자 테이블을 선언합니다. 렌더 항목(render item)을 그리기 전에 SetGraphicsRootDescriptorTable로 그 테이블이 힙에 있는 해당 렌더 항목의 텍스처를 가리키게 합니다. HLSL에서 텍스처는 `Texture2D gDiffuseMap : register(t0)`, 샘플러는 `SamplerState gsamLinear : register(s0)`입니다. 렌더 항목마다 다른 힙 슬롯을 가리킬 수 있으므로 물체마다 다른 텍스처를 입힐 수 있습니다.",
         formula: "tex.Offset(ri->Mat->DiffuseSrvHeapIndex, mCbvSrvDescriptorSize)",
         tries: &["텍스처를 두 번 타일링해 보세요: 같은 텍스처라도 물체마다 텍스처 변환이 다를 수 있습니다."],
     },
@@ -161,7 +161,7 @@ pub static LESSONS_KO: &[LessonText] = &[
         explanation: "교재의 Crate 데모는 지금까지의 내용을 하나로 모읍니다: 정점마다 위치, 법선, 텍스처 좌표가 있는 1 × 1 × 1 상자, SRV에 담긴 텍스처 하나, 정적 샘플러, 그리고 지향광 세 개를 쓰는 Blinn-Phong 조명입니다. CreateBox는 각 면의 네 모서리에 텍스처 전체를 줍니다: 바깥에서 볼 때 왼쪽 위 (0, 0), 오른쪽 위 (1, 0), 오른쪽 아래 (1, 1), 왼쪽 아래 (0, 1)입니다. 텍스처 샘플에 재질의 DiffuseAlbedo를 곱합니다.",
         formula: "litColor = ambient × albedo + Σ 광원 (diffuse + specular);  albedo = 텍스처 × DiffuseAlbedo",
         tries: &[
-            "주 광원을 0.1로 어둡게 해 보세요: 텍스처는 그대로이고 조명만 바뀝니다.",
+            "주 광원(key light)을 0.1로 어둡게 해 보세요: 텍스처는 그대로이고 조명만 바뀝니다.",
             "카메라를 가까이 가져가 보세요.",
         ],
     },

@@ -150,7 +150,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     LessonText {
         id: "textures-and-formats",
         title: "텍스처와 포맷",
-        explanation: "텍스처는 텍셀로 이루어진 GPU 리소스이며, DXGI 포맷으로 저장됩니다. 포맷은 각 채널의 비트 수와 셰이더가 그 값을 읽는 방식을 정합니다. 텍스처에는 버퍼와 달리 밉 수준과 배열 슬라이스가 있을 수 있고, 샘플러로 필터링할 수도 있습니다. 샘플러가 읽는 텍스처는 텍셀마다 샘플이 하나입니다(D3D12_RESOURCE_DESC의 SampleDesc.Count 1, Quality 0). 다중 샘플 텍스처(MSAA 렌더 대상처럼 Count 4)는 밉 수준이 하나뿐이며, Sample이 아니라 Texture2DMS.Load로 읽거나 먼저 텍셀마다 샘플 하나로 합친(ResolveSubresource) 뒤 읽습니다. 포맷은 비트에 대한 약속입니다: 같은 네 바이트라도 UNORM, SNORM, UINT, _SRGB 중 무엇으로 읽느냐에 따라 다른 수가 됩니다.",
+        explanation: "텍스처는 텍셀로 이루어진 GPU 리소스이며, DXGI 포맷으로 저장됩니다. 포맷은 각 채널의 비트 수와 셰이더가 그 값을 읽는 방식을 정합니다. 텍스처에는 버퍼와 달리 밉 수준(mip level)과 배열 슬라이스(array slice)가 있을 수 있고, 샘플러로 필터링할 수도 있습니다. 샘플러가 읽는 텍스처는 텍셀마다 샘플이 하나입니다(D3D12_RESOURCE_DESC의 SampleDesc.Count 1, Quality 0). 다중 샘플 텍스처(MSAA 렌더 대상처럼 Count 4)는 밉 수준이 하나뿐이며, Sample이 아니라 Texture2DMS.Load로 읽거나 먼저 텍셀마다 샘플 하나로 합친(ResolveSubresource) 뒤 읽습니다. 포맷은 비트에 대한 약속입니다: 같은 네 바이트라도 UNORM, SNORM, UINT, _SRGB 중 무엇으로 읽느냐에 따라 다른 수가 됩니다.",
         formula: "UNORM x / 255    SNORM max(x / 127, −1)    _SRGB: 읽을 때 x / 255를 선형으로 디코딩(sRGB 곡선을 되돌림)",
         tries: &[
             "빨강 채널만 표시해 보세요: 채널 하나만 표시하면 회색으로 그려집니다.",

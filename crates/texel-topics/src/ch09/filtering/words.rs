@@ -140,7 +140,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     },
     LessonText {
         id: "magnification",
-        title: "확대: 최근접 필터링과 쌍선형 필터링",
+        title: "확대(magnification): 최근접 필터링과 쌍선형 필터링",
         explanation: "텍셀 하나가 여러 픽셀을 덮으면 텍스처가 확대된 것이고, 샘플러는 텍셀 중심들 사이에 무엇이 있는지 정해야 합니다. 점 필터링은 가장 가까운 텍셀을 취하므로 텍셀이 사각형으로 보입니다. 선형 필터링은 가장 가까운 2 × 2 텍셀을 거리에 따라 섞으므로 부드럽지만 흐릿합니다. 화면 구석의 확대 화면은 8 × 8 텍스처를 확대해 보여 주고, 아래의 1D 예제는 슬라이드의 수치를 직접 계산합니다.",
         formula: "256 × 0.126484375 = 32.38  ->  최근접: 텍셀 32;  선형: 31.88 -> 텍셀 31, 32를 0.12, 0.88로",
         tries: &[
@@ -160,7 +160,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     },
     LessonText {
         id: "anisotropic-filtering",
-        title: "비등방성 필터링",
+        title: "비등방성(anisotropic) 필터링",
         explanation: "비스듬히 보이는 평면은 화면의 한 방향으로 다른 방향보다 훨씬 더 많이 압축됩니다. 삼선형 필터링은 더 큰 풋프린트에 맞춰 밉 수준을 고르므로 다른 방향이 흐려집니다. 비등방성 필터링은 긴 축을 따라 여러 번 샘플링하고 더 선명한 수준을 씁니다. MaxAnisotropy는 그 샘플 수의 상한입니다. LOD는 긴 축을 탭 수로 나눈 길이의 LOD, 즉 log2(major / N)이며, 비율이 MaxAnisotropy보다 작을 때만 짧은 축의 LOD와 같습니다. 이 단원은 D3D12가 허용하는 최댓값인 16에서 시작하고, 교재의 비등방성 샘플러는 8을 씁니다.",
         formula: "N = min(major / minor, MaxAnisotropy)개 탭;  LOD = log2(major / N)  (N이 MaxAnisotropy에 닿기 전까지는 짧은 축의 LOD)",
         tries: &[

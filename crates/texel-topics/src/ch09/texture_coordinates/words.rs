@@ -69,7 +69,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     },
     LessonText {
         id: "vertex-texture-coordinates",
-        title: "정점의 TexC와 입력 레이아웃",
+        title: "정점의 TexC와 입력 레이아웃(input layout)",
         explanation: "텍스처 좌표는 정점의 일부로 셰이더에 전달됩니다. 9장의 Vertex는 위치와 법선 다음에 XMFLOAT2 TexC를 더하므로 TexC는 24바이트(12 + 12)에서 시작하고 정점 하나는 32바이트입니다. 입력 레이아웃에는 원소가 하나 늘어납니다: 의미소(semantic) TEXCOORD, 포맷 DXGI_FORMAT_R32G32_FLOAT, 오프셋 24이고, 정점 셰이더는 이 값을 float2 TexC : TEXCOORD로 받습니다. 아래에 C++와 HLSL(테스트가 둘 다 컴파일합니다), 그리고 여기서 실행되는 정점 레이아웃이 있습니다.",
         formula: "{ \"TEXCOORD\", 0, DXGI_FORMAT_R32G32_FLOAT, 0, 24, D3D12_INPUT_CLASSIFICATION_PER_VERTEX_DATA, 0 }",
         tries: &[

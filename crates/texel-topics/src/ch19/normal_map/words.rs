@@ -258,7 +258,7 @@ pub static LESSONS_KO: &[LessonText] = &[
     },
     LessonText {
         id: "tangent-to-object-space",
-        title: "접선 공간에서 물체 공간과 세계 공간으로",
+        title: "접선 공간에서 물체 공간과 세계 공간(world space)으로",
         explanation: "물체 공간의 T, B, N을 행으로 하는 M_object가 있으면 n_object = n_tangent M_object이고, 세계 행렬을 곱하면 n_world = n_tangent (M_object M_world)로 슬라이드의 형태가 됩니다. 교재의 정점 셰이더는 T와 N을 먼저 세계 공간으로 옮기므로(TangentW = TangentU (float3x3)gWorld, NormalW도 같습니다) TBN은 M_object M_world의 행을 다시 정규 직교로 만든 것(Gram-Schmidt, B = N × T)이고, normalW = mul(normalT, TBN)이 바로 그 곱입니다. 이 화면은 그 결과를 색으로 보여 줍니다. 조명은 정점 법선 대신 이 법선을 사용합니다.",
         formula: "n_world = n_tangent (M_object M_world);   float3x3 TBN = float3x3(T, B, N);   bumpedNormalW = mul(normalT, TBN);",
         tries: &["조명된 화면으로 돌아가 보세요.", "주 광원을 오른쪽에 두어 보세요."],
@@ -279,7 +279,7 @@ pub static LESSONS_KO: &[LessonText] = &[
         explanation: "NormalMap 데모의 셰이더는 법선 맵을 샘플링해 2c − 1로 복원하고, 보간된 법선과 접선으로 TBN 좌표계를 만든 다음, 요철이 반영된 법선으로 조명을 계산합니다. 맵의 알파는 광택도를 조절하며(광택 마스크), 요철 법선으로 하늘의 큐브 맵도 반사하는데 그 반사는 프레넬 항과 광택도로 가중됩니다. 교재의 데모 그대로입니다: W/A/S/D로 걷고 드래그해서 둘러보세요. 코드 패널에는 HLSL과 실제로 실행되는 WGSL이 나란히 표시됩니다.",
         formula: "normalT = 2.0f * normalMapSample - 1.0f;",
         tries: &[
-            "맵을 2채널(BC5)로 다뤄 보세요: z를 x와 y로부터 다시 계산합니다.",
+            "맵을 2채널(two-channel)(BC5)로 다뤄 보세요: z를 x와 y로부터 다시 계산합니다.",
             "세기를 0으로 해 보세요: 법선 맵이 무시되어 벽돌이 다시 평평해집니다.",
         ],
     },
