@@ -137,6 +137,10 @@ pub fn grade_all(links: Vec<(usize, String)>, workers: &Workers) -> Vec<Graded> 
     for thread in threads {
         let _ = thread.join();
     }
+    // The workers' display-probe folder (`quiet_display_probe`), if one was made.
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
+        let _ = std::fs::remove_dir_all(runtime_dir());
+    }
     let results = Arc::try_unwrap(results).map(|m| m.into_inner().unwrap_or_default()).unwrap_or_default();
     results.into_iter().flatten().collect()
 }
@@ -159,6 +163,11 @@ pub fn serve(adapter: Option<String>) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The private runtime folder of this run's workers.
+fn runtime_dir() -> std::path::PathBuf {
+    std::env::temp_dir().join(format!("texel-check-runtime-{}", std::process::id()))
+}
+
 /// Without a session's `XDG_RUNTIME_DIR` (a CI runner, an autograder), the
 /// Vulkan loader's Wayland probe prints an error a link at a time: a
 /// private directory of the worker's own keeps stderr clean.
@@ -166,7 +175,7 @@ fn quiet_display_probe(command: &mut Command) {
     if std::env::var_os("XDG_RUNTIME_DIR").is_some() {
         return;
     }
-    let dir = std::env::temp_dir().join(format!("texel-check-runtime-{}", std::process::id()));
+    let dir = runtime_dir();
     #[cfg(unix)]
     let made = {
         use std::os::unix::fs::DirBuilderExt;
