@@ -52,20 +52,9 @@ fn table(text: &str, width: usize) -> Vec<Vec<String>> {
         .collect()
 }
 
-/// Every Korean string, one per entry, with where it is from.
+/// Every Korean catalogue, with where it is from ([`parallel`]'s Korean half).
 fn korean_strings() -> Vec<(String, String)> {
-    let mut all = vec![
-        ("the app's words".to_owned(), format!("{:?}", texel_app::i18n::ko::KO)),
-        ("the lecture's words".to_owned(), format!("{:?}", texel_core::lecture::catalogue::KO)),
-    ];
-    for topic in texel_topics::TOPICS {
-        let ko = Language::Ko;
-        all.push((format!("{}'s words", topic.id()), format!("{:?}", topic.words(ko).all)));
-        all.push((format!("{}'s lessons", topic.id()), format!("{:?}", topic.lesson_words(ko))));
-        all.push((format!("{}'s presenter notes", topic.id()), format!("{:?}", topic.lesson_notes(ko))));
-        all.push((format!("{}'s exercises", topic.id()), format!("{:?}", topic.exercise_words(ko))));
-    }
-    all
+    parallel().into_iter().map(|(source, _, korean)| (source, korean)).collect()
 }
 
 /// The text around byte `at` of `text`, for the message.

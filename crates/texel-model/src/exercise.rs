@@ -62,7 +62,7 @@ impl ExerciseWork {
 
     /// The work's problem.
     pub fn attempt(&self) -> u32 {
-        self.work.get("attempt").and_then(Value::as_u64).unwrap_or(0) as u32
+        texel_topics::exercise::attempt_of(&self.work)
     }
 }
 

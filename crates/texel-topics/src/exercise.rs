@@ -123,6 +123,11 @@ pub fn pinned(start: &dyn AnyState, state: &dyn AnyState, kept: &[&str]) -> Box<
     pinned
 }
 
+/// The problem a work is for (its `attempt`; 0 for a work without one).
+pub fn attempt_of(work: &Value) -> u32 {
+    work.get("attempt").and_then(Value::as_u64).unwrap_or(0) as u32
+}
+
 /// The problem a student id gives an exercise with `problems` problems
 /// (an FNV-1a hash of the exercise and the id, so classmates get different ones).
 pub fn student_attempt(exercise: &str, student: &str, problems: u32) -> u32 {

@@ -42,12 +42,19 @@ fn output(command: &mut Command) -> anyhow::Result<String> {
     Ok(String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
-pub(crate) fn first_line(command: &mut Command) -> String {
+fn first_line(command: &mut Command) -> String {
     command
         .output()
         .ok()
         .map(|o| String::from_utf8_lossy(&o.stdout).lines().next().unwrap_or("").trim().to_owned())
         .unwrap_or_default()
+}
+
+/// Now (UTC), this machine's processor and its number of cores, for a report's first line.
+pub(crate) fn when_and_where() -> (String, String, String) {
+    let date = first_line(Command::new("date").arg("-u").arg("+%Y-%m-%d %H:%M UTC"));
+    let cpu = first_line(Command::new("sh").args(["-c", "grep -m1 'model name' /proc/cpuinfo | cut -d: -f2"]));
+    (date, cpu, first_line(&mut Command::new("nproc")))
 }
 
 /// `texel bench --json` lines: the header, then one object per scene (and
@@ -350,10 +357,8 @@ pub fn run_all(extra: &[String]) -> anyhow::Result<()> {
         None => None,
     };
     let mut out = String::new();
-    let date = first_line(Command::new("date").arg("-u").arg("+%Y-%m-%d %H:%M UTC"));
+    let (date, cpu, cores) = when_and_where();
     let commit = first_line(Command::new("git").args(["rev-parse", "--short", "HEAD"]).current_dir(root()));
-    let cpu = first_line(Command::new("sh").args(["-c", "grep -m1 'model name' /proc/cpuinfo | cut -d: -f2"]));
-    let cores = first_line(&mut Command::new("nproc"));
     let _ = writeln!(
         out,
         "# Benchmarks\n\nWritten by `cargo xtask bench` on {date}, commit {commit}, on {cpu} ({cores} cores). Every figure is beside its baseline from the same run; the budgets are the project's goals.\n"

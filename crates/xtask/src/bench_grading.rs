@@ -72,10 +72,7 @@ pub fn section() -> anyhow::Result<String> {
     anyhow::ensure!(!by_exercise.is_empty(), "texel exercises --links listed none");
     let dir = std::env::temp_dir().join(format!("texel-bench-grading-{}", std::process::id()));
     std::fs::create_dir_all(&dir)?;
-    let cpu =
-        crate::bench::first_line(Command::new("sh").args(["-c", "grep -m1 'model name' /proc/cpuinfo | cut -d: -f2"]));
-    let cores = crate::bench::first_line(&mut Command::new("nproc"));
-    let date = crate::bench::first_line(Command::new("date").arg("-u").arg("+%Y-%m-%d %H:%M UTC"));
+    let (date, cpu, cores) = crate::bench::when_and_where();
     let mut out = format!(
         "{HEADING}\n\nWritten by `cargo xtask bench-grading` on {date}, on {} ({cores} cores). Each exercise's start \
          and solution links, {REPEATS} times each ({} links, half of them passing), graded three ways in the same run; \

@@ -5,7 +5,6 @@
 
 use anyhow::{Context, bail};
 use std::path::PathBuf;
-use texel_core::words::language::Language;
 use texel_model::Command;
 use texel_render::GpuContext;
 
@@ -37,8 +36,7 @@ pub struct CodeArgs {
 }
 
 pub fn code(args: &CodeArgs) -> anyhow::Result<()> {
-    let language =
-        Language::from_tag(&args.lang).with_context(|| format!("`{}` is not a language: en or ko", args.lang))?;
+    let language = super::language_arg(&args.lang)?;
     let catalogue = language.catalogue();
     let mut model = texel_model::Model::default();
     let open = match &args.lesson {

@@ -82,6 +82,11 @@ enum Action {
     },
 }
 
+/// The language a `--lang` option names (`en`, `ko`, `ko-KR`...).
+fn language_arg(tag: &str) -> anyhow::Result<crate::i18n::Language> {
+    crate::i18n::Language::from_tag(tag).ok_or_else(|| anyhow::anyhow!("`--lang {tag}`: the languages are en and ko"))
+}
+
 pub fn main() -> ExitCode {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
     let cli = Cli::parse();

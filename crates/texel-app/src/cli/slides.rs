@@ -54,9 +54,7 @@ pub fn file_name(number: usize, lesson: &str, step: usize) -> String {
 }
 
 pub fn run(args: &SlidesArgs) -> anyhow::Result<()> {
-    let Some(language) = crate::i18n::Language::from_tag(&args.lang) else {
-        bail!("`--lang {}`: the languages are en and ko", args.lang);
-    };
+    let language = super::language_arg(&args.lang)?;
     if !(16..=MAX_SIDE).contains(&args.width) || !(16..=MAX_SIDE).contains(&args.height) {
         bail!("`--width` and `--height` must be between 16 and {MAX_SIDE} pixels");
     }

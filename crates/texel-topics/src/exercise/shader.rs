@@ -44,8 +44,7 @@ pub struct Variants {
 
 impl ShaderCheck {
     fn attempt(&self, work: &Value) -> u32 {
-        let attempt = work.get("attempt").and_then(Value::as_u64).unwrap_or(0) as u32;
-        self.variants.map_or(0, |variants| attempt % variants.count.max(1))
+        self.variants.map_or(0, |variants| super::attempt_of(work) % variants.count.max(1))
     }
 
     /// The solution's code for `work`'s problem.

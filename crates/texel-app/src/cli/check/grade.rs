@@ -78,7 +78,9 @@ impl Graded {
             hints: 0,
             solution_shown: false,
             seconds: 0.0,
-            peak_memory_mib: peak_memory_mib(),
+            // The grading process's, where it was graded (`grade`); none for a
+            // link a worker never answered (its memory is not this process's).
+            peak_memory_mib: None,
             difference: None,
         }
     }

@@ -108,8 +108,7 @@ fn read_links(path: &PathBuf) -> anyhow::Result<Vec<(usize, String)>> {
 
 pub fn run(args: &CheckArgs) -> anyhow::Result<()> {
     let language = match &args.lang {
-        Some(tag) => crate::i18n::Language::from_tag(tag)
-            .with_context(|| format!("`--lang {tag}`: the languages are en and ko"))?,
+        Some(tag) => super::language_arg(tag)?,
         None => crate::i18n::preferred_language(),
     };
     crate::i18n::set_language(language);

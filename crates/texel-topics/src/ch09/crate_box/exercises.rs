@@ -11,7 +11,7 @@
 
 use super::CrateState;
 use crate::exercise::shader::{ShaderCheck, Variants, wgsl_float};
-use crate::exercise::{Check, Exercise, PictureFrame, TIMES};
+use crate::exercise::{Check, Exercise, PictureFrame, TIMES, attempt_of};
 use serde_json::Value;
 use texel_core::exercise::Verdict;
 use texel_core::scenes::AnyState;
@@ -72,11 +72,6 @@ pub fn target_set(attempt: u32) -> Vec<String> {
 /// Exercise 9.1: reproduce a target picture of the Crate by choosing its
 /// texture coordinates' scale, the address modes and the filter.
 struct AddressTargets;
-
-/// The work: which target (`attempt`, from 0).
-fn attempt_of(work: &Value) -> u32 {
-    work.get("attempt").and_then(Value::as_u64).unwrap_or(0) as u32
-}
 
 impl AddressTargets {
     /// The target of `attempt`: the exercise's own Crate (`start`: the
